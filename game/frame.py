@@ -1,0 +1,108 @@
+"""The plain description of one frame that a state hands the renderer.
+
+This is the only thing that crosses from game logic to drawing: numbers, numpy arrays (views of the
+physics buffers, not copies), strings. No OpenGL, no pygame surfaces. The GL renderer draws it, the
+null renderer counts it, tests inspect it.
+
+World coordinates (shared with game.physics): metres; x to the kicker's right along the goal line
+(posts at x = +-3.66), y up (ground at y = 0), z from the goal line toward the penalty mark
+(goal line z = 0, penalty mark z = 11, the net behind the goal at z < 0).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class Camera:
+    eye: tuple[float, float, float] = (0.0, 1.7, 17.0)
+    target: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    fov_y_deg: float = 40.0
+
+
+@dataclass
+class BallView:
+    position: np.ndarray  # (3,)
+    orientation: np.ndarray  # (3, 3) rotation matrix, turns with the spin
+    radius: float = 0.11
+
+
+@dataclass
+class BodyView:
+    """A posed body as the physics collides with it: capsules and spheres in world space.
+
+    capsules: (K, 7) rows of ax, ay, az, bx, by, bz, radius (a sphere is a capsule with a == b).
+    names: a part name per row ("head", "torso", "upper_arm_l", ...), for colouring and tests.
+    """
+
+    capsules: np.ndarray
+    names: tuple[str, ...]
+    primary: tuple[float, float, float]  # shirt colour, 0..1
+    secondary: tuple[float, float, float]  # gloves, shorts
+    state: str = "stand"  # stand, step_left, step_right, dive_left, dive_right, jump
+    label: str = ""
+
+
+@dataclass
+class KickerView:
+    position: tuple[float, float, float]
+    facing: float  # radians about y; 0 faces -z (toward the goal)
+    run_up: float  # 0 at the start of the run-up, 1 when the foot meets the ball
+    primary: tuple[float, float, float] = (0.8, 0.1, 0.1)
+
+
+@dataclass
+class ClothView:
+    """A cloth's nodes this frame. positions is a view of the physics array, updated in place."""
+
+    name: str  # "net", "flag_left", "flag_right"
+    positions: np.ndarray  # (N, 3) float64
+    triangles: np.ndarray  # (T, 3) int32, constant for the cloth's life
+    uvs: np.ndarray | None = None  # (N, 2) float32, for textured flags
+    texture: str | None = None  # path relative to data/, e.g. "textures/flag_red.png"
+    colour: tuple[float, float, float] = (0.95, 0.95, 0.95)
+
+
+@dataclass
+class HudView:
+    score: tuple[int, int] = (0, 0)
+    kicks: tuple[tuple[str, ...], tuple[str, ...]] = ((), ())  # "goal" / "miss" per kick taken
+    turn: str = ""  # "Player 1 to kick"
+    power: float | None = None  # 0..1 while the meter runs, else None
+    spin: float = 0.0  # -1..1
+    aim: tuple[float, float] | None = None  # shown only once the ball is struck (fair play)
+    message: str = ""
+    names: tuple[str, str] = ("Player 1", "Player 2")
+
+
+@dataclass
+class MenuView:
+    title: str
+    items: tuple[str, ...] = ()
+    selected: int = 0
+    subtitle: str = ""
+    footer: str = ""
+    preview: str | None = None  # character id shown in a preview panel (character select)
+
+
+@dataclass
+class Frame:
+    """Everything drawn in one frame. Fields a scene does not use stay None / empty."""
+
+    scene: str  # "menu", "select", "match", "replay", "results", "settings", ...
+    camera: Camera = field(default_factory=Camera)
+    ball: BallView | None = None
+    keepers: list[BodyView] = field(default_factory=list)
+    kicker: KickerView | None = None
+    cloths: list[ClothView] = field(default_factory=list)
+    hud: HudView | None = None
+    menu: MenuView | None = None
+    overlay: MenuView | None = None  # pause layer drawn over the scene
+    video: str | None = None  # path of a video playing full screen or in a panel
+    debug: dict[str, float | str] | None = None  # F3 overlay numbers
+    wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    time: float = 0.0

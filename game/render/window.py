@@ -1,0 +1,60 @@
+"""The game window and its OpenGL 3.3 core context (pygame + SDL)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pygame
+
+GL_VERSION = (3, 3)
+
+
+def open_window(width: int, height: int, *, fullscreen: bool = False, vsync: bool = True,
+                resizable: bool = True, title: str = "Shootout") -> pygame.Surface:
+    """Open a window with an OpenGL 3.3 core-profile context and make it current."""
+    pygame.display.init()
+    pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MAJOR_VERSION, GL_VERSION[0])
+    pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MINOR_VERSION, GL_VERSION[1])
+    pygame.display.gl_set_attribute(pygame.GL_CONTEXT_PROFILE_MASK,
+                                    pygame.GL_CONTEXT_PROFILE_CORE)
+    pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
+    pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
+    flags = pygame.OPENGL | pygame.DOUBLEBUF
+    if fullscreen:
+        flags |= pygame.FULLSCREEN
+    elif resizable:
+        flags |= pygame.RESIZABLE
+    pygame.display.set_caption(title)
+    surface = pygame.display.set_mode((width, height), flags, vsync=1 if vsync else 0)
+    return surface
+
+
+def read_pixels(width: int, height: int) -> np.ndarray:
+    """The back buffer as an (height, width, 3) uint8 array, top row first."""
+    from OpenGL import GL
+
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    GL.glReadBuffer(GL.GL_BACK)
+    data = GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
+    pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
+    return pixels[::-1].copy()
+
+
+def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
+    """Write an (h, w, 3) image as PNG atomically: a temporary file renamed into place."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    surface = pygame.image.frombuffer(np.ascontiguousarray(pixels).tobytes(),
+                                      (pixels.shape[1], pixels.shape[0]), "RGB")
+    fd, tmp = tempfile.mkstemp(prefix=path.stem + ".", suffix=".png", dir=path.parent)
+    os.close(fd)
+    try:
+        pygame.image.save(surface, tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path

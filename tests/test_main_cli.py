@@ -1,0 +1,66 @@
+"""main.py from the command line, the way a player or a script calls it."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pygame
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run_main(*args, env=None):
+    full_env = {k: v for k, v in os.environ.items()
+                if k not in ("SDL_VIDEODRIVER", "PYOPENGL_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY")}
+    full_env.update(env or {})
+    return subprocess.run([sys.executable, str(ROOT / "main.py"), *args], cwd=ROOT,
+                          capture_output=True, text=True, env=full_env, timeout=300)
+
+
+def test_help_lists_the_options():
+    result = run_main("--help")
+    assert result.returncode == 0
+    for option in ("--screenshot", "--config", "--size", "--fullscreen", "--frames"):
+        assert option in result.stdout
+
+
+def test_bad_size_is_a_usage_error():
+    result = run_main("--size", "big", "--screenshot", "x.png")
+    assert result.returncode == 2
+    assert "1280x720" in result.stderr
+
+
+def test_no_display_says_how_to_take_a_screenshot():
+    result = run_main()
+    assert result.returncode == 1
+    assert "--screenshot" in result.stderr
+
+
+@pytest.mark.gl
+def test_screenshot_writes_a_png_with_no_display(tmp_path):
+    from game.render.placeholder import CLEAR_COLOUR
+
+    out = tmp_path / "shot.png"
+    result = run_main("--screenshot", str(out), "--size", "640x360")
+    assert result.returncode == 0, result.stderr
+    image = pygame.surfarray.array3d(pygame.image.load(str(out))).swapaxes(0, 1)
+    assert image.shape == (360, 640, 3)
+    assert image.std() > 10  # not a blank frame
+    sky = image[5, 5].astype(int)  # top-left corner: nothing is drawn there
+    expected = np.round(np.array(CLEAR_COLOUR) * 255).astype(int)
+    assert np.abs(sky - expected).max() <= 1
+    assert not list(tmp_path.glob("shot.*.png"))  # no temporary file left behind
+
+
+@pytest.mark.gl
+def test_bad_config_value_is_reported_and_the_game_still_renders(tmp_path):
+    config = tmp_path / "config.yaml"
+    config.write_text("physics:\n  preset: ultra\n")
+    out = tmp_path / "shot.png"
+    result = run_main("--config", str(config), "--screenshot", str(out), "--size", "320x240")
+    assert result.returncode == 0, result.stderr
+    assert "physics.preset" in result.stderr and "low, medium, high" in result.stderr
+    assert out.exists()
