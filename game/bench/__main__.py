@@ -1,0 +1,41 @@
+"""`python -m game.bench NAME [options]`: run one benchmark module's main()."""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+BENCHMARKS = {
+    "physics": "physics milliseconds per 60 Hz frame per preset and scene; numba vs numpy",
+    "render": "match scene at 1280x720 on offscreen Mesa: fps, CPU ms, draw calls",
+    "video": "decode + upload ms per 720p frame; export frames per second",
+    "accuracy": "work-precision sweep: error against time for each accuracy knob",
+}
+
+
+def usage() -> str:
+    lines = ["usage: python -m game.bench NAME [--json] [options]", "", "benchmarks:"]
+    lines += [f"  {name:<10} {text}" for name, text in BENCHMARKS.items()]
+    return "\n".join(lines)
+
+
+def main(argv: list[str]) -> int:
+    if not argv or argv[0] in ("-h", "--help"):
+        print(usage())
+        return 0 if argv else 2
+    name, rest = argv[0], argv[1:]
+    if name not in BENCHMARKS:
+        print(f"unknown benchmark {name!r}\n\n{usage()}", file=sys.stderr)
+        return 2
+    try:
+        module = importlib.import_module(f"game.bench.{name}")
+    except ModuleNotFoundError as exc:
+        if exc.name != f"game.bench.{name}":
+            raise
+        print(f"benchmark {name!r} is not built yet", file=sys.stderr)
+        return 2
+    return int(module.main(rest) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
