@@ -1,0 +1,28 @@
+# Gale: reads the wind and calls it up when the kicker strikes.
+format: 1
+name: Gale
+description: Wiry and sharp. Calls a gust that blows the shot wide.
+colours:
+  shirt: "#48c9b0"
+  shorts: "#0e6251"
+  gloves: "#f7dc6f"
+body:
+  height: 1.80
+  reach: 0.78
+stats:
+  speed: 5.0
+  dive: 5.8
+  reaction: 0.18
+power:
+  name: Crosswind
+  description: A 12 m/s gust across the goal for 1.5 seconds.
+  effects:
+    - type: gust
+      wind: [12.0, 0.0, 0.0]
+      gust: 3.0
+      duration: 1.5
+  limit:
+    uses: 1
+    cooldown: 10.0
+video: videos/gale.mp4
+flag: textures/flag_gale.png

@@ -1,0 +1,26 @@
+# Velcro: nothing bounces off these gloves.
+format: 1
+name: Velcro
+description: Safe hands. Sticky gloves hold shots that would beat anyone else.
+colours:
+  shirt: "#7d3c98"
+  shorts: "#17202a"
+  gloves: "#58d68d"
+body:
+  height: 1.90
+  reach: 0.86
+stats:
+  speed: 4.4
+  dive: 5.2
+  reaction: 0.22
+power:
+  name: Sticky Gloves
+  description: Catches balls up to 2.5 times faster for 4 seconds.
+  effects:
+    - type: sticky_gloves
+      factor: 2.5
+      duration: 4.0
+  limit:
+    cooldown: 30.0
+video: videos/velcro.mp4
+flag: textures/flag_velcro.png
