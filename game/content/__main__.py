@@ -2,7 +2,8 @@
 
 `check` prints one `file:line: field: message` line per problem and exits 1 when there is any
 (a missing file the content names counts), 0 when everything is clean. `schema` prints the JSON
-schema of a character (or `--kind powerup`) file, or writes it with `--output FILE`.
+schema of a character (or `--kind powerup`) file, or writes it with `--output FILE`; `reference`
+prints the field and effect tables that docs/MODDING.md carries.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from game.content.loader import check_paths
-from game.content.schema import KINDS, json_schema
+from game.content.schema import KINDS, json_schema, reference_markdown
 
 
 def schema_text(kind: str) -> str:
@@ -35,11 +36,15 @@ def _parser() -> argparse.ArgumentParser:
     schema = commands.add_parser("schema", help="print the JSON schema for editors")
     schema.add_argument("--kind", choices=sorted(KINDS), default="character")
     schema.add_argument("--output", metavar="FILE", help="write it to FILE instead")
+    commands.add_parser("reference", help="print the field and effect tables of docs/MODDING.md")
     return parser
 
 
 def main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
+    if args.command == "reference":
+        sys.stdout.write(reference_markdown())
+        return 0
     if args.command == "schema":
         text = schema_text(args.kind)
         if args.output is None:
