@@ -253,3 +253,42 @@ def test_check_says_what_kind_a_loose_file_cannot_be(tmp_path, capsys):
     assert code == 1
     assert lines == [f"{shown(loose)}:1: put the file in a characters/ or powerups/ folder so "
                      "its kind is known"]
+
+
+def test_the_shipped_content_is_valid_apart_from_media_still_to_come():
+    """data/ as shipped: every character and power-up loads; at most the named media is missing
+    (the media and render work makes the videos and flags)."""
+    problems, checked = check_paths()
+    assert checked == 8
+    assert [str(p) for p in problems if not p.missing_file] == []
+    content = load_content()
+    assert sorted(content.characters) == ["blitz", "frost", "gale", "titan", "velcro"]
+    assert sorted(content.powerups) == ["big_gloves", "shrink", "tailwind"]
+    for character in content.characters.values():
+        assert character.video.name == f"{character.id}.mp4"
+        assert character.flag.name == f"flag_{character.id}.png"
+
+
+def test_the_check_command_exit_codes(content_folder):
+    import subprocess
+    import sys
+
+    def run(*args: str) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "game.content", "check", *args],
+                              capture_output=True, text=True, timeout=60)
+
+    clean = run(str(content_folder))
+    line = edit(titan(content_folder), "  dive: 4.6", "  dive: 99")
+    broken = run(str(content_folder))
+    assert (clean.returncode, clean.stdout) == (0, "ok: 6 file(s) checked\n")
+    assert broken.returncode == 1
+    assert broken.stdout.splitlines() == [
+        f"{shown(titan(content_folder))}:{line}: stats.dive: 99 is not allowed; expected a "
+        "number from 2 to 9 m/s"]
+
+
+def test_a_missing_mod_folder_is_reported_and_the_game_loads(content_folder, tmp_path):
+    content = load_content([tmp_path / "nowhere"], base_dir=content_folder)
+    assert len(content.characters) == 5
+    assert content.problems == [f"{shown(tmp_path / 'nowhere')}: content folder not found; "
+                                "skipped"]
