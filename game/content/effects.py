@@ -143,6 +143,8 @@ class EffectBoard:
 
     def start(self, world: Any, effect: Effect, now: float, owner: object) -> None:
         hook = effect.type.hook
+        if self._last_now is None or now > self._last_now:
+            self._last_now = now
         if hook not in self._baseline:
             self._baseline[hook] = _read_hook(world, hook)
         self.running.append(_Running(effect, now, now + effect.duration, owner))

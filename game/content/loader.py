@@ -43,6 +43,8 @@ class Content:
 def content_folders(extra_dirs: Iterable[str | os.PathLike] = (),
                     base_dir: str | os.PathLike | None = DATA_DIR) -> tuple[Path, ...]:
     """The game's folder first, then the mod folders in the order given."""
+    if isinstance(extra_dirs, str | os.PathLike):  # one folder given bare, not in a list
+        extra_dirs = [extra_dirs]
     folders = [Path(base_dir)] if base_dir is not None else []
     return tuple(folders + [Path(d) for d in extra_dirs])
 

@@ -120,6 +120,16 @@ def test_a_cooldown_spaces_uses_in_play_time_across_kicks(world, shipped):
     assert blitz.uses_left is None
 
 
+def test_the_other_players_update_also_ends_a_kick(world, shipped):
+    titan, gale = PowerState(shipped["titan"].power), PowerState(shipped["gale"].power)
+    world.time = 4.0
+    assert titan.use(world)
+    world.reset()
+    gale.update(world)  # the board is the world's: any power's update sees the new kick
+    assert world.keeper_scale == 1.0
+    assert not titan.is_active(world)
+
+
 def test_a_new_kick_ends_running_effects(world, shipped):
     titan = PowerState(shipped["titan"].power)
     world.time = 2.0
@@ -182,5 +192,5 @@ def test_a_new_match_gives_the_uses_back(world, shipped):
     assert frost.use(world)
 
 
-def test_every_effect_type_is_shipped_or_tested():
+def test_the_five_effect_types_a_modder_composes():
     assert set(EFFECT_TYPES) == {"grow", "speed_burst", "slow_ball", "gust", "sticky_gloves"}
