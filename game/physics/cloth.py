@@ -1,0 +1,245 @@
+"""Cloth topology: masses, the seed's three spring families, pins, triangles and UVs.
+
+A cloth is built once from one or more rectangular patches of masses (a flag is one patch; the
+net is a roof, a back and two sides sharing their edge masses). Springs are stored family by
+family, structural first, then shear, then flexion, so the kernels can constrain a prefix of
+them. Per-spring stiffness is k = EA / l0 (one material, any mesh spacing). All arrays are
+contiguous float64 / int32 and are updated in place, so views handed to the renderer stay live.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+FAMILIES = ("structural", "shear", "flexion")
+
+
+def patch_springs(ids: np.ndarray) -> dict[str, np.ndarray]:
+    """The seed's springs inside one patch of mass indices ids[i, j], family by family.
+
+    structural: [i,j]-[i+1,j] and [i,j]-[i,j+1]; shear: [i,j]-[i+1,j+1] and [i+1,j]-[i,j+1];
+    flexion: [i,j]-[i+2,j] and [i,j]-[i,j+2].
+    """
+    def pairs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return np.stack([a.ravel(), b.ravel()], axis=1)
+
+    return {
+        "structural": np.concatenate([pairs(ids[:-1, :], ids[1:, :]),
+                                      pairs(ids[:, :-1], ids[:, 1:])]),
+        "shear": np.concatenate([pairs(ids[:-1, :-1], ids[1:, 1:]),
+                                 pairs(ids[1:, :-1], ids[:-1, 1:])]),
+        "flexion": np.concatenate([pairs(ids[:-2, :], ids[2:, :]),
+                                   pairs(ids[:, :-2], ids[:, 2:])]),
+    }
+
+
+def patch_triangles(ids: np.ndarray) -> np.ndarray:
+    """Two triangles per cell of a patch, wound the same way everywhere."""
+    a = ids[:-1, :-1].ravel()
+    b = ids[1:, :-1].ravel()
+    c = ids[1:, 1:].ravel()
+    d = ids[:-1, 1:].ravel()
+    return np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
+
+
+def unique_pairs(pairs: np.ndarray) -> np.ndarray:
+    """Drop repeated springs (patches share edges), keeping first-seen order for locality."""
+    if len(pairs) == 0:
+        return pairs.reshape(0, 2)
+    key = np.sort(pairs, axis=1)
+    _, first = np.unique(key, axis=0, return_index=True)
+    return pairs[np.sort(first)]
+
+
+@dataclass
+class ClothMaterial:
+    """Numbers of one cloth's material (see PhysicsPreset for where they come from)."""
+
+    ea: tuple[float, float, float]  # N, per family (structural, shear, flexion)
+    tau: tuple[float | None, float | None, float | None]  # Provot's critical rates
+    damping: float  # 1/s
+    wind: float  # C_vi per unit area
+    slack: float = 0.0  # rest lengths longer than the built distances by this share
+
+
+@dataclass
+class Cloth:
+    """One mass-spring cloth. positions/velocities are (N, 3) float64, updated in place."""
+
+    name: str
+    positions: np.ndarray
+    velocities: np.ndarray
+    rest_positions: np.ndarray
+    masses: np.ndarray
+    inv_mass: np.ndarray  # 0 for pinned masses
+    springs: np.ndarray  # (S, 2) int32, structural then shear then flexion
+    stiffness: np.ndarray  # (S,) N/m
+    rest_length: np.ndarray  # (S,) m
+    max_length: np.ndarray  # (S,) m (inf: unconstrained)
+    family_counts: tuple[int, int, int]
+    triangles: np.ndarray  # (T, 3) int32
+    wind_coefficient: np.ndarray  # (N,) C_vi per mass
+    damping: np.ndarray  # (N,) C_dis per mass
+    uvs: np.ndarray | None = None  # (N, 2) float32
+    substeps: int = 0  # substeps taken since construction (for the world's step counts)
+    resets: int = 0  # times this cloth was reset after going non-finite
+    force: np.ndarray = field(default=None, repr=False)  # scratch
+    normals: np.ndarray = field(default=None, repr=False)  # scratch
+
+    def __post_init__(self) -> None:
+        n = len(self.positions)
+        if self.force is None:
+            self.force = np.zeros((n, 3))
+        if self.normals is None:
+            self.normals = np.zeros((n, 3))
+
+    @property
+    def n_constrained(self) -> int:
+        """Springs [0, n_constrained) are under Provot's constraint."""
+        finite = np.flatnonzero(np.isfinite(self.max_length))
+        return int(finite[-1] + 1) if len(finite) else 0
+
+    @property
+    def pinned(self) -> np.ndarray:
+        return self.inv_mass == 0.0
+
+    def reset(self) -> None:
+        """Back to the rest state, in place (views stay valid)."""
+        self.positions[:] = self.rest_positions
+        self.velocities[:] = 0.0
+
+    def settle_here(self) -> None:
+        """Make the current state the rest state (after letting the cloth hang)."""
+        self.rest_positions[:] = self.positions
+        self.velocities[:] = 0.0
+
+    def stable_dt(self) -> float:
+        """The symplectic Euler bound dt < sqrt(2 m / sum k) (Gershgorin), worst free mass."""
+        n = len(self.positions)
+        ksum = (np.bincount(self.springs[:, 0], self.stiffness, minlength=n)
+                + np.bincount(self.springs[:, 1], self.stiffness, minlength=n))
+        free = (self.inv_mass > 0) & (ksum > 0)
+        if not free.any():
+            return float("inf")
+        return float(np.sqrt(2.0 * self.masses[free] / ksum[free]).min())
+
+    def energy(self, gravity: float = 9.81) -> float:
+        """Kinetic + gravitational + spring energy (for tests of the integrator)."""
+        v2 = (self.velocities**2).sum(axis=1)
+        kinetic = 0.5 * float((self.masses * v2).sum())
+        potential = gravity * float((self.masses * self.positions[:, 1]).sum())
+        d = self.positions[self.springs[:, 0]] - self.positions[self.springs[:, 1]]
+        stretch = np.linalg.norm(d, axis=1) - self.rest_length
+        elastic = 0.5 * float((self.stiffness * stretch**2).sum())
+        return kinetic + potential + elastic
+
+    def strains(self, family: str) -> np.ndarray:
+        """Length / rest length of every spring of one family."""
+        start = sum(self.family_counts[:FAMILIES.index(family)])
+        stop = start + self.family_counts[FAMILIES.index(family)]
+        sp = self.springs[start:stop]
+        d = self.positions[sp[:, 0]] - self.positions[sp[:, 1]]
+        return np.linalg.norm(d, axis=1) / self.rest_length[start:stop]
+
+
+def build_cloth(name: str, positions: np.ndarray, masses: np.ndarray, pinned: np.ndarray,
+                patches: list[np.ndarray], material: ClothMaterial, areas: np.ndarray,
+                uvs: np.ndarray | None = None) -> Cloth:
+    """A cloth from mass positions and patches of their indices (shared edges share indices)."""
+    families = {f: [] for f in FAMILIES}
+    triangles = []
+    for ids in patches:
+        for f, pairs in patch_springs(ids).items():
+            families[f].append(pairs)
+        triangles.append(patch_triangles(ids))
+    springs, stiffness, rest, max_len, counts = [], [], [], [], []
+    pos = np.ascontiguousarray(positions, dtype=np.float64)
+    for f_index, f in enumerate(FAMILIES):
+        pairs = unique_pairs(np.concatenate(families[f])) if families[f] else np.zeros((0, 2))
+        pairs = pairs.astype(np.int32)
+        # a spring between two pinned masses does nothing: leave it out
+        keep = ~(pinned[pairs[:, 0]] & pinned[pairs[:, 1]])
+        pairs = pairs[keep]
+        length = np.linalg.norm(pos[pairs[:, 0]] - pos[pairs[:, 1]], axis=1) * (1 + material.slack)
+        springs.append(pairs)
+        rest.append(length)
+        stiffness.append(material.ea[f_index] / length)
+        tau = material.tau[f_index]
+        max_len.append(length * (1 + tau) if tau is not None else np.full(len(pairs), np.inf))
+        counts.append(len(pairs))
+    masses = np.ascontiguousarray(masses, dtype=np.float64)
+    inv_mass = np.where(pinned, 0.0, 1.0 / masses)
+    return Cloth(
+        name=name,
+        positions=pos.copy(),
+        velocities=np.zeros_like(pos),
+        rest_positions=pos.copy(),
+        masses=masses,
+        inv_mass=np.ascontiguousarray(inv_mass),
+        springs=np.ascontiguousarray(np.concatenate(springs), dtype=np.int32),
+        stiffness=np.ascontiguousarray(np.concatenate(stiffness)),
+        rest_length=np.ascontiguousarray(np.concatenate(rest)),
+        max_length=np.ascontiguousarray(np.concatenate(max_len)),
+        family_counts=(counts[0], counts[1], counts[2]),
+        triangles=np.ascontiguousarray(np.concatenate(triangles), dtype=np.int32),
+        wind_coefficient=np.ascontiguousarray(material.wind * areas, dtype=np.float64),
+        damping=np.ascontiguousarray(material.damping * masses),
+        uvs=uvs,
+    )
+
+
+def grid_cloth(name: str, origin: tuple[float, float, float], along: tuple[float, float, float],
+               down: tuple[float, float, float], cells: tuple[int, int], density: float,
+               material: ClothMaterial, pinned_columns: tuple[int, ...] = (0,)) -> Cloth:
+    """A rectangular cloth (a flag): cells[0] x cells[1] cells spanning the two edge vectors.
+
+    Mass i, j sits at origin + along * i / cells[0] + down * j / cells[1]; columns i listed in
+    pinned_columns are fixed (a flag's pole). Node masses come from the areal density.
+    """
+    nu, nv = cells[0] + 1, cells[1] + 1
+    u = np.linspace(0.0, 1.0, nu)
+    v = np.linspace(0.0, 1.0, nv)
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    o, a, d = (np.asarray(x, dtype=np.float64) for x in (origin, along, down))
+    pos = o + uu[..., None] * a + vv[..., None] * d
+    cell_area = float(np.linalg.norm(np.cross(a, d))) / (cells[0] * cells[1])
+    # each mass carries the area of its share of the four cells around it
+    share = np.ones((nu, nv))
+    share[[0, -1], :] *= 0.5
+    share[:, [0, -1]] *= 0.5
+    areas = (share * cell_area).ravel()
+    ids = np.arange(nu * nv).reshape(nu, nv)
+    pinned = np.zeros((nu, nv), dtype=bool)
+    for col in pinned_columns:
+        pinned[col, :] = True
+    uvs = np.stack([uu.ravel(), vv.ravel()], axis=1).astype(np.float32)
+    return build_cloth(name, pos.reshape(-1, 3), areas * density, pinned.ravel(), [ids],
+                       material, areas, uvs)
+
+
+def springs_cloth(name: str, positions: np.ndarray, masses: np.ndarray, pinned: np.ndarray,
+                  springs: np.ndarray, stiffness: np.ndarray, rest_length: np.ndarray,
+                  damping: float = 0.0) -> Cloth:
+    """A bare mass-spring system (a chain, a single spring) for analytic checks: no triangles,
+    no wind, all springs structural and unconstrained."""
+    pos = np.ascontiguousarray(positions, dtype=np.float64)
+    masses = np.ascontiguousarray(masses, dtype=np.float64)
+    n_springs = len(springs)
+    return Cloth(
+        name=name,
+        positions=pos.copy(),
+        velocities=np.zeros_like(pos),
+        rest_positions=pos.copy(),
+        masses=masses,
+        inv_mass=np.where(pinned, 0.0, 1.0 / masses),
+        springs=np.ascontiguousarray(springs, dtype=np.int32),
+        stiffness=np.ascontiguousarray(stiffness, dtype=np.float64),
+        rest_length=np.ascontiguousarray(rest_length, dtype=np.float64),
+        max_length=np.full(n_springs, np.inf),
+        family_counts=(n_springs, 0, 0),
+        triangles=np.zeros((0, 3), dtype=np.int32),
+        wind_coefficient=np.zeros(len(pos)),
+        damping=damping * masses,
+    )

@@ -1,0 +1,27 @@
+"""Real-world constants of the pitch, goal and ball, in SI units (one place for each fact).
+
+Frame (docs/ARCHITECTURE.md): x along the goal line to the kicker's right, y up, z from the goal
+line toward the penalty mark; the net lies at z < 0.
+"""
+
+from __future__ import annotations
+
+import math
+
+FRAME_DT = 1.0 / 60.0  # one game frame (s); physics substeps inside it
+GRAVITY = 9.81  # m/s^2, acting along -y
+AIR_DENSITY = 1.2  # kg/m^3
+
+# Goal (Laws of the Game): inside of posts 7.32 m apart, underside of crossbar 2.44 m high.
+GOAL_HALF_WIDTH = 3.66
+GOAL_HEIGHT = 2.44
+POST_RADIUS = 0.06  # posts and crossbar 0.12 m wide
+GOAL_LINE_BACK = -POST_RADIUS  # the line is as wide as the posts; its back edge
+PENALTY_MARK = (0.0, 11.0)  # (x, z)
+NET_FRONT_Z = -0.07  # where the net is tied on, just behind the posts and crossbar
+
+# Ball: size 5 (circumference 0.68-0.70 m, mass 0.41-0.45 kg).
+BALL_RADIUS = 0.11
+BALL_MASS = 0.43
+BALL_AREA = math.pi * BALL_RADIUS**2
+BALL_INERTIA = 2.0 / 3.0 * BALL_MASS * BALL_RADIUS**2  # a thin shell

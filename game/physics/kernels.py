@@ -1,0 +1,838 @@
+"""numba kernels: flat loops over contiguous float64 arrays, compiled once with cache=True.
+
+Two entry points are called per frame: `cloth_frame` (a cloth on its own: the flags) and
+`match_frame` (ball, net, posts, keeper together, because they touch). Both run all substeps of
+a frame inside one call, so the Python around them never loops over particles or substeps.
+No fastmath: it would delete the NaN checks and change results between machines.
+
+Parameter vectors are float64 arrays indexed by the P_* / B_* / T_* / S_* constants below.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# --- match parameters (prm) -----------------------------------------------------------------
+P_GRAVITY = 0  # m/s^2 (positive number, acts along -y)
+P_WIND = 1  # 3 entries: wind velocity u
+P_ITERATIONS = 4
+P_DELTA = 5  # the seed's contact gap delta
+P_PROVOT_VEL = 6  # 1.0: the constraint also corrects velocities
+P_RADIUS = 7
+P_MASS = 8
+P_DRAG_K = 9  # 0.5 rho Cd A
+P_LIFT_K = 10  # 0.5 rho A
+P_LIFT_SLOPE = 11
+P_LIFT_MAX = 12
+P_SPIN_TAU = 13
+P_E_GROUND = 14
+P_MU_GROUND = 15
+P_ROLL = 16
+P_E_POST = 17
+P_E_KEEPER = 18
+P_MU_KEEPER = 19
+P_CATCH_SPEED = 20
+P_BALL_TIME = 21  # ball time scale (slow-motion power)
+P_BALL_ACTIVE = 22  # 1.0 once kicked
+P_INERTIA = 23
+P_LINE_BACK = 24  # z of the goal line's back edge
+P_HALF_WIDTH = 25
+P_HEIGHT = 26
+P_FRAME_DT = 27
+N_PARAMS = 28
+
+# --- ball state (ball) ----------------------------------------------------------------------
+B_POS = 0  # 3
+B_VEL = 3  # 3
+B_SPIN = 6  # 3 (rad/s, world frame)
+B_CAUGHT = 9  # part index holding the ball, -1 if free
+B_HOLD_T = 10  # segment parameter of the hold point
+B_HOLD = 11  # 3: offset of the ball centre from the hold point
+B_IN_NET = 14  # time of the last ball-net contact (for the "net" event)
+B_ON_KEEPER = 15
+B_ON_GROUND = 16
+B_ON_POST = 17
+N_BALL = 18
+
+# --- kick tracking (track) ------------------------------------------------------------------
+T_CROSSED = 0  # 1.0 once the centre crossed the plane z = 0 (from the pitch side)
+T_CROSS_X = 1
+T_CROSS_Y = 2
+T_CROSS_TIME = 3
+T_GOAL_TIME = 4  # whole ball over the line between posts and under the bar (-1: not yet)
+T_KEEPER_TIME = 5
+T_POST_TIME = 6
+T_POST_PART = 7  # 0 left post, 1 right post, 2 crossbar
+T_CATCH_TIME = 8
+T_IN_MOUTH = 9  # 1.0 if the crossing was inside the mouth
+N_TRACK = 10
+
+# --- per-frame stats (stats) ----------------------------------------------------------------
+S_STRAIN_STRUCT = 0  # largest L / l0 of structural springs at the end of the frame
+S_STRAIN_SHEAR = 1
+S_PENETRATION = 2  # largest depth of a net mass inside the ball after the reaction (m)
+S_CONSTRAINT_RES = 3  # largest relative over-stretch left by the last constraint pass
+S_EVENTS = 4  # number of rows written to events
+S_CONTACT_SUBSTEPS = 5  # substeps with ball-net contact
+S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the frame
+N_STATS = 7
+
+# event kinds (rows of events: kind, time, speed)
+EV_POST = 1.0
+EV_NET = 2.0
+EV_KEEPER = 3.0
+EV_CATCH = 4.0
+EV_GROUND = 5.0
+
+
+@njit(cache=True)
+def vertex_normals(pos, tri, normals):
+    """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed."""
+    n = pos.shape[0]
+    for i in range(n):
+        normals[i, 0] = 0.0
+        normals[i, 1] = 0.0
+        normals[i, 2] = 0.0
+    for t in range(tri.shape[0]):
+        a = tri[t, 0]
+        b = tri[t, 1]
+        c = tri[t, 2]
+        e1x = pos[b, 0] - pos[a, 0]
+        e1y = pos[b, 1] - pos[a, 1]
+        e1z = pos[b, 2] - pos[a, 2]
+        e2x = pos[c, 0] - pos[a, 0]
+        e2y = pos[c, 1] - pos[a, 1]
+        e2z = pos[c, 2] - pos[a, 2]
+        nx = e1y * e2z - e1z * e2y
+        ny = e1z * e2x - e1x * e2z
+        nz = e1x * e2y - e1y * e2x
+        for v in (a, b, c):
+            normals[v, 0] += nx
+            normals[v, 1] += ny
+            normals[v, 2] += nz
+    for i in range(n):
+        ln = math.sqrt(normals[i, 0] ** 2 + normals[i, 1] ** 2 + normals[i, 2] ** 2)
+        if ln > 1e-8:  # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
+            normals[i, 0] /= ln
+            normals[i, 1] /= ln
+            normals[i, 2] /= ln
+        else:
+            normals[i, 0] = 0.0
+            normals[i, 1] = 0.0
+            normals[i, 2] = 0.0
+
+
+@njit(cache=True)
+def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri, c_wind,
+                           c_damp, wx, wy, wz, gravity, dt, force, normals):
+    """One symplectic Euler step as the seed writes it: F(t) -> v(t+dt) -> P(t+dt).
+
+    F = spring forces - K (l - l0 l/|l|) + mu g - C_dis v + C_vi [n . (u - v)] n.
+    """
+    n = pos.shape[0]
+    if tri.shape[0] > 0:
+        vertex_normals(pos, tri, normals)
+    for i in range(n):
+        vx = vel[i, 0]
+        vy = vel[i, 1]
+        vz = vel[i, 2]
+        nx = normals[i, 0]
+        ny = normals[i, 1]
+        nz = normals[i, 2]
+        fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
+        cd = c_damp[i]
+        force[i, 0] = fw * nx - cd * vx
+        force[i, 1] = fw * ny - cd * vy - mass[i] * gravity
+        force[i, 2] = fw * nz - cd * vz
+    for s in range(springs.shape[0]):
+        i = springs[s, 0]
+        j = springs[s, 1]
+        dx = pos[i, 0] - pos[j, 0]
+        dy = pos[i, 1] - pos[j, 1]
+        dz = pos[i, 2] - pos[j, 2]
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        if length > 1e-12:
+            c = -stiffness[s] * (1.0 - rest[s] / length)
+            fx = c * dx
+            fy = c * dy
+            fz = c * dz
+            force[i, 0] += fx
+            force[i, 1] += fy
+            force[i, 2] += fz
+            force[j, 0] -= fx
+            force[j, 1] -= fy
+            force[j, 2] -= fz
+    for i in range(n):
+        w = inv_mass[i] * dt
+        vel[i, 0] += w * force[i, 0]
+        vel[i, 1] += w * force[i, 1]
+        vel[i, 2] += w * force[i, 2]
+        pos[i, 0] += dt * vel[i, 0]
+        pos[i, 1] += dt * vel[i, 1]
+        pos[i, 2] += dt * vel[i, 2]
+
+
+@njit(cache=True)
+def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt, fix_vel):
+    """Provot's deformation constraint over springs [0, n_constrained), Gauss-Seidel order.
+
+    A spring longer than its limit is shortened to exactly the limit: both ends free, both move
+    toward the middle; one end fixed, only the free end moves; both fixed, untouched.
+    Returns the largest relative over-stretch seen before correcting (0 when all held).
+    """
+    worst = 0.0
+    for s in range(n_constrained):
+        i = springs[s, 0]
+        j = springs[s, 1]
+        dx = pos[j, 0] - pos[i, 0]
+        dy = pos[j, 1] - pos[i, 1]
+        dz = pos[j, 2] - pos[i, 2]
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        limit = max_len[s]
+        if length > limit:
+            free_i = inv_mass[i] > 0.0
+            free_j = inv_mass[j] > 0.0
+            if not free_i and not free_j:
+                continue
+            excess = length - limit
+            over = excess / rest[s]
+            if over > worst:
+                worst = over
+            ux = dx / length
+            uy = dy / length
+            uz = dz / length
+            if free_i and free_j:
+                mi = 0.5 * excess
+                mj = 0.5 * excess
+            elif free_i:
+                mi = excess
+                mj = 0.0
+            else:
+                mi = 0.0
+                mj = excess
+            pos[i, 0] += mi * ux
+            pos[i, 1] += mi * uy
+            pos[i, 2] += mi * uz
+            pos[j, 0] -= mj * ux
+            pos[j, 1] -= mj * uy
+            pos[j, 2] -= mj * uz
+            if fix_vel:
+                vel[i, 0] += mi * ux * inv_dt
+                vel[i, 1] += mi * uy * inv_dt
+                vel[i, 2] += mi * uz * inv_dt
+                vel[j, 0] -= mj * ux * inv_dt
+                vel[j, 1] -= mj * uy * inv_dt
+                vel[j, 2] -= mj * uz * inv_dt
+    return worst
+
+
+@njit(cache=True)
+def max_strain(pos, springs, rest, start, stop):
+    """Largest length / rest length over springs [start, stop) (1.0 for none)."""
+    worst = 1.0
+    for s in range(start, stop):
+        i = springs[s, 0]
+        j = springs[s, 1]
+        dx = pos[j, 0] - pos[i, 0]
+        dy = pos[j, 1] - pos[i, 1]
+        dz = pos[j, 2] - pos[i, 2]
+        r = math.sqrt(dx * dx + dy * dy + dz * dz) / rest[s]
+        if r > worst:
+            worst = r
+    return worst
+
+
+@njit(cache=True)
+def ground_pass(pos, vel, inv_mass):
+    """Cloth masses stay above the ground; touching ones lose their downward speed and slide."""
+    for i in range(pos.shape[0]):
+        if pos[i, 1] < 0.0 and inv_mass[i] > 0.0:
+            pos[i, 1] = 0.0
+            if vel[i, 1] < 0.0:
+                vel[i, 1] = 0.0
+            vel[i, 0] *= 0.8
+            vel[i, 2] *= 0.8
+
+
+@njit(cache=True)
+def all_finite(pos, vel):
+    """True when every position and velocity component is finite."""
+    for i in range(pos.shape[0]):
+        for c in range(3):
+            if not math.isfinite(pos[i, c]) or not math.isfinite(vel[i, c]):
+                return False
+    return True
+
+
+@njit(cache=True)
+def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, stiffness, rest, max_len,
+                n_constrained, n_structural, n_shear, tri, c_wind, c_damp, force, normals,
+                stats):
+    """All substeps of one frame for a cloth that nothing else touches (a flag)."""
+    gravity = prm[P_GRAVITY]
+    iterations = int(prm[P_ITERATIONS])
+    fix_vel = prm[P_PROVOT_VEL] > 0.5
+    inv_dt = 1.0 / dt
+    residual = 0.0
+    for _ in range(n_sub):
+        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri, c_wind,
+                               c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2], gravity,
+                               dt, force, normals)
+        residual = 0.0
+        for _it in range(iterations):
+            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                                   inv_dt, fix_vel)
+            if residual < 1e-6:
+                break
+        ground_pass(pos, vel, inv_mass)
+    stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
+    stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
+    stats[S_CONSTRAINT_RES] = residual
+    stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
+
+
+# --- ball -----------------------------------------------------------------------------------
+
+@njit(cache=True)
+def ball_flight(ball, prm, dt):
+    """Gravity, quadratic drag and Magnus lift on the ball (relative to the wind); spin decays."""
+    vx = ball[B_VEL]
+    vy = ball[B_VEL + 1]
+    vz = ball[B_VEL + 2]
+    rx = vx - prm[P_WIND]
+    ry = vy - prm[P_WIND + 1]
+    rz = vz - prm[P_WIND + 2]
+    speed = math.sqrt(rx * rx + ry * ry + rz * rz)
+    mass = prm[P_MASS]
+    ax = -prm[P_DRAG_K] * speed * rx / mass
+    ay = -prm[P_DRAG_K] * speed * ry / mass - prm[P_GRAVITY]
+    az = -prm[P_DRAG_K] * speed * rz / mass
+    wx = ball[B_SPIN]
+    wy = ball[B_SPIN + 1]
+    wz = ball[B_SPIN + 2]
+    w = math.sqrt(wx * wx + wy * wy + wz * wz)
+    if w > 1e-9 and speed > 1e-6:
+        lift = min(prm[P_LIFT_MAX], prm[P_LIFT_SLOPE] * prm[P_RADIUS] * w / speed)
+        # F = 0.5 rho A C_L |v| (w_hat x v)
+        scale = prm[P_LIFT_K] * lift * speed / (w * mass)
+        ax += scale * (wy * rz - wz * ry)
+        ay += scale * (wz * rx - wx * rz)
+        az += scale * (wx * ry - wy * rx)
+    ball[B_VEL] = vx + dt * ax
+    ball[B_VEL + 1] = vy + dt * ay
+    ball[B_VEL + 2] = vz + dt * az
+    for c in range(3):
+        ball[B_POS + c] += dt * ball[B_VEL + c]
+    decay = math.exp(-dt / prm[P_SPIN_TAU])
+    for c in range(3):
+        ball[B_SPIN + c] *= decay
+
+
+@njit(cache=True)
+def ball_ground(ball, prm, dt, time, events, stats):
+    """Bounce with restitution and Coulomb friction at the contact point; roll with resistance."""
+    r = prm[P_RADIUS]
+    if ball[B_POS + 1] > r + 1e-4:
+        ball[B_ON_GROUND] = 0.0
+        return
+    if ball[B_POS + 1] < r:
+        ball[B_POS + 1] = r
+    vy = ball[B_VEL + 1]
+    mass = prm[P_MASS]
+    if vy < 0.0:
+        e = prm[P_E_GROUND] if vy < -0.5 else 0.0
+        if vy < -1.0 and ball[B_ON_GROUND] < 0.5:
+            add_event(events, stats, EV_GROUND, time, -vy)
+        normal_impulse = -(1.0 + e) * vy * mass
+        ball[B_VEL + 1] = -e * vy
+    else:
+        normal_impulse = 0.0
+    ball[B_ON_GROUND] = 1.0
+    # slip velocity of the contact point c = centre - r y: v + w x (-r y)
+    wx = ball[B_SPIN]
+    wz = ball[B_SPIN + 2]
+    sx = ball[B_VEL] + wz * r
+    sz = ball[B_VEL + 2] - wx * r
+    slip = math.sqrt(sx * sx + sz * sz)
+    inertia = prm[P_INERTIA]
+    if slip > 1e-9:
+        # impulse that would make it roll, limited by friction (bounce impulse or weight * dt)
+        needed = slip / (1.0 / mass + r * r / inertia)
+        limit = prm[P_MU_GROUND] * (normal_impulse + mass * prm[P_GRAVITY] * dt)
+        j = min(needed, limit)
+        jx = -j * sx / slip
+        jz = -j * sz / slip
+        ball[B_VEL] += jx / mass
+        ball[B_VEL + 2] += jz / mass
+        # torque of J at r_c = (0, -r, 0): r_c x J = (-r jz, 0, r jx)
+        ball[B_SPIN] += -r * jz / inertia
+        ball[B_SPIN + 2] += r * jx / inertia
+    # rolling resistance slows the rolling ball
+    hx = ball[B_VEL]
+    hz = ball[B_VEL + 2]
+    h = math.sqrt(hx * hx + hz * hz)
+    if h > 1e-9 and abs(ball[B_VEL + 1]) < 0.5:
+        scale = max(0.0, 1.0 - prm[P_ROLL] * dt / h)
+        ball[B_VEL] *= scale
+        ball[B_VEL + 2] *= scale
+        if h < 0.05:
+            ball[B_SPIN] *= 0.5
+            ball[B_SPIN + 2] *= 0.5
+
+
+@njit(cache=True)
+def add_event(events, stats, kind, time, speed):
+    """Append one event row if there is room (the buffer is sized well above one frame's)."""
+    n = int(stats[S_EVENTS])
+    if n < events.shape[0]:
+        events[n, 0] = kind
+        events[n, 1] = time
+        events[n, 2] = speed
+        stats[S_EVENTS] = n + 1
+
+
+@njit(cache=True)
+def closest_on_segment(px, py, pz, ax, ay, az, bx, by, bz):
+    """Parameter t in [0, 1] of the point of segment ab closest to p."""
+    ex = bx - ax
+    ey = by - ay
+    ez = bz - az
+    ee = ex * ex + ey * ey + ez * ez
+    if ee < 1e-18:
+        return 0.0
+    t = ((px - ax) * ex + (py - ay) * ey + (pz - az) * ez) / ee
+    return min(1.0, max(0.0, t))
+
+
+@njit(cache=True)
+def ball_posts(ball, prm, segs, time, track, events, stats):
+    """Bounce off posts and crossbar: capsules around their axes (union, so corners are round)."""
+    r = prm[P_RADIUS]
+    touched = False
+    for g in range(segs.shape[0]):
+        px = ball[B_POS]
+        py = ball[B_POS + 1]
+        pz = ball[B_POS + 2]
+        t = closest_on_segment(px, py, pz, segs[g, 0], segs[g, 1], segs[g, 2], segs[g, 3],
+                               segs[g, 4], segs[g, 5])
+        qx = segs[g, 0] + t * (segs[g, 3] - segs[g, 0])
+        qy = segs[g, 1] + t * (segs[g, 4] - segs[g, 1])
+        qz = segs[g, 2] + t * (segs[g, 5] - segs[g, 2])
+        dx = px - qx
+        dy = py - qy
+        dz = pz - qz
+        reach = r + segs[g, 6]
+        d2 = dx * dx + dy * dy + dz * dz
+        if d2 >= reach * reach:
+            continue
+        d = math.sqrt(d2)
+        if d > 1e-9:
+            nx = dx / d
+            ny = dy / d
+            nz = dz / d
+        else:  # centre on the axis: back out the way it came
+            nx, ny, nz = unit_or(-ball[B_VEL], -ball[B_VEL + 1], -ball[B_VEL + 2], 0.0, 0.0, 1.0)
+        ball[B_POS] = qx + reach * nx
+        ball[B_POS + 1] = qy + reach * ny
+        ball[B_POS + 2] = qz + reach * nz
+        vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+        if vn < 0.0:
+            e = prm[P_E_POST]
+            ball[B_VEL] -= (1.0 + e) * vn * nx
+            ball[B_VEL + 1] -= (1.0 + e) * vn * ny
+            ball[B_VEL + 2] -= (1.0 + e) * vn * nz
+            if ball[B_ON_POST] < 0.5 and vn < -0.3:
+                add_event(events, stats, EV_POST, time, -vn)
+                if track[T_POST_TIME] < 0.0:
+                    track[T_POST_TIME] = time
+                    track[T_POST_PART] = g
+        touched = True
+    ball[B_ON_POST] = 1.0 if touched else 0.0
+
+
+@njit(cache=True)
+def unit_or(x, y, z, fx, fy, fz):
+    """(x, y, z) normalised, or the fallback direction when it has no length."""
+    n = math.sqrt(x * x + y * y + z * z)
+    if n > 1e-9:
+        return x / n, y / n, z / n
+    return fx, fy, fz
+
+
+@njit(cache=True)
+def ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events, stats):
+    """Collide the ball with the keeper's posed capsules at substep fraction alpha of the frame.
+
+    The capsule's own velocity goes into the bounce (a parry); a ball slower than the catch
+    speed relative to a catching part is held.
+    """
+    r = prm[P_RADIUS]
+    touched = False
+    inv_frame = 1.0 / prm[P_FRAME_DT]
+    for k in range(caps0.shape[0]):
+        ax = caps0[k, 0] + alpha * (caps1[k, 0] - caps0[k, 0])
+        ay = caps0[k, 1] + alpha * (caps1[k, 1] - caps0[k, 1])
+        az = caps0[k, 2] + alpha * (caps1[k, 2] - caps0[k, 2])
+        bx = caps0[k, 3] + alpha * (caps1[k, 3] - caps0[k, 3])
+        by = caps0[k, 4] + alpha * (caps1[k, 4] - caps0[k, 4])
+        bz = caps0[k, 5] + alpha * (caps1[k, 5] - caps0[k, 5])
+        rad = caps0[k, 6] + alpha * (caps1[k, 6] - caps0[k, 6])
+        px = ball[B_POS]
+        py = ball[B_POS + 1]
+        pz = ball[B_POS + 2]
+        t = closest_on_segment(px, py, pz, ax, ay, az, bx, by, bz)
+        qx = ax + t * (bx - ax)
+        qy = ay + t * (by - ay)
+        qz = az + t * (bz - az)
+        dx = px - qx
+        dy = py - qy
+        dz = pz - qz
+        reach = r + rad
+        d2 = dx * dx + dy * dy + dz * dz
+        if d2 >= reach * reach:
+            continue
+        touched = True
+        # velocity of the touched point of the part (frame-linear motion of its ends)
+        ux = ((1 - t) * (caps1[k, 0] - caps0[k, 0]) + t * (caps1[k, 3] - caps0[k, 3])) * inv_frame
+        uy = ((1 - t) * (caps1[k, 1] - caps0[k, 1]) + t * (caps1[k, 4] - caps0[k, 4])) * inv_frame
+        uz = ((1 - t) * (caps1[k, 2] - caps0[k, 2]) + t * (caps1[k, 5] - caps0[k, 5])) * inv_frame
+        d = math.sqrt(d2)
+        if d > 1e-9:
+            nx = dx / d
+            ny = dy / d
+            nz = dz / d
+        else:
+            nx, ny, nz = unit_or(-ball[B_VEL], -ball[B_VEL + 1], -ball[B_VEL + 2], 0.0, 0.0, 1.0)
+        ball[B_POS] = qx + reach * nx
+        ball[B_POS + 1] = qy + reach * ny
+        ball[B_POS + 2] = qz + reach * nz
+        rvx = ball[B_VEL] - ux
+        rvy = ball[B_VEL + 1] - uy
+        rvz = ball[B_VEL + 2] - uz
+        vn = rvx * nx + rvy * ny + rvz * nz
+        if vn >= 0.0:
+            continue
+        rel = math.sqrt(rvx * rvx + rvy * rvy + rvz * rvz)
+        if ball[B_ON_KEEPER] < 0.5:
+            add_event(events, stats, EV_KEEPER, time, rel)
+            if track[T_KEEPER_TIME] < 0.0:
+                track[T_KEEPER_TIME] = time
+        if catchable[k] != 0 and rel < prm[P_CATCH_SPEED]:
+            ball[B_CAUGHT] = k
+            ball[B_HOLD_T] = t
+            ball[B_HOLD] = reach * nx
+            ball[B_HOLD + 1] = reach * ny
+            ball[B_HOLD + 2] = reach * nz
+            ball[B_VEL] = ux
+            ball[B_VEL + 1] = uy
+            ball[B_VEL + 2] = uz
+            for c in range(3):
+                ball[B_SPIN + c] = 0.0
+            add_event(events, stats, EV_CATCH, time, rel)
+            if track[T_CATCH_TIME] < 0.0:
+                track[T_CATCH_TIME] = time
+            break
+        e = prm[P_E_KEEPER]
+        # normal part bounces with restitution; the tangential part loses a share to friction
+        tx = rvx - vn * nx
+        ty = rvy - vn * ny
+        tz = rvz - vn * nz
+        keep = 1.0 - prm[P_MU_KEEPER]
+        ball[B_VEL] = ux - e * vn * nx + keep * tx
+        ball[B_VEL + 1] = uy - e * vn * ny + keep * ty
+        ball[B_VEL + 2] = uz - e * vn * nz + keep * tz
+    ball[B_ON_KEEPER] = 1.0 if touched else 0.0
+
+
+@njit(cache=True)
+def ball_held(ball, caps1, alpha, caps0):
+    """A caught ball rides with the part that holds it."""
+    k = int(ball[B_CAUGHT])
+    t = ball[B_HOLD_T]
+    for c in range(3):
+        a = caps0[k, c] + alpha * (caps1[k, c] - caps0[k, c])
+        b = caps0[k, 3 + c] + alpha * (caps1[k, 3 + c] - caps0[k, 3 + c])
+        ball[B_POS + c] = a + t * (b - a) + ball[B_HOLD + c]
+
+
+@njit(cache=True)
+def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
+    """The seed's projection: net masses inside the ball go to distance r + delta from its centre.
+
+    A mass exactly at the centre is pushed along the ball's motion (no division by zero). Each
+    pushed mass takes the ball's normal speed, and the ball loses that momentum, clamped so its
+    normal speed only shrinks and never reverses: the reaction can only take energy from the ball.
+    Only masses with index in [lo, hi) are looked at. Returns how many were pushed.
+    """
+    r = prm[P_RADIUS]
+    gap = r + prm[P_DELTA]
+    ball_mass = prm[P_MASS]
+    cx = ball[B_POS]
+    cy = ball[B_POS + 1]
+    cz = ball[B_POS + 2]
+    r2 = r * r
+    pushed = 0
+    for i in range(lo, hi):
+        if inv_mass[i] == 0.0:
+            continue
+        dx = pos[i, 0] - cx
+        dy = pos[i, 1] - cy
+        dz = pos[i, 2] - cz
+        d2 = dx * dx + dy * dy + dz * dz
+        if not d2 < r2:
+            continue
+        d = math.sqrt(d2)
+        if d > 1e-9:
+            nx = dx / d
+            ny = dy / d
+            nz = dz / d
+        else:
+            nx, ny, nz = unit_or(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], 0.0, 0.0, -1.0)
+        pos[i, 0] = cx + gap * nx
+        pos[i, 1] = cy + gap * ny
+        pos[i, 2] = cz + gap * nz
+        pushed += 1
+        vn_ball = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+        vn_node = vel[i, 0] * nx + vel[i, 1] * ny + vel[i, 2] * nz
+        if vn_node < vn_ball:
+            dv = vn_ball - vn_node
+            vel[i, 0] += dv * nx
+            vel[i, 1] += dv * ny
+            vel[i, 2] += dv * nz
+            if vn_ball > 0.0:
+                slow = min(mass[i] * dv / ball_mass, vn_ball)
+                ball[B_VEL] -= slow * nx
+                ball[B_VEL + 1] -= slow * ny
+                ball[B_VEL + 2] -= slow * nz
+    return pushed
+
+
+@njit(cache=True)
+def net_ball_reaction(pos, ball, prm, lo, hi):
+    """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
+
+    The push is along the depth-weighted mean direction from those masses to the centre, by the
+    depth needed to clear them (at most r per round), and the ball loses its speed into the net
+    along that direction: a taut net stops the ball like a wall with no bounce, never speeding
+    it up. Returns the largest depth of a mass still inside the ball afterwards.
+    """
+    r = prm[P_RADIUS]
+    r2 = r * r
+    for _round in range(2):
+        cx = ball[B_POS]
+        cy = ball[B_POS + 1]
+        cz = ball[B_POS + 2]
+        sx = 0.0
+        sy = 0.0
+        sz = 0.0
+        found = False
+        for i in range(lo, hi):
+            dx = pos[i, 0] - cx
+            dy = pos[i, 1] - cy
+            dz = pos[i, 2] - cz
+            d2 = dx * dx + dy * dy + dz * dz
+            if not d2 < r2:
+                continue
+            found = True
+            d = math.sqrt(d2)
+            if d > 1e-9:
+                w = (r - d) / d
+                sx += w * dx
+                sy += w * dy
+                sz += w * dz
+            else:
+                fx, fy, fz = unit_or(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2],
+                                     0.0, 0.0, -1.0)
+                sx += r * fx
+                sy += r * fy
+                sz += r * fz
+        if not found:
+            return 0.0
+        nx, ny, nz = unit_or(sx, sy, sz, 0.0, 0.0, -1.0)  # from the ball toward the masses
+        push = 0.0
+        for i in range(lo, hi):
+            dx = pos[i, 0] - cx
+            dy = pos[i, 1] - cy
+            dz = pos[i, 2] - cz
+            d2 = dx * dx + dy * dy + dz * dz
+            if not d2 < r2:
+                continue
+            d = math.sqrt(d2)
+            along = dx * nx + dy * ny + dz * nz
+            # moving the centre by -s n clears the mass when |p - c + s n| >= r
+            perp2 = max(0.0, d2 - along * along)
+            need = math.sqrt(max(0.0, r2 - perp2)) + along
+            if need > push:
+                push = need
+        push = min(push, r)
+        ball[B_POS] -= push * nx
+        ball[B_POS + 1] -= push * ny
+        ball[B_POS + 2] -= push * nz
+        vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+        if vn > 0.0:
+            ball[B_VEL] -= vn * nx
+            ball[B_VEL + 1] -= vn * ny
+            ball[B_VEL + 2] -= vn * nz
+    depth = 0.0
+    cx = ball[B_POS]
+    cy = ball[B_POS + 1]
+    cz = ball[B_POS + 2]
+    for i in range(lo, hi):
+        dx = pos[i, 0] - cx
+        dy = pos[i, 1] - cy
+        dz = pos[i, 2] - cz
+        d2 = dx * dx + dy * dy + dz * dz
+        if d2 < r2:
+            depth = max(depth, r - math.sqrt(d2))
+    return depth
+
+
+@njit(cache=True)
+def track_line(ball, prev_z, prm, time, track):
+    """Goal-line bookkeeping: where the centre crossed z = 0, and when the whole ball was over."""
+    z = ball[B_POS + 2]
+    x = ball[B_POS]
+    y = ball[B_POS + 1]
+    if track[T_CROSSED] < 0.5 and prev_z >= 0.0 and z < 0.0:
+        track[T_CROSSED] = 1.0
+        track[T_CROSS_X] = x
+        track[T_CROSS_Y] = y
+        track[T_CROSS_TIME] = time
+        inside = abs(x) < prm[P_HALF_WIDTH] and y < prm[P_HEIGHT]
+        track[T_IN_MOUTH] = 1.0 if inside else 0.0
+    if (track[T_GOAL_TIME] < 0.0 and track[T_IN_MOUTH] > 0.5
+            and z < prm[P_LINE_BACK] - prm[P_RADIUS]
+            and abs(x) < prm[P_HALF_WIDTH] and y < prm[P_HEIGHT]):
+        track[T_GOAL_TIME] = time
+
+
+@njit(cache=True)
+def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffness, rest,
+                max_len, n_constrained, n_structural, n_shear, tri, c_wind, c_damp, force,
+                normals, ball, track, segs, caps0, caps1, catchable, events, stats):
+    """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
+
+    Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
+    up to `iterations` rounds of (Provot constraint, ball-net projection, net-ground) stopping
+    when both hold; a last constraint pass; and the reaction that pushes the ball out of masses
+    the taut net still holds inside it. Net arrays may be empty (a world without a net).
+    """
+    gravity = prm[P_GRAVITY]
+    iterations = int(prm[P_ITERATIONS])
+    fix_vel = prm[P_PROVOT_VEL] > 0.5
+    inv_dt = 1.0 / dt
+    active = prm[P_BALL_ACTIVE] > 0.5
+    ball_dt = dt * prm[P_BALL_TIME]
+    r = prm[P_RADIUS]
+    n_nodes = pos.shape[0]
+    stats[S_PENETRATION] = 0.0
+    stats[S_CONTACT_SUBSTEPS] = 0.0
+    residual = 0.0
+    # the net's bounds at the start of the frame decide whether contact can happen at all
+    lo_x = 1e30
+    hi_x = -1e30
+    lo_y = 1e30
+    hi_y = -1e30
+    lo_z = 1e30
+    hi_z = -1e30
+    for i in range(n_nodes):
+        lo_x = min(lo_x, pos[i, 0])
+        hi_x = max(hi_x, pos[i, 0])
+        lo_y = min(lo_y, pos[i, 1])
+        hi_y = max(hi_y, pos[i, 1])
+        lo_z = min(lo_z, pos[i, 2])
+        hi_z = max(hi_z, pos[i, 2])
+    speed0 = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+    margin = r + 0.5 + speed0 * prm[P_FRAME_DT] * prm[P_BALL_TIME]
+    near_net = (n_nodes > 0 and active
+                and lo_x - margin < ball[B_POS] < hi_x + margin
+                and lo_y - margin < ball[B_POS + 1] < hi_y + margin
+                and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
+    for sub in range(n_sub):
+        time = time0 + (sub + 1) * dt
+        alpha = (sub + 1) / n_sub
+        if n_nodes > 0:
+            cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri,
+                                   c_wind, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
+                                   gravity, dt, force, normals)
+        if active:
+            if ball[B_CAUGHT] >= 0.0:
+                ball_held(ball, caps1, alpha, caps0)
+            else:
+                prev_z = ball[B_POS + 2]
+                ball_flight(ball, prm, ball_dt)
+                ball_ground(ball, prm, ball_dt, time, events, stats)
+                ball_posts(ball, prm, segs, time, track, events, stats)
+                ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events,
+                            stats)
+                track_line(ball, prev_z, prm, time, track)
+        touching = False
+        entry_speed = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+        for _it in range(iterations):
+            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                                   inv_dt, fix_vel)
+            pushed = 0
+            if near_net:
+                pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes)
+                if pushed > 0:
+                    touching = True
+            ground_pass(pos, vel, inv_mass)
+            if residual < 1e-6 and pushed == 0:
+                break
+        if near_net and touching:
+            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                                   inv_dt, fix_vel)
+            depth = net_ball_reaction(pos, ball, prm, 0, n_nodes)
+            if ball[B_POS + 1] < r:
+                ball[B_POS + 1] = r
+            stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
+            stats[S_CONTACT_SUBSTEPS] += 1.0
+            # one "net" event per impact: not while it keeps touching, not for a ball at rest
+            if time - ball[B_IN_NET] > 0.15 and entry_speed > 1.0:
+                add_event(events, stats, EV_NET, time, entry_speed)
+            ball[B_IN_NET] = time
+    if n_nodes > 0:
+        stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
+        stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
+                                           n_structural + n_shear)
+        stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
+    else:
+        stats[S_STRAIN_STRUCT] = 1.0
+        stats[S_STRAIN_SHEAR] = 1.0
+        stats[S_FINITE] = 1.0
+    stats[S_CONSTRAINT_RES] = residual
+
+
+@njit(cache=True)
+def aim_height(speed, elevation, distance, height0, prm, dt):
+    """Height of a spinless ball (drag, gravity, no wind) when it has flown `distance` on flat."""
+    h = speed * math.cos(elevation)
+    v = speed * math.sin(elevation)
+    x = 0.0
+    y = height0
+    k = prm[P_DRAG_K] / prm[P_MASS]
+    g = prm[P_GRAVITY]
+    for _ in range(200000):
+        s = math.sqrt(h * h + v * v)
+        h_new = h - dt * k * s * h
+        v_new = v - dt * (k * s * v + g)
+        x_new = x + dt * h_new
+        y_new = y + dt * v_new
+        if x_new >= distance:
+            f = (distance - x) / (x_new - x)
+            return y + f * (y_new - y)
+        if h_new <= 1e-6:
+            return -1e9
+        h = h_new
+        v = v_new
+        x = x_new
+        y = y_new
+    return -1e9
+
+
+def empty_events(capacity: int = 64) -> np.ndarray:
+    """The per-frame event buffer (rows of kind, time, speed)."""
+    return np.zeros((capacity, 3))

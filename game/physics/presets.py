@@ -1,0 +1,95 @@
+"""Physics presets: every accuracy and cost knob of the simulation, defined in one place.
+
+A preset is a frozen dataclass; `get_preset(name, **overrides)` returns one with some knobs
+changed, which is how tests, `python -m game.sim --preset` and work-precision sweeps run a
+scenario at a given setting (solver, substeps, iterations, mesh spacing, stiffness...).
+The names match `game.settings.PRESETS` (tests/physics/test_presets.py checks it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+
+
+@dataclass(frozen=True)
+class PhysicsPreset:
+    """All numbers the world is built from. Stiffness is given as EA (N): k = EA / rest length."""
+
+    name: str
+    solver: str = "springs"  # the seed's mass-spring + Provot ("xpbd" is planned, issue 8)
+    # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
+    # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
+    substeps: int = 5
+    max_substeps: int = 200
+    stability_safety: float = 0.8  # dt <= safety * sqrt(2 m / sum k)
+    ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
+    iterations: int = 2  # constraint + collision rounds per substep (seed: "until both hold")
+    # Provot's critical deformation rate per family (None: unconstrained)
+    tau_structural: float | None = 0.10
+    tau_shear: float | None = 0.10
+    tau_flexion: float | None = None
+    provot_velocity: bool = True  # v += dx/dt for the correction (PHYSICS.md: needed on big grids)
+    # net
+    net: bool = True
+    net_spacing: float = 0.12  # m; regulation nets are no coarser than 0.12 m
+    net_node_mass: float = 0.002  # kg per node at 0.12 m (scaled with spacing)
+    net_depth: float = 1.5  # m behind the goal line (box net: roof, back, sides)
+    net_slack: float = 0.02  # rest lengths 2% longer than the frame distances: the net hangs
+    net_ea_structural: float = 4.8  # N  (k = 40 N/m at 0.12 m)
+    net_ea_shear: float = 2.0
+    net_ea_flexion: float = 1.0
+    net_damping: float = 1.0  # 1/s: C_dis = damping * node mass
+    net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
+    net_contact_gap: float = 0.004  # the seed's delta: masses are put at r + delta
+    # flags (polyester, 110-155 g/m^2)
+    flags: int = 2
+    flag_size: tuple[float, float] = (0.9, 0.6)  # m along, m down
+    flag_cells: tuple[int, int] = (18, 12)
+    flag_density: float = 0.13  # kg/m^2
+    flag_ea_structural: float = 0.5
+    flag_ea_shear: float = 0.15
+    flag_ea_flexion: float = 0.05
+    flag_damping: float = 0.3
+    flag_wind: float = 3.0
+    # ball
+    drag_coefficient: float = 0.25
+    lift_slope: float = 1.0  # C_L = min(lift_max, lift_slope * r |w| / |v|)
+    lift_max: float = 0.3
+    spin_decay_time: float = 4.0  # s
+    ground_restitution: float = 0.65
+    ground_friction: float = 0.5
+    rolling_resistance: float = 0.6  # m/s^2 on grass
+    post_restitution: float = 0.7
+    keeper_restitution: float = 0.35
+    keeper_friction: float = 0.3
+    catch_speed: float = 12.0  # m/s relative to the hands: slower balls are held
+    kick_timeout: float = 6.0  # s after the kick: the kick is over whatever happens
+    settle_after: float = 1.0  # s after the outcome: the kick is settled
+
+    def with_changes(self, **changes: object) -> PhysicsPreset:
+        """This preset with some knobs changed (unknown names are a clear error)."""
+        known = {f.name for f in fields(self)}
+        unknown = sorted(set(changes) - known)
+        if unknown:
+            raise ValueError(f"unknown preset field(s): {', '.join(unknown)}")
+        return replace(self, **changes)
+
+
+PRESETS: dict[str, PhysicsPreset] = {
+    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(12, 8)),
+    "medium": PhysicsPreset(name="medium"),
+    "high": PhysicsPreset(name="high", substeps=8, iterations=4, net_spacing=0.09,
+                          flag_cells=(24, 16)),
+}
+DEFAULT_PRESET = "medium"
+
+
+def get_preset(name: str | PhysicsPreset = DEFAULT_PRESET, **changes: object) -> PhysicsPreset:
+    """A preset by name (or an existing one), with optional knob changes."""
+    if isinstance(name, PhysicsPreset):
+        preset = name
+    else:
+        if name not in PRESETS:
+            raise ValueError(f"unknown physics preset {name!r}: one of {', '.join(PRESETS)}")
+        preset = PRESETS[name]
+    return preset.with_changes(**changes) if changes else preset

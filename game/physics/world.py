@@ -1,0 +1,536 @@
+"""MatchWorld: one penalty kick's physics (ball, goal, net, flags, keeper), stepped per frame.
+
+Components are optional (`net=False`, `flags=0`) so a scene can declare what it needs; each
+counts the substeps it has taken (`component_steps`). The world decides the substeps of each
+frame from the springs' stability bound and the ball's speed near the goal (docs/PHYSICS.md),
+calls one numba kernel for ball + net + keeper and one per flag, then reads the outcome.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from game.physics import kernels as K
+from game.physics.cloth import Cloth
+from game.physics.constants import (
+    AIR_DENSITY,
+    BALL_AREA,
+    BALL_INERTIA,
+    BALL_MASS,
+    BALL_RADIUS,
+    FRAME_DT,
+    GOAL_HALF_WIDTH,
+    GOAL_HEIGHT,
+    GOAL_LINE_BACK,
+    GRAVITY,
+    PENALTY_MARK,
+)
+from game.physics.goal import POST_NAMES, build_flags, build_net, goal_frame
+from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
+from game.physics.presets import PhysicsPreset, get_preset
+
+OUTCOMES = ("goal", "saved", "post", "wide", "over")
+EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
+               K.EV_GROUND: "ground"}
+
+
+@dataclass(frozen=True)
+class Shot:
+    """A kick: speed (m/s), the point on the goal plane z = 0 it is aimed at, spin (rad/s).
+
+    The launch direction is solved so that a spinless ball in still air crosses z = 0 at
+    (aim_x, aim_y); spin and wind then bend it away from that point (that is the curl).
+    """
+
+    speed: float
+    aim_x: float
+    aim_y: float
+    spin: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+class Outcome(NamedTuple):
+    kind: str  # goal, saved, post, wide, over
+    time: float  # s (world time of the deciding event)
+    detail: str  # e.g. "caught", "parried", "crossbar", "left post", "wide right"
+
+
+class Event(NamedTuple):
+    kind: str  # kick, post, net, keeper, catch, ground
+    time: float
+    speed: float  # m/s (impact speed)
+
+
+_REST_CACHE: dict[tuple, np.ndarray] = {}
+
+
+def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: float = 1.5) -> None:
+    """Let a cloth hang under gravity in still air and make that its rest state (cached)."""
+    if key in _REST_CACHE:
+        cloth.positions[:] = _REST_CACHE[key]
+        cloth.settle_here()
+        return
+    prm = np.zeros(K.N_PARAMS)
+    prm[K.P_GRAVITY] = GRAVITY
+    prm[K.P_ITERATIONS] = preset.iterations
+    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    stats = np.zeros(K.N_STATS)
+    n_sub = substeps_for(cloth, preset, FRAME_DT)
+    for _ in range(int(seconds / FRAME_DT)):
+        run_cloth(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
+    cloth.substeps = 0
+    _REST_CACHE[key] = cloth.positions.copy()
+    cloth.settle_here()
+
+
+def substeps_for(cloth: Cloth, preset: PhysicsPreset, dt: float) -> int:
+    """Fewest substeps that keep a cloth inside its spring stability bound (and the preset's)."""
+    bound = cloth.stable_dt() * preset.stability_safety
+    need = math.ceil(dt / bound) if math.isfinite(bound) and bound > 0 else 1
+    return max(1, math.ceil(preset.substeps * dt / FRAME_DT), need)
+
+
+def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.ndarray) -> None:
+    """All substeps of one frame for a lone cloth (one kernel call)."""
+    a, b, _ = cloth.family_counts
+    K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
+                  cloth.masses, cloth.springs, cloth.stiffness, cloth.rest_length,
+                  cloth.max_length, cloth.n_constrained, a, b, cloth.triangles,
+                  cloth.wind_coefficient, cloth.damping, cloth.force, cloth.normals, stats)
+    cloth.substeps += n_sub
+
+
+def _empty_cloth_arrays() -> dict[str, np.ndarray]:
+    z3 = np.zeros((0, 3))
+    return dict(pos=z3, vel=z3.copy(), inv_mass=np.zeros(0), mass=np.zeros(0),
+                springs=np.zeros((0, 2), dtype=np.int32), stiffness=np.zeros(0),
+                rest=np.zeros(0), max_len=np.zeros(0), tri=np.zeros((0, 3), dtype=np.int32),
+                c_wind=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(), normals=z3.copy())
+
+
+class MatchWorld:
+    """The physics of one penalty kick, stepped in fixed 1/60 s frames (see ARCHITECTURE.md)."""
+
+    def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
+                 wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
+                 net: bool | None = None, flags: int | None = None) -> None:
+        self.preset = get_preset(preset)
+        if self.preset.solver != "springs":
+            raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
+        self.seed = int(seed)
+        rng = np.random.default_rng(self.seed)
+        self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
+        want_net = self.preset.net if net is None else bool(net)
+        n_flags = self.preset.flags if flags is None else int(flags)
+        if not 0 <= n_flags <= 2:
+            raise ValueError(f"flags = {n_flags}: the goal has room for 0 to 2 flags")
+        key = (self.preset,)
+        self.net: Cloth | None = None
+        if want_net:
+            self.net = build_net(self.preset)
+            settled_cloth(self.net, self.preset, key + ("net",))
+        self.flags: list[Cloth] = build_flags(self.preset, n_flags)
+        for flag in self.flags:
+            settled_cloth(flag, self.preset, key + (flag.name,))
+        self.keeper = KeeperBody(keeper or KeeperSpec())
+        self.keeper_part_names: tuple[str, ...] = PART_NAMES
+        self._catchable = catching_mask()
+        self._segs = goal_frame()
+        self._prm = np.zeros(K.N_PARAMS)
+        self._ball = np.zeros(K.N_BALL)
+        self._track = np.zeros(K.N_TRACK)
+        self._stats = np.zeros(K.N_STATS)
+        self._flag_stats = np.zeros(K.N_STATS)
+        self._events_buf = K.empty_events()
+        self._net_arrays = self._cloth_arrays(self.net)
+        # hooks for powers (defaults per ARCHITECTURE.md)
+        self.keeper_scale = 1.0
+        self.keeper_speed_factor = 1.0
+        self.ball_time_scale = 1.0
+        self.catch_speed = self.preset.catch_speed
+        self.wind = np.asarray(wind, dtype=np.float64).copy()
+        self.gust = 0.0
+        self.warnings: list[str] = []
+        self.component_steps: dict[str, int] = {}
+        self.reset()
+
+    # --- setup ----------------------------------------------------------------------------
+
+    @staticmethod
+    def _cloth_arrays(cloth: Cloth | None) -> dict[str, object]:
+        if cloth is None:
+            return dict(_empty_cloth_arrays(), n_con=0, n_struct=0, n_shear=0)
+        a, b, _ = cloth.family_counts
+        return dict(pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
+                    mass=cloth.masses, springs=cloth.springs, stiffness=cloth.stiffness,
+                    rest=cloth.rest_length, max_len=cloth.max_length, tri=cloth.triangles,
+                    c_wind=cloth.wind_coefficient, c_damp=cloth.damping, force=cloth.force,
+                    normals=cloth.normals, n_con=cloth.n_constrained, n_struct=a, n_shear=b)
+
+    def reset(self) -> None:
+        """Ball on the penalty mark, keeper standing at x = 0, nets at rest, clock at zero."""
+        self.time = 0.0
+        self.kick_time: float | None = None
+        self.shot: Shot | None = None
+        self._outcome: Outcome | None = None
+        self.events: list[Event] = []
+        self._ball[:] = 0.0
+        self._ball[K.B_POS:K.B_POS + 3] = (PENALTY_MARK[0], BALL_RADIUS, PENALTY_MARK[1])
+        self._ball[K.B_CAUGHT] = -1.0
+        self._ball[K.B_IN_NET] = -1e9
+        self._track[:] = -1.0
+        self._track[K.T_CROSSED] = 0.0
+        self._track[K.T_IN_MOUTH] = 0.0
+        self.ball_orientation = np.eye(3)
+        self.max_strain_structural = 1.0
+        self.max_strain_shear = 1.0
+        self.max_penetration = 0.0
+        self.nonfinite_frames = 0
+        self.finite = True
+        self.last_substeps = 0
+        self._slow_since: float | None = None
+        for cloth in self.cloths:
+            cloth.reset()
+        self.keeper.scale = getattr(self, "keeper_scale", 1.0)
+        self.keeper.reset()
+        self._caps_prev = self.keeper.capsules.copy()
+
+    @property
+    def cloths(self) -> list[Cloth]:
+        return ([self.net] if self.net is not None else []) + self.flags
+
+    # --- inputs -----------------------------------------------------------------------------
+
+    def keeper_move(self, intent: float) -> None:
+        """Lateral intent -1..1 along the line (+1 toward +x); ignored once a dive launched."""
+        self.keeper.move(intent)
+
+    def keeper_dive(self, kind: str) -> bool:
+        """"left" (-x) | "right" (+x) | "up" | "none"; at most once per kick (False if refused).
+
+        A dive chosen before the kick launches at once; one chosen after it launches no sooner
+        than the keeper's reaction time after the kick.
+        """
+        return self.keeper.dive(kind, self.time)
+
+    def kick(self, shot: Shot) -> None:
+        """Strike the ball from where it lies (the mark after reset)."""
+        if self.kick_time is not None:
+            raise RuntimeError("the ball was already kicked: reset() first")
+        if not (math.isfinite(shot.speed) and shot.speed > 0):
+            raise ValueError(f"shot speed {shot.speed!r} must be a positive number")
+        self.shot = shot
+        self.kick_time = self.time
+        pos = self._ball[K.B_POS:K.B_POS + 3]
+        self._set_ball_params()
+        self._ball[K.B_VEL:K.B_VEL + 3] = launch_velocity(shot, pos, self._prm)
+        self._ball[K.B_SPIN:K.B_SPIN + 3] = shot.spin
+        self._prm[K.P_BALL_ACTIVE] = 1.0
+        self.events.append(Event("kick", self.time, float(shot.speed)))
+
+    def set_wind(self, u: tuple[float, float, float], gust: float = 0.0) -> None:
+        """Mean wind velocity (m/s) and gust strength (0..1: the wind swings by that share)."""
+        self.wind = np.asarray(u, dtype=np.float64).copy()
+        self.gust = float(gust)
+
+    # --- stepping ---------------------------------------------------------------------------
+
+    def wind_at(self, t: float) -> np.ndarray:
+        """Wind with gusts: u (1 + g (0.6 sin(2 pi 0.31 t + a) + 0.4 sin(2 pi 0.83 t + b)))."""
+        if self.gust == 0.0:
+            return self.wind
+        p = self._gust_phase
+        g = 0.6 * math.sin(2 * math.pi * 0.31 * t + p[0]) + 0.4 * math.sin(
+            2 * math.pi * 0.83 * t + p[1])
+        return self.wind * (1.0 + self.gust * g)
+
+    def _set_ball_params(self) -> None:
+        pr = self.preset
+        prm = self._prm
+        prm[K.P_GRAVITY] = GRAVITY
+        prm[K.P_ITERATIONS] = pr.iterations
+        prm[K.P_DELTA] = pr.net_contact_gap
+        prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
+        prm[K.P_RADIUS] = BALL_RADIUS
+        prm[K.P_MASS] = BALL_MASS
+        prm[K.P_DRAG_K] = 0.5 * AIR_DENSITY * pr.drag_coefficient * BALL_AREA
+        prm[K.P_LIFT_K] = 0.5 * AIR_DENSITY * BALL_AREA
+        prm[K.P_LIFT_SLOPE] = pr.lift_slope
+        prm[K.P_LIFT_MAX] = pr.lift_max
+        prm[K.P_SPIN_TAU] = pr.spin_decay_time
+        prm[K.P_E_GROUND] = pr.ground_restitution
+        prm[K.P_MU_GROUND] = pr.ground_friction
+        prm[K.P_ROLL] = pr.rolling_resistance
+        prm[K.P_E_POST] = pr.post_restitution
+        prm[K.P_E_KEEPER] = pr.keeper_restitution
+        prm[K.P_MU_KEEPER] = pr.keeper_friction
+        prm[K.P_CATCH_SPEED] = self.catch_speed
+        prm[K.P_BALL_TIME] = self.ball_time_scale
+        prm[K.P_INERTIA] = BALL_INERTIA
+        prm[K.P_LINE_BACK] = GOAL_LINE_BACK
+        prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
+        prm[K.P_HEIGHT] = GOAL_HEIGHT
+        prm[K.P_FRAME_DT] = FRAME_DT
+
+    def match_substeps(self, dt: float) -> int:
+        """Substeps for ball + net this frame: the stability bound, and near the goal the ball
+        may move at most `ball_travel` radii per substep (no tunnelling through net or posts)."""
+        pr = self.preset
+        n = substeps_for(self.net, pr, dt) if self.net is not None else max(
+            1, math.ceil(pr.substeps * dt / FRAME_DT))
+        if self.kick_time is not None and self._ball[K.B_CAUGHT] < 0:
+            pos = self._ball[K.B_POS:K.B_POS + 3]
+            speed = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3]))
+            travel = speed * dt * self.ball_time_scale
+            near = (pos[2] < 2.5 + travel and pos[2] > -pr.net_depth - 1.0 - travel
+                    and abs(pos[0]) < GOAL_HALF_WIDTH + 2.0 + travel)
+            if near:
+                n = max(n, math.ceil(travel / (pr.ball_travel * BALL_RADIUS)))
+        if n > pr.max_substeps:
+            self._warn(f"{n} substeps needed this frame, capped at {pr.max_substeps}: "
+                       "stiffness or time step too large for this preset")
+            n = pr.max_substeps
+        return n
+
+    def _warn(self, message: str) -> None:
+        if message not in self.warnings:
+            self.warnings.append(message)
+            warnings.warn(message, RuntimeWarning, stacklevel=3)
+
+    def step(self, dt: float = FRAME_DT) -> None:
+        """Advance one frame (FRAME_DT; a longer dt, e.g. a hiccup, takes more substeps)."""
+        self.events = [e for e in self.events if e.kind == "kick" and e.time == self.time]
+        self._set_ball_params()
+        wind = self.wind_at(self.time)
+        self._prm[K.P_WIND:K.P_WIND + 3] = wind
+        self._prm[K.P_FRAME_DT] = dt
+        self.keeper.scale = self.keeper_scale
+        self.keeper.speed_factor = self.keeper_speed_factor
+        caps0 = self._caps_prev
+        self.keeper.update(self.time, dt, self.kick_time)
+        caps1 = self.keeper.capsules
+        n_sub = self.match_substeps(dt)
+        self.last_substeps = n_sub
+        ball_before = self._ball.copy()
+        a = self._net_arrays
+        st = self._stats
+        st[K.S_EVENTS] = 0.0
+        K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
+                      a["inv_mass"], a["mass"], a["springs"], a["stiffness"], a["rest"],
+                      a["max_len"], a["n_con"], a["n_struct"], a["n_shear"], a["tri"],
+                      a["c_wind"], a["c_damp"], a["force"], a["normals"], self._ball,
+                      self._track, self._segs, caps0, caps1, self._catchable,
+                      self._events_buf, st)
+        self._caps_prev = caps1.copy()
+        self._count("ball", n_sub if self.kick_time is not None else 0)
+        self._count("keeper", 1)
+        finite = True
+        if self.net is not None:
+            self.net.substeps += n_sub
+            self._count("net", n_sub)
+            if st[K.S_FINITE] < 0.5:
+                finite = False
+                self._recover(self.net)
+            else:
+                self.max_strain_structural = max(self.max_strain_structural,
+                                                 float(st[K.S_STRAIN_STRUCT]))
+                self.max_strain_shear = max(self.max_strain_shear, float(st[K.S_STRAIN_SHEAR]))
+                self.max_penetration = max(self.max_penetration, float(st[K.S_PENETRATION]))
+        for i in range(int(st[K.S_EVENTS])):
+            kind, t, speed = self._events_buf[i]
+            self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
+        fs = self._flag_stats
+        for flag in self.flags:
+            n_flag = substeps_for(flag, self.preset, dt)
+            run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)
+            self._count(flag.name, n_flag)
+            if fs[K.S_FINITE] < 0.5:
+                finite = False
+                self._recover(flag)
+        if not np.isfinite(self._ball).all():
+            finite = False
+            self._ball[:] = ball_before
+            self._ball[K.B_VEL:K.B_VEL + 3] = 0.0
+            self._warn("the ball went non-finite: it was stopped where it last was finite")
+        if not finite:
+            self.nonfinite_frames += 1
+        self.finite = all(bool(np.isfinite(c.positions).all()) for c in self.cloths)
+        self._turn_ball(dt)
+        self.time += dt
+        self._decide()
+
+    def _count(self, name: str, n: int) -> None:
+        self.component_steps[name] = self.component_steps.get(name, 0) + n
+
+    def _recover(self, cloth: Cloth) -> None:
+        """A cloth went non-finite: put it back at rest so the NaN cannot spread; play on."""
+        cloth.reset()
+        cloth.resets += 1
+        self._warn(f"{cloth.name} went non-finite and was reset")
+
+    def _turn_ball(self, dt: float) -> None:
+        w = self._ball[K.B_SPIN:K.B_SPIN + 3]
+        angle = float(np.linalg.norm(w)) * dt * self.ball_time_scale
+        if angle < 1e-12:
+            return
+        k = w / np.linalg.norm(w)
+        kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
+        m = rot @ self.ball_orientation
+        u, _, vt = np.linalg.svd(m)  # keep it a rotation despite rounding
+        self.ball_orientation = u @ vt
+
+    # --- outcome ----------------------------------------------------------------------------
+
+    def _decide(self) -> None:
+        if self._outcome is not None or self.kick_time is None:
+            return
+        tr = self._track
+        keeper_t = tr[K.T_KEEPER_TIME]
+        post_t = tr[K.T_POST_TIME]
+        if tr[K.T_GOAL_TIME] >= 0:
+            detail = "in off the post" if post_t >= 0 else (
+                "through the keeper" if keeper_t >= 0 else "")
+            self._outcome = Outcome("goal", float(tr[K.T_GOAL_TIME]), detail)
+            return
+        if tr[K.T_CATCH_TIME] >= 0:
+            self._outcome = Outcome("saved", float(tr[K.T_CATCH_TIME]), "caught")
+            return
+        if tr[K.T_CROSSED] > 0.5 and tr[K.T_IN_MOUTH] < 0.5:
+            self._outcome = self._miss_outcome(float(tr[K.T_CROSS_TIME]))
+            return
+        pos = self._ball[K.B_POS:K.B_POS + 3]
+        vel = self._ball[K.B_VEL:K.B_VEL + 3]
+        speed = float(np.linalg.norm(vel))
+        if speed < 0.3:
+            self._slow_since = self.time if self._slow_since is None else self._slow_since
+        else:
+            self._slow_since = None
+        stopped = self._slow_since is not None and self.time - self._slow_since >= 0.3
+        going_away = pos[2] > 1.0 and vel[2] > 0.0 and (keeper_t >= 0 or post_t >= 0)
+        out = abs(pos[0]) > 20 or pos[2] > 30 or pos[2] < -10
+        timed_out = self.time - self.kick_time >= self.preset.kick_timeout
+        if stopped or going_away or out or timed_out:
+            self._outcome = self._miss_outcome(self.time)
+
+    def _miss_outcome(self, time: float) -> Outcome:
+        tr = self._track
+        if tr[K.T_KEEPER_TIME] >= 0:
+            return Outcome("saved", float(tr[K.T_KEEPER_TIME]), "parried")
+        if tr[K.T_POST_TIME] >= 0:
+            return Outcome("post", float(tr[K.T_POST_TIME]), POST_NAMES[int(tr[K.T_POST_PART])])
+        if tr[K.T_CROSSED] > 0.5:
+            x, y = tr[K.T_CROSS_X], tr[K.T_CROSS_Y]
+            if abs(x) >= GOAL_HALF_WIDTH:
+                return Outcome("wide", time, "wide right" if x > 0 else "wide left")
+            if y >= GOAL_HEIGHT:
+                return Outcome("over", time, "over the bar")
+        return Outcome("saved", time, "stopped short")
+
+    @property
+    def outcome(self) -> Outcome | None:
+        return self._outcome
+
+    @property
+    def settled(self) -> bool:
+        """The kick is over: decided a while ago, the ball at rest or gone, or timed out."""
+        if self.kick_time is None:
+            return False
+        if self.time - self.kick_time >= self.preset.kick_timeout + self.preset.settle_after:
+            return True
+        return self._outcome is not None and (
+            self.time - self._outcome.time >= self.preset.settle_after)
+
+    # --- state for the frame description and tools -----------------------------------------
+
+    @property
+    def ball_position(self) -> np.ndarray:
+        return self._ball[K.B_POS:K.B_POS + 3].copy()
+
+    @property
+    def ball_velocity(self) -> np.ndarray:
+        return self._ball[K.B_VEL:K.B_VEL + 3].copy()
+
+    @property
+    def ball_spin(self) -> np.ndarray:
+        return self._ball[K.B_SPIN:K.B_SPIN + 3].copy()
+
+    @property
+    def ball_caught(self) -> bool:
+        return self._ball[K.B_CAUGHT] >= 0
+
+    @property
+    def keeper_capsules(self) -> np.ndarray:
+        return self.keeper.capsules
+
+    @property
+    def keeper_state(self) -> str:
+        return self.keeper.state
+
+    @property
+    def crossing(self) -> tuple[float, float] | None:
+        """(x, y) where the ball centre crossed the goal plane z = 0, once it has."""
+        if self._track[K.T_CROSSED] < 0.5:
+            return None
+        return float(self._track[K.T_CROSS_X]), float(self._track[K.T_CROSS_Y])
+
+    @property
+    def frame_stats(self) -> dict[str, float]:
+        """Numbers of the last frame's match kernel (strain, penetration, residual)."""
+        st = self._stats
+        return {"strain_structural": float(st[K.S_STRAIN_STRUCT]),
+                "strain_shear": float(st[K.S_STRAIN_SHEAR]),
+                "penetration": float(st[K.S_PENETRATION]),
+                "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
+                "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
+                "substeps": float(self.last_substeps)}
+
+    def place_ball(self, position: tuple[float, float, float],
+                   velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+        """Put the ball somewhere in play (tools and tests: a ball at rest in the net)."""
+        self._ball[K.B_POS:K.B_POS + 3] = position
+        self._ball[K.B_VEL:K.B_VEL + 3] = velocity
+        self._ball[K.B_CAUGHT] = -1.0
+        self._set_ball_params()
+        self._prm[K.P_BALL_ACTIVE] = 1.0
+        if self.kick_time is None:
+            self.kick_time = self.time
+
+
+def launch_velocity(shot: Shot, start: np.ndarray, prm: np.ndarray) -> np.ndarray:
+    """Velocity that sends a spinless ball in still air through (aim_x, aim_y) on z = 0.
+
+    The path of such a ball stays in the vertical plane through start and the aim point, so
+    only the elevation is solved (bisection on the height at the goal line); an aim the speed
+    cannot reach gets the best elevation there is (the ball falls short or low).
+    """
+    dx = shot.aim_x - float(start[0])
+    dz = 0.0 - float(start[2])
+    distance = math.hypot(dx, dz)
+    target = max(float(shot.aim_y), BALL_RADIUS)
+    h0 = float(start[1])
+    lo, hi = math.radians(-20.0), math.radians(45.0)
+    dt = 1.0 / 2000.0
+
+    def height(elev: float) -> float:
+        return K.aim_height(float(shot.speed), elev, distance, h0, prm, dt)
+
+    if height(hi) < target:
+        elev = hi
+    elif height(lo) > target:
+        elev = lo
+    else:
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            if height(mid) < target:
+                lo = mid
+            else:
+                hi = mid
+        elev = 0.5 * (lo + hi)
+    horizontal = shot.speed * math.cos(elev)
+    return np.array([horizontal * dx / distance, shot.speed * math.sin(elev),
+                     horizontal * dz / distance])
