@@ -19,7 +19,7 @@ power:
   effects:
     - type: gust
       wind: [12.0, 0.0, 0.0]
-      gust: 3.0
+      gust: 0.3
       duration: 1.5
   limit:
     uses: 1

@@ -4,7 +4,7 @@ A power is a list of effects a modder composes in YAML from the fixed types decl
 (`EFFECT_TYPES`): each type names the world hook it drives and its parameters with their ranges.
 The runtime drives only the hooks that `game.physics.MatchWorld` exposes for this (see
 docs/ARCHITECTURE.md): `keeper_scale`, `keeper_speed_factor`, `ball_time_scale`, `catch_speed`
-and `set_wind(u, gust)` (reading `wind` / `wind_gust` back, when the world has them).
+and `set_wind(u, gust)` (reading `wind` and `gust` back, when the world has them).
 
 Timing is in the world's own clock (`world.time`): an effect started at `t0` with duration `d`
 is on for every step that starts at a time in [t0, t0 + d) and is undone exactly at t0 + d.
@@ -73,8 +73,9 @@ EFFECT_TYPES: dict[str, EffectType] = {t.name: t for t in (
             Field("wind", "vector", "Wind added (x along the goal line, y up, z toward the "
                   "penalty mark)", minimum=-25.0, maximum=25.0, unit="m/s",
                   example=[8.0, 0.0, 0.0]),
-            Field("gust", "number", "Gustiness added (passed to set_wind's gust)", required=False,
-                  minimum=0.0, maximum=10.0, unit="m/s", example=2.0),
+            Field("gust", "number", "Gustiness added: the share the wind swings by (the "
+                  "total stays at most 1)", required=False, minimum=0.0, maximum=1.0,
+                  example=0.3),
             _DURATION)),
     EffectType(
         "sticky_gloves", "Sticky gloves: the keeper catches balls up to `factor` times faster",
@@ -181,7 +182,8 @@ class EffectBoard:
         if hook == "wind":
             (u, gust) = base
             u = tuple(u[i] + sum(e.param("wind")[i] for e in effects) for i in range(3))
-            _write_hook(world, hook, (u, gust + sum(e.param("gust") for e in effects)))
+            gust = min(1.0, gust + sum(e.param("gust") for e in effects))
+            _write_hook(world, hook, (u, gust))
             return
         value = base
         for e in effects:
@@ -192,7 +194,7 @@ class EffectBoard:
 def _read_hook(world: Any, hook: str) -> Any:
     if hook == "wind":
         wind = getattr(world, "wind", (0.0, 0.0, 0.0))
-        return (tuple(float(w) for w in wind), float(getattr(world, "wind_gust", 0.0)))
+        return (tuple(float(w) for w in wind), float(getattr(world, "gust", 0.0)))
     return getattr(world, hook)
 
 

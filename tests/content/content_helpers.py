@@ -25,13 +25,13 @@ class FakeWorld:
         self.ball_time_scale = 1.0
         self.catch_speed = 6.0
         self.wind = (1.0, 0.0, 0.5)
-        self.wind_gust = 0.25
+        self.gust = 0.25
         self.ball_position = [0.0, 0.11, 11.0]
         self.ball_velocity = (0.0, 0.0, -20.0)
 
     def set_wind(self, u, gust: float = 0.0) -> None:
         self.wind = tuple(float(x) for x in u)
-        self.wind_gust = float(gust)
+        self.gust = float(gust)
 
     def step(self) -> None:
         for i in range(3):

@@ -214,14 +214,14 @@ def test_a_mod_folder_adds_a_character_and_overrides_one_by_name(tmp_path):
 
 def test_check_takes_mod_folders(tmp_path, capsys):
     mod = make_content_folder(tmp_path / "mod", characters=("gale",), powerups=())
-    line = edit(mod / "characters" / "gale.yaml", "      gust: 3.0", "      gust: -1")
+    line = edit(mod / "characters" / "gale.yaml", "      gust: 0.3", "      gust: -1")
     code = content_main(["check", str(titan(make_content_folder(tmp_path / "data"))),
                          "--data", str(mod)])
     lines = capsys.readouterr().out.strip().splitlines()
     assert code == 1
     gale = shown(mod / "characters" / "gale.yaml")
     assert lines == [f"{gale}:{line}: power.effects[0].gust: -1 is not allowed; expected a "
-                     "number from 0 to 10 m/s"]
+                     "number from 0 to 1"]
 
 
 def test_reload_picks_up_an_edit_without_restarting(content_folder):

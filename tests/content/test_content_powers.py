@@ -83,7 +83,7 @@ def test_gale_gust_adds_to_the_wind_and_gives_it_back(world, shipped):
     seen = run(world, PowerState(shipped["gale"].power), 120, use_at=6, watch="wind")
     assert seen[5] == (1.0, 0.0, 0.5)
     assert seen[6] == (13.0, 0.0, 0.5)
-    assert world.wind_gust == 0.25
+    assert world.gust == 0.25
     assert seen[6 + 89] == (13.0, 0.0, 0.5) and seen[6 + 90] == (1.0, 0.0, 0.5)  # 1.5 s
 
 
@@ -168,7 +168,7 @@ def test_end_effects_restores_every_hook(world, shipped):
     assert world.keeper_scale != 1.0 and world.catch_speed != 6.0 and world.wind[0] != 1.0
     end_effects(world)
     assert (world.keeper_scale, world.keeper_speed_factor, world.ball_time_scale,
-            world.catch_speed, world.wind, world.wind_gust) == (1.0, 1.0, 1.0, 6.0,
+            world.catch_speed, world.wind, world.gust) == (1.0, 1.0, 1.0, 6.0,
                                                                  (1.0, 0.0, 0.5), 0.25)
 
 
