@@ -9,7 +9,6 @@ line and field; it never raises for bad content.
 from __future__ import annotations
 
 import difflib
-import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -170,16 +169,16 @@ class Checker:
         return _BAD
 
     def _check_int(self, f: Field, value: Any, path: tuple) -> Any:
-        if not _is_number(value) or not float(value).is_integer():
+        # compare before converting: a 400-digit integer is out of range, not an OverflowError
+        if not _is_number(value) or not f.minimum <= value <= f.maximum:
             return self._wrong(f, value, path)
-        if not f.minimum <= value <= f.maximum:
+        if not float(value).is_integer():
             return self._wrong(f, value, path)
         return int(value)
 
     def _check_number(self, f: Field, value: Any, path: tuple) -> Any:
-        if not _is_number(value) or not math.isfinite(value):
-            return self._wrong(f, value, path)
-        if not f.minimum <= value <= f.maximum:
+        # NaN fails every comparison and infinities are out of range, so no finiteness test
+        if not _is_number(value) or not f.minimum <= value <= f.maximum:
             return self._wrong(f, value, path)
         return float(value)
 
@@ -238,7 +237,7 @@ class Checker:
                 self.fail(where, f"expected a map with a 'type' field, got {_kind_of(item)}")
                 continue
             kind = item.get("type")
-            if kind not in variants:
+            if not isinstance(kind, str) or kind not in variants:
                 close = difflib.get_close_matches(str(kind), variants, n=1)
                 hint = f"; did you mean '{close[0]}'?" if close else ""
                 what = "missing 'type'" if kind is None else f"unknown effect type {_show(kind)}"

@@ -292,3 +292,28 @@ def test_a_missing_mod_folder_is_reported_and_the_game_loads(content_folder, tmp
     assert len(content.characters) == 5
     assert content.problems == [f"{shown(tmp_path / 'nowhere')}: content folder not found; "
                                 "skipped"]
+
+
+BAD_VALUES = ["~", "[]", "{}", "text", "1" * 400, "-1.0e+400", ".nan", "true", "[1, [2]]", "''"]
+
+
+@pytest.mark.parametrize("name", ["characters/titan.yaml", "characters/gale.yaml",
+                                  "powerups/big_gloves.yaml"])
+def test_no_bad_value_anywhere_makes_the_checker_raise(content_folder, name):
+    """Every field of a shipped file, set to each kind of bad value: a problem, no crash."""
+    path = content_folder / name
+    original = path.read_text().splitlines()
+    fields = [i for i, line in enumerate(original) if ":" in line and not line.startswith("#")]
+    assert len(fields) >= 8
+    for i in fields:
+        key = original[i].split(":", 1)[0]
+        for value in BAD_VALUES:
+            lines = list(original)
+            lines[i] = f"{key}: {value}"
+            path.write_text("\n".join(lines) + "\n")
+            problems, checked = check_paths([path])
+            assert checked == 1
+            if problems == []:  # a few fields take text: '...text' is a fine description
+                assert value == "text" and key.strip() in ("name", "description"), (key, value)
+                continue
+            assert all(p.line >= 1 for p in problems), (key, value, problems)
