@@ -35,7 +35,8 @@ class Content:
 
     characters: dict[str, Character] = field(default_factory=dict)
     powerups: dict[str, PowerUp] = field(default_factory=dict)
-    problems: list[str] = field(default_factory=list)  # "file:line: field: message"
+    problems: list[str] = field(default_factory=list)  # "file:line: field: message", all
+    warnings: list[str] = field(default_factory=list)  # those of `problems` that skipped nothing
     folders: tuple[Path, ...] = ()
     overridden: dict[str, Path] = field(default_factory=dict)  # id -> the file it replaced
 
@@ -61,7 +62,8 @@ def load_content(extra_dirs: Iterable[str | os.PathLike] = (),
             loaded, problems = check_file(path, kind, folder)
             for problem in problems:
                 if problem.missing_file:
-                    content.problems.append(f"{problem} (warning: the game shows a stand-in)")
+                    content.warnings.append(f"{problem} (warning: the game shows a stand-in)")
+                    content.problems.append(content.warnings[-1])
                 else:
                     content.problems.append(str(problem))
             if loaded is None:

@@ -108,6 +108,7 @@ def test_a_missing_file_is_only_a_warning_in_the_game(content_folder):
     assert len(content.problems) == 1
     assert f"titan.yaml:{line}: flag: " in content.problems[0]
     assert content.problems[0].endswith("(warning: the game shows a stand-in)")
+    assert content.warnings == content.problems
 
 
 @pytest.mark.parametrize("outside", ["../secret.png", "textures/../../secret.png", "/etc/x.png"])
@@ -179,6 +180,7 @@ def test_a_broken_character_is_skipped_and_the_others_load(content_folder):
     assert content.problems[0].endswith("stats.speed: 'fast' is not allowed; expected a number "
                                         "from 1 to 8 m/s")
     assert content.problems[1].endswith("titan.yaml: character skipped: fix the problems above")
+    assert content.warnings == []
 
 
 def test_a_broken_powerup_is_skipped(content_folder, capsys):
