@@ -1,0 +1,157 @@
+"""One kick from aim to settled ball: the phases, the kicker's hidden aim, the keeper's dive.
+
+Phases: "aim" (the kicker steers a hidden aim point and spin; the keeper shuffles along the line),
+"power" (a timed meter runs up and back; a second press of shoot locks it), "runup" (the kicker
+runs in; the keeper may now dive or jump, once), "flight" (the ball is struck; the world runs until
+it settles), "done".
+
+Fair play on one screen: nothing the keeper can see depends on the aim or the spin before the ball
+is struck (`public_aim` is None until then, and the kicker's body does not turn). Every step takes
+the two players' Controls, so a kick is fully described by its seed, its setup and its inputs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from game.input.actions import Controls
+
+AIM_RATE = 1.1  # aim units per second while a direction is held
+SPIN_RATE = 2.0
+AIM_START = (0.0, 0.3)
+AIM_TIMEOUT = 8.0  # s: the meter starts by itself after this long
+METER_PERIOD = 1.0  # s from empty to full; then it falls back
+METER_TIMEOUT = 3.0  # s: the meter locks by itself
+RUNUP_TIME = 0.6
+FLIGHT_TIMEOUT = 8.0  # s of world time after the strike before the kick is called
+SPEED_MIN, SPEED_MAX = 12.0, 34.0  # m/s at power 0 and 1
+OVERHIT = 0.9  # power above this lifts the shot
+OVERHIT_LIFT = 7.0  # m of extra height per unit of power above OVERHIT
+SPIN_RAD_S = 30.0  # rad/s of side spin at full spin
+GOAL_AIM_X = 3.9  # aim_x = +-1 is this far from the centre (just outside the posts)
+AIM_Y_MIN, AIM_Y_SPAN = 0.15, 2.55  # aim_y = 0..1 maps to this height range
+
+
+def meter(t: float) -> float:
+    """The power meter's reading t seconds after it started: up over a period, then back down."""
+    phase = (t / METER_PERIOD) % 2.0
+    return phase if phase <= 1.0 else 2.0 - phase
+
+
+@dataclass
+class KickSetup:
+    """Everything a kick needs besides inputs; with the inputs it replays bit for bit."""
+
+    index: int
+    kicker: int  # side 0 or 1
+    seed: int
+    keeper: dict[str, float]  # KeeperSpec numbers of the keeping side's character
+    wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    preset: str = "medium"
+
+
+@dataclass
+class Kick:
+    setup: KickSetup
+    world: object
+    phase: str = "aim"
+    phase_time: float = 0.0
+    aim: list[float] = field(default_factory=lambda: list(AIM_START))
+    spin: float = 0.0
+    power: float | None = None
+    locked_power: float | None = None
+    dived: bool = False
+    shot: object | None = None
+    steps: int = 0
+    inputs: list[tuple[int, int]] = field(default_factory=list)  # (player1 code, player2 code)
+
+    @property
+    def kicker(self) -> int:
+        return self.setup.kicker
+
+    @property
+    def keeper(self) -> int:
+        return 1 - self.setup.kicker
+
+    @property
+    def runup(self) -> float:
+        if self.phase == "runup":
+            return min(1.0, self.phase_time / RUNUP_TIME)
+        return 1.0 if self.phase in ("flight", "done") else 0.0
+
+    @property
+    def struck(self) -> bool:
+        return self.shot is not None
+
+    @property
+    def public_aim(self) -> tuple[float, float] | None:
+        """The aim point on the goal plane, once it can no longer help the keeper."""
+        if not self.struck:
+            return None
+        return (self.shot.aim_x, self.shot.aim_y)
+
+    @property
+    def outcome(self):
+        return self.world.outcome
+
+    def step(self, controls: tuple[Controls, Controls], shot_type) -> None:
+        """One fixed step: the kicker's and keeper's inputs, then the world."""
+        self.inputs.append((controls[0].code, controls[1].code))
+        kicker, keeper = controls[self.kicker], controls[self.keeper]
+        dt = 1.0 / 60.0
+        self.phase_time += dt
+        self.steps += 1
+        if self.phase in ("aim", "power", "runup"):
+            self.aim[0] = float(np.clip(self.aim[0] + kicker.axis("left", "right") * AIM_RATE * dt,
+                                        -1.0, 1.0))
+            self.aim[1] = float(np.clip(self.aim[1] + kicker.axis("down", "up") * AIM_RATE * dt,
+                                        0.0, 1.0))
+            self.spin = float(np.clip(
+                self.spin + kicker.axis("spin_left", "spin_right") * SPIN_RATE * dt, -1.0, 1.0))
+        if self.phase == "aim":
+            if "shoot" in kicker.pressed or self.phase_time >= AIM_TIMEOUT:
+                self._enter("power")
+                self.power = 0.0
+        elif self.phase == "power":
+            self.power = meter(self.phase_time)
+            if "shoot" in kicker.pressed or self.phase_time >= METER_TIMEOUT:
+                self.locked_power = self.power
+                self._enter("runup")
+        elif self.phase == "runup" and self.phase_time >= RUNUP_TIME:
+            self._strike(shot_type)
+            self._enter("flight")
+        self._keeper(keeper)
+        self.world.step()
+        if self.phase == "flight" and (self.world.settled or self.phase_time >= FLIGHT_TIMEOUT
+                                       or not self.world.finite):
+            self._enter("done")
+
+    def _enter(self, phase: str) -> None:
+        self.phase = phase
+        self.phase_time = 0.0
+
+    def _keeper(self, keeper: Controls) -> None:
+        if not self.dived:
+            self.world.keeper_move(keeper.axis("left", "right"))
+        if self.dived or self.phase not in ("runup", "flight"):
+            return
+        if "shoot" in keeper.pressed:
+            side = keeper.axis("left", "right")
+            kind = "left" if side < 0 else "right" if side > 0 else "up"
+            self.world.keeper_move(0.0)
+            self.world.keeper_dive(kind)
+            self.dived = True
+
+    def _strike(self, shot_type) -> None:
+        power = self.locked_power if self.locked_power is not None else 0.5
+        lift = max(0.0, power - OVERHIT) * OVERHIT_LIFT
+        self.shot = shot_type(
+            speed=SPEED_MIN + (SPEED_MAX - SPEED_MIN) * power,
+            aim_x=self.aim[0] * GOAL_AIM_X,
+            aim_y=AIM_Y_MIN + self.aim[1] * AIM_Y_SPAN + lift,
+            spin=(0.0, -self.spin * SPIN_RAD_S, 0.0),  # +spin curls to the kicker's right
+        )
+        self.world.kick(self.shot)
+        self.power = None

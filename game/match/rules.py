@@ -1,0 +1,85 @@
+"""The shootout's rules as pure logic: alternate kickers, five each, early finish, sudden death.
+
+Side 0 kicks first. Kicks alternate 0, 1, 0, 1, ... Regulation is five kicks each; the shootout ends
+as soon as one side cannot catch up even by scoring every kick it has left in regulation. Level
+after five each: sudden death, one kick each per round, decided when a round ends uneven.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+REGULATION_KICKS = 5
+
+
+@dataclass
+class Shootout:
+    """The record of a shootout. `record(scored)` is called once per kick taken, in order."""
+
+    regulation: int = REGULATION_KICKS
+    first: int = 0
+    record_: tuple[list[bool], list[bool]] = field(default_factory=lambda: ([], []))
+
+    @property
+    def kicks_taken(self) -> int:
+        return len(self.record_[0]) + len(self.record_[1])
+
+    @property
+    def kicker(self) -> int:
+        """The side that takes the next kick."""
+        return self.first if self.kicks_taken % 2 == 0 else 1 - self.first
+
+    @property
+    def keeper(self) -> int:
+        return 1 - self.kicker
+
+    @property
+    def score(self) -> tuple[int, int]:
+        return sum(self.record_[0]), sum(self.record_[1])
+
+    @property
+    def taken(self) -> tuple[int, int]:
+        return len(self.record_[0]), len(self.record_[1])
+
+    @property
+    def sudden_death(self) -> bool:
+        """True once both sides have taken their regulation kicks (the shootout was level)."""
+        return min(self.taken) >= self.regulation
+
+    def _kicks_left(self, side: int) -> int:
+        """Kicks `side` is still guaranteed before the shootout can next be decided."""
+        taken = self.taken
+        if max(taken) < self.regulation or taken[0] != taken[1]:
+            target = max(self.regulation, max(taken))
+        else:  # a sudden-death round has just ended level: one more kick each
+            target = taken[0] + 1 if self.score[0] == self.score[1] else taken[0]
+        return target - taken[side]
+
+    @property
+    def finished(self) -> bool:
+        a, b = self.score
+        return a + self._kicks_left(0) < b or b + self._kicks_left(1) < a
+
+    @property
+    def winner(self) -> int | None:
+        if not self.finished:
+            return None
+        a, b = self.score
+        return 0 if a > b else 1
+
+    @property
+    def ended_early(self) -> bool:
+        """Finished before both sides took all regulation kicks."""
+        return self.finished and min(self.taken) < self.regulation
+
+    def record(self, scored: bool) -> int:
+        """Record the next kick's result; returns the side that took it."""
+        if self.finished:
+            raise RuntimeError("the shootout is already decided")
+        side = self.kicker
+        self.record_[side].append(bool(scored))
+        return side
+
+    def dots(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """The kick record for the HUD: "goal" / "miss" per kick taken, per side."""
+        return tuple(tuple("goal" if s else "miss" for s in r) for r in self.record_)  # type: ignore

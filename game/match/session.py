@@ -1,0 +1,143 @@
+"""A match: two sides, the shootout rules, and one Kick (with its own physics world) at a time.
+
+Every kick gets a fresh world built from its KickSetup (seed, keeper numbers, wind), so a kick's
+record (setup + inputs) replays bit for bit in `replay_kick` with nothing carried over from the
+kicks before it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from game.input.actions import Controls
+from game.match.cpu import CpuKeeper, CpuKicker
+from game.match.kick import Kick, KickSetup
+from game.match.rules import Shootout
+from game.match.world import physics
+
+DEFAULT_KEEPER = {"height": 1.88, "reach": 0.75, "speed": 4.0, "dive": 5.5, "reaction": 0.2}
+MAX_WIND = 3.0  # m/s across the pitch at most
+
+
+@dataclass
+class Side:
+    """One player's side of the match."""
+
+    name: str
+    character: str = "default"
+    keeper: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KEEPER))
+    cpu: str | None = None  # None: a person; else "easy" | "normal" | "hard"
+    primary: tuple[float, float, float] = (0.85, 0.15, 0.15)
+    secondary: tuple[float, float, float] = (0.1, 0.1, 0.1)
+
+
+def kick_seed(match_seed: int, index: int) -> int:
+    """A kick's seed from the match seed: different for every kick, the same on every run."""
+    return int(np.random.SeedSequence([match_seed, index]).generate_state(1)[0])
+
+
+def make_world(setup: KickSetup):
+    api = physics()
+    return api.MatchWorld(preset=setup.preset, keeper=api.KeeperSpec(**setup.keeper),
+                          wind=setup.wind, seed=setup.seed)
+
+
+def start_kick(setup: KickSetup, world_factory: Callable = make_world) -> Kick:
+    world = world_factory(setup)
+    world.reset()
+    return Kick(setup=setup, world=world)
+
+
+def replay_kick(setup: KickSetup, inputs: list[tuple[int, int]],
+                world_factory: Callable = make_world):
+    """Play a recorded kick again; yields the Kick after each step."""
+    kick = start_kick(setup, world_factory)
+    shot = physics().Shot
+    for p1, p2 in inputs:
+        kick.step((Controls.from_code(p1), Controls.from_code(p2)), shot)
+        yield kick
+
+
+@dataclass
+class KickResult:
+    setup: KickSetup
+    inputs: list[tuple[int, int]]
+    outcome: str
+    time: float
+    scored: bool
+    shot: dict[str, float] | None
+    ball_hex: list[str]  # final ball position, exact (float.hex), for bit-identity checks
+
+
+class MatchSession:
+    """Runs a shootout kick by kick. `step(controls)` once per fixed step."""
+
+    def __init__(self, sides: tuple[Side, Side], seed: int = 0, preset: str = "medium",
+                 world_factory: Callable = make_world, first: int = 0):
+        self.sides = sides
+        self.seed = seed
+        self.preset = preset
+        self.rules = Shootout(first=first)
+        self.world_factory = world_factory
+        self.shot_type = physics().Shot
+        self.results: list[KickResult] = []
+        self.kick: Kick | None = None
+        self.cpu_kicker: CpuKicker | None = None
+        self.cpu_keeper: CpuKeeper | None = None
+        self.next_kick()
+
+    @property
+    def finished(self) -> bool:
+        return self.rules.finished
+
+    def setup_for(self, index: int) -> KickSetup:
+        seed = kick_seed(self.seed, index)
+        kicker = self.rules.kicker
+        wind_x = float(np.random.default_rng([seed, 0]).uniform(-MAX_WIND, MAX_WIND))
+        return KickSetup(index=index, kicker=kicker, seed=seed,
+                         keeper=dict(self.sides[1 - kicker].keeper), wind=(wind_x, 0.0, 0.0),
+                         preset=self.preset)
+
+    def next_kick(self) -> None:
+        """Set up the next kick (call after a kick is done and its replay shown)."""
+        if self.finished:
+            self.kick = None
+            return
+        setup = self.setup_for(self.rules.kicks_taken)
+        self.kick = start_kick(setup, self.world_factory)
+        kicker, keeper = self.sides[setup.kicker], self.sides[1 - setup.kicker]
+        self.cpu_kicker = CpuKicker(kicker.cpu, setup.seed) if kicker.cpu else None
+        self.cpu_keeper = CpuKeeper(keeper.cpu, setup.seed) if keeper.cpu else None
+
+    def step(self, controls: list[Controls]) -> KickResult | None:
+        """Advance the current kick one step; returns the result on the step the kick ends."""
+        kick = self.kick
+        if kick is None or kick.phase == "done":
+            return None
+        controls = list(controls)
+        if self.cpu_kicker:
+            controls[kick.kicker] = self.cpu_kicker.controls(kick)
+        if self.cpu_keeper:
+            w = kick.world
+            controls[kick.keeper] = self.cpu_keeper.controls(kick, w.ball_position,
+                                                             w.ball_velocity)
+        kick.step((controls[0], controls[1]), self.shot_type)
+        if kick.phase != "done":
+            return None
+        outcome = kick.world.outcome
+        kind = outcome.kind if outcome is not None else "wide"
+        scored = kind == "goal"
+        self.rules.record(scored)
+        shot = kick.shot
+        result = KickResult(
+            setup=kick.setup, inputs=list(kick.inputs), outcome=kind,
+            time=float(kick.world.time), scored=scored,
+            shot=None if shot is None else {"speed": float(shot.speed), "aim_x": float(
+                shot.aim_x), "aim_y": float(shot.aim_y), "spin_y": float(shot.spin[1])},
+            ball_hex=[float(v).hex() for v in kick.world.ball_position],
+        )
+        self.results.append(result)
+        return result

@@ -1,0 +1,51 @@
+"""Whole shootouts between CPU players, and the fairness of one shared screen."""
+
+from game.input.actions import Controls
+from game.match.session import MatchSession, Side, replay_kick
+
+IDLE = [Controls(), Controls()]
+
+
+def cpu_match(seed: int, level_a="normal", level_b="normal") -> MatchSession:
+    session = MatchSession((Side("A", cpu=level_a), Side("B", cpu=level_b)), seed=seed)
+    steps = 0
+    while not session.finished:
+        session.step(IDLE)
+        if session.kick.phase == "done":
+            session.next_kick()
+        steps += 1
+        assert steps < 60 * 60 * 10
+    return session
+
+
+def test_a_cpu_match_runs_to_a_decided_result():
+    session = cpu_match(3)
+    a, b = session.rules.score
+    assert a != b
+    assert len(session.results) == session.rules.kicks_taken >= 6
+    assert all(r.outcome in ("goal", "saved", "post", "wide", "over") for r in session.results)
+    assert sum(r.scored for r in session.results) == a + b
+
+
+def test_same_seed_same_match():
+    one, two = cpu_match(11), cpu_match(11)
+    assert [r.ball_hex for r in one.results] == [r.ball_hex for r in two.results]
+
+
+def test_a_recorded_kick_replays_bit_for_bit():
+    session = cpu_match(5)
+    for result in session.results[:3]:
+        *_, kick = replay_kick(result.setup, result.inputs)
+        assert [float(v).hex() for v in kick.world.ball_position] == result.ball_hex
+        assert kick.world.outcome.kind == result.outcome
+
+
+def test_the_keeper_cannot_see_the_aim_before_the_strike():
+    session = MatchSession((Side("A", cpu="hard"), Side("B")), seed=2)
+    kick = session.kick
+    seen = []
+    while kick.phase != "done":
+        session.step(IDLE)
+        seen.append((kick.struck, kick.public_aim))
+    assert all(aim is None for struck, aim in seen if not struck)
+    assert any(aim is not None for struck, aim in seen if struck)
