@@ -17,6 +17,9 @@ audio:
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 
+game:
+  replays: true                # Show a slow-motion replay after each kick; true or false
+
 # Key names as pygame spells them ('w', 'left shift', 'up', '[').
 # One key may not serve two actions, across both players.
 controls:

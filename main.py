@@ -5,6 +5,11 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
+
+STARTED = time.perf_counter()  # the loading screen's "time to the menu" counts from here
+
+STATES = ("menu", "select", "match", "replay")
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -23,6 +28,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Shootout: a 3D couch penalty shootout with mass-spring cloth physics.",
     )
     p.add_argument("--config", metavar="FILE", help="defaults file (default: config.yaml)")
+    p.add_argument("--user-settings", metavar="FILE",
+                   help="your settings file (default: ~/.config/shootout/settings.yaml)")
     p.add_argument("--size", type=parse_size, metavar="WxH", help="window size, e.g. 1280x720")
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--fullscreen", action="store_true", default=None, help="start fullscreen")
@@ -30,26 +37,54 @@ def build_parser() -> argparse.ArgumentParser:
                       help="start in a window")
     p.add_argument("--screenshot", metavar="PATH",
                    help="render with the real GL pipeline (no display needed), write a PNG, quit")
+    p.add_argument("--state", choices=STATES, default="match",
+                   help="with --screenshot: the screen to photograph (default match, mid-kick)")
     p.add_argument("--frames", type=int, default=1, metavar="N",
                    help="with --screenshot: frames to run before the picture (default 1)")
+    head = p.add_argument_group("headless runs (no window, no GL; print one JSON summary)")
+    head.add_argument("--headless", action="store_true",
+                      help="run under SDL's dummy driver with no window")
+    head.add_argument("--autoplay", action="store_true",
+                      help="CPU against CPU through menu, select, match, replay and results")
+    head.add_argument("--kicks", type=int, metavar="N",
+                      help="with --autoplay: play whole matches until N kicks have been taken")
+    head.add_argument("--seed", type=int, default=0, metavar="S",
+                      help="seed of the matches played (default 0)")
+    head.add_argument("--script", metavar="FILE",
+                      help="feed key events by frame from FILE (format: README, Headless runs)")
+    p.add_argument("--save-replay", metavar="FILE", help="write the replay of the match(es)")
+    p.add_argument("--replay", metavar="FILE", help="play a replay file back")
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    args.started = STARTED
     if args.frames < 1:
-        build_parser().error("--frames must be at least 1")
+        parser.error("--frames must be at least 1")
+    if args.kicks is not None and args.kicks < 1:
+        parser.error("--kicks must be at least 1")
+    if args.headless and args.screenshot:
+        parser.error("--headless and --screenshot do not go together (a screenshot needs GL)")
+    if args.headless and args.autoplay and args.script:
+        parser.error("--autoplay and --script do not go together")
+    if (args.autoplay or args.script or args.kicks) and not args.headless:
+        parser.error("--autoplay, --kicks and --script need --headless")
 
     # The GL platform must be chosen before anything imports OpenGL.
     from game import display_env
 
-    if args.screenshot:
+    if args.headless:
+        route = "dummy"
+    elif args.screenshot:
         route = "offscreen"
     elif display_env.has_display():
         route = "window"
     else:
         print("No display found (DISPLAY / WAYLAND_DISPLAY unset). To see the game without one:\n"
-              "  python main.py --screenshot shot.png", file=sys.stderr)
+              "  python main.py --screenshot shot.png\n"
+              "  python main.py --headless --autoplay", file=sys.stderr)
         return 1
     display_env.choose(route)
     display_env.quiet_audio_if_headless(route)

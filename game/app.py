@@ -1,14 +1,33 @@
-"""The window and the main loop. Owns the order of one frame: events, update, draw, present."""
+"""The window and the main loop. Owns the order of one frame: events, fixed steps, draw, present.
+
+The loop drains an accumulator in fixed 1/60 s steps, at most MAX_STEPS_PER_FRAME per drawn frame
+(a slow frame drops the backlog instead of spiralling), and steps only the top state of the stack.
+Headless runs advance exactly one step per frame, so they are deterministic. The renderer is handed
+in: GLRenderer (or the placeholder until it exists) for a window or a screenshot, NullRenderer for
+SDL's dummy driver; this module never imports OpenGL.
+"""
 
 from __future__ import annotations
 
+import json
+import os
 import sys
+import time
 from argparse import Namespace
 from pathlib import Path
 
+import numpy as np
 import pygame
 
-from game.settings import load_settings
+from game import settings as settings_module
+from game.audio import Audio
+from game.input.hub import InputHub
+from game.settings import PLAYERS, Settings, load_all
+
+FRAME_DT = 1.0 / 60.0
+MAX_STEPS_PER_FRAME = 4
+MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
+HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
 
 
 def _report(messages: list[str]) -> None:
@@ -16,44 +35,458 @@ def _report(messages: list[str]) -> None:
         print(f"shootout: {line}", file=sys.stderr)
 
 
+class FixedSteps:
+    """Glenn Fiedler's accumulator: real time in, a whole number of fixed steps out."""
+
+    def __init__(self, dt: float = FRAME_DT, max_steps: int = MAX_STEPS_PER_FRAME):
+        self.dt = dt
+        self.max_steps = max_steps
+        self.accumulator = 0.0
+        self.dropped = 0.0  # seconds of backlog thrown away (a slow machine's lost time)
+
+    def advance(self, elapsed: float) -> int:
+        self.accumulator += min(max(elapsed, 0.0), MAX_FRAME_TIME)
+        steps = min(int(self.accumulator / self.dt + 1e-9), self.max_steps)
+        self.accumulator -= steps * self.dt
+        if steps == self.max_steps and self.accumulator >= self.dt:
+            self.dropped += self.accumulator
+            self.accumulator = 0.0
+        return steps
+
+    @property
+    def alpha(self) -> float:
+        """How far between two steps this frame is drawn (for interpolation)."""
+        return self.accumulator / self.dt
+
+
+def memory_mb() -> float:
+    """This process's resident memory now (not the peak), from /proc where there is one."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+    except (OSError, ValueError):
+        import resource
+
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+class App:
+    """The state stack and everything states share: settings, input, audio, roster, summary."""
+
+    def __init__(self, settings: Settings, base: Settings, renderer, *, autoplay: bool = False,
+                 kicks: int | None = None, seed: int = 0, headless: bool = False,
+                 user_settings: Path | None = None, save_replay: Path | None = None,
+                 replay_file=None, started: float | None = None):
+        self.settings = settings
+        self.base_settings = base
+        self.renderer = renderer
+        self.autoplay = autoplay
+        self.kick_target = kicks
+        self.seed = seed
+        self.headless = headless
+        self.user_settings = user_settings
+        self.save_replay_path = save_replay
+        self.replay_file = replay_file
+        self.started = time.perf_counter() if started is None else started
+        self.input = InputHub({p: settings.bindings(p) for p in PLAYERS})
+        self.audio = Audio(settings)
+        self.stack: list = []
+        self.running = True
+        self.debug = False
+        self.frames = 0
+        self.steps = 0
+        self.physics_source = ""
+        self.roster: tuple = ()
+        self.roster_problems: list[str] = []
+        self.startup_s: float | None = None
+        self.matches_started = 0
+        self.visited: list[str] = []
+        self.entries: dict[str, int] = {}
+        self.kicks: list[dict] = []
+        self.matches: list[dict] = []
+        self.saved_matches: list = []
+        self.finite = True
+        self.replay_identical: bool | None = None
+        self.memory: dict[str, float] = {"start": round(memory_mb(), 1)}
+        self.last_frame_ms = 0.0
+
+    # the stack ------------------------------------------------------------------------------
+    @property
+    def top(self):
+        return self.stack[-1]
+
+    def _entered(self, state) -> None:
+        if state.name not in self.entries:
+            self.visited.append(state.name)
+        self.entries[state.name] = self.entries.get(state.name, 0) + 1
+        state.enter()
+
+    def push(self, state) -> None:
+        self.stack.append(state)
+        self._entered(state)
+
+    def pop(self) -> None:
+        self.stack.pop()
+        if not self.stack:
+            self.running = False
+            return
+        self.top.enter()
+
+    def replace(self, state) -> None:
+        self.stack.pop()
+        self.push(state)
+
+    def pop_to_menu(self) -> None:
+        from game.states.menu import TitleMenu
+
+        while self.stack and not isinstance(self.top, TitleMenu):
+            self.stack.pop()
+        if not self.stack:
+            self.push(TitleMenu(self))
+        else:
+            self._entered(self.top)
+
+    def quit(self) -> None:
+        self.running = False
+
+    # shared services ------------------------------------------------------------------------
+    def load_roster(self) -> None:
+        from game.states.roster import load_roster
+
+        self.roster, self.roster_problems = load_roster()
+        _report(self.roster_problems)
+
+    def powers_for(self, picks):
+        """Each side's special power runtime (None: no power) for the picked characters."""
+        return None
+
+    def after_loading(self) -> None:
+        from game.states.menu import TitleMenu
+
+        if self.replay_file is not None:
+            from game.states.replay import ReplayFilePlayback
+
+            self.mark_menu_reached()
+            self.replace(ReplayFilePlayback(self, self.replay_file))
+        else:
+            self.replace(TitleMenu(self))
+
+    def mark_menu_reached(self) -> None:
+        if self.startup_s is None:
+            self.startup_s = time.perf_counter() - self.started
+
+    def next_match_seed(self, peek: bool = False) -> int:
+        index = self.matches_started
+        if not peek:
+            self.matches_started += 1
+        return int(np.random.SeedSequence([self.seed, index]).generate_state(1)[0])
+
+    def apply_settings(self, values: dict) -> None:
+        """Settings from the settings screen: validated, saved atomically, applied at once."""
+        settings, problems = settings_module.merge([(settings_module.nest(values), "settings")])
+        _report(problems)
+        self.settings = settings
+        self.input.rebind({p: settings.bindings(p) for p in PLAYERS})
+        self.audio.set_volumes(settings)
+        try:
+            path = settings_module.save_user_settings(settings, self.base_settings,
+                                                      self.user_settings)
+            _report([f"settings saved to {path}"])
+        except OSError as exc:
+            _report([f"settings could not be saved ({exc}); they last until you quit"])
+
+    def debug_numbers(self) -> dict[str, float]:
+        return {"frame_ms": round(self.last_frame_ms, 2), "frames": self.frames,
+                "memory_mb": round(memory_mb(), 1)}
+
+    # the summary -----------------------------------------------------------------------------
+    def begin_match(self, session) -> None:
+        self._match_no = len(self.matches) + 1
+
+    def record_kick(self, session, result) -> None:
+        kick = session.kick
+        self.finite = self.finite and bool(kick.world.finite)
+        side = result.setup.kicker
+        self.kicks.append({
+            "match": self._match_no, "kick": result.setup.index + 1,
+            "kicker": session.sides[side].name, "kicker_side": side + 1,
+            "outcome": result.outcome, "scored": result.scored,
+            "score": list(session.rules.score),
+            "sudden_death": result.setup.index >= 2 * session.rules.regulation,
+        })
+        if len(self.kicks) == 10:
+            self.memory["after_10_kicks"] = round(memory_mb(), 1)
+
+    def end_match(self, session) -> None:
+        from game import replay
+
+        rules = session.rules
+        self.matches.append({
+            "score": list(rules.score), "winner": session.sides[rules.winner].name,
+            "winner_side": rules.winner + 1, "kicks": rules.kicks_taken,
+            "ended_early": rules.ended_early, "sudden_death": rules.went_to_sudden_death,
+        })
+        match = replay.match_from_session(session)
+        if self.save_replay_path is not None:
+            self.saved_matches.append(match)
+            self._save_replay(self.save_replay_path, self.saved_matches)
+        elif not self.headless:
+            base = os.environ.get("XDG_DATA_HOME") or os.path.join(
+                os.path.expanduser("~"), ".local", "share")
+            self._save_replay(Path(base) / "shootout" / "replays" / "last.json", [match])
+
+    def _save_replay(self, path: Path, matches: list) -> None:
+        from game import replay
+
+        try:
+            replay.save(replay.Replay(self.physics_source, list(matches)), path)
+        except OSError as exc:
+            _report([f"{path}: the replay could not be saved ({exc.strerror})"])
+
+    def record_replayed_kick(self, match, record, outcome: str, identical: bool) -> None:
+        side = record.setup.kicker
+        self.kicks.append({"kick": record.setup.index + 1, "kicker": match.sides[side].name,
+                           "kicker_side": side + 1, "outcome": outcome,
+                           "recorded_outcome": record.outcome, "identical": identical})
+        self.replay_identical = identical if self.replay_identical is None else (
+            self.replay_identical and identical)
+
+    def finish_replay_file(self) -> None:
+        if self.replay_file is not None and self.replay_file.matches:
+            self.matches = [{"score": list(m.score), "kicks": len(m.kicks)}
+                            for m in self.replay_file.matches]
+        if self.headless:
+            self.quit()
+        else:
+            self.pop_to_menu()
+
+    def autoplay_done(self) -> bool:
+        if not self.matches:
+            return False
+        return self.kick_target is None or len(self.kicks) >= self.kick_target
+
+    def summary(self, mode: str) -> dict:
+        self.memory["end"] = round(memory_mb(), 1)
+        last = self.matches[-1]["score"] if self.matches else (
+            self.kicks[-1]["score"] if self.kicks and "score" in self.kicks[-1] else None)
+        out = {
+            "mode": mode, "physics": self.physics_source, "states": self.visited,
+            "state_entries": self.entries, "kicks": self.kicks, "matches": self.matches,
+            "score": last, "frames": self.frames, "steps": self.steps,
+            "startup_s": None if self.startup_s is None else round(self.startup_s, 3),
+            "finite": self.finite, "memory_mb": self.memory, "seed": self.seed,
+        }
+        if self.replay_identical is not None:
+            out["replay_identical"] = self.replay_identical
+        return out
+
+    # the loop ---------------------------------------------------------------------------------
+    def handle(self, event) -> None:
+        if event.type in (pygame.VIDEORESIZE, pygame.WINDOWSIZECHANGED):
+            width, height = pygame.display.get_window_size()
+            self.renderer.resize(width, height)
+        self.input.handle(event)
+        if self.input.messages:
+            _report(self.input.messages)
+            self.input.messages.clear()
+
+    def step(self) -> None:
+        controls, system = self.input.take()
+        if "quit" in system:
+            self.running = False
+            return
+        if "debug" in system:
+            self.debug = not self.debug
+        self.top.update(controls, system)
+        self.steps += 1
+
+    def frame(self, steps: int) -> None:
+        """One drawn frame: the given number of fixed steps, then a draw of the top state."""
+        for _ in range(steps):
+            self.step()
+            if not self.running or not self.stack:
+                return  # quit during this frame: nothing more is drawn or counted
+        began = time.perf_counter()
+        self.renderer.draw(self.top.view())
+        self.last_frame_ms = (time.perf_counter() - began) * 1000
+        self.frames += 1
+
+
+def make_renderer(route: str, width: int, height: int):
+    """NullRenderer under the dummy driver; GLRenderer once game.render.gl exists, else the
+    foundations' placeholder scene behind the same draw(frame) method."""
+    if route == "dummy":
+        from game.render.null import NullRenderer
+
+        return NullRenderer(width, height)
+    try:
+        from game.render.gl import GLRenderer
+    except ImportError:
+        return PlaceholderRenderer(width, height)
+    return GLRenderer(width, height)
+
+
+class PlaceholderRenderer:
+    """The foundations' scene behind the renderer's methods, until game.render.gl lands."""
+
+    def __init__(self, width: int, height: int):
+        from game.render.placeholder import PlaceholderScene
+
+        self.scene = PlaceholderScene()
+        self.width, self.height = width, height
+        self.stats = {"draw_calls": 1, "cpu_ms": 0.0}
+
+    def draw(self, frame) -> None:
+        self.scene.draw(self.width, self.height)
+
+    def resize(self, width: int, height: int) -> None:
+        self.width, self.height = width, height
+
+
+def screenshot_state(app: App, name: str):
+    """A state to photograph: menus as they open, a match or replay mid-kick (CPU players)."""
+    from game.match.session import Side
+    from game.states.match import MatchState
+    from game.states.menu import TitleMenu
+    from game.states.replay import KickReplay
+    from game.states.select import CharacterSelect
+
+    app.load_roster()
+    app.physics_source = "screenshot"
+    if name == "menu":
+        return TitleMenu(app)
+    if name == "select":
+        return CharacterSelect(app, cpu=(None, "normal"))
+    roster = app.roster
+    a, b = roster[0], roster[1 % len(roster)]
+    sides = (Side(f"CPU ({a.name})", a.id, dict(a.keeper), "hard", a.primary, a.secondary),
+             Side(f"CPU ({b.name})", b.id, dict(b.keeper), "hard", b.primary, b.secondary))
+    match = MatchState(app, sides, picks=(a, b), seed=app.seed)
+    idle = [type(app.input.players[0].take())() for _ in range(2)]
+    if name == "match":
+        kick = match.session.kick
+        while not kick.struck and kick.steps < 60 * 20:
+            match.session.step(idle)
+        for _ in range(12):  # the ball in flight
+            match.session.step(idle)
+        return match
+    while match.session.step(idle) is None:
+        pass
+    replay = KickReplay(app, match.session.results[-1], sides)
+    while not replay.kick.struck:
+        replay._advance()
+    for _ in range(10):
+        replay._advance()
+    return replay
+
+
 def run(args: Namespace, route: str) -> int:
-    settings, messages = load_settings(Path(args.config) if args.config else None)
+    started = getattr(args, "started", None)
+    user_path = Path(args.user_settings) if getattr(args, "user_settings", None) else None
+    settings, base, messages = load_all(Path(args.config) if args.config else None, user_path)
     _report(messages)
     width, height = args.size or (settings["window.width"], settings["window.height"])
     fullscreen = settings["window.fullscreen"] if args.fullscreen is None else args.fullscreen
-    if args.screenshot:
+    headless = route == "dummy"
+    if args.screenshot or headless:
         fullscreen = False
 
-    from game.render.placeholder import PlaceholderScene
-    from game.render.window import open_window, read_pixels, save_png
+    replay_file = None
+    if getattr(args, "replay", None):
+        from game import replay
+
+        try:
+            replay_file = replay.load(Path(args.replay))
+        except replay.ReplayError as exc:
+            _report([str(exc)])
+            return 2
+    script = None
+    if getattr(args, "script", None):
+        from game.input import script as script_module
+
+        try:
+            script = script_module.ScriptPlayer(script_module.load(Path(args.script)))
+        except script_module.ScriptError as exc:
+            _report([str(exc)])
+            return 2
 
     pygame.init()
     try:
-        open_window(width, height, fullscreen=fullscreen, vsync=settings["window.vsync"])
-    except pygame.error as exc:
-        print(f"shootout: cannot open an OpenGL 3.3 window: {exc}", file=sys.stderr)
-        return 1
-    width, height = pygame.display.get_window_size()
-    scene = PlaceholderScene()
-    clock = pygame.time.Clock()
-    frames = 0
-    try:
-        while True:
-            for event in pygame.event.get():
-                if event.type == pygame.QUIT:
-                    return 0
-                if event.type == pygame.KEYDOWN and event.key == pygame.K_ESCAPE:
-                    return 0
-                if event.type in (pygame.VIDEORESIZE, pygame.WINDOWSIZECHANGED):
-                    width, height = pygame.display.get_window_size()
-            scene.draw(width, height)
-            frames += 1
-            if args.screenshot and frames >= args.frames:
-                path = save_png(read_pixels(width, height), args.screenshot)
-                print(f"shootout: wrote {path} ({width}x{height})")
-                return 0
-            pygame.display.flip()
-            if settings["window.frame_cap"]:
-                clock.tick(settings["window.frame_cap"])
+        if headless:
+            pygame.display.set_mode((width, height))
+        else:
+            from game.render.window import open_window
+
+            try:
+                open_window(width, height, fullscreen=fullscreen, vsync=settings["window.vsync"])
+            except pygame.error as exc:
+                print(f"shootout: cannot open an OpenGL 3.3 window: {exc}", file=sys.stderr)
+                return 1
+            width, height = pygame.display.get_window_size()
+        renderer = make_renderer(route, width, height)
+        app = App(settings, base, renderer, autoplay=bool(getattr(args, "autoplay", False)),
+                  kicks=getattr(args, "kicks", None), seed=getattr(args, "seed", 0) or 0,
+                  headless=headless, user_settings=user_path,
+                  save_replay=Path(args.save_replay) if getattr(args, "save_replay", None)
+                  else None, replay_file=replay_file, started=started)
+        if args.screenshot:
+            return _screenshot(app, args, width, height)
+        from game.states.loading import LoadingState
+
+        app.push(LoadingState(app))
+        if headless:
+            return _run_headless(app, script, args)
+        return _run_window(app)
     finally:
         pygame.quit()
+
+
+def _screenshot(app: App, args: Namespace, width: int, height: int) -> int:
+    from game.render.window import read_pixels, save_png
+
+    app.push(screenshot_state(app, getattr(args, "state", None) or "match"))
+    for _ in range(args.frames):
+        app.frame(1)
+    path = save_png(read_pixels(width, height), args.screenshot)
+    print(f"shootout: wrote {path} ({width}x{height})")
+    return 0
+
+
+def _run_headless(app: App, script, args: Namespace) -> int:
+    clock = FixedSteps()
+    mode = "replay" if app.replay_file else "script" if script else "autoplay" if app.autoplay \
+        else "idle"
+    if mode == "idle":
+        _report(["--headless needs --autoplay, --script FILE or --replay FILE"])
+        return 2
+    while app.running and app.stack:
+        if script is not None:
+            if script.finished(app.frames):
+                break
+            script.post(app.frames)
+        for event in pygame.event.get():
+            app.handle(event)
+        app.frame(clock.advance(FRAME_DT))
+        if app.frames >= HEADLESS_FRAME_LIMIT:
+            _report([f"stopped after {app.frames} frames: the run did not end by itself"])
+            break
+    app.audio.close()
+    print(json.dumps(app.summary(mode)))
+    return 0 if app.finite else 3
+
+
+def _run_window(app: App) -> int:
+    clock = FixedSteps()
+    cap = pygame.time.Clock()
+    last = time.perf_counter()
+    while app.running and app.stack:
+        for event in pygame.event.get():
+            app.handle(event)
+        now = time.perf_counter()
+        app.frame(clock.advance(now - last))
+        last = now
+        pygame.display.flip()
+        if app.settings["window.frame_cap"]:
+            cap.tick(app.settings["window.frame_cap"])
+    app.audio.close()
+    return 0

@@ -87,6 +87,8 @@ class MenuView:
     subtitle: str = ""
     footer: str = ""
     preview: str | None = None  # character id shown in a preview panel (character select)
+    progress: float | None = None  # 0..1: a progress bar (the loading screen)
+    picks: tuple[str, ...] = ()  # per player: the character id each has on (character select)
 
 
 @dataclass

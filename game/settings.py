@@ -11,6 +11,8 @@ This module imports neither OpenGL nor pygame's display: it is safe for logic, t
 from __future__ import annotations
 
 import os
+import tempfile
+import time
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -38,6 +40,7 @@ class Setting:
     minimum: float | None = None
     maximum: float | None = None
     choices: tuple[str, ...] = ()
+    step: float | None = None  # how far one press of left/right moves it in the settings screen
 
     def allowed(self) -> str:
         """Human words for the values this setting accepts (used in every error message)."""
@@ -100,15 +103,17 @@ _DEFAULT_KEYS = {
 
 def _declare() -> tuple[Setting, ...]:
     out = [
-        Setting("window.width", "int", 1280, "Window width in pixels", 320, 7680),
-        Setting("window.height", "int", 720, "Window height in pixels", 240, 4320),
+        Setting("window.width", "int", 1280, "Window width in pixels", 320, 7680, step=160),
+        Setting("window.height", "int", 720, "Window height in pixels", 240, 4320, step=90),
         Setting("window.fullscreen", "bool", False, "Start in fullscreen (F11 toggles)"),
         Setting("window.vsync", "bool", True, "Wait for the display's refresh"),
-        Setting("window.frame_cap", "int", 60, "Most frames per second drawn (0: no cap)", 0, 1000),
+        Setting("window.frame_cap", "int", 60, "Most frames per second drawn (0: no cap)", 0, 1000,
+                step=10),
         Setting("audio.master_volume", "float", 0.8, "Master volume", 0.0, 1.0),
         Setting("audio.effects_volume", "float", 1.0, "Kick, post, net, whistle", 0.0, 1.0),
         Setting("audio.crowd_volume", "float", 0.6, "Crowd ambience", 0.0, 1.0),
         Setting("physics.preset", "choice", "medium", "Physics quality preset", choices=PRESETS),
+        Setting("game.replays", "bool", True, "Show a slow-motion replay after each kick"),
     ]
     for player in PLAYERS:
         for action in ACTIONS:
@@ -312,6 +317,68 @@ def user_settings_path() -> Path:
     """Where a player's own settings live (used by the settings screen)."""
     base = os.environ.get("XDG_CONFIG_HOME") or os.path.join(os.path.expanduser("~"), ".config")
     return Path(base) / "shootout" / "settings.yaml"
+
+
+def atomic_write_text(path: Path, text: str) -> Path:
+    """Write `text` to a temporary file beside `path`, then rename it over `path`.
+
+    A crash or a full disk leaves either the old file or the new one, never half of one.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as out:
+            out.write(text)
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+USER_HEADER = ("# Your Shootout settings: only what differs from config.yaml. Written by the\n"
+               "# game's settings screen; safe to edit (a wrong value is reported).\n")
+
+
+def save_user_settings(settings: Mapping[str, Any], base: Mapping[str, Any],
+                       path: Path | None = None) -> Path:
+    """Save the values that differ from `base` (config.yaml's merged values) atomically."""
+    changed = {k: v for k, v in settings.items() if base.get(k) != v}
+    body = yaml.safe_dump(nest(changed), sort_keys=False, default_flow_style=False) \
+        if changed else ""
+    return atomic_write_text(path or user_settings_path(), USER_HEADER + body)
+
+
+def load_all(config_path: Path | None = None,
+             user_path: Path | None = None) -> tuple[Settings, Settings, list[str]]:
+    """(settings, base, messages): config.yaml merged with the player's file over it.
+
+    `base` is config.yaml alone (what the settings screen saves differences against). A user file
+    that is not YAML, or not a mapping, is reported, kept as a backup beside it, and replaced by an
+    empty one (the defaults), so the next start is clean and nothing the player wrote is lost.
+    """
+    base, messages = load_settings(config_path)
+    user_path = Path(user_path or user_settings_path())
+    if not user_path.exists():
+        return base, base, messages
+    tree, problems = read_yaml(user_path)
+    if problems:
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        backup = user_path.with_name(f"{user_path.name}.broken-{stamp}")
+        try:
+            os.replace(user_path, backup)
+            atomic_write_text(user_path, USER_HEADER)
+            where = f"kept it as {backup} and started from the defaults"
+        except OSError as exc:
+            where = f"could not back it up ({exc.strerror}); using the defaults"
+        return base, base, messages + [f"{p}; {where}" for p in problems]
+    config = str(config_path or DEFAULT_CONFIG)
+    settings, problems = merge([(read_yaml(Path(config))[0], config), (tree, str(user_path))])
+    problems = [p for p in problems if not p.startswith(config)]  # already in `messages`
+    return settings, base, messages + problems
 
 
 if __name__ == "__main__":

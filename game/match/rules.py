@@ -43,8 +43,13 @@ class Shootout:
 
     @property
     def sudden_death(self) -> bool:
-        """True once both sides have taken their regulation kicks (the shootout was level)."""
+        """Both sides have taken their regulation kicks: the next kick is sudden death."""
         return min(self.taken) >= self.regulation
+
+    @property
+    def went_to_sudden_death(self) -> bool:
+        """At least one sudden-death kick has been taken."""
+        return self.kicks_taken > 2 * self.regulation
 
     def _kicks_left(self, side: int) -> int:
         """Kicks `side` is still guaranteed before the shootout can next be decided."""

@@ -76,8 +76,9 @@ class MatchSession:
     """Runs a shootout kick by kick. `step(controls)` once per fixed step."""
 
     def __init__(self, sides: tuple[Side, Side], seed: int = 0, preset: str = "medium",
-                 world_factory: Callable = make_world, first: int = 0):
+                 world_factory: Callable = make_world, first: int = 0, powers=None):
         self.sides = sides
+        self.powers = powers
         self.seed = seed
         self.preset = preset
         self.rules = Shootout(first=first)

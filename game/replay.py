@@ -1,0 +1,173 @@
+"""Replay files: every kick of a match as its setup (seed, keeper numbers, wind, preset) and the
+two players' inputs per fixed step. Playing the inputs into a fresh world gives the same kick, bit
+for bit; each kick also stores its final ball position exactly (float.hex) to prove it.
+
+Format (JSON, UTF-8), version 1:
+
+    {"format": "shootout-replay", "version": 1, "physics": "game.physics",
+     "matches": [{"seed": 7, "preset": "medium", "score": [4, 3], "winner": 0,
+                  "sides": [{"name": "...", "character": "titan", "cpu": "hard" | null,
+                             "keeper": {"height": 1.9, ...}}, {...}],
+                  "kicks": [{"index": 0, "kicker": 0, "seed": 123, "preset": "medium",
+                             "keeper": {...}, "wind": [1.2, 0.0, 0.0],
+                             "inputs": [[p1, p2, n], ...], "outcome": "goal",
+                             "ball": ["0x1.2p+1", "0x1.cp-4", "-0x1.8p+0"]}]}]}
+
+`inputs` is run-length encoded: n consecutive steps with player 1's code p1 and player 2's code p2
+(`game.input.actions.Controls.code`: held action bits | pressed bits << 16, bits in the order of
+game.settings.ACTIONS). Files are written atomically (temporary file, then rename).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from game.match.kick import KickSetup
+from game.match.session import KickResult, MatchSession, Side
+from game.settings import atomic_write_text
+
+FORMAT = "shootout-replay"
+VERSION = 1
+
+
+class ReplayError(ValueError):
+    """A replay file that cannot be played; the message names the file and the field."""
+
+
+@dataclass
+class ReplayKick:
+    setup: KickSetup
+    inputs: list[tuple[int, int]]
+    outcome: str
+    ball_hex: list[str]
+
+
+@dataclass
+class ReplayMatch:
+    seed: int
+    preset: str
+    sides: tuple[Side, Side]
+    kicks: list[ReplayKick] = field(default_factory=list)
+    score: tuple[int, int] = (0, 0)
+    winner: int | None = None
+
+
+@dataclass
+class Replay:
+    physics: str = ""
+    matches: list[ReplayMatch] = field(default_factory=list)
+
+
+def run_length(inputs: list[tuple[int, int]]) -> list[list[int]]:
+    out: list[list[int]] = []
+    for p1, p2 in inputs:
+        if out and out[-1][0] == p1 and out[-1][1] == p2:
+            out[-1][2] += 1
+        else:
+            out.append([p1, p2, 1])
+    return out
+
+
+def expand(runs: list[list[int]]) -> list[tuple[int, int]]:
+    return [(int(p1), int(p2)) for p1, p2, n in runs for _ in range(int(n))]
+
+
+def match_from_session(session: MatchSession) -> ReplayMatch:
+    kicks = [ReplayKick(r.setup, r.inputs, r.outcome, r.ball_hex) for r in session.results]
+    return ReplayMatch(session.seed, session.preset, session.sides, kicks, session.rules.score,
+                       session.rules.winner)
+
+
+def _side_json(side: Side) -> dict[str, Any]:
+    return {"name": side.name, "character": side.character, "cpu": side.cpu,
+            "keeper": dict(side.keeper), "primary": list(side.primary),
+            "secondary": list(side.secondary)}
+
+
+def _kick_json(k: ReplayKick | KickResult) -> dict[str, Any]:
+    s = k.setup
+    return {"index": s.index, "kicker": s.kicker, "seed": s.seed, "preset": s.preset,
+            "keeper": dict(s.keeper), "wind": list(s.wind), "inputs": run_length(k.inputs),
+            "outcome": k.outcome, "ball": list(k.ball_hex)}
+
+
+def to_json(replay: Replay) -> str:
+    matches = [{"seed": m.seed, "preset": m.preset, "score": list(m.score), "winner": m.winner,
+                "sides": [_side_json(s) for s in m.sides],
+                "kicks": [_kick_json(k) for k in m.kicks]} for m in replay.matches]
+    return json.dumps({"format": FORMAT, "version": VERSION, "physics": replay.physics,
+                       "matches": matches}, indent=1) + "\n"
+
+
+def save(replay: Replay, path: Path) -> Path:
+    return atomic_write_text(Path(path), to_json(replay))
+
+
+def _need(tree: dict, key: str, kind, where: str):
+    if not isinstance(tree, dict) or key not in tree:
+        raise ReplayError(f"{where}: missing field {key!r}")
+    value = tree[key]
+    if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
+        raise ReplayError(f"{where}.{key}: expected {getattr(kind, '__name__', kind)}, "
+                          f"got {type(value).__name__}")
+    return value
+
+
+def load(path: Path) -> Replay:
+    """Read and check a replay file; raises ReplayError naming the file and the field."""
+    path = Path(path)
+    try:
+        tree = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ReplayError(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ReplayError(f"{path}: cannot be read ({exc})") from None
+    except json.JSONDecodeError as exc:
+        raise ReplayError(f"{path}:{exc.lineno}: not valid JSON ({exc.msg})") from None
+    where = str(path)
+    if _need(tree, "format", str, where) != FORMAT:
+        raise ReplayError(f"{where}.format: expected {FORMAT!r}")
+    if _need(tree, "version", int, where) != VERSION:
+        raise ReplayError(f"{where}.version: {tree['version']} is not supported (only {VERSION})")
+    replay = Replay(physics=str(tree.get("physics", "")))
+    for mi, m in enumerate(_need(tree, "matches", list, where)):
+        mw = f"{where}.matches[{mi}]"
+        sides = []
+        for si, s in enumerate(_need(m, "sides", list, mw)[:2]):
+            sw = f"{mw}.sides[{si}]"
+            sides.append(Side(name=_need(s, "name", str, sw), character=str(s.get(
+                "character", "default")), keeper=_keeper(_need(s, "keeper", dict, sw), sw),
+                cpu=s.get("cpu"), primary=tuple(s.get("primary", (0.85, 0.15, 0.15))),
+                secondary=tuple(s.get("secondary", (0.1, 0.1, 0.1)))))
+        if len(sides) != 2:
+            raise ReplayError(f"{mw}.sides: expected two sides")
+        match = ReplayMatch(seed=_need(m, "seed", int, mw), preset=_need(m, "preset", str, mw),
+                            sides=(sides[0], sides[1]), score=tuple(m.get("score", (0, 0))),
+                            winner=m.get("winner"))
+        for ki, k in enumerate(_need(m, "kicks", list, mw)):
+            kw = f"{mw}.kicks[{ki}]"
+            wind = _need(k, "wind", list, kw)
+            setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
+                              seed=_need(k, "seed", int, kw), keeper=_keeper(
+                                  _need(k, "keeper", dict, kw), kw),
+                              wind=tuple(float(w) for w in wind),
+                              preset=_need(k, "preset", str, kw))
+            runs = _need(k, "inputs", list, kw)
+            if not all(isinstance(r, list) and len(r) == 3 and all(isinstance(v, int) for v in r)
+                       for r in runs):
+                raise ReplayError(f"{kw}.inputs: expected [p1, p2, count] triples of integers")
+            match.kicks.append(ReplayKick(setup, expand(runs), _need(k, "outcome", str, kw),
+                                          [str(v) for v in _need(k, "ball", list, kw)]))
+        replay.matches.append(match)
+    return replay
+
+
+def _keeper(tree: dict, where: str) -> dict[str, float]:
+    out = {}
+    for key in ("height", "reach", "speed", "dive", "reaction"):
+        value = _need(tree, key, (int, float), f"{where}.keeper")
+        out[key] = float(value)
+    return out

@@ -1,0 +1,104 @@
+"""The match screen: runs the session, plays sounds for the world's events, shows the HUD.
+
+After each kick it pushes a short replay (when enabled), then sets up the next kick; when the
+shootout is decided it goes to the results. Esc / P / a pad's start button pause it.
+"""
+
+from __future__ import annotations
+
+from game.frame import Frame, HudView
+from game.match.session import KickResult, MatchSession, Side
+from game.states.base import State
+from game.states.scene import BEHIND_KICKER, pitch_frame
+
+EVENT_SOUNDS = {"kick": "kick", "post": "post", "net": "net", "keeper": "kick", "catch": "kick"}
+OUTCOME_WORDS = {"goal": "GOAL!", "saved": "Saved!", "post": "Off the post!", "wide": "Wide!",
+                 "over": "Over the bar!"}
+PHASE_HINTS = {
+    "aim": "{kicker}: aim (direction keys, spin keys), shoot to start the meter",
+    "power": "{kicker}: shoot again to set the power",
+    "runup": "{keeper}: dive now (direction + shoot)",
+    "flight": "",
+}
+
+
+class MatchState(State):
+    name = "match"
+
+    def __init__(self, app, sides: tuple[Side, Side], picks=None, seed: int | None = None):
+        super().__init__(app)
+        self.sides = sides
+        self.picks = picks
+        self.session = MatchSession(
+            sides, seed=app.next_match_seed() if seed is None else seed,
+            preset=app.settings["physics.preset"], powers=app.powers_for(picks))
+        self.waiting = False  # a kick ended and its replay is showing
+        self.last: KickResult | None = None
+        self.app.begin_match(self.session)
+        self.app.audio.play("whistle")
+
+    def enter(self) -> None:
+        if self.waiting:
+            self.waiting = False
+            self._next()
+
+    def _next(self) -> None:
+        if self.session.finished:
+            from game.states.results import ResultsState
+
+            self.app.replace(ResultsState(self.app, self.session))
+            return
+        self.session.next_kick()
+        self.app.audio.play("whistle", 0.6)
+
+    def update(self, controls, system) -> None:
+        super().update(controls, system)
+        if system & {"back", "pause"}:
+            from game.states.pause import PauseState
+
+            self.app.push(PauseState(self.app, self))
+            return
+        result = self.session.step(controls)
+        kick = self.session.kick
+        for event in getattr(kick.world, "events", ()):
+            sound = EVENT_SOUNDS.get(event.kind)
+            if sound:
+                self.app.audio.play(sound, min(1.0, 0.3 + float(event.speed) / 30.0))
+        if result is None:
+            return
+        self.last = result
+        self.app.record_kick(self.session, result)
+        self.app.audio.play("crowd_cheer" if result.scored else "crowd_groan")
+        if self.app.settings["game.replays"]:
+            from game.states.replay import KickReplay
+
+            self.waiting = True
+            self.app.push(KickReplay(self.app, result, self.sides))
+        else:
+            self._next()
+
+    def hud(self) -> HudView:
+        rules, kick = self.session.rules, self.session.kick
+        kicker, keeper = self.sides[kick.kicker].name, self.sides[kick.keeper].name
+        if kick.phase == "done" and self.last is not None:
+            message = OUTCOME_WORDS.get(self.last.outcome, self.last.outcome)
+        else:
+            message = PHASE_HINTS[kick.phase].format(kicker=kicker, keeper=keeper)
+        if rules.sudden_death and not rules.finished:
+            message = ("Sudden death. " + message).strip()
+        power = kick.power if kick.phase == "power" else (
+            kick.locked_power if kick.phase == "runup" else None)
+        return HudView(score=rules.score, kicks=rules.dots(), turn=f"{kicker} to kick",
+                       power=power, spin=kick.spin if kick.struck else 0.0,
+                       aim=kick.public_aim, message=message,
+                       names=(self.sides[0].name, self.sides[1].name))
+
+    def view(self) -> Frame:
+        kick = self.session.kick
+        frame = pitch_frame("match", kick, self.sides, BEHIND_KICKER)
+        frame.hud = self.hud()
+        if self.app.debug:
+            frame.debug = {"phase": kick.phase, "world_time": round(kick.world.time, 3),
+                           "steps": kick.steps, "physics": self.app.physics_source,
+                           **self.app.debug_numbers()}
+        return frame

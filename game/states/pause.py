@@ -1,0 +1,36 @@
+"""Pause: a layer over the match. The match below is drawn but not stepped."""
+
+from __future__ import annotations
+
+from game.states.base import MenuState
+
+
+class PauseState(MenuState):
+    name = "pause"
+    title = "Paused"
+    items = ("Resume", "Settings", "Quit to menu")
+
+    def __init__(self, app, below):
+        super().__init__(app)
+        self.below = below
+
+    def update(self, controls, system) -> None:
+        if "pause" in system:
+            self.app.pop()
+            return
+        super().update(controls, system)
+
+    def on_pick(self, item: str) -> None:
+        if item == "Resume":
+            self.app.pop()
+        elif item == "Settings":
+            from game.states.settings_menu import SettingsMenu
+
+            self.app.push(SettingsMenu(self.app))
+        else:
+            self.app.pop_to_menu()
+
+    def view(self):
+        frame = self.below.view()
+        frame.overlay = self.menu_view()
+        return frame

@@ -1,0 +1,115 @@
+"""Replays: the kick just taken, in slow motion from behind the goal (skippable), and whole saved
+replay files played back (`python main.py --replay FILE`).
+
+A replay re-simulates the kick from its record (setup + inputs) in a fresh world, so what is shown
+is the kick itself, bit for bit, not a recording of positions.
+"""
+
+from __future__ import annotations
+
+from game.frame import Frame, HudView
+from game.match.session import KickResult, Side, replay_kick
+from game.states.base import State
+from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, pitch_frame
+
+SLOW_MOTION = 2  # frames shown per physics step
+SHOWN_AFTER_STRIKE = 2.0  # s of world time after the strike that the kick replay shows
+
+
+class KickReplay(State):
+    """The last kick again: fast-forward to the run-up, then slow motion until it is decided."""
+
+    name = "replay"
+
+    def __init__(self, app, result: KickResult, sides: tuple[Side, Side]):
+        super().__init__(app)
+        self.result = result
+        self.sides = sides
+        self.playback = replay_kick(result.setup, result.inputs)
+        self.kick = next(self.playback)
+        while self.kick.phase in ("aim", "power"):
+            if not self._advance():
+                break
+        self.strike_time: float | None = None
+        self.over = False
+
+    def _advance(self) -> bool:
+        try:
+            self.kick = next(self.playback)
+            return True
+        except StopIteration:
+            return False
+
+    def update(self, controls, system) -> None:
+        super().update(controls, system)
+        skip = any("shoot" in c.pressed for c in controls) or system & {"confirm", "back"}
+        if skip and not self.app.autoplay:
+            self.app.pop()
+            return
+        if self.steps % SLOW_MOTION == 0:
+            if not self._advance():
+                self.over = True
+            for event in getattr(self.kick.world, "events", ()):
+                if event.kind in ("post", "net"):
+                    self.app.audio.play(event.kind, 0.5)
+        if self.kick.struck and self.strike_time is None:
+            self.strike_time = self.kick.world.time
+        if self.over or (self.strike_time is not None
+                         and self.kick.world.time - self.strike_time > SHOWN_AFTER_STRIKE):
+            self.app.pop()
+
+    def view(self) -> Frame:
+        frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL)
+        frame.hud = HudView(message="Replay (shoot to skip)", aim=self.kick.public_aim,
+                            names=(self.sides[0].name, self.sides[1].name))
+        return frame
+
+
+class ReplayFilePlayback(State):
+    """Every kick of a replay file, each from its first input; checks each ends bit-identical."""
+
+    name = "replay"
+
+    def __init__(self, app, replay):
+        super().__init__(app)
+        self.replay = replay
+        self.queue = [(m, k) for m in replay.matches for k in m.kicks]
+        self.current = -1
+        self.kick = None
+        self.playback = None
+        self._start_next()
+
+    def _start_next(self) -> None:
+        self.current += 1
+        if self.current >= len(self.queue):
+            self.playback = None
+            return
+        match, record = self.queue[self.current]
+        self.playback = replay_kick(record.setup, record.inputs)
+        self.kick = next(self.playback, None)
+
+    def update(self, controls, system) -> None:
+        super().update(controls, system)
+        if "back" in system or self.playback is None:
+            self.app.finish_replay_file()
+            return
+        nxt = next(self.playback, None)
+        if nxt is not None:
+            self.kick = nxt
+            return
+        match, record = self.queue[self.current]
+        ball = [float(v).hex() for v in self.kick.world.ball_position]
+        outcome = self.kick.world.outcome
+        self.app.record_replayed_kick(match, record, outcome.kind if outcome else "wide",
+                                      ball == record.ball_hex)
+        self._start_next()
+
+    def view(self) -> Frame:
+        if self.kick is None:
+            return Frame(scene="replay")
+        match, _ = self.queue[min(self.current, len(self.queue) - 1)]
+        frame = pitch_frame("replay", self.kick, match.sides, BEHIND_KICKER)
+        frame.hud = HudView(message=f"Replay: kick {self.current + 1} of {len(self.queue)}",
+                            aim=self.kick.public_aim,
+                            names=(match.sides[0].name, match.sides[1].name))
+        return frame

@@ -1,0 +1,88 @@
+"""Character select: each player cycles with their own left/right and locks in with shoot.
+
+CPU sides pick at random (seeded) at once. F5 reloads the characters from their YAML files, so a
+modder sees an edit without restarting.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from game.frame import Frame, MenuView
+from game.input.actions import Controls
+from game.match.session import Side
+from game.states.base import State
+
+AUTOPLAY_WAIT = 20
+
+
+class CharacterSelect(State):
+    name = "select"
+
+    def __init__(self, app, cpu: tuple[str | None, str | None]):
+        super().__init__(app)
+        self.cpu = cpu
+        roster = app.roster
+        rng = np.random.default_rng([app.next_match_seed(peek=True), 7])
+        self.choice = [int(rng.integers(len(roster))) if cpu[i] else i % len(roster)
+                       for i in range(2)]
+        self.locked = [cpu[0] is not None, cpu[1] is not None]
+        self.message = ""
+
+    def update(self, controls: list[Controls], system: frozenset[str]) -> None:
+        super().update(controls, system)
+        roster = self.app.roster
+        if "reload" in system:
+            self.app.load_roster()
+            roster = self.app.roster
+            self.choice = [c % len(roster) for c in self.choice]
+            self.message = "; ".join(self.app.roster_problems[:3]) or "characters reloaded"
+        if "back" in system:
+            self.app.pop()
+            return
+        for i, c in enumerate(controls):
+            if self.locked[i]:
+                if "special" in c.pressed and self.cpu[i] is None:
+                    self.locked[i] = False
+                continue
+            if "left" in c.pressed:
+                self.choice[i] = (self.choice[i] - 1) % len(roster)
+            if "right" in c.pressed:
+                self.choice[i] = (self.choice[i] + 1) % len(roster)
+            if "shoot" in c.pressed:
+                self.locked[i] = True
+                self.app.audio.play("kick", 0.5)
+        if self.app.autoplay and self.steps >= AUTOPLAY_WAIT:
+            self.locked = [True, True]
+        if all(self.locked):
+            self._start()
+
+    def _start(self) -> None:
+        from game.states.match import MatchState
+
+        roster = self.app.roster
+        sides = []
+        for i in range(2):
+            pick = roster[self.choice[i]]
+            who = f"Player {i + 1}" + (f" (CPU {self.cpu[i]})" if self.cpu[i] else "")
+            sides.append(Side(name=f"{who}: {pick.name}", character=pick.id,
+                              keeper=dict(pick.keeper), cpu=self.cpu[i], primary=pick.primary,
+                              secondary=pick.secondary))
+        self.app.replace(MatchState(self.app, (sides[0], sides[1]),
+                                    picks=(roster[self.choice[0]], roster[self.choice[1]])))
+
+    def view(self) -> Frame:
+        roster = self.app.roster
+        names = tuple(p.name for p in roster)
+        status = []
+        for i in range(2):
+            pick = roster[self.choice[i]]
+            mark = " (ready)" if self.locked[i] else ""
+            who = f"CPU {self.cpu[i]}" if self.cpu[i] else f"Player {i + 1}"
+            status.append(f"{who}: {pick.name}{mark}")
+        open_ = [i for i in range(2) if not self.locked[i]]
+        shown = roster[self.choice[open_[0] if open_ else 0]]
+        return Frame(scene="select", menu=MenuView(
+            title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
+            subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
+            preview=shown.id, picks=tuple(roster[c].id for c in self.choice)))
