@@ -97,6 +97,7 @@ class App:
         self.steps = 0
         self.physics_source = ""
         self.roster: tuple = ()
+        self.content = None
         self.roster_problems: list[str] = []
         self.startup_s: float | None = None
         self.matches_started = 0
@@ -151,14 +152,21 @@ class App:
 
     # shared services ------------------------------------------------------------------------
     def load_roster(self) -> None:
+        """Load (or, the second time, reload) the characters; report real problems on stderr.
+
+        Warnings (a character's video or flag not shipped yet) go to the select screen only.
+        """
         from game.states.roster import load_roster
 
-        self.roster, self.roster_problems = load_roster()
-        _report(self.roster_problems)
+        self.roster, self.content, self.roster_problems = load_roster(self.content)
+        _report([p for p in self.roster_problems if "(warning" not in p])
 
-    def powers_for(self, picks):
-        """Each side's special power runtime (None: no power) for the picked characters."""
-        return None
+    def power_of(self, character_id: str):
+        """The content Power of a character id, or None (no content, no such character)."""
+        if self.content is None:
+            return None
+        character = self.content.characters.get(character_id)
+        return character.power if character is not None else None
 
     def after_loading(self) -> None:
         from game.states.menu import TitleMenu

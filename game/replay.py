@@ -10,12 +10,16 @@ Format (JSON, UTF-8), version 1:
                              "keeper": {"height": 1.9, ...}}, {...}],
                   "kicks": [{"index": 0, "kicker": 0, "seed": 123, "preset": "medium",
                              "keeper": {...}, "wind": [1.2, 0.0, 0.0],
+                             "powers": ["titan", null], "powers_started": [[40, 1]],
                              "inputs": [[p1, p2, n], ...], "outcome": "goal",
                              "ball": ["0x1.2p+1", "0x1.cp-4", "-0x1.8p+0"]}]}]}
 
 `inputs` is run-length encoded: n consecutive steps with player 1's code p1 and player 2's code p2
 (`game.input.actions.Controls.code`: held action bits | pressed bits << 16, bits in the order of
-game.settings.ACTIONS). Files are written atomically (temporary file, then rename).
+game.settings.ACTIONS). `powers` names the character whose special power each side had (looked
+up in the content at playback), `powers_started` the [step, side] where a power started: a replay
+starts powers there rather than re-judging the special key, because whether a press worked
+depended on uses and cooldown left over from earlier kicks. Files are written atomically.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ class ReplayKick:
     inputs: list[tuple[int, int]]
     outcome: str
     ball_hex: list[str]
+    activations: list[tuple[int, int]] = field(default_factory=list)
 
 
 @dataclass
@@ -76,7 +81,8 @@ def expand(runs: list[list[int]]) -> list[tuple[int, int]]:
 
 
 def match_from_session(session: MatchSession) -> ReplayMatch:
-    kicks = [ReplayKick(r.setup, r.inputs, r.outcome, r.ball_hex) for r in session.results]
+    kicks = [ReplayKick(r.setup, r.inputs, r.outcome, r.ball_hex, r.activations)
+             for r in session.results]
     return ReplayMatch(session.seed, session.preset, session.sides, kicks, session.rules.score,
                        session.rules.winner)
 
@@ -90,7 +96,8 @@ def _side_json(side: Side) -> dict[str, Any]:
 def _kick_json(k: ReplayKick | KickResult) -> dict[str, Any]:
     s = k.setup
     return {"index": s.index, "kicker": s.kicker, "seed": s.seed, "preset": s.preset,
-            "keeper": dict(s.keeper), "wind": list(s.wind), "inputs": run_length(k.inputs),
+            "keeper": dict(s.keeper), "wind": list(s.wind), "powers": list(s.powers),
+            "inputs": run_length(k.inputs), "powers_started": [list(a) for a in k.activations],
             "outcome": k.outcome, "ball": list(k.ball_hex)}
 
 
@@ -154,15 +161,28 @@ def load(path: Path) -> Replay:
                               seed=_need(k, "seed", int, kw), keeper=_keeper(
                                   _need(k, "keeper", dict, kw), kw),
                               wind=tuple(float(w) for w in wind),
-                              preset=_need(k, "preset", str, kw))
+                              preset=_need(k, "preset", str, kw),
+                              powers=_powers(k.get("powers", [None, None]), kw))
             runs = _need(k, "inputs", list, kw)
             if not all(isinstance(r, list) and len(r) == 3 and all(isinstance(v, int) for v in r)
                        for r in runs):
                 raise ReplayError(f"{kw}.inputs: expected [p1, p2, count] triples of integers")
+            started = k.get("powers_started", [])
+            if not all(isinstance(a, list) and len(a) == 2 and all(isinstance(v, int) for v in a)
+                       for a in started):
+                raise ReplayError(f"{kw}.powers_started: expected [step, side] pairs of integers")
             match.kicks.append(ReplayKick(setup, expand(runs), _need(k, "outcome", str, kw),
-                                          [str(v) for v in _need(k, "ball", list, kw)]))
+                                          [str(v) for v in _need(k, "ball", list, kw)],
+                                          [(a[0], a[1]) for a in started]))
         replay.matches.append(match)
     return replay
+
+
+def _powers(value, where: str) -> tuple[str | None, str | None]:
+    if not (isinstance(value, list) and len(value) == 2
+            and all(v is None or isinstance(v, str) for v in value)):
+        raise ReplayError(f"{where}.powers: expected two character ids (or null)")
+    return (value[0], value[1])
 
 
 def _keeper(tree: dict, where: str) -> dict[str, float]:

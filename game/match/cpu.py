@@ -89,6 +89,8 @@ class CpuKeeper:
         if kick.phase in ("aim", "power"):
             return _press({"left"} if self.shuffle < -0.3 and kick.phase_time < 0.3 else
                           {"right"} if self.shuffle > 0.3 and kick.phase_time < 0.3 else set())
+        if kick.phase == "runup" and kick.phase_time <= 1.5 / 60 and self.level.keeper_reads:
+            return _press(set(), {"special"})  # powers up as the kicker starts the run-up
         if not self.level.keeper_reads:
             if kick.phase == "runup" and kick.phase_time >= self.guess_at:
                 return self._dive(self.guess)

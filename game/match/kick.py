@@ -50,6 +50,7 @@ class KickSetup:
     keeper: dict[str, float]  # KeeperSpec numbers of the keeping side's character
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     preset: str = "medium"
+    powers: tuple[str | None, str | None] = (None, None)  # character whose power each side has
 
 
 @dataclass
@@ -66,6 +67,9 @@ class Kick:
     shot: object | None = None
     steps: int = 0
     inputs: list[tuple[int, int]] = field(default_factory=list)  # (player1 code, player2 code)
+    powers: tuple = (None, None)  # per side: a game.content PowerState, or None
+    activations: list[tuple[int, int]] = field(default_factory=list)  # (step, side) power started
+    forced: dict[int, tuple[int, ...]] | None = None  # replays: step -> sides whose power starts
 
     @property
     def kicker(self) -> int:
@@ -123,6 +127,7 @@ class Kick:
             self._strike(shot_type)
             self._enter("flight")
         self._keeper(keeper)
+        self._powers(controls)
         self.world.step()
         if self.phase == "flight" and (self.world.settled or self.phase_time >= FLIGHT_TIMEOUT
                                        or not self.world.finite):
@@ -143,6 +148,24 @@ class Kick:
             self.world.keeper_move(0.0)
             self.world.keeper_dive(kind)
             self.dived = True
+
+    def _powers(self, controls: tuple[Controls, Controls]) -> None:
+        """The keeping side's special key starts its power (content runtime, world hooks).
+
+        A replay starts powers where the record says they started, since whether a press worked
+        depended on uses and cooldown from earlier kicks, which the replay does not rerun.
+        """
+        for side, power in enumerate(self.powers):
+            if power is None:
+                continue
+            power.update(self.world)
+            if self.forced is not None:
+                wanted = side in self.forced.get(self.steps, ())
+            else:
+                wanted = (side == self.keeper and "special" in controls[side].pressed
+                          and self.phase != "done")
+            if wanted and power.use(self.world):
+                self.activations.append((self.steps, side))
 
     def _strike(self, shot_type) -> None:
         power = self.locked_power if self.locked_power is not None else 0.5

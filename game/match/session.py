@@ -45,16 +45,38 @@ def make_world(setup: KickSetup):
                           wind=setup.wind, seed=setup.seed)
 
 
-def start_kick(setup: KickSetup, world_factory: Callable = make_world) -> Kick:
+def start_kick(setup: KickSetup, world_factory: Callable = make_world, powers=(None, None)) -> Kick:
     world = world_factory(setup)
     world.reset()
-    return Kick(setup=setup, world=world)
+    return Kick(setup=setup, world=world, powers=tuple(powers))
+
+
+def power_states(power_of: Callable | None, characters) -> tuple:
+    """A fresh content PowerState per side whose character has a power (else None)."""
+    out = []
+    for character in characters:
+        power = power_of(character) if (power_of and character) else None
+        if power is None:
+            out.append(None)
+            continue
+        from game.content import PowerState
+
+        out.append(PowerState(power))
+    return tuple(out)
 
 
 def replay_kick(setup: KickSetup, inputs: list[tuple[int, int]],
-                world_factory: Callable = make_world):
-    """Play a recorded kick again; yields the Kick after each step."""
-    kick = start_kick(setup, world_factory)
+                world_factory: Callable = make_world, activations=(), power_of=None):
+    """Play a recorded kick again; yields the Kick after each step.
+
+    `activations` ((step, side) pairs) start powers where they started in the original kick;
+    `power_of` maps a character id to its content Power.
+    """
+    kick = start_kick(setup, world_factory, power_states(power_of, setup.powers))
+    forced: dict[int, tuple[int, ...]] = {}
+    for step, side in activations:
+        forced[int(step)] = forced.get(int(step), ()) + (int(side),)
+    kick.forced = forced
     shot = physics().Shot
     for p1, p2 in inputs:
         kick.step((Controls.from_code(p1), Controls.from_code(p2)), shot)
@@ -70,15 +92,18 @@ class KickResult:
     scored: bool
     shot: dict[str, float] | None
     ball_hex: list[str]  # final ball position, exact (float.hex), for bit-identity checks
+    activations: list[tuple[int, int]] = field(default_factory=list)  # (step, side) powers on
 
 
 class MatchSession:
     """Runs a shootout kick by kick. `step(controls)` once per fixed step."""
 
     def __init__(self, sides: tuple[Side, Side], seed: int = 0, preset: str = "medium",
-                 world_factory: Callable = make_world, first: int = 0, powers=None):
+                 world_factory: Callable = make_world, first: int = 0,
+                 power_of: Callable | None = None):
         self.sides = sides
-        self.powers = powers
+        self.power_of = power_of
+        self.powers = power_states(power_of, [s.character for s in sides])
         self.seed = seed
         self.preset = preset
         self.rules = Shootout(first=first)
@@ -100,7 +125,9 @@ class MatchSession:
         wind_x = float(np.random.default_rng([seed, 0]).uniform(-MAX_WIND, MAX_WIND))
         return KickSetup(index=index, kicker=kicker, seed=seed,
                          keeper=dict(self.sides[1 - kicker].keeper), wind=(wind_x, 0.0, 0.0),
-                         preset=self.preset)
+                         preset=self.preset, powers=tuple(
+                             s.character if p is not None else None
+                             for s, p in zip(self.sides, self.powers, strict=True)))
 
     def next_kick(self) -> None:
         """Set up the next kick (call after a kick is done and its replay shown)."""
@@ -108,7 +135,7 @@ class MatchSession:
             self.kick = None
             return
         setup = self.setup_for(self.rules.kicks_taken)
-        self.kick = start_kick(setup, self.world_factory)
+        self.kick = start_kick(setup, self.world_factory, self.powers)
         kicker, keeper = self.sides[setup.kicker], self.sides[1 - setup.kicker]
         self.cpu_kicker = CpuKicker(kicker.cpu, setup.seed) if kicker.cpu else None
         self.cpu_keeper = CpuKeeper(keeper.cpu, setup.seed) if keeper.cpu else None
@@ -139,6 +166,7 @@ class MatchSession:
             shot=None if shot is None else {"speed": float(shot.speed), "aim_x": float(
                 shot.aim_x), "aim_y": float(shot.aim_y), "spin_y": float(shot.spin[1])},
             ball_hex=[float(v).hex() for v in kick.world.ball_position],
+            activations=list(kick.activations),
         )
         self.results.append(result)
         return result

@@ -77,6 +77,7 @@ class MatchWorld:
         self.preset = preset
         self.spec = keeper or KeeperSpec()
         self.wind = tuple(float(w) for w in wind)
+        self.wind_gust = 0.0
         self.seed = seed
         self.net = _grid(16, 8, (-HALF_WIDTH, 0.0, -2.0), (2 * HALF_WIDTH, 0, 0), (0, BAR, 2.0))
         self.flags = [_grid(6, 4, (x, 3.0, 0.0), (0, 0, -1.2), (0, 0.8, 0)) for x in (-14.0, 14.0)]
@@ -106,8 +107,11 @@ class MatchWorld:
         self._kicked_at: float | None = None
         self._pending: list[Event] = []
 
-    def set_wind(self, u: float, gust: float = 0.0) -> None:
-        self.wind = (float(u), 0.0, 0.0)
+    def set_wind(self, u, gust: float = 0.0) -> None:
+        """u: the wind vector (m/s), or its x part alone."""
+        v = np.broadcast_to(np.asarray(u, float), (3,)) if np.ndim(u) else (float(u), 0.0, 0.0)
+        self.wind = tuple(float(w) for w in v)
+        self.wind_gust = float(gust)
 
     @property
     def finite(self) -> bool:

@@ -31,7 +31,7 @@ class MatchState(State):
         self.picks = picks
         self.session = MatchSession(
             sides, seed=app.next_match_seed() if seed is None else seed,
-            preset=app.settings["physics.preset"], powers=app.powers_for(picks))
+            preset=app.settings["physics.preset"], power_of=app.power_of)
         self.waiting = False  # a kick ended and its replay is showing
         self.last: KickResult | None = None
         self.app.begin_match(self.session)

@@ -25,7 +25,8 @@ class KickReplay(State):
         super().__init__(app)
         self.result = result
         self.sides = sides
-        self.playback = replay_kick(result.setup, result.inputs)
+        self.playback = replay_kick(result.setup, result.inputs, activations=result.activations,
+                                    power_of=app.power_of)
         self.kick = next(self.playback)
         while self.kick.phase in ("aim", "power"):
             if not self._advance():
@@ -85,7 +86,8 @@ class ReplayFilePlayback(State):
             self.playback = None
             return
         match, record = self.queue[self.current]
-        self.playback = replay_kick(record.setup, record.inputs)
+        self.playback = replay_kick(record.setup, record.inputs, activations=record.activations,
+                                    power_of=self.app.power_of)
         self.kick = next(self.playback, None)
 
     def update(self, controls, system) -> None:

@@ -24,32 +24,28 @@ BUILT_IN = (
 )
 
 
-def _colour(value, fallback):
-    try:
-        rgb = tuple(float(v) for v in value)
-        if len(rgb) == 3:
-            return tuple(v / 255.0 if max(rgb) > 1.0 else v for v in rgb)
-    except (TypeError, ValueError):
-        pass
-    return fallback
-
-
-def load_roster() -> tuple[tuple[Pick, ...], list[str]]:
-    """(picks, problems). Never raises: broken content leaves the built-in keepers."""
-    try:
-        from game.content import load_content
-    except ImportError:
-        return BUILT_IN, []
-    content = load_content()
+def picks_from(content) -> tuple[Pick, ...]:
+    """One Pick per loaded character, in id order (the order of the files)."""
     picks = []
-    for cid, ch in content.characters.items():
-        colours = getattr(ch, "colours", None) or {}
-        get = colours.get if isinstance(colours, dict) else (lambda k, d=None: d)
-        power = getattr(ch, "power", None)
+    for cid, ch in sorted(content.characters.items()):
+        colours = ch.colours or {}
         picks.append(Pick(
-            id=cid, name=getattr(ch, "name", cid), keeper=dict(ch.keeper_numbers()),
-            primary=_colour(get("primary"), (0.85, 0.15, 0.15)),
-            secondary=_colour(get("secondary"), (0.1, 0.1, 0.1)),
-            power=str(getattr(power, "name", "") or ""), character=ch,
+            id=cid, name=ch.name, keeper=dict(ch.keeper_numbers()),
+            primary=tuple(colours.get("shirt", (0.85, 0.15, 0.15))),
+            secondary=tuple(colours.get("gloves", (0.1, 0.1, 0.1))),
+            power=ch.power.name if ch.power else "", character=ch,
         ))
-    return (tuple(picks) or BUILT_IN), list(content.problems)
+    return tuple(picks) or BUILT_IN
+
+
+def load_roster(previous=None):
+    """(picks, content, problems). Never raises: broken content leaves the built-in keepers.
+
+    `previous`: the Content loaded before (F5 reloads the same folders).
+    """
+    try:
+        from game.content import load_content, reload_content
+    except ImportError:
+        return BUILT_IN, None, []
+    content = reload_content(previous) if previous is not None else load_content()
+    return picks_from(content), content, list(content.problems)

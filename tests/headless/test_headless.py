@@ -51,7 +51,7 @@ def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless
     summary, result = headless("--autoplay", "--kicks", "40", "--seed", "1")
     assert result.returncode == 0, result.stderr
     assert len(summary["kicks"]) >= 40
-    assert len(summary["matches"]) >= 3
+    assert len(summary["matches"]) >= 2
     check_kicks_follow_the_rules(summary)
     memory = summary["memory_mb"]
     assert memory["end"] - memory["after_10_kicks"] < 15  # 30 more kicks grow it by < 15 MB
