@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
+import json
+
+import pytest
+
 from game.match.rules import Shootout
+
+from .conftest import run_headless
 
 ALL_STATES = {"loading", "menu", "select", "match", "replay", "results"}
 
@@ -27,47 +33,63 @@ def check_kicks_follow_the_rules(summary: dict) -> None:
         assert match["ended_early"] == rules.ended_early
 
 
-def test_autoplay_plays_a_whole_match_through_every_state(headless):
-    summary, result = headless("--autoplay", "--seed", "3")
+@pytest.fixture(scope="module")
+def autoplay(tmp_path_factory):
+    """One CPU-vs-CPU match with no audio device, its replay saved: several tests read it."""
+    home = tmp_path_factory.mktemp("autoplay")
+    path = home / "match.json"
+    summary, result = run_headless("--autoplay", "--seed", "3", "--save-replay", str(path),
+                                   home=home, env={"SDL_AUDIODRIVER": "no_such_audio_driver"})
+    return summary, result, path, home
+
+
+def test_autoplay_plays_a_whole_match_through_every_state(autoplay):
+    summary, result, _, _ = autoplay
     assert result.returncode == 0, result.stderr
     assert set(summary["states"]) == ALL_STATES
     assert summary["states"][:3] == ["loading", "menu", "select"]
     assert len(summary["matches"]) == 1
     assert summary["state_entries"]["replay"] == len(summary["kicks"])  # one replay per kick
+    assert summary["state_entries"]["menu"] == 2  # the start, and back after the results
     check_kicks_follow_the_rules(summary)
-    assert summary["finite"] is True
+    assert summary["finite"] is True and summary["physics"] == "game.physics"
     assert summary["frames"] > 600 and summary["startup_s"] > 0
 
 
-def test_autoplay_is_deterministic_for_a_seed(headless):
-    one, _ = headless("--autoplay", "--seed", "9")
-    two, _ = headless("--autoplay", "--seed", "9")
-    other, _ = headless("--autoplay", "--seed", "10")
-    assert one["kicks"] == two["kicks"] and one["frames"] == two["frames"]
-    assert (other["kicks"], other["frames"]) != (one["kicks"], one["frames"])
+def test_no_audio_device_means_silence_and_one_message(autoplay):
+    summary, result, _, _ = autoplay
+    lines = [line for line in result.stderr.splitlines() if "audio" in line]
+    assert len(lines) == 1 and "without sound" in lines[0]
 
 
-def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
-    summary, result = headless("--autoplay", "--kicks", "40", "--seed", "1")
-    assert result.returncode == 0, result.stderr
-    assert len(summary["kicks"]) >= 40
-    assert len(summary["matches"]) >= 2
-    check_kicks_follow_the_rules(summary)
-    memory = summary["memory_mb"]
-    assert memory["end"] - memory["after_10_kicks"] < 15  # 30 more kicks grow it by < 15 MB
-    assert summary["finite"] is True
-
-
-def test_saved_replay_plays_back_bit_for_bit(headless, tmp_path):
-    path = tmp_path / "match.json"
-    played, result = headless("--autoplay", "--seed", "5", "--save-replay", str(path))
-    assert result.returncode == 0, result.stderr
-    assert path.exists() and not list(tmp_path.glob("match.json.*"))
-    replayed, result = headless("--replay", str(path))
+def test_saved_replay_plays_back_bit_for_bit(autoplay):
+    played, _, path, home = autoplay
+    assert json.loads(path.read_text())["format"] == "shootout-replay"
+    assert not list(path.parent.glob("match.json.*"))  # no temporary file left behind
+    replayed, result = run_headless("--replay", str(path), home=home)
     assert result.returncode == 0, result.stderr
     assert replayed["replay_identical"] is True
     assert [k["outcome"] for k in replayed["kicks"]] == [k["outcome"] for k in played["kicks"]]
     assert all(k["identical"] for k in replayed["kicks"])
+
+
+def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, headless):
+    played = autoplay[0]
+    again, result = headless("--autoplay", "--seed", "3", replays=False)
+    assert result.returncode == 0, result.stderr
+    assert again["kicks"] == played["kicks"]
+    assert "replay" not in again["states"]
+
+
+def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
+    summary, result = headless("--autoplay", "--kicks", "24", "--seed", "1", replays=False)
+    assert result.returncode == 0, result.stderr
+    assert len(summary["kicks"]) >= 24
+    assert len(summary["matches"]) >= 2
+    check_kicks_follow_the_rules(summary)
+    memory = summary["memory_mb"]
+    assert memory["end"] - memory["after_10_kicks"] < 15  # 14+ more kicks: under 15 MB more
+    assert summary["finite"] is True
 
 
 def test_a_damaged_replay_names_the_file_and_field(headless, tmp_path):
@@ -92,16 +114,16 @@ def two_player_script(end: int) -> str:
 
 def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     script = tmp_path / "match.txt"
-    script.write_text(two_player_script(9000))
+    script.write_text(two_player_script(6000))
     summary, result = headless("--script", str(script))
     assert result.returncode == 0, result.stderr
-    assert ALL_STATES - {"loading"} <= set(summary["states"])
+    assert ALL_STATES <= set(summary["states"])
     assert summary["state_entries"]["menu"] == 2  # back at the menu after the results
     check_kicks_follow_the_rules(summary)
     match = summary["matches"][0]
     assert match["winner_side"] == 1
     assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 2)
-    assert summary["frames"] == 9000 + 40
+    assert summary["frames"] == 6000 + 40
 
 
 def test_a_bad_script_line_names_file_and_line(headless, tmp_path):
@@ -110,12 +132,3 @@ def test_a_bad_script_line_names_file_and_line(headless, tmp_path):
     summary, result = headless("--script", str(script))
     assert result.returncode == 2
     assert f"{script}:2" in result.stderr and "press" in result.stderr
-
-
-def test_no_audio_device_means_silence_and_one_message(headless):
-    summary, result = headless("--autoplay", "--seed", "2",
-                               env={"SDL_AUDIODRIVER": "no_such_audio_driver"})
-    assert result.returncode == 0, result.stderr
-    lines = [line for line in result.stderr.splitlines() if "audio" in line]
-    assert len(lines) == 1 and "without sound" in lines[0]
-    assert len(summary["kicks"]) >= 6

@@ -1,13 +1,25 @@
-"""Whole shootouts between CPU players, and the fairness of one shared screen."""
+"""Whole shootouts between CPU players, and the fairness of one shared screen.
+
+Whole matches run on the ballistic stand-in world (fast, same contract); one kick runs on the
+real game.physics world to show its replay is bit-identical too.
+"""
 
 from game.input.actions import Controls
+from game.match import standin
 from game.match.session import MatchSession, Side, replay_kick
+
+
+def standin_world(setup):
+    return standin.MatchWorld(preset=setup.preset, keeper=standin.KeeperSpec(**setup.keeper),
+                              wind=setup.wind, seed=setup.seed)
+
 
 IDLE = [Controls(), Controls()]
 
 
-def cpu_match(seed: int, level_a="normal", level_b="normal") -> MatchSession:
-    session = MatchSession((Side("A", cpu=level_a), Side("B", cpu=level_b)), seed=seed)
+def cpu_match(seed: int, level_a="normal", level_b="normal", factory=standin_world):
+    session = MatchSession((Side("A", cpu=level_a), Side("B", cpu=level_b)), seed=seed,
+                           world_factory=factory)
     steps = 0
     while not session.finished:
         session.step(IDLE)
@@ -35,13 +47,27 @@ def test_same_seed_same_match():
 def test_a_recorded_kick_replays_bit_for_bit():
     session = cpu_match(5)
     for result in session.results[:3]:
-        *_, kick = replay_kick(result.setup, result.inputs)
+        *_, kick = replay_kick(result.setup, result.inputs, world_factory=standin_world)
         assert [float(v).hex() for v in kick.world.ball_position] == result.ball_hex
         assert kick.world.outcome.kind == result.outcome
 
 
+def test_a_real_physics_kick_replays_bit_for_bit():
+    session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=8, preset="low")
+    result = None
+    while result is None:
+        result = session.step(IDLE)
+    positions = []
+    for kick in replay_kick(result.setup, result.inputs):
+        positions.append(kick.world.ball_position.copy())
+    assert [float(v).hex() for v in positions[-1]] == result.ball_hex
+    assert kick.world.outcome.kind == result.outcome
+    assert kick.steps == len(result.inputs) and kick.struck
+
+
 def test_the_keeper_cannot_see_the_aim_before_the_strike():
-    session = MatchSession((Side("A", cpu="hard"), Side("B")), seed=2)
+    session = MatchSession((Side("A", cpu="hard"), Side("B")), seed=2,
+                           world_factory=standin_world)
     kick = session.kick
     seen = []
     while kick.phase != "done":
