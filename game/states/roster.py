@@ -1,0 +1,51 @@
+"""The characters players pick from: game.content's when it is there, else one built-in keeper."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from game.match.session import DEFAULT_KEEPER
+
+
+@dataclass(frozen=True)
+class Pick:
+    id: str
+    name: str
+    keeper: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KEEPER))
+    primary: tuple[float, float, float] = (0.85, 0.15, 0.15)
+    secondary: tuple[float, float, float] = (0.1, 0.1, 0.1)
+    power: str = ""
+    character: object | None = None  # the content Character, for its power
+
+
+BUILT_IN = (
+    Pick("default", "Keeper"),
+    Pick("default_blue", "Keeper (blue)", primary=(0.15, 0.3, 0.85), secondary=(0.9, 0.9, 0.9)),
+)
+
+
+def picks_from(content) -> tuple[Pick, ...]:
+    """One Pick per loaded character, in id order (the order of the files)."""
+    picks = []
+    for cid, ch in sorted(content.characters.items()):
+        colours = ch.colours or {}
+        picks.append(Pick(
+            id=cid, name=ch.name, keeper=dict(ch.keeper_numbers()),
+            primary=tuple(colours.get("shirt", (0.85, 0.15, 0.15))),
+            secondary=tuple(colours.get("gloves", (0.1, 0.1, 0.1))),
+            power=ch.power.name if ch.power else "", character=ch,
+        ))
+    return tuple(picks) or BUILT_IN
+
+
+def load_roster(previous=None):
+    """(picks, content, problems). Never raises: broken content leaves the built-in keepers.
+
+    `previous`: the Content loaded before (F5 reloads the same folders).
+    """
+    try:
+        from game.content import load_content, reload_content
+    except ImportError:
+        return BUILT_IN, None, []
+    content = reload_content(previous) if previous is not None else load_content()
+    return picks_from(content), content, list(content.problems)
