@@ -33,6 +33,7 @@ from game.physics.constants import (
 from game.physics.goal import POST_NAMES, build_flags, build_net, goal_frame
 from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
 from game.physics.presets import PhysicsPreset, get_preset
+from game.physics.sleep import ClothSchedule, SleepRule
 
 OUTCOMES = ("goal", "saved", "post", "wide", "over")
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
@@ -117,7 +118,8 @@ class MatchWorld:
 
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
-                 net: bool | None = None, flags: int | None = None) -> None:
+                 net: bool | None = None, flags: int | None = None, ball: bool = True,
+                 keeper_body: bool = True, sleep: SleepRule | None = None) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver != "springs":
             raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
@@ -136,7 +138,10 @@ class MatchWorld:
         self.flags: list[Cloth] = build_flags(self.preset, n_flags)
         for flag in self.flags:
             settled_cloth(flag, self.preset, key + (flag.name,))
-        self.keeper = KeeperBody(keeper or KeeperSpec())
+        # a scene without a ball or keeper never integrates them (game.physics.scene)
+        self.has_ball = bool(ball)
+        self.keeper: KeeperBody | None = KeeperBody(keeper or KeeperSpec()) if keeper_body else None
+        self._no_caps = np.zeros((0, 7))
         self.keeper_part_names: tuple[str, ...] = PART_NAMES
         self._catchable = catching_mask()
         self._segs = goal_frame()
@@ -147,6 +152,7 @@ class MatchWorld:
         self._flag_stats = np.zeros(K.N_STATS)
         self._events_buf = K.empty_events()
         self._net_arrays = self._cloth_arrays(self.net)
+        self._no_net_arrays = self._cloth_arrays(None)
         # hooks for powers (defaults per ARCHITECTURE.md)
         self.keeper_scale = 1.0
         self.keeper_speed_factor = 1.0
@@ -156,6 +162,8 @@ class MatchWorld:
         self.gust = 0.0
         self.warnings: list[str] = []
         self.component_steps: dict[str, int] = {}
+        # sleeping and culling (game.physics.sleep); None steps every cloth every frame
+        self.schedule = ClothSchedule(self, sleep) if sleep is not None else None
         self.reset()
 
     # --- setup ----------------------------------------------------------------------------
@@ -195,6 +203,11 @@ class MatchWorld:
         self._slow_since: float | None = None
         for cloth in self.cloths:
             cloth.reset()
+        if getattr(self, "schedule", None) is not None:
+            self.schedule.reset()
+        if self.keeper is None:
+            self._caps_prev = self._no_caps
+            return
         self.keeper.scale = getattr(self, "keeper_scale", 1.0)
         self.keeper.reset()
         self._caps_prev = self.keeper.capsules.copy()
@@ -207,7 +220,8 @@ class MatchWorld:
 
     def keeper_move(self, intent: float) -> None:
         """Lateral intent -1..1 along the line (+1 toward +x); ignored once a dive launched."""
-        self.keeper.move(intent)
+        if self.keeper is not None:
+            self.keeper.move(intent)
 
     def keeper_dive(self, kind: str) -> bool:
         """"left" (-x) | "right" (+x) | "up" | "none"; at most once per kick (False if refused).
@@ -215,10 +229,12 @@ class MatchWorld:
         A dive chosen before the kick launches at once; one chosen after it launches no sooner
         than the keeper's reaction time after the kick.
         """
-        return self.keeper.dive(kind, self.time)
+        return self.keeper.dive(kind, self.time) if self.keeper is not None else False
 
     def kick(self, shot: Shot) -> None:
         """Strike the ball from where it lies (the mark after reset)."""
+        if not self.has_ball:
+            raise RuntimeError("this world has no ball: its scene does not declare one")
         if self.kick_time is not None:
             raise RuntimeError("the ball was already kicked: reset() first")
         if not (math.isfinite(shot.speed) and shot.speed > 0):
@@ -308,28 +324,39 @@ class MatchWorld:
         wind = self.wind_at(self.time)
         self._prm[K.P_WIND:K.P_WIND + 3] = wind
         self._prm[K.P_FRAME_DT] = dt
-        self.keeper.scale = self.keeper_scale
-        self.keeper.speed_factor = self.keeper_speed_factor
+        if self.schedule is not None:
+            self.schedule.plan(dt)
         caps0 = self._caps_prev
-        self.keeper.update(self.time, dt, self.kick_time)
-        caps1 = self.keeper.capsules
-        n_sub = self.match_substeps(dt)
+        if self.keeper is not None:
+            self.keeper.scale = self.keeper_scale
+            self.keeper.speed_factor = self.keeper_speed_factor
+            self.keeper.update(self.time, dt, self.kick_time)
+            caps1 = self.keeper.capsules
+        else:
+            caps1 = self._no_caps
+        # a sleeping net is handed to the kernel as no net at all: it costs nothing
+        net_on = self.net is not None and (
+            self.schedule is None or self.schedule.frames_for(self.net.name) > 0)
+        a = self._net_arrays if net_on else self._no_net_arrays
+        n_sub = self.match_substeps(dt) if net_on or self.kick_time is not None else 0
         self.last_substeps = n_sub
         ball_before = self._ball.copy()
-        a = self._net_arrays
         st = self._stats
         st[K.S_EVENTS] = 0.0
-        K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
-                      a["inv_mass"], a["mass"], a["springs"], a["stiffness"], a["rest"],
-                      a["max_len"], a["n_con"], a["n_struct"], a["n_shear"], a["tri"],
-                      a["c_wind"], a["c_damp"], a["force"], a["normals"], self._ball,
-                      self._track, self._segs, caps0, caps1, self._catchable,
-                      self._events_buf, st)
+        st[K.S_FINITE] = 1.0
+        if n_sub > 0:
+            K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
+                          a["inv_mass"], a["mass"], a["springs"], a["stiffness"], a["rest"],
+                          a["max_len"], a["n_con"], a["n_struct"], a["n_shear"], a["tri"],
+                          a["c_wind"], a["c_damp"], a["force"], a["normals"], self._ball,
+                          self._track, self._segs, caps0, caps1, self._catchable,
+                          self._events_buf, st)
         self._caps_prev = caps1.copy()
         self._count("ball", n_sub if self.kick_time is not None else 0)
-        self._count("keeper", 1)
+        self._count("keeper", 1 if self.keeper is not None else 0)
+        self._count("wind", 1 if wind.any() else 0)
         finite = True
-        if self.net is not None:
+        if net_on:
             self.net.substeps += n_sub
             self._count("net", n_sub)
             if st[K.S_FINITE] < 0.5:
@@ -345,8 +372,12 @@ class MatchWorld:
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
         fs = self._flag_stats
         for flag in self.flags:
-            n_flag = substeps_for(flag, self.preset, dt)
-            run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)
+            # asleep: 0 frames; unseen: 0 or 1; making up unseen time: 2 (game.physics.sleep)
+            frames = 1 if self.schedule is None else self.schedule.frames_for(flag.name)
+            if frames == 0:
+                continue
+            n_flag = substeps_for(flag, self.preset, dt * frames)
+            run_cloth(flag, self._prm, n_flag, dt * frames / n_flag, fs)
             self._count(flag.name, n_flag)
             if fs[K.S_FINITE] < 0.5:
                 finite = False
@@ -361,7 +392,14 @@ class MatchWorld:
         self.finite = all(bool(np.isfinite(c.positions).all()) for c in self.cloths)
         self._turn_ball(dt)
         self.time += dt
+        if self.schedule is not None:
+            self.schedule.after(dt)
         self._decide()
+
+    def wake(self, cloth: str | None = None) -> None:
+        """A power touches a cloth (or all of them): it steps again from the next frame."""
+        if self.schedule is not None:
+            self.schedule.wake(cloth)
 
     def _count(self, name: str, n: int) -> None:
         self.component_steps[name] = self.component_steps.get(name, 0) + n
@@ -465,11 +503,11 @@ class MatchWorld:
 
     @property
     def keeper_capsules(self) -> np.ndarray:
-        return self.keeper.capsules
+        return self.keeper.capsules if self.keeper is not None else self._no_caps
 
     @property
     def keeper_state(self) -> str:
-        return self.keeper.state
+        return self.keeper.state if self.keeper is not None else "none"
 
     @property
     def crossing(self) -> tuple[float, float] | None:
@@ -492,6 +530,8 @@ class MatchWorld:
     def place_ball(self, position: tuple[float, float, float],
                    velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
         """Put the ball somewhere in play (tools and tests: a ball at rest in the net)."""
+        if not self.has_ball:
+            raise RuntimeError("this world has no ball: its scene does not declare one")
         self._ball[K.B_POS:K.B_POS + 3] = position
         self._ball[K.B_VEL:K.B_VEL + 3] = velocity
         self._ball[K.B_CAUGHT] = -1.0
