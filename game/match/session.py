@@ -39,10 +39,22 @@ def kick_seed(match_seed: int, index: int) -> int:
     return int(np.random.SeedSequence([match_seed, index]).generate_state(1)[0])
 
 
-def make_world(setup: KickSetup):
+def make_world(setup: KickSetup, scene: str = "match"):
     api = physics()
+    if api.source == "game.physics":  # the world its scene declares (data/scenes/, game.scenes)
+        from game.physics.scene import compose_world
+        from game.scenes import default_scenes
+
+        return compose_world(default_scenes().get(scene), preset=setup.preset,
+                             keeper=api.KeeperSpec(**setup.keeper), wind=setup.wind,
+                             seed=setup.seed)
     return api.MatchWorld(preset=setup.preset, keeper=api.KeeperSpec(**setup.keeper),
                           wind=setup.wind, seed=setup.seed)
+
+
+def make_replay_world(setup: KickSetup):
+    """A kick's world for its replay: the replay scene (same net, ball and keeper as the match)."""
+    return make_world(setup, scene="replay")
 
 
 def start_kick(setup: KickSetup, world_factory: Callable = make_world, powers=(None, None)) -> Kick:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from game.frame import Frame, HudView
 from game.match.session import KickResult, MatchSession, Side
+from game.states.backdrop import watch
 from game.states.base import State
 from game.states.scene import BEHIND_KICKER, pitch_frame
 
@@ -58,6 +59,7 @@ class MatchState(State):
 
             self.app.push(PauseState(self.app, self))
             return
+        watch(self.session.kick.world, BEHIND_KICKER, self.app)
         result = self.session.step(controls)
         kick = self.session.kick
         for event in getattr(kick.world, "events", ()):

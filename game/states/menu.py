@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from game.match.cpu import LEVELS
+from game.states.backdrop import Backdrop
 from game.states.base import MenuState
 
 AUTOPLAY_WAIT = 20  # steps the autoplay director lingers on a menu, so it is drawn
@@ -15,6 +16,7 @@ class TitleMenu(MenuState):
     def __init__(self, app):
         super().__init__(app)
         self.level = 1
+        self.backdrop = Backdrop("menu", preset=app.settings["physics.preset"])
 
     def enter(self) -> None:
         self.app.mark_menu_reached()
@@ -31,7 +33,13 @@ class TitleMenu(MenuState):
                 return
             self.selected = 2
             system = system | {"confirm"}
+        self.backdrop.step(self.app)
         super().update(controls, system)
+
+    def view(self):
+        frame = super().view()
+        frame.cloths = self.backdrop.cloth_views()
+        return frame
 
     def on_side(self, direction: int) -> None:
         if self.selected in (1, 2):

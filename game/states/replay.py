@@ -8,7 +8,8 @@ is the kick itself, bit for bit, not a recording of positions.
 from __future__ import annotations
 
 from game.frame import Frame, HudView
-from game.match.session import KickResult, Side, replay_kick
+from game.match.session import KickResult, Side, make_replay_world, replay_kick
+from game.states.backdrop import watch
 from game.states.base import State
 from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, pitch_frame
 
@@ -26,8 +27,9 @@ class KickReplay(State):
         self.result = result
         self.sides = sides
         self.playback = replay_kick(result.setup, result.inputs, activations=result.activations,
-                                    power_of=app.power_of)
+                                    power_of=app.power_of, world_factory=make_replay_world)
         self.kick = next(self.playback)
+        watch(self.kick.world, BEHIND_GOAL, app)
         while self.kick.phase in ("aim", "power"):
             if not self._advance():
                 break

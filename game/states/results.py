@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from game.frame import Frame, HudView, MenuView
 from game.match.session import MatchSession
+from game.states.backdrop import Backdrop
 from game.states.base import State
 
 AUTOPLAY_WAIT = 30
@@ -19,11 +20,13 @@ class ResultsState(State):
     def __init__(self, app, session: MatchSession):
         super().__init__(app)
         self.session = session
+        self.backdrop = Backdrop("results", preset=app.settings["physics.preset"])
         self.app.end_match(session)
         self.app.audio.play("whistle")
 
     def update(self, controls, system) -> None:
         super().update(controls, system)
+        self.backdrop.step(self.app)
         if system & {"confirm", "back", "pause"} or (
                 self.app.autoplay and self.steps >= AUTOPLAY_WAIT):
             self.app.pop_to_menu()
@@ -34,8 +37,9 @@ class ResultsState(State):
         winner = sides[rules.winner].name if rules.winner is not None else "Nobody"
         how = "in sudden death" if rules.went_to_sudden_death else (
             "early" if rules.ended_early else "after five kicks each")
-        return Frame(scene="results", hud=HudView(score=(a, b), kicks=rules.dots(),
-                                                  names=(sides[0].name, sides[1].name)),
+        return Frame(scene="results", cloths=self.backdrop.cloth_views(),
+                     hud=HudView(score=(a, b), kicks=rules.dots(),
+                                 names=(sides[0].name, sides[1].name)),
                      menu=MenuView(title=f"{winner} wins {max(a, b)}-{min(a, b)}",
                                    subtitle=f"decided {how}", items=("Continue",),
                                    footer="Enter to continue"))

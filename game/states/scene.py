@@ -29,7 +29,8 @@ def kicker_view(kick: Kick, side: Side) -> KickerView:
 
 
 def cloth_views(world) -> list[ClothView]:
-    views = [ClothView("net", world.net.positions, world.net.triangles)]
+    net = getattr(world, "net", None)  # a scene may declare no net (data/scenes/)
+    views = [ClothView("net", net.positions, net.triangles)] if net is not None else []
     flags = getattr(world, "flags", None) or ()
     if not isinstance(flags, list | tuple):
         flags = (flags,)

@@ -11,6 +11,7 @@ import numpy as np
 from game.frame import Frame, MenuView
 from game.input.actions import Controls
 from game.match.session import Side
+from game.states.backdrop import Backdrop
 from game.states.base import State
 
 AUTOPLAY_WAIT = 20
@@ -28,9 +29,11 @@ class CharacterSelect(State):
                        for i in range(2)]
         self.locked = [cpu[0] is not None, cpu[1] is not None]
         self.message = ""
+        self.backdrop = Backdrop("select", preset=app.settings["physics.preset"])
 
     def update(self, controls: list[Controls], system: frozenset[str]) -> None:
         super().update(controls, system)
+        self.backdrop.step(self.app)
         roster = self.app.roster
         if "reload" in system:
             self.app.load_roster()
@@ -82,7 +85,7 @@ class CharacterSelect(State):
             status.append(f"{who}: {pick.name}{mark}")
         open_ = [i for i in range(2) if not self.locked[i]]
         shown = roster[self.choice[open_[0] if open_ else 0]]
-        return Frame(scene="select", menu=MenuView(
+        return Frame(scene="select", cloths=self.backdrop.cloth_views(), menu=MenuView(
             title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
             subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
             preview=shown.id, picks=tuple(roster[c].id for c in self.choice)))

@@ -1,0 +1,3 @@
+# loading: nothing is simulated here.
+format: 1
+effects: {}

@@ -1,0 +1,3 @@
+# settings: nothing is simulated here.
+format: 1
+effects: {}

@@ -1,0 +1,77 @@
+"""What a screen simulates, from its scene file: the backdrop world of menus, the match's camera.
+
+A screen that is not the match (title menu, character select, results) gets a `Backdrop`: the
+physics world its scene declares (data/scenes/NAME.yaml via game.scenes), stepped once per fixed
+step, with its cloths handed to the frame and the crowd's own animation clock advanced only when
+the scene animates the crowd. A screen whose scene declares no physics builds no world at all.
+`watch(world, camera, app)` tells a world which camera draws it this frame, so cloths out of view
+are culled (game.physics.sleep).
+"""
+
+from __future__ import annotations
+
+from game.frame import Camera, ClothView
+from game.physics.constants import FRAME_DT
+from game.scenes import default_scenes
+
+FLAG_COLOURS = ((0.85, 0.15, 0.15), (0.15, 0.3, 0.85))
+BACKDROP_CAMERA = Camera(eye=(-9.0, 1.6, 6.0), target=(-6.0, 1.4, 0.0), fov_y_deg=40.0)
+
+
+def aspect_of(app) -> float:
+    """The window's width / height (16:9 when the settings do not say)."""
+    try:
+        return float(app.settings["window.width"]) / float(app.settings["window.height"])
+    except (KeyError, TypeError, ValueError, ZeroDivisionError, AttributeError):
+        return 16.0 / 9.0
+
+
+def watch(world, camera: Camera, app=None) -> None:
+    """Give the world the camera that draws it (plain numbers), for culling."""
+    schedule = getattr(world, "schedule", None)
+    if schedule is None:
+        return
+    from game.physics.sleep import CameraView
+
+    schedule.camera = CameraView(eye=tuple(camera.eye), target=tuple(camera.target),
+                                 fov_y_deg=float(camera.fov_y_deg),
+                                 aspect=aspect_of(app) if app is not None else 16.0 / 9.0,
+                                 up=tuple(camera.up))
+
+
+class Backdrop:
+    """The physics behind a non-match screen, composed from its scene's declaration."""
+
+    def __init__(self, scene: str, preset: str = "medium", seed: int = 0,
+                 camera: Camera = BACKDROP_CAMERA) -> None:
+        self.effects = default_scenes().get(scene)
+        self.camera = camera
+        self.world = None
+        self.crowd_time = 0.0  # the crowd's animation clock: runs only if the scene animates it
+        self.crowd_steps = 0
+        if self.effects.has_physics:
+            from game.physics.scene import compose_world
+
+            self.world = compose_world(self.effects, preset=preset, seed=seed)
+
+    def step(self, app=None) -> None:
+        """One fixed step of whatever the scene declares (nothing else)."""
+        if self.world is not None:
+            watch(self.world, self.camera, app)
+            self.world.step()
+        if self.effects.crowd != "still":
+            self.crowd_time += FRAME_DT
+            self.crowd_steps += 1
+
+    def cloth_views(self) -> list[ClothView]:
+        """The backdrop's cloths as views of the physics arrays (none without a world)."""
+        if self.world is None:
+            return []
+        views = []
+        if self.world.net is not None:
+            views.append(ClothView("net", self.world.net.positions, self.world.net.triangles))
+        for name, flag, colour in zip(("flag_left", "flag_right"), self.world.flags,
+                                      FLAG_COLOURS, strict=False):
+            views.append(ClothView(name, flag.positions, flag.triangles, uvs=flag.uvs,
+                                   colour=colour))
+        return views
