@@ -204,12 +204,9 @@ def grid_cloth(name: str, origin: tuple[float, float, float], along: tuple[float
     uu, vv = np.meshgrid(u, v, indexing="ij")
     o, a, d = (np.asarray(x, dtype=np.float64) for x in (origin, along, down))
     pos = o + uu[..., None] * a + vv[..., None] * d
-    cell_area = float(np.linalg.norm(np.cross(a, d))) / (cells[0] * cells[1])
-    # each mass carries the area of its share of the four cells around it
-    share = np.ones((nu, nv))
-    share[[0, -1], :] *= 0.5
-    share[:, [0, -1]] *= 0.5
-    areas = (share * cell_area).ravel()
+    # equal masses (the cloth's total over its nodes): light edge masses would only tighten the
+    # stability bound without changing the look
+    areas = np.full(nu * nv, float(np.linalg.norm(np.cross(a, d))) / (nu * nv))
     ids = np.arange(nu * nv).reshape(nu, nv)
     pinned = np.zeros((nu, nv), dtype=bool)
     for col in pinned_columns:

@@ -93,6 +93,7 @@ class KeeperBody:
 
     def __init__(self, spec: KeeperSpec) -> None:
         self.spec = spec
+        self.template = body_template(spec)
         self.scale = 1.0
         self.speed_factor = 1.0
         self.reset()
@@ -113,7 +114,7 @@ class KeeperBody:
         self.capsules = self.pose()
 
     def standing_height(self) -> float:
-        return float(body_template(self.spec)["pelvis_h"]) * self.scale
+        return float(self.template["pelvis_h"]) * self.scale
 
     def move(self, intent: float) -> None:
         self.intent = max(-1.0, min(1.0, float(intent)))
@@ -157,7 +158,7 @@ class KeeperBody:
             self.state = "jump"
         else:
             side = -1.0 if kind == "left" else 1.0
-            angle = math.radians(30.0)
+            angle = math.radians(20.0)
             self.velocity[:] = (side * speed * math.cos(angle), speed * math.sin(angle), 0.0)
             self.state = "dive_left" if side < 0 else "dive_right"
         self.launched = True
@@ -171,7 +172,7 @@ class KeeperBody:
         if self.state == "jump":
             rest_y = self.standing_height()
         else:
-            self.roll = math.radians(80.0) * min(1.0, t / 0.35)
+            self.roll = math.radians(70.0) * min(1.0, t / 0.3)
         self.velocity[1] -= GRAVITY * dt
         self.pelvis += self.velocity * dt
         if self.pelvis[1] <= rest_y and self.velocity[1] < 0:
@@ -183,7 +184,7 @@ class KeeperBody:
 
     def pose(self) -> np.ndarray:
         """(8, 7) capsules in world space for the current state (spheres have a == b)."""
-        t = body_template(self.spec)
+        t = self.template
         s = self.scale
         side = -1.0 if self.state == "dive_left" else 1.0
         roll = self.roll * side

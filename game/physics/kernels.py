@@ -131,10 +131,10 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, t
     """One symplectic Euler step as the seed writes it: F(t) -> v(t+dt) -> P(t+dt).
 
     F = spring forces - K (l - l0 l/|l|) + mu g - C_dis v + C_vi [n . (u - v)] n.
+    The normals n are the caller's (refreshed once per frame: they turn slowly, and a
+    per-substep refresh cost as much as the spring forces).
     """
     n = pos.shape[0]
-    if tri.shape[0] > 0:
-        vertex_normals(pos, tri, normals)
     for i in range(n):
         vx = vel[i, 0]
         vy = vel[i, 1]
@@ -277,17 +277,18 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, stiffness, re
     fix_vel = prm[P_PROVOT_VEL] > 0.5
     inv_dt = 1.0 / dt
     residual = 0.0
+    vertex_normals(pos, tri, normals)
     for _ in range(n_sub):
         cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri, c_wind,
                                c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2], gravity,
                                dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
+            ground_pass(pos, vel, inv_mass)
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
             if residual < 1e-6:
                 break
-        ground_pass(pos, vel, inv_mass)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
@@ -716,9 +717,9 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
     """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
 
     Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
-    up to `iterations` rounds of (Provot constraint, ball-net projection, net-ground) stopping
-    when both hold; a last constraint pass; and the reaction that pushes the ball out of masses
-    the taut net still holds inside it. Net arrays may be empty (a world without a net).
+    up to `iterations` rounds of (ball-net projection, net-ground, Provot constraint), stopping
+    once both hold; then the reaction that pushes the ball out of masses the taut net still
+    holds inside it. Net arrays may be empty (a world without a net).
     """
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
@@ -751,6 +752,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
                 and lo_x - margin < ball[B_POS] < hi_x + margin
                 and lo_y - margin < ball[B_POS + 1] < hi_y + margin
                 and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
+    vertex_normals(pos, tri, normals)
     for sub in range(n_sub):
         time = time0 + (sub + 1) * dt
         alpha = (sub + 1) / n_sub
@@ -772,19 +774,18 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
         touching = False
         entry_speed = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
         for _it in range(iterations):
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
             pushed = 0
             if near_net:
                 pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes)
                 if pushed > 0:
                     touching = True
             ground_pass(pos, vel, inv_mass)
+            # the constraint goes last, so the strain bound holds when the substep ends
+            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                                   inv_dt, fix_vel)
             if residual < 1e-6 and pushed == 0:
                 break
         if near_net and touching:
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
             depth = net_ball_reaction(pos, ball, prm, 0, n_nodes)
             if ball[B_POS + 1] < r:
                 ball[B_POS + 1] = r

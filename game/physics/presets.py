@@ -21,7 +21,7 @@ class PhysicsPreset:
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
     substeps: int = 5
     max_substeps: int = 200
-    stability_safety: float = 0.8  # dt <= safety * sqrt(2 m / sum k)
+    stability_safety: float = 0.9  # dt <= safety * sqrt(2 m / sum k)
     ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
     iterations: int = 2  # constraint + collision rounds per substep (seed: "until both hold")
     # Provot's critical deformation rate per family (None: unconstrained)
@@ -32,7 +32,7 @@ class PhysicsPreset:
     # net
     net: bool = True
     net_spacing: float = 0.12  # m; regulation nets are no coarser than 0.12 m
-    net_node_mass: float = 0.002  # kg per node at 0.12 m (scaled with spacing)
+    net_node_mass: float = 0.0025  # kg per node at 0.12 m (scaled with spacing)
     net_depth: float = 1.5  # m behind the goal line (box net: roof, back, sides)
     net_slack: float = 0.02  # rest lengths 2% longer than the frame distances: the net hangs
     net_ea_structural: float = 4.8  # N  (k = 40 N/m at 0.12 m)

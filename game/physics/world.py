@@ -358,7 +358,7 @@ class MatchWorld:
             self._warn("the ball went non-finite: it was stopped where it last was finite")
         if not finite:
             self.nonfinite_frames += 1
-        self.finite = all(bool(np.isfinite(c.positions).all()) for c in self.cloths)
+        self.finite = finite
         self._turn_ball(dt)
         self.time += dt
         self._decide()
@@ -477,6 +477,11 @@ class MatchWorld:
         if self._track[K.T_CROSSED] < 0.5:
             return None
         return float(self._track[K.T_CROSS_X]), float(self._track[K.T_CROSS_Y])
+
+    @property
+    def entered_goal(self) -> bool:
+        """The ball centre crossed the goal plane inside the mouth."""
+        return self._track[K.T_IN_MOUTH] > 0.5
 
     @property
     def frame_stats(self) -> dict[str, float]:
