@@ -42,7 +42,9 @@ P_LINE_BACK = 24  # z of the goal line's back edge
 P_HALF_WIDTH = 25
 P_HEIGHT = 26
 P_FRAME_DT = 27
-N_PARAMS = 28
+P_NET_FRICTION = 28  # share of the ball's sliding speed the taut net takes per reaction
+P_PUSH_LIMIT = 29  # most the reaction may move the ball in one round (m)
+N_PARAMS = 30
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -78,7 +80,8 @@ S_CONSTRAINT_RES = 3  # largest relative over-stretch left by the last constrain
 S_EVENTS = 4  # number of rows written to events
 S_CONTACT_SUBSTEPS = 5  # substeps with ball-net contact
 S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the frame
-N_STATS = 7
+S_HELD_DEPTH = 7  # deepest mass the constraint held inside the ball before the reaction (m)
+N_STATS = 8
 
 # event kinds (rows of events: kind, time, speed)
 EV_POST = 1.0
@@ -612,13 +615,13 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
 
 
 @njit(cache=True)
-def net_ball_reaction(pos, ball, prm, lo, hi):
+def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
     The push is along the depth-weighted mean direction from those masses to the centre, by the
-    depth needed to clear them (at most r per round), and the ball loses its speed into the net
-    along that direction: a taut net stops the ball like a wall with no bounce, never speeding
-    it up. Returns the largest depth of a mass still inside the ball afterwards.
+    depth needed to clear them (at most the ball's own motion into them this substep), and the ball loses its speed into the net
+    along that direction, and a share of its sliding speed to friction: a taut net stops the
+    ball like a wall with no bounce, never speeding it up. Returns the largest depth of a mass still inside the ball afterwards.
     """
     r = prm[P_RADIUS]
     r2 = r * r
@@ -630,6 +633,7 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
         sy = 0.0
         sz = 0.0
         found = False
+        deepest = 0.0
         for i in range(lo, hi):
             dx = pos[i, 0] - cx
             dy = pos[i, 1] - cy
@@ -639,6 +643,7 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
                 continue
             found = True
             d = math.sqrt(d2)
+            deepest = max(deepest, r - d)
             if d > 1e-9:
                 w = (r - d) / d
                 sx += w * dx
@@ -653,6 +658,8 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
         if not found:
             return 0.0
         nx, ny, nz = unit_or(sx, sy, sz, 0.0, 0.0, -1.0)  # from the ball toward the masses
+        if _round == 0:
+            stats[S_HELD_DEPTH] = max(stats[S_HELD_DEPTH], deepest)
         push = 0.0
         for i in range(lo, hi):
             dx = pos[i, 0] - cx
@@ -668,15 +675,23 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
             need = math.sqrt(max(0.0, r2 - perp2)) + along
             if need > push:
                 push = need
-        push = min(push, r)
+        # undo at most this substep's own motion into the net (plus a hair): a bigger push
+        # would lift the ball, i.e. add energy, and make a ball at rest in the net hop about
+        vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+        push = min(push, prm[P_PUSH_LIMIT] + max(vn, 0.0) * dt)
         ball[B_POS] -= push * nx
         ball[B_POS + 1] -= push * ny
         ball[B_POS + 2] -= push * nz
-        vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         if vn > 0.0:
             ball[B_VEL] -= vn * nx
             ball[B_VEL + 1] -= vn * ny
             ball[B_VEL + 2] -= vn * nz
+            vn = 0.0
+        # friction of the twine: the sliding part of the velocity shrinks (never grows)
+        keep = 1.0 - prm[P_NET_FRICTION]
+        for c in range(3):
+            normal = vn * (nx, ny, nz)[c]
+            ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
     depth = 0.0
     cx = ball[B_POS]
     cy = ball[B_POS + 1]
@@ -730,6 +745,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
     r = prm[P_RADIUS]
     n_nodes = pos.shape[0]
     stats[S_PENETRATION] = 0.0
+    stats[S_HELD_DEPTH] = 0.0
     stats[S_CONTACT_SUBSTEPS] = 0.0
     residual = 0.0
     # the net's bounds at the start of the frame decide whether contact can happen at all
@@ -786,7 +802,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
             if residual < 1e-6 and pushed == 0:
                 break
         if near_net and touching:
-            depth = net_ball_reaction(pos, ball, prm, 0, n_nodes)
+            depth = net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
             if ball[B_POS + 1] < r:
                 ball[B_POS + 1] = r
             stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)

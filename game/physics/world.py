@@ -117,7 +117,8 @@ class MatchWorld:
 
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
-                 net: bool | None = None, flags: int | None = None) -> None:
+                 net: bool | None = None, flags: int | None = None,
+                 goalkeeper: bool = True) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver != "springs":
             raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
@@ -137,8 +138,9 @@ class MatchWorld:
         for flag in self.flags:
             settled_cloth(flag, self.preset, key + (flag.name,))
         self.keeper = KeeperBody(keeper or KeeperSpec())
-        self.keeper_part_names: tuple[str, ...] = PART_NAMES
-        self._catchable = catching_mask()
+        self.has_keeper = bool(goalkeeper)
+        self.keeper_part_names: tuple[str, ...] = PART_NAMES if self.has_keeper else ()
+        self._catchable = catching_mask() if self.has_keeper else np.zeros(0, dtype=np.int8)
         self._segs = goal_frame()
         self._prm = np.zeros(K.N_PARAMS)
         self._ball = np.zeros(K.N_BALL)
@@ -189,6 +191,7 @@ class MatchWorld:
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
         self.max_penetration = 0.0
+        self.max_held_depth = 0.0
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
@@ -197,7 +200,7 @@ class MatchWorld:
             cloth.reset()
         self.keeper.scale = getattr(self, "keeper_scale", 1.0)
         self.keeper.reset()
-        self._caps_prev = self.keeper.capsules.copy()
+        self._caps_prev = self.keeper_capsules.copy()
 
     @property
     def cloths(self) -> list[Cloth]:
@@ -275,6 +278,8 @@ class MatchWorld:
         prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
         prm[K.P_HEIGHT] = GOAL_HEIGHT
         prm[K.P_FRAME_DT] = FRAME_DT
+        prm[K.P_NET_FRICTION] = pr.net_friction
+        prm[K.P_PUSH_LIMIT] = pr.net_push_slack
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -312,7 +317,7 @@ class MatchWorld:
         self.keeper.speed_factor = self.keeper_speed_factor
         caps0 = self._caps_prev
         self.keeper.update(self.time, dt, self.kick_time)
-        caps1 = self.keeper.capsules
+        caps1 = self.keeper_capsules
         n_sub = self.match_substeps(dt)
         self.last_substeps = n_sub
         ball_before = self._ball.copy()
@@ -327,7 +332,8 @@ class MatchWorld:
                       self._events_buf, st)
         self._caps_prev = caps1.copy()
         self._count("ball", n_sub if self.kick_time is not None else 0)
-        self._count("keeper", 1)
+        if self.has_keeper:
+            self._count("keeper", 1)
         finite = True
         if self.net is not None:
             self.net.substeps += n_sub
@@ -340,6 +346,7 @@ class MatchWorld:
                                                  float(st[K.S_STRAIN_STRUCT]))
                 self.max_strain_shear = max(self.max_strain_shear, float(st[K.S_STRAIN_SHEAR]))
                 self.max_penetration = max(self.max_penetration, float(st[K.S_PENETRATION]))
+                self.max_held_depth = max(self.max_held_depth, float(st[K.S_HELD_DEPTH]))
         for i in range(int(st[K.S_EVENTS])):
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
@@ -465,7 +472,8 @@ class MatchWorld:
 
     @property
     def keeper_capsules(self) -> np.ndarray:
-        return self.keeper.capsules
+        """(K, 7) posed capsules (K = 0 in a world without a keeper)."""
+        return self.keeper.capsules if self.has_keeper else np.zeros((0, 7))
 
     @property
     def keeper_state(self) -> str:
@@ -492,6 +500,7 @@ class MatchWorld:
                 "penetration": float(st[K.S_PENETRATION]),
                 "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
                 "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
+                "held_depth": float(st[K.S_HELD_DEPTH]),
                 "substeps": float(self.last_substeps)}
 
     def place_ball(self, position: tuple[float, float, float],
