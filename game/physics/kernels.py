@@ -619,9 +619,10 @@ def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
     The push is along the depth-weighted mean direction from those masses to the centre, by the
-    depth needed to clear them (at most the ball's own motion into them this substep), and the ball loses its speed into the net
-    along that direction, and a share of its sliding speed to friction: a taut net stops the
-    ball like a wall with no bounce, never speeding it up. Returns the largest depth of a mass still inside the ball afterwards.
+    depth needed to clear them but at most the ball's own motion into them this substep; the
+    ball loses its speed into the net along that direction and a share of its sliding speed to
+    friction: a taut net stops the ball like a wall with no bounce, never speeding it up.
+    Returns the largest depth of a mass still inside the ball afterwards (the residual).
     """
     r = prm[P_RADIUS]
     r2 = r * r
