@@ -106,7 +106,7 @@ def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
     """
     preset = get_preset(preset)
     world = MatchWorld(preset=preset, keeper=keeper, seed=seed, net=effects.net,
-                       flags=effects.flags, ball=effects.ball, keeper_body=effects.keeper,
+                       flags=effects.flags, ball=effects.ball, goalkeeper=effects.keeper,
                        sleep=effects.sleep_rule(rule))
     for cloth in world.cloths:
         _rest_cloth(cloth, preset)

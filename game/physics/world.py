@@ -118,8 +118,9 @@ class MatchWorld:
 
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
-                 net: bool | None = None, flags: int | None = None, ball: bool = True,
-                 keeper_body: bool = True, sleep: SleepRule | None = None) -> None:
+                 net: bool | None = None, flags: int | None = None,
+                 goalkeeper: bool = True, ball: bool = True,
+                 sleep: SleepRule | None = None) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver != "springs":
             raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
@@ -138,12 +139,12 @@ class MatchWorld:
         self.flags: list[Cloth] = build_flags(self.preset, n_flags)
         for flag in self.flags:
             settled_cloth(flag, self.preset, key + (flag.name,))
-        # a scene without a ball or keeper never integrates them (game.physics.scene)
+        # a scene without a ball never integrates it (game.physics.scene)
         self.has_ball = bool(ball)
-        self.keeper: KeeperBody | None = KeeperBody(keeper or KeeperSpec()) if keeper_body else None
-        self._no_caps = np.zeros((0, 7))
-        self.keeper_part_names: tuple[str, ...] = PART_NAMES
-        self._catchable = catching_mask()
+        self.keeper = KeeperBody(keeper or KeeperSpec())
+        self.has_keeper = bool(goalkeeper)
+        self.keeper_part_names: tuple[str, ...] = PART_NAMES if self.has_keeper else ()
+        self._catchable = catching_mask() if self.has_keeper else np.zeros(0, dtype=np.int8)
         self._segs = goal_frame()
         self._prm = np.zeros(K.N_PARAMS)
         self._ball = np.zeros(K.N_BALL)
@@ -197,6 +198,7 @@ class MatchWorld:
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
         self.max_penetration = 0.0
+        self.max_held_depth = 0.0
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
@@ -205,12 +207,9 @@ class MatchWorld:
             cloth.reset()
         if getattr(self, "schedule", None) is not None:
             self.schedule.reset()
-        if self.keeper is None:
-            self._caps_prev = self._no_caps
-            return
         self.keeper.scale = getattr(self, "keeper_scale", 1.0)
         self.keeper.reset()
-        self._caps_prev = self.keeper.capsules.copy()
+        self._caps_prev = self.keeper_capsules.copy()
 
     @property
     def cloths(self) -> list[Cloth]:
@@ -220,8 +219,7 @@ class MatchWorld:
 
     def keeper_move(self, intent: float) -> None:
         """Lateral intent -1..1 along the line (+1 toward +x); ignored once a dive launched."""
-        if self.keeper is not None:
-            self.keeper.move(intent)
+        self.keeper.move(intent)
 
     def keeper_dive(self, kind: str) -> bool:
         """"left" (-x) | "right" (+x) | "up" | "none"; at most once per kick (False if refused).
@@ -229,7 +227,7 @@ class MatchWorld:
         A dive chosen before the kick launches at once; one chosen after it launches no sooner
         than the keeper's reaction time after the kick.
         """
-        return self.keeper.dive(kind, self.time) if self.keeper is not None else False
+        return self.keeper.dive(kind, self.time)
 
     def kick(self, shot: Shot) -> None:
         """Strike the ball from where it lies (the mark after reset)."""
@@ -291,6 +289,8 @@ class MatchWorld:
         prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
         prm[K.P_HEIGHT] = GOAL_HEIGHT
         prm[K.P_FRAME_DT] = FRAME_DT
+        prm[K.P_NET_FRICTION] = pr.net_friction
+        prm[K.P_PUSH_LIMIT] = pr.net_push_slack
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -327,13 +327,11 @@ class MatchWorld:
         if self.schedule is not None:
             self.schedule.plan(dt)
         caps0 = self._caps_prev
-        if self.keeper is not None:
-            self.keeper.scale = self.keeper_scale
-            self.keeper.speed_factor = self.keeper_speed_factor
+        self.keeper.scale = self.keeper_scale
+        self.keeper.speed_factor = self.keeper_speed_factor
+        if self.has_keeper:  # a world without a keeper never poses one
             self.keeper.update(self.time, dt, self.kick_time)
-            caps1 = self.keeper.capsules
-        else:
-            caps1 = self._no_caps
+        caps1 = self.keeper_capsules
         # a sleeping net is handed to the kernel as no net at all: it costs nothing
         net_on = self.net is not None and (
             self.schedule is None or self.schedule.frames_for(self.net.name) > 0)
@@ -353,7 +351,8 @@ class MatchWorld:
                           self._events_buf, st)
         self._caps_prev = caps1.copy()
         self._count("ball", n_sub if self.kick_time is not None else 0)
-        self._count("keeper", 1 if self.keeper is not None else 0)
+        if self.has_keeper:
+            self._count("keeper", 1)
         self._count("wind", 1 if wind.any() else 0)
         finite = True
         if net_on:
@@ -367,6 +366,7 @@ class MatchWorld:
                                                  float(st[K.S_STRAIN_STRUCT]))
                 self.max_strain_shear = max(self.max_strain_shear, float(st[K.S_STRAIN_SHEAR]))
                 self.max_penetration = max(self.max_penetration, float(st[K.S_PENETRATION]))
+                self.max_held_depth = max(self.max_held_depth, float(st[K.S_HELD_DEPTH]))
         for i in range(int(st[K.S_EVENTS])):
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
@@ -389,7 +389,7 @@ class MatchWorld:
             self._warn("the ball went non-finite: it was stopped where it last was finite")
         if not finite:
             self.nonfinite_frames += 1
-        self.finite = all(bool(np.isfinite(c.positions).all()) for c in self.cloths)
+        self.finite = finite
         self._turn_ball(dt)
         self.time += dt
         if self.schedule is not None:
@@ -503,11 +503,12 @@ class MatchWorld:
 
     @property
     def keeper_capsules(self) -> np.ndarray:
-        return self.keeper.capsules if self.keeper is not None else self._no_caps
+        """(K, 7) posed capsules (K = 0 in a world without a keeper)."""
+        return self.keeper.capsules if self.has_keeper else np.zeros((0, 7))
 
     @property
     def keeper_state(self) -> str:
-        return self.keeper.state if self.keeper is not None else "none"
+        return self.keeper.state
 
     @property
     def crossing(self) -> tuple[float, float] | None:
@@ -515,6 +516,11 @@ class MatchWorld:
         if self._track[K.T_CROSSED] < 0.5:
             return None
         return float(self._track[K.T_CROSS_X]), float(self._track[K.T_CROSS_Y])
+
+    @property
+    def entered_goal(self) -> bool:
+        """The ball centre crossed the goal plane inside the mouth."""
+        return self._track[K.T_IN_MOUTH] > 0.5
 
     @property
     def frame_stats(self) -> dict[str, float]:
@@ -525,6 +531,7 @@ class MatchWorld:
                 "penetration": float(st[K.S_PENETRATION]),
                 "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
                 "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
+                "held_depth": float(st[K.S_HELD_DEPTH]),
                 "substeps": float(self.last_substeps)}
 
     def place_ball(self, position: tuple[float, float, float],
