@@ -353,7 +353,8 @@ class MatchWorld:
         self._count("ball", n_sub if self.kick_time is not None else 0)
         if self.has_keeper:
             self._count("keeper", 1)
-        self._count("wind", 1 if wind.any() else 0)
+        if wind.any():
+            self._count("wind", 1)  # frames the wind blew (a scene may declare it off)
         finite = True
         if net_on:
             self.net.substeps += n_sub
