@@ -58,7 +58,8 @@ def test_a_broken_scene_file_is_named_by_file_line_and_field(tmp_path, line, tex
     scene, problems = check_scene_file(path)
     assert scene is None
     messages = [str(p) for p in problems]
-    assert any(m.startswith(f"{shown_path(path)}:{line}:") and expected in m for m in messages), messages
+    where = f"{shown_path(path)}:{line}:"
+    assert any(m.startswith(where) and expected in m for m in messages), messages
 
 
 def test_a_broken_scene_falls_back_and_the_others_still_load(tmp_path):

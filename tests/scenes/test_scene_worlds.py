@@ -53,7 +53,7 @@ def test_the_menu_costs_a_small_fraction_of_the_match():
     awake = scene_work(run(SCENES.get("match").with_changes(sleeping=False)))
     resting = scene_work(run(SCENES.get("match")))
     # measured over 2 s (medium): the menu's one gusting flag never sleeps, 177,960
-    # node-substeps; the match with its cloths awake (a kick, or any wind) 1,707,120; the calm
+    # node-substeps; the match with its cloths awake (a kick, or any wind) 1,944,240; the calm
     # match whose net and flags fall asleep after 0.5 s, 486,780
     assert menu["net"] == menu["ball"] == menu["keeper"] == 0
     assert menu["total"] < 0.12 * awake["total"]
