@@ -184,6 +184,8 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
 
     A spring longer than its limit is shortened to exactly the limit: both ends free, both move
     toward the middle; one end fixed, only the free end moves; both fixed, untouched.
+    Springs are visited in build order, which runs away from the pins (a flag's pole, the
+    net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
@@ -387,7 +389,7 @@ def ball_ground(ball, prm, dt, time, events, stats):
             ball[B_SPIN + 2] *= 0.5
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def add_event(events, stats, kind, time, speed):
     """Append one event row if there is room (the buffer is sized well above one frame's)."""
     n = int(stats[S_EVENTS])
@@ -398,7 +400,7 @@ def add_event(events, stats, kind, time, speed):
         stats[S_EVENTS] = n + 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def closest_on_segment(px, py, pz, ax, ay, az, bx, by, bz):
     """Parameter t in [0, 1] of the point of segment ab closest to p."""
     ex = bx - ax
@@ -457,7 +459,7 @@ def ball_posts(ball, prm, segs, time, track, events, stats):
     ball[B_ON_POST] = 1.0 if touched else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def unit_or(x, y, z, fx, fy, fz):
     """(x, y, z) normalised, or the fallback direction when it has no length."""
     n = math.sqrt(x * x + y * y + z * z)
@@ -551,7 +553,7 @@ def ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events, 
     ball[B_ON_KEEPER] = 1.0 if touched else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ball_held(ball, caps1, alpha, caps0):
     """A caught ball rides with the part that holds it."""
     k = int(ball[B_CAUGHT])
@@ -707,7 +709,7 @@ def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     return depth
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def track_line(ball, prev_z, prm, time, track):
     """Goal-line bookkeeping: where the centre crossed z = 0, and when the whole ball was over."""
     z = ball[B_POS + 2]

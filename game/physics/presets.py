@@ -19,7 +19,7 @@ class PhysicsPreset:
     solver: str = "springs"  # the seed's mass-spring + Provot ("xpbd" is planned, issue 8)
     # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
-    substeps: int = 5
+    substeps: int = 4
     max_substeps: int = 200
     stability_safety: float = 0.9  # dt <= safety * sqrt(2 m / sum k)
     ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
@@ -46,12 +46,13 @@ class PhysicsPreset:
     # flags (polyester, 110-155 g/m^2)
     flags: int = 2
     flag_size: tuple[float, float] = (0.9, 0.6)  # m along, m down
-    flag_cells: tuple[int, int] = (18, 12)
+    flag_cells: tuple[int, int] = (12, 8)
     flag_density: float = 0.13  # kg/m^2
     flag_ea_structural: float = 0.5
     flag_ea_shear: float = 0.15
     flag_ea_flexion: float = 0.05
     flag_damping: float = 0.3
+    flag_iterations: int = 8  # constraint rounds per flag substep (flags are small: cheap)
     flag_wind: float = 3.0
     # ball
     drag_coefficient: float = 0.25
@@ -78,7 +79,7 @@ class PhysicsPreset:
 
 
 PRESETS: dict[str, PhysicsPreset] = {
-    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(12, 8)),
+    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(9, 6)),
     "medium": PhysicsPreset(name="medium"),
     "high": PhysicsPreset(name="high", substeps=8, iterations=4, net_spacing=0.09,
                           flag_cells=(24, 16)),

@@ -351,6 +351,7 @@ class MatchWorld:
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
         fs = self._flag_stats
+        self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         for flag in self.flags:
             n_flag = substeps_for(flag, self.preset, dt)
             run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)

@@ -33,8 +33,10 @@ def test_a_ball_without_drag_flies_the_parabola_of_symplectic_euler():
     expected = np.array([0.0, 5.0, 11.0]) + v0 * t
     expected[1] -= 0.5 * GRAVITY * t * t + 0.5 * GRAVITY * t * dt
     assert np.allclose(world.ball_position, expected, atol=1e-9)
-    # and the first-order term is really there: g t dt / 2 = 8.2 mm at 5 substeps
-    assert 0.5 * GRAVITY * t * dt == pytest.approx(0.0082, rel=0.01)
+    # the first-order term g t dt / 2 is really there (1 cm at 4 substeps), so the 1e-9 match
+    # above tells symplectic Euler apart from the exact parabola
+    assert world.last_substeps == world.preset.substeps
+    assert 0.5 * GRAVITY * t * dt > 1e-3
 
 
 def test_a_mass_on_a_spring_keeps_the_period_of_symplectic_euler():

@@ -1,0 +1,296 @@
+"""`python -m game.bench physics [--json] [--quick]`: what the physics costs on this machine.
+
+Prints, per preset, milliseconds of physics per 60 Hz frame for the match (net, two flags, ball,
+keeper) over a scripted set of kicks; the cloth substep of a 64x64 cloth with the three spring
+families in numba and in well-vectorised numpy (slices), with the ratio; how far the numba
+substep is from this machine's floor (its flops and bytes against dot-product and saxpy rates
+measured here); and the first-start compile time of the kernels (cold cache vs. warm cache).
+Numbers are printed, never asserted. Timings are the best of several batches (the machine is
+shared, so the median is printed too).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+from game.physics import PRESETS, MatchWorld, Shot
+from game.physics import kernels as K
+from game.physics.cloth import ClothMaterial, grid_cloth
+from game.physics.numpy_cloth import NumpyCloth
+
+ROOT = Path(__file__).resolve().parents[2]
+KICKS = (  # (shot, dive): a goal in the top corner, a save, the post, a miss, a hard low shot
+    (Shot(35.0, 3.2, 2.1), "left"),
+    (Shot(22.0, 2.0, 1.2), "right"),
+    (Shot(28.0, 3.72, 1.0), "none"),
+    (Shot(28.0, 5.0, 1.0), "none"),
+    (Shot(45.0, -1.0, 0.4), "none"),
+)
+IDLE_FRAMES = 30  # before each kick: keeper walking, nets and flags moving in the wind
+
+
+def best_and_median(samples: list[float]) -> tuple[float, float]:
+    return min(samples), statistics.median(samples)
+
+
+def match_cost(preset: str, repeats: int) -> dict:
+    """ms of physics per frame over the scripted kicks (each run to settled), best of repeats."""
+    world = MatchWorld(preset=preset, wind=(4.0, 0.0, 1.0))
+    world.set_wind((4.0, 0.0, 1.0), gust=0.3)
+    runs = []
+    for _ in range(repeats):
+        wall, cpu, frames, substeps, worst = 0.0, 0.0, 0, 0, 0.0
+        for shot, dive in KICKS:
+            world.reset()
+            for step in range(IDLE_FRAMES + 600):
+                if step == IDLE_FRAMES:
+                    world.kick(shot)
+                    world.keeper_dive(dive)
+                if step < IDLE_FRAMES:
+                    world.keeper_move(0.5 if step < IDLE_FRAMES // 2 else -0.5)
+                t0, c0 = time.perf_counter(), time.process_time()
+                world.step()
+                dt_wall = time.perf_counter() - t0
+                wall += dt_wall
+                cpu += time.process_time() - c0
+                worst = max(worst, dt_wall)
+                frames += 1
+                substeps += world.last_substeps
+                if world.settled:
+                    break
+        runs.append((1000 * wall / frames, 1000 * cpu / frames, 1000 * worst, frames,
+                     substeps / frames))
+    best = min(runs, key=lambda r: r[0])
+    return {
+        "ms_per_frame": best[0],
+        "ms_per_frame_median": statistics.median(r[0] for r in runs),
+        "cpu_ms_per_frame": best[1],
+        "worst_frame_ms": best[2],
+        "frames": best[3],
+        "substeps_per_frame": best[4],
+        "net_nodes": len(world.net.positions) if world.net is not None else 0,
+        "net_springs": len(world.net.springs) if world.net is not None else 0,
+        "flag_nodes": [len(f.positions) for f in world.flags],
+    }
+
+
+def bench_cloth(n: int = 64) -> tuple:
+    """A 64x64 cloth with the three families, pinned along one edge, mid-swing."""
+    material = ClothMaterial(ea=(32.0, 10.0, 5.0), tau=(0.1, 0.1, None), damping=0.2, wind=0.5)
+    cloth = grid_cloth("bench", (0.0, 3.0, 0.0), (3.0, 0.0, 0.0), (0.0, -3.0, 0.5),
+                       (n - 1, n - 1), 0.1, material)
+    rng = np.random.default_rng(0)
+    cloth.positions += rng.normal(0.0, 0.002, cloth.positions.shape) * (~cloth.pinned)[:, None]
+    return cloth, NumpyCloth(cloth, (n, n))
+
+
+def time_batches(fn, inner: int, batches: int) -> list[float]:
+    """Seconds per call of fn, one sample per batch of `inner` calls."""
+    fn()
+    out = []
+    for _ in range(batches):
+        t0 = time.perf_counter()
+        for _ in range(inner):
+            fn()
+        out.append((time.perf_counter() - t0) / inner)
+    return out
+
+
+@njit(cache=True, fastmath=True)
+def _dot(a, b):
+    """Rate probe (not physics): fastmath lets LLVM vectorise the reduction."""
+    s = 0.0
+    for i in range(a.shape[0]):
+        s += a[i] * b[i]
+    return s
+
+
+@njit(cache=True)
+def _saxpy(alpha, x, y):
+    for i in range(x.shape[0]):
+        y[i] += alpha * x[i]
+
+
+def machine_rates(working_set_bytes: int, batches: int) -> dict:
+    """Flop rate (dot product) and bandwidth (saxpy) on arrays the size of the cloth's data."""
+    n = max(1024, working_set_bytes // 16)  # two float64 arrays
+    a = np.random.default_rng(1).random(n)
+    b = np.random.default_rng(2).random(n)
+    dot_s, _ = best_and_median(time_batches(lambda: _dot(a, b), 200, batches))
+    saxpy_s, _ = best_and_median(time_batches(lambda: _saxpy(1.0001, a, b), 200, batches))
+    return {"flops_per_s": 2 * n / dot_s, "bytes_per_s": 24 * n / saxpy_s, "elements": n}
+
+
+def cloth_costs(batches: int) -> dict:
+    cloth, ref = bench_cloth()
+    wind = np.array([3.0, 0.0, 1.0])
+    dt = 0.5 * cloth.stable_dt()
+
+    def numba_substep() -> None:
+        K.vertex_normals(cloth.positions, cloth.triangles, cloth.normals)
+        K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
+                                 cloth.springs, cloth.stiffness, cloth.rest_length,
+                                 cloth.triangles, cloth.wind_coefficient, cloth.damping,
+                                 wind[0], wind[1], wind[2], 9.81, dt, cloth.force, cloth.normals)
+
+    def numba_forces() -> None:
+        K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
+                                 cloth.springs, cloth.stiffness, cloth.rest_length,
+                                 cloth.triangles, cloth.wind_coefficient, cloth.damping,
+                                 wind[0], wind[1], wind[2], 9.81, dt, cloth.force, cloth.normals)
+
+    def numba_constraint() -> None:
+        K.provot_pass(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
+                      cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+
+    def numpy_substep() -> None:
+        ref.update_normals()
+        ref.substep(wind, 9.81, dt)
+
+    def numpy_forces() -> None:
+        ref.substep(wind, 9.81, dt)
+
+    nb, nb_med = best_and_median(time_batches(numba_substep, 200, batches))
+    nf, _ = best_and_median(time_batches(numba_forces, 200, batches))
+    nc, _ = best_and_median(time_batches(numba_constraint, 200, batches))
+    npy, npy_med = best_and_median(time_batches(numpy_substep, 20, batches))
+    npf, _ = best_and_median(time_batches(numpy_forces, 20, batches))
+    nodes = len(cloth.positions)
+    springs = len(cloth.springs)
+    tris = len(cloth.triangles)
+    # work of forces + integration, per the kernel's source: per spring 3 sub, 3 mul + 2 add,
+    # sqrt, div, sub, mul, 3 mul, 6 add (20 + sqrt + div); per node wind/damping/gravity 21,
+    # integration 9; per triangle normal 6 sub + 9 cross + 9 add, per node normalise 9
+    flops = 22 * springs + 30 * nodes + 24 * tris + 9 * nodes
+    # every array the substep touches, once: positions, velocities, forces, normals (24 B per
+    # node each), masses, inverse masses, wind and damping coefficients (8 B per node each),
+    # springs (2 int32 + stiffness + rest length = 24 B each), triangles (12 B each)
+    data = 4 * 24 * nodes + 4 * 8 * nodes + 24 * springs + 12 * tris
+    rates = machine_rates(data, batches)
+    floor = max(flops / rates["flops_per_s"], data / rates["bytes_per_s"])
+    return {
+        "nodes": nodes,
+        "springs": springs,
+        "numba_substep_us": 1e6 * nb,
+        "numba_substep_us_median": 1e6 * nb_med,
+        "numba_forces_integrate_us": 1e6 * nf,
+        "numba_normals_us": 1e6 * (nb - nf),
+        "numba_constraint_pass_us": 1e6 * nc,
+        "numpy_substep_us": 1e6 * npy,
+        "numpy_substep_us_median": 1e6 * npy_med,
+        "numpy_forces_integrate_us": 1e6 * npf,
+        "numba_speedup": npy / nb,
+        "flops_per_substep": flops,
+        "bytes_per_substep": data,
+        "measured_gflops": rates["flops_per_s"] / 1e9,
+        "measured_gbytes_per_s": rates["bytes_per_s"] / 1e9,
+        "floor_us": 1e6 * floor,
+        "substep_over_floor": nb / floor,
+    }
+
+
+STARTUP = """
+import time
+t0 = time.perf_counter()
+from game.physics import MatchWorld, Shot
+t1 = time.perf_counter()
+w = MatchWorld()
+w.kick(Shot(30.0, 1.0, 1.0))
+w.step()
+t2 = time.perf_counter()
+print(t1 - t0, t2 - t1)
+"""
+
+
+def startup_seconds(cache_dir: str) -> tuple[float, float]:
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+    out = subprocess.run([sys.executable, "-c", STARTUP], cwd=ROOT, env=env, check=True,
+                         capture_output=True, text=True).stdout.split()
+    return float(out[0]), float(out[1])
+
+
+def compile_times() -> dict:
+    with tempfile.TemporaryDirectory(dir=ROOT / ".pytest_tmp" if (ROOT / ".pytest_tmp").exists()
+                                     else None) as cold:
+        cold_import, cold_first = startup_seconds(cold)
+        warm_import, warm_first = startup_seconds(cold)  # now cached there
+    return {"cold_start_s": cold_import + cold_first, "cold_first_step_s": cold_first,
+            "warm_start_s": warm_import + warm_first, "warm_first_step_s": warm_first}
+
+
+def run(quick: bool) -> dict:
+    repeats = 1 if quick else 3
+    batches = 3 if quick else 7
+    result = {"machine": f"{os.cpu_count()} cores (shared: timings are noisy)",
+              "presets": {}}
+    for name in PRESETS:
+        result["presets"][name] = match_cost(name, repeats)
+    result["cloth_64x64"] = cloth_costs(batches)
+    result["compile"] = compile_times()
+    default = result["presets"]["medium"]["ms_per_frame"]
+    cloth = result["cloth_64x64"]
+    result["targets"] = {
+        "default_preset_ms_per_frame<=1.0": default <= 1.0,
+        "numba_speedup>=6": cloth["numba_speedup"] >= 6.0,
+        "substep_within_3x_floor": cloth["substep_over_floor"] <= 3.0,
+    }
+    return result
+
+
+def report(result: dict) -> str:
+    lines = [f"physics benchmark ({result['machine']})", "",
+             "match (net + 2 flags + ball + keeper), scripted kicks to settled:"]
+    for name, p in result["presets"].items():
+        lines.append(
+            f"  {name:<7} {p['ms_per_frame']:6.3f} ms/frame "
+            f"(median run {p['ms_per_frame_median']:.3f}, cpu {p['cpu_ms_per_frame']:.3f}, "
+            f"worst frame {p['worst_frame_ms']:.2f}) "
+            f"{p['substeps_per_frame']:.1f} substeps/frame, net {p['net_nodes']} nodes / "
+            f"{p['net_springs']} springs, {p['frames']} frames")
+    c = result["cloth_64x64"]
+    lines += ["", f"cloth substep, 64x64 = {c['nodes']} nodes, {c['springs']} springs "
+                  "(normals + forces + symplectic Euler):",
+              f"  numba  {c['numba_substep_us']:8.1f} us "
+              f"(median {c['numba_substep_us_median']:.1f}; normals {c['numba_normals_us']:.1f}, "
+              "forces+integrate "
+              f"{c['numba_forces_integrate_us']:.1f}; one constraint pass "
+              f"{c['numba_constraint_pass_us']:.1f})",
+              f"  numpy  {c['numpy_substep_us']:8.1f} us "
+              f"(median {c['numpy_substep_us_median']:.1f})",
+              f"  numba is {c['numba_speedup']:.1f}x faster",
+              f"  floor: {c['flops_per_substep'] / 1e6:.2f} Mflop and "
+              f"{c['bytes_per_substep'] / 1e6:.2f} MB per substep at "
+              f"{c['measured_gflops']:.2f} GFLOP/s (dot) and {c['measured_gbytes_per_s']:.1f} GB/s "
+              f"(saxpy) = {c['floor_us']:.1f} us; the substep is {c['substep_over_floor']:.1f}x it"]
+    k = result["compile"]
+    lines += ["", f"first start (import + build + first step): cold cache {k['cold_start_s']:.2f} s"
+                  f" (compiling), warm cache {k['warm_start_s']:.2f} s", "",
+              "targets: " + ", ".join(f"{key}: {'yes' if ok else 'NO'}"
+                                      for key, ok in result["targets"].items())]
+    return "\n".join(lines)
+
+
+def main(argv: list[str]) -> int:
+    p = argparse.ArgumentParser(prog="python -m game.bench physics")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--quick", action="store_true", help="fewer repeats (a rough number, fast)")
+    args = p.parse_args(argv)
+    result = run(args.quick)
+    print(json.dumps(result) if args.json else report(result))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
+
