@@ -372,6 +372,7 @@ class MatchWorld:
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
         fs = self._flag_stats
+        self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         for flag in self.flags:
             # asleep: 0 frames; unseen: 0 or 1; making up unseen time: 2 (game.physics.sleep)
             frames = 1 if self.schedule is None else self.schedule.frames_for(flag.name)
