@@ -73,8 +73,11 @@ class SceneEffects:
 _RESTED: dict[tuple[PhysicsPreset, str], np.ndarray] = {}
 
 
-def _rest_cloth(cloth: Cloth, preset: PhysicsPreset) -> None:
-    """Give a cloth a rest state that is really at rest, so it can fall asleep (cached)."""
+def _rest_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
+    """Give a cloth a rest state that is really at rest, so it can fall asleep (cached).
+
+    `iterations`: the constraint rounds the world steps this cloth with (the rest shape
+    depends on them)."""
     key = (preset, cloth.name)
     if key in _RESTED:
         cloth.positions[:] = _RESTED[key]
@@ -82,7 +85,7 @@ def _rest_cloth(cloth: Cloth, preset: PhysicsPreset) -> None:
         return
     prm = np.zeros(K.N_PARAMS)  # still air
     prm[K.P_GRAVITY] = GRAVITY
-    prm[K.P_ITERATIONS] = preset.iterations
+    prm[K.P_ITERATIONS] = iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
     stats = np.zeros(K.N_STATS)
 
@@ -108,8 +111,9 @@ def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
     world = MatchWorld(preset=preset, keeper=keeper, seed=seed, net=effects.net,
                        flags=effects.flags, ball=effects.ball, goalkeeper=effects.keeper,
                        sleep=effects.sleep_rule(rule))
+    flag_rounds = getattr(preset, "flag_iterations", preset.iterations)
     for cloth in world.cloths:
-        _rest_cloth(cloth, preset)
+        _rest_cloth(cloth, preset, preset.iterations if cloth is world.net else flag_rounds)
     spec = effects.wind
     if spec.mode != "off":
         velocity = spec.velocity if wind is None else wind

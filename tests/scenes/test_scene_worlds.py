@@ -52,12 +52,13 @@ def test_the_menu_costs_a_small_fraction_of_the_match():
     menu = scene_work(run(SCENES.get("menu")))
     awake = scene_work(run(SCENES.get("match").with_changes(sleeping=False)))
     resting = scene_work(run(SCENES.get("match")))
-    # measured over 2 s (medium): the menu's one gusting flag never sleeps, 177,960
-    # node-substeps; the match with its cloths awake (a kick, or any wind) 1,944,240; the calm
-    # match whose net and flags fall asleep after 0.5 s, 486,780
+    # measured over 2 s (medium preset): the menu's one gusting flag never sleeps, 56,280
+    # node-substeps; the match with its cloths awake (during a kick, or in any wind)
+    # 1,383,360; the calm match whose net and flags fall asleep after 0.5 s, 346,560
     assert menu["net"] == menu["ball"] == menu["keeper"] == 0
-    assert menu["total"] < 0.12 * awake["total"]
-    assert resting["total"] < 0.35 * awake["total"]
+    assert menu["total"] < 0.06 * awake["total"]
+    assert menu["total"] < 0.2 * resting["total"]
+    assert resting["total"] < 0.3 * awake["total"]
 
 
 def test_a_gust_power_turns_the_wind_on_where_the_scene_has_none():
