@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
+from game.bench.scenes import report_lines as scene_report_lines
+from game.bench.scenes import scene_costs
 from game.physics import PRESETS, MatchWorld, Shot
 from game.physics import kernels as K
 from game.physics.cloth import ClothMaterial, grid_cloth
@@ -238,6 +240,7 @@ def run(quick: bool) -> dict:
         result["presets"][name] = match_cost(name, repeats)
     result["cloth_64x64"] = cloth_costs(batches)
     result["compile"] = compile_times()
+    result["scenes"] = scene_costs(quick)  # per scene, and the match with sleeping on/off
     default = result["presets"]["medium"]["ms_per_frame"]
     cloth = result["cloth_64x64"]
     result["targets"] = {
@@ -276,6 +279,7 @@ def report(result: dict) -> str:
     k = result["compile"]
     lines += ["", f"first start (import + build + first step): cold cache {k['cold_start_s']:.2f} s"
                   f" (compiling), warm cache {k['warm_start_s']:.2f} s", "",
+              *scene_report_lines(result["scenes"]), "",
               "targets: " + ", ".join(f"{key}: {'yes' if ok else 'NO'}"
                                       for key, ok in result["targets"].items())]
     return "\n".join(lines)
