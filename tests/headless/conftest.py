@@ -27,7 +27,8 @@ def run_headless(*args: str, home: Path, env: dict | None = None, replays: bool 
     full_env.update(env or {})
     config = home / ("fast.yaml" if replays else "fast_no_replays.yaml")
     home.mkdir(parents=True, exist_ok=True)
-    config.write_text("physics:\n  preset: low\n" + ("" if replays else "game:\n  replays: false\n"))
+    extra = "" if replays else "game:\n  replays: false\n"
+    config.write_text("physics:\n  preset: low\n" + extra)
     result = subprocess.run([sys.executable, str(ROOT / "main.py"), "--config", str(config),
                              "--headless", *args], cwd=ROOT, capture_output=True, text=True,
                             env=full_env, timeout=600)

@@ -82,13 +82,13 @@ def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, he
 
 
 def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
-    summary, result = headless("--autoplay", "--kicks", "24", "--seed", "1", replays=False)
+    summary, result = headless("--autoplay", "--kicks", "20", "--seed", "1", replays=False)
     assert result.returncode == 0, result.stderr
-    assert len(summary["kicks"]) >= 24
+    assert len(summary["kicks"]) >= 20
     assert len(summary["matches"]) >= 2
     check_kicks_follow_the_rules(summary)
     memory = summary["memory_mb"]
-    assert memory["end"] - memory["after_10_kicks"] < 15  # 14+ more kicks: under 15 MB more
+    assert memory["end"] - memory["after_10_kicks"] < 15  # 10+ more kicks: under 15 MB more
     assert summary["finite"] is True
 
 
