@@ -22,6 +22,7 @@ def open_window(width: int, height: int, *, fullscreen: bool = False, vsync: boo
                                     pygame.GL_CONTEXT_PROFILE_CORE)
     pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
     pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
+    pygame.display.gl_set_attribute(pygame.GL_STENCIL_SIZE, 8)  # shadows never double up
     flags = pygame.OPENGL | pygame.DOUBLEBUF
     if fullscreen:
         flags |= pygame.FULLSCREEN

@@ -1,0 +1,184 @@
+"""People as capsules (no GL): keeper part colours, the kicker's run-up and kick, sample keepers.
+
+Every body is drawn by one instanced capsule mesh: a row is a, b (the capsule's ends), radius and
+colour. Keepers arrive already posed by physics (game.frame.BodyView); the kicker is posed here
+from KickerView.run_up, because no physics moves him.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from game.frame import BodyView, KickerView
+
+SKIN = (0.86, 0.66, 0.52)
+HAIR = (0.16, 0.1, 0.06)
+BOOT = (0.08, 0.08, 0.08)
+CAPSULE_FLOATS = 10  # ax ay az bx by bz radius r g b
+
+
+def part_colour(name: str, primary, secondary) -> tuple[float, float, float]:
+    """Which colour a keeper's part wears: shirt (primary), gloves and shorts (secondary)."""
+    n = name.lower()
+    if "head" in n or "neck" in n:
+        return SKIN
+    if any(k in n for k in ("hand", "glove", "fist", "palm")):
+        return tuple(secondary)
+    if any(k in n for k in ("pelvis", "hip", "thigh", "upper_leg", "shorts")):
+        return tuple(secondary)
+    if any(k in n for k in ("foot", "boot")):
+        return BOOT
+    if any(k in n for k in ("shin", "lower_leg", "calf", "sock")):
+        return tuple(0.8 * c for c in primary)
+    return tuple(primary)
+
+
+def body_rows(body: BodyView) -> np.ndarray:
+    """(K, 10) capsule rows for a keeper as physics posed it, coloured part by part."""
+    caps = np.asarray(body.capsules, dtype=np.float64).reshape(-1, 7)
+    rows = np.empty((len(caps), CAPSULE_FLOATS), dtype=np.float32)
+    rows[:, :7] = caps
+    names = body.names if len(body.names) == len(caps) else ("torso",) * len(caps)
+    rows[:, 7:] = [part_colour(n, body.primary, body.secondary) for n in names]
+    heads = [i for i, n in enumerate(names) if n.lower() == "head"]
+    if heads:  # hair on the back and top of the head (keepers face the kicker, +z)
+        hair = rows[heads].copy()
+        r = hair[:, 6:7]
+        hair[:, [0, 3]] += 0.0
+        hair[:, [1, 4]] += 0.22 * r
+        hair[:, [2, 5]] -= 0.2 * r
+        hair[:, 6:7] = 0.97 * r
+        hair[:, 7:] = HAIR
+        rows = np.concatenate([rows, hair])
+    return rows
+
+
+def _smooth(t: float) -> float:
+    t = min(max(t, 0.0), 1.0)
+    return t * t * (3 - 2 * t)
+
+
+def _leg(hip: np.ndarray, thigh: float, knee: float, fwd: np.ndarray, up: np.ndarray,
+         lengths=(0.46, 0.46)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Knee and ankle of a leg swung `thigh` radians forward with the knee bent `knee` back."""
+    k = hip + lengths[0] * (-up * math.cos(thigh) + fwd * math.sin(thigh))
+    shin = thigh - knee
+    a = k + lengths[1] * (-up * math.cos(shin) + fwd * math.sin(shin))
+    return k, a, a + fwd * 0.2 * math.cos(shin * 0.3) - up * 0.02
+
+
+KICK_START = 0.82  # run_up at which the last stride becomes the kick
+
+
+def kicker_pose(kicker: KickerView) -> np.ndarray:
+    """The kicker's capsules: a run-up of strides, then a plant and a swing that meets the ball.
+
+    run_up 0 .. KICK_START runs; KICK_START .. 1 swings the right leg through; 1 .. 1.4 (if the
+    state keeps counting) is the follow-through. At run_up = 1 the right boot is 0.35 m in front
+    of `position` and just off the ground: where the state puts the ball.
+    """
+    s = float(kicker.run_up)
+    yaw = float(kicker.facing)
+    fwd = np.array([-math.sin(yaw), 0.0, -math.cos(yaw)])
+    right = np.array([math.cos(yaw), 0.0, -math.sin(yaw)])
+    up = np.array([0.0, 1.0, 0.0])
+    base = np.asarray(kicker.position, dtype=np.float64)
+    shirt = tuple(kicker.primary)
+    shorts = (0.95, 0.95, 0.95)
+    sock = tuple(0.85 * c for c in shirt)
+
+    if s < KICK_START:  # running: three strides
+        cycle = 2 * math.pi * 3.0 * s / KICK_START
+        swing = math.sin(cycle)
+        r_thigh, l_thigh = 0.55 * swing, -0.55 * swing
+        r_knee = 0.3 + 0.9 * max(0.0, -math.cos(cycle))
+        l_knee = 0.3 + 0.9 * max(0.0, math.cos(cycle))
+        lean, bob = 0.18, 0.03 * abs(math.sin(cycle))
+        arm_r, arm_l = -0.6 * swing, 0.6 * swing
+        spread = 0.0
+    else:
+        k = (s - KICK_START) / (1.0 - KICK_START)  # 0 .. 1 up to contact, more after
+        back = _smooth(k / 0.55)
+        through = _smooth((k - 0.55) / 0.45) if k > 0.55 else 0.0
+        follow = _smooth((k - 1.0) / 1.2) if k > 1.0 else 0.0
+        r_thigh = -0.95 * back + 1.35 * through + 0.65 * follow
+        r_knee = 0.3 + 1.5 * back - 1.65 * through
+        r_knee = max(r_knee, 0.05)
+        l_thigh, l_knee = 0.25 - 0.2 * follow, 0.35
+        lean, bob = 0.05 - 0.15 * follow, 0.0
+        arm_r, arm_l = 0.5, -0.4
+        spread = 0.9
+    pelvis = base + up * (0.95 + bob)
+    chest = pelvis + up * 0.48 * math.cos(lean) + fwd * 0.48 * math.sin(lean)
+    neck = chest + up * 0.06
+    head = neck + up * 0.17 + fwd * 0.03
+    rows = []
+
+    def cap(a, b, r, colour):
+        rows.append((*a, *b, r, *colour))
+
+    cap(pelvis, chest, 0.17, shirt)
+    cap(head, head, 0.115, SKIN)
+    hair = head + up * 0.028 - fwd * 0.03
+    cap(hair, hair, 0.112, HAIR)
+    cap(pelvis - right * 0.09, pelvis + right * 0.09, 0.15, shorts)
+    for side, thigh, knee in ((1.0, r_thigh, r_knee), (-1.0, l_thigh, l_knee)):
+        hip = pelvis + right * 0.1 * side - up * 0.05
+        kn, ankle, toe = _leg(hip, thigh, knee, fwd, up)
+        cap(hip, kn, 0.085, shorts)
+        cap(kn, ankle, 0.065, sock)
+        cap(ankle, toe, 0.055, BOOT)
+    for side, swing in ((1.0, arm_r), (-1.0, arm_l)):
+        shoulder = chest + right * 0.22 * side - up * 0.04
+        out = right * side * math.sin(spread * 0.8)
+        elbow = shoulder + 0.3 * (-up * math.cos(swing) * math.cos(spread * 0.8)
+                                  + fwd * math.sin(swing) + out)
+        hand = elbow + 0.28 * (-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
+        cap(shoulder, elbow, 0.06, shirt)
+        cap(elbow, hand, 0.05, SKIN)
+    return np.array(rows, dtype=np.float32)
+
+
+KEEPER_PARTS = ("head", "torso", "pelvis", "upper_arm_l", "forearm_l", "hand_l", "upper_arm_r",
+                "forearm_r", "hand_r", "thigh_l", "shin_l", "foot_l", "thigh_r", "shin_r",
+                "foot_r")
+
+
+def sample_keeper(x: float = 0.0, state: str = "stand", height: float = 1.88,
+                  amount: float = 1.0, z: float = 0.3) -> tuple[np.ndarray, tuple[str, ...]]:
+    """A plausible keeper's capsules for sample frames (physics supplies the real ones).
+
+    state: stand, dive_left, dive_right or jump; amount 0..1 how far into the dive.
+    """
+    s = height / 1.88
+    lean = {"dive_left": 1.0, "dive_right": -1.0}.get(state, 0.0) * amount * 1.25
+    rise = (0.9 * amount if state == "jump" else 0.55 * amount if lean else 0.0) * s
+    shift = -lean / 1.25 * 1.6 * amount * s  # a dive to the keeper's left goes to -x
+    root = np.array([x + shift, rise, z])
+    c, sn = math.cos(lean), math.sin(lean)
+
+    def p(lx, ly):  # a point of the standing body, rolled by the dive about the feet
+        return root + np.array([lx * c - ly * sn, lx * sn + ly * c, 0.0]) * s
+
+    crouch = 0.0 if lean or state == "jump" else 0.05
+    arm_up = 1.0 if lean or state == "jump" else 0.0
+    parts = [
+        (p(0, 1.68 - crouch), p(0, 1.68 - crouch), 0.115),
+        (p(0, 1.0 - crouch), p(0, 1.45 - crouch), 0.17),
+        (p(-0.09, 0.95 - crouch), p(0.09, 0.95 - crouch), 0.15),
+    ]
+    for side in (-1.0, 1.0):
+        sh = (0.22 * side, 1.42 - crouch)
+        el = (0.42 * side, 1.25 - crouch) if not arm_up else (0.3 * side, 1.72)
+        ha = (0.5 * side, 1.08 - crouch) if not arm_up else (0.34 * side, 2.0)
+        parts += [(p(*sh), p(*el), 0.06), (p(*el), p(*ha), 0.05), (p(*ha), p(*ha), 0.075)]
+    for side in (-1.0, 1.0):
+        hip = (0.1 * side, 0.9 - crouch)
+        kn = (0.16 * side, 0.48 - crouch * 0.5)
+        an = (0.2 * side, 0.08)
+        parts += [(p(*hip), p(*kn), 0.085), (p(*kn), p(*an), 0.065),
+                  (p(*an), p(*an) + np.array([0, 0, 0.18 * s]), 0.055)]
+    caps = np.array([(*a, *b, r * s) for a, b, r in parts], dtype=np.float64)
+    return caps, KEEPER_PARTS

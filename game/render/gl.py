@@ -1,0 +1,539 @@
+"""The OpenGL 3.3 core renderer: draws a game.frame.Frame as a floodlit stadium, HUD and menus.
+
+One frame, in order: sky; the static stadium (one buffer, one draw); the crowd (one instanced
+draw); planar shadows of keepers, kicker and ball from two towers; bodies (one instanced capsule
+draw); the ball; flags and the net from their cloth arrays (each one buffer updated in place);
+lamp glows; then the 2D layers. About 15-25 draw calls a match frame.
+"""
+
+from __future__ import annotations
+
+import os
+
+import OpenGL
+
+# Per-call glGetError checks cost more than the drawing itself at this call rate; set
+# SHOOTOUT_GL_DEBUG=1 to have them back while developing.
+if not os.environ.get("SHOOTOUT_GL_DEBUG"):
+    OpenGL.ERROR_CHECKING = False
+
+import ctypes  # noqa: E402
+import time  # noqa: E402
+from dataclasses import dataclass, field  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+from OpenGL import GL  # noqa: E402
+
+from game.frame import Camera, ClothView, Frame  # noqa: E402
+from game.render import programs, ui  # noqa: E402
+from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
+from game.render.camera import look_at, perspective, project, view_projection  # noqa: E402
+from game.render.gpu import (  # noqa: E402  # noqa: E402
+    Attribute,
+    Counter,
+    instance_buffer,
+    load_image,
+    upload_texture,
+    vertex_array,
+)
+from game.render.meshes import (  # noqa: E402  # noqa: E402
+    CROWD_BLOCK,
+    capsule_template,
+    spectator_template,
+    twine_edges,
+    uv_sphere,
+)
+from game.render.shaders import program  # noqa: E402
+from game.render.stadium import SHADOW_LIGHTS, build_stadium  # noqa: E402
+
+DATA_DIR = Path(__file__).resolve().parents[2] / "data"
+MAX_CAPSULES = 256
+SKY_CLEAR = (0.01, 0.015, 0.035)
+POLE_COLOUR = (0.82, 0.82, 0.85)
+# the fans' shirts: home reds and whites, away blues and yellows, a few neutrals
+CROWD_SHIRTS = ((0.85, 0.1, 0.12), (0.95, 0.95, 0.95), (0.7, 0.06, 0.08), (0.12, 0.3, 0.85),
+                (0.95, 0.8, 0.1), (0.08, 0.15, 0.45), (0.15, 0.15, 0.15), (0.85, 0.1, 0.12))
+
+
+@dataclass
+class RenderStats:
+    """What the last frame cost: draw calls (all of them, by pass) and CPU milliseconds."""
+
+    draw_calls: int = 0
+    cpu_ms: float = 0.0
+    by_pass: dict[str, int] = field(default_factory=dict)
+    instances: dict[str, int] = field(default_factory=dict)
+    fps: float = 0.0
+    frame_ms: float = 0.0
+
+
+class _Program:
+    """A linked program and its uniform locations, looked up once."""
+
+    def __init__(self, vert: str, frag: str, name: str, uniforms: tuple[str, ...]) -> None:
+        self.id = program(vert, frag, name)
+        self.u = {n: GL.glGetUniformLocation(self.id, n) for n in uniforms}
+
+
+class _ClothSlot:
+    """One cloth's GPU buffers: positions updated in place each frame, indices made once."""
+
+    def __init__(self, cloth: ClothView) -> None:
+        n = len(cloth.positions)
+        self.nodes = n
+        self.triangles = np.ascontiguousarray(cloth.triangles, dtype=np.uint32).reshape(-1, 3)
+        self.vao = GL.glGenVertexArrays(1)
+        self.positions = GL.glGenBuffers(1)
+        self.uvs = GL.glGenBuffers(1)
+        GL.glBindVertexArray(self.vao)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, n * 12, None, GL.GL_DYNAMIC_DRAW)
+        GL.glEnableVertexAttribArray(0)
+        GL.glVertexAttribPointer(0, 3, GL.GL_FLOAT, GL.GL_FALSE, 12, ctypes.c_void_p(0))
+        uv = (np.zeros((n, 2), np.float32) if cloth.uvs is None
+              else np.ascontiguousarray(cloth.uvs, dtype=np.float32))
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.uvs)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, uv.nbytes, uv, GL.GL_STATIC_DRAW)
+        GL.glEnableVertexAttribArray(1)
+        GL.glVertexAttribPointer(1, 2, GL.GL_FLOAT, GL.GL_FALSE, 8, ctypes.c_void_p(0))
+        # one index buffer: the triangles, then the twine (grid edges without quad diagonals)
+        lines = twine_edges(np.asarray(cloth.positions, dtype=np.float64), self.triangles)
+        self.tri_count = self.triangles.size
+        self.line_count = lines.size
+        self.ebo = GL.glGenBuffers(1)
+        idx = np.concatenate([self.triangles.ravel(), lines.ravel()]).astype(np.uint32)
+        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.ebo)
+        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, GL.GL_STATIC_DRAW)
+        GL.glBindVertexArray(0)
+        self.rest = np.array(cloth.positions, dtype=np.float64)
+        self.pinned = np.ones(n, dtype=bool)
+        self.uploads = 0
+
+    def matches(self, cloth: ClothView) -> bool:
+        return len(cloth.positions) == self.nodes and cloth.triangles.size == self.tri_count
+
+    def upload(self, positions: np.ndarray) -> None:
+        data = np.ascontiguousarray(positions, dtype=np.float32)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+        self.uploads += 1
+
+    def pole(self, positions: np.ndarray) -> tuple[float, float, float] | None:
+        """A flag's pole: under the nodes that have never moved (the ones pinned to it)."""
+        self.pinned &= np.all(np.abs(positions - self.rest) < 1e-7, axis=1)
+        fixed = positions[self.pinned] if 0 < self.pinned.sum() < self.nodes else None
+        if fixed is None:  # nothing has moved yet: guess the edge nearest the goal's centre
+            near = np.abs(positions[:, 0]).min()
+            fixed = positions[np.abs(np.abs(positions[:, 0]) - near) < 1e-3]
+        return (float(fixed[:, 0].mean()), float(fixed[:, 2].mean()),
+                float(fixed[:, 1].max()) + 0.08)
+
+
+def _model(position, orientation, radius: float) -> np.ndarray:
+    m = np.identity(4)
+    m[:3, :3] = np.asarray(orientation, dtype=np.float64).reshape(3, 3) * radius
+    m[:3, 3] = position
+    return m
+
+
+def _light_dirs() -> tuple[np.ndarray, np.ndarray]:
+    centre = np.array([0.0, 1.0, 5.0])
+    dirs = []
+    for lamp in SHADOW_LIGHTS:
+        d = np.asarray(lamp) - centre
+        dirs.append(d / np.linalg.norm(d))
+    return dirs[0], dirs[1]
+
+
+class GLRenderer:
+    """Draws frames into the current GL context's framebuffer (the window, or a test's FBO)."""
+
+    def __init__(self, width: int, height: int, data_dir: Path | None = None) -> None:
+        self.width, self.height = width, height
+        self.data_dir = Path(data_dir) if data_dir else DATA_DIR
+        self.counter = Counter()
+        self.stats = RenderStats()
+        self._textures: dict[str, int | None] = {}
+        self._cloths: dict[str, _ClothSlot] = {}
+        self._last_draw: float | None = None
+        self._debug_lines: list[str] = []
+        self._debug_at = -1.0
+        self.key0, self.key1 = _light_dirs()
+        self._build_programs()
+        self._build_scene()
+        self.ui = ui.UiBatch(self.counter)
+
+    # -- setup ---------------------------------------------------------------------------
+    def _build_programs(self) -> None:
+        keys = ("u_key0", "u_key1")
+        self.p_static = _Program(programs.STATIC_VERT, programs.COLOUR_FRAG, "static",
+                                 ("u_vp", *keys))
+        self.p_capsule = _Program(programs.CAPSULE_VERT, programs.RGBA_FRAG, "capsule",
+                                  ("u_vp", "u_shadow", "u_lamp", "u_shadow_alpha", *keys))
+        self.p_ball = _Program(programs.BALL_VERT, programs.BALL_FRAG, "ball",
+                               ("u_vp", "u_model", "u_texture", *keys))
+        self.p_cloth = _Program(programs.CLOTH_VERT, programs.CLOTH_FRAG, "cloth",
+                                ("u_vp", "u_mode", "u_colour", "u_texture", *keys))
+        self.p_crowd = _Program(programs.CROWD_VERT, programs.COLOUR_FRAG, "crowd",
+                                ("u_vp", "u_time", "u_excite", "u_shirts"))
+        self.p_glow = _Program(programs.GLOW_VERT, programs.GLOW_FRAG, "glow",
+                               ("u_view", "u_proj"))
+        self.p_sky = _Program(programs.SKY_VERT, programs.COLOUR_FRAG, "sky", ("u_inv_vp", "u_eye"))
+        GL.glUseProgram(self.p_crowd.id)
+        GL.glUniform3fv(self.p_crowd.u["u_shirts"], len(CROWD_SHIRTS),
+                        np.array(CROWD_SHIRTS, dtype=np.float32))
+        for p in (self.p_static, self.p_capsule, self.p_ball, self.p_cloth):
+            GL.glUseProgram(p.id)
+            GL.glUniform3f(p.u["u_key0"], *self.key0)
+            GL.glUniform3f(p.u["u_key1"], *self.key1)
+        GL.glUseProgram(0)
+
+    def _build_scene(self) -> None:
+        stadium = build_stadium()
+        self.static_count = len(stadium.static)
+        self.static_vao, _, _ = vertex_array(
+            stadium.static, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
+                             Attribute(3, 1, 9)])
+        spectator, spectator_idx = spectator_template()
+        self.spectator_indices = len(spectator_idx)
+        self.crowd_size = len(stadium.crowd)
+        self.crowd_vao, _, _ = vertex_array(
+            spectator, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 1, 6),
+                        Attribute(3, 1, 7)], indices=spectator_idx)
+        instance_buffer(self.crowd_vao, [Attribute(4, 4, 0)], 0, stadium.crowd)
+        self.spectators = self.crowd_size * CROWD_BLOCK
+        corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
+        self.glow_count = len(stadium.glows)
+        self.glow_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
+        instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)], 0,
+                        stadium.glows)
+        verts, idx = capsule_template()
+        self.capsule_index_count = len(idx)
+        self.capsule_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)],
+                                              indices=idx)
+        self.capsule_vbo = instance_buffer(
+            self.capsule_vao, [Attribute(2, 3, 0), Attribute(3, 3, 3), Attribute(4, 1, 6),
+                               Attribute(5, 3, 7)], MAX_CAPSULES * CAPSULE_FLOATS * 4)
+        verts, idx = uv_sphere()
+        self.ball_index_count = len(idx)
+        self.ball_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
+                                                   Attribute(2, 2, 6)], indices=idx)
+        self.ball_texture = self.texture("textures/ball.png", repeat=True)
+        self.sky_vao = GL.glGenVertexArrays(1)
+
+    def texture(self, relative: str, repeat: bool = False) -> int | None:
+        """A texture from data/ loaded with pygame's image loader, once; None if unreadable."""
+        if relative in self._textures:
+            return self._textures[relative]
+        path = self.data_dir / relative
+        tex = None
+        try:
+            tex = upload_texture(load_image(path), repeat=repeat)
+        except (OSError, ValueError, Exception) as exc:  # pygame.error is an Exception
+            import sys
+
+            print(f"shootout: texture {path}: {exc}; drawing it plain", file=sys.stderr)
+        self._textures[relative] = tex
+        return tex
+
+    def resize(self, width: int, height: int) -> None:
+        self.width, self.height = max(1, int(width)), max(1, int(height))
+
+    # -- one frame -----------------------------------------------------------------------
+    def draw(self, frame: Frame) -> None:
+        start = time.perf_counter()
+        if self._last_draw is not None:
+            dt = start - self._last_draw
+            self.stats.frame_ms = dt * 1000.0
+            if dt > 0:
+                fps = 1.0 / dt
+                self.stats.fps = fps if self.stats.fps == 0 else 0.9 * self.stats.fps + 0.1 * fps
+        self._last_draw = start
+        self.counter.reset()
+        w, h = self.width, self.height
+        GL.glViewport(0, 0, w, h)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glClearColor(*SKY_CLEAR, 1.0)
+        GL.glClearStencil(0)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+
+        cam = frame.camera
+        vp = view_projection(cam, w, h).astype(np.float32)
+        # near to far, so the depth test throws away hidden pixels before they are shaded
+        self._crowd(vp, frame)
+        self._static(vp)
+        self._sky(cam, vp)
+        in_world = frame.scene != "select"
+        rows = self._capsule_rows(frame, in_world)
+        self._shadows(vp, rows, frame)
+        self._capsules(vp, rows)
+        if frame.ball is not None and in_world:
+            self._ball(vp, frame)
+        if frame.scene != "select":
+            self._cloth_slots(frame, draw_vp=vp)
+        self._glows(cam, w, h)
+        self._screen(frame, cam)
+        self.stats.draw_calls = self.counter.calls
+        self.stats.by_pass = dict(self.counter.by_pass)
+        self.stats.instances = dict(self.counter.instances)
+        self.stats.cpu_ms = (time.perf_counter() - start) * 1000.0
+
+    # -- passes --------------------------------------------------------------------------
+    def _sky(self, cam: Camera, vp: np.ndarray) -> None:
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glUseProgram(self.p_sky.id)
+        inv = np.linalg.inv(vp.astype(np.float64)).astype(np.float32)
+        GL.glUniformMatrix4fv(self.p_sky.u["u_inv_vp"], 1, GL.GL_TRUE, inv)
+        GL.glUniform3f(self.p_sky.u["u_eye"], *cam.eye)
+        GL.glBindVertexArray(self.sky_vao)
+        self.counter.arrays("sky", GL.GL_TRIANGLE_STRIP, 0, 16)
+        GL.glDepthMask(GL.GL_TRUE)
+
+    def _static(self, vp: np.ndarray) -> None:
+        GL.glUseProgram(self.p_static.id)
+        GL.glUniformMatrix4fv(self.p_static.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glBindVertexArray(self.static_vao)
+        self.counter.arrays("stadium", GL.GL_TRIANGLES, 0, self.static_count)
+
+    def _crowd(self, vp: np.ndarray, frame: Frame) -> None:
+        excite = 0.12
+        if frame.hud is not None and "GOAL" in frame.hud.message.upper():
+            excite = 1.0
+        GL.glUseProgram(self.p_crowd.id)
+        GL.glUniformMatrix4fv(self.p_crowd.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1f(self.p_crowd.u["u_time"], float(frame.time))
+        GL.glUniform1f(self.p_crowd.u["u_excite"], excite)
+        GL.glBindVertexArray(self.crowd_vao)
+        self.counter.elements_instanced("crowd", GL.GL_TRIANGLES, self.spectator_indices,
+                                        self.crowd_size)
+
+    def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
+        parts = []
+        if in_world:
+            parts += [body_rows(k) for k in frame.keepers]
+            if frame.kicker is not None:
+                parts.append(kicker_pose(frame.kicker))
+            for cloth in frame.cloths:
+                if cloth.name.startswith("flag"):
+                    slot = self._slot(cloth)
+                    x, z, top = slot.pole(np.asarray(cloth.positions))
+                    parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
+                                          dtype=np.float32))
+        if not parts:
+            return np.zeros((0, CAPSULE_FLOATS), dtype=np.float32)
+        return np.concatenate(parts)[:MAX_CAPSULES]
+
+    def _upload_capsules(self, rows: np.ndarray) -> None:
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        data = np.ascontiguousarray(rows, dtype=np.float32)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+
+    def _shadows(self, vp: np.ndarray, rows: np.ndarray, frame: Frame) -> None:
+        """Flattened bodies on the grass, one pass per tower; stencil stops double darkening."""
+        ball = frame.ball if frame.scene != "select" else None
+        if ball is not None:
+            r = float(ball.radius)
+            p = np.asarray(ball.position, dtype=np.float32)
+            rows = np.concatenate([rows, np.array([(*p, *p, r, 0, 0, 0)], np.float32)])
+        if len(rows) == 0:
+            self._upload_capsules(rows)
+            return
+        self._upload_capsules(rows)
+        prog = self.p_capsule
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1i(prog.u["u_shadow"], 1)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glEnable(GL.GL_STENCIL_TEST)
+        GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
+        GL.glBindVertexArray(self.capsule_vao)
+        for i, (lamp, alpha) in enumerate(zip(SHADOW_LIGHTS, (0.42, 0.30), strict=True)):
+            GL.glStencilFunc(GL.GL_NOTEQUAL, i + 1, 0xFF)
+            GL.glUniform3f(prog.u["u_lamp"], *lamp)
+            GL.glUniform1f(prog.u["u_shadow_alpha"], alpha)
+            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.capsule_index_count,
+                                            len(rows))
+        GL.glDisable(GL.GL_STENCIL_TEST)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDisable(GL.GL_BLEND)
+        self._rows_uploaded = len(rows) - (1 if ball is not None else 0)
+
+    def _capsules(self, vp: np.ndarray, rows: np.ndarray, count: int | None = None) -> None:
+        n = len(rows) if count is None else count
+        if n == 0:
+            return
+        prog = self.p_capsule
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1i(prog.u["u_shadow"], 0)
+        GL.glBindVertexArray(self.capsule_vao)
+        self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
+
+    def _ball(self, vp: np.ndarray, frame: Frame) -> None:
+        ball = frame.ball
+        prog = self.p_ball
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        model = _model(ball.position, ball.orientation, float(ball.radius)).astype(np.float32)
+        GL.glUniformMatrix4fv(prog.u["u_model"], 1, GL.GL_TRUE, model)
+        GL.glUniform1i(prog.u["u_texture"], 0)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, self.ball_texture or self.ui.white)
+        GL.glBindVertexArray(self.ball_vao)
+        self.counter.elements("ball", GL.GL_TRIANGLES, self.ball_index_count)
+
+    def _slot(self, cloth: ClothView) -> _ClothSlot:
+        slot = self._cloths.get(cloth.name)
+        if slot is None or not slot.matches(cloth):
+            slot = _ClothSlot(cloth)  # first sight of this cloth (or a different cloth)
+            self._cloths[cloth.name] = slot
+        return slot
+
+    def _cloth_slots(self, frame: Frame, draw_vp: np.ndarray | None) -> None:
+        """Flags opaque first, then the net's twine and its faint veil, blended."""
+        if draw_vp is None:
+            return
+        prog = self.p_cloth
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, draw_vp)
+        GL.glUniform1i(prog.u["u_texture"], 0)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        nets = []
+        for cloth in frame.cloths:
+            slot = self._slot(cloth)
+            slot.upload(cloth.positions)
+            if cloth.uvs is not None and cloth.texture:
+                tex = self.texture(cloth.texture) or self.texture("textures/flag_default.png")
+                GL.glUniform1i(prog.u["u_mode"], 1)
+                GL.glBindTexture(GL.GL_TEXTURE_2D, tex or self.ui.white)
+                GL.glBindVertexArray(slot.vao)
+                self.counter.elements("flag", GL.GL_TRIANGLES, slot.tri_count)
+            else:
+                nets.append((cloth, slot))
+        if not nets:
+            return
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glUniform1i(prog.u["u_mode"], 0)
+        for cloth, slot in nets:
+            GL.glBindVertexArray(slot.vao)
+            r, g, b = cloth.colour
+            GL.glUniform4f(prog.u["u_colour"], r * 0.92, g * 0.92, b * 0.92, 0.95)
+            self.counter.elements("net", GL.GL_LINES, slot.line_count, slot.tri_count)
+        GL.glDisable(GL.GL_BLEND)
+
+    def _glows(self, cam: Camera, w: int, h: int) -> None:
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glUseProgram(self.p_glow.id)
+        view = look_at(cam.eye, cam.target, cam.up).astype(np.float32)
+        proj = perspective(cam.fov_y_deg, w / max(h, 1)).astype(np.float32)
+        GL.glUniformMatrix4fv(self.p_glow.u["u_view"], 1, GL.GL_TRUE, view)
+        GL.glUniformMatrix4fv(self.p_glow.u["u_proj"], 1, GL.GL_TRUE, proj)
+        GL.glBindVertexArray(self.glow_vao)
+        self.counter.arrays_instanced("glow", GL.GL_TRIANGLES, 6, self.glow_count)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDisable(GL.GL_BLEND)
+
+    # -- 2D ------------------------------------------------------------------------------
+    def _screen(self, frame: Frame, cam: Camera) -> None:
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        batch = self.ui
+        w, h = self.width, self.height
+        batch.begin(w, h)
+        if frame.hud is not None and frame.scene in ("match", "replay", "results"):
+            aim_px = None
+            if frame.hud.aim is not None:
+                x, y, _ = project(cam, (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
+                aim_px = (x, y)
+            ui.draw_hud(batch, frame.hud, aim_px, frame.scene == "replay", frame.time)
+        if frame.menu is not None:
+            if frame.scene in ("menu", "settings", "results"):
+                batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
+            if frame.scene == "select":
+                batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.45))
+                ui.draw_menu(batch, frame.menu, left=w * 0.3)
+                self._preview(frame, batch)
+            else:
+                ui.draw_menu(batch, frame.menu)
+        if frame.overlay is not None:
+            batch.flush()
+            ui.draw_overlay(batch, frame.overlay)
+        if frame.debug is not None:
+            ui.draw_debug(batch, self._debug_text(frame))
+        batch.flush()
+        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+
+    def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
+        """Character select: the highlighted character's flag, name and posed keeper."""
+        menu = frame.menu
+        cid = menu.preview or ""
+        flag = self.texture(f"textures/flag_{cid}.png") if cid else None
+        if cid and flag is None:
+            flag = self.texture("textures/flag_default.png")
+        name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
+        ui.draw_preview_panel(batch, name, flag)
+        batch.flush()
+        rows = [body_rows(k) for k in frame.keepers]
+        if not rows:
+            return
+        rows = np.concatenate(rows)[:MAX_CAPSULES]
+        x0, y0, x1, y1 = ui.preview_rect(batch)
+        vx, vy = int(x0), int(self.height - y1)
+        vw, vh = int(x1 - x0), int(y1 - y0)
+        lo, hi = rows[:, [0, 1, 2]].min(0), rows[:, [1]].max()
+        centre = rows[:, [0, 1, 2]].mean(0)
+        height = max(float(hi - lo[1]), 1.0)
+        target = (float(centre[0]), float(lo[1] + height * 0.5), float(centre[2]))
+        eye = (target[0] + 1.2, target[1] + 0.35, target[2] + height * 1.9)
+        cam = Camera(eye=eye, target=target, fov_y_deg=35.0)
+        vp = view_projection(cam, vw, vh).astype(np.float32)
+        GL.glEnable(GL.GL_SCISSOR_TEST)
+        GL.glScissor(vx, vy, vw, vh)
+        GL.glViewport(vx, vy, vw, vh)
+        GL.glClear(GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDisable(GL.GL_BLEND)
+        self._upload_capsules(rows)
+        self._capsules(vp, rows)
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glViewport(0, 0, self.width, self.height)
+
+    def _debug_text(self, frame: Frame) -> list[str]:
+        """F3 lines, re-made four times a second so their textures are not rebuilt each frame."""
+        now = time.perf_counter()
+        if now - self._debug_at >= 0.25 or not self._debug_lines:
+            self._debug_at = now
+            d = frame.debug or {}
+            lines = [f"fps {self.stats.fps:5.1f}", f"frame {self.stats.frame_ms:5.2f} ms",
+                     f"cpu {self.stats.cpu_ms:5.2f} ms",
+                     f"draw calls {self.stats.draw_calls}"]
+            if "physics_ms" in d:
+                lines.append(f"physics {float(d['physics_ms']):5.2f} ms")
+            for k, v in d.items():
+                if k != "physics_ms":
+                    lines.append(f"{k} {v:.2f}" if isinstance(v, float) else f"{k} {v}")
+            self._debug_lines = lines
+        return self._debug_lines
+
+
+def cloth_uploads(renderer: GLRenderer, name: str) -> int:
+    """How many times a cloth's buffer was updated (tests: in place, one buffer for its life)."""
+    slot = renderer._cloths.get(name)
+    return slot.uploads if slot else 0
+
+

@@ -1,0 +1,201 @@
+"""Procedural meshes as numpy arrays (no GL): static coloured geometry, sphere, capsule, spectator.
+
+Static geometry uses one interleaved vertex layout, 10 floats: position (3), normal (3), colour
+(3) and `lit` (1: shaded by the floodlights; 0: glows by itself, like a lamp or an LED board).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+STATIC_FLOATS = 10
+
+
+class MeshBuilder:
+    """Collects triangles of the static scene so the whole stadium is one buffer, one draw."""
+
+    def __init__(self) -> None:
+        self._parts: list[np.ndarray] = []
+
+    def triangles(self, positions: np.ndarray, normals: np.ndarray, colours: np.ndarray,
+                  lit: float | np.ndarray = 1.0) -> None:
+        """Add raw triangles: (n, 3) positions, normals, colours; n a multiple of 3."""
+        n = len(positions)
+        block = np.empty((n, STATIC_FLOATS), dtype=np.float32)
+        block[:, 0:3] = positions
+        block[:, 3:6] = normals
+        block[:, 6:9] = colours
+        block[:, 9] = lit
+        self._parts.append(block)
+
+    def quad(self, p0, p1, p2, p3, colour, lit: float = 1.0, normal=None) -> None:
+        """A flat quad p0-p1-p2-p3 (counter-clockwise seen from its front)."""
+        p = np.array([p0, p1, p2, p0, p2, p3], dtype=np.float64)
+        if normal is None:
+            n = np.cross(p[1] - p[0], p[2] - p[0])
+            normal = n / max(np.linalg.norm(n), 1e-12)
+        self.triangles(p, np.tile(normal, (6, 1)), np.tile(colour, (6, 1)), lit)
+
+    def quads(self, corners: np.ndarray, colours: np.ndarray, normal, lit: float = 1.0) -> None:
+        """Many quads at once: corners (q, 4, 3), colours (q, 3) or (q, 4, 3) per corner."""
+        corners = np.asarray(corners, dtype=np.float64)
+        order = [0, 1, 2, 0, 2, 3]
+        p = corners[:, order].reshape(-1, 3)
+        colours = np.asarray(colours, dtype=np.float64)
+        if colours.ndim == 2:
+            c = np.repeat(colours, 6, axis=0)
+        else:
+            c = colours[:, order].reshape(-1, 3)
+        self.triangles(p, np.tile(normal, (len(p), 1)), c, lit)
+
+    def box(self, lo, hi, colour, lit: float = 1.0, faces: str = "xXyYzZ") -> None:
+        """An axis-aligned box from corner lo to corner hi; `faces` picks which sides to make."""
+        x0, y0, z0 = lo
+        x1, y1, z1 = hi
+        sides = {
+            "x": ((x0, y0, z1), (x0, y1, z1), (x0, y1, z0), (x0, y0, z0), (-1, 0, 0)),
+            "X": ((x1, y0, z0), (x1, y1, z0), (x1, y1, z1), (x1, y0, z1), (1, 0, 0)),
+            "y": ((x0, y0, z0), (x1, y0, z0), (x1, y0, z1), (x0, y0, z1), (0, -1, 0)),
+            "Y": ((x0, y1, z1), (x1, y1, z1), (x1, y1, z0), (x0, y1, z0), (0, 1, 0)),
+            "z": ((x1, y0, z0), (x0, y0, z0), (x0, y1, z0), (x1, y1, z0), (0, 0, -1)),
+            "Z": ((x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1), (0, 0, 1)),
+        }
+        for f in faces:
+            a, b, c, d, n = sides[f]
+            self.quad(a, b, c, d, colour, lit, normal=n)
+
+    def bar(self, a, b, thickness: float, colour, lit: float = 1.0) -> None:
+        """A square bar from point a to point b (for stanchions and poles at any angle)."""
+        a = np.asarray(a, dtype=np.float64)
+        b = np.asarray(b, dtype=np.float64)
+        d = b - a
+        d /= max(np.linalg.norm(d), 1e-12)
+        side = np.cross(d, (0.0, 1.0, 0.0))
+        if np.linalg.norm(side) < 1e-6:
+            side = np.array([1.0, 0.0, 0.0])
+        side /= np.linalg.norm(side)
+        up = np.cross(side, d)
+        h = thickness / 2
+        ring = [side * h + up * h, -side * h + up * h, -side * h - up * h, side * h - up * h]
+        for i in range(4):
+            r0, r1 = ring[i], ring[(i + 1) % 4]
+            n = (r0 + r1) / np.linalg.norm(r0 + r1)
+            self.quad(a + r0, b + r0, b + r1, a + r1, colour, lit, normal=n)
+
+    def strip(self, points: np.ndarray, width: float, y: float, colour, lit: float = 1.0) -> None:
+        """A flat painted line of `width` along a polyline of (x, z) points, at height y."""
+        pts = np.asarray(points, dtype=np.float64)
+        d = np.gradient(pts, axis=0)
+        d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-12)
+        side = np.stack([-d[:, 1], d[:, 0]], axis=1) * (width / 2)
+        left, right = pts + side, pts - side
+        corners = np.zeros((len(pts) - 1, 4, 3))
+        corners[:, 0, [0, 2]] = right[:-1]
+        corners[:, 1, [0, 2]] = right[1:]
+        corners[:, 2, [0, 2]] = left[1:]
+        corners[:, 3, [0, 2]] = left[:-1]
+        corners[:, :, 1] = y
+        self.quads(corners, np.tile(colour, (len(corners), 1)), (0.0, 1.0, 0.0), lit)
+
+    def build(self) -> np.ndarray:
+        """All triangles so far as one (n, 10) float32 array."""
+        if not self._parts:
+            return np.zeros((0, STATIC_FLOATS), dtype=np.float32)
+        return np.concatenate(self._parts)
+
+
+def uv_sphere(rings: int = 16, segments: int = 24) -> tuple[np.ndarray, np.ndarray]:
+    """A unit sphere: vertices (n, 8) = position, normal, u, v; triangle indices (t*3,).
+
+    u runs once round the equator (seam duplicated so the texture wraps), v from south to north.
+    """
+    verts = []
+    for i in range(rings + 1):
+        v = i / rings
+        lat = -math.pi / 2 + math.pi * v
+        for j in range(segments + 1):
+            u = j / segments
+            lon = 2 * math.pi * u
+            x, y, z = math.cos(lat) * math.cos(lon), math.sin(lat), math.cos(lat) * math.sin(lon)
+            verts.append((x, y, z, x, y, z, u, v))
+    idx = []
+    row = segments + 1
+    for i in range(rings):
+        for j in range(segments):
+            a, b = i * row + j, i * row + j + 1
+            c, d = a + row, b + row
+            idx += [a, c, b, b, c, d]
+    return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
+
+
+def capsule_template(rings: int = 6, segments: int = 10) -> tuple[np.ndarray, np.ndarray]:
+    """A unit sphere split at its equator for instanced capsules.
+
+    Vertices (n, 4): x, y, z on the unit sphere (y along the capsule's axis) and `end` (0: this
+    vertex sits on end a, 1: on end b). The equator exists twice, once per end, and the band
+    between the copies becomes the capsule's cylinder when the ends move apart.
+    """
+    half = rings // 2
+    verts = []
+    lat_rows = [(-math.pi / 2 + math.pi * i / rings, 0.0) for i in range(half + 1)]
+    lat_rows += [(-math.pi / 2 + math.pi * i / rings, 1.0) for i in range(half, rings + 1)]
+    for lat, end in lat_rows:
+        for j in range(segments + 1):
+            lon = 2 * math.pi * j / segments
+            verts.append((math.cos(lat) * math.cos(lon), math.sin(lat),
+                          math.cos(lat) * math.sin(lon), end))
+    idx = []
+    row = segments + 1
+    for i in range(len(lat_rows) - 1):
+        for j in range(segments):
+            a, b = i * row + j, i * row + j + 1
+            c, d = a + row, b + row
+            idx += [a, c, b, b, c, d]
+    return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
+
+
+CROWD_BLOCK = 8  # spectators per instance: llvmpipe pays per instance, so seat them in blocks
+SEAT_SPACING = 0.62  # metres between neighbours on a terrace
+
+
+def spectator_template(block: int = CROWD_BLOCK,
+                       spacing: float = SEAT_SPACING) -> tuple[np.ndarray, np.ndarray]:
+    """`block` seated spectators side by side along +x, facing +z; vertices and indices.
+
+    Vertex layout (8 floats): position (3), normal-ish (3), part (0 shirt, 1 head), seat (the
+    spectator's index in the block, so the shader can give each one a look of their own).
+    Two quads a spectator: on a software rasteriser every vertex counts.
+    """
+    w, t0, t1 = 0.23, 0.30, 0.86  # half shoulder width, torso bottom and top above the seat
+    hw, h0, h1 = 0.11, 0.88, 1.14  # half head width, chin and crown
+    one = [
+        (-w, t0, 0.0, 0, 0.3, 1, 0), (w, t0, 0.0, 0, 0.3, 1, 0),
+        (w * 0.85, t1, -0.05, 0, 0.9, 0.6, 0), (-w * 0.85, t1, -0.05, 0, 0.9, 0.6, 0),
+        (-hw, h0, 0.02, 0, 0.2, 1, 1), (hw, h0, 0.02, 0, 0.2, 1, 1),
+        (hw, h1, 0.0, 0, 0.6, 1, 1), (-hw, h1, 0.0, 0, 0.6, 1, 1),
+    ]
+    quad_idx = [0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7]
+    verts, idx = [], []
+    for seat in range(block):
+        for x, y, z, nx, ny, nz, part in one:
+            verts.append((x + seat * spacing, y, z, nx, ny, nz, part, seat))
+        idx += [i + 8 * seat for i in quad_idx]
+    return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
+
+
+def twine_edges(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """The net's strings: each triangle's edges without its long diagonal, deduplicated."""
+    if len(triangles) == 0:
+        return np.zeros((0, 2), dtype=np.uint32)
+    e = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    length = np.linalg.norm(positions[e[:, 0]] - positions[e[:, 1]], axis=1).reshape(3, -1)
+    longest = length.argmax(axis=0)
+    shortest = length.min(axis=0)
+    diagonal = length.max(axis=0) > 1.25 * np.maximum(shortest, 1e-9)
+    keep = np.ones((3, len(triangles)), dtype=bool)
+    keep[longest[diagonal], np.nonzero(diagonal)[0]] = False
+    e = e[keep.ravel()]
+    e = np.sort(e, axis=1)
+    return np.unique(e, axis=0).astype(np.uint32)

@@ -1,0 +1,252 @@
+"""GLSL 330 core sources for every pass the renderer draws.
+
+Lighting is done per vertex where it can be (llvmpipe shades pixels on the CPU, so fragment work
+is the expensive kind): two key lights from the floodlight towers, a sky/ground hemisphere term
+and an ambient floor. Shadows are planar: each body is flattened onto the grass along the ray
+from a tower's lamps.
+"""
+
+LIGHTING = """
+uniform vec3 u_key0;  // unit vectors toward the two floodlight towers that cast shadows
+uniform vec3 u_key1;
+vec3 floodlit(vec3 n, vec3 base) {
+    float k = 0.55 * max(dot(n, u_key0), 0.0) + 0.45 * max(dot(n, u_key1), 0.0);
+    float hemi = 0.5 + 0.5 * n.y;
+    return base * (0.22 + 0.30 * hemi + 0.75 * k);
+}
+"""
+
+STATIC_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+layout(location = 3) in float a_lit;
+uniform mat4 u_vp;
+out vec3 v_colour;
+""" + LIGHTING + """
+void main() {
+    vec3 n = normalize(a_normal);
+    v_colour = a_lit > 0.5 ? floodlit(n, a_colour) : a_colour;
+    gl_Position = u_vp * vec4(a_position, 1.0);
+}
+"""
+
+COLOUR_FRAG = """
+#version 330 core
+in vec3 v_colour;
+out vec4 frag;
+void main() { frag = vec4(v_colour, 1.0); }
+"""
+
+CAPSULE_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_sphere;   // unit sphere, y along the capsule's axis
+layout(location = 1) in float a_end;     // 0: end a, 1: end b
+layout(location = 2) in vec3 i_a;
+layout(location = 3) in vec3 i_b;
+layout(location = 4) in float i_radius;
+layout(location = 5) in vec3 i_colour;
+uniform mat4 u_vp;
+uniform int u_shadow;        // 1: flatten onto the grass along the ray from u_lamp
+uniform vec3 u_lamp;
+uniform float u_shadow_alpha;
+out vec4 v_colour;
+""" + LIGHTING + """
+void main() {
+    vec3 axis = i_b - i_a;
+    float len = length(axis);
+    vec3 y = len > 1e-6 ? axis / len : vec3(0.0, 1.0, 0.0);
+    vec3 helper = abs(y.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+    vec3 x = normalize(cross(helper, y));
+    vec3 z = cross(x, y);
+    vec3 n = a_sphere.x * x + a_sphere.y * y + a_sphere.z * z;
+    vec3 p = mix(i_a, i_b, a_end) + i_radius * n;
+    if (u_shadow == 1) {
+        float h = max(u_lamp.y - p.y, 0.05);
+        float t = (u_lamp.y - 0.016) / h;
+        p = u_lamp + (p - u_lamp) * t;
+        p.y = 0.016;
+        v_colour = vec4(0.0, 0.0, 0.0, u_shadow_alpha);
+    } else {
+        v_colour = vec4(floodlit(n, i_colour) + 0.08 * pow(max(n.y, 0.0), 4.0), 1.0);
+    }
+    gl_Position = u_vp * vec4(p, 1.0);
+}
+"""
+
+RGBA_FRAG = """
+#version 330 core
+in vec4 v_colour;
+out vec4 frag;
+void main() { frag = v_colour; }
+"""
+
+BALL_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_vp;
+uniform mat4 u_model;   // position, orientation (3x3 from the frame) and radius
+out vec2 v_uv;
+out float v_light;
+""" + LIGHTING + """
+void main() {
+    vec3 n = normalize(mat3(u_model) * a_normal);
+    v_light = floodlit(n, vec3(1.0)).r + 0.25 * pow(max(dot(n, u_key0), 0.0), 8.0);
+    v_uv = a_uv;
+    gl_Position = u_vp * u_model * vec4(a_position, 1.0);
+}
+"""
+
+BALL_FRAG = """
+#version 330 core
+in vec2 v_uv;
+in float v_light;
+uniform sampler2D u_texture;
+out vec4 frag;
+void main() { frag = vec4(texture(u_texture, v_uv).rgb * v_light, 1.0); }
+"""
+
+CLOTH_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec2 a_uv;
+uniform mat4 u_vp;
+out vec3 v_world;
+out vec2 v_uv;
+void main() {
+    v_world = a_position;
+    v_uv = a_uv;
+    gl_Position = u_vp * vec4(a_position, 1.0);
+}
+"""
+
+CLOTH_FRAG = """
+#version 330 core
+in vec3 v_world;
+in vec2 v_uv;
+uniform int u_mode;        // 0: net twine (flat colour), 1: textured flag, 2: net veil
+uniform vec4 u_colour;
+uniform sampler2D u_texture;
+uniform vec3 u_key0;
+uniform vec3 u_key1;
+out vec4 frag;
+void main() {
+    if (u_mode == 1) {
+        // the cloth's normal from screen-space derivatives: no per-frame normals on the CPU
+        vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
+        float k = 0.55 * abs(dot(n, u_key0)) + 0.45 * abs(dot(n, u_key1));
+        frag = vec4(texture(u_texture, v_uv).rgb * (0.35 + 0.8 * k), 1.0);
+    } else {
+        frag = u_colour;
+    }
+}
+"""
+
+CROWD_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_position;  // within the block: seat k sits k * spacing along x
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_part;     // 0 shirt, 1 head
+layout(location = 3) in float a_seat;     // which spectator of the block
+layout(location = 4) in vec4 i_place;     // block start x, y, z and facing
+uniform mat4 u_vp;
+uniform float u_time;
+uniform float u_excite;   // 0 calm .. 1 a goal: the crowd jumps
+uniform vec3 u_shirts[8];
+out vec3 v_colour;
+float hash(float n) { return fract(sin(n * 12.9898 + 4.1414) * 43758.5453); }
+void main() {
+    float id = float(gl_InstanceID) * 8.0 + a_seat;
+    float h0 = hash(id), h1 = hash(id + 17.0), h2 = hash(id + 31.0);
+    float c = cos(i_place.w), s = sin(i_place.w);
+    vec3 local = a_position;
+    local.x += (h1 - 0.5) * 0.12;
+    local *= (h2 < 0.07) ? 0.0 : 0.92 + 0.16 * h1;   // a few empty seats
+    vec3 p = vec3(local.x * c + local.z * s, local.y, -local.x * s + local.z * c);
+    float hop = u_excite * max(sin(u_time * 11.0 + h0 * 19.0), 0.0) * 0.35;
+    p.y += hop + 0.015 * sin(u_time * 1.7 + h0 * 6.28);
+    vec3 skin = mix(vec3(0.95, 0.76, 0.62), vec3(0.42, 0.28, 0.2), h1);
+    vec3 shirt = u_shirts[int(h0 * 7.999)] * (0.75 + 0.25 * h2);
+    vec3 base = a_part > 0.5 ? skin : shirt;
+    float depth_shade = clamp(1.05 - (i_place.y - 1.4) * 0.035, 0.55, 1.0);
+    v_colour = base * (0.42 + 0.3 * a_normal.z) * depth_shade;
+    gl_Position = u_vp * vec4(i_place.xyz + p, 1.0);
+}
+"""
+
+GLOW_VERT = """
+#version 330 core
+layout(location = 0) in vec2 a_corner;
+layout(location = 1) in vec4 i_centre;   // x, y, z, size
+layout(location = 2) in vec3 i_colour;
+uniform mat4 u_view;
+uniform mat4 u_proj;
+out vec2 v_corner;
+out vec3 v_colour;
+void main() {
+    vec4 c = u_view * vec4(i_centre.xyz, 1.0);
+    c.xy += a_corner * i_centre.w;
+    v_corner = a_corner;
+    v_colour = i_colour;
+    gl_Position = u_proj * c;
+}
+"""
+
+GLOW_FRAG = """
+#version 330 core
+in vec2 v_corner;
+in vec3 v_colour;
+out vec4 frag;
+void main() {
+    float r2 = dot(v_corner, v_corner);
+    float k = max(1.0 - r2, 0.0);
+    k = k * k * k;
+    frag = vec4(v_colour * k, 1.0);
+}
+"""
+
+SKY_VERT = """
+#version 330 core
+// A full-screen triangle at the far plane; its colour is worked out per vertex from the view
+// ray's height (a gradient), so each pixel of sky costs no more than a flat colour.
+uniform mat4 u_inv_vp;
+uniform vec3 u_eye;
+out vec3 v_colour;
+void main() {
+    int row = gl_VertexID / 2;
+    vec2 p = vec2(float(gl_VertexID % 2) * 2.0 - 1.0, float(row) / 7.0 * 2.0 - 1.0);
+    vec4 w = u_inv_vp * vec4(p, 1.0, 1.0);
+    vec3 dir = normalize(w.xyz / w.w - u_eye);
+    float t = clamp(dir.y, -0.2, 1.0);
+    v_colour = mix(vec3(0.13, 0.14, 0.2), vec3(0.008, 0.012, 0.035), smoothstep(0.0, 0.45, t));
+    gl_Position = vec4(p, 0.99999, 1.0);
+}
+"""
+
+UI_VERT = """
+#version 330 core
+layout(location = 0) in vec2 a_position;  // pixels from the top-left
+layout(location = 1) in vec2 a_uv;
+layout(location = 2) in vec4 a_colour;
+uniform vec2 u_screen;
+out vec2 v_uv;
+out vec4 v_colour;
+void main() {
+    v_uv = a_uv;
+    v_colour = a_colour;
+    gl_Position = vec4(a_position.x / u_screen.x * 2.0 - 1.0,
+                       1.0 - a_position.y / u_screen.y * 2.0, 0.0, 1.0);
+}
+"""
+
+UI_FRAG = """
+#version 330 core
+in vec2 v_uv;
+in vec4 v_colour;
+uniform sampler2D u_texture;
+out vec4 frag;
+void main() { frag = v_colour * texture(u_texture, v_uv); }
+"""

@@ -1,0 +1,191 @@
+"""Hand-built Frames for every scene, so the renderer, its tests, benchmark and screenshots have
+something true to draw before (and besides) the game's real states.
+
+The net and flags here are plausible grids made in numpy; `match_world_frame` in the benchmark
+uses the real physics when it is there. Nothing here imports OpenGL.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from game.frame import BallView, BodyView, Camera, ClothView, Frame, HudView, KickerView, MenuView
+from game.render.bodies import sample_keeper
+
+SCENES = ("menu", "select", "match", "replay", "results", "pause", "settings")
+
+FLAG_IDS = ("titan", "blitz", "frost", "gale", "velcro")
+KEEPER_COLOURS = {  # primary (shirt), secondary (gloves, shorts) for sample characters
+    "titan": ((0.95, 0.55, 0.05), (0.1, 0.1, 0.1)),
+    "blitz": ((0.95, 0.85, 0.1), (0.1, 0.1, 0.5)),
+    "frost": ((0.35, 0.75, 0.95), (0.95, 0.95, 1.0)),
+    "gale": ((0.2, 0.75, 0.35), (0.95, 0.95, 0.95)),
+    "velcro": ((0.6, 0.2, 0.75), (0.95, 0.55, 0.1)),
+}
+
+NET_COLUMNS, NET_ROWS = 64, 30
+NET_HALF_WIDTH = 3.66 + 0.06  # the net hangs from the posts' centre lines
+
+
+def grid_triangles(columns: int, rows: int) -> np.ndarray:
+    """Two triangles per cell of a columns x rows node grid (row-major node order)."""
+    i, j = np.meshgrid(np.arange(rows - 1), np.arange(columns - 1), indexing="ij")
+    a = (i * columns + j).ravel()
+    b, c, d = a + 1, a + columns, a + columns + 1
+    return np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)]).astype(np.int32)
+
+
+def net_positions(impact: tuple[float, float] | None = None, depth: float = 0.0) -> np.ndarray:
+    """The net's nodes: from the crossbar back over the stanchions down to the ground bar.
+
+    impact (x, y on the back of the net) and depth push a bulge out behind the goal, as a shot
+    that hit it would.
+    """
+    u = np.linspace(-NET_HALF_WIDTH, NET_HALF_WIDTH, NET_COLUMNS)
+    v = np.linspace(0.0, 1.0, NET_ROWS)
+    # the profile: crossbar (y 2.5, z -0.06) -> roof end (2.19, -1.0) -> ground bar (0, -2.0)
+    seg = 0.3
+    y = np.where(v < seg, 2.5 - (v / seg) * 0.31, 2.19 * (1 - (v - seg) / (1 - seg)))
+    z = np.where(v < seg, -0.06 - (v / seg) * 0.94, -1.0 - (v - seg) / (1 - seg) * 1.0)
+    x2, y2 = np.meshgrid(u, y, indexing="ij")
+    _, z2 = np.meshgrid(u, z, indexing="ij")
+    # a little sag between the supports
+    sag = 0.05 * np.sin(np.pi * (x2 + NET_HALF_WIDTH) / (2 * NET_HALF_WIDTH))
+    z2 = z2 - sag * (y2 > 0.05)
+    if impact is not None and depth:
+        d2 = (x2 - impact[0]) ** 2 + (y2 - impact[1]) ** 2
+        z2 = z2 - depth * np.exp(-d2 / 0.35)
+    pos = np.stack([x2.T, y2.T, z2.T], axis=-1).reshape(-1, 3)  # row-major: rows of columns
+    return np.ascontiguousarray(pos, dtype=np.float64)
+
+
+def net_cloth(positions: np.ndarray | None = None) -> ClothView:
+    return ClothView(name="net", positions=net_positions() if positions is None else positions,
+                     triangles=grid_triangles(NET_COLUMNS, NET_ROWS))
+
+
+FLAG_COLUMNS, FLAG_ROWS = 16, 11
+
+
+def flag_cloth(name: str, flag_id: str, pole_x: float, pole_z: float, t: float,
+               wind: float = 1.0, sign: float = 1.0) -> ClothView:
+    """A flag pinned to a pole along its left edge, waving in the wind along +-x."""
+    u = np.linspace(0.0, 1.0, FLAG_COLUMNS)
+    v = np.linspace(0.0, 1.0, FLAG_ROWS)
+    uu, vv = np.meshgrid(u, v)  # rows of columns
+    length, height, top = 1.5, 1.0, 3.4
+    wave = 0.16 * uu * np.sin(7.0 * uu - 5.0 * t + 0.8 * vv) * wind
+    x = pole_x + sign * length * uu * (1.0 - 0.05 * uu)
+    y = top - height + height * vv - 0.12 * uu * uu * (1.1 - wind)
+    z = pole_z + wave
+    pos = np.stack([x, y, z], -1).reshape(-1, 3).astype(np.float64)
+    uvs = np.stack([uu if sign > 0 else uu, vv], -1).reshape(-1, 2).astype(np.float32)
+    return ClothView(name=name, positions=pos, triangles=grid_triangles(FLAG_COLUMNS, FLAG_ROWS),
+                     uvs=uvs, texture=f"textures/flag_{flag_id}.png")
+
+
+def _ball(position, angle: float = 0.3) -> BallView:
+    c, s = math.cos(angle), math.sin(angle)
+    rot = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]) @ np.array(
+        [[1, 0, 0], [0, c, -s], [0, s, c]])
+    return BallView(position=np.array(position, dtype=np.float64), orientation=rot)
+
+
+def keeper_view(character: str, x: float = 0.0, state: str = "stand",
+                amount: float = 1.0) -> BodyView:
+    caps, names = sample_keeper(x=x, state=state, amount=amount)
+    primary, secondary = KEEPER_COLOURS.get(character, ((0.9, 0.9, 0.2), (0.1, 0.1, 0.1)))
+    return BodyView(capsules=caps, names=names, primary=primary, secondary=secondary,
+                    state=state, label=character)
+
+
+MATCH_CAMERA = Camera(eye=(0.0, 2.7, 20.0), target=(0.0, 2.0, 0.0), fov_y_deg=44.0)
+
+
+def _flags(t: float) -> list[ClothView]:
+    return [flag_cloth("flag_left", "titan", -9.5, -3.0, t, sign=-1.0),
+            flag_cloth("flag_right", "frost", 9.5, -3.0, t + 1.3, sign=1.0)]
+
+
+def _hud(**kw) -> HudView:
+    base = dict(score=(2, 1), kicks=(("goal", "goal", "miss"), ("goal", "miss")),
+                turn="Player 2 to kick", names=("Titan", "Frost"))
+    base.update(kw)
+    return HudView(**base)
+
+
+def sample_frame(scene: str, t: float = 0.0) -> Frame:
+    """A representative Frame for `scene` (one of SCENES) at time t seconds."""
+    if scene == "match":
+        return Frame(
+            scene="match", camera=MATCH_CAMERA, time=t,
+            ball=_ball((0.0, 0.11, 11.0)),
+            keepers=[keeper_view("titan", x=0.2)],
+            kicker=KickerView(position=(-0.9, 0.0, 13.4), facing=-0.3, run_up=0.55,
+                              primary=KEEPER_COLOURS["frost"][0]),
+            cloths=[net_cloth(), *_flags(t)],
+            hud=_hud(power=0.68, spin=-0.3),
+        )
+    if scene == "replay":
+        return Frame(
+            scene="replay", time=t,
+            camera=Camera(eye=(10.5, 1.6, 7.5), target=(0.5, 1.2, -0.2), fov_y_deg=38.0),
+            ball=_ball((2.0, 1.55, -1.35), 1.1),
+            keepers=[keeper_view("titan", x=0.3, state="dive_right", amount=0.8)],
+            kicker=KickerView(position=(-0.25, 0.0, 11.3), facing=-0.1, run_up=1.25,
+                              primary=KEEPER_COLOURS["frost"][0]),
+            cloths=[net_cloth(net_positions((2.0, 1.5), 0.55)), *_flags(t)],
+            hud=_hud(score=(2, 2), kicks=(("goal", "goal", "miss"), ("goal", "miss", "goal")),
+                     turn="", message="GOAL!", aim=(2.0, 1.5)),
+        )
+    if scene == "pause":
+        f = sample_frame("match", t)
+        f.overlay = MenuView(title="Paused", items=("Resume", "Settings", "Quit to menu"),
+                             selected=0, footer="Esc to resume")
+        return f
+    if scene == "menu":
+        return Frame(
+            scene="menu", time=t,
+            camera=Camera(eye=(-16.0 * math.cos(t * 0.05), 8.0, 26.0), target=(0.0, 1.5, 0.0),
+                          fov_y_deg=45.0),
+            ball=_ball((0.0, 0.11, 11.0)), keepers=[keeper_view("frost")],
+            cloths=[net_cloth(), *_flags(t)],
+            menu=MenuView(title="SHOOTOUT", subtitle="A penalty shootout for two",
+                          items=("Play", "Settings", "Quit"), selected=0,
+                          footer="Arrows or W/S to choose, Enter to confirm"),
+        )
+    if scene == "settings":
+        return Frame(
+            scene="settings", time=t,
+            camera=Camera(eye=(14.0, 6.0, 24.0), target=(0.0, 1.5, 0.0), fov_y_deg=45.0),
+            cloths=[net_cloth(), *_flags(t)],
+            menu=MenuView(title="Settings", items=("Fullscreen: off", "V-sync: on",
+                                                  "Master volume: 80%", "Physics: medium",
+                                                  "Controls", "Back"), selected=3,
+                          footer="Left/Right to change"),
+        )
+    if scene == "select":
+        cid = "frost"
+        return Frame(
+            scene="select", time=t,
+            camera=Camera(eye=(6.0, 3.0, 20.0), target=(0.0, 1.5, 0.0), fov_y_deg=45.0),
+            cloths=[net_cloth(), *_flags(t)],
+            keepers=[keeper_view(cid)],
+            menu=MenuView(title="Choose your keeper", subtitle="Player 1",
+                          items=("Titan", "Blitz", "Frost", "Gale", "Velcro"), selected=2,
+                          preview=cid, footer="Enter to pick"),
+        )
+    if scene == "results":
+        return Frame(
+            scene="results", time=t,
+            camera=Camera(eye=(4.0, 3.5, 20.0), target=(0.0, 1.3, 0.0), fov_y_deg=42.0),
+            ball=_ball((1.2, 0.11, -1.7)), keepers=[keeper_view("titan", x=-0.5)],
+            cloths=[net_cloth(), *_flags(t)],
+            hud=_hud(score=(4, 3), kicks=(("goal", "goal", "miss", "goal", "goal"),
+                                          ("goal", "miss", "goal", "goal", "miss")), turn=""),
+            menu=MenuView(title="Titan wins!", subtitle="4 - 3 on penalties",
+                          items=("Rematch", "Main menu"), selected=0),
+        )
+    raise ValueError(f"no sample frame for scene {scene!r}; one of {', '.join(SCENES)}")

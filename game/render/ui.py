@@ -1,0 +1,251 @@
+"""Screen-space drawing: HUD, menus, pause overlay, results and the F3 debug lines.
+
+Everything 2D is a list of textured quads in pixels; `UiBatch.flush` uploads them with one
+glBufferSubData into a buffer made once, and issues one draw per run of quads that share a
+texture (a solid panel uses a 1x1 white texture), so a whole HUD is a handful of draw calls.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from OpenGL import GL
+
+from game.frame import HudView, MenuView
+from game.render import programs
+from game.render.gpu import Attribute, Counter, upload_texture, vertex_array
+from game.render.shaders import program
+from game.render.text import TextCache
+
+MAX_QUADS = 2048
+QUAD_FLOATS = 6 * 8
+
+ACCENT = (1.0, 0.78, 0.15, 1.0)
+PANEL = (0.02, 0.04, 0.09, 0.78)
+WHITE = (1.0, 1.0, 1.0, 1.0)
+SHADOW = (0.0, 0.0, 0.0, 0.6)
+GOAL_DOT = (0.25, 0.9, 0.35, 1.0)
+MISS_DOT = (0.95, 0.22, 0.2, 1.0)
+TODO_DOT = (0.55, 0.58, 0.65, 0.55)
+
+
+def _disc_pixels(size: int = 64) -> np.ndarray:
+    y, x = np.mgrid[0:size, 0:size]
+    r = np.hypot(x - (size - 1) / 2, y - (size - 1) / 2) / (size / 2)
+    alpha = np.clip((1.0 - r) * size / 2, 0.0, 1.0)
+    pixels = np.full((size, size, 4), 255, dtype=np.uint8)
+    pixels[..., 3] = (alpha * 255).astype(np.uint8)
+    return pixels
+
+
+class UiBatch:
+    """Collects quads for one layer of the screen and draws them in submission order."""
+
+    def __init__(self, counter: Counter) -> None:
+        self.counter = counter
+        self.program = program(programs.UI_VERT, programs.UI_FRAG, "ui")
+        self.u_screen = GL.glGetUniformLocation(self.program, "u_screen")
+        self.vao, self.vbo, _ = vertex_array(
+            None, [Attribute(0, 2, 0), Attribute(1, 2, 2), Attribute(2, 4, 4)], dynamic=True,
+            capacity_bytes=MAX_QUADS * QUAD_FLOATS * 4)
+        self.white = upload_texture(np.full((1, 1, 4), 255, dtype=np.uint8), mipmaps=False)
+        self.disc_texture = upload_texture(_disc_pixels(), mipmaps=False)
+        self.text = TextCache()
+        self._quads: list[tuple] = []
+        self.width = 1
+        self.height = 1
+
+    # -- building ------------------------------------------------------------------------
+    def begin(self, width: int, height: int) -> None:
+        self.width, self.height = width, height
+        self._quads = []
+
+    @property
+    def scale(self) -> float:
+        return self.height / 720.0
+
+    def rect(self, x0: float, y0: float, x1: float, y1: float, colour, texture: int | None = None,
+             uv=(0.0, 0.0, 1.0, 1.0)) -> None:
+        self._quads.append((x0, y0, x1, y1, *uv, *colour, texture or self.white))
+
+    def disc(self, cx: float, cy: float, r: float, colour) -> None:
+        self.rect(cx - r, cy - r, cx + r, cy + r, colour, self.disc_texture)
+
+    def label(self, text: str, x: float, y: float, size: float, colour=WHITE,
+              align: str = "left", bold: bool = False, shadow: bool = True) -> tuple[float, float]:
+        """Text with its top at y; x is its left, centre or right edge. Returns (w, h) drawn."""
+        px = max(8, int(round(size * self.scale)))
+        t = self.text.get(text, px, bold)
+        w, h = t.width, t.height
+        if align == "center":
+            x -= w / 2
+        elif align == "right":
+            x -= w
+        # v = 1 is the image's top row (see upload_texture)
+        if shadow:
+            o = max(1.0, px / 16)
+            self.rect(x + o, y + o, x + o + w, y + o + h, SHADOW, t.texture, (0, 1, 1, 0))
+        self.rect(x, y, x + w, y + h, colour, t.texture, (0, 1, 1, 0))
+        return w, h
+
+    # -- drawing -------------------------------------------------------------------------
+    def flush(self) -> None:
+        """Upload this layer's quads in one call and draw one run per texture change."""
+        quads = self._quads[:MAX_QUADS]
+        self._quads = []
+        if not quads:
+            return
+        q = np.array([row[:12] for row in quads], dtype=np.float32)
+        x0, y0, x1, y1, u0, v0, u1, v1 = (q[:, i] for i in range(8))
+        colour = q[:, 8:12]
+        corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x1, y1, u1, v1),
+                   (x0, y0, u0, v0), (x1, y1, u1, v1), (x0, y1, u0, v1)]
+        data = np.empty((len(q), 6, 8), dtype=np.float32)
+        for i, (cx, cy, cu, cv) in enumerate(corners):
+            data[:, i, 0], data[:, i, 1], data[:, i, 2], data[:, i, 3] = cx, cy, cu, cv
+            data[:, i, 4:8] = colour
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.vbo)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+        GL.glUseProgram(self.program)
+        GL.glUniform2f(self.u_screen, float(self.width), float(self.height))
+        GL.glBindVertexArray(self.vao)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        textures = [row[12] for row in quads]
+        start = 0
+        for i in range(1, len(textures) + 1):
+            if i == len(textures) or textures[i] != textures[start]:
+                GL.glBindTexture(GL.GL_TEXTURE_2D, textures[start])
+                self.counter.arrays("ui", GL.GL_TRIANGLES, start * 6, (i - start) * 6)
+                start = i
+        GL.glBindVertexArray(0)
+
+
+# -- layouts ---------------------------------------------------------------------------------
+
+def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, replay: bool,
+             time: float) -> None:
+    """Scoreboard with kick dots, the turn line, the power and spin meters and any message."""
+    s, w, h = ui.scale, ui.width, ui.height
+    cx = w / 2
+    top = 14 * s
+    ui.rect(cx - 300 * s, top, cx + 300 * s, top + 84 * s, PANEL)
+    ui.rect(cx - 300 * s, top, cx + 300 * s, top + 3 * s, ACCENT)
+    ui.rect(cx - 52 * s, top + 12 * s, cx + 52 * s, top + 58 * s, (0.95, 0.95, 0.97, 1.0))
+    ui.label(hud.names[0], cx - 70 * s, top + 12 * s, 22, align="right", bold=True)
+    ui.label(hud.names[1], cx + 70 * s, top + 12 * s, 22, align="left", bold=True)
+    ui.label(f"{hud.score[0]} - {hud.score[1]}", cx, top + 15 * s, 30,
+             colour=(0.05, 0.07, 0.15, 1.0), align="center", bold=True, shadow=False)
+    for side, kicks in enumerate(hud.kicks):
+        slots = max(5, len(kicks))
+        kicks = kicks[-slots:]
+        r = 8 * s
+        for i in range(slots):
+            if i < len(kicks):
+                colour = GOAL_DOT if kicks[i] == "goal" else MISS_DOT
+            else:
+                colour = TODO_DOT
+            step = 22 * s
+            if side == 0:
+                x = cx - 80 * s - (slots - 1 - i) * step
+            else:
+                x = cx + 80 * s + i * step
+            ui.disc(x, top + 62 * s, r, colour)
+    if hud.turn:
+        tw = ui.text.get(hud.turn, max(8, int(round(24 * s)))).width
+        ui.rect(cx - tw / 2 - 18 * s, h - 64 * s, cx + tw / 2 + 18 * s, h - 22 * s, PANEL)
+        ui.label(hud.turn, cx, h - 60 * s, 24, align="center")
+    if hud.power is not None:
+        _power_meter(ui, float(hud.power), float(hud.spin))
+    if aim_px is not None:
+        ax, ay = aim_px
+        for dx0, dy0, dx1, dy1 in ((-14, -1.5, -5, 1.5), (5, -1.5, 14, 1.5),
+                                   (-1.5, -14, 1.5, -5), (-1.5, 5, 1.5, 14)):
+            ui.rect(ax + dx0 * s, ay + dy0 * s, ax + dx1 * s, ay + dy1 * s, ACCENT)
+    if hud.message:
+        glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
+        ui.label(hud.message, cx, h * 0.36, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
+                 align="center", bold=True)
+    if replay:
+        blink = 1.0 if (time % 1.0) < 0.6 else 0.25
+        ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)
+        ui.disc(44 * s, 44 * s, 8 * s, (0.95, 0.15, 0.15, blink))
+        ui.label("REPLAY", 60 * s, 30 * s, 24, bold=True)
+
+
+def _power_meter(ui: UiBatch, power: float, spin: float) -> None:
+    s, h = ui.scale, ui.height
+    x0, x1 = 40 * s, 68 * s
+    y1, y0 = h - 90 * s, h - 330 * s
+    ui.rect(x0 - 4 * s, y0 - 4 * s, x1 + 4 * s, y1 + 4 * s, PANEL)
+    p = min(max(power, 0.0), 1.0)
+    steps = 24
+    for i in range(int(round(p * steps))):
+        t = i / (steps - 1)
+        colour = (min(1.0, 2 * t), min(1.0, 2 * (1 - t)) * 0.9 + 0.1, 0.15, 1.0)
+        ya = y1 - (i + 1) * (y1 - y0) / steps + 1.5 * s
+        yb = y1 - i * (y1 - y0) / steps
+        ui.rect(x0, ya, x1, yb, colour)
+    ui.label("POWER", (x0 + x1) / 2, y1 + 8 * s, 16, align="center", bold=True)
+    # spin: a bar under the meter with a marker
+    sx0, sx1, sy = 20 * s, 88 * s, y1 + 36 * s
+    ui.rect(sx0, sy, sx1, sy + 8 * s, PANEL)
+    mx = (sx0 + sx1) / 2 + min(max(spin, -1.0), 1.0) * (sx1 - sx0) / 2
+    ui.rect(mx - 3 * s, sy - 4 * s, mx + 3 * s, sy + 12 * s, ACCENT)
+    ui.label("SPIN", (sx0 + sx1) / 2, sy + 14 * s, 14, align="center")
+
+
+def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None) -> None:
+    """A title, a column of items with the selected one highlighted, subtitle and footer."""
+    s, w, h = ui.scale, ui.width, ui.height
+    cx = w / 2 if left is None else left
+    ui.label(menu.title, cx, h * 0.12, 64, colour=ACCENT, align="center", bold=True)
+    if menu.subtitle:
+        ui.label(menu.subtitle, cx, h * 0.12 + 82 * s, 24, align="center")
+    y = h * 0.36
+    row = 54 * s
+    half = 230 * s
+    ui.rect(cx - half - 12 * s, y - 16 * s, cx + half + 12 * s,
+            y + row * max(len(menu.items), 1) + 4 * s, PANEL)
+    for i, item in enumerate(menu.items):
+        chosen = i == menu.selected
+        if chosen:
+            ui.rect(cx - half, y + i * row, cx + half, y + i * row + row - 8 * s,
+                    (ACCENT[0], ACCENT[1], ACCENT[2], 0.92))
+        colour = (0.05, 0.06, 0.12, 1.0) if chosen else WHITE
+        ui.label(item, cx, y + i * row + 6 * s, 30, colour=colour, align="center",
+                 bold=chosen, shadow=not chosen)
+    if menu.footer:
+        ui.label(menu.footer, w / 2, h - 48 * s, 20, colour=(0.8, 0.82, 0.9, 1.0),
+                 align="center")
+
+
+def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:
+    """The character-select preview panel, in pixels from the top-left: x0, y0, x1, y1."""
+    s, w, h = ui.scale, ui.width, ui.height
+    return (w * 0.56, h * 0.24, w * 0.56 + 460 * s, h * 0.24 + 430 * s)
+
+
+def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None) -> None:
+    """The panel behind the 3D preview: frame, the character's flag and name."""
+    s = ui.scale
+    x0, y0, x1, y1 = preview_rect(ui)
+    ui.rect(x0, y0, x1, y1, PANEL)
+    ui.rect(x0, y0, x1, y0 + 3 * s, ACCENT)
+    if flag_texture is not None:
+        ui.rect(x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s, WHITE, flag_texture,
+                (0, 1, 1, 0))
+    ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)
+
+
+def draw_overlay(ui: UiBatch, overlay: MenuView) -> None:
+    """The pause layer: the match dimmed behind a centred panel."""
+    ui.rect(0, 0, ui.width, ui.height, (0.0, 0.0, 0.02, 0.55))
+    draw_menu(ui, overlay)
+
+
+def draw_debug(ui: UiBatch, lines: list[str]) -> None:
+    s = ui.scale
+    ui.rect(8 * s, 8 * s, 300 * s, (16 + 22 * len(lines)) * s, (0, 0, 0, 0.6))
+    for i, line in enumerate(lines):
+        ui.label(line, 16 * s, (12 + 22 * i) * s, 16, colour=(0.7, 1.0, 0.7, 1.0), shadow=False)

@@ -1,0 +1,86 @@
+"""Renderer maths and data that need no GL: camera projection, net twine, poses, samples."""
+
+import math
+
+import numpy as np
+import pytest
+
+from game.frame import Camera, KickerView
+from game.render import samples
+from game.render.bodies import kicker_pose, part_colour
+from game.render.camera import project
+from game.render.meshes import twine_edges
+from game.render.stadium import CROWD_BLOCK, build_stadium
+
+
+def test_the_camera_target_lands_in_the_middle_of_the_screen():
+    cam = Camera(eye=(0.0, 2.0, 20.0), target=(1.0, 1.0, 0.0), fov_y_deg=40.0)
+    x, y, depth = project(cam, cam.target, 1280, 720)
+    assert x == pytest.approx(640.0, abs=1e-6) and y == pytest.approx(360.0, abs=1e-6)
+    assert depth == pytest.approx(math.dist(cam.eye, cam.target), rel=1e-9)
+
+
+def test_a_point_above_the_target_is_higher_on_screen_and_right_is_right():
+    cam = Camera(eye=(0.0, 1.5, 15.0), target=(0.0, 1.5, 0.0), fov_y_deg=40.0)
+    _, y_up, _ = project(cam, (0.0, 2.5, 0.0), 640, 360)
+    x_right, _, _ = project(cam, (3.0, 1.5, 0.0), 640, 360)
+    assert y_up < 180.0 and x_right > 320.0
+    # the crossbar at 1 m above the eye line, 15 m away, with a 40 degree field of view
+    expected = 180.0 - (1.0 / 15.0) / math.tan(math.radians(20.0)) * 180.0
+    assert y_up == pytest.approx(expected, abs=1e-6)
+
+
+def test_the_net_twine_leaves_out_the_quad_diagonals():
+    cols, rows = 5, 4
+    tris = samples.grid_triangles(cols, rows)
+    u, v = np.meshgrid(np.arange(cols) * 0.12, np.arange(rows) * 0.12)
+    pos = np.stack([u.ravel(), v.ravel(), np.zeros(cols * rows)], 1)
+    edges = twine_edges(pos, tris)
+    assert len(edges) == rows * (cols - 1) + cols * (rows - 1)  # horizontal + vertical strings
+    lengths = np.linalg.norm(pos[edges[:, 0]] - pos[edges[:, 1]], axis=1)
+    assert np.allclose(lengths, 0.12)
+
+
+def test_the_kickers_boot_meets_the_ball_at_the_end_of_the_run_up():
+    kicker = KickerView(position=(0.0, 0.0, 11.35), facing=0.0, run_up=1.0)
+    caps = kicker_pose(kicker)
+    boots = caps[np.all(np.isclose(caps[:, 7:], (0.08, 0.08, 0.08)), axis=1)]
+    toes = boots[:, 3:6]
+    ball = np.array([0.0, 0.11, 11.0])
+    assert np.linalg.norm(toes - ball, axis=1).min() < 0.3
+    running = kicker_pose(KickerView(position=(0.0, 0.0, 14.0), facing=0.0, run_up=0.3))
+    assert running[:, [1, 4]].min() > -0.05  # nobody runs through the grass
+
+
+def test_keeper_parts_wear_shirt_gloves_and_shorts():
+    shirt, kit = (0.9, 0.5, 0.1), (0.1, 0.1, 0.1)
+    assert part_colour("torso", shirt, kit) == shirt
+    assert part_colour("hand_l", shirt, kit) == kit
+    assert part_colour("thigh_r", shirt, kit) == kit
+    assert part_colour("head", shirt, kit) != shirt
+
+
+def test_the_stadium_seats_thousands_and_the_goal_is_where_the_laws_put_it():
+    stadium = build_stadium()
+    assert len(stadium.crowd) * CROWD_BLOCK >= 2000
+    v = stadium.static[:, :3]
+    white = np.all(stadium.static[:, 6:9] > 0.9, axis=1)
+    posts = v[white & (v[:, 1] > 1.0) & (np.abs(v[:, 0]) < 4.0)]
+    assert np.abs(posts[:, 0]).min() == pytest.approx(3.66, abs=1e-5)  # inside edges
+    assert np.abs(posts[:, 0]).max() == pytest.approx(3.78, abs=1e-5)  # 0.12 m thick
+    high = posts[posts[:, 1] > 2.0]
+    assert high[:, 1].min() == pytest.approx(2.44, abs=1e-5)  # the crossbar's underside
+
+
+@pytest.mark.parametrize("scene", samples.SCENES)
+def test_every_sample_frame_is_a_frame_of_its_scene(scene):
+    frame = samples.sample_frame(scene, 0.5)
+    assert frame.scene == ("match" if scene == "pause" else scene)
+    for cloth in frame.cloths:
+        assert cloth.positions.dtype == np.float64 and cloth.positions.shape[1] == 3
+        assert cloth.triangles.max() < len(cloth.positions)
+
+
+def test_an_unknown_sample_scene_is_named_in_the_error():
+    with pytest.raises(ValueError, match="penalty"):
+        samples.sample_frame("penalty")
