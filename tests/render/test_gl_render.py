@@ -1,0 +1,175 @@
+"""The stadium renderer on real Mesa GL: what should be on screen is where the camera puts it."""
+
+import numpy as np
+import pytest
+
+from game.render import samples
+
+pytestmark = pytest.mark.gl
+
+W, H = 640, 360
+
+
+@pytest.fixture(scope="module")
+def renderer(gl_window):
+    from game.render.gl import GLRenderer
+
+    assert gl_window.get_size() == (W, H)
+    return GLRenderer(W, H)
+
+
+def render(renderer, frame) -> np.ndarray:
+    from game.render.window import read_pixels
+
+    renderer.draw(frame)
+    return read_pixels(W, H).astype(int)
+
+
+def at(pixels, xy) -> np.ndarray:
+    x, y = int(round(xy[0])), int(round(xy[1]))
+    assert 0 <= x < W and 0 <= y < H, f"{xy} is off screen"
+    return pixels[y, x]
+
+
+def is_grass(rgb) -> bool:
+    r, g, b = (int(c) for c in rgb)
+    return g > r + 25 and g > b + 25
+
+
+@pytest.mark.parametrize("scene", samples.SCENES)
+def test_every_scene_draws_a_picture_within_the_draw_call_budget(renderer, scene):
+    pixels = render(renderer, samples.sample_frame(scene, 1.0))
+    assert pixels.std() > 20  # a picture, not a cleared screen
+    assert 0 < renderer.stats.draw_calls <= 50
+    grass = np.mean([is_grass(p) for p in pixels[int(H * 0.8)::7, ::7].reshape(-1, 3)])
+    if scene in ("match", "replay", "menu"):
+        assert grass > 0.3  # the pitch fills the lower part of the picture
+
+
+def test_pause_dims_the_match_behind_its_menu(renderer):
+    match = render(renderer, samples.sample_frame("match", 1.0))
+    paused = render(renderer, samples.sample_frame("pause", 1.0))
+    bottom = slice(int(H * 0.8), H)
+    assert paused[bottom].mean() < 0.7 * match[bottom].mean()
+    assert renderer.stats.by_pass["ui"] > 1
+
+
+def test_the_goal_posts_are_white_where_the_camera_projects_them(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    pixels = render(renderer, frame)
+    for x in (-3.72, 3.72):
+        for y in (0.6, 1.8):
+            rgb = at(pixels, project(frame.camera, (x, y, -0.06), W, H))
+            assert rgb.min() > 150 and rgb.max() - rgb.min() < 40, (x, y, rgb)
+    rgb = at(pixels, project(frame.camera, (0.0, 2.50, -0.06), W, H))  # crossbar
+    assert rgb.min() > 150, rgb
+    # beside the post, on the pitch in front of the goal, it is grass, not white
+    assert is_grass(at(pixels, project(frame.camera, (-5.5, 0.0, 1.5), W, H)))
+
+
+def test_the_ball_is_drawn_where_the_camera_projects_it(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    centre = project(frame.camera, frame.ball.position, W, H)
+    with_ball = render(renderer, frame)
+    frame.ball.position = np.array([0.0, -5.0, 11.0])  # under the pitch
+    without = render(renderer, frame)
+    x, y = int(round(centre[0])), int(round(centre[1]))
+    patch = np.abs(with_ball[y - 1:y + 2, x - 1:x + 2] - without[y - 1:y + 2, x - 1:x + 2])
+    assert patch.max() > 60  # the ball changes what is at its projected centre
+    assert not is_grass(at(with_ball, centre))
+    assert is_grass(at(without, centre))
+
+
+def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
+    from game.render.camera import project
+    from game.render.gl import cloth_uploads
+
+    frame = samples.sample_frame("replay", 1.0)
+    net = next(c for c in frame.cloths if c.name == "net")
+    net.positions[:] = samples.net_positions()  # at rest
+    before = render(renderer, frame)
+    slot = renderer._cloths["net"]
+    buffer, uploads = slot.positions, cloth_uploads(renderer, "net")
+    net.positions[:] = samples.net_positions(impact=(2.0, 1.5), depth=0.6)  # in place
+    after = render(renderer, frame)
+    assert renderer._cloths["net"].positions == buffer  # the same buffer, updated in place
+    assert cloth_uploads(renderer, "net") == uploads + 1
+    x0, y0, _ = project(frame.camera, (0.5, 2.6, -2.4), W, H)
+    x1, y1, _ = project(frame.camera, (3.8, 0.3, -0.5), W, H)
+    xs = slice(int(min(x0, x1)), int(max(x0, x1)))
+    ys = slice(int(min(y0, y1)), int(max(y0, y1)))
+    changed = np.abs(after[ys, xs] - before[ys, xs]).max(axis=2) > 40
+    assert changed.sum() > 150
+
+
+def test_a_flags_texture_colours_appear_on_screen(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    flag = next(c for c in frame.cloths if c.name == "flag_right")
+    middle = flag.positions.reshape(samples.FLAG_ROWS, samples.FLAG_COLUMNS, 3).mean((0, 1))
+    cx, cy, _ = project(frame.camera, middle, W, H)
+    window = (slice(int(cy) - 6, int(cy) + 7), slice(int(cx) - 9, int(cx) + 10))
+
+    def mean_colour(texture: str) -> np.ndarray:
+        flag.texture = texture
+        return render(renderer, frame)[window].reshape(-1, 3).mean(0)
+
+    frost = mean_colour("textures/flag_frost.png")  # ice blue with a white snowflake
+    titan = mean_colour("textures/flag_titan.png")  # red with a gold band
+    assert frost[2] > frost[0] + 40  # blue dominates where the frost flag flies
+    assert titan[0] > titan[2] + 40  # red dominates where the titan flag flies
+
+
+def test_the_crowd_is_thousands_of_spectators_in_one_instanced_draw(renderer, monkeypatch):
+    from OpenGL import GL
+
+    from game.render.meshes import CROWD_BLOCK
+
+    calls = []
+    real = GL.glDrawElementsInstanced
+
+    def counting(mode, count, kind, offset, instances):
+        calls.append((count, instances))
+        return real(mode, count, kind, offset, instances)
+
+    monkeypatch.setattr(GL, "glDrawElementsInstanced", counting)
+    render(renderer, samples.sample_frame("match", 1.0))
+    crowd = [c for c in calls if c[0] == renderer.spectator_indices]
+    assert len(crowd) == 1
+    assert crowd[0][1] == renderer.crowd_size
+    assert crowd[0][1] * CROWD_BLOCK >= 2000
+    assert renderer.stats.by_pass["crowd"] == 1
+
+
+def test_hud_text_textures_are_made_once_and_then_reused(renderer, monkeypatch):
+    from OpenGL import GL
+
+    frame = samples.sample_frame("match", 1.0)
+    render(renderer, frame)
+    made = []
+    real = GL.glGenTextures
+    monkeypatch.setattr(GL, "glGenTextures", lambda n: made.append(n) or real(n))
+    created = renderer.ui.text.created
+    render(renderer, frame)
+    assert made == [] and renderer.ui.text.created == created
+    frame.hud.message = "SAVED!"
+    render(renderer, frame)
+    assert renderer.ui.text.created == created + 1 and len(made) == 1
+
+
+def test_resize_draws_into_the_new_size(renderer):
+    from game.render.gl import SKY_CLEAR
+
+    try:
+        renderer.resize(W // 2, H // 2)
+        pixels = render(renderer, samples.sample_frame("match", 1.0))
+    finally:
+        renderer.resize(W, H)
+    clear = np.round(np.array(SKY_CLEAR) * 255)
+    assert np.abs(pixels[5, W - 5] - clear).max() <= 1  # outside the viewport: only cleared
+    assert pixels[H // 2:, : W // 2].std() > 20  # the scene fills the bottom-left quarter
