@@ -39,20 +39,36 @@ def test_no_display_says_how_to_take_a_screenshot():
     assert "--screenshot" in result.stderr
 
 
+def load_png(path):
+    return pygame.surfarray.array3d(pygame.image.load(str(path))).swapaxes(0, 1).astype(int)
+
+
 @pytest.mark.gl
 def test_screenshot_writes_a_png_with_no_display(tmp_path):
-    from game.render.placeholder import CLEAR_COLOUR
-
     out = tmp_path / "shot.png"
     result = run_main("--screenshot", str(out), "--size", "640x360")
     assert result.returncode == 0, result.stderr
-    image = pygame.surfarray.array3d(pygame.image.load(str(out))).swapaxes(0, 1)
+    image = load_png(out)
     assert image.shape == (360, 640, 3)
     assert image.std() > 10  # not a blank frame
-    sky = image[5, 5].astype(int)  # top-left corner: nothing is drawn there
-    expected = np.round(np.array(CLEAR_COLOUR) * 255).astype(int)
-    assert np.abs(sky - expected).max() <= 1
+    pitch = image[-40:, :100].reshape(-1, 3).mean(axis=0)  # bottom-left: grass, lit
+    assert pitch[1] > pitch[0] + 30 and pitch[1] > pitch[2] + 30
     assert not list(tmp_path.glob("shot.*.png"))  # no temporary file left behind
+
+
+@pytest.mark.gl
+def test_the_screenshot_shows_the_state_asked_for(tmp_path):
+    """The GL renderer paints every pixel (sky, stands): its clear colour (game.render.gl's
+    SKY_CLEAR) shows only outside the viewport, so the corner check of the foundations no
+    longer applies. What proves the route draws the state asked for: menu and match differ."""
+    shots = {}
+    for state in ("menu", "match"):
+        shots[state] = tmp_path / f"{state}.png"
+        result = run_main("--screenshot", str(shots[state]), "--state", state,
+                          "--size", "320x240")
+        assert result.returncode == 0, result.stderr
+    menu, match = load_png(shots["menu"]), load_png(shots["match"])
+    assert np.abs(menu - match).mean() > 10
 
 
 @pytest.mark.gl
