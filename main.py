@@ -30,6 +30,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", metavar="FILE", help="defaults file (default: config.yaml)")
     p.add_argument("--user-settings", metavar="FILE",
                    help="your settings file (default: ~/.config/shootout/settings.yaml)")
+    p.add_argument("--data", metavar="DIR", action="append", default=[],
+                   help="an extra content (mod) folder; may be given more than once")
     p.add_argument("--size", type=parse_size, metavar="WxH", help="window size, e.g. 1280x720")
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--fullscreen", action="store_true", default=None, help="start fullscreen")

@@ -98,6 +98,7 @@ class App:
         self.physics_source = ""
         self.roster: tuple = ()
         self.content = None
+        self.data_dirs: list[str] = []
         self.roster_problems: list[str] = []
         self.startup_s: float | None = None
         self.matches_started = 0
@@ -158,7 +159,8 @@ class App:
         """
         from game.states.roster import load_roster
 
-        self.roster, self.content, self.roster_problems = load_roster(self.content)
+        self.roster, self.content, self.roster_problems = load_roster(self.content,
+                                                                      self.data_dirs)
         _report([p for p in self.roster_problems if "(warning" not in p])
 
     def power_of(self, character_id: str):
@@ -437,6 +439,7 @@ def run(args: Namespace, route: str) -> int:
                   headless=headless, user_settings=user_path,
                   save_replay=Path(args.save_replay) if getattr(args, "save_replay", None)
                   else None, replay_file=replay_file, started=started)
+        app.data_dirs = list(getattr(args, "data", None) or [])
         if args.screenshot:
             return _screenshot(app, args, width, height)
         from game.states.loading import LoadingState

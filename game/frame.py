@@ -77,6 +77,7 @@ class HudView:
     aim: tuple[float, float] | None = None  # shown only once the ball is struck (fair play)
     message: str = ""
     names: tuple[str, str] = ("Player 1", "Player 2")
+    specials: tuple[str, str] = ("", "")  # per side: the keeper's power and whether it is left
 
 
 @dataclass

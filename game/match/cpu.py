@@ -24,15 +24,19 @@ class Level:
     power: float  # target meter reading
     power_noise: float
     think: float  # seconds before the kicker commits
-    keeper_reads: bool  # the keeper waits for the strike and reads the ball
-    keeper_delay: float  # s after the strike (or into the run-up for a guess)
+    keeper_guesses: float  # share of kicks where the keeper guesses a side during the run-up
+    guess_at: float  # s into the 0.6 s run-up when a guess is made (late = unseen by the kicker)
+    keeper_delay: float  # s after the strike before a reading keeper commits
     keeper_error: float  # m of error in where the keeper thinks the ball crosses the line
 
 
+# A keeper who waits to read the ball is too late for a well-struck corner (reaction time plus
+# the dive take longer than the ball's 0.4 s flight), so real keepers guess; a late guess gives
+# the kicker no time to change the aim, an early one does.
 LEVEL = {
-    "easy": Level(0.45, 0.35, 0.62, 0.18, 1.2, False, 0.25, 2.0),
-    "normal": Level(0.65, 0.2, 0.74, 0.1, 0.8, True, 0.14, 0.9),
-    "hard": Level(0.8, 0.08, 0.82, 0.04, 0.5, True, 0.04, 0.35),
+    "easy": Level(0.5, 0.35, 0.62, 0.18, 1.2, 1.0, 0.2, 0.25, 2.0),
+    "normal": Level(0.65, 0.22, 0.74, 0.1, 0.8, 0.6, 0.45, 0.1, 0.9),
+    "hard": Level(0.78, 0.12, 0.8, 0.05, 0.5, 0.8, 0.57, 0.04, 0.35),
 }
 
 
@@ -79,7 +83,8 @@ class CpuKeeper:
         self.level = LEVEL[level]
         self.rng = np.random.default_rng([seed, 2])
         self.guess = str(self.rng.choice(("left", "right", "left", "right", "up")))
-        self.guess_at = self.level.keeper_delay * float(self.rng.uniform(0.5, 1.5))
+        self.guesses = bool(self.rng.uniform() < self.level.keeper_guesses)
+        self.guess_at = min(0.58, self.level.guess_at * float(self.rng.uniform(0.8, 1.1)))
         self.error = float(self.rng.normal(0, self.level.keeper_error))
         self.shuffle = float(self.rng.uniform(-0.6, 0.6))
 
@@ -89,10 +94,11 @@ class CpuKeeper:
         if kick.phase in ("aim", "power"):
             return _press({"left"} if self.shuffle < -0.3 and kick.phase_time < 0.3 else
                           {"right"} if self.shuffle > 0.3 and kick.phase_time < 0.3 else set())
-        if kick.phase == "runup" and kick.phase_time <= 1.5 / 60 and self.level.keeper_reads:
+        if kick.phase == "runup" and kick.phase_time <= 1.5 / 60:
             return _press(set(), {"special"})  # powers up as the kicker starts the run-up
-        if not self.level.keeper_reads:
-            if kick.phase == "runup" and kick.phase_time >= self.guess_at:
+        if self.guesses:
+            if kick.phase in ("runup", "flight") and (kick.phase != "runup"
+                                                       or kick.phase_time >= self.guess_at):
                 return self._dive(self.guess)
             return Controls()
         if kick.phase != "flight" or kick.phase_time < self.level.keeper_delay:

@@ -91,7 +91,20 @@ class MatchState(State):
         return HudView(score=rules.score, kicks=rules.dots(), turn=f"{kicker} to kick",
                        power=power, spin=kick.spin if kick.struck else 0.0,
                        aim=kick.public_aim, message=message,
-                       names=(self.sides[0].name, self.sides[1].name))
+                       names=(self.sides[0].name, self.sides[1].name),
+                       specials=tuple(self.special_text(side) for side in (0, 1)))
+
+    def special_text(self, side: int) -> str:
+        """"Colossus: 2 left" for the HUD. Reads the power's state without advancing it: a view
+        must never change what the next step computes."""
+        power = self.session.powers[side]
+        if power is None:
+            return ""
+        name = power.power.name
+        if power.is_active(self.session.kick.world):
+            return f"{name}: on"
+        left = power.uses_left
+        return f"{name}: {'unlimited' if left is None else f'{left} left'}"
 
     def view(self) -> Frame:
         kick = self.session.kick

@@ -38,14 +38,15 @@ def picks_from(content) -> tuple[Pick, ...]:
     return tuple(picks) or BUILT_IN
 
 
-def load_roster(previous=None):
+def load_roster(previous=None, extra_dirs=()):
     """(picks, content, problems). Never raises: broken content leaves the built-in keepers.
 
-    `previous`: the Content loaded before (F5 reloads the same folders).
+    `previous`: the Content loaded before (F5 reloads the same folders); `extra_dirs`: mod
+    folders (`--data DIR`) for the first load.
     """
     try:
         from game.content import load_content, reload_content
     except ImportError:
         return BUILT_IN, None, []
-    content = reload_content(previous) if previous is not None else load_content()
+    content = reload_content(previous) if previous is not None else load_content(extra_dirs)
     return picks_from(content), content, list(content.problems)
