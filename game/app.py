@@ -307,6 +307,11 @@ class App:
             return
         if "debug" in system:
             self.debug = not self.debug
+        if "fullscreen" in system and not self.headless:
+            try:
+                pygame.display.toggle_fullscreen()
+            except pygame.error as exc:
+                _report([f"fullscreen cannot be toggled here ({exc}); set window.fullscreen"])
         self.top.update(controls, system)
         self.steps += 1
 
