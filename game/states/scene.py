@@ -29,7 +29,9 @@ def kicker_view(kick: Kick, side: Side) -> KickerView:
 
 
 def cloth_views(world) -> list[ClothView]:
-    views = [ClothView("net", world.net.positions, world.net.triangles)]
+    views = []
+    if getattr(world, "net", None) is not None:  # a preset may leave the net out
+        views.append(ClothView("net", world.net.positions, world.net.triangles))
     flags = getattr(world, "flags", None) or ()
     if not isinstance(flags, list | tuple):
         flags = (flags,)

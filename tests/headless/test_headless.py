@@ -132,3 +132,33 @@ def test_a_bad_script_line_names_file_and_line(headless, tmp_path):
     summary, result = headless("--script", str(script))
     assert result.returncode == 2
     assert f"{script}:2" in result.stderr and "press" in result.stderr
+
+
+def test_a_broken_settings_file_is_reported_and_the_run_goes_on(headless, tmp_path):
+    user = tmp_path / "config" / "shootout" / "settings.yaml"
+    user.parent.mkdir(parents=True)
+    user.write_text("controls: {player1: [\n")
+    script = tmp_path / "quit.txt"
+    script.write_text("30 quit\n")
+    summary, result = headless("--script", str(script))
+    assert result.returncode == 0, result.stderr
+    assert f"{user}:" in result.stderr and "not valid YAML" in result.stderr
+    assert summary["states"] == ["loading", "menu"]
+    assert len(list(user.parent.glob("settings.yaml.broken-*"))) == 1
+
+
+def test_a_headless_run_never_imports_opengl(tmp_path):
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    script = tmp_path / "quit.txt"
+    script.write_text("40 quit\n")
+    code = ("import sys, main; rc = main.main(['--headless', '--script', sys.argv[1]]); "
+            "print('OPENGL' if 'OpenGL' in sys.modules else 'NO_OPENGL', rc)")
+    env = {"XDG_CONFIG_HOME": str(tmp_path), "PATH": "/usr/bin:/bin",
+           "NUMBA_CACHE_DIR": str(ROOT / ".numba_cache")}
+    result = subprocess.run([sys.executable, "-c", code, str(script)], cwd=ROOT, env=env,
+                            capture_output=True, text=True, timeout=300)
+    assert result.stdout.strip().splitlines()[-1] == "NO_OPENGL 0", result.stderr
