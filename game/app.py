@@ -388,8 +388,8 @@ def screenshot_state(app: App, name: str):
     while match.session.step(idle) is None:
         pass
     replay = KickReplay(app, match.session.results[-1], sides)
-    while not replay.kick.struck:
-        replay._advance()
+    while not replay.kick.struck and replay._advance():
+        pass
     for _ in range(10):
         replay._advance()
     return replay

@@ -13,6 +13,7 @@ from game.states.base import State
 from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, pitch_frame
 
 SLOW_MOTION = 2  # frames shown per physics step
+FAST_FORWARD = 12  # steps per frame through the aim and the meter (nothing to see there)
 SHOWN_AFTER_STRIKE = 2.0  # s of world time after the strike that the kick replay shows
 
 
@@ -28,9 +29,6 @@ class KickReplay(State):
         self.playback = replay_kick(result.setup, result.inputs, activations=result.activations,
                                     power_of=app.power_of)
         self.kick = next(self.playback)
-        while self.kick.phase in ("aim", "power"):
-            if not self._advance():
-                break
         self.strike_time: float | None = None
         self.over = False
 
@@ -47,7 +45,11 @@ class KickReplay(State):
         if skip and not self.app.autoplay:
             self.app.pop()
             return
-        if self.steps % SLOW_MOTION == 0:
+        if self.kick.phase in ("aim", "power"):
+            for _ in range(FAST_FORWARD):  # spread over frames: a long aim never stalls a frame
+                if self.kick.phase not in ("aim", "power") or not self._advance():
+                    break
+        elif self.steps % SLOW_MOTION == 0:
             if not self._advance():
                 self.over = True
             for event in getattr(self.kick.world, "events", ()):
