@@ -24,7 +24,8 @@ from game.audio import Audio
 from game.input.hub import InputHub
 from game.settings import PLAYERS, Settings, load_all
 
-FRAME_DT = 1.0 / 60.0
+FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importing physics here
+# would load numba before the loading screen is up)
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
@@ -377,7 +378,9 @@ def screenshot_state(app: App, name: str):
     sides = (Side(f"CPU ({a.name})", a.id, dict(a.keeper), "hard", a.primary, a.secondary),
              Side(f"CPU ({b.name})", b.id, dict(b.keeper), "hard", b.primary, b.secondary))
     match = MatchState(app, sides, picks=(a, b), seed=app.seed)
-    idle = [type(app.input.players[0].take())() for _ in range(2)]
+    from game.input.actions import Controls
+
+    idle = [Controls(), Controls()]
     if name == "match":
         kick = match.session.kick
         while not kick.struck and kick.steps < 60 * 20:

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from game.input.actions import Controls
+from game.match.world import physics
 
 AIM_RATE = 1.1  # aim units per second while a direction is held
 SPIN_RATE = 2.0
@@ -104,7 +105,7 @@ class Kick:
         """One fixed step: the kicker's and keeper's inputs, then the world."""
         self.inputs.append((controls[0].code, controls[1].code))
         kicker, keeper = controls[self.kicker], controls[self.keeper]
-        dt = 1.0 / 60.0
+        dt = physics().FRAME_DT
         self.phase_time += dt
         self.steps += 1
         if self.phase in ("aim", "power", "runup"):

@@ -6,9 +6,11 @@ there, else the ballistic stand-in (game.match.standin) so the game runs before 
 
 from __future__ import annotations
 
+from functools import cache
 from types import SimpleNamespace
 
 
+@cache
 def physics() -> SimpleNamespace:
     try:
         from game.physics import FRAME_DT, KeeperSpec, MatchWorld, Shot

@@ -25,3 +25,10 @@ def test_a_slow_frame_is_capped_and_its_backlog_dropped():
 def test_a_huge_gap_counts_as_a_quarter_second():
     clock = FixedSteps(max_steps=100)
     assert clock.advance(30.0) == 15
+
+
+def test_the_loop_steps_at_the_physics_frame_rate():
+    from game.app import FRAME_DT
+    from game.physics import FRAME_DT as PHYSICS_DT
+
+    assert FRAME_DT == PHYSICS_DT
