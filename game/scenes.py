@@ -28,6 +28,9 @@ FORMAT_VERSION = 1
 SCENE_NAMES = ("loading", "menu", "select", "match", "replay", "results", "settings", "pause")
 # a replay re-simulates the kick bit for bit, so these must be as the match declares them
 REPLAY_MUST_MATCH = ("net", "ball", "keeper")
+# screens that never run a world: loading (kernels compiling), settings, pause (the match below
+# is frozen); physics declared there is reported and ignored
+NO_WORLD = ("loading", "settings", "pause")
 
 _MATCH = SceneEffects("match", net=True, flags=2, wind=WindSpec("steady"), ball=True,
                       keeper=True, crowd="idle")
@@ -171,6 +174,11 @@ def load_scenes(folder: Path = SCENES_DIR) -> Scenes:
             scenes.problems.append(f"{shown_path(path)}: scene skipped, its built-in fallback "
                                    "is used: fix the problems above")
             continue
+        if scene.name in NO_WORLD and scene.has_physics:
+            line = document.line(("effects",))
+            scenes.problems.append(f"{scene.source}:{line}: effects: the {scene.name} screen "
+                                   "runs no physics world; only its crowd is used")
+            scene = SceneEffects(scene.name, crowd=scene.crowd, source=scene.source)
         scenes.effects[scene.name] = scene
         documents[scene.name] = document
     match, replay = scenes.effects.get("match"), scenes.effects.get("replay")

@@ -87,3 +87,12 @@ def test_a_replay_must_simulate_what_the_match_does(tmp_path):
 
 def test_the_shipped_folder_is_the_one_the_game_reads():
     assert SCENES_DIR.name == "scenes" and (SCENES_DIR / "match.yaml").is_file()
+
+
+def test_physics_declared_for_a_screen_that_runs_none_is_reported_and_ignored(tmp_path):
+    write(tmp_path, "pause", "format: 1\neffects:\n  net: true\n  crowd: idle\n")
+    scenes = load_scenes(tmp_path)
+    pause = scenes.get("pause")
+    assert not pause.has_physics and pause.crowd == "idle"
+    assert any("pause.yaml:2: effects: the pause screen runs no physics world" in p
+               for p in scenes.problems)
