@@ -3,8 +3,9 @@
 Owns: cloth topology and numba kernels (symplectic Euler + Provot's deformation constraint),
 ball flight and bounces, ball-net / ball-post / ball-keeper contacts, goal and net geometry, the
 keeper's posed body, presets (every accuracy knob in one place) and MatchWorld, which composes
-them. May import numpy and numba only: no pygame, no OpenGL. Interface: docs/ARCHITECTURE.md;
-model and numbers: docs/PHYSICS.md.
+them; a scene's effects and the world built from them (`scene`), sleeping and culling
+(`sleep`). May import numpy and numba only: no pygame, no OpenGL. Interface:
+docs/ARCHITECTURE.md; model and numbers: docs/PHYSICS.md; scenes and sleeping: docs/SCENES.md.
 """
 
 from game.physics.cloth import Cloth
