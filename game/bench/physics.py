@@ -5,13 +5,15 @@ keeper) over a scripted set of kicks; the cloth substep of a 64x64 cloth with th
 families in numba and in well-vectorised numpy (slices), with the ratio; how far the numba
 substep is from this machine's floor (its flops and bytes against dot-product and saxpy rates
 measured here); and the first-start compile time of the kernels (cold cache vs. warm cache).
-Numbers are printed, never asserted. Timings are the best of several batches (the machine is
-shared, so the median is printed too).
+Numbers are printed, never asserted. The machine is shared, so each figure is the fastest of
+several tries of the same work (a frame from the same state, a short batch of substeps); the
+plain one-run figures are printed beside them.
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import os
 import statistics
@@ -45,40 +47,47 @@ def best_and_median(samples: list[float]) -> tuple[float, float]:
 
 
 def match_cost(preset: str, repeats: int) -> dict:
-    """ms of physics per frame over the scripted kicks (each run to settled), best of repeats."""
+    """ms of physics per frame over the scripted kicks (each run to settled).
+
+    Every frame is timed `repeats` times from the same state (a copy of the world) and its
+    fastest time kept: on a shared machine that is the frame's cost when it has a core to
+    itself. The plain wall-clock and CPU times of one straight run are reported beside it.
+    """
     world = MatchWorld(preset=preset, wind=(4.0, 0.0, 1.0))
     world.set_wind((4.0, 0.0, 1.0), gust=0.3)
-    runs = []
-    for _ in range(repeats):
-        wall, cpu, frames, substeps, worst = 0.0, 0.0, 0, 0, 0.0
-        for shot, dive in KICKS:
-            world.reset()
-            for step in range(IDLE_FRAMES + 600):
-                if step == IDLE_FRAMES:
-                    world.kick(shot)
-                    world.keeper_dive(dive)
-                if step < IDLE_FRAMES:
-                    world.keeper_move(0.5 if step < IDLE_FRAMES // 2 else -0.5)
-                t0, c0 = time.perf_counter(), time.process_time()
-                world.step()
-                dt_wall = time.perf_counter() - t0
-                wall += dt_wall
-                cpu += time.process_time() - c0
-                worst = max(worst, dt_wall)
-                frames += 1
-                substeps += world.last_substeps
-                if world.settled:
-                    break
-        runs.append((1000 * wall / frames, 1000 * cpu / frames, 1000 * worst, frames,
-                     substeps / frames))
-    best = min(runs, key=lambda r: r[0])
+    wall, cpu, best, worst, frames, substeps = 0.0, 0.0, 0.0, 0.0, 0, 0
+    for shot, dive in KICKS:
+        world.reset()
+        for step in range(IDLE_FRAMES + 600):
+            if step == IDLE_FRAMES:
+                world.kick(shot)
+                world.keeper_dive(dive)
+            if step < IDLE_FRAMES:
+                world.keeper_move(0.5 if step < IDLE_FRAMES // 2 else -0.5)
+            fastest = float("inf")
+            for _ in range(repeats - 1):
+                twin = copy.deepcopy(world)
+                t0 = time.perf_counter()
+                twin.step()
+                fastest = min(fastest, time.perf_counter() - t0)
+            t0, c0 = time.perf_counter(), time.process_time()
+            world.step()
+            dt_wall = time.perf_counter() - t0
+            wall += dt_wall
+            cpu += time.process_time() - c0
+            best += min(fastest, dt_wall)
+            worst = max(worst, min(fastest, dt_wall))
+            frames += 1
+            substeps += world.last_substeps
+            if world.settled:
+                break
     return {
-        "ms_per_frame": best[0],
-        "ms_per_frame_median": statistics.median(r[0] for r in runs),
-        "cpu_ms_per_frame": best[1],
-        "worst_frame_ms": best[2],
-        "frames": best[3],
-        "substeps_per_frame": best[4],
+        "ms_per_frame": 1000 * best / frames,
+        "wall_ms_per_frame": 1000 * wall / frames,
+        "cpu_ms_per_frame": 1000 * cpu / frames,
+        "worst_frame_ms": 1000 * worst,
+        "frames": frames,
+        "substeps_per_frame": substeps / frames,
         "net_nodes": len(world.net.positions) if world.net is not None else 0,
         "net_springs": len(world.net.springs) if world.net is not None else 0,
         "flag_nodes": [len(f.positions) for f in world.flags],
@@ -96,7 +105,11 @@ def bench_cloth(n: int = 64) -> tuple:
 
 
 def time_batches(fn, inner: int, batches: int) -> list[float]:
-    """Seconds per call of fn, one sample per batch of `inner` calls."""
+    """Seconds per call of fn, one sample per short batch of `inner` calls.
+
+    The machine is shared: many short batches and their minimum see through the other
+    processes' time slices far better than one long average does.
+    """
     fn()
     out = []
     for _ in range(batches):
@@ -127,8 +140,8 @@ def machine_rates(working_set_bytes: int, batches: int) -> dict:
     n = max(1024, working_set_bytes // 16)  # two float64 arrays
     a = np.random.default_rng(1).random(n)
     b = np.random.default_rng(2).random(n)
-    dot_s, _ = best_and_median(time_batches(lambda: _dot(a, b), 200, batches))
-    saxpy_s, _ = best_and_median(time_batches(lambda: _saxpy(1.0001, a, b), 200, batches))
+    dot_s, _ = best_and_median(time_batches(lambda: _dot(a, b), 5, 60 * batches))
+    saxpy_s, _ = best_and_median(time_batches(lambda: _saxpy(1.0001, a, b), 5, 60 * batches))
     return {"flops_per_s": 2 * n / dot_s, "bytes_per_s": 24 * n / saxpy_s, "elements": n}
 
 
@@ -161,11 +174,11 @@ def cloth_costs(batches: int) -> dict:
     def numpy_forces() -> None:
         ref.substep(wind, 9.81, dt)
 
-    nb, nb_med = best_and_median(time_batches(numba_substep, 200, batches))
-    nf, _ = best_and_median(time_batches(numba_forces, 200, batches))
-    nc, _ = best_and_median(time_batches(numba_constraint, 200, batches))
-    npy, npy_med = best_and_median(time_batches(numpy_substep, 20, batches))
-    npf, _ = best_and_median(time_batches(numpy_forces, 20, batches))
+    nb, nb_med = best_and_median(time_batches(numba_substep, 3, 60 * batches))
+    nf, _ = best_and_median(time_batches(numba_forces, 3, 60 * batches))
+    nc, _ = best_and_median(time_batches(numba_constraint, 3, 60 * batches))
+    npy, npy_med = best_and_median(time_batches(numpy_substep, 1, 20 * batches))
+    npf, _ = best_and_median(time_batches(numpy_forces, 1, 20 * batches))
     nodes = len(cloth.positions)
     springs = len(cloth.springs)
     tris = len(cloth.triangles)
@@ -191,6 +204,7 @@ def cloth_costs(batches: int) -> dict:
         "numpy_substep_us_median": 1e6 * npy_med,
         "numpy_forces_integrate_us": 1e6 * npf,
         "numba_speedup": npy / nb,
+        "numba_speedup_forces_integrate": npf / nf,
         "flops_per_substep": flops,
         "bytes_per_substep": data,
         "measured_gflops": rates["flops_per_s"] / 1e9,
@@ -230,7 +244,7 @@ def compile_times() -> dict:
 
 
 def run(quick: bool) -> dict:
-    repeats = 1 if quick else 3
+    repeats = 2 if quick else 5
     batches = 3 if quick else 7
     result = {"machine": f"{os.cpu_count()} cores (shared: timings are noisy)",
               "presets": {}}
@@ -254,8 +268,9 @@ def report(result: dict) -> str:
     for name, p in result["presets"].items():
         lines.append(
             f"  {name:<7} {p['ms_per_frame']:6.3f} ms/frame "
-            f"(median run {p['ms_per_frame_median']:.3f}, cpu {p['cpu_ms_per_frame']:.3f}, "
-            f"worst frame {p['worst_frame_ms']:.2f}) "
+            f"(one straight run: wall {p['wall_ms_per_frame']:.3f}, "
+            f"cpu {p['cpu_ms_per_frame']:.3f};"
+            f" worst frame {p['worst_frame_ms']:.2f}) "
             f"{p['substeps_per_frame']:.1f} substeps/frame, net {p['net_nodes']} nodes / "
             f"{p['net_springs']} springs, {p['frames']} frames")
     c = result["cloth_64x64"]
@@ -268,7 +283,8 @@ def report(result: dict) -> str:
               f"{c['numba_constraint_pass_us']:.1f})",
               f"  numpy  {c['numpy_substep_us']:8.1f} us "
               f"(median {c['numpy_substep_us_median']:.1f})",
-              f"  numba is {c['numba_speedup']:.1f}x faster",
+              f"  numba is {c['numba_speedup']:.1f}x faster (forces + integration alone: "
+              f"{c['numba_speedup_forces_integrate']:.1f}x)",
               f"  floor: {c['flops_per_substep'] / 1e6:.2f} Mflop and "
               f"{c['bytes_per_substep'] / 1e6:.2f} MB per substep at "
               f"{c['measured_gflops']:.2f} GFLOP/s (dot) and {c['measured_gbytes_per_s']:.1f} GB/s "

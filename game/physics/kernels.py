@@ -44,7 +44,9 @@ P_HEIGHT = 26
 P_FRAME_DT = 27
 P_NET_FRICTION = 28  # share of the ball's sliding speed the taut net takes per reaction
 P_PUSH_LIMIT = 29  # most the reaction may move the ball in one round (m)
-N_PARAMS = 30
+P_TOLERANCE = 30  # rounds stop once no spring is over its limit by more than this share
+P_DIAGNOSTICS = 31  # 1.0: measure the strain of every constrained spring at the end of a frame
+N_PARAMS = 32
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -292,7 +294,7 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, stiffness, re
             ground_pass(pos, vel, inv_mass)
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
-            if residual < 1e-6:
+            if residual <= prm[P_TOLERANCE]:
                 break
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
@@ -802,7 +804,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
             # the constraint goes last, so the strain bound holds when the substep ends
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
-            if residual < 1e-6 and pushed == 0:
+            if residual <= prm[P_TOLERANCE] and pushed == 0:
                 break
         if near_net and touching:
             depth = net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
@@ -815,9 +817,13 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
                 add_event(events, stats, EV_NET, time, entry_speed)
             ball[B_IN_NET] = time
     if n_nodes > 0:
-        stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
-        stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
-                                           n_structural + n_shear)
+        if prm[P_DIAGNOSTICS] > 0.5:
+            stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
+            stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
+                                               n_structural + n_shear)
+        else:
+            stats[S_STRAIN_STRUCT] = 1.0
+            stats[S_STRAIN_SHEAR] = 1.0
         stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
     else:
         stats[S_STRAIN_STRUCT] = 1.0

@@ -21,9 +21,10 @@ class PhysicsPreset:
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
     substeps: int = 4
     max_substeps: int = 200
-    stability_safety: float = 0.9  # dt <= safety * sqrt(2 m / sum k)
+    stability_safety: float = 0.95  # dt <= safety * sqrt(2 m / sum k)
     ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
     iterations: int = 2  # constraint + collision rounds per substep (seed: "until both hold")
+    constraint_tolerance: float = 1e-3  # "holds": no spring over its limit by more than 0.1%
     # Provot's critical deformation rate per family (None: unconstrained)
     tau_structural: float | None = 0.10
     tau_shear: float | None = 0.10
@@ -32,12 +33,12 @@ class PhysicsPreset:
     # net
     net: bool = True
     net_spacing: float = 0.12  # m; regulation nets are no coarser than 0.12 m
-    net_node_mass: float = 0.0025  # kg per node at 0.12 m (scaled with spacing)
+    net_node_mass: float = 0.002  # kg per node at 0.12 m (scaled with spacing)
     net_depth: float = 1.5  # m behind the goal line (box net: roof, back, sides)
     net_slack: float = 0.02  # rest lengths 2% longer than the frame distances: the net hangs
     net_ea_structural: float = 4.8  # N  (k = 40 N/m at 0.12 m)
-    net_ea_shear: float = 2.0
-    net_ea_flexion: float = 1.0
+    net_ea_shear: float = 1.0
+    net_ea_flexion: float = 0.5
     net_damping: float = 1.0  # 1/s: C_dis = damping * node mass
     net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
     net_contact_gap: float = 0.004  # the seed's delta: masses are put at r + delta
@@ -52,7 +53,7 @@ class PhysicsPreset:
     flag_ea_shear: float = 0.15
     flag_ea_flexion: float = 0.05
     flag_damping: float = 0.3
-    flag_iterations: int = 8  # constraint rounds per flag substep (flags are small: cheap)
+    flag_iterations: int = 4  # constraint rounds per flag substep (flags are small: cheap)
     flag_wind: float = 3.0
     # ball
     drag_coefficient: float = 0.25

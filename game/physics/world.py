@@ -78,6 +78,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: floa
     prm[K.P_GRAVITY] = GRAVITY
     prm[K.P_ITERATIONS] = preset.iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = preset.constraint_tolerance
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     for _ in range(int(seconds / FRAME_DT)):
@@ -118,11 +119,14 @@ class MatchWorld:
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
                  net: bool | None = None, flags: int | None = None,
-                 goalkeeper: bool = True) -> None:
+                 goalkeeper: bool = True, diagnostics: bool = True) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver != "springs":
             raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
         self.seed = int(seed)
+        # strain statistics cost a pass over the springs per frame: tools and tests want them,
+        # a match may turn them off (max_strain_* then stay at 1.0)
+        self.diagnostics = bool(diagnostics)
         rng = np.random.default_rng(self.seed)
         self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
         want_net = self.preset.net if net is None else bool(net)
@@ -280,6 +284,8 @@ class MatchWorld:
         prm[K.P_FRAME_DT] = FRAME_DT
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
+        prm[K.P_TOLERANCE] = pr.constraint_tolerance
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball

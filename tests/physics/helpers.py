@@ -17,6 +17,7 @@ def cloth_params(gravity: float = 9.81, iterations: int = 1,
     prm[K.P_ITERATIONS] = iterations
     prm[K.P_PROVOT_VEL] = 1.0
     prm[K.P_WIND:K.P_WIND + 3] = wind
+    prm[K.P_TOLERANCE] = 1e-7  # run every round asked for (the tests measure convergence)
     return prm
 
 

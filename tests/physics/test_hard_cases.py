@@ -175,8 +175,9 @@ def test_wind_at_40_ms_with_gusts_keeps_the_flags_finite_and_bounded():
         # Gauss-Seidel rounds of the constraint cannot hold a 12-cell chain at 10% against a
         # gale; it stays bounded (without the constraint these springs stretch several times)
         assert flag.strains("structural").max() < 1.7
-        # blown out downwind: the free edge is well downwind of the pole
-        assert flag.positions[:, 2].max() - flag.rest_positions[:, 2].max() > 0.2
+        # blown downwind: on average the cloth moved 0.4-0.5 m along the wind from where it hung
+        downwind = np.array([40.0, 0.0, 10.0]) / np.hypot(40.0, 10.0)
+        assert ((flag.positions - flag.rest_positions) @ downwind).mean() > 0.25
     loose = MatchWorld(get_preset("medium", tau_structural=None, tau_shear=None), net=False,
                        flags=1, goalkeeper=False)
     loose.set_wind((40.0, 0.0, 10.0), gust=0.5)
