@@ -53,7 +53,7 @@ def match_cost(preset: str, repeats: int) -> dict:
     fastest time kept: on a shared machine that is the frame's cost when it has a core to
     itself. The plain wall-clock and CPU times of one straight run are reported beside it.
     """
-    world = MatchWorld(preset=preset, wind=(4.0, 0.0, 1.0))
+    world = MatchWorld(preset=preset, wind=(4.0, 0.0, 1.0), diagnostics=False)  # as a match
     world.set_wind((4.0, 0.0, 1.0), gust=0.3)
     wall, cpu, best, worst, frames, substeps = 0.0, 0.0, 0.0, 0.0, 0, 0
     for shot, dive in KICKS:

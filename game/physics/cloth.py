@@ -87,6 +87,7 @@ class Cloth:
     resets: int = 0  # times this cloth was reset after going non-finite
     force: np.ndarray = field(default=None, repr=False)  # scratch
     normals: np.ndarray = field(default=None, repr=False)  # scratch
+    _stable_dt: float | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         n = len(self.positions)
@@ -100,6 +101,19 @@ class Cloth:
         """Springs [0, n_constrained) are under Provot's constraint."""
         finite = np.flatnonzero(np.isfinite(self.max_length))
         return int(finite[-1] + 1) if len(finite) else 0
+
+    def stable_dt(self) -> float:
+        """The symplectic Euler bound dt < sqrt(2 m / sum k) (Gershgorin), worst free mass.
+
+        Cached: masses and stiffness are fixed once a cloth is built (call refresh_bound()
+        after changing them).
+        """
+        if self._stable_dt is None:
+            self._stable_dt = self._bound()
+        return self._stable_dt
+
+    def refresh_bound(self) -> None:
+        self._stable_dt = None
 
     @property
     def pinned(self) -> np.ndarray:
@@ -115,8 +129,7 @@ class Cloth:
         self.rest_positions[:] = self.positions
         self.velocities[:] = 0.0
 
-    def stable_dt(self) -> float:
-        """The symplectic Euler bound dt < sqrt(2 m / sum k) (Gershgorin), worst free mass."""
+    def _bound(self) -> float:
         n = len(self.positions)
         ksum = (np.bincount(self.springs[:, 0], self.stiffness, minlength=n)
                 + np.bincount(self.springs[:, 1], self.stiffness, minlength=n))

@@ -2,7 +2,8 @@
 
 The net is four patches sharing edge masses: a roof from the crossbar back to a rear top bar,
 a back wall from that bar down to the ground, and two sides. It is tied on along the posts,
-the crossbar and the rear bar, and pegged along the ground at the back and sides.
+the crossbar, the rear bar and the two rear corner stanchions, and pegged along the ground at
+the back and sides.
 """
 
 from __future__ import annotations
@@ -63,6 +64,7 @@ def build_net(preset: PhysicsPreset) -> Cloth:
     positions = [main.reshape(-1, 3)]
     pinned = [np.zeros((nx + 1, n_prof), dtype=bool)]
     pinned[0][:, [0, n1, n1 + n2]] = True  # crossbar, rear bar, ground at the back
+    pinned[0][[0, nx], n1:] = True  # the rear stanchions at the back corners
     patches = [main_ids]
     next_id = main_ids.size
     for edge in (0, nx):  # left side at x = -3.66, right side at +3.66

@@ -188,10 +188,12 @@ class MatchWorld:
         self._ball[K.B_POS:K.B_POS + 3] = (PENALTY_MARK[0], BALL_RADIUS, PENALTY_MARK[1])
         self._ball[K.B_CAUGHT] = -1.0
         self._ball[K.B_IN_NET] = -1e9
+        self._prm[K.P_BALL_ACTIVE] = 0.0
         self._track[:] = -1.0
         self._track[K.T_CROSSED] = 0.0
         self._track[K.T_IN_MOUTH] = 0.0
         self.ball_orientation = np.eye(3)
+        self._turns = 0
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
         self.max_penetration = 0.0
@@ -256,6 +258,16 @@ class MatchWorld:
         return self.wind * (1.0 + self.gust * g)
 
     def _set_ball_params(self) -> None:
+        """The numbers the kernels read: fixed ones once, the power hooks every frame."""
+        prm = self._prm
+        if prm[K.P_MASS] == 0.0:
+            self._set_fixed_params()
+        prm[K.P_CATCH_SPEED] = self.catch_speed
+        prm[K.P_BALL_TIME] = self.ball_time_scale
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
+        prm[K.P_ITERATIONS] = self.preset.iterations
+
+    def _set_fixed_params(self) -> None:
         pr = self.preset
         prm = self._prm
         prm[K.P_GRAVITY] = GRAVITY
@@ -395,8 +407,11 @@ class MatchWorld:
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
         rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
         m = rot @ self.ball_orientation
-        u, _, vt = np.linalg.svd(m)  # keep it a rotation despite rounding
-        self.ball_orientation = u @ vt
+        self._turns += 1
+        if self._turns % 120 == 0:  # now and then, wash out rounding so it stays a rotation
+            u, _, vt = np.linalg.svd(m)
+            m = u @ vt
+        self.ball_orientation = m
 
     # --- outcome ----------------------------------------------------------------------------
 
