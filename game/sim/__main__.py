@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from game.physics import FRAME_DT, PRESETS, KeeperSpec, MatchWorld, Shot
+from game.physics import FRAME_DT, PRESETS, KeeperSpec, MatchWorld, PhysicsPreset, Shot
 from game.physics.constants import BALL_RADIUS, GOAL_LINE_BACK
 from game.physics.keeper import DIVES
 
@@ -75,11 +75,22 @@ def went_through_net(world: MatchWorld) -> bool:
 
 
 def simulate(args: argparse.Namespace) -> dict:
-    world = MatchWorld(preset=args.preset, keeper=KeeperSpec(), wind=tuple(args.wind))
-    world.set_wind(tuple(args.wind), args.gust)
-    world.kick(Shot(args.speed, args.aim[0], args.aim[1], spin=tuple(args.spin)))
-    world.keeper_dive(args.dive)
-    limit = args.seconds if args.seconds is not None else (
+    """The command's kick, from its parsed arguments."""
+    return run_shot(Shot(args.speed, args.aim[0], args.aim[1], spin=tuple(args.spin)),
+                    dive=args.dive, wind=tuple(args.wind), gust=args.gust,
+                    preset=args.preset, seconds=args.seconds)
+
+
+def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = (0.0, 0.0, 0.0),
+             gust: float = 0.0, preset: str | PhysicsPreset = "medium",
+             seconds: float | None = None) -> dict:
+    """Simulate one kick at any preset (or preset variant) and report it: the cheap way to run
+    a scenario at a given setting (tools, checks, accuracy sweeps)."""
+    world = MatchWorld(preset=preset, keeper=KeeperSpec(), wind=wind)
+    world.set_wind(wind, gust)
+    world.kick(shot)
+    world.keeper_dive(dive)
+    limit = seconds if seconds is not None else (
         world.preset.kick_timeout + world.preset.settle_after)
     frames = 0
     substeps = []
@@ -94,7 +105,7 @@ def simulate(args: argparse.Namespace) -> dict:
         substeps.append(world.last_substeps)
         events += [e._asdict() for e in world.events]
         escaped = escaped or went_through_net(world)
-        if args.seconds is None and world.settled:
+        if seconds is None and world.settled:
             break
     outcome = world.outcome
     pos = world.ball_position

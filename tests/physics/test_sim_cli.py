@@ -77,3 +77,16 @@ def test_presets_match_the_settings_and_reject_unknown_knobs():
         get_preset("low", substep=3)
     with pytest.raises(ValueError, match="unknown physics preset"):
         get_preset("ultra")
+
+
+def test_a_scenario_runs_at_any_preset_variant():
+    from game.physics import Shot
+    from game.sim.__main__ import run_shot
+
+    coarse = run_shot(Shot(40.0, 2.5, 1.5), preset=get_preset("low"), seconds=1.0)
+    fine = run_shot(Shot(40.0, 2.5, 1.5), preset=get_preset("medium", iterations=6, substeps=8),
+                    seconds=1.0)
+    assert coarse["finite"] and fine["finite"]
+    assert fine["substeps_per_frame"] >= 8 > coarse["substeps_per_frame"]
+    # more constraint rounds hold the strain closer to the 10% bound
+    assert fine["max_strain_structural"] < coarse["max_strain_structural"]
