@@ -79,6 +79,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: floa
     prm[K.P_GRAVITY] = GRAVITY
     prm[K.P_ITERATIONS] = preset.iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = preset.constraint_tolerance
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     for _ in range(int(seconds / FRAME_DT)):
@@ -119,12 +120,15 @@ class MatchWorld:
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
                  net: bool | None = None, flags: int | None = None,
-                 goalkeeper: bool = True, ball: bool = True,
+                 goalkeeper: bool = True, diagnostics: bool = True, ball: bool = True,
                  sleep: SleepRule | None = None) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver != "springs":
             raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
         self.seed = int(seed)
+        # strain statistics cost a pass over the springs per frame: tools and tests want them,
+        # a match may turn them off (max_strain_* then stay at 1.0)
+        self.diagnostics = bool(diagnostics)
         rng = np.random.default_rng(self.seed)
         self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
         want_net = self.preset.net if net is None else bool(net)
@@ -191,10 +195,12 @@ class MatchWorld:
         self._ball[K.B_POS:K.B_POS + 3] = (PENALTY_MARK[0], BALL_RADIUS, PENALTY_MARK[1])
         self._ball[K.B_CAUGHT] = -1.0
         self._ball[K.B_IN_NET] = -1e9
+        self._prm[K.P_BALL_ACTIVE] = 0.0
         self._track[:] = -1.0
         self._track[K.T_CROSSED] = 0.0
         self._track[K.T_IN_MOUTH] = 0.0
         self.ball_orientation = np.eye(3)
+        self._turns = 0
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
         self.max_penetration = 0.0
@@ -263,6 +269,16 @@ class MatchWorld:
         return self.wind * (1.0 + self.gust * g)
 
     def _set_ball_params(self) -> None:
+        """The numbers the kernels read: fixed ones once, the power hooks every frame."""
+        prm = self._prm
+        if prm[K.P_MASS] == 0.0:
+            self._set_fixed_params()
+        prm[K.P_CATCH_SPEED] = self.catch_speed
+        prm[K.P_BALL_TIME] = self.ball_time_scale
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
+        prm[K.P_ITERATIONS] = self.preset.iterations
+
+    def _set_fixed_params(self) -> None:
         pr = self.preset
         prm = self._prm
         prm[K.P_GRAVITY] = GRAVITY
@@ -291,6 +307,8 @@ class MatchWorld:
         prm[K.P_FRAME_DT] = FRAME_DT
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
+        prm[K.P_TOLERANCE] = pr.constraint_tolerance
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -421,8 +439,11 @@ class MatchWorld:
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
         rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
         m = rot @ self.ball_orientation
-        u, _, vt = np.linalg.svd(m)  # keep it a rotation despite rounding
-        self.ball_orientation = u @ vt
+        self._turns += 1
+        if self._turns % 120 == 0:  # now and then, wash out rounding so it stays a rotation
+            u, _, vt = np.linalg.svd(m)
+            m = u @ vt
+        self.ball_orientation = m
 
     # --- outcome ----------------------------------------------------------------------------
 
