@@ -3,10 +3,11 @@
 Tolerance for "nearly the same ball path" with sleeping on and off: the flight up to the net is
 bit-identical (a sleeping net is not in the kernel, the ball's substeps are the same), the
 outcome and its time are identical, and over the first 0.05 s of the impact the ball stays
-within 10 cm, an eighth of a 45 m/s ball's travel in one frame (measured: 7.4 cm for 45 m/s
-into the top corner, at most 0.6 cm for the others). After that the paths part: the ball
-rolling about inside the net is chaotic in this model (an awake net nudged by 0.1 mm at random
-moved a 45 m/s ball 1.6 m elsewhere 0.2 s later), so the later path is not compared.
+within 3 cm (measured: 0.65 cm for 45 m/s into the top corner, 0.01 cm for the others; 0.2 s
+into the impact the top-corner ball is 38 cm off, the others 0.1 cm). After that the paths may
+part: the ball in the net is sensitive to the net's state (nudging an awake net's nodes by 1 mm
+at random puts the top-corner ball 3.2 m elsewhere 0.2 s later, by 0.1 mm 12.5 cm; the sleeping
+net differs from the awake one by at most 2.7 mm), so the later path is not compared.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from game.scenes import load_scenes
 MATCH = load_scenes().get("match")
 SETTLE = 60  # frames before the kick: the calm net falls asleep after 0.5 s
 IMPACT_FRAMES = 3  # 0.05 s
-PATH_TOLERANCE = 0.10  # m
+PATH_TOLERANCE = 0.03  # m
 
 
 def kick(sleeping: bool, shot: Shot, dive: str | None = None, frames: int = 260):
