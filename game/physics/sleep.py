@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from numba import njit
@@ -62,26 +63,62 @@ class CameraView:
     near: float = 0.05
     far: float = 500.0
 
-    def sees_box(self, lo: np.ndarray, hi: np.ndarray) -> bool:
-        """False only when the box is wholly outside one plane of the view frustum."""
+    @cached_property
+    def frame(self) -> np.ndarray:
+        """eye, forward, right, up (unit), then tan of the half angles, near, far: one array."""
         eye = np.asarray(self.eye, dtype=np.float64)
         forward = np.asarray(self.target, dtype=np.float64) - eye
-        forward /= np.linalg.norm(forward)
-        right = np.cross(forward, np.asarray(self.up, dtype=np.float64))
-        right /= np.linalg.norm(right)
-        up = np.cross(right, forward)
-        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                            for z in (lo[2], hi[2])]) - eye
-        depth = corners @ forward
-        across = corners @ right
-        high = corners @ up
+        forward /= math.sqrt(float(forward @ forward))
+        u = np.asarray(self.up, dtype=np.float64)
+        right = np.array([forward[1] * u[2] - forward[2] * u[1],
+                          forward[2] * u[0] - forward[0] * u[2],
+                          forward[0] * u[1] - forward[1] * u[0]])
+        right /= math.sqrt(float(right @ right))
+        up = np.array([right[1] * forward[2] - right[2] * forward[1],
+                       right[2] * forward[0] - right[0] * forward[2],
+                       right[0] * forward[1] - right[1] * forward[0]])
         tan_y = math.tan(math.radians(self.fov_y_deg) / 2.0)
-        tan_x = tan_y * self.aspect
-        outside = (
-            (depth < self.near).all() or (depth > self.far).all()
-            or (across > depth * tan_x).all() or (across < -depth * tan_x).all()
-            or (high > depth * tan_y).all() or (high < -depth * tan_y).all())
-        return not bool(outside)
+        return np.concatenate([eye, forward, right, up,
+                               [tan_y * self.aspect, tan_y, self.near, self.far]])
+
+    def sees_box(self, lo: np.ndarray, hi: np.ndarray) -> bool:
+        """False only when the box is wholly outside one plane of the view frustum."""
+        return bool(box_in_view(self.frame, np.asarray(lo, dtype=np.float64),
+                                np.asarray(hi, dtype=np.float64)))
+
+
+@njit(cache=True)
+def box_in_view(frame, lo, hi):
+    """The frustum test of CameraView.sees_box over the box's 8 corners (frame: see .frame)."""
+    tan_x = frame[12]
+    tan_y = frame[13]
+    near = frame[14]
+    far = frame[15]
+    # per plane: are all corners outside it? (near, far, right, left, top, bottom)
+    out = np.ones(6, dtype=np.bool_)
+    for k in range(8):
+        px = (hi[0] if k & 1 else lo[0]) - frame[0]
+        py = (hi[1] if k & 2 else lo[1]) - frame[1]
+        pz = (hi[2] if k & 4 else lo[2]) - frame[2]
+        depth = px * frame[3] + py * frame[4] + pz * frame[5]
+        across = px * frame[6] + py * frame[7] + pz * frame[8]
+        high = px * frame[9] + py * frame[10] + pz * frame[11]
+        if depth >= near:
+            out[0] = False
+        if depth <= far:
+            out[1] = False
+        if across <= depth * tan_x:
+            out[2] = False
+        if across >= -depth * tan_x:
+            out[3] = False
+        if high <= depth * tan_y:
+            out[4] = False
+        if high >= -depth * tan_y:
+            out[5] = False
+    for p in range(6):
+        if out[p]:
+            return False
+    return True
 
 
 @njit(cache=True)

@@ -33,10 +33,12 @@ def watch(world, camera: Camera, app=None) -> None:
         return
     from game.physics.sleep import CameraView
 
-    schedule.camera = CameraView(eye=tuple(camera.eye), target=tuple(camera.target),
-                                 fov_y_deg=float(camera.fov_y_deg),
-                                 aspect=aspect_of(app) if app is not None else 16.0 / 9.0,
-                                 up=tuple(camera.up))
+    view = CameraView(eye=tuple(camera.eye), target=tuple(camera.target),
+                      fov_y_deg=float(camera.fov_y_deg),
+                      aspect=aspect_of(app) if app is not None else 16.0 / 9.0,
+                      up=tuple(camera.up))
+    if view != schedule.camera:  # keep the one whose frustum is already worked out
+        schedule.camera = view
 
 
 class Backdrop:

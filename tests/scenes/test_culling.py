@@ -57,3 +57,34 @@ def test_an_unseen_flag_catches_up_without_a_jump_when_seen_again():
     # while making up time a frame covers two: moves stay within twice a normal frame's
     assert moves.max() < 2.5 * typical
     assert moves[0] < 2.5 * typical  # no jump on the first frame it is seen again
+
+
+def test_a_box_with_a_corner_in_view_is_always_seen_and_one_behind_never():
+    rng = np.random.default_rng(4)
+    cam = ON_GOAL
+    eye = np.array(cam.eye)
+    forward = np.array(cam.target) - eye
+    forward /= np.linalg.norm(forward)
+    seen_some = 0
+    for _ in range(400):
+        lo = rng.uniform([-20, -2, -10], [20, 6, 30])
+        hi = lo + rng.uniform(0.1, 3.0, 3)
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])])
+        ndc = []
+        for c in corners:  # an independent projection: perspective divide of each corner
+            d = c - eye
+            right = np.cross(forward, [0.0, 1.0, 0.0])
+            right /= np.linalg.norm(right)
+            up = np.cross(right, forward)
+            depth = d @ forward
+            tan_y = np.tan(np.radians(cam.fov_y_deg) / 2)
+            ndc.append((depth, d @ right / (depth * tan_y * cam.aspect), d @ up / (depth * tan_y)))
+        inside = any(z > cam.near and abs(x) < 1 and abs(y) < 1 for z, x, y in ndc)
+        behind = all(z < cam.near for z, _, _ in ndc)
+        if inside:
+            seen_some += 1
+            assert cam.sees_box(lo, hi)
+        if behind:
+            assert not cam.sees_box(lo, hi)
+    assert seen_some > 50  # the sample really tested boxes in view
