@@ -109,3 +109,4 @@ class Frame:
     debug: dict[str, float | str] | None = None  # F3 overlay numbers
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     time: float = 0.0
+    crowd: str = "idle"  # the scene's crowd animation: still | idle | cheering (data/scenes/)

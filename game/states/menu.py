@@ -39,6 +39,7 @@ class TitleMenu(MenuState):
     def view(self):
         frame = super().view()
         frame.cloths = self.backdrop.cloth_views()
+        frame.crowd = self.backdrop.effects.crowd
         return frame
 
     def on_side(self, direction: int) -> None:

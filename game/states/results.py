@@ -38,6 +38,7 @@ class ResultsState(State):
         how = "in sudden death" if rules.went_to_sudden_death else (
             "early" if rules.ended_early else "after five kicks each")
         return Frame(scene="results", cloths=self.backdrop.cloth_views(),
+                     crowd=self.backdrop.effects.crowd,
                      hud=HudView(score=(a, b), kicks=rules.dots(),
                                  names=(sides[0].name, sides[1].name)),
                      menu=MenuView(title=f"{winner} wins {max(a, b)}-{min(a, b)}",

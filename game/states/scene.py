@@ -57,4 +57,5 @@ def pitch_frame(scene: str, kick: Kick, sides: tuple[Side, Side], camera: Camera
                       orientation=np.asarray(world.ball_orientation)),
         keepers=[keeper], kicker=kicker_view(kick, sides[kick.kicker]),
         cloths=cloth_views(world), wind=tuple(float(w) for w in kick.setup.wind),
+        crowd=getattr(getattr(world, "scene", None), "crowd", "idle"),
         time=float(world.time))

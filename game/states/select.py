@@ -85,7 +85,8 @@ class CharacterSelect(State):
             status.append(f"{who}: {pick.name}{mark}")
         open_ = [i for i in range(2) if not self.locked[i]]
         shown = roster[self.choice[open_[0] if open_ else 0]]
-        return Frame(scene="select", cloths=self.backdrop.cloth_views(), menu=MenuView(
+        return Frame(scene="select", cloths=self.backdrop.cloth_views(),
+                     crowd=self.backdrop.effects.crowd, menu=MenuView(
             title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
             subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
             preview=shown.id, picks=tuple(roster[c].id for c in self.choice)))

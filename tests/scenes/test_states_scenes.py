@@ -46,3 +46,27 @@ def test_the_match_world_comes_from_the_match_scene_and_its_replay_is_bit_identi
     match_steps = session.kick.world.component_steps
     assert steps["flag_left"] <= match_steps["flag_left"]
 
+
+
+def test_the_screens_hand_their_scene_to_the_renderer(tmp_path):
+    from game.states.match import MatchState
+    from game.states.menu import TitleMenu
+    from tests.play.helpers import make_app, run_frames
+
+    app = make_app(tmp_path)
+    menu = TitleMenu(app)
+    app.push(menu)
+    run_frames(app, 10)
+    frame = app.renderer.last
+    assert frame.scene == "menu" and [c.name for c in frame.cloths] == ["flag_left"]
+    assert frame.crowd == "idle"
+    assert menu.backdrop.world.component_steps["flag_left"] > 0
+    assert "net" not in menu.backdrop.world.component_steps
+    match = MatchState(app, (Side("A"), Side("B")), seed=1)
+    app.push(match)
+    run_frames(app, 3)
+    frame = app.renderer.last
+    assert frame.scene == "match" and [c.name for c in frame.cloths][0] == "net"
+    camera = match.session.kick.world.schedule.camera
+    assert camera.eye == BEHIND_KICKER.eye
+    assert camera.aspect == app.settings["window.width"] / app.settings["window.height"]
