@@ -223,24 +223,28 @@ w = MatchWorld()
 w.kick(Shot(30.0, 1.0, 1.0))
 w.step()
 t2 = time.perf_counter()
-print(t1 - t0, t2 - t1)
+print(t1 - t0, t2 - t1, time.process_time())
 """
 
 
-def startup_seconds(cache_dir: str) -> tuple[float, float]:
+def startup_seconds(cache_dir: str) -> tuple[float, float, float]:
+    """(import s, build + first step s, CPU s of the whole process) in a fresh process."""
     env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
     out = subprocess.run([sys.executable, "-c", STARTUP], cwd=ROOT, env=env, check=True,
                          capture_output=True, text=True).stdout.split()
-    return float(out[0]), float(out[1])
+    return float(out[0]), float(out[1]), float(out[2])
 
 
 def compile_times() -> dict:
+    """A fresh numba cache (cold: everything compiles), then the same cache again (warm)."""
     with tempfile.TemporaryDirectory(dir=ROOT / ".pytest_tmp" if (ROOT / ".pytest_tmp").exists()
                                      else None) as cold:
-        cold_import, cold_first = startup_seconds(cold)
-        warm_import, warm_first = startup_seconds(cold)  # now cached there
+        cold_import, cold_first, cold_cpu = startup_seconds(cold)
+        warm_import, warm_first, warm_cpu = startup_seconds(cold)  # now cached there
     return {"cold_start_s": cold_import + cold_first, "cold_first_step_s": cold_first,
-            "warm_start_s": warm_import + warm_first, "warm_first_step_s": warm_first}
+            "cold_start_cpu_s": cold_cpu,
+            "warm_start_s": warm_import + warm_first, "warm_first_step_s": warm_first,
+            "warm_start_cpu_s": warm_cpu}
 
 
 def run(quick: bool) -> dict:
@@ -290,8 +294,10 @@ def report(result: dict) -> str:
               f"{c['measured_gflops']:.2f} GFLOP/s (dot) and {c['measured_gbytes_per_s']:.1f} GB/s "
               f"(saxpy) = {c['floor_us']:.1f} us; the substep is {c['substep_over_floor']:.1f}x it"]
     k = result["compile"]
-    lines += ["", f"first start (import + build + first step): cold cache {k['cold_start_s']:.2f} s"
-                  f" (compiling), warm cache {k['warm_start_s']:.2f} s", "",
+    lines += ["", "first start (import + build + first step): cold cache "
+                  f"{k['cold_start_s']:.2f} s wall, {k['cold_start_cpu_s']:.2f} s CPU (compiling);"
+                  f" warm cache {k['warm_start_s']:.2f} s wall, {k['warm_start_cpu_s']:.2f} s CPU",
+              "",
               "targets: " + ", ".join(f"{key}: {'yes' if ok else 'NO'}"
                                       for key, ok in result["targets"].items())]
     return "\n".join(lines)

@@ -97,33 +97,42 @@ EV_GROUND = 5.0
 def vertex_normals(pos, tri, normals):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed."""
     n = pos.shape[0]
-    for i in range(n):
-        normals[i, 0] = 0.0
-        normals[i, 1] = 0.0
-        normals[i, 2] = 0.0
+    normals[:] = 0.0
     for t in range(tri.shape[0]):
         a = tri[t, 0]
         b = tri[t, 1]
         c = tri[t, 2]
-        e1x = pos[b, 0] - pos[a, 0]
-        e1y = pos[b, 1] - pos[a, 1]
-        e1z = pos[b, 2] - pos[a, 2]
-        e2x = pos[c, 0] - pos[a, 0]
-        e2y = pos[c, 1] - pos[a, 1]
-        e2z = pos[c, 2] - pos[a, 2]
+        ax = pos[a, 0]
+        ay = pos[a, 1]
+        az = pos[a, 2]
+        e1x = pos[b, 0] - ax
+        e1y = pos[b, 1] - ay
+        e1z = pos[b, 2] - az
+        e2x = pos[c, 0] - ax
+        e2y = pos[c, 1] - ay
+        e2z = pos[c, 2] - az
         nx = e1y * e2z - e1z * e2y
         ny = e1z * e2x - e1x * e2z
         nz = e1x * e2y - e1y * e2x
-        for v in (a, b, c):
-            normals[v, 0] += nx
-            normals[v, 1] += ny
-            normals[v, 2] += nz
+        normals[a, 0] += nx
+        normals[a, 1] += ny
+        normals[a, 2] += nz
+        normals[b, 0] += nx
+        normals[b, 1] += ny
+        normals[b, 2] += nz
+        normals[c, 0] += nx
+        normals[c, 1] += ny
+        normals[c, 2] += nz
     for i in range(n):
-        ln = math.sqrt(normals[i, 0] ** 2 + normals[i, 1] ** 2 + normals[i, 2] ** 2)
+        x = normals[i, 0]
+        y = normals[i, 1]
+        z = normals[i, 2]
+        ln = math.sqrt(x * x + y * y + z * z)
         if ln > 1e-8:  # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
-            normals[i, 0] /= ln
-            normals[i, 1] /= ln
-            normals[i, 2] /= ln
+            inv = 1.0 / ln
+            normals[i, 0] = x * inv
+            normals[i, 1] = y * inv
+            normals[i, 2] = z * inv
         else:
             normals[i, 0] = 0.0
             normals[i, 1] = 0.0
