@@ -78,6 +78,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: floa
     prm[K.P_GRAVITY] = GRAVITY
     prm[K.P_ITERATIONS] = preset.iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = preset.constraint_tolerance
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     for _ in range(int(seconds / FRAME_DT)):
@@ -117,11 +118,15 @@ class MatchWorld:
 
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
-                 net: bool | None = None, flags: int | None = None) -> None:
+                 net: bool | None = None, flags: int | None = None,
+                 goalkeeper: bool = True, diagnostics: bool = True) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver != "springs":
             raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
         self.seed = int(seed)
+        # strain statistics cost a pass over the springs per frame: tools and tests want them,
+        # a match may turn them off (max_strain_* then stay at 1.0)
+        self.diagnostics = bool(diagnostics)
         rng = np.random.default_rng(self.seed)
         self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
         want_net = self.preset.net if net is None else bool(net)
@@ -137,8 +142,9 @@ class MatchWorld:
         for flag in self.flags:
             settled_cloth(flag, self.preset, key + (flag.name,))
         self.keeper = KeeperBody(keeper or KeeperSpec())
-        self.keeper_part_names: tuple[str, ...] = PART_NAMES
-        self._catchable = catching_mask()
+        self.has_keeper = bool(goalkeeper)
+        self.keeper_part_names: tuple[str, ...] = PART_NAMES if self.has_keeper else ()
+        self._catchable = catching_mask() if self.has_keeper else np.zeros(0, dtype=np.int8)
         self._segs = goal_frame()
         self._prm = np.zeros(K.N_PARAMS)
         self._ball = np.zeros(K.N_BALL)
@@ -182,13 +188,16 @@ class MatchWorld:
         self._ball[K.B_POS:K.B_POS + 3] = (PENALTY_MARK[0], BALL_RADIUS, PENALTY_MARK[1])
         self._ball[K.B_CAUGHT] = -1.0
         self._ball[K.B_IN_NET] = -1e9
+        self._prm[K.P_BALL_ACTIVE] = 0.0
         self._track[:] = -1.0
         self._track[K.T_CROSSED] = 0.0
         self._track[K.T_IN_MOUTH] = 0.0
         self.ball_orientation = np.eye(3)
+        self._turns = 0
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
         self.max_penetration = 0.0
+        self.max_held_depth = 0.0
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
@@ -197,7 +206,7 @@ class MatchWorld:
             cloth.reset()
         self.keeper.scale = getattr(self, "keeper_scale", 1.0)
         self.keeper.reset()
-        self._caps_prev = self.keeper.capsules.copy()
+        self._caps_prev = self.keeper_capsules.copy()
 
     @property
     def cloths(self) -> list[Cloth]:
@@ -249,6 +258,16 @@ class MatchWorld:
         return self.wind * (1.0 + self.gust * g)
 
     def _set_ball_params(self) -> None:
+        """The numbers the kernels read: fixed ones once, the power hooks every frame."""
+        prm = self._prm
+        if prm[K.P_MASS] == 0.0:
+            self._set_fixed_params()
+        prm[K.P_CATCH_SPEED] = self.catch_speed
+        prm[K.P_BALL_TIME] = self.ball_time_scale
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
+        prm[K.P_ITERATIONS] = self.preset.iterations
+
+    def _set_fixed_params(self) -> None:
         pr = self.preset
         prm = self._prm
         prm[K.P_GRAVITY] = GRAVITY
@@ -275,6 +294,10 @@ class MatchWorld:
         prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
         prm[K.P_HEIGHT] = GOAL_HEIGHT
         prm[K.P_FRAME_DT] = FRAME_DT
+        prm[K.P_NET_FRICTION] = pr.net_friction
+        prm[K.P_PUSH_LIMIT] = pr.net_push_slack
+        prm[K.P_TOLERANCE] = pr.constraint_tolerance
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -312,7 +335,7 @@ class MatchWorld:
         self.keeper.speed_factor = self.keeper_speed_factor
         caps0 = self._caps_prev
         self.keeper.update(self.time, dt, self.kick_time)
-        caps1 = self.keeper.capsules
+        caps1 = self.keeper_capsules
         n_sub = self.match_substeps(dt)
         self.last_substeps = n_sub
         ball_before = self._ball.copy()
@@ -327,7 +350,8 @@ class MatchWorld:
                       self._events_buf, st)
         self._caps_prev = caps1.copy()
         self._count("ball", n_sub if self.kick_time is not None else 0)
-        self._count("keeper", 1)
+        if self.has_keeper:
+            self._count("keeper", 1)
         finite = True
         if self.net is not None:
             self.net.substeps += n_sub
@@ -340,10 +364,12 @@ class MatchWorld:
                                                  float(st[K.S_STRAIN_STRUCT]))
                 self.max_strain_shear = max(self.max_strain_shear, float(st[K.S_STRAIN_SHEAR]))
                 self.max_penetration = max(self.max_penetration, float(st[K.S_PENETRATION]))
+                self.max_held_depth = max(self.max_held_depth, float(st[K.S_HELD_DEPTH]))
         for i in range(int(st[K.S_EVENTS])):
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
         fs = self._flag_stats
+        self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         for flag in self.flags:
             n_flag = substeps_for(flag, self.preset, dt)
             run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)
@@ -358,7 +384,7 @@ class MatchWorld:
             self._warn("the ball went non-finite: it was stopped where it last was finite")
         if not finite:
             self.nonfinite_frames += 1
-        self.finite = all(bool(np.isfinite(c.positions).all()) for c in self.cloths)
+        self.finite = finite
         self._turn_ball(dt)
         self.time += dt
         self._decide()
@@ -381,8 +407,11 @@ class MatchWorld:
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
         rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
         m = rot @ self.ball_orientation
-        u, _, vt = np.linalg.svd(m)  # keep it a rotation despite rounding
-        self.ball_orientation = u @ vt
+        self._turns += 1
+        if self._turns % 120 == 0:  # now and then, wash out rounding so it stays a rotation
+            u, _, vt = np.linalg.svd(m)
+            m = u @ vt
+        self.ball_orientation = m
 
     # --- outcome ----------------------------------------------------------------------------
 
@@ -465,7 +494,8 @@ class MatchWorld:
 
     @property
     def keeper_capsules(self) -> np.ndarray:
-        return self.keeper.capsules
+        """(K, 7) posed capsules (K = 0 in a world without a keeper)."""
+        return self.keeper.capsules if self.has_keeper else np.zeros((0, 7))
 
     @property
     def keeper_state(self) -> str:
@@ -479,6 +509,11 @@ class MatchWorld:
         return float(self._track[K.T_CROSS_X]), float(self._track[K.T_CROSS_Y])
 
     @property
+    def entered_goal(self) -> bool:
+        """The ball centre crossed the goal plane inside the mouth."""
+        return self._track[K.T_IN_MOUTH] > 0.5
+
+    @property
     def frame_stats(self) -> dict[str, float]:
         """Numbers of the last frame's match kernel (strain, penetration, residual)."""
         st = self._stats
@@ -487,6 +522,7 @@ class MatchWorld:
                 "penetration": float(st[K.S_PENETRATION]),
                 "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
                 "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
+                "held_depth": float(st[K.S_HELD_DEPTH]),
                 "substeps": float(self.last_substeps)}
 
     def place_ball(self, position: tuple[float, float, float],
