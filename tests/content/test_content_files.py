@@ -108,6 +108,7 @@ def test_a_missing_file_is_only_a_warning_in_the_game(content_folder):
     assert len(content.problems) == 1
     assert f"titan.yaml:{line}: flag: " in content.problems[0]
     assert content.problems[0].endswith("(warning: the game shows a stand-in)")
+    assert content.warnings == content.problems
 
 
 @pytest.mark.parametrize("outside", ["../secret.png", "textures/../../secret.png", "/etc/x.png"])
@@ -179,6 +180,7 @@ def test_a_broken_character_is_skipped_and_the_others_load(content_folder):
     assert content.problems[0].endswith("stats.speed: 'fast' is not allowed; expected a number "
                                         "from 1 to 8 m/s")
     assert content.problems[1].endswith("titan.yaml: character skipped: fix the problems above")
+    assert content.warnings == []
 
 
 def test_a_broken_powerup_is_skipped(content_folder, capsys):
@@ -214,14 +216,14 @@ def test_a_mod_folder_adds_a_character_and_overrides_one_by_name(tmp_path):
 
 def test_check_takes_mod_folders(tmp_path, capsys):
     mod = make_content_folder(tmp_path / "mod", characters=("gale",), powerups=())
-    line = edit(mod / "characters" / "gale.yaml", "      gust: 3.0", "      gust: -1")
+    line = edit(mod / "characters" / "gale.yaml", "      gust: 0.3", "      gust: -1")
     code = content_main(["check", str(titan(make_content_folder(tmp_path / "data"))),
                          "--data", str(mod)])
     lines = capsys.readouterr().out.strip().splitlines()
     assert code == 1
     gale = shown(mod / "characters" / "gale.yaml")
     assert lines == [f"{gale}:{line}: power.effects[0].gust: -1 is not allowed; expected a "
-                     "number from 0 to 10 m/s"]
+                     "number from 0 to 1"]
 
 
 def test_reload_picks_up_an_edit_without_restarting(content_folder):
@@ -292,3 +294,28 @@ def test_a_missing_mod_folder_is_reported_and_the_game_loads(content_folder, tmp
     assert len(content.characters) == 5
     assert content.problems == [f"{shown(tmp_path / 'nowhere')}: content folder not found; "
                                 "skipped"]
+
+
+BAD_VALUES = ["~", "[]", "{}", "text", "1" * 400, "-1.0e+400", ".nan", "true", "[1, [2]]", "''"]
+
+
+@pytest.mark.parametrize("name", ["characters/titan.yaml", "characters/gale.yaml",
+                                  "powerups/big_gloves.yaml"])
+def test_no_bad_value_anywhere_makes_the_checker_raise(content_folder, name):
+    """Every field of a shipped file, set to each kind of bad value: a problem, no crash."""
+    path = content_folder / name
+    original = path.read_text().splitlines()
+    fields = [i for i, line in enumerate(original) if ":" in line and not line.startswith("#")]
+    assert len(fields) >= 8
+    for i in fields:
+        key = original[i].split(":", 1)[0]
+        for value in BAD_VALUES:
+            lines = list(original)
+            lines[i] = f"{key}: {value}"
+            path.write_text("\n".join(lines) + "\n")
+            problems, checked = check_paths([path])
+            assert checked == 1
+            if problems == []:  # a few fields take text: '...text' is a fine description
+                assert value == "text" and key.strip() in ("name", "description"), (key, value)
+                continue
+            assert all(p.line >= 1 for p in problems), (key, value, problems)
