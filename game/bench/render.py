@@ -1,9 +1,14 @@
 """`python -m game.bench render [--json]`: the match scene at 1280x720 on the offscreen Mesa route.
 
-Reports frames per second (wall clock, each frame presented with a buffer swap, so llvmpipe's
-rasterising is inside it), CPU milliseconds per frame spent in this process before the swap
-(simulation step + building the Frame + Python + GL submission) and draw calls per frame.
-The simulation is the real game.physics.MatchWorld when it exists, else the sample's waving flags.
+Each frame: one simulation step, the Frame updated from it, `GLRenderer.draw`, a buffer swap.
+Reports
+- fps: frames per wall-clock second, swaps included (llvmpipe rasterises on its own threads);
+- cpu_ms: this process's main-thread CPU time per frame before the swap, which is simulation +
+  Python + GL submission (Mesa's vertex work runs on the submitting thread), split into sim_ms
+  and render_cpu_ms; render_wall_ms is the draw call's wall time (it includes waits on llvmpipe);
+- draw_calls per frame.
+The simulation is game.physics.MatchWorld (net, flags, keeper, ball; a shot every ~2 s) when it
+is importable, else the sample frame's waving flags.
 """
 
 from __future__ import annotations
@@ -15,19 +20,11 @@ import sys
 import time
 
 TARGETS = {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
+SHOTS = ((28.0, 2.4, 1.6), (24.0, -2.8, 0.6), (30.0, 0.8, 2.1), (26.0, -1.5, 1.9))
 
 
-def _simulation():
-    """A step function and a frame builder: the real physics if present, else the sample."""
+def _sample_simulation(frame):
     from game.render import samples
-
-    frame = samples.sample_frame("match", 0.0)
-    try:
-        from game.physics import MatchWorld  # noqa: F401
-    except ImportError:
-        MatchWorld = None  # noqa: N806
-    if MatchWorld is not None:
-        return _physics_simulation(MatchWorld, frame)
 
     clock = {"t": 0.0}
     flags = [c for c in frame.cloths if c.name.startswith("flag")]
@@ -38,45 +35,58 @@ def _simulation():
             cloth.positions[:] = fresh.positions  # in place, as physics arrays are
         frame.time = clock["t"]
 
-    return step, frame, "sample (no game.physics yet)"
+    return step, "sample flags (game.physics not importable)"
 
 
-def _physics_simulation(match_world, frame):
-    from game.frame import ClothView
-    from game.physics import KeeperSpec, Shot
+def _physics_simulation(frame, preset: str):
+    from game.frame import BodyView, ClothView
+    from game.physics import KeeperSpec, MatchWorld, Shot
 
-    world = match_world(preset="medium", keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2),
-                        wind=(2.0, 0.0, 0.0), seed=0)
-    world.reset()
-    world.kick(Shot(28.0, 2.4, 1.6, spin=(0.0, 0.0, 0.0)))
+    world = MatchWorld(preset=preset, keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2),
+                       wind=(3.0, 0.0, 0.6), seed=0)
     cloths = [ClothView(name="net", positions=world.net.positions,
                         triangles=world.net.triangles)]
     for i, flag in enumerate(world.flags):
-        cloths.append(ClothView(name=f"flag_{i}", positions=flag.positions,
+        cloths.append(ClothView(name=flag.name, positions=flag.positions,
                                 triangles=flag.triangles, uvs=flag.uvs,
                                 texture=f"textures/flag_{('titan', 'frost')[i % 2]}.png"))
     frame.cloths = cloths
-    state = {"n": 0}
+    keeper = frame.keepers[0]
+    frame.keepers = [BodyView(capsules=world.keeper_capsules, names=world.keeper_part_names,
+                              primary=keeper.primary, secondary=keeper.secondary)]
+    state = {"n": 0, "shot": 0}
+
+    def new_kick() -> None:
+        world.reset()
+        speed, x, y = SHOTS[state["shot"] % len(SHOTS)]
+        state["shot"] += 1
+        world.keeper_dive(("left", "right", "up", "none")[state["shot"] % 4])
+        world.kick(Shot(speed, x, y, spin=(0.0, 0.0, 0.0)))
+        state["n"] = 0
+
+    new_kick()
 
     def step() -> None:
         world.step()
         state["n"] += 1
-        if world.settled or state["n"] > 150:
-            world.reset()
-            world.kick(Shot(28.0, 2.4, 1.6, spin=(0.0, 0.0, 0.0)))
-            state["n"] = 0
+        if world.settled or state["n"] > 120:
+            new_kick()
         frame.ball.position = world.ball_position
         frame.ball.orientation = world.ball_orientation
+        frame.keepers[0].capsules = world.keeper_capsules
         frame.time += 1 / 60
 
-    return step, frame, "game.physics.MatchWorld (medium)"
+    return step, f"game.physics.MatchWorld ({preset})"
 
 
 def main(argv: list[str]) -> int:
-    p = argparse.ArgumentParser(prog="python -m game.bench render", description=__doc__)
+    p = argparse.ArgumentParser(prog="python -m game.bench render", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--frames", type=int, default=300)
     p.add_argument("--size", default="1280x720")
+    p.add_argument("--preset", default="medium", help="physics preset (default medium)")
+    p.add_argument("--no-physics", action="store_true", help="render only: sample flags")
     args = p.parse_args(argv)
     w, h = (int(v) for v in args.size.lower().split("x"))
 
@@ -86,35 +96,51 @@ def main(argv: list[str]) -> int:
     display_env.quiet_audio_if_headless("offscreen")
     import pygame
 
+    from game.render import samples
     from game.render.gl import GLRenderer
     from game.render.window import open_window
 
     pygame.init()
     open_window(w, h, vsync=False, resizable=False)
     renderer = GLRenderer(w, h)
-    step, frame, simulation = _simulation()
-    for _ in range(20):  # warm up: first-sight buffers, text textures, numba compiles
+    frame = samples.sample_frame("match", 0.0)
+    try:
+        if args.no_physics:
+            raise ImportError
+        step, simulation = _physics_simulation(frame, args.preset)
+    except ImportError:
+        step, simulation = _sample_simulation(frame)
+    for _ in range(30):  # warm up: first-sight buffers, text textures, numba caches
         step()
         renderer.draw(frame)
         pygame.display.flip()
-    cpu, calls = [], []
+    sim, cpu, wall_draw, calls = [], [], [], []
     t0 = time.perf_counter()
     for _ in range(args.frames):
-        c0 = time.perf_counter()
+        c0 = time.thread_time()
         step()
+        c1 = time.thread_time()
+        d0 = time.perf_counter()
         renderer.draw(frame)
-        cpu.append((time.perf_counter() - c0) * 1000.0)
+        wall_draw.append((time.perf_counter() - d0) * 1000.0)
+        c2 = time.thread_time()
+        sim.append((c1 - c0) * 1000.0)
+        cpu.append((c2 - c0) * 1000.0)
         calls.append(renderer.stats.draw_calls)
         pygame.display.flip()
     wall = time.perf_counter() - t0
     pygame.quit()
+    mean = statistics.mean
     result = {
         "scene": "match", "size": f"{w}x{h}", "frames": args.frames, "simulation": simulation,
         "fps": round(args.frames / wall, 1),
-        "cpu_ms": round(statistics.mean(cpu), 3),
-        "cpu_ms_p95": round(sorted(cpu)[int(0.95 * (len(cpu) - 1))], 3),
+        "cpu_ms": round(mean(cpu), 3),
+        "sim_ms": round(mean(sim), 3),
+        "render_cpu_ms": round(mean(cpu) - mean(sim), 3),
+        "render_wall_ms": round(mean(wall_draw), 3),
         "draw_calls": max(calls),
-        "crowd_instances": renderer.stats.instances.get("crowd", 0),
+        "spectators": renderer.spectators,
+        "crowd_draws": renderer.stats.by_pass.get("crowd", 0),
         "targets": TARGETS,
     }
     result["meets_targets"] = bool(result["fps"] >= TARGETS["fps"]

@@ -26,7 +26,7 @@ def part_colour(name: str, primary, secondary) -> tuple[float, float, float]:
         return SKIN
     if any(k in n for k in ("hand", "glove", "fist", "palm")):
         return tuple(secondary)
-    if any(k in n for k in ("pelvis", "hip", "thigh", "upper_leg", "shorts")):
+    if any(k in n for k in ("pelvis", "hip", "thigh", "leg", "shorts")):
         return tuple(secondary)
     if any(k in n for k in ("foot", "boot")):
         return BOOT

@@ -201,26 +201,42 @@ class GLRenderer:
         self.crowd_vao, _, _ = vertex_array(
             spectator, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 1, 6),
                         Attribute(3, 1, 7)], indices=spectator_idx)
-        instance_buffer(self.crowd_vao, [Attribute(4, 4, 0)], 0, stadium.crowd)
+        instance_buffer(self.crowd_vao, [Attribute(4, 3, 0), Attribute(5, 2, 3)], 0,
+                        stadium.crowd)
         self.spectators = self.crowd_size * CROWD_BLOCK
         corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
         self.glow_count = len(stadium.glows)
         self.glow_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
         instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)], 0,
                         stadium.glows)
-        verts, idx = capsule_template()
-        self.capsule_index_count = len(idx)
-        self.capsule_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)],
-                                              indices=idx)
-        self.capsule_vbo = instance_buffer(
-            self.capsule_vao, [Attribute(2, 3, 0), Attribute(3, 3, 3), Attribute(4, 1, 6),
-                               Attribute(5, 3, 7)], MAX_CAPSULES * CAPSULE_FLOATS * 4)
+        # one instance buffer of capsules, read by a detailed mesh (bodies) and a coarse one
+        # (their shadows, flattened on the grass, where facets never show)
+        self.capsule_vbo = GL.glGenBuffers(1)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
+                        GL.GL_DYNAMIC_DRAW)
+        self.capsule_vao, self.capsule_index_count = self._capsule_mesh(6, 10)
+        self.shadow_vao, self.shadow_index_count = self._capsule_mesh(4, 6)
         verts, idx = uv_sphere()
         self.ball_index_count = len(idx)
         self.ball_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
                                                    Attribute(2, 2, 6)], indices=idx)
         self.ball_texture = self.texture("textures/ball.png", repeat=True)
         self.sky_vao = GL.glGenVertexArrays(1)
+
+    def _capsule_mesh(self, rings: int, segments: int) -> tuple[int, int]:
+        verts, idx = capsule_template(rings, segments)
+        vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)], indices=idx)
+        GL.glBindVertexArray(vao)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        stride = CAPSULE_FLOATS * 4
+        for loc, size, offset in ((2, 3, 0), (3, 3, 3), (4, 1, 6), (5, 3, 7)):
+            GL.glEnableVertexAttribArray(loc)
+            GL.glVertexAttribPointer(loc, size, GL.GL_FLOAT, GL.GL_FALSE, stride,
+                                     ctypes.c_void_p(offset * 4))
+            GL.glVertexAttribDivisor(loc, 1)
+        GL.glBindVertexArray(0)
+        return vao, len(idx)
 
     def texture(self, relative: str, repeat: bool = False) -> int | None:
         """A texture from data/ loaded with pygame's image loader, once; None if unreadable."""
@@ -302,7 +318,7 @@ class GLRenderer:
         self.counter.arrays("stadium", GL.GL_TRIANGLES, 0, self.static_count)
 
     def _crowd(self, vp: np.ndarray, frame: Frame) -> None:
-        excite = 0.12
+        excite = 0.0
         if frame.hud is not None and "GOAL" in frame.hud.message.upper():
             excite = 1.0
         GL.glUseProgram(self.p_crowd.id)
@@ -354,12 +370,12 @@ class GLRenderer:
         GL.glDepthMask(GL.GL_FALSE)
         GL.glEnable(GL.GL_STENCIL_TEST)
         GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
-        GL.glBindVertexArray(self.capsule_vao)
+        GL.glBindVertexArray(self.shadow_vao)
         for i, (lamp, alpha) in enumerate(zip(SHADOW_LIGHTS, (0.42, 0.30), strict=True)):
             GL.glStencilFunc(GL.GL_NOTEQUAL, i + 1, 0xFF)
             GL.glUniform3f(prog.u["u_lamp"], *lamp)
             GL.glUniform1f(prog.u["u_shadow_alpha"], alpha)
-            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.capsule_index_count,
+            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.shadow_index_count,
                                             len(rows))
         GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glDepthMask(GL.GL_TRUE)
@@ -493,12 +509,17 @@ class GLRenderer:
         x0, y0, x1, y1 = ui.preview_rect(batch)
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
-        lo, hi = rows[:, [0, 1, 2]].min(0), rows[:, [1]].max()
-        centre = rows[:, [0, 1, 2]].mean(0)
-        height = max(float(hi - lo[1]), 1.0)
-        target = (float(centre[0]), float(lo[1] + height * 0.5), float(centre[2]))
-        eye = (target[0] + 1.2, target[1] + 0.35, target[2] + height * 1.9)
-        cam = Camera(eye=eye, target=target, fov_y_deg=35.0)
+        ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])
+        r = np.concatenate([rows[:, 6], rows[:, 6]])[:, None]
+        lo, hi = (ends - r).min(0), (ends + r).max(0)
+        centre = (lo + hi) / 2
+        half = max((hi[1] - lo[1]) / 2, (hi[0] - lo[0]) / 2 * vh / max(vw, 1), 0.5) * 1.15
+        fov = 35.0
+        distance = half / np.tan(np.radians(fov / 2))
+        target = (float(centre[0]), float(centre[1]), float(centre[2]))
+        eye = (target[0] + 0.35 * distance, target[1] + 0.1 * distance,
+               target[2] + 0.94 * distance)
+        cam = Camera(eye=eye, target=target, fov_y_deg=fov)
         vp = view_projection(cam, vw, vh).astype(np.float32)
         GL.glEnable(GL.GL_SCISSOR_TEST)
         GL.glScissor(vx, vy, vw, vh)

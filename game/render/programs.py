@@ -118,7 +118,7 @@ out vec3 v_world;
 out vec2 v_uv;
 void main() {
     v_world = a_position;
-    v_uv = a_uv;
+    v_uv = vec2(a_uv.x, 1.0 - a_uv.y);  // cloth uvs run v down from the image's top row
     gl_Position = u_vp * vec4(a_position, 1.0);
 }
 """
@@ -147,33 +147,43 @@ void main() {
 
 CROWD_VERT = """
 #version 330 core
+// Kept free of transcendentals: llvmpipe runs vertex shaders on the submitting thread, and this
+// one runs for every vertex of thousands of spectators.
 layout(location = 0) in vec3 a_position;  // within the block: seat k sits k * spacing along x
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_part;     // 0 shirt, 1 head
 layout(location = 3) in float a_seat;     // which spectator of the block
-layout(location = 4) in vec4 i_place;     // block start x, y, z and facing
+layout(location = 4) in vec3 i_place;     // block start x, y, z
+layout(location = 5) in vec2 i_facing;    // cos and sin of the block's facing about y
 uniform mat4 u_vp;
 uniform float u_time;
 uniform float u_excite;   // 0 calm .. 1 a goal: the crowd jumps
 uniform vec3 u_shirts[8];
 out vec3 v_colour;
-float hash(float n) { return fract(sin(n * 12.9898 + 4.1414) * 43758.5453); }
+uint mix_bits(uint x) {  // a small integer hash: one spectator, one look
+    x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
+    return x;
+}
 void main() {
-    float id = float(gl_InstanceID) * 8.0 + a_seat;
-    float h0 = hash(id), h1 = hash(id + 17.0), h2 = hash(id + 31.0);
-    float c = cos(i_place.w), s = sin(i_place.w);
+    uint h = mix_bits(uint(gl_InstanceID) * 8u + uint(a_seat));
+    float h0 = float(h & 255u) / 255.0;
+    float h1 = float((h >> 8u) & 255u) / 255.0;
+    float h2 = float((h >> 16u) & 255u) / 255.0;
     vec3 local = a_position;
     local.x += (h1 - 0.5) * 0.12;
     local *= (h2 < 0.07) ? 0.0 : 0.92 + 0.16 * h1;   // a few empty seats
+    float c = i_facing.x, s = i_facing.y;
     vec3 p = vec3(local.x * c + local.z * s, local.y, -local.x * s + local.z * c);
-    float hop = u_excite * max(sin(u_time * 11.0 + h0 * 19.0), 0.0) * 0.35;
-    p.y += hop + 0.015 * sin(u_time * 1.7 + h0 * 6.28);
+    if (u_excite > 0.0) {  // jumping: a triangle wave per spectator, no sin()
+        float t = fract(u_time * 1.8 + h0);
+        p.y += u_excite * 0.35 * max(1.0 - abs(t * 4.0 - 1.0), 0.0);
+    }
     vec3 skin = mix(vec3(0.95, 0.76, 0.62), vec3(0.42, 0.28, 0.2), h1);
     vec3 shirt = u_shirts[int(h0 * 7.999)] * (0.75 + 0.25 * h2);
     vec3 base = a_part > 0.5 ? skin : shirt;
     float depth_shade = clamp(1.05 - (i_place.y - 1.4) * 0.035, 0.55, 1.0);
     v_colour = base * (0.42 + 0.3 * a_normal.z) * depth_shade;
-    gl_Position = u_vp * vec4(i_place.xyz + p, 1.0);
+    gl_Position = u_vp * vec4(i_place + p, 1.0);
 }
 """
 

@@ -1,13 +1,17 @@
 """Hand-built Frames for every scene, so the renderer, its tests, benchmark and screenshots have
 something true to draw before (and besides) the game's real states.
 
-The net and flags here are plausible grids made in numpy; `match_world_frame` in the benchmark
-uses the real physics when it is there. Nothing here imports OpenGL.
+When game.physics is there, the net, the flags, the keeper's capsules and the ball in the replay
+come from a real MatchWorld (settled, then a shot into the top corner), computed once per process;
+without it, plausible grids made here stand in. This module is development data for the renderer
+(its tests, benchmark, screenshots): the renderer itself never imports physics, and nothing here
+imports OpenGL.
 """
 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -61,9 +65,14 @@ def net_positions(impact: tuple[float, float] | None = None, depth: float = 0.0)
     return np.ascontiguousarray(pos, dtype=np.float64)
 
 
-def net_cloth(positions: np.ndarray | None = None) -> ClothView:
-    return ClothView(name="net", positions=net_positions() if positions is None else positions,
-                     triangles=grid_triangles(NET_COLUMNS, NET_ROWS))
+def net_cloth(struck: bool = False) -> ClothView:
+    """The net at rest, or struck by a shot into its top corner (physics' arrays if present)."""
+    snap = physics_snapshot()
+    if snap is not None:
+        pos = snap["net_hit" if struck else "net_rest"].copy()
+        return ClothView(name="net", positions=pos, triangles=snap["net_triangles"])
+    pos = net_positions((2.0, 1.5), 0.55) if struck else net_positions()
+    return ClothView(name="net", positions=pos, triangles=grid_triangles(NET_COLUMNS, NET_ROWS))
 
 
 FLAG_COLUMNS, FLAG_ROWS = 16, 11
@@ -81,9 +90,48 @@ def flag_cloth(name: str, flag_id: str, pole_x: float, pole_z: float, t: float,
     y = top - height + height * vv - 0.12 * uu * uu * (1.1 - wind)
     z = pole_z + wave
     pos = np.stack([x, y, z], -1).reshape(-1, 3).astype(np.float64)
-    uvs = np.stack([uu if sign > 0 else uu, vv], -1).reshape(-1, 2).astype(np.float32)
+    uvs = np.stack([uu, 1.0 - vv], -1).reshape(-1, 2).astype(np.float32)  # v = 0 at the top
     return ClothView(name=name, positions=pos, triangles=grid_triangles(FLAG_COLUMNS, FLAG_ROWS),
                      uvs=uvs, texture=f"textures/flag_{flag_id}.png")
+
+
+@lru_cache(maxsize=1)
+def physics_snapshot() -> dict | None:
+    """Arrays from one real kick: the net at rest and struck, flags in the wind, keeper poses.
+
+    None when game.physics is not importable (the hand-built grids are used instead).
+    """
+    try:
+        from game.physics import KeeperSpec, MatchWorld, Shot
+    except ImportError:
+        return None
+    world = MatchWorld(preset="medium", keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2),
+                       wind=(3.0, 0.0, 0.6), seed=3)
+    for _ in range(45):
+        world.step()
+    snap = {
+        "net_triangles": world.net.triangles.copy(),
+        "net_rest": world.net.positions.copy(),
+        "flags": [(f.name, f.positions.copy(), f.triangles.copy(), f.uvs.copy())
+                  for f in world.flags],
+        "keeper_stand": world.keeper_capsules.copy(),
+        "keeper_names": tuple(world.keeper_part_names),
+    }
+    world.reset()
+    world.keeper_dive("left")
+    world.kick(Shot(29.0, 2.6, 1.7, spin=(0.0, 0.0, 0.0)))
+    deepest = 0.0
+    for _ in range(120):  # on until the net has caught the ball at its deepest
+        world.step()
+        z = float(world.ball_position[2])
+        if z < -0.3 and z > deepest + 0.01:
+            break
+        deepest = min(deepest, z)
+    snap["net_hit"] = world.net.positions.copy()
+    snap["ball_hit"] = world.ball_position.copy()
+    snap["keeper_dive"] = world.keeper_capsules.copy()
+    snap["keeper_dive_state"] = world.keeper_state
+    return snap
 
 
 def _ball(position, angle: float = 0.3) -> BallView:
@@ -94,8 +142,16 @@ def _ball(position, angle: float = 0.3) -> BallView:
 
 
 def keeper_view(character: str, x: float = 0.0, state: str = "stand",
-                amount: float = 1.0) -> BodyView:
-    caps, names = sample_keeper(x=x, state=state, amount=amount)
+                amount: float = 1.0, physics: bool = True) -> BodyView:
+    """A keeper in a character's colours: physics' own capsules if present, else a sample."""
+    snap = physics_snapshot() if physics else None
+    if snap is not None and state in ("stand", "dive"):
+        caps = snap["keeper_stand" if state == "stand" else "keeper_dive"].copy()
+        caps[:, [0, 3]] += x
+        names = snap["keeper_names"]
+        state = "stand" if state == "stand" else snap["keeper_dive_state"]
+    else:
+        caps, names = sample_keeper(x=x, state=state, amount=amount)
     primary, secondary = KEEPER_COLOURS.get(character, ((0.9, 0.9, 0.2), (0.1, 0.1, 0.1)))
     return BodyView(capsules=caps, names=names, primary=primary, secondary=secondary,
                     state=state, label=character)
@@ -105,8 +161,25 @@ MATCH_CAMERA = Camera(eye=(0.0, 2.7, 20.0), target=(0.0, 2.0, 0.0), fov_y_deg=44
 
 
 def _flags(t: float) -> list[ClothView]:
+    snap = physics_snapshot()
+    if snap is not None:
+        ids = {"flag_left": "titan", "flag_right": "frost"}
+        return [ClothView(name=name, positions=pos.copy(), triangles=tri, uvs=uv,
+                          texture=f"textures/flag_{ids.get(name, 'default')}.png")
+                for name, pos, tri, uv in snap["flags"]]
     return [flag_cloth("flag_left", "titan", -9.5, -3.0, t, sign=-1.0),
             flag_cloth("flag_right", "frost", 9.5, -3.0, t + 1.3, sign=1.0)]
+
+
+def _replay_ball() -> tuple[float, float, float]:
+    snap = physics_snapshot()
+    return tuple(snap["ball_hit"]) if snap is not None else (2.0, 1.55, -1.35)
+
+
+def _replay_keeper() -> BodyView:
+    if physics_snapshot() is not None:
+        return keeper_view("titan", state="dive")
+    return keeper_view("titan", x=0.3, state="dive_left", amount=0.8)
 
 
 def _hud(**kw) -> HudView:
@@ -132,11 +205,11 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
         return Frame(
             scene="replay", time=t,
             camera=Camera(eye=(10.5, 1.6, 7.5), target=(0.5, 1.2, -0.2), fov_y_deg=38.0),
-            ball=_ball((2.0, 1.55, -1.35), 1.1),
-            keepers=[keeper_view("titan", x=0.3, state="dive_right", amount=0.8)],
+            ball=_ball(_replay_ball(), 1.1),
+            keepers=[_replay_keeper()],
             kicker=KickerView(position=(-0.25, 0.0, 11.3), facing=-0.1, run_up=1.25,
                               primary=KEEPER_COLOURS["frost"][0]),
-            cloths=[net_cloth(net_positions((2.0, 1.5), 0.55)), *_flags(t)],
+            cloths=[net_cloth(struck=True), *_flags(t)],
             hud=_hud(score=(2, 2), kicks=(("goal", "goal", "miss"), ("goal", "miss", "goal")),
                      turn="", message="GOAL!", aim=(2.0, 1.5)),
         )
@@ -148,7 +221,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
     if scene == "menu":
         return Frame(
             scene="menu", time=t,
-            camera=Camera(eye=(-16.0 * math.cos(t * 0.05), 8.0, 26.0), target=(0.0, 1.5, 0.0),
+            camera=Camera(eye=(-16.0 * math.cos(t * 0.05), 7.0, 24.0), target=(-11.0, 2.5, 3.0),
                           fov_y_deg=45.0),
             ball=_ball((0.0, 0.11, 11.0)), keepers=[keeper_view("frost")],
             cloths=[net_cloth(), *_flags(t)],

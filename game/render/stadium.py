@@ -24,6 +24,7 @@ LINE_Y = 0.012  # markings sit just above the grass so depth never confuses them
 PITCH_HALF_WIDTH = 34.0
 PITCH_LENGTH = 105.0
 GOAL_WHITE = (0.96, 0.96, 0.94)
+FRAME_WHITE = (1.3, 1.3, 1.27)  # over-bright so the posts' unlit faces still read white
 
 # Floodlight towers at the four corners; the first two cast the match's shadows.
 FLOODLIGHTS = np.array([
@@ -46,7 +47,7 @@ ROOF_CLEARANCE = 3.6  # roof height above the back row
 @dataclass
 class Stadium:
     static: np.ndarray  # (n, 10) float32 triangles, see game.render.meshes
-    crowd: np.ndarray  # (k, 4) float32 blocks of CROWD_BLOCK spectators: x, y, z, facing
+    crowd: np.ndarray  # (k, 5) float32 blocks of CROWD_BLOCK spectators: x, y, z, cos, sin
     glows: np.ndarray  # (g, 7) float32: x, y, z, size, r, g, b
 
 
@@ -135,12 +136,12 @@ def goal_frame(b: MeshBuilder) -> None:
     """Posts, crossbar and the stanchions that hold the net out behind the goal."""
     x0, x1, t = POST_INSIDE_X, POST_INSIDE_X + POST_WIDTH, POST_WIDTH
     top = CROSSBAR_Y + t
-    z0, z1 = -t, 0.0  # the posts stand on the goal line, their front face on z = 0
+    z0, z1 = -t / 2, t / 2  # the posts stand on the goal line, centred on z = 0
     for sign in (-1.0, 1.0):
         lo = (min(sign * x0, sign * x1), 0.0, z0)
         hi = (max(sign * x0, sign * x1), top, z1)
-        b.box(lo, hi, GOAL_WHITE, faces="xXzZ")
-    b.box((-x1, CROSSBAR_Y, z0), (x1, top, z1), GOAL_WHITE, faces="yYzZ")
+        b.box(lo, hi, FRAME_WHITE, faces="xXzZ")
+    b.box((-x1, CROSSBAR_Y, z0), (x1, top, z1), FRAME_WHITE, faces="yYzZ")
     grey = (0.75, 0.75, 0.75)
     depth = 2.0
     for sign in (-1.0, 1.0):
@@ -251,8 +252,8 @@ def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
 def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
     """Blocks of CROWD_BLOCK spectators along each terrace: one instance row each.
 
-    Returns (k, 4): the block's first seat x, y, z and its facing (radians about y; 0 faces +z,
-    toward the goal end's pitch). The shader spreads the block's seats along its row.
+    Returns (k, 5): the block's first seat x, y, z and the cosine and sine of its facing (about
+    y; facing 0 looks along +z, out of the end stand). The shader spreads the seats along the row.
     """
     step = CROWD_BLOCK * SEAT_SPACING
     blocks = []
@@ -261,14 +262,18 @@ def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
             blocks.append((x, y, d, 0.0))
     for sign, rows in side_rows:
         for lo, hi, d, y in rows:
-            z0, z1 = max(lo, -8.0) + 0.5, min(hi, 58.0)
+            z0, z1 = max(lo, -8.0) + 0.5, min(hi, 46.0)
             starts = np.arange(z0, z1 - step, step)
             if sign < 0:  # this stand's rows run toward -z (see the facing's rotation)
                 starts = starts + step - SEAT_SPACING
             for z in starts:
                 blocks.append((d, y, z, -sign * math.pi / 2))
-    crowd = np.array(blocks, dtype=np.float32)
-    crowd[:, 0] += rng.uniform(-0.08, 0.08, len(crowd)).astype(np.float32)
+    raw = np.array(blocks, dtype=np.float64)
+    crowd = np.empty((len(raw), 5), dtype=np.float32)
+    crowd[:, 0:3] = raw[:, 0:3]
+    crowd[:, 0] += rng.uniform(-0.08, 0.08, len(crowd))
+    crowd[:, 3] = np.cos(raw[:, 3])
+    crowd[:, 4] = np.sin(raw[:, 3])
     return crowd
 
 

@@ -164,7 +164,7 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
             ui.rect(ax + dx0 * s, ay + dy0 * s, ax + dx1 * s, ay + dy1 * s, ACCENT)
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
-        ui.label(hud.message, cx, h * 0.36, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
+        ui.label(hud.message, cx, h * 0.17, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
                  align="center", bold=True)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
@@ -215,9 +215,9 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None) -> None:
         colour = (0.05, 0.06, 0.12, 1.0) if chosen else WHITE
         ui.label(item, cx, y + i * row + 6 * s, 30, colour=colour, align="center",
                  bold=chosen, shadow=not chosen)
-    if menu.footer:
-        ui.label(menu.footer, w / 2, h - 48 * s, 20, colour=(0.8, 0.82, 0.9, 1.0),
-                 align="center")
+    if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
+        ui.label(menu.footer, cx, y + row * max(len(menu.items), 1) + 18 * s, 20,
+                 colour=(0.8, 0.82, 0.9, 1.0), align="center")
 
 
 def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:

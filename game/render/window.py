@@ -54,6 +54,9 @@ def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
     os.close(fd)
     try:
         pygame.image.save(surface, tmp)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; a picture is for everyone
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

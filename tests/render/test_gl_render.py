@@ -61,9 +61,9 @@ def test_the_goal_posts_are_white_where_the_camera_projects_them(renderer):
     pixels = render(renderer, frame)
     for x in (-3.72, 3.72):
         for y in (0.6, 1.8):
-            rgb = at(pixels, project(frame.camera, (x, y, -0.06), W, H))
+            rgb = at(pixels, project(frame.camera, (x, y, 0.05), W, H))  # front face
             assert rgb.min() > 150 and rgb.max() - rgb.min() < 40, (x, y, rgb)
-    rgb = at(pixels, project(frame.camera, (0.0, 2.50, -0.06), W, H))  # crossbar
+    rgb = at(pixels, project(frame.camera, (0.0, 2.50, 0.05), W, H))  # crossbar
     assert rgb.min() > 150, rgb
     # beside the post, on the pitch in front of the goal, it is grass, not white
     assert is_grass(at(pixels, project(frame.camera, (-5.5, 0.0, 1.5), W, H)))
@@ -90,20 +90,23 @@ def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
 
     frame = samples.sample_frame("replay", 1.0)
     net = next(c for c in frame.cloths if c.name == "net")
-    net.positions[:] = samples.net_positions()  # at rest
+    rest = samples.net_cloth(struck=False).positions
+    struck = samples.net_cloth(struck=True).positions
+    moved = np.linalg.norm(struck - rest, axis=1) > 0.05
+    assert moved.sum() > 10  # the shot really pushed the net out
+    frame.ball.position = np.array([0.0, -5.0, 11.0])  # only the net differs between pictures
+    net.positions[:] = rest
     before = render(renderer, frame)
-    slot = renderer._cloths["net"]
-    buffer, uploads = slot.positions, cloth_uploads(renderer, "net")
-    net.positions[:] = samples.net_positions(impact=(2.0, 1.5), depth=0.6)  # in place
+    buffer, uploads = renderer._cloths["net"].positions, cloth_uploads(renderer, "net")
+    net.positions[:] = struck  # in place, as physics updates its arrays
     after = render(renderer, frame)
     assert renderer._cloths["net"].positions == buffer  # the same buffer, updated in place
     assert cloth_uploads(renderer, "net") == uploads + 1
-    x0, y0, _ = project(frame.camera, (0.5, 2.6, -2.4), W, H)
-    x1, y1, _ = project(frame.camera, (3.8, 0.3, -0.5), W, H)
-    xs = slice(int(min(x0, x1)), int(max(x0, x1)))
-    ys = slice(int(min(y0, y1)), int(max(y0, y1)))
-    changed = np.abs(after[ys, xs] - before[ys, xs]).max(axis=2) > 40
-    assert changed.sum() > 150
+    pts = np.array([project(frame.camera, p, W, H)[:2] for p in struck[moved]])
+    (x0, y0), (x1, y1) = pts.min(0) - 4, pts.max(0) + 4
+    region = (slice(max(int(y0), 0), int(y1)), slice(max(int(x0), 0), int(x1)))
+    changed = np.abs(after[region] - before[region]).max(axis=2) > 40
+    assert changed.sum() > 100
 
 
 def test_a_flags_texture_colours_appear_on_screen(renderer):
@@ -111,7 +114,7 @@ def test_a_flags_texture_colours_appear_on_screen(renderer):
 
     frame = samples.sample_frame("match", 1.0)
     flag = next(c for c in frame.cloths if c.name == "flag_right")
-    middle = flag.positions.reshape(samples.FLAG_ROWS, samples.FLAG_COLUMNS, 3).mean((0, 1))
+    middle = flag.positions.mean(axis=0)
     cx, cy, _ = project(frame.camera, middle, W, H)
     window = (slice(int(cy) - 6, int(cy) + 7), slice(int(cx) - 9, int(cx) + 10))
 

@@ -64,7 +64,7 @@ def test_the_stadium_seats_thousands_and_the_goal_is_where_the_laws_put_it():
     stadium = build_stadium()
     assert len(stadium.crowd) * CROWD_BLOCK >= 2000
     v = stadium.static[:, :3]
-    white = np.all(stadium.static[:, 6:9] > 0.9, axis=1)
+    white = np.all(stadium.static[:, 6:9] > 1.0, axis=1)  # the goal frame's over-bright white
     posts = v[white & (v[:, 1] > 1.0) & (np.abs(v[:, 0]) < 4.0)]
     assert np.abs(posts[:, 0]).min() == pytest.approx(3.66, abs=1e-5)  # inside edges
     assert np.abs(posts[:, 0]).max() == pytest.approx(3.78, abs=1e-5)  # 0.12 m thick
