@@ -45,7 +45,7 @@ from game.render.meshes import (  # noqa: E402  # noqa: E402
     uv_sphere,
 )
 from game.render.shaders import program  # noqa: E402
-from game.render.stadium import SHADOW_LIGHTS, build_stadium  # noqa: E402
+from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # noqa: E402
 
 DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 MAX_CAPSULES = 256
@@ -130,6 +130,19 @@ class _ClothSlot:
                 float(fixed[:, 1].max()) + 0.08)
 
 
+CROWD_RADIUS = 3.2  # metres: a block of seats fits in a sphere this big round its centre
+
+
+def _in_view(vp: np.ndarray, centres: np.ndarray, radius: float) -> np.ndarray:
+    """Which spheres touch the view frustum (planes from the view-projection's rows)."""
+    m = vp.astype(np.float64)
+    planes = np.array([m[3] + m[0], m[3] - m[0], m[3] + m[1], m[3] - m[1], m[3] + m[2],
+                       m[3] - m[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    dist = centres @ planes[:, :3].T + planes[:, 3]
+    return np.all(dist > -radius, axis=1)
+
+
 def _model(position, orientation, radius: float) -> np.ndarray:
     m = np.identity(4)
     m[:3, :3] = np.asarray(orientation, dtype=np.float64).reshape(3, 3) * radius
@@ -191,18 +204,25 @@ class GLRenderer:
 
     def _build_scene(self) -> None:
         stadium = build_stadium()
-        self.static_count = len(stadium.static)
+        # shared corners shaded once: llvmpipe runs the vertex shader on this thread
+        unique, index = np.unique(stadium.static, axis=0, return_inverse=True)
+        self.static_count = len(index)
         self.static_vao, _, _ = vertex_array(
-            stadium.static, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
-                             Attribute(3, 1, 9)])
+            unique, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
+                     Attribute(3, 1, 9)], indices=index.ravel())
         spectator, spectator_idx = spectator_template()
         self.spectator_indices = len(spectator_idx)
         self.crowd_size = len(stadium.crowd)
         self.crowd_vao, _, _ = vertex_array(
             spectator, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 1, 6),
                         Attribute(3, 1, 7)], indices=spectator_idx)
-        instance_buffer(self.crowd_vao, [Attribute(4, 3, 0), Attribute(5, 2, 3)], 0,
-                        stadium.crowd)
+        self.crowd_blocks = stadium.crowd
+        self.crowd_centres = crowd_centres(stadium.crowd)
+        self.crowd_vbo = instance_buffer(
+            self.crowd_vao, [Attribute(4, 3, 0), Attribute(5, 2, 3), Attribute(6, 1, 5)],
+            stadium.crowd.nbytes)
+        self._crowd_key: bytes | None = None
+        self.crowd_visible = 0
         self.spectators = self.crowd_size * CROWD_BLOCK
         corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
         self.glow_count = len(stadium.glows)
@@ -280,7 +300,9 @@ class GLRenderer:
         GL.glDisable(GL.GL_BLEND)
 
         cam = frame.camera
-        vp = view_projection(cam, w, h).astype(np.float32)
+        self._view = look_at(cam.eye, cam.target, cam.up)
+        self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
+        vp = (self._proj @ self._view).astype(np.float32)
         # near to far, so the depth test throws away hidden pixels before they are shaded
         self._crowd(vp, frame)
         self._static(vp)
@@ -315,7 +337,7 @@ class GLRenderer:
         GL.glUseProgram(self.p_static.id)
         GL.glUniformMatrix4fv(self.p_static.u["u_vp"], 1, GL.GL_TRUE, vp)
         GL.glBindVertexArray(self.static_vao)
-        self.counter.arrays("stadium", GL.GL_TRIANGLES, 0, self.static_count)
+        self.counter.elements("stadium", GL.GL_TRIANGLES, self.static_count)
 
     def _crowd(self, vp: np.ndarray, frame: Frame) -> None:
         excite = 0.0
@@ -325,9 +347,18 @@ class GLRenderer:
         GL.glUniformMatrix4fv(self.p_crowd.u["u_vp"], 1, GL.GL_TRUE, vp)
         GL.glUniform1f(self.p_crowd.u["u_time"], float(frame.time))
         GL.glUniform1f(self.p_crowd.u["u_excite"], excite)
+        key = vp.tobytes()
+        if key != self._crowd_key:  # the camera moved: send only the blocks it can see
+            self._crowd_key = key
+            seen = self.crowd_blocks[_in_view(vp, self.crowd_centres, CROWD_RADIUS)]
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.crowd_vbo)
+            GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, seen.nbytes, seen)
+            self.crowd_visible = len(seen)
+        if self.crowd_visible == 0:
+            return
         GL.glBindVertexArray(self.crowd_vao)
         self.counter.elements_instanced("crowd", GL.GL_TRIANGLES, self.spectator_indices,
-                                        self.crowd_size)
+                                        self.crowd_visible)
 
     def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
         parts = []
@@ -451,8 +482,8 @@ class GLRenderer:
         GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
         GL.glDepthMask(GL.GL_FALSE)
         GL.glUseProgram(self.p_glow.id)
-        view = look_at(cam.eye, cam.target, cam.up).astype(np.float32)
-        proj = perspective(cam.fov_y_deg, w / max(h, 1)).astype(np.float32)
+        view = self._view.astype(np.float32)
+        proj = self._proj.astype(np.float32)
         GL.glUniformMatrix4fv(self.p_glow.u["u_view"], 1, GL.GL_TRUE, view)
         GL.glUniformMatrix4fv(self.p_glow.u["u_proj"], 1, GL.GL_TRUE, proj)
         GL.glBindVertexArray(self.glow_vao)
@@ -487,7 +518,7 @@ class GLRenderer:
             batch.flush()
             ui.draw_overlay(batch, frame.overlay)
         if frame.debug is not None:
-            ui.draw_debug(batch, self._debug_text(frame))
+            ui.draw_debug(batch, self.debug_lines(frame))
         batch.flush()
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
@@ -534,7 +565,7 @@ class GLRenderer:
         GL.glDisable(GL.GL_SCISSOR_TEST)
         GL.glViewport(0, 0, self.width, self.height)
 
-    def _debug_text(self, frame: Frame) -> list[str]:
+    def debug_lines(self, frame: Frame) -> list[str]:
         """F3 lines, re-made four times a second so their textures are not rebuilt each frame."""
         now = time.perf_counter()
         if now - self._debug_at >= 0.25 or not self._debug_lines:

@@ -157,7 +157,7 @@ def capsule_template(rings: int = 6, segments: int = 10) -> tuple[np.ndarray, np
 
 
 CROWD_BLOCK = 8  # spectators per instance: llvmpipe pays per instance, so seat them in blocks
-SEAT_SPACING = 0.62  # metres between neighbours on a terrace
+SEAT_SPACING = 0.5  # metres between neighbours on a terrace
 
 
 def spectator_template(block: int = CROWD_BLOCK,
@@ -181,7 +181,7 @@ def spectator_template(block: int = CROWD_BLOCK,
     for seat in range(block):
         for x, y, z, nx, ny, nz, part in one:
             verts.append((x + seat * spacing, y, z, nx, ny, nz, part, seat))
-        idx += [i + 8 * seat for i in quad_idx]
+        idx += [i + len(one) * seat for i in quad_idx]
     return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
 
 

@@ -155,6 +155,7 @@ layout(location = 2) in float a_part;     // 0 shirt, 1 head
 layout(location = 3) in float a_seat;     // which spectator of the block
 layout(location = 4) in vec3 i_place;     // block start x, y, z
 layout(location = 5) in vec2 i_facing;    // cos and sin of the block's facing about y
+layout(location = 6) in float i_block;    // the block's number (its fans keep their looks)
 uniform mat4 u_vp;
 uniform float u_time;
 uniform float u_excite;   // 0 calm .. 1 a goal: the crowd jumps
@@ -165,7 +166,7 @@ uint mix_bits(uint x) {  // a small integer hash: one spectator, one look
     return x;
 }
 void main() {
-    uint h = mix_bits(uint(gl_InstanceID) * 8u + uint(a_seat));
+    uint h = mix_bits(uint(i_block) * 8u + uint(a_seat));
     float h0 = float(h & 255u) / 255.0;
     float h1 = float((h >> 8u) & 255u) / 255.0;
     float h2 = float((h >> 16u) & 255u) / 255.0;

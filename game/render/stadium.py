@@ -37,9 +37,9 @@ SHADOW_LIGHTS = (FLOODLIGHTS[0], FLOODLIGHTS[3])
 
 END_STAND_FRONT_Z = -12.0
 SIDE_STAND_FRONT_X = 41.0
-ROW_DEPTH = 0.85
-ROW_RISE = 0.5
-ROWS = 14
+ROW_DEPTH = 0.7
+ROW_RISE = 0.4
+ROWS = 18
 FIRST_ROW_Y = 1.4
 ROOF_CLEARANCE = 3.6  # roof height above the back row
 
@@ -47,7 +47,7 @@ ROOF_CLEARANCE = 3.6  # roof height above the back row
 @dataclass
 class Stadium:
     static: np.ndarray  # (n, 10) float32 triangles, see game.render.meshes
-    crowd: np.ndarray  # (k, 5) float32 blocks of CROWD_BLOCK spectators: x, y, z, cos, sin
+    crowd: np.ndarray  # (k, 6) float32 blocks of CROWD_BLOCK fans: x, y, z, cos, sin, number
     glows: np.ndarray  # (g, 7) float32: x, y, z, size, r, g, b
 
 
@@ -252,8 +252,9 @@ def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
 def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
     """Blocks of CROWD_BLOCK spectators along each terrace: one instance row each.
 
-    Returns (k, 5): the block's first seat x, y, z and the cosine and sine of its facing (about
-    y; facing 0 looks along +z, out of the end stand). The shader spreads the seats along the row.
+    Returns (k, 6): the block's first seat x, y, z, the cosine and sine of its facing (about y;
+    facing 0 looks along +z, out of the end stand) and the block's number. The shader spreads the
+    seats along the row.
     """
     step = CROWD_BLOCK * SEAT_SPACING
     blocks = []
@@ -269,12 +270,24 @@ def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
             for z in starts:
                 blocks.append((d, y, z, -sign * math.pi / 2))
     raw = np.array(blocks, dtype=np.float64)
-    crowd = np.empty((len(raw), 5), dtype=np.float32)
+    crowd = np.empty((len(raw), 6), dtype=np.float32)
     crowd[:, 0:3] = raw[:, 0:3]
     crowd[:, 0] += rng.uniform(-0.08, 0.08, len(crowd))
     crowd[:, 3] = np.cos(raw[:, 3])
     crowd[:, 4] = np.sin(raw[:, 3])
+    crowd[:, 5] = np.arange(len(crowd))  # the block's own number: its fans' looks hash from it
     return crowd
+
+
+def crowd_centres(crowd: np.ndarray) -> np.ndarray:
+    """The middle of each block's row of seats (for culling blocks the camera cannot see)."""
+    along = (CROWD_BLOCK - 1) * SEAT_SPACING / 2
+    c, s = crowd[:, 3].astype(np.float64), crowd[:, 4].astype(np.float64)
+    centre = crowd[:, 0:3].astype(np.float64).copy()
+    centre[:, 0] += along * c
+    centre[:, 2] -= along * s
+    centre[:, 1] += 0.6
+    return centre
 
 
 def _towers(b: MeshBuilder) -> np.ndarray:

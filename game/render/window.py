@@ -33,6 +33,18 @@ def open_window(width: int, height: int, *, fullscreen: bool = False, vsync: boo
     return surface
 
 
+def toggle_fullscreen() -> tuple[int, int]:
+    """F11: switch between window and fullscreen, keeping the GL context; returns the new size.
+
+    Drivers that cannot (offscreen, dummy) leave the window as it is.
+    """
+    try:
+        pygame.display.toggle_fullscreen()
+    except pygame.error as exc:
+        print(f"shootout: fullscreen toggle not available here: {exc}")
+    return pygame.display.get_window_size()
+
+
 def read_pixels(width: int, height: int) -> np.ndarray:
     """The back buffer as an (height, width, 3) uint8 array, top row first."""
     from OpenGL import GL

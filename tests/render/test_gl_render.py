@@ -144,8 +144,8 @@ def test_the_crowd_is_thousands_of_spectators_in_one_instanced_draw(renderer, mo
     render(renderer, samples.sample_frame("match", 1.0))
     crowd = [c for c in calls if c[0] == renderer.spectator_indices]
     assert len(crowd) == 1
-    assert crowd[0][1] == renderer.crowd_size
-    assert crowd[0][1] * CROWD_BLOCK >= 2000
+    assert crowd[0][1] == renderer.crowd_visible <= renderer.crowd_size  # culled to the view
+    assert crowd[0][1] * CROWD_BLOCK >= 2000  # still thousands of fans in the picture
     assert renderer.stats.by_pass["crowd"] == 1
 
 
@@ -176,3 +176,18 @@ def test_resize_draws_into_the_new_size(renderer):
     clear = np.round(np.array(SKY_CLEAR) * 255)
     assert np.abs(pixels[5, W - 5] - clear).max() <= 1  # outside the viewport: only cleared
     assert pixels[H // 2:, : W // 2].std() > 20  # the scene fills the bottom-left quarter
+
+
+def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(renderer):
+    frame = samples.sample_frame("match", 1.0)
+    plain = render(renderer, frame)
+    calls = renderer.stats.draw_calls  # the overlay reports the last finished frame
+    frame.debug = {"physics_ms": 1.25, "substeps": 8}
+    renderer._debug_lines = []  # make it read this frame's numbers now
+    shown = render(renderer, frame)
+    lines = renderer.debug_lines(frame)
+    assert lines[0].startswith("fps") and lines[1].startswith("frame")
+    assert f"draw calls {calls}" in lines
+    assert "physics  1.25 ms" in lines and "substeps 8" in lines
+    corner = (slice(10, 60), slice(10, 120))
+    assert np.abs(shown[corner] - plain[corner]).max() > 60  # drawn in the top-left corner
