@@ -1,0 +1,134 @@
+"""Whole matches driven headless, both ways: CPU against CPU, and two players from a script."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from game.match.rules import Shootout
+
+from .conftest import run_headless
+
+ALL_STATES = {"loading", "menu", "select", "match", "replay", "results"}
+
+
+def check_kicks_follow_the_rules(summary: dict) -> None:
+    """Re-count every match from its kick list with the rules and compare with what was printed."""
+    by_match: dict[int, list[dict]] = {}
+    for kick in summary["kicks"]:
+        by_match.setdefault(kick["match"], []).append(kick)
+    assert len(by_match) == len(summary["matches"])
+    for (number, kicks), match in zip(sorted(by_match.items()), summary["matches"], strict=True):
+        rules = Shootout()
+        for kick in kicks:
+            assert not rules.finished
+            assert kick["kicker_side"] == rules.kicker + 1
+            rules.record(kick["scored"])
+            assert kick["score"] == list(rules.score)
+            assert kick["scored"] == (kick["outcome"] == "goal")
+        assert rules.finished, f"match {number} stopped undecided"
+        assert match["score"] == list(rules.score)
+        assert match["winner_side"] == rules.winner + 1
+        assert match["ended_early"] == rules.ended_early
+
+
+@pytest.fixture(scope="module")
+def autoplay(tmp_path_factory):
+    """One CPU-vs-CPU match with no audio device, its replay saved: several tests read it."""
+    home = tmp_path_factory.mktemp("autoplay")
+    path = home / "match.json"
+    summary, result = run_headless("--autoplay", "--seed", "3", "--save-replay", str(path),
+                                   home=home, env={"SDL_AUDIODRIVER": "no_such_audio_driver"})
+    return summary, result, path, home
+
+
+def test_autoplay_plays_a_whole_match_through_every_state(autoplay):
+    summary, result, _, _ = autoplay
+    assert result.returncode == 0, result.stderr
+    assert set(summary["states"]) == ALL_STATES
+    assert summary["states"][:3] == ["loading", "menu", "select"]
+    assert len(summary["matches"]) == 1
+    assert summary["state_entries"]["replay"] == len(summary["kicks"])  # one replay per kick
+    assert summary["state_entries"]["menu"] == 2  # the start, and back after the results
+    check_kicks_follow_the_rules(summary)
+    assert summary["finite"] is True and summary["physics"] == "game.physics"
+    assert summary["frames"] > 600 and summary["startup_s"] > 0
+
+
+def test_no_audio_device_means_silence_and_one_message(autoplay):
+    summary, result, _, _ = autoplay
+    lines = [line for line in result.stderr.splitlines() if "audio" in line]
+    assert len(lines) == 1 and "without sound" in lines[0]
+
+
+def test_saved_replay_plays_back_bit_for_bit(autoplay):
+    played, _, path, home = autoplay
+    assert json.loads(path.read_text())["format"] == "shootout-replay"
+    assert not list(path.parent.glob("match.json.*"))  # no temporary file left behind
+    replayed, result = run_headless("--replay", str(path), home=home)
+    assert result.returncode == 0, result.stderr
+    assert replayed["replay_identical"] is True
+    assert [k["outcome"] for k in replayed["kicks"]] == [k["outcome"] for k in played["kicks"]]
+    assert all(k["identical"] for k in replayed["kicks"])
+
+
+def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, headless):
+    played = autoplay[0]
+    again, result = headless("--autoplay", "--seed", "3", replays=False)
+    assert result.returncode == 0, result.stderr
+    assert again["kicks"] == played["kicks"]
+    assert "replay" not in again["states"]
+
+
+def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
+    summary, result = headless("--autoplay", "--kicks", "20", "--seed", "1", replays=False)
+    assert result.returncode == 0, result.stderr
+    assert len(summary["kicks"]) >= 20
+    assert len(summary["matches"]) >= 2
+    check_kicks_follow_the_rules(summary)
+    memory = summary["memory_mb"]
+    assert memory["end"] - memory["after_10_kicks"] < 15  # 10+ more kicks: under 15 MB more
+    assert summary["finite"] is True
+
+
+def test_a_damaged_replay_names_the_file_and_field(headless, tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text('{"format": "shootout-replay", "version": 1, "matches": [{"seed": "x"}]}')
+    summary, result = headless("--replay", str(path))
+    assert result.returncode == 2 and summary is None
+    assert f"{path}.matches[0]" in result.stderr
+
+
+def two_player_script(end: int) -> str:
+    """Player 1 kicks straight and low; player 2 holds up + right the whole match, so as kicker
+    they blaze over or wide and as keeper they dive right: player 1 wins, early or in sudden death.
+    Both tap their shoot key every 20 frames (meter start, meter stop, dive, replay skip)."""
+    lines = ["# two players on one keyboard", "20 tap return  # Two players",
+             "40 tap left shift", "41 tap right shift", "80 down up", "80 down right"]
+    for frame in range(100, end, 20):
+        lines += [f"{frame} tap left shift", f"{frame} tap right shift"]
+    lines += [f"{end + 10} tap return  # leave the results", f"{end + 40} quit"]
+    return "\n".join(lines) + "\n"
+
+
+def test_two_players_play_a_match_from_a_script(headless, tmp_path):
+    script = tmp_path / "match.txt"
+    script.write_text(two_player_script(6000))
+    summary, result = headless("--script", str(script))
+    assert result.returncode == 0, result.stderr
+    assert ALL_STATES <= set(summary["states"])
+    assert summary["state_entries"]["menu"] == 2  # back at the menu after the results
+    check_kicks_follow_the_rules(summary)
+    match = summary["matches"][0]
+    assert match["winner_side"] == 1
+    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 2)
+    assert summary["frames"] == 6000 + 40
+
+
+def test_a_bad_script_line_names_file_and_line(headless, tmp_path):
+    script = tmp_path / "bad.txt"
+    script.write_text("10 tap return\n20 press z\n")
+    summary, result = headless("--script", str(script))
+    assert result.returncode == 2
+    assert f"{script}:2" in result.stderr and "press" in result.stderr
