@@ -130,6 +130,14 @@ class _ClothSlot:
                 float(fixed[:, 1].max()) + 0.08)
 
 
+DEFAULT_FLAG = "textures/flag_default.png"
+
+
+def _is_flag(cloth: ClothView) -> bool:
+    """Flags carry uvs (or a texture, or a flag's name); anything else is net twine."""
+    return cloth.uvs is not None or bool(cloth.texture) or cloth.name.startswith("flag")
+
+
 CROWD_RADIUS = 3.2  # metres: a block of seats fits in a sphere this big round its centre
 
 
@@ -367,7 +375,7 @@ class GLRenderer:
             if frame.kicker is not None:
                 parts.append(kicker_pose(frame.kicker))
             for cloth in frame.cloths:
-                if cloth.name.startswith("flag"):
+                if _is_flag(cloth):
                     slot = self._slot(cloth)
                     x, z, top = slot.pole(np.asarray(cloth.positions))
                     parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
@@ -457,9 +465,16 @@ class GLRenderer:
         for cloth in frame.cloths:
             slot = self._slot(cloth)
             slot.upload(cloth.positions)
-            if cloth.uvs is not None and cloth.texture:
-                tex = self.texture(cloth.texture) or self.texture("textures/flag_default.png")
+            if _is_flag(cloth):
+                # a flag: its texture (or the default flag's when it names one that is
+                # missing); with no texture at all, plain cloth in its colour
+                tex, tint = None, (1.0, 1.0, 1.0)
+                if cloth.texture:
+                    tex = self.texture(cloth.texture) or self.texture(DEFAULT_FLAG)
+                if tex is None:
+                    tint = tuple(cloth.colour)
                 GL.glUniform1i(prog.u["u_mode"], 1)
+                GL.glUniform4f(prog.u["u_colour"], *tint, 1.0)
                 GL.glBindTexture(GL.GL_TEXTURE_2D, tex or self.ui.white)
                 GL.glBindVertexArray(slot.vao)
                 self.counter.elements("flag", GL.GL_TRIANGLES, slot.tri_count)
@@ -529,12 +544,12 @@ class GLRenderer:
         cid = menu.preview or ""
         flag = self.texture(f"textures/flag_{cid}.png") if cid else None
         if cid and flag is None:
-            flag = self.texture("textures/flag_default.png")
+            flag = self.texture(DEFAULT_FLAG)
         name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
-        ui.draw_preview_panel(batch, name, flag)
-        batch.flush()
         rows = [body_rows(k) for k in frame.keepers]
-        if not rows:
+        ui.draw_preview_panel(batch, name, flag, large_flag=not rows)
+        batch.flush()
+        if not rows:  # no body in the frame: the character's flag fills the panel instead
             return
         rows = np.concatenate(rows)[:MAX_CAPSULES]
         x0, y0, x1, y1 = ui.preview_rect(batch)

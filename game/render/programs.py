@@ -138,7 +138,7 @@ void main() {
         // the cloth's normal from screen-space derivatives: no per-frame normals on the CPU
         vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
         float k = 0.55 * abs(dot(n, u_key0)) + 0.45 * abs(dot(n, u_key1));
-        frag = vec4(texture(u_texture, v_uv).rgb * (0.35 + 0.8 * k), 1.0);
+        frag = vec4(texture(u_texture, v_uv).rgb * u_colour.rgb * (0.35 + 0.8 * k), 1.0);
     } else {
         frag = u_colour;
     }

@@ -215,6 +215,12 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None) -> None:
         colour = (0.05, 0.06, 0.12, 1.0) if chosen else WHITE
         ui.label(item, cx, y + i * row + 6 * s, 30, colour=colour, align="center",
                  bold=chosen, shadow=not chosen)
+    if menu.progress is not None:  # the loading screen's bar
+        p = min(max(float(menu.progress), 0.0), 1.0)
+        by = y + row * max(len(menu.items), 1) + 56 * s
+        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
+        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
+                by + 12 * s, ACCENT)
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
         ui.label(menu.footer, cx, y + row * max(len(menu.items), 1) + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
@@ -226,13 +232,23 @@ def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:
     return (w * 0.56, h * 0.24, w * 0.56 + 460 * s, h * 0.24 + 430 * s)
 
 
-def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None) -> None:
-    """The panel behind the 3D preview: frame, the character's flag and name."""
+def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
+                       large_flag: bool = False) -> None:
+    """The panel behind the 3D preview: frame, the character's flag and name.
+
+    large_flag: no body to show, so the flag fills the panel (it is the character's emblem).
+    """
     s = ui.scale
     x0, y0, x1, y1 = preview_rect(ui)
     ui.rect(x0, y0, x1, y1, PANEL)
     ui.rect(x0, y0, x1, y0 + 3 * s, ACCENT)
-    if flag_texture is not None:
+    if flag_texture is not None and large_flag:
+        fw = (x1 - x0) - 80 * s
+        fh = fw * 160 / 256
+        fx, fy = x0 + 40 * s, y0 + 40 * s
+        ui.rect(fx - 4 * s, fy - 4 * s, fx + fw + 4 * s, fy + fh + 4 * s, (0.9, 0.9, 0.9, 1))
+        ui.rect(fx, fy, fx + fw, fy + fh, WHITE, flag_texture, (0, 1, 1, 0))
+    elif flag_texture is not None:
         ui.rect(x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s, WHITE, flag_texture,
                 (0, 1, 1, 0))
     ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)

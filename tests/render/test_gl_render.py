@@ -191,3 +191,28 @@ def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(rendere
     assert "physics  1.25 ms" in lines and "substeps 8" in lines
     corner = (slice(10, 60), slice(10, 120))
     assert np.abs(shown[corner] - plain[corner]).max() > 60  # drawn in the top-left corner
+
+
+def test_a_flag_without_a_texture_flies_in_its_own_colour(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    flag = next(c for c in frame.cloths if c.name == "flag_right")
+    flag.texture, flag.colour = None, (0.9, 0.1, 0.1)  # as a state that gives only a colour
+    cx, cy, _ = project(frame.camera, flag.positions.mean(axis=0), W, H)
+    patch = render(renderer, frame)[int(cy) - 3:int(cy) + 4, int(cx) - 5:int(cx) + 6]
+    mean = patch.reshape(-1, 3).mean(0)
+    assert mean[0] > mean[1] + 40 and mean[0] > mean[2] + 40  # red, not net twine
+
+
+def test_select_without_a_body_fills_the_preview_with_the_characters_flag(renderer):
+    from game.render import ui
+
+    frame = samples.sample_frame("select", 1.0)
+    frame.keepers = []
+    frame.menu.preview = "blitz"  # black and yellow with a lightning bolt
+    pixels = render(renderer, frame)
+    x0, y0, x1, y1 = ui.preview_rect(renderer.ui)
+    panel = pixels[int(y0) + 30:int(y0) + 120, int(x0) + 40:int(x1) - 40].reshape(-1, 3)
+    yellow = (panel[:, 0] > 180) & (panel[:, 1] > 150) & (panel[:, 2] < 90)
+    assert yellow.mean() > 0.2
