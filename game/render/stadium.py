@@ -41,7 +41,8 @@ ROW_DEPTH = 0.7
 ROW_RISE = 0.4
 ROWS = 18
 FIRST_ROW_Y = 1.4
-ROOF_CLEARANCE = 3.6  # roof height above the back row
+ROOF_CLEARANCE = 2.2  # roof height above the back row: low enough that its lamps stay in view
+ROOF_SET_BACK = 5.5  # metres from the front row back to the roof edge and its lamps
 
 
 @dataclass
@@ -223,7 +224,7 @@ def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
     b.quad((-46, top_y - 0.5, back_z), (46, top_y - 0.5, back_z), (46, top_y + 7, back_z),
            (-46, top_y + 7, back_z), wall, normal=(0, 0, 1))
     roof_y = top_y + ROOF_CLEARANCE
-    roof_front = END_STAND_FRONT_Z - 4.0
+    roof_front = END_STAND_FRONT_Z - ROOF_SET_BACK
     b.box((-47, roof_y, back_z - 1), (47, roof_y + 0.8, roof_front), (0.07, 0.07, 0.09),
           faces="yYZ")
     b.box((-47, 0.0, back_z - 1.5), (47, roof_y, back_z - 1.0), (0.07, 0.07, 0.09), faces="Z")
@@ -328,7 +329,7 @@ def _roof_lamps(b: MeshBuilder) -> list[tuple]:
     lamp = (1.0, 0.98, 0.9)
     roof_y = FIRST_ROW_Y + ROWS * ROW_RISE + ROOF_CLEARANCE + 0.8
     glows = []
-    front = END_STAND_FRONT_Z - 4.0
+    front = END_STAND_FRONT_Z - ROOF_SET_BACK
     for x in np.arange(-36.0, 36.1, 9.0):
         b.box((x - 2.2, roof_y, front), (x + 2.2, roof_y + 1.4, front + 0.3), (0.1, 0.1, 0.12),
               faces="xXyYz")
