@@ -179,6 +179,7 @@ class GLRenderer:
         self._cloths: dict[str, _ClothSlot] = {}
         self._last_draw: float | None = None
         self._debug_lines: list[str] = []
+        self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
         self._debug_at = -1.0
         self.key0, self.key1 = _light_dirs()
         self._build_programs()
@@ -529,6 +530,9 @@ class GLRenderer:
                 self._preview(frame, batch)
             else:
                 ui.draw_menu(batch, frame.menu)
+        view = getattr(frame, "video_view", None)  # game.frame.VideoView, from game.media
+        if view is not None:
+            self._video(batch, view)
         if frame.overlay is not None:
             batch.flush()
             ui.draw_overlay(batch, frame.overlay)
@@ -537,6 +541,37 @@ class GLRenderer:
         batch.flush()
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
+
+    def _video(self, batch: ui.UiBatch, view) -> None:
+        """A video's current picture: full screen (letterboxed) or in the select panel.
+
+        One VideoTexture per VideoView.key, sized once; it uploads only when `serial` changes.
+        """
+        try:
+            from game.render.video_texture import VideoTexture
+        except ImportError:
+            return
+        h_img, w_img = view.image.shape[:2]
+        tex = self._videos.get(view.key)
+        if tex is None or (tex.width, tex.height) != (w_img, h_img):
+            if tex is not None:
+                tex.delete()
+            tex = VideoTexture(w_img, h_img)
+            self._videos[view.key] = tex
+        tex.show_view(view)
+        if view.placement == "panel":
+            x0, y0, x1, y1 = ui.preview_rect(batch)
+            pad = 20 * batch.scale
+            x0, y0, x1, y1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * batch.scale
+        else:
+            x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
+            batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
+        scale = min((x1 - x0) / w_img, (y1 - y0) / h_img)
+        w, h = w_img * scale, h_img * scale
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        # texture row 0 is the picture's top: v = 0 at the top of the quad
+        batch.rect(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, ui.WHITE, tex.texture,
+                   (0.0, 0.0, 1.0, 1.0))
 
     def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
         """Character select: the highlighted character's flag, name and posed keeper."""

@@ -216,3 +216,21 @@ def test_select_without_a_body_fills_the_preview_with_the_characters_flag(render
     panel = pixels[int(y0) + 30:int(y0) + 120, int(x0) + 40:int(x1) - 40].reshape(-1, 3)
     yellow = (panel[:, 0] > 180) & (panel[:, 1] > 150) & (panel[:, 2] < 90)
     assert yellow.mean() > 0.2
+
+
+def test_a_video_picture_fills_the_screen_and_is_uploaded_once_per_new_picture(renderer):
+    pytest.importorskip("game.render.video_texture")
+    from types import SimpleNamespace
+
+    frame = samples.sample_frame("menu", 1.0)
+    image = np.zeros((90, 160, 3), dtype=np.uint8)
+    image[:45] = (250, 20, 20)  # red top half, blue bottom half: the picture stays upright
+    image[45:] = (20, 20, 250)
+    frame.video_view = SimpleNamespace(key="intro.mp4", image=image, serial=1, placement="full")
+    pixels = render(renderer, frame)
+    top, bottom = pixels[H // 4, W // 2], pixels[3 * H // 4, W // 2]
+    assert top[0] > 200 and top[2] < 60 and bottom[2] > 200 and bottom[0] < 60
+    texture = renderer._videos["intro.mp4"]
+    uploads = texture.uploads
+    render(renderer, frame)  # same serial: nothing uploaded
+    assert texture.uploads == uploads
