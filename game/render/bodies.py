@@ -81,8 +81,9 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
     """
     s = float(kicker.run_up)
     yaw = float(kicker.facing)
-    fwd = np.array([-math.sin(yaw), 0.0, -math.cos(yaw)])
-    right = np.array([math.cos(yaw), 0.0, -math.sin(yaw)])
+    # facing 0 runs toward -z (the goal); a positive facing turns toward +x, the kicker's right
+    fwd = np.array([math.sin(yaw), 0.0, -math.cos(yaw)])
+    right = np.array([math.cos(yaw), 0.0, math.sin(yaw)])
     up = np.array([0.0, 1.0, 0.0])
     base = np.asarray(kicker.position, dtype=np.float64)
     shirt = tuple(kicker.primary)

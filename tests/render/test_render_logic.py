@@ -48,6 +48,11 @@ def test_the_kickers_boot_meets_the_ball_at_the_end_of_the_run_up():
     toes = boots[:, 3:6]
     ball = np.array([0.0, 0.11, 11.0])
     assert np.linalg.norm(toes - ball, axis=1).min() < 0.3
+    # the game's run-up: from (-1.7, 13.8) to (-0.35, 11.3), facing turned toward +x
+    facing = math.atan2(1.35, 2.5)
+    caps = kicker_pose(KickerView(position=(-0.35, 0.0, 11.3), facing=facing, run_up=1.0))
+    boots = caps[np.all(np.isclose(caps[:, 7:], (0.08, 0.08, 0.08)), axis=1)]
+    assert np.linalg.norm(boots[:, 3:6] - ball, axis=1).min() < 0.25
     running = kicker_pose(KickerView(position=(0.0, 0.0, 14.0), facing=0.0, run_up=0.3))
     assert running[:, [1, 4]].min() > -0.05  # nobody runs through the grass
 
