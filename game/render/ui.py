@@ -53,6 +53,7 @@ class UiBatch:
         self.disc_texture = upload_texture(_disc_pixels(), mipmaps=False)
         self.text = TextCache()
         self._quads: list[tuple] = []
+        self._uploaded: list[tuple] = []  # what the buffer holds now
         self.width = 1
         self.height = 1
 
@@ -96,17 +97,8 @@ class UiBatch:
         self._quads = []
         if not quads:
             return
-        q = np.array([row[:12] for row in quads], dtype=np.float32)
-        x0, y0, x1, y1, u0, v0, u1, v1 = (q[:, i] for i in range(8))
-        colour = q[:, 8:12]
-        corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x1, y1, u1, v1),
-                   (x0, y0, u0, v0), (x1, y1, u1, v1), (x0, y1, u0, v1)]
-        data = np.empty((len(q), 6, 8), dtype=np.float32)
-        for i, (cx, cy, cu, cv) in enumerate(corners):
-            data[:, i, 0], data[:, i, 1], data[:, i, 2], data[:, i, 3] = cx, cy, cu, cv
-            data[:, i, 4:8] = colour
-        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.vbo)
-        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+        if quads != self._uploaded:  # a HUD that did not change is not rebuilt or re-sent
+            self._upload(quads)
         GL.glUseProgram(self.program)
         GL.glUniform2f(self.u_screen, float(self.width), float(self.height))
         GL.glBindVertexArray(self.vao)
@@ -119,6 +111,20 @@ class UiBatch:
                 self.counter.arrays("ui", GL.GL_TRIANGLES, start * 6, (i - start) * 6)
                 start = i
         GL.glBindVertexArray(0)
+
+    def _upload(self, quads: list[tuple]) -> None:
+        self._uploaded = quads
+        q = np.array([row[:12] for row in quads], dtype=np.float32)
+        x0, y0, x1, y1, u0, v0, u1, v1 = (q[:, i] for i in range(8))
+        colour = q[:, 8:12]
+        corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x1, y1, u1, v1),
+                   (x0, y0, u0, v0), (x1, y1, u1, v1), (x0, y1, u0, v1)]
+        data = np.empty((len(q), 6, 8), dtype=np.float32)
+        for i, (cx, cy, cu, cv) in enumerate(corners):
+            data[:, i, 0], data[:, i, 1], data[:, i, 2], data[:, i, 3] = cx, cy, cu, cv
+            data[:, i, 4:8] = colour
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.vbo)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
 
 
 # -- layouts ---------------------------------------------------------------------------------
