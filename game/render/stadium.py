@@ -212,12 +212,16 @@ def _stand_rows(b: MeshBuilder, along: str, sign: float, lo: float, hi: float) -
     return rows
 
 
-def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
+def _end_stand(b: MeshBuilder) -> tuple[list[tuple], list[tuple]]:
+    """The terrace behind the goal, its roof, lamp row and corner walls; rows and lamp glows.
+
+    Built at the goal's end (rising toward -z); the far end is this, mirrored.
+    """
     wall = (0.09, 0.09, 0.11)
     top_y = FIRST_ROW_Y + ROWS * ROW_RISE
     back_z = END_STAND_FRONT_Z - ROWS * ROW_DEPTH
-    end_rows = _stand_rows(b, "x", 1.0, -46.0, 46.0)
-    # front wall under the first row, back wall, roof with a lit fascia
+    rows = _stand_rows(b, "x", 1.0, -46.0, 46.0)
+    # front wall under the first row, back wall, roof
     b.quad((-46, 0, END_STAND_FRONT_Z), (46, 0, END_STAND_FRONT_Z),
            (46, FIRST_ROW_Y - ROW_RISE, END_STAND_FRONT_Z),
            (-46, FIRST_ROW_Y - ROW_RISE, END_STAND_FRONT_Z), (0.16, 0.16, 0.2), normal=(0, 0, 1))
@@ -231,6 +235,30 @@ def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
     for x in np.arange(-40.0, 40.1, 10.0):  # columns under the roof's front
         b.box((x - 0.2, top_y - 0.5, roof_front + 0.5), (x + 0.2, roof_y, roof_front + 0.9),
               (0.15, 0.15, 0.17), faces="xXZ")
+    for sign in (-1.0, 1.0):  # walls closing the corners between this stand and the sides
+        b.quad((sign * 46, 0, back_z), (sign * 46, 0, -9), (sign * 46, roof_y, -9),
+               (sign * 46, roof_y, back_z), wall, normal=(-sign, 0, 0))
+    lamp = (1.0, 0.98, 0.9)
+    lamp_y = roof_y + 0.8
+    glows = []
+    front = roof_front
+    for x in np.arange(-36.0, 36.1, 9.0):
+        b.box((x - 2.2, lamp_y, front), (x + 2.2, lamp_y + 1.4, front + 0.3), (0.1, 0.1, 0.12),
+              faces="xXyYz")
+        b.quad((x - 2.0, lamp_y + 0.15, front + 0.31), (x + 2.0, lamp_y + 0.15, front + 0.31),
+               (x + 2.0, lamp_y + 1.25, front + 0.31), (x - 2.0, lamp_y + 1.25, front + 0.31),
+               lamp, lit=0.0, normal=(0, 0, 1))
+        for i in range(4):
+            glows.append((x - 1.5 + i, lamp_y + 0.7, front + 0.5, 1.3, 1.0, 0.96, 0.85))
+        glows.append((x, lamp_y + 0.7, front + 0.6, 6.0, 0.42, 0.41, 0.37))
+    return rows, glows
+
+
+def _side_stands(b: MeshBuilder) -> list[tuple]:
+    """The two terraces along the touchlines; returns (sign, rows) for each."""
+    wall = (0.09, 0.09, 0.11)
+    top_y = FIRST_ROW_Y + ROWS * ROW_RISE
+    roof_y = top_y + ROOF_CLEARANCE
     side_rows = []
     for sign in (-1.0, 1.0):
         side_rows.append((sign, _stand_rows(b, "z", sign, -9.0, 116.0)))
@@ -244,13 +272,21 @@ def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
         lo_x, hi_x = min(xb + sign, xr), max(xb + sign, xr)
         b.box((lo_x, roof_y, -10), (hi_x, roof_y + 0.8, 117), (0.07, 0.07, 0.09),
               faces="yYxX")
-        # a wall closing the corner between the end stand and this side stand
-        b.quad((sign * 46, 0, back_z), (sign * 46, 0, -9), (sign * 46, roof_y, -9),
-               (sign * 46, roof_y, back_z), wall, normal=(-sign, 0, 0))
-    return _crowd(end_rows, side_rows, rng)
+    return side_rows
 
 
-def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
+def _mirror_z(block: np.ndarray, columns_z: tuple[int, ...], columns_nz: tuple[int, ...] = ()
+              ) -> np.ndarray:
+    """The same geometry seen from the pitch's other end: z -> PITCH_LENGTH - z."""
+    out = np.array(block, dtype=np.float32, copy=True)
+    for c in columns_z:
+        out[:, c] = PITCH_LENGTH - out[:, c]
+    for c in columns_nz:
+        out[:, c] = -out[:, c]
+    return out
+
+
+def _crowd(end_rows, side_rows, rng: np.random.Generator, far_rows=()) -> np.ndarray:
     """Blocks of CROWD_BLOCK spectators along each terrace: one instance row each.
 
     Returns (k, 6): the block's first seat x, y, z, the cosine and sine of its facing (about y;
@@ -262,6 +298,9 @@ def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
     for lo, hi, d, y in end_rows:
         for x in np.arange(lo + 0.5, hi - step, step):
             blocks.append((x, y, d, 0.0))
+    for lo, hi, d, y in far_rows:  # facing -z: the block's row runs toward -x from its start
+        for x in np.arange(lo + 0.5, hi - step, step):
+            blocks.append((x + step - SEAT_SPACING, y, PITCH_LENGTH - d, math.pi))
     for sign, rows in side_rows:
         for lo, hi, d, y in rows:
             z0, z1 = max(lo, -8.0) + 0.5, min(hi, 46.0)
@@ -325,20 +364,10 @@ def _towers(b: MeshBuilder) -> np.ndarray:
 
 
 def _roof_lamps(b: MeshBuilder) -> list[tuple]:
-    """Rows of lamp banks on the roofs' front edges: the lights a player sees in the match."""
+    """Lamp banks along the side stands' roof edges (the end stands carry their own)."""
     lamp = (1.0, 0.98, 0.9)
     roof_y = FIRST_ROW_Y + ROWS * ROW_RISE + ROOF_CLEARANCE + 0.8
     glows = []
-    front = END_STAND_FRONT_Z - ROOF_SET_BACK
-    for x in np.arange(-36.0, 36.1, 9.0):
-        b.box((x - 2.2, roof_y, front), (x + 2.2, roof_y + 1.4, front + 0.3), (0.1, 0.1, 0.12),
-              faces="xXyYz")
-        b.quad((x - 2.0, roof_y + 0.15, front + 0.31), (x + 2.0, roof_y + 0.15, front + 0.31),
-               (x + 2.0, roof_y + 1.25, front + 0.31), (x - 2.0, roof_y + 1.25, front + 0.31),
-               lamp, lit=0.0, normal=(0, 0, 1))
-        for i in range(4):
-            glows.append((x - 1.5 + i, roof_y + 0.7, front + 0.5, 1.3, 1.0, 0.96, 0.85))
-        glows.append((x, roof_y + 0.7, front + 0.6, 6.0, 0.42, 0.41, 0.37))
     for sign in (-1.0, 1.0):
         xe = sign * (SIDE_STAND_FRONT_X + 3.0)
         for z in np.arange(-4.0, 100.0, 12.0):
@@ -362,6 +391,13 @@ def build_stadium(seed: int = 7) -> Stadium:
     _markings(b)
     goal_frame(b)
     _boards(b)
-    crowd = _stands(b, rng)
-    glows = np.concatenate([_towers(b), np.array(_roof_lamps(b), dtype=np.float32)])
+    end_rows, end_glows = _end_stand(b)
+    far = MeshBuilder()
+    _end_stand(far)
+    b._parts.append(_mirror_z(far.build(), (2,), (5,)))
+    side_rows = _side_stands(b)
+    crowd = _crowd(end_rows, side_rows, rng, far_rows=end_rows)
+    end_glows = np.array(end_glows, dtype=np.float32)
+    glows = np.concatenate([_towers(b), np.array(_roof_lamps(b), dtype=np.float32), end_glows,
+                            _mirror_z(end_glows, (2,))])
     return Stadium(static=b.build(), crowd=crowd, glows=glows)
