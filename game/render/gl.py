@@ -151,6 +151,13 @@ def _in_view(vp: np.ndarray, centres: np.ndarray, radius: float) -> np.ndarray:
     return np.all(dist > -radius, axis=1)
 
 
+def _excitement(frame: Frame) -> float:
+    """How much the crowd jumps: all out while the HUD shouts a goal, else not at all."""
+    if frame.hud is not None and "GOAL" in frame.hud.message.upper():
+        return 1.0
+    return 0.0
+
+
 def _model(position, orientation, radius: float) -> np.ndarray:
     m = np.identity(4)
     m[:3, :3] = np.asarray(orientation, dtype=np.float64).reshape(3, 3) * radius
@@ -180,6 +187,12 @@ class GLRenderer:
         self._last_draw: float | None = None
         self._debug_lines: list[str] = []
         self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
+        # the still-camera background (see draw); static_cache = False always draws it live
+        self.static_cache = True
+        self._last_camera: tuple | None = None
+        self._background_key: tuple | None = None
+        self._background: tuple[int, int, int] | None = None
+        self._background_buffers: list[int] = []
         self._debug_at = -1.0
         self.key0, self.key1 = _light_dirs()
         self._build_programs()
@@ -297,25 +310,31 @@ class GLRenderer:
         self._last_draw = start
         self.counter.reset()
         w, h = self.width, self.height
-        GL.glViewport(0, 0, w, h)
-        GL.glDisable(GL.GL_SCISSOR_TEST)
-        GL.glClearColor(*SKY_CLEAR, 1.0)
-        GL.glClearStencil(0)
-        GL.glDepthMask(GL.GL_TRUE)
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
-        GL.glEnable(GL.GL_DEPTH_TEST)
-        GL.glDepthFunc(GL.GL_LEQUAL)
-        GL.glDisable(GL.GL_CULL_FACE)
-        GL.glDisable(GL.GL_BLEND)
-
+        target = int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING))
         cam = frame.camera
         self._view = look_at(cam.eye, cam.target, cam.up)
         self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
         vp = (self._proj @ self._view).astype(np.float32)
-        # near to far, so the depth test throws away hidden pixels before they are shaded
-        self._crowd(vp, frame)
-        self._static(vp)
-        self._sky(cam, vp)
+        excite = _excitement(frame)
+        # The stadium, crowd, sky and lamps only change when the camera does (or the crowd
+        # jumps). Once the camera holds still, they are drawn once into an offscreen picture
+        # with its depth, and each frame starts from a copy of it: the slow part of a frame
+        # on a software rasteriser is then done once per camera, not once per frame.
+        key = (tuple(cam.eye), tuple(cam.target), tuple(cam.up), float(cam.fov_y_deg), w, h,
+               excite)
+        still = key == self._last_camera
+        self._last_camera = key
+        if self.static_cache and still and excite == 0.0:
+            if self._background_key != key:
+                self._draw_background(vp, cam, frame, excite)
+                self._background_key = key
+            self._copy_background(target)
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+            self._frame_state(w, h, clear=GL.GL_STENCIL_BUFFER_BIT)
+        else:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+            self._frame_state(w, h)
+            self._scenery(vp, cam, frame, excite)
         in_world = frame.scene != "select"
         rows = self._capsule_rows(frame, in_world)
         self._shadows(vp, rows, frame)
@@ -324,12 +343,70 @@ class GLRenderer:
             self._ball(vp, frame)
         if frame.scene != "select":
             self._cloth_slots(frame, draw_vp=vp)
-        self._glows(cam, w, h)
         self._screen(frame, cam)
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
         self.stats.instances = dict(self.counter.instances)
         self.stats.cpu_ms = (time.perf_counter() - start) * 1000.0
+
+    def _frame_state(self, w: int, h: int, clear: int | None = None) -> None:
+        GL.glViewport(0, 0, w, h)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glClearColor(*SKY_CLEAR, 1.0)
+        GL.glClearStencil(0)
+        GL.glDepthMask(GL.GL_TRUE)
+        if clear is None:
+            clear = GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT
+        GL.glClear(clear)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+
+    def _scenery(self, vp: np.ndarray, cam: Camera, frame: Frame, excite: float) -> None:
+        """Everything that does not move with the play: crowd, stadium, sky, lamp glows."""
+        # near to far, so the depth test throws away hidden pixels before they are shaded
+        self._crowd(vp, frame, excite)
+        self._static(vp)
+        self._sky(cam, vp)
+        self._glows(cam, self.width, self.height)
+
+    def _draw_background(self, vp: np.ndarray, cam: Camera, frame: Frame,
+                         excite: float) -> None:
+        w, h = self.width, self.height
+        if self._background is None or self._background[1:] != (w, h):
+            self._make_background(w, h)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._background[0])
+        self._frame_state(w, h)
+        self._scenery(vp, cam, frame, excite)
+
+    def _make_background(self, w: int, h: int) -> None:
+        """An offscreen colour + depth/stencil target the size of the screen (made on resize)."""
+        if self._background is not None:
+            fbo, _, _ = self._background
+            GL.glDeleteFramebuffers(1, [fbo])
+            GL.glDeleteRenderbuffers(2, self._background_buffers)
+        fbo = GL.glGenFramebuffers(1)
+        colour, depth = GL.glGenRenderbuffers(2)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, colour)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, w, h)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH24_STENCIL8, w, h)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                     GL.GL_RENDERBUFFER, colour)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
+                                     GL.GL_RENDERBUFFER, depth)
+        self._background = (int(fbo), w, h)
+        self._background_buffers = [int(colour), int(depth)]
+
+    def _copy_background(self, target: int) -> None:
+        w, h = self.width, self.height
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._background[0])
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target)
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h,
+                             GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT, GL.GL_NEAREST)
+        self.counter.background_copies += 1
 
     # -- passes --------------------------------------------------------------------------
     def _sky(self, cam: Camera, vp: np.ndarray) -> None:
@@ -348,10 +425,7 @@ class GLRenderer:
         GL.glBindVertexArray(self.static_vao)
         self.counter.elements("stadium", GL.GL_TRIANGLES, self.static_count)
 
-    def _crowd(self, vp: np.ndarray, frame: Frame) -> None:
-        excite = 0.0
-        if frame.hud is not None and "GOAL" in frame.hud.message.upper():
-            excite = 1.0
+    def _crowd(self, vp: np.ndarray, frame: Frame, excite: float) -> None:
         GL.glUseProgram(self.p_crowd.id)
         GL.glUniformMatrix4fv(self.p_crowd.u["u_vp"], 1, GL.GL_TRUE, vp)
         GL.glUniform1f(self.p_crowd.u["u_time"], float(frame.time))

@@ -122,11 +122,13 @@ class Counter:
         self.calls = 0
         self.by_pass: dict[str, int] = {}
         self.instances: dict[str, int] = {}
+        self.background_copies = 0
 
     def reset(self) -> None:
         self.calls = 0
         self.by_pass = {}
         self.instances = {}
+        self.background_copies = 0
 
     def _count(self, name: str, instances: int = 1) -> None:
         self.calls += 1

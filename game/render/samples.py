@@ -11,6 +11,7 @@ imports OpenGL.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
@@ -193,7 +194,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
     """A representative Frame for `scene` (one of SCENES) at time t seconds."""
     if scene == "match":
         return Frame(
-            scene="match", camera=MATCH_CAMERA, time=t,
+            scene="match", camera=replace(MATCH_CAMERA), time=t,
             ball=_ball((0.0, 0.11, 11.0)),
             keepers=[keeper_view("titan", x=0.2)],
             kicker=KickerView(position=(-0.9, 0.0, 13.4), facing=0.3, run_up=0.55,

@@ -141,6 +141,7 @@ def test_the_crowd_is_thousands_of_spectators_in_one_instanced_draw(renderer, mo
         return real(mode, count, kind, offset, instances)
 
     monkeypatch.setattr(GL, "glDrawElementsInstanced", counting)
+    monkeypatch.setattr(renderer, "static_cache", False)  # draw the crowd this frame
     render(renderer, samples.sample_frame("match", 1.0))
     crowd = [c for c in calls if c[0] == renderer.spectator_indices]
     assert len(crowd) == 1
@@ -234,3 +235,21 @@ def test_a_video_picture_fills_the_screen_and_is_uploaded_once_per_new_picture(r
     uploads = texture.uploads
     render(renderer, frame)  # same serial: nothing uploaded
     assert texture.uploads == uploads
+
+
+def test_a_still_camera_reuses_the_stadium_picture_and_looks_the_same(renderer, monkeypatch):
+    frame = samples.sample_frame("match", 1.0)
+    monkeypatch.setattr(renderer, "static_cache", False)
+    live = render(renderer, frame)
+    live_calls = renderer.stats.draw_calls
+    monkeypatch.setattr(renderer, "static_cache", True)
+    render(renderer, frame)  # the camera held still: the background is drawn once here
+    cached = render(renderer, frame)
+    assert renderer.counter.background_copies == 1
+    assert "stadium" not in renderer.stats.by_pass and "crowd" not in renderer.stats.by_pass
+    assert renderer.stats.draw_calls < live_calls
+    close = (np.abs(cached - live).max(axis=2) <= 2).mean()
+    assert close > 0.995  # the same picture, give or take rounding in a few pixels
+    frame.camera.eye = (0.5, 2.7, 20.0)  # the camera moves: drawn live again
+    render(renderer, frame)
+    assert renderer.stats.by_pass["stadium"] == 1 and renderer.counter.background_copies == 0
