@@ -6,7 +6,9 @@ Reports
 - cpu_ms: this process's main-thread CPU time per frame before the swap, which is simulation +
   Python + GL submission (Mesa's vertex work runs on the submitting thread), split into sim_ms
   and render_cpu_ms; render_wall_ms is the draw call's wall time (it includes waits on llvmpipe);
-- draw_calls per frame.
+- draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live).
+A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
+drawn once (see game.render.gl); --no-cache draws them every frame instead.
 The simulation is game.physics.MatchWorld (net, flags, keeper, ball; a shot every ~2 s) when it
 is importable, else the sample frame's waving flags.
 """
@@ -87,6 +89,8 @@ def main(argv: list[str]) -> int:
     p.add_argument("--size", default="1280x720")
     p.add_argument("--preset", default="medium", help="physics preset (default medium)")
     p.add_argument("--no-physics", action="store_true", help="render only: sample flags")
+    p.add_argument("--no-cache", action="store_true",
+                   help="draw the stadium live every frame (as a moving camera does)")
     args = p.parse_args(argv)
     w, h = (int(v) for v in args.size.lower().split("x"))
 
@@ -103,6 +107,7 @@ def main(argv: list[str]) -> int:
     pygame.init()
     open_window(w, h, vsync=False, resizable=False)
     renderer = GLRenderer(w, h)
+    renderer.static_cache = not args.no_cache
     frame = samples.sample_frame("match", 0.0)
     try:
         if args.no_physics:
@@ -129,6 +134,9 @@ def main(argv: list[str]) -> int:
         calls.append(renderer.stats.draw_calls)
         pygame.display.flip()
     wall = time.perf_counter() - t0
+    renderer.static_cache = False  # one frame as a moving camera draws it, for its counts
+    renderer.draw(frame)
+    live = renderer.stats
     pygame.quit()
     mean = statistics.mean
     result = {
@@ -139,8 +147,11 @@ def main(argv: list[str]) -> int:
         "render_cpu_ms": round(mean(cpu) - mean(sim), 3),
         "render_wall_ms": round(mean(wall_draw), 3),
         "draw_calls": max(calls),
+        "draw_calls_moving_camera": live.draw_calls,
+        "stadium_cached": not args.no_cache,
         "spectators": renderer.spectators,
-        "crowd_draws": renderer.stats.by_pass.get("crowd", 0),
+        "spectators_in_view": live.instances.get("crowd", 0) * 8,
+        "crowd_draws_moving_camera": live.by_pass.get("crowd", 0),
         "targets": TARGETS,
     }
     result["meets_targets"] = bool(result["fps"] >= TARGETS["fps"]
