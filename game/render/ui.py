@@ -53,6 +53,7 @@ class UiBatch:
         self.disc_texture = upload_texture(_disc_pixels(), mipmaps=False)
         self.text = TextCache()
         self._quads: list[tuple] = []
+        self._uploaded: list[tuple] = []  # what the buffer holds now
         self.width = 1
         self.height = 1
 
@@ -96,17 +97,8 @@ class UiBatch:
         self._quads = []
         if not quads:
             return
-        q = np.array([row[:12] for row in quads], dtype=np.float32)
-        x0, y0, x1, y1, u0, v0, u1, v1 = (q[:, i] for i in range(8))
-        colour = q[:, 8:12]
-        corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x1, y1, u1, v1),
-                   (x0, y0, u0, v0), (x1, y1, u1, v1), (x0, y1, u0, v1)]
-        data = np.empty((len(q), 6, 8), dtype=np.float32)
-        for i, (cx, cy, cu, cv) in enumerate(corners):
-            data[:, i, 0], data[:, i, 1], data[:, i, 2], data[:, i, 3] = cx, cy, cu, cv
-            data[:, i, 4:8] = colour
-        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.vbo)
-        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+        if quads != self._uploaded:  # a HUD that did not change is not rebuilt or re-sent
+            self._upload(quads)
         GL.glUseProgram(self.program)
         GL.glUniform2f(self.u_screen, float(self.width), float(self.height))
         GL.glBindVertexArray(self.vao)
@@ -119,6 +111,20 @@ class UiBatch:
                 self.counter.arrays("ui", GL.GL_TRIANGLES, start * 6, (i - start) * 6)
                 start = i
         GL.glBindVertexArray(0)
+
+    def _upload(self, quads: list[tuple]) -> None:
+        self._uploaded = quads
+        q = np.array([row[:12] for row in quads], dtype=np.float32)
+        x0, y0, x1, y1, u0, v0, u1, v1 = (q[:, i] for i in range(8))
+        colour = q[:, 8:12]
+        corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x1, y1, u1, v1),
+                   (x0, y0, u0, v0), (x1, y1, u1, v1), (x0, y1, u0, v1)]
+        data = np.empty((len(q), 6, 8), dtype=np.float32)
+        for i, (cx, cy, cu, cv) in enumerate(corners):
+            data[:, i, 0], data[:, i, 1], data[:, i, 2], data[:, i, 3] = cx, cy, cu, cv
+            data[:, i, 4:8] = colour
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.vbo)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
 
 
 # -- layouts ---------------------------------------------------------------------------------
@@ -164,7 +170,7 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
             ui.rect(ax + dx0 * s, ay + dy0 * s, ax + dx1 * s, ay + dy1 * s, ACCENT)
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
-        ui.label(hud.message, cx, h * 0.36, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
+        ui.label(hud.message, cx, h * 0.17, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
                  align="center", bold=True)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
@@ -215,9 +221,15 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None) -> None:
         colour = (0.05, 0.06, 0.12, 1.0) if chosen else WHITE
         ui.label(item, cx, y + i * row + 6 * s, 30, colour=colour, align="center",
                  bold=chosen, shadow=not chosen)
-    if menu.footer:
-        ui.label(menu.footer, w / 2, h - 48 * s, 20, colour=(0.8, 0.82, 0.9, 1.0),
-                 align="center")
+    if menu.progress is not None:  # the loading screen's bar
+        p = min(max(float(menu.progress), 0.0), 1.0)
+        by = y + row * max(len(menu.items), 1) + 56 * s
+        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
+        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
+                by + 12 * s, ACCENT)
+    if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
+        ui.label(menu.footer, cx, y + row * max(len(menu.items), 1) + 18 * s, 20,
+                 colour=(0.8, 0.82, 0.9, 1.0), align="center")
 
 
 def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:
@@ -226,13 +238,23 @@ def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:
     return (w * 0.56, h * 0.24, w * 0.56 + 460 * s, h * 0.24 + 430 * s)
 
 
-def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None) -> None:
-    """The panel behind the 3D preview: frame, the character's flag and name."""
+def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
+                       large_flag: bool = False) -> None:
+    """The panel behind the 3D preview: frame, the character's flag and name.
+
+    large_flag: no body to show, so the flag fills the panel (it is the character's emblem).
+    """
     s = ui.scale
     x0, y0, x1, y1 = preview_rect(ui)
     ui.rect(x0, y0, x1, y1, PANEL)
     ui.rect(x0, y0, x1, y0 + 3 * s, ACCENT)
-    if flag_texture is not None:
+    if flag_texture is not None and large_flag:
+        fw = (x1 - x0) - 80 * s
+        fh = fw * 160 / 256
+        fx, fy = x0 + 40 * s, y0 + 40 * s
+        ui.rect(fx - 4 * s, fy - 4 * s, fx + fw + 4 * s, fy + fh + 4 * s, (0.9, 0.9, 0.9, 1))
+        ui.rect(fx, fy, fx + fw, fy + fh, WHITE, flag_texture, (0, 1, 1, 0))
+    elif flag_texture is not None:
         ui.rect(x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s, WHITE, flag_texture,
                 (0, 1, 1, 0))
     ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)

@@ -33,6 +33,18 @@ def open_window(width: int, height: int, *, fullscreen: bool = False, vsync: boo
     return surface
 
 
+def toggle_fullscreen() -> tuple[int, int]:
+    """F11: switch between window and fullscreen, keeping the GL context; returns the new size.
+
+    Drivers that cannot (offscreen, dummy) leave the window as it is.
+    """
+    try:
+        pygame.display.toggle_fullscreen()
+    except pygame.error as exc:
+        print(f"shootout: fullscreen toggle not available here: {exc}")
+    return pygame.display.get_window_size()
+
+
 def read_pixels(width: int, height: int) -> np.ndarray:
     """The back buffer as an (height, width, 3) uint8 array, top row first."""
     from OpenGL import GL
@@ -54,6 +66,9 @@ def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
     os.close(fd)
     try:
         pygame.image.save(surface, tmp)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; a picture is for everyone
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
