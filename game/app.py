@@ -160,9 +160,9 @@ class App:
         """
         from game.states.roster import load_roster
 
-        self.roster, self.content, self.roster_problems = load_roster(self.content,
-                                                                      self.data_dirs)
-        _report([p for p in self.roster_problems if "(warning" not in p])
+        self.roster, self.content, self.roster_problems, warnings = load_roster(
+            self.content, self.data_dirs)
+        _report([p for p in self.roster_problems if p not in warnings])
 
     def power_of(self, character_id: str):
         """The content Power of a character id, or None (no content, no such character)."""

@@ -77,7 +77,7 @@ class MatchWorld:
         self.preset = preset
         self.spec = keeper or KeeperSpec()
         self.wind = tuple(float(w) for w in wind)
-        self.wind_gust = 0.0
+        self.gust = 0.0
         self.seed = seed
         self.net = _grid(16, 8, (-HALF_WIDTH, 0.0, -2.0), (2 * HALF_WIDTH, 0, 0), (0, BAR, 2.0))
         self.flags = [_grid(6, 4, (x, 3.0, 0.0), (0, 0, -1.2), (0, 0.8, 0)) for x in (-14.0, 14.0)]
@@ -111,7 +111,7 @@ class MatchWorld:
         """u: the wind vector (m/s), or its x part alone."""
         v = np.broadcast_to(np.asarray(u, float), (3,)) if np.ndim(u) else (float(u), 0.0, 0.0)
         self.wind = tuple(float(w) for w in v)
-        self.wind_gust = float(gust)
+        self.gust = float(gust)
 
     @property
     def finite(self) -> bool:

@@ -39,7 +39,7 @@ def picks_from(content) -> tuple[Pick, ...]:
 
 
 def load_roster(previous=None, extra_dirs=()):
-    """(picks, content, problems). Never raises: broken content leaves the built-in keepers.
+    """(picks, content, problems, warnings). Never raises: bad content leaves the built-ins.
 
     `previous`: the Content loaded before (F5 reloads the same folders); `extra_dirs`: mod
     folders (`--data DIR`) for the first load.
@@ -47,6 +47,6 @@ def load_roster(previous=None, extra_dirs=()):
     try:
         from game.content import load_content, reload_content
     except ImportError:
-        return BUILT_IN, None, []
+        return BUILT_IN, None, [], []
     content = reload_content(previous) if previous is not None else load_content(extra_dirs)
-    return picks_from(content), content, list(content.problems)
+    return picks_from(content), content, list(content.problems), list(content.warnings)
