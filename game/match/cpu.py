@@ -35,8 +35,8 @@ class Level:
 # the kicker no time to change the aim, an early one does.
 LEVEL = {
     "easy": Level(0.5, 0.35, 0.62, 0.18, 1.2, 1.0, 0.2, 0.25, 2.0),
-    "normal": Level(0.65, 0.22, 0.74, 0.1, 0.8, 0.6, 0.45, 0.1, 0.9),
-    "hard": Level(0.78, 0.12, 0.8, 0.05, 0.5, 0.8, 0.57, 0.04, 0.35),
+    "normal": Level(0.65, 0.22, 0.74, 0.1, 0.8, 0.6, 0.42, 0.1, 0.9),
+    "hard": Level(0.78, 0.12, 0.8, 0.05, 0.5, 0.85, 0.5, 0.04, 0.35),
 }
 
 
@@ -84,7 +84,7 @@ class CpuKeeper:
         self.rng = np.random.default_rng([seed, 2])
         self.guess = str(self.rng.choice(("left", "right", "left", "right", "up")))
         self.guesses = bool(self.rng.uniform() < self.level.keeper_guesses)
-        self.guess_at = min(0.58, self.level.guess_at * float(self.rng.uniform(0.8, 1.1)))
+        self.guess_at = min(0.58, self.level.guess_at * float(self.rng.uniform(0.9, 1.05)))
         self.error = float(self.rng.normal(0, self.level.keeper_error))
         self.shuffle = float(self.rng.uniform(-0.6, 0.6))
 
