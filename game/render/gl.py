@@ -45,7 +45,7 @@ from game.render.meshes import (  # noqa: E402  # noqa: E402
     uv_sphere,
 )
 from game.render.shaders import program  # noqa: E402
-from game.render.stadium import SHADOW_LIGHTS, build_stadium  # noqa: E402
+from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # noqa: E402
 
 DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 MAX_CAPSULES = 256
@@ -130,6 +130,34 @@ class _ClothSlot:
                 float(fixed[:, 1].max()) + 0.08)
 
 
+DEFAULT_FLAG = "textures/flag_default.png"
+
+
+def _is_flag(cloth: ClothView) -> bool:
+    """Flags carry uvs (or a texture, or a flag's name); anything else is net twine."""
+    return cloth.uvs is not None or bool(cloth.texture) or cloth.name.startswith("flag")
+
+
+CROWD_RADIUS = 3.2  # metres: a block of seats fits in a sphere this big round its centre
+
+
+def _in_view(vp: np.ndarray, centres: np.ndarray, radius: float) -> np.ndarray:
+    """Which spheres touch the view frustum (planes from the view-projection's rows)."""
+    m = vp.astype(np.float64)
+    planes = np.array([m[3] + m[0], m[3] - m[0], m[3] + m[1], m[3] - m[1], m[3] + m[2],
+                       m[3] - m[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    dist = centres @ planes[:, :3].T + planes[:, 3]
+    return np.all(dist > -radius, axis=1)
+
+
+def _excitement(frame: Frame) -> float:
+    """How much the crowd jumps: all out while the HUD shouts a goal, else not at all."""
+    if frame.hud is not None and "GOAL" in frame.hud.message.upper():
+        return 1.0
+    return 0.0
+
+
 def _model(position, orientation, radius: float) -> np.ndarray:
     m = np.identity(4)
     m[:3, :3] = np.asarray(orientation, dtype=np.float64).reshape(3, 3) * radius
@@ -158,6 +186,13 @@ class GLRenderer:
         self._cloths: dict[str, _ClothSlot] = {}
         self._last_draw: float | None = None
         self._debug_lines: list[str] = []
+        self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
+        # the still-camera background (see draw); static_cache = False always draws it live
+        self.static_cache = True
+        self._last_camera: tuple | None = None
+        self._background_key: tuple | None = None
+        self._background: tuple[int, int, int] | None = None
+        self._background_buffers: list[int] = []
         self._debug_at = -1.0
         self.key0, self.key1 = _light_dirs()
         self._build_programs()
@@ -191,36 +226,59 @@ class GLRenderer:
 
     def _build_scene(self) -> None:
         stadium = build_stadium()
-        self.static_count = len(stadium.static)
+        # shared corners shaded once: llvmpipe runs the vertex shader on this thread
+        unique, index = np.unique(stadium.static, axis=0, return_inverse=True)
+        self.static_count = len(index)
         self.static_vao, _, _ = vertex_array(
-            stadium.static, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
-                             Attribute(3, 1, 9)])
+            unique, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
+                     Attribute(3, 1, 9)], indices=index.ravel())
         spectator, spectator_idx = spectator_template()
         self.spectator_indices = len(spectator_idx)
         self.crowd_size = len(stadium.crowd)
         self.crowd_vao, _, _ = vertex_array(
             spectator, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 1, 6),
                         Attribute(3, 1, 7)], indices=spectator_idx)
-        instance_buffer(self.crowd_vao, [Attribute(4, 4, 0)], 0, stadium.crowd)
+        self.crowd_blocks = stadium.crowd
+        self.crowd_centres = crowd_centres(stadium.crowd)
+        self.crowd_vbo = instance_buffer(
+            self.crowd_vao, [Attribute(4, 3, 0), Attribute(5, 2, 3), Attribute(6, 1, 5)],
+            stadium.crowd.nbytes)
+        self._crowd_key: bytes | None = None
+        self.crowd_visible = 0
         self.spectators = self.crowd_size * CROWD_BLOCK
         corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
         self.glow_count = len(stadium.glows)
         self.glow_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
         instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)], 0,
                         stadium.glows)
-        verts, idx = capsule_template()
-        self.capsule_index_count = len(idx)
-        self.capsule_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)],
-                                              indices=idx)
-        self.capsule_vbo = instance_buffer(
-            self.capsule_vao, [Attribute(2, 3, 0), Attribute(3, 3, 3), Attribute(4, 1, 6),
-                               Attribute(5, 3, 7)], MAX_CAPSULES * CAPSULE_FLOATS * 4)
+        # one instance buffer of capsules, read by a detailed mesh (bodies) and a coarse one
+        # (their shadows, flattened on the grass, where facets never show)
+        self.capsule_vbo = GL.glGenBuffers(1)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
+                        GL.GL_DYNAMIC_DRAW)
+        self.capsule_vao, self.capsule_index_count = self._capsule_mesh(6, 10)
+        self.shadow_vao, self.shadow_index_count = self._capsule_mesh(4, 6)
         verts, idx = uv_sphere()
         self.ball_index_count = len(idx)
         self.ball_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
                                                    Attribute(2, 2, 6)], indices=idx)
         self.ball_texture = self.texture("textures/ball.png", repeat=True)
         self.sky_vao = GL.glGenVertexArrays(1)
+
+    def _capsule_mesh(self, rings: int, segments: int) -> tuple[int, int]:
+        verts, idx = capsule_template(rings, segments)
+        vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)], indices=idx)
+        GL.glBindVertexArray(vao)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        stride = CAPSULE_FLOATS * 4
+        for loc, size, offset in ((2, 3, 0), (3, 3, 3), (4, 1, 6), (5, 3, 7)):
+            GL.glEnableVertexAttribArray(loc)
+            GL.glVertexAttribPointer(loc, size, GL.GL_FLOAT, GL.GL_FALSE, stride,
+                                     ctypes.c_void_p(offset * 4))
+            GL.glVertexAttribDivisor(loc, 1)
+        GL.glBindVertexArray(0)
+        return vao, len(idx)
 
     def texture(self, relative: str, repeat: bool = False) -> int | None:
         """A texture from data/ loaded with pygame's image loader, once; None if unreadable."""
@@ -252,23 +310,31 @@ class GLRenderer:
         self._last_draw = start
         self.counter.reset()
         w, h = self.width, self.height
-        GL.glViewport(0, 0, w, h)
-        GL.glDisable(GL.GL_SCISSOR_TEST)
-        GL.glClearColor(*SKY_CLEAR, 1.0)
-        GL.glClearStencil(0)
-        GL.glDepthMask(GL.GL_TRUE)
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
-        GL.glEnable(GL.GL_DEPTH_TEST)
-        GL.glDepthFunc(GL.GL_LEQUAL)
-        GL.glDisable(GL.GL_CULL_FACE)
-        GL.glDisable(GL.GL_BLEND)
-
+        target = int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING))
         cam = frame.camera
-        vp = view_projection(cam, w, h).astype(np.float32)
-        # near to far, so the depth test throws away hidden pixels before they are shaded
-        self._crowd(vp, frame)
-        self._static(vp)
-        self._sky(cam, vp)
+        self._view = look_at(cam.eye, cam.target, cam.up)
+        self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
+        vp = (self._proj @ self._view).astype(np.float32)
+        excite = _excitement(frame)
+        # The stadium, crowd, sky and lamps only change when the camera does (or the crowd
+        # jumps). Once the camera holds still, they are drawn once into an offscreen picture
+        # with its depth, and each frame starts from a copy of it: the slow part of a frame
+        # on a software rasteriser is then done once per camera, not once per frame.
+        key = (tuple(cam.eye), tuple(cam.target), tuple(cam.up), float(cam.fov_y_deg), w, h,
+               excite)
+        still = key == self._last_camera
+        self._last_camera = key
+        if self.static_cache and still and excite == 0.0:
+            if self._background_key != key:
+                self._draw_background(vp, cam, frame, excite)
+                self._background_key = key
+            self._copy_background(target)
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+            self._frame_state(w, h, clear=GL.GL_STENCIL_BUFFER_BIT)
+        else:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+            self._frame_state(w, h)
+            self._scenery(vp, cam, frame, excite)
         in_world = frame.scene != "select"
         rows = self._capsule_rows(frame, in_world)
         self._shadows(vp, rows, frame)
@@ -277,12 +343,70 @@ class GLRenderer:
             self._ball(vp, frame)
         if frame.scene != "select":
             self._cloth_slots(frame, draw_vp=vp)
-        self._glows(cam, w, h)
         self._screen(frame, cam)
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
         self.stats.instances = dict(self.counter.instances)
         self.stats.cpu_ms = (time.perf_counter() - start) * 1000.0
+
+    def _frame_state(self, w: int, h: int, clear: int | None = None) -> None:
+        GL.glViewport(0, 0, w, h)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glClearColor(*SKY_CLEAR, 1.0)
+        GL.glClearStencil(0)
+        GL.glDepthMask(GL.GL_TRUE)
+        if clear is None:
+            clear = GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT
+        GL.glClear(clear)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+
+    def _scenery(self, vp: np.ndarray, cam: Camera, frame: Frame, excite: float) -> None:
+        """Everything that does not move with the play: crowd, stadium, sky, lamp glows."""
+        # near to far, so the depth test throws away hidden pixels before they are shaded
+        self._crowd(vp, frame, excite)
+        self._static(vp)
+        self._sky(cam, vp)
+        self._glows(cam, self.width, self.height)
+
+    def _draw_background(self, vp: np.ndarray, cam: Camera, frame: Frame,
+                         excite: float) -> None:
+        w, h = self.width, self.height
+        if self._background is None or self._background[1:] != (w, h):
+            self._make_background(w, h)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._background[0])
+        self._frame_state(w, h)
+        self._scenery(vp, cam, frame, excite)
+
+    def _make_background(self, w: int, h: int) -> None:
+        """An offscreen colour + depth/stencil target the size of the screen (made on resize)."""
+        if self._background is not None:
+            fbo, _, _ = self._background
+            GL.glDeleteFramebuffers(1, [fbo])
+            GL.glDeleteRenderbuffers(2, self._background_buffers)
+        fbo = GL.glGenFramebuffers(1)
+        colour, depth = GL.glGenRenderbuffers(2)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, colour)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, w, h)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH24_STENCIL8, w, h)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                     GL.GL_RENDERBUFFER, colour)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
+                                     GL.GL_RENDERBUFFER, depth)
+        self._background = (int(fbo), w, h)
+        self._background_buffers = [int(colour), int(depth)]
+
+    def _copy_background(self, target: int) -> None:
+        w, h = self.width, self.height
+        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._background[0])
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target)
+        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h,
+                             GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT, GL.GL_NEAREST)
+        self.counter.background_copies += 1
 
     # -- passes --------------------------------------------------------------------------
     def _sky(self, cam: Camera, vp: np.ndarray) -> None:
@@ -299,19 +423,25 @@ class GLRenderer:
         GL.glUseProgram(self.p_static.id)
         GL.glUniformMatrix4fv(self.p_static.u["u_vp"], 1, GL.GL_TRUE, vp)
         GL.glBindVertexArray(self.static_vao)
-        self.counter.arrays("stadium", GL.GL_TRIANGLES, 0, self.static_count)
+        self.counter.elements("stadium", GL.GL_TRIANGLES, self.static_count)
 
-    def _crowd(self, vp: np.ndarray, frame: Frame) -> None:
-        excite = 0.12
-        if frame.hud is not None and "GOAL" in frame.hud.message.upper():
-            excite = 1.0
+    def _crowd(self, vp: np.ndarray, frame: Frame, excite: float) -> None:
         GL.glUseProgram(self.p_crowd.id)
         GL.glUniformMatrix4fv(self.p_crowd.u["u_vp"], 1, GL.GL_TRUE, vp)
         GL.glUniform1f(self.p_crowd.u["u_time"], float(frame.time))
         GL.glUniform1f(self.p_crowd.u["u_excite"], excite)
+        key = vp.tobytes()
+        if key != self._crowd_key:  # the camera moved: send only the blocks it can see
+            self._crowd_key = key
+            seen = self.crowd_blocks[_in_view(vp, self.crowd_centres, CROWD_RADIUS)]
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.crowd_vbo)
+            GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, seen.nbytes, seen)
+            self.crowd_visible = len(seen)
+        if self.crowd_visible == 0:
+            return
         GL.glBindVertexArray(self.crowd_vao)
         self.counter.elements_instanced("crowd", GL.GL_TRIANGLES, self.spectator_indices,
-                                        self.crowd_size)
+                                        self.crowd_visible)
 
     def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
         parts = []
@@ -320,7 +450,7 @@ class GLRenderer:
             if frame.kicker is not None:
                 parts.append(kicker_pose(frame.kicker))
             for cloth in frame.cloths:
-                if cloth.name.startswith("flag"):
+                if _is_flag(cloth):
                     slot = self._slot(cloth)
                     x, z, top = slot.pole(np.asarray(cloth.positions))
                     parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
@@ -354,12 +484,12 @@ class GLRenderer:
         GL.glDepthMask(GL.GL_FALSE)
         GL.glEnable(GL.GL_STENCIL_TEST)
         GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
-        GL.glBindVertexArray(self.capsule_vao)
+        GL.glBindVertexArray(self.shadow_vao)
         for i, (lamp, alpha) in enumerate(zip(SHADOW_LIGHTS, (0.42, 0.30), strict=True)):
             GL.glStencilFunc(GL.GL_NOTEQUAL, i + 1, 0xFF)
             GL.glUniform3f(prog.u["u_lamp"], *lamp)
             GL.glUniform1f(prog.u["u_shadow_alpha"], alpha)
-            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.capsule_index_count,
+            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.shadow_index_count,
                                             len(rows))
         GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glDepthMask(GL.GL_TRUE)
@@ -410,9 +540,16 @@ class GLRenderer:
         for cloth in frame.cloths:
             slot = self._slot(cloth)
             slot.upload(cloth.positions)
-            if cloth.uvs is not None and cloth.texture:
-                tex = self.texture(cloth.texture) or self.texture("textures/flag_default.png")
+            if _is_flag(cloth):
+                # a flag: its texture (or the default flag's when it names one that is
+                # missing); with no texture at all, plain cloth in its colour
+                tex, tint = None, (1.0, 1.0, 1.0)
+                if cloth.texture:
+                    tex = self.texture(cloth.texture) or self.texture(DEFAULT_FLAG)
+                if tex is None:
+                    tint = tuple(cloth.colour)
                 GL.glUniform1i(prog.u["u_mode"], 1)
+                GL.glUniform4f(prog.u["u_colour"], *tint, 1.0)
                 GL.glBindTexture(GL.GL_TEXTURE_2D, tex or self.ui.white)
                 GL.glBindVertexArray(slot.vao)
                 self.counter.elements("flag", GL.GL_TRIANGLES, slot.tri_count)
@@ -435,8 +572,8 @@ class GLRenderer:
         GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
         GL.glDepthMask(GL.GL_FALSE)
         GL.glUseProgram(self.p_glow.id)
-        view = look_at(cam.eye, cam.target, cam.up).astype(np.float32)
-        proj = perspective(cam.fov_y_deg, w / max(h, 1)).astype(np.float32)
+        view = self._view.astype(np.float32)
+        proj = self._proj.astype(np.float32)
         GL.glUniformMatrix4fv(self.p_glow.u["u_view"], 1, GL.GL_TRUE, view)
         GL.glUniformMatrix4fv(self.p_glow.u["u_proj"], 1, GL.GL_TRUE, proj)
         GL.glBindVertexArray(self.glow_vao)
@@ -467,14 +604,48 @@ class GLRenderer:
                 self._preview(frame, batch)
             else:
                 ui.draw_menu(batch, frame.menu)
+        view = getattr(frame, "video_view", None)  # game.frame.VideoView, from game.media
+        if view is not None:
+            self._video(batch, view)
         if frame.overlay is not None:
             batch.flush()
             ui.draw_overlay(batch, frame.overlay)
         if frame.debug is not None:
-            ui.draw_debug(batch, self._debug_text(frame))
+            ui.draw_debug(batch, self.debug_lines(frame))
         batch.flush()
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
+
+    def _video(self, batch: ui.UiBatch, view) -> None:
+        """A video's current picture: full screen (letterboxed) or in the select panel.
+
+        One VideoTexture per VideoView.key, sized once; it uploads only when `serial` changes.
+        """
+        try:
+            from game.render.video_texture import VideoTexture
+        except ImportError:
+            return
+        h_img, w_img = view.image.shape[:2]
+        tex = self._videos.get(view.key)
+        if tex is None or (tex.width, tex.height) != (w_img, h_img):
+            if tex is not None:
+                tex.delete()
+            tex = VideoTexture(w_img, h_img)
+            self._videos[view.key] = tex
+        tex.show_view(view)
+        if view.placement == "panel":
+            x0, y0, x1, y1 = ui.preview_rect(batch)
+            pad = 20 * batch.scale
+            x0, y0, x1, y1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * batch.scale
+        else:
+            x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
+            batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
+        scale = min((x1 - x0) / w_img, (y1 - y0) / h_img)
+        w, h = w_img * scale, h_img * scale
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        # texture row 0 is the picture's top: v = 0 at the top of the quad
+        batch.rect(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, ui.WHITE, tex.texture,
+                   (0.0, 0.0, 1.0, 1.0))
 
     def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
         """Character select: the highlighted character's flag, name and posed keeper."""
@@ -482,23 +653,28 @@ class GLRenderer:
         cid = menu.preview or ""
         flag = self.texture(f"textures/flag_{cid}.png") if cid else None
         if cid and flag is None:
-            flag = self.texture("textures/flag_default.png")
+            flag = self.texture(DEFAULT_FLAG)
         name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
-        ui.draw_preview_panel(batch, name, flag)
-        batch.flush()
         rows = [body_rows(k) for k in frame.keepers]
-        if not rows:
+        ui.draw_preview_panel(batch, name, flag, large_flag=not rows)
+        batch.flush()
+        if not rows:  # no body in the frame: the character's flag fills the panel instead
             return
         rows = np.concatenate(rows)[:MAX_CAPSULES]
         x0, y0, x1, y1 = ui.preview_rect(batch)
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
-        lo, hi = rows[:, [0, 1, 2]].min(0), rows[:, [1]].max()
-        centre = rows[:, [0, 1, 2]].mean(0)
-        height = max(float(hi - lo[1]), 1.0)
-        target = (float(centre[0]), float(lo[1] + height * 0.5), float(centre[2]))
-        eye = (target[0] + 1.2, target[1] + 0.35, target[2] + height * 1.9)
-        cam = Camera(eye=eye, target=target, fov_y_deg=35.0)
+        ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])
+        r = np.concatenate([rows[:, 6], rows[:, 6]])[:, None]
+        lo, hi = (ends - r).min(0), (ends + r).max(0)
+        centre = (lo + hi) / 2
+        half = max((hi[1] - lo[1]) / 2, (hi[0] - lo[0]) / 2 * vh / max(vw, 1), 0.5) * 1.15
+        fov = 35.0
+        distance = half / np.tan(np.radians(fov / 2))
+        target = (float(centre[0]), float(centre[1]), float(centre[2]))
+        eye = (target[0] + 0.35 * distance, target[1] + 0.1 * distance,
+               target[2] + 0.94 * distance)
+        cam = Camera(eye=eye, target=target, fov_y_deg=fov)
         vp = view_projection(cam, vw, vh).astype(np.float32)
         GL.glEnable(GL.GL_SCISSOR_TEST)
         GL.glScissor(vx, vy, vw, vh)
@@ -513,7 +689,7 @@ class GLRenderer:
         GL.glDisable(GL.GL_SCISSOR_TEST)
         GL.glViewport(0, 0, self.width, self.height)
 
-    def _debug_text(self, frame: Frame) -> list[str]:
+    def debug_lines(self, frame: Frame) -> list[str]:
         """F3 lines, re-made four times a second so their textures are not rebuilt each frame."""
         now = time.perf_counter()
         if now - self._debug_at >= 0.25 or not self._debug_lines:

@@ -24,6 +24,7 @@ LINE_Y = 0.012  # markings sit just above the grass so depth never confuses them
 PITCH_HALF_WIDTH = 34.0
 PITCH_LENGTH = 105.0
 GOAL_WHITE = (0.96, 0.96, 0.94)
+FRAME_WHITE = (1.3, 1.3, 1.27)  # over-bright so the posts' unlit faces still read white
 
 # Floodlight towers at the four corners; the first two cast the match's shadows.
 FLOODLIGHTS = np.array([
@@ -36,17 +37,18 @@ SHADOW_LIGHTS = (FLOODLIGHTS[0], FLOODLIGHTS[3])
 
 END_STAND_FRONT_Z = -12.0
 SIDE_STAND_FRONT_X = 41.0
-ROW_DEPTH = 0.85
-ROW_RISE = 0.5
-ROWS = 14
+ROW_DEPTH = 0.7
+ROW_RISE = 0.4
+ROWS = 18
 FIRST_ROW_Y = 1.4
-ROOF_CLEARANCE = 3.6  # roof height above the back row
+ROOF_CLEARANCE = 2.2  # roof height above the back row: low enough that its lamps stay in view
+ROOF_SET_BACK = 5.5  # metres from the front row back to the roof edge and its lamps
 
 
 @dataclass
 class Stadium:
     static: np.ndarray  # (n, 10) float32 triangles, see game.render.meshes
-    crowd: np.ndarray  # (k, 4) float32 blocks of CROWD_BLOCK spectators: x, y, z, facing
+    crowd: np.ndarray  # (k, 6) float32 blocks of CROWD_BLOCK fans: x, y, z, cos, sin, number
     glows: np.ndarray  # (g, 7) float32: x, y, z, size, r, g, b
 
 
@@ -135,12 +137,12 @@ def goal_frame(b: MeshBuilder) -> None:
     """Posts, crossbar and the stanchions that hold the net out behind the goal."""
     x0, x1, t = POST_INSIDE_X, POST_INSIDE_X + POST_WIDTH, POST_WIDTH
     top = CROSSBAR_Y + t
-    z0, z1 = -t, 0.0  # the posts stand on the goal line, their front face on z = 0
+    z0, z1 = -t / 2, t / 2  # the posts stand on the goal line, centred on z = 0
     for sign in (-1.0, 1.0):
         lo = (min(sign * x0, sign * x1), 0.0, z0)
         hi = (max(sign * x0, sign * x1), top, z1)
-        b.box(lo, hi, GOAL_WHITE, faces="xXzZ")
-    b.box((-x1, CROSSBAR_Y, z0), (x1, top, z1), GOAL_WHITE, faces="yYzZ")
+        b.box(lo, hi, FRAME_WHITE, faces="xXzZ")
+    b.box((-x1, CROSSBAR_Y, z0), (x1, top, z1), FRAME_WHITE, faces="yYzZ")
     grey = (0.75, 0.75, 0.75)
     depth = 2.0
     for sign in (-1.0, 1.0):
@@ -210,25 +212,53 @@ def _stand_rows(b: MeshBuilder, along: str, sign: float, lo: float, hi: float) -
     return rows
 
 
-def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
+def _end_stand(b: MeshBuilder) -> tuple[list[tuple], list[tuple]]:
+    """The terrace behind the goal, its roof, lamp row and corner walls; rows and lamp glows.
+
+    Built at the goal's end (rising toward -z); the far end is this, mirrored.
+    """
     wall = (0.09, 0.09, 0.11)
     top_y = FIRST_ROW_Y + ROWS * ROW_RISE
     back_z = END_STAND_FRONT_Z - ROWS * ROW_DEPTH
-    end_rows = _stand_rows(b, "x", 1.0, -46.0, 46.0)
-    # front wall under the first row, back wall, roof with a lit fascia
+    rows = _stand_rows(b, "x", 1.0, -46.0, 46.0)
+    # front wall under the first row, back wall, roof
     b.quad((-46, 0, END_STAND_FRONT_Z), (46, 0, END_STAND_FRONT_Z),
            (46, FIRST_ROW_Y - ROW_RISE, END_STAND_FRONT_Z),
            (-46, FIRST_ROW_Y - ROW_RISE, END_STAND_FRONT_Z), (0.16, 0.16, 0.2), normal=(0, 0, 1))
     b.quad((-46, top_y - 0.5, back_z), (46, top_y - 0.5, back_z), (46, top_y + 7, back_z),
            (-46, top_y + 7, back_z), wall, normal=(0, 0, 1))
     roof_y = top_y + ROOF_CLEARANCE
-    roof_front = END_STAND_FRONT_Z - 4.0
+    roof_front = END_STAND_FRONT_Z - ROOF_SET_BACK
     b.box((-47, roof_y, back_z - 1), (47, roof_y + 0.8, roof_front), (0.07, 0.07, 0.09),
           faces="yYZ")
     b.box((-47, 0.0, back_z - 1.5), (47, roof_y, back_z - 1.0), (0.07, 0.07, 0.09), faces="Z")
     for x in np.arange(-40.0, 40.1, 10.0):  # columns under the roof's front
         b.box((x - 0.2, top_y - 0.5, roof_front + 0.5), (x + 0.2, roof_y, roof_front + 0.9),
               (0.15, 0.15, 0.17), faces="xXZ")
+    for sign in (-1.0, 1.0):  # walls closing the corners between this stand and the sides
+        b.quad((sign * 46, 0, back_z), (sign * 46, 0, -9), (sign * 46, roof_y, -9),
+               (sign * 46, roof_y, back_z), wall, normal=(-sign, 0, 0))
+    lamp = (1.0, 0.98, 0.9)
+    lamp_y = roof_y + 0.8
+    glows = []
+    front = roof_front
+    for x in np.arange(-36.0, 36.1, 9.0):
+        b.box((x - 2.2, lamp_y, front), (x + 2.2, lamp_y + 1.4, front + 0.3), (0.1, 0.1, 0.12),
+              faces="xXyYz")
+        b.quad((x - 2.0, lamp_y + 0.15, front + 0.31), (x + 2.0, lamp_y + 0.15, front + 0.31),
+               (x + 2.0, lamp_y + 1.25, front + 0.31), (x - 2.0, lamp_y + 1.25, front + 0.31),
+               lamp, lit=0.0, normal=(0, 0, 1))
+        for i in range(4):
+            glows.append((x - 1.5 + i, lamp_y + 0.7, front + 0.5, 1.3, 1.0, 0.96, 0.85))
+        glows.append((x, lamp_y + 0.7, front + 0.6, 6.0, 0.42, 0.41, 0.37))
+    return rows, glows
+
+
+def _side_stands(b: MeshBuilder) -> list[tuple]:
+    """The two terraces along the touchlines; returns (sign, rows) for each."""
+    wall = (0.09, 0.09, 0.11)
+    top_y = FIRST_ROW_Y + ROWS * ROW_RISE
+    roof_y = top_y + ROOF_CLEARANCE
     side_rows = []
     for sign in (-1.0, 1.0):
         side_rows.append((sign, _stand_rows(b, "z", sign, -9.0, 116.0)))
@@ -242,34 +272,62 @@ def _stands(b: MeshBuilder, rng: np.random.Generator) -> np.ndarray:
         lo_x, hi_x = min(xb + sign, xr), max(xb + sign, xr)
         b.box((lo_x, roof_y, -10), (hi_x, roof_y + 0.8, 117), (0.07, 0.07, 0.09),
               faces="yYxX")
-        # a wall closing the corner between the end stand and this side stand
-        b.quad((sign * 46, 0, back_z), (sign * 46, 0, -9), (sign * 46, roof_y, -9),
-               (sign * 46, roof_y, back_z), wall, normal=(-sign, 0, 0))
-    return _crowd(end_rows, side_rows, rng)
+    return side_rows
 
 
-def _crowd(end_rows, side_rows, rng: np.random.Generator) -> np.ndarray:
+def _mirror_z(block: np.ndarray, columns_z: tuple[int, ...], columns_nz: tuple[int, ...] = ()
+              ) -> np.ndarray:
+    """The same geometry seen from the pitch's other end: z -> PITCH_LENGTH - z."""
+    out = np.array(block, dtype=np.float32, copy=True)
+    for c in columns_z:
+        out[:, c] = PITCH_LENGTH - out[:, c]
+    for c in columns_nz:
+        out[:, c] = -out[:, c]
+    return out
+
+
+def _crowd(end_rows, side_rows, rng: np.random.Generator, far_rows=()) -> np.ndarray:
     """Blocks of CROWD_BLOCK spectators along each terrace: one instance row each.
 
-    Returns (k, 4): the block's first seat x, y, z and its facing (radians about y; 0 faces +z,
-    toward the goal end's pitch). The shader spreads the block's seats along its row.
+    Returns (k, 6): the block's first seat x, y, z, the cosine and sine of its facing (about y;
+    facing 0 looks along +z, out of the end stand) and the block's number. The shader spreads the
+    seats along the row.
     """
     step = CROWD_BLOCK * SEAT_SPACING
     blocks = []
     for lo, hi, d, y in end_rows:
         for x in np.arange(lo + 0.5, hi - step, step):
             blocks.append((x, y, d, 0.0))
+    for lo, hi, d, y in far_rows:  # facing -z: the block's row runs toward -x from its start
+        for x in np.arange(lo + 0.5, hi - step, step):
+            blocks.append((x + step - SEAT_SPACING, y, PITCH_LENGTH - d, math.pi))
     for sign, rows in side_rows:
         for lo, hi, d, y in rows:
-            z0, z1 = max(lo, -8.0) + 0.5, min(hi, 58.0)
+            z0, z1 = max(lo, -8.0) + 0.5, min(hi, 46.0)
             starts = np.arange(z0, z1 - step, step)
             if sign < 0:  # this stand's rows run toward -z (see the facing's rotation)
                 starts = starts + step - SEAT_SPACING
             for z in starts:
                 blocks.append((d, y, z, -sign * math.pi / 2))
-    crowd = np.array(blocks, dtype=np.float32)
-    crowd[:, 0] += rng.uniform(-0.08, 0.08, len(crowd)).astype(np.float32)
+    raw = np.array(blocks, dtype=np.float64)
+    crowd = np.empty((len(raw), 6), dtype=np.float32)
+    crowd[:, 0:3] = raw[:, 0:3]
+    crowd[:, 0] += rng.uniform(-0.08, 0.08, len(crowd))
+    crowd[:, 3] = np.cos(raw[:, 3])
+    crowd[:, 4] = np.sin(raw[:, 3])
+    crowd[:, 5] = np.arange(len(crowd))  # the block's own number: its fans' looks hash from it
     return crowd
+
+
+def crowd_centres(crowd: np.ndarray) -> np.ndarray:
+    """The middle of each block's row of seats (for culling blocks the camera cannot see)."""
+    along = (CROWD_BLOCK - 1) * SEAT_SPACING / 2
+    c, s = crowd[:, 3].astype(np.float64), crowd[:, 4].astype(np.float64)
+    centre = crowd[:, 0:3].astype(np.float64).copy()
+    centre[:, 0] += along * c
+    centre[:, 2] -= along * s
+    centre[:, 1] += 0.6
+    return centre
 
 
 def _towers(b: MeshBuilder) -> np.ndarray:
@@ -306,20 +364,10 @@ def _towers(b: MeshBuilder) -> np.ndarray:
 
 
 def _roof_lamps(b: MeshBuilder) -> list[tuple]:
-    """Rows of lamp banks on the roofs' front edges: the lights a player sees in the match."""
+    """Lamp banks along the side stands' roof edges (the end stands carry their own)."""
     lamp = (1.0, 0.98, 0.9)
     roof_y = FIRST_ROW_Y + ROWS * ROW_RISE + ROOF_CLEARANCE + 0.8
     glows = []
-    front = END_STAND_FRONT_Z - 4.0
-    for x in np.arange(-36.0, 36.1, 9.0):
-        b.box((x - 2.2, roof_y, front), (x + 2.2, roof_y + 1.4, front + 0.3), (0.1, 0.1, 0.12),
-              faces="xXyYz")
-        b.quad((x - 2.0, roof_y + 0.15, front + 0.31), (x + 2.0, roof_y + 0.15, front + 0.31),
-               (x + 2.0, roof_y + 1.25, front + 0.31), (x - 2.0, roof_y + 1.25, front + 0.31),
-               lamp, lit=0.0, normal=(0, 0, 1))
-        for i in range(4):
-            glows.append((x - 1.5 + i, roof_y + 0.7, front + 0.5, 1.3, 1.0, 0.96, 0.85))
-        glows.append((x, roof_y + 0.7, front + 0.6, 6.0, 0.42, 0.41, 0.37))
     for sign in (-1.0, 1.0):
         xe = sign * (SIDE_STAND_FRONT_X + 3.0)
         for z in np.arange(-4.0, 100.0, 12.0):
@@ -343,6 +391,13 @@ def build_stadium(seed: int = 7) -> Stadium:
     _markings(b)
     goal_frame(b)
     _boards(b)
-    crowd = _stands(b, rng)
-    glows = np.concatenate([_towers(b), np.array(_roof_lamps(b), dtype=np.float32)])
+    end_rows, end_glows = _end_stand(b)
+    far = MeshBuilder()
+    _end_stand(far)
+    b._parts.append(_mirror_z(far.build(), (2,), (5,)))
+    side_rows = _side_stands(b)
+    crowd = _crowd(end_rows, side_rows, rng, far_rows=end_rows)
+    end_glows = np.array(end_glows, dtype=np.float32)
+    glows = np.concatenate([_towers(b), np.array(_roof_lamps(b), dtype=np.float32), end_glows,
+                            _mirror_z(end_glows, (2,))])
     return Stadium(static=b.build(), crowd=crowd, glows=glows)
