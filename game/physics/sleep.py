@@ -24,6 +24,7 @@ is deterministic: decisions depend only on the world's state and the camera give
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -171,7 +172,7 @@ class ClothSchedule:
     """
 
     def __init__(self, world, rule: SleepRule) -> None:
-        self.world = world
+        self._world = weakref.ref(world)  # the world owns its schedule: no reference cycle
         self.rule = rule
         net = world.net
         self.clocks: dict[str, ClothClock] = {
@@ -181,6 +182,10 @@ class ClothSchedule:
                          clock.bounds)
         self.camera: CameraView | None = None
         self._hooks = self._hook_values()
+
+    @property
+    def world(self):
+        return self._world()
 
     def reset(self) -> None:
         """A new kick: every cloth awake, timers and debts cleared."""
