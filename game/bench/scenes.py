@@ -84,10 +84,11 @@ def match_case(sleeping: bool, preset: str, case: str, frames: int, batches: int
     return out
 
 
-def scene_costs(quick: bool = False, preset: str = "medium") -> dict:
+def scene_costs(quick: bool = False, preset: str = "medium", frames: int | None = None,
+                batches: int | None = None) -> dict:
     """Every scene's cost, and the match with sleeping on and off (one JSON-ready dict)."""
-    frames = 60 if quick else 180
-    batches = 2 if quick else 5
+    frames = frames or (60 if quick else 180)
+    batches = batches or (2 if quick else 5)
     result: dict = {"preset": preset, "timed_frames": frames, "batches": batches,
                     "note": "best of the batches (median beside it); the machine is shared",
                     "scenes": {}, "match_sleeping": {}}
