@@ -117,7 +117,8 @@ class KeeperBody:
         return float(self.template["pelvis_h"]) * self.scale
 
     def move(self, intent: float) -> None:
-        self.intent = max(-1.0, min(1.0, float(intent)))
+        value = float(intent)
+        self.intent = max(-1.0, min(1.0, value)) if math.isfinite(value) else 0.0
 
     def dive(self, kind: str, time: float) -> bool:
         """Choose the dive once per kick; returns False when refused (already chosen)."""

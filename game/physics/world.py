@@ -232,6 +232,9 @@ class MatchWorld:
             raise RuntimeError("the ball was already kicked: reset() first")
         if not (math.isfinite(shot.speed) and shot.speed > 0):
             raise ValueError(f"shot speed {shot.speed!r} must be a positive number")
+        numbers = (shot.aim_x, shot.aim_y, *shot.spin)
+        if len(shot.spin) != 3 or not all(math.isfinite(float(v)) for v in numbers):
+            raise ValueError(f"shot aim and spin must be finite numbers (spin: 3 of them): {shot}")
         self.shot = shot
         self.kick_time = self.time
         pos = self._ball[K.B_POS:K.B_POS + 3]
@@ -243,7 +246,10 @@ class MatchWorld:
 
     def set_wind(self, u: tuple[float, float, float], gust: float = 0.0) -> None:
         """Mean wind velocity (m/s) and gust strength (0..1: the wind swings by that share)."""
-        self.wind = np.asarray(u, dtype=np.float64).copy()
+        wind = np.asarray(u, dtype=np.float64).copy()
+        if wind.shape != (3,) or not np.isfinite(wind).all() or not math.isfinite(gust):
+            raise ValueError(f"wind {u!r} (gust {gust!r}) must be 3 finite numbers and one more")
+        self.wind = wind
         self.gust = float(gust)
 
     # --- stepping ---------------------------------------------------------------------------

@@ -297,3 +297,21 @@ def test_steps_are_counted_per_component():
 def test_keeper_numbers_out_of_range_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"KeeperSpec.{field}"):
         KeeperSpec(**{field: value})
+
+
+def test_bad_inputs_are_refused_clearly_and_the_world_goes_on():
+    world = MatchWorld(net=False, flags=0)
+    with pytest.raises(ValueError, match="shot speed"):
+        world.kick(Shot(-3.0, 0.0, 1.0))
+    with pytest.raises(ValueError, match="finite"):
+        world.kick(Shot(20.0, float("nan"), 1.0))
+    with pytest.raises(ValueError, match="wind"):
+        world.set_wind((1.0, float("inf"), 0.0))
+    world.keeper_move(float("nan"))  # a broken input device: the keeper just stands
+    world.step()
+    assert world.keeper_state == "stand"
+    world.kick(Shot(20.0, 1.0, 1.0))  # the refused kicks left no trace
+    world.step()
+    assert world.ball_position[2] < 11.0
+    with pytest.raises(RuntimeError, match="already kicked"):
+        world.kick(Shot(20.0, 1.0, 1.0))
