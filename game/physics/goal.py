@@ -13,7 +13,13 @@ import math
 import numpy as np
 
 from game.physics.cloth import Cloth, ClothMaterial, build_cloth, grid_cloth
-from game.physics.constants import GOAL_HALF_WIDTH, GOAL_HEIGHT, NET_FRONT_Z, POST_RADIUS
+from game.physics.constants import (
+    GOAL_HALF_WIDTH,
+    GOAL_HEIGHT,
+    NET_FRONT_Z,
+    NET_GROUND_TIE,
+    POST_RADIUS,
+)
 from game.physics.presets import PhysicsPreset
 
 POST_NAMES = ("left post", "right post", "crossbar")
@@ -52,7 +58,7 @@ def build_net(preset: PhysicsPreset) -> Cloth:
     n2 = math.ceil(GOAL_HEIGHT / h)  # back / side cells top to bottom
     xs = np.linspace(-GOAL_HALF_WIDTH, GOAL_HALF_WIDTH, nx + 1)
     roof_z = zf + (-depth - zf) * np.arange(n1 + 1) / n1
-    back_y = GOAL_HEIGHT * (1 - np.arange(n2 + 1) / n2)
+    back_y = GOAL_HEIGHT - (GOAL_HEIGHT - NET_GROUND_TIE) * np.arange(n2 + 1) / n2
     prof_y = np.concatenate([np.full(n1 + 1, GOAL_HEIGHT), back_y[1:]])
     prof_z = np.concatenate([roof_z, np.full(n2, -depth)])
     n_prof = n1 + n2 + 1
@@ -78,7 +84,7 @@ def build_net(preset: PhysicsPreset) -> Cloth:
         a, b = np.nonzero(fresh)
         side = np.zeros((count, 3))
         side[:, 0] = xs[edge]
-        side[:, 1] = GOAL_HEIGHT * (1 - b / n2)
+        side[:, 1] = GOAL_HEIGHT - (GOAL_HEIGHT - NET_GROUND_TIE) * b / n2
         side[:, 2] = zf + (-depth - zf) * a / n1
         positions.append(side)
         pin = (a == 0) | (b == n2)  # tied to the post, pegged on the ground

@@ -71,6 +71,20 @@ def test_no_tunnelling_through_the_net_at_any_shot_speed(world, speed, target):
     assert world.nonfinite_frames == 0
 
 
+def test_a_low_curling_shot_cannot_slip_under_the_pegged_side_net():
+    """Found by a random sweep of shots: with the pegs at exactly y = 0 a low ball touched them
+    only at its lowest point, slid over them lifting the row above, and left through the side.
+    """
+    world = MatchWorld(flags=0)
+    world.set_wind((2.9, 0.0, 2.7), gust=0.3)
+    world.kick(Shot(22.62, 3.466, 0.412, spin=(-36.25, 19.9, -14.75)))
+    world.keeper_dive("left")
+    run = watch(world, 3.0)
+    assert world.outcome.kind == "goal"
+    assert not run["escaped"]
+    assert abs(world.ball_position[0]) < 3.66 + 0.6
+
+
 def test_a_shot_onto_the_post_crossbar_junction_bounces_off_it(world):
     junction = goal_frame()[2, :3]  # the corner where the left post meets the crossbar
     world.reset()

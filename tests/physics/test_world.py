@@ -12,7 +12,13 @@ import pytest
 
 from game.physics import FRAME_DT, KeeperSpec, MatchWorld, Outcome, Shot
 from game.physics import kernels as K
-from game.physics.constants import AIR_DENSITY, BALL_AREA, BALL_MASS, BALL_RADIUS
+from game.physics.constants import (
+    AIR_DENSITY,
+    BALL_AREA,
+    BALL_MASS,
+    BALL_RADIUS,
+    NET_GROUND_TIE,
+)
 from game.physics.keeper import PART_NAMES
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,7 +78,7 @@ def test_the_net_is_regulation(world):
     assert lo[2] == pytest.approx(-world.preset.net_depth)  # real depth: roof, back, sides
     # tied along posts, crossbar and rear bar, pegged on the ground
     pinned = net.rest_positions[net.pinned]
-    assert (np.isclose(pinned[:, 1], 0.0) | np.isclose(pinned[:, 1], 2.44)
+    assert (np.isclose(pinned[:, 1], NET_GROUND_TIE) | np.isclose(pinned[:, 1], 2.44)
             | (np.abs(pinned[:, 0]) > 3.65)).all()
 
 
