@@ -207,7 +207,10 @@ class App:
             _report([f"settings could not be saved ({exc}); they last until you quit"])
 
     def debug_numbers(self) -> dict[str, float]:
+        stats = getattr(self.renderer, "stats", None)
         return {"frame_ms": round(self.last_frame_ms, 2), "frames": self.frames,
+                "draw_calls": int(getattr(stats, "draw_calls", 0)),
+                "render_cpu_ms": round(float(getattr(stats, "cpu_ms", 0.0)), 2),
                 "memory_mb": round(memory_mb(), 1)}
 
     # the summary -----------------------------------------------------------------------------
@@ -350,7 +353,9 @@ class PlaceholderRenderer:
 
         self.scene = PlaceholderScene()
         self.width, self.height = width, height
-        self.stats = {"draw_calls": 1, "cpu_ms": 0.0}
+        from game.render.null import NullStats
+
+        self.stats = NullStats(draw_calls=1)
 
     def draw(self, frame) -> None:
         self.scene.draw(self.width, self.height)

@@ -6,7 +6,21 @@ tests read `frames` and `last` to see what would have been drawn. Imports no Ope
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 from game.frame import Frame
+
+
+@dataclass
+class NullStats:
+    """The fields of the GL renderer's stats, all zero: nothing is drawn."""
+
+    draw_calls: int = 0
+    cpu_ms: float = 0.0
+    by_pass: dict[str, int] = field(default_factory=dict)
+    instances: dict[str, int] = field(default_factory=dict)
+    fps: float = 0.0
+    frame_ms: float = 0.0
 
 
 class NullRenderer:
@@ -15,7 +29,7 @@ class NullRenderer:
         self.frames = 0
         self.last: Frame | None = None
         self.scenes: dict[str, int] = {}
-        self.stats: dict[str, float] = {"draw_calls": 0, "cpu_ms": 0.0}
+        self.stats = NullStats()
 
     def draw(self, frame: Frame) -> None:
         self.frames += 1

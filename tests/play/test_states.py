@@ -94,3 +94,15 @@ def test_the_keeper_sees_nothing_of_the_aim_before_the_strike(tmp_path):
     assert left_shot.aim_x < -1.0 and right_shot.aim_x > 1.0  # the aims really differed
     assert len(left) == len(right) > 60
     assert left == right
+
+
+def test_f3_puts_debug_numbers_in_the_match_frame(tmp_path):
+    app = make_app(tmp_path)
+    app.push(TitleMenu(app))
+    app.push(MatchState(app, (Side("A"), Side("B")), seed=1))
+    run_frames(app, 2)
+    assert app.renderer.last.debug is None
+    tap(app, "f3")
+    debug = app.renderer.last.debug
+    assert debug["phase"] == "aim" and debug["frames"] == app.frames - 1
+    assert debug["draw_calls"] == 0  # the null renderer draws nothing
