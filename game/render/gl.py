@@ -657,6 +657,9 @@ class GLRenderer:
         name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
         rows = [body_rows(k) for k in frame.keepers]
         ui.draw_preview_panel(batch, name, flag, large_flag=not rows)
+        picks = getattr(menu, "picks", ())  # each player's current character, if the state says
+        ui.draw_picks(batch, [self.texture(f"textures/flag_{c}.png")
+                              or self.texture(DEFAULT_FLAG) for c in picks[:2]])
         batch.flush()
         if not rows:  # no body in the frame: the character's flag fills the panel instead
             return

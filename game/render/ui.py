@@ -260,6 +260,19 @@ def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
     ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)
 
 
+def draw_picks(ui: UiBatch, flags: list[int | None]) -> None:
+    """Each player's current pick as a small flag in the preview panel's bottom-right corner."""
+    s = ui.scale
+    x0, y0, x1, y1 = preview_rect(ui)
+    for i, tex in enumerate(flags):
+        fx = x1 - (len(flags) - i) * 86 * s - 4 * s
+        fy = y1 - 52 * s
+        ui.label(f"P{i + 1}", fx + 36 * s, fy - 22 * s, 16, align="center", bold=True)
+        ui.rect(fx - 2 * s, fy - 2 * s, fx + 74 * s, fy + 46 * s, (0.9, 0.9, 0.9, 1.0))
+        if tex is not None:
+            ui.rect(fx, fy, fx + 72 * s, fy + 44 * s, WHITE, tex, (0, 1, 1, 0))
+
+
 def draw_overlay(ui: UiBatch, overlay: MenuView) -> None:
     """The pause layer: the match dimmed behind a centred panel."""
     ui.rect(0, 0, ui.width, ui.height, (0.0, 0.0, 0.02, 0.55))
