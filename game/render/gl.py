@@ -24,6 +24,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 from OpenGL import GL  # noqa: E402
+from OpenGL.raw.GL.VERSION.GL_1_0 import glTexImage2D as raw_tex_image_2d  # noqa: E402
 
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
@@ -214,6 +215,8 @@ class GLRenderer:
                                 ("u_vp", "u_time", "u_excite", "u_shirts"))
         self.p_glow = _Program(programs.GLOW_VERT, programs.GLOW_FRAG, "glow",
                                ("u_view", "u_proj"))
+        self.p_background = _Program(programs.BACKGROUND_VERT, programs.BACKGROUND_FRAG,
+                                     "background", ("u_colour", "u_depth"))
         self.p_sky = _Program(programs.SKY_VERT, programs.COLOUR_FRAG, "sky", ("u_inv_vp", "u_eye"))
         GL.glUseProgram(self.p_crowd.id)
         GL.glUniform3fv(self.p_crowd.u["u_shirts"], len(CROWD_SHIRTS),
@@ -328,9 +331,9 @@ class GLRenderer:
             if self._background_key != key:
                 self._draw_background(vp, cam, frame, excite)
                 self._background_key = key
-            self._copy_background(target)
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
             self._frame_state(w, h, clear=GL.GL_STENCIL_BUFFER_BIT)
+            self._copy_background(target)
         else:
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
             self._frame_state(w, h)
@@ -381,32 +384,55 @@ class GLRenderer:
         self._scenery(vp, cam, frame, excite)
 
     def _make_background(self, w: int, h: int) -> None:
-        """An offscreen colour + depth/stencil target the size of the screen (made on resize)."""
+        """An offscreen colour + depth/stencil target the size of the screen (made on resize).
+
+        Both are textures, so the copy each frame is a draw that samples them (queued like any
+        draw) rather than a blit, which llvmpipe performs by waiting for the frame in flight.
+        """
         if self._background is not None:
             fbo, _, _ = self._background
             GL.glDeleteFramebuffers(1, [fbo])
-            GL.glDeleteRenderbuffers(2, self._background_buffers)
+            GL.glDeleteTextures(self._background_buffers)
         fbo = GL.glGenFramebuffers(1)
-        colour, depth = GL.glGenRenderbuffers(2)
-        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, colour)
-        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, w, h)
-        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
-        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH24_STENCIL8, w, h)
+        colour, depth = GL.glGenTextures(2)
+        for tex, internal, fmt, kind in (
+                (colour, GL.GL_RGBA8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
+                (depth, GL.GL_DEPTH24_STENCIL8, GL.GL_DEPTH_STENCIL, GL.GL_UNSIGNED_INT_24_8)):
+            GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+            # the raw entry point: PyOpenGL's wrapper has no converter for UNSIGNED_INT_24_8
+            raw_tex_image_2d(GL.GL_TEXTURE_2D, 0, internal, w, h, 0, fmt, kind, None)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
-        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
-                                     GL.GL_RENDERBUFFER, colour)
-        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
-                                     GL.GL_RENDERBUFFER, depth)
+        GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D,
+                                  colour, 0)
+        GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
+                                  GL.GL_TEXTURE_2D, depth, 0)
         self._background = (int(fbo), w, h)
         self._background_buffers = [int(colour), int(depth)]
 
     def _copy_background(self, target: int) -> None:
-        w, h = self.width, self.height
-        GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._background[0])
-        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target)
-        GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h,
-                             GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT, GL.GL_NEAREST)
+        """Start the frame from the still camera's picture: its colours and its depths."""
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+        GL.glViewport(0, 0, self.width, self.height)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_ALWAYS)  # depth writes need the test on; this one always passes
+        GL.glDepthMask(GL.GL_TRUE)
+        prog = self.p_background
+        GL.glUseProgram(prog.id)
+        GL.glUniform1i(prog.u["u_colour"], 0)
+        GL.glUniform1i(prog.u["u_depth"], 1)
+        colour, depth = self._background_buffers
+        GL.glActiveTexture(GL.GL_TEXTURE1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, depth)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, colour)
+        GL.glBindVertexArray(self.sky_vao)
+        self.counter.arrays("background", GL.GL_TRIANGLES, 0, 3)
         self.counter.background_copies += 1
+        GL.glDepthFunc(GL.GL_LEQUAL)
 
     # -- passes --------------------------------------------------------------------------
     def _sky(self, cam: Camera, vp: np.ndarray) -> None:

@@ -261,3 +261,25 @@ uniform sampler2D u_texture;
 out vec4 frag;
 void main() { frag = v_colour * texture(u_texture, v_uv); }
 """
+
+BACKGROUND_VERT = """
+#version 330 core
+void main() {  // one triangle that covers the screen
+    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+"""
+
+BACKGROUND_FRAG = """
+#version 330 core
+// The still camera's stadium picture, colour and depth, copied pixel for pixel: later passes
+// are hidden behind the stands exactly as if the stands had been drawn this frame.
+uniform sampler2D u_colour;
+uniform sampler2D u_depth;
+out vec4 frag;
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    frag = texelFetch(u_colour, p, 0);
+    gl_FragDepth = texelFetch(u_depth, p, 0).r;
+}
+"""
