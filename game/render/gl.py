@@ -629,7 +629,7 @@ class GLRenderer:
                 ui.draw_menu(batch, frame.menu, left=w * 0.3)
                 self._preview(frame, batch)
             else:
-                ui.draw_menu(batch, frame.menu)
+                ui.draw_menu(batch, frame.menu, below_hud=frame.hud is not None)
         view = getattr(frame, "video_view", None)  # game.frame.VideoView, from game.media
         if view is not None:
             self._video(batch, view)

@@ -201,14 +201,19 @@ def _power_meter(ui: UiBatch, power: float, spin: float) -> None:
     ui.label("SPIN", (sx0 + sx1) / 2, sy + 14 * s, 14, align="center")
 
 
-def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None) -> None:
-    """A title, a column of items with the selected one highlighted, subtitle and footer."""
+def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
+              below_hud: bool = False) -> None:
+    """A title, a column of items with the selected one highlighted, subtitle and footer.
+
+    below_hud: a scoreboard sits at the top (results), so the title starts under it.
+    """
     s, w, h = ui.scale, ui.width, ui.height
     cx = w / 2 if left is None else left
-    ui.label(menu.title, cx, h * 0.12, 64, colour=ACCENT, align="center", bold=True)
+    top = 112 * s if below_hud else h * 0.12
+    ui.label(menu.title, cx, top, 64, colour=ACCENT, align="center", bold=True)
     if menu.subtitle:
-        ui.label(menu.subtitle, cx, h * 0.12 + 82 * s, 24, align="center")
-    y = h * 0.36
+        ui.label(menu.subtitle, cx, top + 82 * s, 24, align="center")
+    y = max(h * 0.36, top + 130 * s)
     row = 54 * s
     half = 230 * s
     ui.rect(cx - half - 12 * s, y - 16 * s, cx + half + 12 * s,
@@ -276,7 +281,7 @@ def draw_picks(ui: UiBatch, flags: list[int | None]) -> None:
 def draw_overlay(ui: UiBatch, overlay: MenuView) -> None:
     """The pause layer: the match dimmed behind a centred panel."""
     ui.rect(0, 0, ui.width, ui.height, (0.0, 0.0, 0.02, 0.55))
-    draw_menu(ui, overlay)
+    draw_menu(ui, overlay, below_hud=True)
 
 
 def draw_debug(ui: UiBatch, lines: list[str]) -> None:
