@@ -143,7 +143,11 @@ class App:
         from game.states.menu import TitleMenu
 
         while self.stack and not isinstance(self.top, TitleMenu):
-            self.stack.pop()
+            session = getattr(self.stack.pop(), "session", None)
+            if session is not None and not session.finished and session.results:
+                self.matches.append({"score": list(session.rules.score), "winner": None,
+                                     "winner_side": None, "kicks": session.rules.kicks_taken,
+                                     "abandoned": True})
         if not self.stack:
             self.push(TitleMenu(self))
         else:

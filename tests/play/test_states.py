@@ -106,3 +106,22 @@ def test_f3_puts_debug_numbers_in_the_match_frame(tmp_path):
     debug = app.renderer.last.debug
     assert debug["phase"] == "aim" and debug["frames"] == app.frames - 1
     assert debug["draw_calls"] == 0  # the null renderer draws nothing
+
+
+def test_quitting_a_match_from_pause_goes_to_the_menu_and_is_summarised(tmp_path):
+    app = make_app(tmp_path)
+    app.push(TitleMenu(app))
+    match = MatchState(app, (Side("A", cpu="hard"), Side("B", cpu="hard")), seed=1)
+    app.push(match)
+    while not match.session.results:
+        run_frames(app, 1)
+    while app.top is not match:  # the replay of the first kick
+        run_frames(app, 1)
+    tap(app, "escape")
+    for _ in range(2):
+        tap(app, "s")  # down to "Quit to menu"
+    tap(app, "return")
+    assert app.top.name == "menu" and len(app.stack) == 1
+    assert app.summary("test")["matches"] == [
+        {"score": list(match.session.rules.score), "winner": None, "winner_side": None,
+         "kicks": 1, "abandoned": True}]
