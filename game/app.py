@@ -143,7 +143,11 @@ class App:
         from game.states.menu import TitleMenu
 
         while self.stack and not isinstance(self.top, TitleMenu):
-            self.stack.pop()
+            session = getattr(self.stack.pop(), "session", None)
+            if session is not None and not session.finished and session.results:
+                self.matches.append({"score": list(session.rules.score), "winner": None,
+                                     "winner_side": None, "kicks": session.rules.kicks_taken,
+                                     "abandoned": True})
         if not self.stack:
             self.push(TitleMenu(self))
         else:
@@ -207,7 +211,10 @@ class App:
             _report([f"settings could not be saved ({exc}); they last until you quit"])
 
     def debug_numbers(self) -> dict[str, float]:
+        stats = getattr(self.renderer, "stats", None)
         return {"frame_ms": round(self.last_frame_ms, 2), "frames": self.frames,
+                "draw_calls": int(getattr(stats, "draw_calls", 0)),
+                "render_cpu_ms": round(float(getattr(stats, "cpu_ms", 0.0)), 2),
                 "memory_mb": round(memory_mb(), 1)}
 
     # the summary -----------------------------------------------------------------------------
@@ -350,7 +357,9 @@ class PlaceholderRenderer:
 
         self.scene = PlaceholderScene()
         self.width, self.height = width, height
-        self.stats = {"draw_calls": 1, "cpu_ms": 0.0}
+        from game.render.null import NullStats
+
+        self.stats = NullStats(draw_calls=1)
 
     def draw(self, frame) -> None:
         self.scene.draw(self.width, self.height)
