@@ -94,7 +94,9 @@ class SceneChecker(Checker):
 
 
 class _Bad:
-    """Marks a value already reported (the content Checker's own marker is private)."""
+    """Marks a value already reported. The content Checker's own marker is private, so a bad
+    value may land in the checked map as this; it is never read, since any reported problem
+    makes the file broken and `check_scene_file` returns no scene for it."""
 
 
 def _shown(value: Any) -> str:
