@@ -582,7 +582,8 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
     A mass exactly at the centre is pushed along the ball's motion (no division by zero). Each
     pushed mass takes the ball's normal speed, and the ball loses that momentum, clamped so its
     normal speed only shrinks and never reverses: the reaction can only take energy from the ball.
-    Only masses with index in [lo, hi) are looked at. Returns how many were pushed.
+    Only masses with index in [lo, hi) are looked at. Returns how many masses were inside the
+    ball, tied ones included (those stay put and leave the work to the reaction).
     """
     r = prm[P_RADIUS]
     gap = r + prm[P_DELTA]
@@ -593,14 +594,15 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
     r2 = r * r
     pushed = 0
     for i in range(lo, hi):
-        if inv_mass[i] == 0.0:
-            continue
         dx = pos[i, 0] - cx
         dy = pos[i, 1] - cy
         dz = pos[i, 2] - cz
         d2 = dx * dx + dy * dy + dz * dz
         if not d2 < r2:
             continue
+        pushed += 1
+        if inv_mass[i] == 0.0:
+            continue  # a tied mass does not move: the reaction will push the ball instead
         d = math.sqrt(d2)
         if d > 1e-9:
             nx = dx / d
@@ -611,7 +613,6 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
         pos[i, 0] = cx + gap * nx
         pos[i, 1] = cy + gap * ny
         pos[i, 2] = cz + gap * nz
-        pushed += 1
         vn_ball = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         vn_node = vel[i, 0] * nx + vel[i, 1] * ny + vel[i, 2] * nz
         if vn_node < vn_ball:

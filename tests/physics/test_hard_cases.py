@@ -85,6 +85,32 @@ def test_a_low_curling_shot_cannot_slip_under_the_pegged_side_net():
     assert abs(world.ball_position[0]) < 3.66 + 0.6
 
 
+@pytest.mark.parametrize("preset", ["low", "medium"])
+def test_a_shot_into_the_rear_corner_stanchion_is_stopped_by_it(preset):
+    """Also from the sweep: a ball meeting only tied masses (the rear corner stanchion) pushed
+    no free mass, so the reaction never ran and the ball left through the corner."""
+    world = MatchWorld(preset, flags=0)
+    world.set_wind((4.46, 0.0, 1.57), gust=0.3)
+    world.kick(Shot(42.31, 3.124, 0.356, spin=(4.6, 0.28, 4.75)))
+    world.keeper_dive("up")
+    run = watch(world, 3.0)
+    assert world.outcome.kind == "goal"
+    assert not run["escaped"]
+    assert run["deepest"] > -get_preset().net_depth - 0.3
+
+
+@pytest.mark.parametrize("height", [0.3, 1.0, 1.9])
+def test_straight_at_a_corner_stanchion_the_tied_masses_stop_the_ball(world, height):
+    world.reset()
+    corner = np.array([3.66, height, -get_preset().net_depth])
+    start = corner + np.array([-0.6, 0.0, 1.2])
+    velocity = 35.0 * (corner - start) / np.linalg.norm(corner - start)
+    world.place_ball(tuple(start), tuple(velocity))
+    run = watch(world, 1.0)
+    assert not run["escaped"]
+    assert run["deepest"] > corner[2] - 0.3
+
+
 def test_a_shot_onto_the_post_crossbar_junction_bounces_off_it(world):
     junction = goal_frame()[2, :3]  # the corner where the left post meets the crossbar
     world.reset()
@@ -248,3 +274,22 @@ def test_a_nan_in_one_mass_resets_that_cloth_and_play_goes_on():
         world.step()
     assert world.outcome.kind == "goal"  # the kick still finished
     assert world.nonfinite_frames == 1
+
+
+def test_a_sweep_of_random_shots_never_leaves_through_the_net():
+    """12 seeded random kicks (speed, aim in and around the goal, spin, wind, dive); the
+    sweep that found the pegged-rope bug ran 250 of these, here a quick sample stays."""
+    from game.sim.__main__ import run_shot
+
+    rng = np.random.default_rng(2026)
+    outcomes = set()
+    for _ in range(12):
+        shot = Shot(float(rng.uniform(12, 45)), float(rng.uniform(-4.0, 4.0)),
+                    float(rng.uniform(0.1, 2.6)), spin=tuple(rng.normal(0.0, 25.0, 3)))
+        result = run_shot(shot, dive=str(rng.choice(["none", "left", "right", "up"])),
+                          wind=(float(rng.normal(0, 5)), 0.0, float(rng.normal(0, 5))),
+                          gust=0.3, seconds=2.0)
+        assert result["finite"] and not result["ball_escaped"] and result["cloth_resets"] == 0
+        assert result["max_strain_structural"] < 1.25
+        outcomes.add(result["outcome"])
+    assert "goal" in outcomes and len(outcomes) >= 2  # the sample is not all one kind
