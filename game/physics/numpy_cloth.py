@@ -43,10 +43,7 @@ class NumpyCloth:
         self.normals = np.zeros_like(self.pos)
         self.directions = []
         rest = cloth.rest_positions.reshape(*shape, 3)
-        start = 0
-        by_pair = {}
-        for s, (i, j) in enumerate(cloth.springs):
-            by_pair[(int(i), int(j))] = s
+        by_pair = {(int(i), int(j)): s for s, (i, j) in enumerate(cloth.springs)}
         ids = np.arange(shape[0] * shape[1]).reshape(shape)
         for family in FAMILY_OFFSETS:
             for di, dj in family:
@@ -57,8 +54,6 @@ class NumpyCloth:
                 l0 = np.where(index >= 0, cloth.rest_length[index],
                               np.linalg.norm(rest[a] - rest[b], axis=-1))
                 self.directions.append((a, b, k[..., None], l0[..., None]))
-                start += index.size
-        del start
 
     def update_normals(self) -> None:
         p = self.pos
