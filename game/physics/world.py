@@ -68,7 +68,8 @@ class Event(NamedTuple):
 _REST_CACHE: dict[tuple, np.ndarray] = {}
 
 
-def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: float = 1.5) -> None:
+def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: int,
+                  seconds: float = 1.5) -> None:
     """Let a cloth hang under gravity in still air and make that its rest state (cached)."""
     if key in _REST_CACHE:
         cloth.positions[:] = _REST_CACHE[key]
@@ -76,7 +77,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: floa
         return
     prm = np.zeros(K.N_PARAMS)
     prm[K.P_GRAVITY] = GRAVITY
-    prm[K.P_ITERATIONS] = preset.iterations
+    prm[K.P_ITERATIONS] = iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
     prm[K.P_TOLERANCE] = preset.constraint_tolerance
     stats = np.zeros(K.N_STATS)
@@ -137,10 +138,10 @@ class MatchWorld:
         self.net: Cloth | None = None
         if want_net:
             self.net = build_net(self.preset)
-            settled_cloth(self.net, self.preset, key + ("net",))
+            settled_cloth(self.net, self.preset, key + ("net",), self.preset.iterations)
         self.flags: list[Cloth] = build_flags(self.preset, n_flags)
         for flag in self.flags:
-            settled_cloth(flag, self.preset, key + (flag.name,))
+            settled_cloth(flag, self.preset, key + (flag.name,), self.preset.flag_iterations)
         self.keeper = KeeperBody(keeper or KeeperSpec())
         self.has_keeper = bool(goalkeeper)
         self.keeper_part_names: tuple[str, ...] = PART_NAMES if self.has_keeper else ()
