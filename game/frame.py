@@ -90,6 +90,20 @@ class MenuView:
 
 
 @dataclass
+class VideoView:
+    """A video on screen this frame: the picture due now, from game.media.VideoPlayer.view().
+
+    The renderer keeps one texture per `key` and uploads `image` only when `serial` changes
+    (game.render.video_texture.VideoTexture.show_view does exactly that).
+    """
+
+    key: str  # the video's path; a title card stands in under the same key
+    image: np.ndarray  # (h, w, 3) uint8, top row first; never changed in place
+    serial: int  # goes up each time `image` is a new picture
+    placement: str = "full"  # "full" (intro before a match) or "panel" (character select)
+
+
+@dataclass
 class Frame:
     """Everything drawn in one frame. Fields a scene does not use stay None / empty."""
 
@@ -103,6 +117,7 @@ class Frame:
     menu: MenuView | None = None
     overlay: MenuView | None = None  # pause layer drawn over the scene
     video: str | None = None  # path of a video playing full screen or in a panel
+    video_view: VideoView | None = None  # that video's current picture
     debug: dict[str, float | str] | None = None  # F3 overlay numbers
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     time: float = 0.0
