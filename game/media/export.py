@@ -9,8 +9,8 @@ presses Esc mid-export keeps whatever clip was there before, and never gets a br
 from __future__ import annotations
 
 import os
+import secrets
 import sys
-import tempfile
 import time
 from collections.abc import Callable
 from fractions import Fraction
@@ -86,10 +86,12 @@ class ClipWriter:
         self.frames = 0
         self._progress = progress
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=".part.mp4",
-                                   dir=self.path.parent)
-        os.close(fd)
-        self.temp_path = Path(tmp)
+        # Reserve a fresh name with the user's usual permissions (mkstemp would make the clip
+        # private to its owner); FFmpeg then writes into it.
+        self.temp_path = self.path.with_name(
+            f".{self.path.stem}.{os.getpid()}.{secrets.token_hex(4)}.part.mp4")
+        os.close(os.open(self.temp_path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+        tmp = os.fspath(self.temp_path)
         try:
             # +faststart puts the index first, so a clip can be played while it is being copied.
             self._container = av.open(tmp, "w", format="mp4",
