@@ -80,3 +80,13 @@ class VideoTexture:
         if self.texture:
             GL.glDeleteTextures([self.texture])
             self.texture = 0
+
+
+def finish() -> None:
+    """Wait for the GPU to complete queued work (benchmarks time uploads with it)."""
+    GL.glFinish()
+
+
+def renderer_name() -> str:
+    """The GL renderer string, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits)'."""
+    return GL.glGetString(GL.GL_RENDERER).decode()

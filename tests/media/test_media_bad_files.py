@@ -8,7 +8,7 @@ from pathlib import Path
 import av
 import numpy as np
 import pytest
-from conftest import frame_number, write_clip
+from media_helpers import frame_number, write_clip
 
 from game.media import VideoPlayer, title_card
 

@@ -7,7 +7,7 @@ import io
 import av
 import numpy as np
 import pytest
-from conftest import frame_number, numbered_picture
+from media_helpers import frame_number, numbered_picture
 
 from game.media import ClipWriter, ProgressBar
 

@@ -6,7 +6,7 @@ import threading
 
 import numpy as np
 import pytest
-from conftest import frame_number, numbered_picture, write_clip
+from media_helpers import frame_number, numbered_picture, write_clip
 
 from game.media import VideoPlayer
 

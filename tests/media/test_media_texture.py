@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import frame_number, write_clip
+from media_helpers import frame_number, write_clip
 
 from game.media import VideoPlayer, title_card
 
