@@ -12,7 +12,7 @@ import os
 import secrets
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from fractions import Fraction
 from pathlib import Path
 from typing import TextIO
@@ -158,3 +158,21 @@ class ClipWriter:
             self.close()
         else:
             self.cancel()
+
+
+def export_clip(pictures: Iterable[np.ndarray], path: str | os.PathLike, size: tuple[int, int],
+                fps: int = 60, *, total_frames: int = 0, progress: Progress | None = None,
+                cancelled: Callable[[], bool] | None = None) -> Path | None:
+    """Encode a stream of pictures (e.g. a replay drawn frame by frame) into an MP4 clip.
+
+    Returns the clip's path, or None when `cancelled()` turned True (the in-game Esc): then no
+    clip is written and an older one at `path` is kept. Ctrl+C (KeyboardInterrupt) or any error
+    also removes the temporary file, and propagates.
+    """
+    with ClipWriter(path, size, fps, total_frames=total_frames, progress=progress) as clip:
+        for picture in pictures:
+            if cancelled is not None and cancelled():
+                clip.cancel()
+                return None
+            clip.write(picture)
+    return clip.path

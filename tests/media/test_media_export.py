@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from media_helpers import frame_number, numbered_picture
 
-from game.media import ClipWriter, ProgressBar
+from game.media import ClipWriter, ProgressBar, export_clip
 
 SIZE = (64, 48)
 
@@ -103,3 +103,22 @@ def test_the_progress_bar_in_a_log_writes_a_line_per_quarter():
     assert len(lines) == 5  # 0-24%, 25%, 50%, 75%, 100%
     assert lines[-1] == "export goal.mp4 [##########] 100%  120/120 frames"
     assert bar.line(30, 120) == "export goal.mp4 [##........]  25%  30/120 frames"
+
+
+def test_export_clip_writes_a_stream_of_pictures(tmp_path):
+    pictures = (numbered_picture(n, SIZE) for n in range(12))  # a generator, like a replay
+    path = export_clip(pictures, tmp_path / "kick.mp4", SIZE, fps=60, total_frames=12)
+    assert path == tmp_path / "kick.mp4"
+    facts, frames = decode_all(path)
+    assert [frame_number(f) for f in frames] == list(range(12))
+    assert facts["fps"] == pytest.approx(60.0)
+
+
+def test_an_export_cancelled_in_game_writes_nothing(tmp_path):
+    done: list[int] = []
+    path = export_clip((numbered_picture(n, SIZE) for n in range(30)), tmp_path / "kick.mp4",
+                       SIZE, progress=lambda d, t: done.append(d),
+                       cancelled=lambda: len(done) >= 5)  # Esc after the fifth frame
+    assert path is None
+    assert done[-1] == 5
+    assert list(tmp_path.iterdir()) == []

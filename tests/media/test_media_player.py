@@ -142,3 +142,24 @@ def test_numbered_pictures_read_back_exactly():
     assert [frame_number(numbered_picture(n)) for n in (0, 1, 37, 200, 255)] == [0, 1, 37, 200,
                                                                                   255]
     assert np.array_equal(numbered_picture(3)[:, :8], np.full((48, 8, 3), 255, np.uint8))
+
+
+def test_quitting_the_game_mid_video_exits_cleanly(numbered_clip):
+    """A game that quits with a looping panel still playing (no close()) exits at once, rc 0."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    script = (
+        "import sys, threading\n"
+        "from game.media import VideoPlayer\n"
+        f"player = VideoPlayer({str(numbered_clip)!r}, title='Titan', loop=True)\n"
+        "player.update(wait=5.0)\n"
+        "assert player.thread_alive\n"
+        "sys.exit(0)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], cwd=root, capture_output=True,
+                          text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr == ""
