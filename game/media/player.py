@@ -170,7 +170,7 @@ class _Decoder:
     def _run(self) -> None:
         try:
             self._decode()
-        except (av.FFmpegError, OSError, ValueError, RuntimeError, MemoryError) as exc:
+        except Exception as exc:  # whatever a broken file does to FFmpeg, the game goes on
             if not self._stop.is_set():
                 self._put(_Failure(f"cannot be decoded ({_describe(exc)})"))
         finally:
@@ -336,6 +336,10 @@ class VideoPlayer:
             if item is None:
                 item = self._take(deadline)
                 if item is None:
+                    if not self._decoder.alive and self._decoder.queue.empty():
+                        # Ended without saying why (it should not): never wait on it forever.
+                        self.image = self._fall_back("decoder stopped unexpectedly", now)
+                        return True
                     break
             if isinstance(item, _Failure):
                 self.image = self._fall_back(item.reason, now)

@@ -163,3 +163,29 @@ def test_quitting_the_game_mid_video_exits_cleanly(numbered_clip):
                           text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert done.stderr == ""
+
+
+def test_an_unexpected_decoder_error_still_falls_back(numbered_clip, clock, monkeypatch):
+    from game.media import player as player_module
+
+    def broken(self):
+        raise KeyError("a bug, not a bad file")
+
+    monkeypatch.setattr(player_module._Decoder, "_decode", broken)
+    messages: list[str] = []
+    with VideoPlayer(numbered_clip, title="Titan", clock=clock, report=messages.append) as player:
+        assert player.update(wait=WAIT)
+        assert player.fallback
+        assert messages == [f"video {numbered_clip}: cannot be decoded (KeyError: 'a bug, not a "
+                            "bad file'); showing a title card instead"]
+
+
+def test_a_decoder_thread_that_vanished_is_not_waited_on(numbered_clip, clock, monkeypatch):
+    from game.media import player as player_module
+
+    monkeypatch.setattr(player_module._Decoder, "_decode", lambda self: None)  # says nothing
+    messages: list[str] = []
+    with VideoPlayer(numbered_clip, title="Titan", clock=clock, report=messages.append) as player:
+        player._decoder._thread.join(WAIT)
+        assert player.update()
+        assert player.fallback and "stopped unexpectedly" in messages[0]
