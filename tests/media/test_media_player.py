@@ -94,6 +94,7 @@ def test_the_decoder_waits_on_a_full_queue_instead_of_decoding_ahead(tmp_path, c
     with VideoPlayer(clip, title="Titan", clock=clock, buffer_frames=4) as player:
         player.update(wait=WAIT)
         decoder = player._decoder
+        decoder.parked.clear()  # it may have parked before frame 0 was taken
         assert decoder.parked.wait(WAIT)  # the thread found the queue full and waits on it
         # Frame 0 on screen, 1-4 queued, 5 in hand: not 120 frames decoded ahead.
         assert decoder.queue.qsize() == 4
