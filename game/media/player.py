@@ -295,6 +295,20 @@ class VideoPlayer:
                                  buffer_frames)
         weakref.finalize(self, self._decoder.stop, 0.5)
 
+    @classmethod
+    def for_character(cls, character, *, loop: bool = False, **options) -> VideoPlayer:
+        """The player for a game.content Character: its video, name and colours (shirt, gloves).
+
+        A character whose YAML names no video gets its title card, reported like a missing file.
+        """
+        colours = getattr(character, "colours", {}) or {}
+        pair = (colours.get("shirt", (0.15, 0.25, 0.55)), colours.get("gloves", (0.95, 0.8, 0.2)))
+        video = character.video
+        if video is None:
+            source = getattr(character, "source", character.name)
+            video = Path(f"{source} (names no video)")
+        return cls(video, title=character.name, loop=loop, colours=pair, **options)
+
     # --- state --------------------------------------------------------------------------------
 
     @property

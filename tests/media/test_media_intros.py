@@ -69,3 +69,27 @@ def test_the_committed_intro_is_what_the_tool_makes(characters):
     with av.open(str(characters["blitz"].video)) as container:
         first = next(container.decode(video=0)).to_ndarray(format="rgb24").astype(np.int16)
     assert np.abs(first - painted).mean() < 6.0
+
+
+def test_a_player_for_a_character_uses_its_video_name_and_colours(characters, clock):
+    with VideoPlayer.for_character(characters["frost"], loop=True, clock=clock) as player:
+        assert player.path == characters["frost"].video
+        assert player.title == "Frost" and player.loop
+        assert player.colours == (characters["frost"].colours["shirt"],
+                                  characters["frost"].colours["gloves"])
+        assert player.update(wait=5.0) and not player.fallback
+
+
+def test_a_character_without_a_video_gets_its_card(characters, clock):
+    from dataclasses import replace
+
+    from game.media import title_card
+
+    silent = replace(characters["gale"], video=None)
+    messages: list[str] = []
+    with VideoPlayer.for_character(silent, clock=clock, report=messages.append) as player:
+        assert player.fallback
+        assert "gale.yaml (names no video)" in messages[0]
+        shirt, gloves = silent.colours["shirt"], silent.colours["gloves"]
+        assert np.array_equal(player.image, title_card("Gale", (640, 360), primary=shirt,
+                                                       secondary=gloves))
