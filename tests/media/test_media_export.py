@@ -122,3 +122,19 @@ def test_an_export_cancelled_in_game_writes_nothing(tmp_path):
     assert path is None
     assert done[-1] == 5
     assert list(tmp_path.iterdir()) == []
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_the_progress_bar_on_a_terminal_redraws_one_line_and_ends_it():
+    terminal = _Terminal()
+    bar = ProgressBar("export kick.mp4", stream=terminal, width=10)
+    for done in range(1, 61):
+        bar(done, 60)
+    text = terminal.getvalue()
+    assert text.startswith("\rexport kick.mp4 [..........]   2%  1/60 frames")
+    assert text.endswith("\rexport kick.mp4 [##########] 100%  60/60 frames\n")
+    assert text.count("\n") == 1  # one line, redrawn in place
