@@ -270,8 +270,9 @@ class VideoPlayer:
         self.finished = False
         self.serial = 0  # goes up each time `image` is a new picture
         self._clock = clock
+        key = os.fspath(self.path.resolve())  # not `self`: no cycle keeps a lost player alive
         self._report = report if report is not None else (
-            lambda message: report_once(message, key=os.fspath(self.path.resolve())))
+            lambda message: report_once(message, key=key))
         self._decoder: _Decoder | None = None
         self._pending: _Picture | None = None
         self._end: _End | None = None

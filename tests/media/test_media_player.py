@@ -120,9 +120,9 @@ def test_a_forgotten_player_stops_its_thread_when_collected(numbered_clip, clock
     baseline = threading.active_count()
     player = VideoPlayer(numbered_clip, title="Titan", clock=clock, loop=True)
     player.update(wait=WAIT)
-    del player
-    gc.collect()
+    del player  # no reference cycle: freed at once, without waiting for the cycle collector
     assert threading.active_count() == baseline
+    gc.collect()
 
 
 def test_view_hands_the_renderer_the_current_picture(numbered_clip, clock):
