@@ -1,0 +1,71 @@
+"""A saved replay as an MP4 clip: re-simulate each kick, draw every step, encode the pictures.
+
+The kicks are played again from their records exactly as the replay screen plays them
+(`game.match.session.replay_kick`, the same camera behind the kicker, one frame per 1/60 s
+physics step), so the clip shows the kick itself, bit for bit, not a screen recording.
+
+No OpenGL here: the caller hands in `draw(frame) -> (height, width, 3) uint8` (in the game, the
+GL renderer drawing offscreen and reading the pixels back). This module may import the replay,
+match and scene modules that build frames, and game.media; the renderer is handed in.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import numpy as np
+
+from game.frame import Frame, HudView
+from game.media.export import Progress, export_clip
+from game.physics import FRAME_DT
+
+CLIP_FPS = round(1.0 / FRAME_DT)  # one clip frame per physics step: real speed
+
+Draw = Callable[[Frame], np.ndarray]
+
+
+def replay_kicks(replay, only_last: bool = False) -> list[tuple[object, object]]:
+    """(match, kick record) pairs in the order they were played."""
+    kicks = [(match, record) for match in replay.matches for record in match.kicks]
+    return kicks[-1:] if only_last else kicks
+
+
+def replay_steps(kicks: list[tuple[object, object]]) -> int:
+    """Frames the clip will have: one per recorded input step."""
+    return sum(len(record.inputs) for _, record in kicks)
+
+
+def replay_frames(kicks: list[tuple[object, object]], power_of=None,
+                  world_factory: Callable | None = None) -> Iterator[Frame]:
+    """Every step of every kick as the Frame the replay screen would draw."""
+    from game.match.session import make_world, replay_kick
+    from game.states.scene import BEHIND_KICKER, pitch_frame
+
+    factory = world_factory or make_world
+    for number, (match, record) in enumerate(kicks, start=1):
+        playback = replay_kick(record.setup, record.inputs, world_factory=factory,
+                               activations=record.activations, power_of=power_of)
+        for kick in playback:
+            frame = pitch_frame("replay", kick, match.sides, BEHIND_KICKER)
+            frame.hud = HudView(message=f"Replay: kick {number} of {len(kicks)}",
+                                aim=kick.public_aim,
+                                names=(match.sides[0].name, match.sides[1].name))
+            yield frame
+
+
+def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: Draw, *,
+                  only_last: bool = False, power_of=None, world_factory: Callable | None = None,
+                  progress: Progress | None = None,
+                  cancelled: Callable[[], bool] | None = None) -> Path | None:
+    """Render the replay's kicks (or only the last) to an H.264 clip at 60 fps.
+
+    Returns the clip's path, or None if cancelled (no clip written, an older one kept).
+    """
+    kicks = replay_kicks(replay, only_last)
+    if not kicks:
+        raise ValueError("the replay has no kicks to export")
+    pictures = (draw(frame) for frame in replay_frames(kicks, power_of, world_factory))
+    return export_clip(pictures, path, size, CLIP_FPS, total_frames=replay_steps(kicks),
+                       progress=progress, cancelled=cancelled)

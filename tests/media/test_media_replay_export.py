@@ -1,0 +1,101 @@
+"""A saved replay exported to MP4: one clip frame per physics step of every kick, in order."""
+
+from __future__ import annotations
+
+import av
+import pytest
+from media_helpers import frame_number, numbered_picture
+
+from game import replay as replay_files
+from game.input.actions import Controls
+from game.match import standin
+from game.match.session import MatchSession, Side
+from game.media.replay_export import CLIP_FPS, export_replay, replay_kicks, replay_steps
+
+SIZE = (64, 48)
+
+
+def standin_world(setup):
+    """The match package's quick ballistic world: the export path is the same, only faster."""
+    return standin.MatchWorld(preset=setup.preset, keeper=standin.KeeperSpec(**setup.keeper),
+                              wind=setup.wind, seed=setup.seed)
+
+
+@pytest.fixture(scope="module")
+def saved_replay(tmp_path_factory):
+    """Two CPU kicks, saved and loaded back through the replay file format."""
+    session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="normal")), seed=4,
+                           world_factory=standin_world)
+    idle = [Controls(), Controls()]
+    for _ in range(60 * 120):  # at most two minutes of play
+        session.step(idle)
+        if session.kick.phase == "done":
+            if len(session.results) == 2:
+                break
+            session.next_kick()
+    assert len(session.results) == 2
+    path = tmp_path_factory.mktemp("replays") / "two_kicks.json"
+    match = replay_files.match_from_session(session)
+    match.kicks = match.kicks[:2]
+    replay_files.save(replay_files.Replay("standin", [match]), path)
+    return replay_files.load(path)
+
+
+class CountingDraw:
+    """A stand-in renderer: draws each frame's number, and keeps what it was asked to draw."""
+
+    def __init__(self) -> None:
+        self.frames = []
+
+    def __call__(self, frame):
+        self.frames.append((frame.scene, frame.hud.message, tuple(frame.ball.position)))
+        return numbered_picture(len(self.frames) - 1, SIZE)
+
+
+def test_the_clip_has_a_frame_per_step_at_60_fps_and_decodes_back(saved_replay, tmp_path):
+    draw = CountingDraw()
+    steps = replay_steps(replay_kicks(saved_replay))
+    path = export_replay(saved_replay, tmp_path / "kicks.mp4", SIZE, draw,
+                         world_factory=standin_world)
+    assert CLIP_FPS == 60
+    assert steps == sum(len(k.inputs) for k in saved_replay.matches[0].kicks) > 60
+    with av.open(str(path)) as container:
+        stream = container.streams.video[0]
+        assert (stream.width, stream.height) == SIZE
+        assert container.duration / 1e6 == pytest.approx(steps / 60, abs=0.5 / 60)
+        numbers = [frame_number(f.to_ndarray(format="rgb24")) for f in container.decode(stream)]
+    assert len(numbers) == steps
+    assert numbers == [n % 256 for n in range(steps)]
+
+
+def test_each_kick_is_the_recorded_kick_bit_for_bit(saved_replay, tmp_path):
+    draw = CountingDraw()
+    export_replay(saved_replay, tmp_path / "kicks.mp4", SIZE, draw, world_factory=standin_world)
+    first, second = saved_replay.matches[0].kicks
+    end_of_first = draw.frames[len(first.inputs) - 1]
+    end_of_second = draw.frames[-1]
+    assert [float(v).hex() for v in end_of_first[2]] == first.ball_hex
+    assert [float(v).hex() for v in end_of_second[2]] == second.ball_hex
+    assert {scene for scene, _, _ in draw.frames} == {"replay"}
+    assert end_of_first[1] == "Replay: kick 1 of 2" and end_of_second[1] == "Replay: kick 2 of 2"
+
+
+def test_only_the_last_kick(saved_replay, tmp_path):
+    draw = CountingDraw()
+    export_replay(saved_replay, tmp_path / "last.mp4", SIZE, draw, only_last=True,
+                  world_factory=standin_world)
+    assert len(draw.frames) == len(saved_replay.matches[0].kicks[-1].inputs)
+
+
+def test_a_cancelled_replay_export_leaves_no_file(saved_replay, tmp_path):
+    draw = CountingDraw()
+    result = export_replay(saved_replay, tmp_path / "kicks.mp4", SIZE, draw,
+                           world_factory=standin_world, cancelled=lambda: len(draw.frames) >= 30)
+    assert result is None
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_empty_replay_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="no kicks"):
+        export_replay(replay_files.Replay("standin", []), tmp_path / "x.mp4", SIZE,
+                      CountingDraw())
