@@ -22,6 +22,7 @@ def open_window(width: int, height: int, *, fullscreen: bool = False, vsync: boo
                                     pygame.GL_CONTEXT_PROFILE_CORE)
     pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
     pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
+    pygame.display.gl_set_attribute(pygame.GL_STENCIL_SIZE, 8)  # shadows never double up
     flags = pygame.OPENGL | pygame.DOUBLEBUF
     if fullscreen:
         flags |= pygame.FULLSCREEN
@@ -30,6 +31,18 @@ def open_window(width: int, height: int, *, fullscreen: bool = False, vsync: boo
     pygame.display.set_caption(title)
     surface = pygame.display.set_mode((width, height), flags, vsync=1 if vsync else 0)
     return surface
+
+
+def toggle_fullscreen() -> tuple[int, int]:
+    """F11: switch between window and fullscreen, keeping the GL context; returns the new size.
+
+    Drivers that cannot (offscreen, dummy) leave the window as it is.
+    """
+    try:
+        pygame.display.toggle_fullscreen()
+    except pygame.error as exc:
+        print(f"shootout: fullscreen toggle not available here: {exc}")
+    return pygame.display.get_window_size()
 
 
 def read_pixels(width: int, height: int) -> np.ndarray:
@@ -53,6 +66,9 @@ def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
     os.close(fd)
     try:
         pygame.image.save(surface, tmp)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; a picture is for everyone
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

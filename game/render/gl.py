@@ -1,0 +1,744 @@
+"""The OpenGL 3.3 core renderer: draws a game.frame.Frame as a floodlit stadium, HUD and menus.
+
+One frame, in order: sky; the static stadium (one buffer, one draw); the crowd (one instanced
+draw); planar shadows of keepers, kicker and ball from two towers; bodies (one instanced capsule
+draw); the ball; flags and the net from their cloth arrays (each one buffer updated in place);
+lamp glows; then the 2D layers. About 15-25 draw calls a match frame.
+"""
+
+from __future__ import annotations
+
+import os
+
+import OpenGL
+
+# Per-call glGetError checks cost more than the drawing itself at this call rate; set
+# SHOOTOUT_GL_DEBUG=1 to have them back while developing.
+if not os.environ.get("SHOOTOUT_GL_DEBUG"):
+    OpenGL.ERROR_CHECKING = False
+
+import ctypes  # noqa: E402
+import time  # noqa: E402
+from dataclasses import dataclass, field  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+from OpenGL import GL  # noqa: E402
+from OpenGL.raw.GL.VERSION.GL_1_0 import glTexImage2D as raw_tex_image_2d  # noqa: E402
+
+from game.frame import Camera, ClothView, Frame  # noqa: E402
+from game.render import programs, ui  # noqa: E402
+from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
+from game.render.camera import look_at, perspective, project, view_projection  # noqa: E402
+from game.render.gpu import (  # noqa: E402  # noqa: E402
+    Attribute,
+    Counter,
+    instance_buffer,
+    load_image,
+    upload_texture,
+    vertex_array,
+)
+from game.render.meshes import (  # noqa: E402  # noqa: E402
+    CROWD_BLOCK,
+    capsule_template,
+    spectator_template,
+    twine_edges,
+    uv_sphere,
+)
+from game.render.shaders import program  # noqa: E402
+from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # noqa: E402
+
+DATA_DIR = Path(__file__).resolve().parents[2] / "data"
+MAX_CAPSULES = 256
+SKY_CLEAR = (0.01, 0.015, 0.035)
+POLE_COLOUR = (0.82, 0.82, 0.85)
+# the fans' shirts: home reds and whites, away blues and yellows, a few neutrals
+CROWD_SHIRTS = ((0.85, 0.1, 0.12), (0.95, 0.95, 0.95), (0.7, 0.06, 0.08), (0.12, 0.3, 0.85),
+                (0.95, 0.8, 0.1), (0.08, 0.15, 0.45), (0.15, 0.15, 0.15), (0.85, 0.1, 0.12))
+
+
+@dataclass
+class RenderStats:
+    """What the last frame cost: draw calls (all of them, by pass) and CPU milliseconds."""
+
+    draw_calls: int = 0
+    cpu_ms: float = 0.0
+    by_pass: dict[str, int] = field(default_factory=dict)
+    instances: dict[str, int] = field(default_factory=dict)
+    fps: float = 0.0
+    frame_ms: float = 0.0
+
+
+class _Program:
+    """A linked program and its uniform locations, looked up once."""
+
+    def __init__(self, vert: str, frag: str, name: str, uniforms: tuple[str, ...]) -> None:
+        self.id = program(vert, frag, name)
+        self.u = {n: GL.glGetUniformLocation(self.id, n) for n in uniforms}
+
+
+class _ClothSlot:
+    """One cloth's GPU buffers: positions updated in place each frame, indices made once."""
+
+    def __init__(self, cloth: ClothView) -> None:
+        n = len(cloth.positions)
+        self.nodes = n
+        self.triangles = np.ascontiguousarray(cloth.triangles, dtype=np.uint32).reshape(-1, 3)
+        self.vao = GL.glGenVertexArrays(1)
+        self.positions = GL.glGenBuffers(1)
+        self.uvs = GL.glGenBuffers(1)
+        GL.glBindVertexArray(self.vao)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, n * 12, None, GL.GL_DYNAMIC_DRAW)
+        GL.glEnableVertexAttribArray(0)
+        GL.glVertexAttribPointer(0, 3, GL.GL_FLOAT, GL.GL_FALSE, 12, ctypes.c_void_p(0))
+        uv = (np.zeros((n, 2), np.float32) if cloth.uvs is None
+              else np.ascontiguousarray(cloth.uvs, dtype=np.float32))
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.uvs)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, uv.nbytes, uv, GL.GL_STATIC_DRAW)
+        GL.glEnableVertexAttribArray(1)
+        GL.glVertexAttribPointer(1, 2, GL.GL_FLOAT, GL.GL_FALSE, 8, ctypes.c_void_p(0))
+        # one index buffer: the triangles, then the twine (grid edges without quad diagonals)
+        lines = twine_edges(np.asarray(cloth.positions, dtype=np.float64), self.triangles)
+        self.tri_count = self.triangles.size
+        self.line_count = lines.size
+        self.ebo = GL.glGenBuffers(1)
+        idx = np.concatenate([self.triangles.ravel(), lines.ravel()]).astype(np.uint32)
+        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.ebo)
+        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, GL.GL_STATIC_DRAW)
+        GL.glBindVertexArray(0)
+        self.rest = np.array(cloth.positions, dtype=np.float64)
+        self.pinned = np.ones(n, dtype=bool)
+        self.uploads = 0
+
+    def matches(self, cloth: ClothView) -> bool:
+        return len(cloth.positions) == self.nodes and cloth.triangles.size == self.tri_count
+
+    def upload(self, positions: np.ndarray) -> None:
+        data = np.ascontiguousarray(positions, dtype=np.float32)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+        self.uploads += 1
+
+    def pole(self, positions: np.ndarray) -> tuple[float, float, float] | None:
+        """A flag's pole: under the nodes that have never moved (the ones pinned to it)."""
+        self.pinned &= np.all(np.abs(positions - self.rest) < 1e-7, axis=1)
+        fixed = positions[self.pinned] if 0 < self.pinned.sum() < self.nodes else None
+        if fixed is None:  # nothing has moved yet: guess the edge nearest the goal's centre
+            near = np.abs(positions[:, 0]).min()
+            fixed = positions[np.abs(np.abs(positions[:, 0]) - near) < 1e-3]
+        return (float(fixed[:, 0].mean()), float(fixed[:, 2].mean()),
+                float(fixed[:, 1].max()) + 0.08)
+
+
+DEFAULT_FLAG = "textures/flag_default.png"
+
+
+def _is_flag(cloth: ClothView) -> bool:
+    """Flags carry uvs (or a texture, or a flag's name); anything else is net twine."""
+    return cloth.uvs is not None or bool(cloth.texture) or cloth.name.startswith("flag")
+
+
+CROWD_RADIUS = 3.2  # metres: a block of seats fits in a sphere this big round its centre
+
+
+def _in_view(vp: np.ndarray, centres: np.ndarray, radius: float) -> np.ndarray:
+    """Which spheres touch the view frustum (planes from the view-projection's rows)."""
+    m = vp.astype(np.float64)
+    planes = np.array([m[3] + m[0], m[3] - m[0], m[3] + m[1], m[3] - m[1], m[3] + m[2],
+                       m[3] - m[2]])
+    planes /= np.linalg.norm(planes[:, :3], axis=1, keepdims=True)
+    dist = centres @ planes[:, :3].T + planes[:, 3]
+    return np.all(dist > -radius, axis=1)
+
+
+def _excitement(frame: Frame) -> float:
+    """How much the crowd jumps: all out while the HUD shouts a goal, else not at all."""
+    if frame.hud is not None and "GOAL" in frame.hud.message.upper():
+        return 1.0
+    return 0.0
+
+
+def _model(position, orientation, radius: float) -> np.ndarray:
+    m = np.identity(4)
+    m[:3, :3] = np.asarray(orientation, dtype=np.float64).reshape(3, 3) * radius
+    m[:3, 3] = position
+    return m
+
+
+def _light_dirs() -> tuple[np.ndarray, np.ndarray]:
+    centre = np.array([0.0, 1.0, 5.0])
+    dirs = []
+    for lamp in SHADOW_LIGHTS:
+        d = np.asarray(lamp) - centre
+        dirs.append(d / np.linalg.norm(d))
+    return dirs[0], dirs[1]
+
+
+class GLRenderer:
+    """Draws frames into the current GL context's framebuffer (the window, or a test's FBO)."""
+
+    def __init__(self, width: int, height: int, data_dir: Path | None = None) -> None:
+        self.width, self.height = width, height
+        self.data_dir = Path(data_dir) if data_dir else DATA_DIR
+        self.counter = Counter()
+        self.stats = RenderStats()
+        self._textures: dict[str, int | None] = {}
+        self._cloths: dict[str, _ClothSlot] = {}
+        self._last_draw: float | None = None
+        self._debug_lines: list[str] = []
+        self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
+        # the still-camera background (see draw); static_cache = False always draws it live
+        self.static_cache = True
+        self._last_camera: tuple | None = None
+        self._background_key: tuple | None = None
+        self._background: tuple[int, int, int] | None = None
+        self._background_buffers: list[int] = []
+        self._debug_at = -1.0
+        self.key0, self.key1 = _light_dirs()
+        self._build_programs()
+        self._build_scene()
+        self.ui = ui.UiBatch(self.counter)
+
+    # -- setup ---------------------------------------------------------------------------
+    def _build_programs(self) -> None:
+        keys = ("u_key0", "u_key1")
+        self.p_static = _Program(programs.STATIC_VERT, programs.COLOUR_FRAG, "static",
+                                 ("u_vp", *keys))
+        self.p_capsule = _Program(programs.CAPSULE_VERT, programs.RGBA_FRAG, "capsule",
+                                  ("u_vp", "u_shadow", "u_lamp", "u_shadow_alpha", *keys))
+        self.p_ball = _Program(programs.BALL_VERT, programs.BALL_FRAG, "ball",
+                               ("u_vp", "u_model", "u_texture", *keys))
+        self.p_cloth = _Program(programs.CLOTH_VERT, programs.CLOTH_FRAG, "cloth",
+                                ("u_vp", "u_mode", "u_colour", "u_texture", *keys))
+        self.p_crowd = _Program(programs.CROWD_VERT, programs.COLOUR_FRAG, "crowd",
+                                ("u_vp", "u_time", "u_excite", "u_shirts"))
+        self.p_glow = _Program(programs.GLOW_VERT, programs.GLOW_FRAG, "glow",
+                               ("u_view", "u_proj"))
+        self.p_background = _Program(programs.BACKGROUND_VERT, programs.BACKGROUND_FRAG,
+                                     "background", ("u_colour", "u_depth"))
+        self.p_sky = _Program(programs.SKY_VERT, programs.COLOUR_FRAG, "sky", ("u_inv_vp", "u_eye"))
+        GL.glUseProgram(self.p_crowd.id)
+        GL.glUniform3fv(self.p_crowd.u["u_shirts"], len(CROWD_SHIRTS),
+                        np.array(CROWD_SHIRTS, dtype=np.float32))
+        for p in (self.p_static, self.p_capsule, self.p_ball, self.p_cloth):
+            GL.glUseProgram(p.id)
+            GL.glUniform3f(p.u["u_key0"], *self.key0)
+            GL.glUniform3f(p.u["u_key1"], *self.key1)
+        GL.glUseProgram(0)
+
+    def _build_scene(self) -> None:
+        stadium = build_stadium()
+        # shared corners shaded once: llvmpipe runs the vertex shader on this thread
+        unique, index = np.unique(stadium.static, axis=0, return_inverse=True)
+        self.static_count = len(index)
+        self.static_vao, _, _ = vertex_array(
+            unique, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
+                     Attribute(3, 1, 9)], indices=index.ravel())
+        spectator, spectator_idx = spectator_template()
+        self.spectator_indices = len(spectator_idx)
+        self.crowd_size = len(stadium.crowd)
+        self.crowd_vao, _, _ = vertex_array(
+            spectator, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 1, 6),
+                        Attribute(3, 1, 7)], indices=spectator_idx)
+        self.crowd_blocks = stadium.crowd
+        self.crowd_centres = crowd_centres(stadium.crowd)
+        self.crowd_vbo = instance_buffer(
+            self.crowd_vao, [Attribute(4, 3, 0), Attribute(5, 2, 3), Attribute(6, 1, 5)],
+            stadium.crowd.nbytes)
+        self._crowd_key: bytes | None = None
+        self.crowd_visible = 0
+        self.spectators = self.crowd_size * CROWD_BLOCK
+        corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
+        self.glow_count = len(stadium.glows)
+        self.glow_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
+        instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)], 0,
+                        stadium.glows)
+        # one instance buffer of capsules, read by a detailed mesh (bodies) and a coarse one
+        # (their shadows, flattened on the grass, where facets never show)
+        self.capsule_vbo = GL.glGenBuffers(1)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
+                        GL.GL_DYNAMIC_DRAW)
+        self.capsule_vao, self.capsule_index_count = self._capsule_mesh(6, 10)
+        self.shadow_vao, self.shadow_index_count = self._capsule_mesh(4, 6)
+        verts, idx = uv_sphere()
+        self.ball_index_count = len(idx)
+        self.ball_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
+                                                   Attribute(2, 2, 6)], indices=idx)
+        self.ball_texture = self.texture("textures/ball.png", repeat=True)
+        self.sky_vao = GL.glGenVertexArrays(1)
+
+    def _capsule_mesh(self, rings: int, segments: int) -> tuple[int, int]:
+        verts, idx = capsule_template(rings, segments)
+        vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)], indices=idx)
+        GL.glBindVertexArray(vao)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        stride = CAPSULE_FLOATS * 4
+        for loc, size, offset in ((2, 3, 0), (3, 3, 3), (4, 1, 6), (5, 3, 7)):
+            GL.glEnableVertexAttribArray(loc)
+            GL.glVertexAttribPointer(loc, size, GL.GL_FLOAT, GL.GL_FALSE, stride,
+                                     ctypes.c_void_p(offset * 4))
+            GL.glVertexAttribDivisor(loc, 1)
+        GL.glBindVertexArray(0)
+        return vao, len(idx)
+
+    def texture(self, relative: str, repeat: bool = False) -> int | None:
+        """A texture from data/ loaded with pygame's image loader, once; None if unreadable."""
+        if relative in self._textures:
+            return self._textures[relative]
+        path = self.data_dir / relative
+        tex = None
+        try:
+            tex = upload_texture(load_image(path), repeat=repeat)
+        except (OSError, ValueError, Exception) as exc:  # pygame.error is an Exception
+            import sys
+
+            print(f"shootout: texture {path}: {exc}; drawing it plain", file=sys.stderr)
+        self._textures[relative] = tex
+        return tex
+
+    def resize(self, width: int, height: int) -> None:
+        self.width, self.height = max(1, int(width)), max(1, int(height))
+
+    # -- one frame -----------------------------------------------------------------------
+    def draw(self, frame: Frame) -> None:
+        start = time.perf_counter()
+        if self._last_draw is not None:
+            dt = start - self._last_draw
+            self.stats.frame_ms = dt * 1000.0
+            if dt > 0:
+                fps = 1.0 / dt
+                self.stats.fps = fps if self.stats.fps == 0 else 0.9 * self.stats.fps + 0.1 * fps
+        self._last_draw = start
+        self.counter.reset()
+        w, h = self.width, self.height
+        target = int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING))
+        cam = frame.camera
+        self._view = look_at(cam.eye, cam.target, cam.up)
+        self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
+        vp = (self._proj @ self._view).astype(np.float32)
+        excite = _excitement(frame)
+        # The stadium, crowd, sky and lamps only change when the camera does (or the crowd
+        # jumps). Once the camera holds still, they are drawn once into an offscreen picture
+        # with its depth, and each frame starts from a copy of it: the slow part of a frame
+        # on a software rasteriser is then done once per camera, not once per frame.
+        key = (tuple(cam.eye), tuple(cam.target), tuple(cam.up), float(cam.fov_y_deg), w, h,
+               excite)
+        still = key == self._last_camera
+        self._last_camera = key
+        if self.static_cache and still and excite == 0.0:
+            if self._background_key != key:
+                self._draw_background(vp, cam, frame, excite)
+                self._background_key = key
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+            self._frame_state(w, h, clear=GL.GL_STENCIL_BUFFER_BIT)
+            self._copy_background(target)
+        else:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+            self._frame_state(w, h)
+            self._scenery(vp, cam, frame, excite)
+        in_world = frame.scene != "select"
+        rows = self._capsule_rows(frame, in_world)
+        self._shadows(vp, rows, frame)
+        self._capsules(vp, rows)
+        if frame.ball is not None and in_world:
+            self._ball(vp, frame)
+        if frame.scene != "select":
+            self._cloth_slots(frame, draw_vp=vp)
+        self._screen(frame, cam)
+        self.stats.draw_calls = self.counter.calls
+        self.stats.by_pass = dict(self.counter.by_pass)
+        self.stats.instances = dict(self.counter.instances)
+        self.stats.cpu_ms = (time.perf_counter() - start) * 1000.0
+
+    def _frame_state(self, w: int, h: int, clear: int | None = None) -> None:
+        GL.glViewport(0, 0, w, h)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glClearColor(*SKY_CLEAR, 1.0)
+        GL.glClearStencil(0)
+        GL.glDepthMask(GL.GL_TRUE)
+        if clear is None:
+            clear = GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT
+        GL.glClear(clear)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_BLEND)
+
+    def _scenery(self, vp: np.ndarray, cam: Camera, frame: Frame, excite: float) -> None:
+        """Everything that does not move with the play: crowd, stadium, sky, lamp glows."""
+        # near to far, so the depth test throws away hidden pixels before they are shaded
+        self._crowd(vp, frame, excite)
+        self._static(vp)
+        self._sky(cam, vp)
+        self._glows(cam, self.width, self.height)
+
+    def _draw_background(self, vp: np.ndarray, cam: Camera, frame: Frame,
+                         excite: float) -> None:
+        w, h = self.width, self.height
+        if self._background is None or self._background[1:] != (w, h):
+            self._make_background(w, h)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._background[0])
+        self._frame_state(w, h)
+        self._scenery(vp, cam, frame, excite)
+
+    def _make_background(self, w: int, h: int) -> None:
+        """An offscreen colour + depth/stencil target the size of the screen (made on resize).
+
+        Both are textures, so the copy each frame is a draw that samples them (queued like any
+        draw) rather than a blit, which llvmpipe performs by waiting for the frame in flight.
+        """
+        if self._background is not None:
+            fbo, _, _ = self._background
+            GL.glDeleteFramebuffers(1, [fbo])
+            GL.glDeleteTextures(self._background_buffers)
+        fbo = GL.glGenFramebuffers(1)
+        colour, depth = GL.glGenTextures(2)
+        for tex, internal, fmt, kind in (
+                (colour, GL.GL_RGBA8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
+                (depth, GL.GL_DEPTH24_STENCIL8, GL.GL_DEPTH_STENCIL, GL.GL_UNSIGNED_INT_24_8)):
+            GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+            # the raw entry point: PyOpenGL's wrapper has no converter for UNSIGNED_INT_24_8
+            raw_tex_image_2d(GL.GL_TEXTURE_2D, 0, internal, w, h, 0, fmt, kind, None)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+        GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D,
+                                  colour, 0)
+        GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT,
+                                  GL.GL_TEXTURE_2D, depth, 0)
+        self._background = (int(fbo), w, h)
+        self._background_buffers = [int(colour), int(depth)]
+
+    def _copy_background(self, target: int) -> None:
+        """Start the frame from the still camera's picture: its colours and its depths."""
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+        GL.glViewport(0, 0, self.width, self.height)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_ALWAYS)  # depth writes need the test on; this one always passes
+        GL.glDepthMask(GL.GL_TRUE)
+        prog = self.p_background
+        GL.glUseProgram(prog.id)
+        GL.glUniform1i(prog.u["u_colour"], 0)
+        GL.glUniform1i(prog.u["u_depth"], 1)
+        colour, depth = self._background_buffers
+        GL.glActiveTexture(GL.GL_TEXTURE1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, depth)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, colour)
+        GL.glBindVertexArray(self.sky_vao)
+        self.counter.arrays("background", GL.GL_TRIANGLES, 0, 3)
+        self.counter.background_copies += 1
+        GL.glDepthFunc(GL.GL_LEQUAL)
+
+    # -- passes --------------------------------------------------------------------------
+    def _sky(self, cam: Camera, vp: np.ndarray) -> None:
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glUseProgram(self.p_sky.id)
+        inv = np.linalg.inv(vp.astype(np.float64)).astype(np.float32)
+        GL.glUniformMatrix4fv(self.p_sky.u["u_inv_vp"], 1, GL.GL_TRUE, inv)
+        GL.glUniform3f(self.p_sky.u["u_eye"], *cam.eye)
+        GL.glBindVertexArray(self.sky_vao)
+        self.counter.arrays("sky", GL.GL_TRIANGLE_STRIP, 0, 16)
+        GL.glDepthMask(GL.GL_TRUE)
+
+    def _static(self, vp: np.ndarray) -> None:
+        GL.glUseProgram(self.p_static.id)
+        GL.glUniformMatrix4fv(self.p_static.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glBindVertexArray(self.static_vao)
+        self.counter.elements("stadium", GL.GL_TRIANGLES, self.static_count)
+
+    def _crowd(self, vp: np.ndarray, frame: Frame, excite: float) -> None:
+        GL.glUseProgram(self.p_crowd.id)
+        GL.glUniformMatrix4fv(self.p_crowd.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1f(self.p_crowd.u["u_time"], float(frame.time))
+        GL.glUniform1f(self.p_crowd.u["u_excite"], excite)
+        key = vp.tobytes()
+        if key != self._crowd_key:  # the camera moved: send only the blocks it can see
+            self._crowd_key = key
+            seen = self.crowd_blocks[_in_view(vp, self.crowd_centres, CROWD_RADIUS)]
+            GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.crowd_vbo)
+            GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, seen.nbytes, seen)
+            self.crowd_visible = len(seen)
+        if self.crowd_visible == 0:
+            return
+        GL.glBindVertexArray(self.crowd_vao)
+        self.counter.elements_instanced("crowd", GL.GL_TRIANGLES, self.spectator_indices,
+                                        self.crowd_visible)
+
+    def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
+        parts = []
+        if in_world:
+            parts += [body_rows(k) for k in frame.keepers]
+            if frame.kicker is not None:
+                parts.append(kicker_pose(frame.kicker))
+            for cloth in frame.cloths:
+                if _is_flag(cloth):
+                    slot = self._slot(cloth)
+                    x, z, top = slot.pole(np.asarray(cloth.positions))
+                    parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
+                                          dtype=np.float32))
+        if not parts:
+            return np.zeros((0, CAPSULE_FLOATS), dtype=np.float32)
+        return np.concatenate(parts)[:MAX_CAPSULES]
+
+    def _upload_capsules(self, rows: np.ndarray) -> None:
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
+        data = np.ascontiguousarray(rows, dtype=np.float32)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+
+    def _shadows(self, vp: np.ndarray, rows: np.ndarray, frame: Frame) -> None:
+        """Flattened bodies on the grass, one pass per tower; stencil stops double darkening."""
+        ball = frame.ball if frame.scene != "select" else None
+        if ball is not None:
+            r = float(ball.radius)
+            p = np.asarray(ball.position, dtype=np.float32)
+            rows = np.concatenate([rows, np.array([(*p, *p, r, 0, 0, 0)], np.float32)])
+        if len(rows) == 0:
+            self._upload_capsules(rows)
+            return
+        self._upload_capsules(rows)
+        prog = self.p_capsule
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1i(prog.u["u_shadow"], 1)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glEnable(GL.GL_STENCIL_TEST)
+        GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
+        GL.glBindVertexArray(self.shadow_vao)
+        for i, (lamp, alpha) in enumerate(zip(SHADOW_LIGHTS, (0.42, 0.30), strict=True)):
+            GL.glStencilFunc(GL.GL_NOTEQUAL, i + 1, 0xFF)
+            GL.glUniform3f(prog.u["u_lamp"], *lamp)
+            GL.glUniform1f(prog.u["u_shadow_alpha"], alpha)
+            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.shadow_index_count,
+                                            len(rows))
+        GL.glDisable(GL.GL_STENCIL_TEST)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDisable(GL.GL_BLEND)
+        self._rows_uploaded = len(rows) - (1 if ball is not None else 0)
+
+    def _capsules(self, vp: np.ndarray, rows: np.ndarray, count: int | None = None) -> None:
+        n = len(rows) if count is None else count
+        if n == 0:
+            return
+        prog = self.p_capsule
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1i(prog.u["u_shadow"], 0)
+        GL.glBindVertexArray(self.capsule_vao)
+        self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
+
+    def _ball(self, vp: np.ndarray, frame: Frame) -> None:
+        ball = frame.ball
+        prog = self.p_ball
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        model = _model(ball.position, ball.orientation, float(ball.radius)).astype(np.float32)
+        GL.glUniformMatrix4fv(prog.u["u_model"], 1, GL.GL_TRUE, model)
+        GL.glUniform1i(prog.u["u_texture"], 0)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, self.ball_texture or self.ui.white)
+        GL.glBindVertexArray(self.ball_vao)
+        self.counter.elements("ball", GL.GL_TRIANGLES, self.ball_index_count)
+
+    def _slot(self, cloth: ClothView) -> _ClothSlot:
+        slot = self._cloths.get(cloth.name)
+        if slot is None or not slot.matches(cloth):
+            slot = _ClothSlot(cloth)  # first sight of this cloth (or a different cloth)
+            self._cloths[cloth.name] = slot
+        return slot
+
+    def _cloth_slots(self, frame: Frame, draw_vp: np.ndarray | None) -> None:
+        """Flags opaque first, then the net's twine and its faint veil, blended."""
+        if draw_vp is None:
+            return
+        prog = self.p_cloth
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, draw_vp)
+        GL.glUniform1i(prog.u["u_texture"], 0)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        nets = []
+        for cloth in frame.cloths:
+            slot = self._slot(cloth)
+            slot.upload(cloth.positions)
+            if _is_flag(cloth):
+                # a flag: its texture (or the default flag's when it names one that is
+                # missing); with no texture at all, plain cloth in its colour
+                tex, tint = None, (1.0, 1.0, 1.0)
+                if cloth.texture:
+                    tex = self.texture(cloth.texture) or self.texture(DEFAULT_FLAG)
+                if tex is None:
+                    tint = tuple(cloth.colour)
+                GL.glUniform1i(prog.u["u_mode"], 1)
+                GL.glUniform4f(prog.u["u_colour"], *tint, 1.0)
+                GL.glBindTexture(GL.GL_TEXTURE_2D, tex or self.ui.white)
+                GL.glBindVertexArray(slot.vao)
+                self.counter.elements("flag", GL.GL_TRIANGLES, slot.tri_count)
+            else:
+                nets.append((cloth, slot))
+        if not nets:
+            return
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glUniform1i(prog.u["u_mode"], 0)
+        for cloth, slot in nets:
+            GL.glBindVertexArray(slot.vao)
+            r, g, b = cloth.colour
+            GL.glUniform4f(prog.u["u_colour"], r * 0.92, g * 0.92, b * 0.92, 0.95)
+            self.counter.elements("net", GL.GL_LINES, slot.line_count, slot.tri_count)
+        GL.glDisable(GL.GL_BLEND)
+
+    def _glows(self, cam: Camera, w: int, h: int) -> None:
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glUseProgram(self.p_glow.id)
+        view = self._view.astype(np.float32)
+        proj = self._proj.astype(np.float32)
+        GL.glUniformMatrix4fv(self.p_glow.u["u_view"], 1, GL.GL_TRUE, view)
+        GL.glUniformMatrix4fv(self.p_glow.u["u_proj"], 1, GL.GL_TRUE, proj)
+        GL.glBindVertexArray(self.glow_vao)
+        self.counter.arrays_instanced("glow", GL.GL_TRIANGLES, 6, self.glow_count)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDisable(GL.GL_BLEND)
+
+    # -- 2D ------------------------------------------------------------------------------
+    def _screen(self, frame: Frame, cam: Camera) -> None:
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        batch = self.ui
+        w, h = self.width, self.height
+        batch.begin(w, h)
+        if frame.hud is not None and frame.scene in ("match", "replay", "results"):
+            aim_px = None
+            if frame.hud.aim is not None:
+                x, y, _ = project(cam, (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
+                aim_px = (x, y)
+            ui.draw_hud(batch, frame.hud, aim_px, frame.scene == "replay", frame.time)
+        if frame.menu is not None:
+            if frame.scene in ("menu", "settings", "results"):
+                batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
+            if frame.scene == "select":
+                batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.45))
+                ui.draw_menu(batch, frame.menu, left=w * 0.3)
+                self._preview(frame, batch)
+            else:
+                ui.draw_menu(batch, frame.menu, below_hud=frame.hud is not None)
+        view = getattr(frame, "video_view", None)  # game.frame.VideoView, from game.media
+        if view is not None:
+            self._video(batch, view)
+        if frame.overlay is not None:
+            batch.flush()
+            ui.draw_overlay(batch, frame.overlay)
+        if frame.debug is not None:
+            ui.draw_debug(batch, self.debug_lines(frame))
+        batch.flush()
+        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+
+    def _video(self, batch: ui.UiBatch, view) -> None:
+        """A video's current picture: full screen (letterboxed) or in the select panel.
+
+        One VideoTexture per VideoView.key, sized once; it uploads only when `serial` changes.
+        """
+        try:
+            from game.render.video_texture import VideoTexture
+        except ImportError:
+            return
+        h_img, w_img = view.image.shape[:2]
+        tex = self._videos.get(view.key)
+        if tex is None or (tex.width, tex.height) != (w_img, h_img):
+            if tex is not None:
+                tex.delete()
+            tex = VideoTexture(w_img, h_img)
+            self._videos[view.key] = tex
+        tex.show_view(view)
+        if view.placement == "panel":
+            x0, y0, x1, y1 = ui.preview_rect(batch)
+            pad = 20 * batch.scale
+            x0, y0, x1, y1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * batch.scale
+        else:
+            x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
+            batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
+        scale = min((x1 - x0) / w_img, (y1 - y0) / h_img)
+        w, h = w_img * scale, h_img * scale
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        # texture row 0 is the picture's top: v = 0 at the top of the quad
+        batch.rect(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, ui.WHITE, tex.texture,
+                   (0.0, 0.0, 1.0, 1.0))
+
+    def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
+        """Character select: the highlighted character's flag, name and posed keeper."""
+        menu = frame.menu
+        cid = menu.preview or ""
+        flag = self.texture(f"textures/flag_{cid}.png") if cid else None
+        if cid and flag is None:
+            flag = self.texture(DEFAULT_FLAG)
+        name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
+        rows = [body_rows(k) for k in frame.keepers]
+        ui.draw_preview_panel(batch, name, flag, large_flag=not rows)
+        picks = getattr(menu, "picks", ())  # each player's current character, if the state says
+        ui.draw_picks(batch, [self.texture(f"textures/flag_{c}.png")
+                              or self.texture(DEFAULT_FLAG) for c in picks[:2]])
+        batch.flush()
+        if not rows:  # no body in the frame: the character's flag fills the panel instead
+            return
+        rows = np.concatenate(rows)[:MAX_CAPSULES]
+        x0, y0, x1, y1 = ui.preview_rect(batch)
+        vx, vy = int(x0), int(self.height - y1)
+        vw, vh = int(x1 - x0), int(y1 - y0)
+        ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])
+        r = np.concatenate([rows[:, 6], rows[:, 6]])[:, None]
+        lo, hi = (ends - r).min(0), (ends + r).max(0)
+        centre = (lo + hi) / 2
+        half = max((hi[1] - lo[1]) / 2, (hi[0] - lo[0]) / 2 * vh / max(vw, 1), 0.5) * 1.15
+        fov = 35.0
+        distance = half / np.tan(np.radians(fov / 2))
+        target = (float(centre[0]), float(centre[1]), float(centre[2]))
+        eye = (target[0] + 0.35 * distance, target[1] + 0.1 * distance,
+               target[2] + 0.94 * distance)
+        cam = Camera(eye=eye, target=target, fov_y_deg=fov)
+        vp = view_projection(cam, vw, vh).astype(np.float32)
+        GL.glEnable(GL.GL_SCISSOR_TEST)
+        GL.glScissor(vx, vy, vw, vh)
+        GL.glViewport(vx, vy, vw, vh)
+        GL.glClear(GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDisable(GL.GL_BLEND)
+        self._upload_capsules(rows)
+        self._capsules(vp, rows)
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+        GL.glViewport(0, 0, self.width, self.height)
+
+    def debug_lines(self, frame: Frame) -> list[str]:
+        """F3 lines, re-made four times a second so their textures are not rebuilt each frame."""
+        now = time.perf_counter()
+        if now - self._debug_at >= 0.25 or not self._debug_lines:
+            self._debug_at = now
+            d = frame.debug or {}
+            lines = [f"fps {self.stats.fps:5.1f}", f"frame {self.stats.frame_ms:5.2f} ms",
+                     f"cpu {self.stats.cpu_ms:5.2f} ms",
+                     f"draw calls {self.stats.draw_calls}"]
+            if "physics_ms" in d:
+                lines.append(f"physics {float(d['physics_ms']):5.2f} ms")
+            for k, v in d.items():
+                if k != "physics_ms":
+                    lines.append(f"{k} {v:.2f}" if isinstance(v, float) else f"{k} {v}")
+            self._debug_lines = lines
+        return self._debug_lines
+
+
+def cloth_uploads(renderer: GLRenderer, name: str) -> int:
+    """How many times a cloth's buffer was updated (tests: in place, one buffer for its life)."""
+    slot = renderer._cloths.get(name)
+    return slot.uploads if slot else 0
+
+

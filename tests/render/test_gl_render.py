@@ -1,0 +1,255 @@
+"""The stadium renderer on real Mesa GL: what should be on screen is where the camera puts it."""
+
+import numpy as np
+import pytest
+
+from game.render import samples
+
+pytestmark = pytest.mark.gl
+
+W, H = 640, 360
+
+
+@pytest.fixture(scope="module")
+def renderer(gl_window):
+    from game.render.gl import GLRenderer
+
+    assert gl_window.get_size() == (W, H)
+    return GLRenderer(W, H)
+
+
+def render(renderer, frame) -> np.ndarray:
+    from game.render.window import read_pixels
+
+    renderer.draw(frame)
+    return read_pixels(W, H).astype(int)
+
+
+def at(pixels, xy) -> np.ndarray:
+    x, y = int(round(xy[0])), int(round(xy[1]))
+    assert 0 <= x < W and 0 <= y < H, f"{xy} is off screen"
+    return pixels[y, x]
+
+
+def is_grass(rgb) -> bool:
+    r, g, b = (int(c) for c in rgb)
+    return g > r + 25 and g > b + 25
+
+
+@pytest.mark.parametrize("scene", samples.SCENES)
+def test_every_scene_draws_a_picture_within_the_draw_call_budget(renderer, scene):
+    pixels = render(renderer, samples.sample_frame(scene, 1.0))
+    assert pixels.std() > 20  # a picture, not a cleared screen
+    assert 0 < renderer.stats.draw_calls <= 50
+    grass = np.mean([is_grass(p) for p in pixels[int(H * 0.8)::7, ::7].reshape(-1, 3)])
+    if scene in ("match", "replay", "menu"):
+        assert grass > 0.3  # the pitch fills the lower part of the picture
+
+
+def test_pause_dims_the_match_behind_its_menu(renderer):
+    match = render(renderer, samples.sample_frame("match", 1.0))
+    paused = render(renderer, samples.sample_frame("pause", 1.0))
+    bottom = slice(int(H * 0.8), H)
+    assert paused[bottom].mean() < 0.7 * match[bottom].mean()
+    assert renderer.stats.by_pass["ui"] > 1
+
+
+def test_the_goal_posts_are_white_where_the_camera_projects_them(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    pixels = render(renderer, frame)
+    for x in (-3.72, 3.72):
+        for y in (0.6, 1.8):
+            rgb = at(pixels, project(frame.camera, (x, y, 0.05), W, H))  # front face
+            assert rgb.min() > 150 and rgb.max() - rgb.min() < 40, (x, y, rgb)
+    rgb = at(pixels, project(frame.camera, (0.0, 2.50, 0.05), W, H))  # crossbar
+    assert rgb.min() > 150, rgb
+    # beside the post, on the pitch in front of the goal, it is grass, not white
+    assert is_grass(at(pixels, project(frame.camera, (-5.5, 0.0, 1.5), W, H)))
+
+
+def test_the_ball_is_drawn_where_the_camera_projects_it(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    centre = project(frame.camera, frame.ball.position, W, H)
+    with_ball = render(renderer, frame)
+    frame.ball.position = np.array([0.0, -5.0, 11.0])  # under the pitch
+    without = render(renderer, frame)
+    x, y = int(round(centre[0])), int(round(centre[1]))
+    patch = np.abs(with_ball[y - 1:y + 2, x - 1:x + 2] - without[y - 1:y + 2, x - 1:x + 2])
+    assert patch.max() > 60  # the ball changes what is at its projected centre
+    assert not is_grass(at(with_ball, centre))
+    assert is_grass(at(without, centre))
+
+
+def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
+    from game.render.camera import project
+    from game.render.gl import cloth_uploads
+
+    frame = samples.sample_frame("replay", 1.0)
+    net = next(c for c in frame.cloths if c.name == "net")
+    rest = samples.net_cloth(struck=False).positions
+    struck = samples.net_cloth(struck=True).positions
+    moved = np.linalg.norm(struck - rest, axis=1) > 0.05
+    assert moved.sum() > 10  # the shot really pushed the net out
+    frame.ball.position = np.array([0.0, -5.0, 11.0])  # only the net differs between pictures
+    net.positions[:] = rest
+    before = render(renderer, frame)
+    buffer, uploads = renderer._cloths["net"].positions, cloth_uploads(renderer, "net")
+    net.positions[:] = struck  # in place, as physics updates its arrays
+    after = render(renderer, frame)
+    assert renderer._cloths["net"].positions == buffer  # the same buffer, updated in place
+    assert cloth_uploads(renderer, "net") == uploads + 1
+    pts = np.array([project(frame.camera, p, W, H)[:2] for p in struck[moved]])
+    (x0, y0), (x1, y1) = pts.min(0) - 4, pts.max(0) + 4
+    region = (slice(max(int(y0), 0), int(y1)), slice(max(int(x0), 0), int(x1)))
+    changed = np.abs(after[region] - before[region]).max(axis=2) > 40
+    assert changed.sum() > 100
+
+
+def test_a_flags_texture_colours_appear_on_screen(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    flag = next(c for c in frame.cloths if c.name == "flag_right")
+    middle = flag.positions.mean(axis=0)
+    cx, cy, _ = project(frame.camera, middle, W, H)
+    window = (slice(int(cy) - 6, int(cy) + 7), slice(int(cx) - 9, int(cx) + 10))
+
+    def mean_colour(texture: str) -> np.ndarray:
+        flag.texture = texture
+        return render(renderer, frame)[window].reshape(-1, 3).mean(0)
+
+    frost = mean_colour("textures/flag_frost.png")  # ice blue with a white snowflake
+    titan = mean_colour("textures/flag_titan.png")  # red with a gold band
+    assert frost[2] > frost[0] + 40  # blue dominates where the frost flag flies
+    assert titan[0] > titan[2] + 40  # red dominates where the titan flag flies
+
+
+def test_the_crowd_is_thousands_of_spectators_in_one_instanced_draw(renderer, monkeypatch):
+    from OpenGL import GL
+
+    from game.render.meshes import CROWD_BLOCK
+
+    calls = []
+    real = GL.glDrawElementsInstanced
+
+    def counting(mode, count, kind, offset, instances):
+        calls.append((count, instances))
+        return real(mode, count, kind, offset, instances)
+
+    monkeypatch.setattr(GL, "glDrawElementsInstanced", counting)
+    monkeypatch.setattr(renderer, "static_cache", False)  # draw the crowd this frame
+    render(renderer, samples.sample_frame("match", 1.0))
+    crowd = [c for c in calls if c[0] == renderer.spectator_indices]
+    assert len(crowd) == 1
+    assert crowd[0][1] == renderer.crowd_visible <= renderer.crowd_size  # culled to the view
+    assert crowd[0][1] * CROWD_BLOCK >= 2000  # still thousands of fans in the picture
+    assert renderer.stats.by_pass["crowd"] == 1
+
+
+def test_hud_text_textures_are_made_once_and_then_reused(renderer, monkeypatch):
+    from OpenGL import GL
+
+    frame = samples.sample_frame("match", 1.0)
+    render(renderer, frame)
+    made = []
+    real = GL.glGenTextures
+    monkeypatch.setattr(GL, "glGenTextures", lambda n: made.append(n) or real(n))
+    created = renderer.ui.text.created
+    render(renderer, frame)
+    assert made == [] and renderer.ui.text.created == created
+    frame.hud.message = "SAVED!"
+    render(renderer, frame)
+    assert renderer.ui.text.created == created + 1 and len(made) == 1
+
+
+def test_resize_draws_into_the_new_size(renderer):
+    from game.render.gl import SKY_CLEAR
+
+    try:
+        renderer.resize(W // 2, H // 2)
+        pixels = render(renderer, samples.sample_frame("match", 1.0))
+    finally:
+        renderer.resize(W, H)
+    clear = np.round(np.array(SKY_CLEAR) * 255)
+    assert np.abs(pixels[5, W - 5] - clear).max() <= 1  # outside the viewport: only cleared
+    assert pixels[H // 2:, : W // 2].std() > 20  # the scene fills the bottom-left quarter
+
+
+def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(renderer):
+    frame = samples.sample_frame("match", 1.0)
+    plain = render(renderer, frame)
+    calls = renderer.stats.draw_calls  # the overlay reports the last finished frame
+    frame.debug = {"physics_ms": 1.25, "substeps": 8}
+    renderer._debug_lines = []  # make it read this frame's numbers now
+    shown = render(renderer, frame)
+    lines = renderer.debug_lines(frame)
+    assert lines[0].startswith("fps") and lines[1].startswith("frame")
+    assert f"draw calls {calls}" in lines
+    assert "physics  1.25 ms" in lines and "substeps 8" in lines
+    corner = (slice(10, 60), slice(10, 120))
+    assert np.abs(shown[corner] - plain[corner]).max() > 60  # drawn in the top-left corner
+
+
+def test_a_flag_without_a_texture_flies_in_its_own_colour(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    flag = next(c for c in frame.cloths if c.name == "flag_right")
+    flag.texture, flag.colour = None, (0.9, 0.1, 0.1)  # as a state that gives only a colour
+    cx, cy, _ = project(frame.camera, flag.positions.mean(axis=0), W, H)
+    patch = render(renderer, frame)[int(cy) - 3:int(cy) + 4, int(cx) - 5:int(cx) + 6]
+    mean = patch.reshape(-1, 3).mean(0)
+    assert mean[0] > mean[1] + 40 and mean[0] > mean[2] + 40  # red, not net twine
+
+
+def test_select_without_a_body_fills_the_preview_with_the_characters_flag(renderer):
+    from game.render import ui
+
+    frame = samples.sample_frame("select", 1.0)
+    frame.keepers = []
+    frame.menu.preview = "blitz"  # black and yellow with a lightning bolt
+    pixels = render(renderer, frame)
+    x0, y0, x1, y1 = ui.preview_rect(renderer.ui)
+    panel = pixels[int(y0) + 30:int(y0) + 120, int(x0) + 40:int(x1) - 40].reshape(-1, 3)
+    yellow = (panel[:, 0] > 180) & (panel[:, 1] > 150) & (panel[:, 2] < 90)
+    assert yellow.mean() > 0.2
+
+
+def test_a_video_picture_fills_the_screen_and_is_uploaded_once_per_new_picture(renderer):
+    pytest.importorskip("game.render.video_texture")
+    from types import SimpleNamespace
+
+    frame = samples.sample_frame("menu", 1.0)
+    image = np.zeros((90, 160, 3), dtype=np.uint8)
+    image[:45] = (250, 20, 20)  # red top half, blue bottom half: the picture stays upright
+    image[45:] = (20, 20, 250)
+    frame.video_view = SimpleNamespace(key="intro.mp4", image=image, serial=1, placement="full")
+    pixels = render(renderer, frame)
+    top, bottom = pixels[H // 4, W // 2], pixels[3 * H // 4, W // 2]
+    assert top[0] > 200 and top[2] < 60 and bottom[2] > 200 and bottom[0] < 60
+    texture = renderer._videos["intro.mp4"]
+    uploads = texture.uploads
+    render(renderer, frame)  # same serial: nothing uploaded
+    assert texture.uploads == uploads
+
+
+def test_a_still_camera_reuses_the_stadium_picture_and_looks_the_same(renderer, monkeypatch):
+    frame = samples.sample_frame("match", 1.0)
+    monkeypatch.setattr(renderer, "static_cache", False)
+    live = render(renderer, frame)
+    live_calls = renderer.stats.draw_calls
+    monkeypatch.setattr(renderer, "static_cache", True)
+    render(renderer, frame)  # the camera held still: the background is drawn once here
+    cached = render(renderer, frame)
+    assert renderer.counter.background_copies == 1
+    assert "stadium" not in renderer.stats.by_pass and "crowd" not in renderer.stats.by_pass
+    assert renderer.stats.draw_calls < live_calls
+    close = (np.abs(cached - live).max(axis=2) <= 2).mean()
+    assert close > 0.995  # the same picture, give or take rounding in a few pixels
+    frame.camera.eye = (0.5, 2.7, 20.0)  # the camera moves: drawn live again
+    render(renderer, frame)
+    assert renderer.stats.by_pass["stadium"] == 1 and renderer.counter.background_copies == 0
