@@ -54,6 +54,9 @@ def build_parser() -> argparse.ArgumentParser:
                       help="feed key events by frame from FILE (format: README, Headless runs)")
     p.add_argument("--save-replay", metavar="FILE", help="write the replay of the match(es)")
     p.add_argument("--replay", metavar="FILE", help="play a replay file back")
+    p.add_argument("--export", metavar="CLIP",
+                   help="with --replay: render it to an H.264 MP4 clip and quit (no display "
+                        "needed; --size sets the clip's size, default 1280x720)")
     return p
 
 
@@ -71,13 +74,17 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--autoplay and --script do not go together")
     if (args.autoplay or args.script or args.kicks) and not args.headless:
         parser.error("--autoplay, --kicks and --script need --headless")
+    if args.export and not args.replay:
+        parser.error("--export needs --replay FILE (the replay to render)")
+    if args.export and (args.headless or args.screenshot):
+        parser.error("--export renders with GL offscreen: not with --headless or --screenshot")
 
     # The GL platform must be chosen before anything imports OpenGL.
     from game import display_env
 
     if args.headless:
         route = "dummy"
-    elif args.screenshot:
+    elif args.screenshot or args.export:
         route = "offscreen"
     elif display_env.has_display():
         route = "window"
@@ -88,6 +95,11 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     display_env.choose(route)
     display_env.quiet_audio_if_headless(route)
+
+    if args.export:
+        from game.media.replay_export import export_command
+
+        return export_command(args)
 
     from game.app import run
 

@@ -69,3 +69,91 @@ def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: 
     pictures = (draw(frame) for frame in replay_frames(kicks, power_of, world_factory))
     return export_clip(pictures, path, size, CLIP_FPS, total_frames=replay_steps(kicks),
                        progress=progress, cancelled=cancelled)
+
+
+DEFAULT_SIZE = (1280, 720)
+
+
+def _power_lookup():
+    """Character id -> its special Power, from the shipped content (as the game looks it up)."""
+    from game.content import load_content
+
+    characters = load_content().characters
+
+    def power_of(character_id: str):
+        character = characters.get(character_id)
+        return character.power if character is not None else None
+
+    return power_of
+
+
+def gl_draw(size: tuple[int, int]) -> Draw:
+    """An offscreen GL window of the clip's size and the game's renderer drawing into it.
+
+    main.py has already chosen the offscreen route (SDL offscreen + EGL) before any OpenGL import.
+    """
+    import pygame
+
+    from game.render.gl import GLRenderer
+    from game.render.window import open_window, read_pixels
+
+    width, height = size
+    pygame.display.init()
+    open_window(width, height, vsync=False, resizable=False, title="Shootout export")
+    renderer = GLRenderer(width, height)
+
+    def draw(frame: Frame) -> np.ndarray:
+        renderer.draw(frame)
+        return read_pixels(width, height)
+
+    return draw
+
+
+def export_command(args) -> int:
+    """`python main.py --replay FILE --export CLIP [--size WxH]`: 0 written, 2 bad input,
+    130 cancelled (Ctrl+C, or SIGTERM from the game's background export)."""
+    import signal
+    import sys
+
+    from game import replay as replay_files
+
+    try:
+        replay = replay_files.load(Path(args.replay))
+    except replay_files.ReplayError as exc:
+        print(f"shootout: {exc}", file=sys.stderr)
+        return 2
+    size = tuple(args.size) if args.size else DEFAULT_SIZE
+    if size[0] % 2 or size[1] % 2:
+        print(f"shootout: --size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
+              f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}", file=sys.stderr)
+        return 2
+    kicks = replay_kicks(replay)
+    if not kicks:
+        print(f"shootout: {args.replay}: the replay has no kicks to export", file=sys.stderr)
+        return 2
+    clip = Path(args.export)
+    if clip.suffix.lower() != ".mp4":
+        print(f"shootout: --export {clip}: the clip is H.264 MP4, so name it .mp4",
+              file=sys.stderr)
+        return 2
+
+    def stop(signum, _frame):
+        raise KeyboardInterrupt  # unwinds through ClipWriter, which deletes its temporary file
+
+    signal.signal(signal.SIGTERM, stop)
+    from game.media.export import ProgressBar
+
+    bar = ProgressBar(f"export {clip.name}")
+    try:
+        draw = gl_draw(size)
+        written = export_replay(replay, clip, size, draw, power_of=_power_lookup(), progress=bar)
+    except KeyboardInterrupt:
+        print(f"\nshootout: export cancelled; no clip written to {clip}", file=sys.stderr)
+        return 130
+    except OSError as exc:
+        print(f"shootout: cannot write {clip}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
+    frames = replay_steps(kicks)
+    print(f"wrote {written}: {frames} frames, {size[0]}x{size[1]}, {frames / CLIP_FPS:.2f} s, "
+          f"{len(kicks)} kick{'s' if len(kicks) != 1 else ''}")
+    return 0
