@@ -87,6 +87,7 @@ class App:
         self.user_settings = user_settings
         self.save_replay_path = save_replay
         self.replay_file = replay_file
+        self.clip_export = None  # game.media.background_export.BackgroundExport (F9 in a replay)
         self.started = time.perf_counter() if started is None else started
         self.input = InputHub({p: settings.bindings(p) for p in PLAYERS})
         self.audio = Audio(settings)

@@ -21,6 +21,7 @@ SYSTEM_KEYS = {
     "keypad enter": "confirm",
     "f3": "debug",
     "f5": "reload",
+    "f9": "export",  # the replay screen: the kick just shown to an MP4 clip (game.media)
     "f11": "fullscreen",
     "p": "pause",
 }

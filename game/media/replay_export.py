@@ -11,6 +11,7 @@ match and scene modules that build frames, and game.media; the renderer is hande
 
 from __future__ import annotations
 
+import argparse
 import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -143,7 +144,11 @@ def export_command(args) -> int:
     signal.signal(signal.SIGTERM, stop)
     from game.media.export import ProgressBar
 
-    bar = ProgressBar(f"export {clip.name}")
+    if getattr(args, "progress", "bar") == "machine":
+        def bar(done: int, total: int) -> None:  # for BackgroundExport's reader
+            print(f"progress {done} {total}", flush=True)
+    else:
+        bar = ProgressBar(f"export {clip.name}")
     try:
         draw = gl_draw(size)
         written = export_replay(replay, clip, size, draw, power_of=_power_lookup(), progress=bar)
@@ -157,3 +162,31 @@ def export_command(args) -> int:
     print(f"wrote {written}: {frames} frames, {size[0]}x{size[1]}, {frames / CLIP_FPS:.2f} s, "
           f"{len(kicks)} kick{'s' if len(kicks) != 1 else ''}")
     return 0
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 1280x720, not {text!r}") from None
+    return width, height
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`python -m game.media.replay_export`: what the game's background export runs."""
+    parser = argparse.ArgumentParser(prog="python -m game.media.replay_export",
+                                     description="Render a replay file to an MP4 clip.")
+    parser.add_argument("--replay", required=True, metavar="FILE")
+    parser.add_argument("--export", required=True, metavar="CLIP")
+    parser.add_argument("--size", type=_size, metavar="WxH")
+    parser.add_argument("--progress", choices=("bar", "machine"), default="bar",
+                        help="a terminal bar, or a 'progress DONE TOTAL' line per frame")
+    args = parser.parse_args(argv)
+    from game import display_env
+
+    display_env.choose("offscreen")  # before anything imports OpenGL
+    return export_command(args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

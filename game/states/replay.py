@@ -7,6 +7,8 @@ is the kick itself, bit for bit, not a recording of positions.
 
 from __future__ import annotations
 
+import time
+
 from game.frame import Frame, HudView
 from game.match.session import KickResult, Side, replay_kick
 from game.states.base import State
@@ -33,6 +35,7 @@ class KickReplay(State):
                 break
         self.strike_time: float | None = None
         self.over = False
+        self.export_problem = ""
 
     def _advance(self) -> bool:
         try:
@@ -47,6 +50,8 @@ class KickReplay(State):
         if skip and not self.app.autoplay:
             self.app.pop()
             return
+        if "export" in system and not self.app.autoplay:
+            self.export()
         if self.steps % SLOW_MOTION == 0:
             if not self._advance():
                 self.over = True
@@ -59,9 +64,30 @@ class KickReplay(State):
                          and self.kick.world.time - self.strike_time > SHOWN_AFTER_STRIKE):
             self.app.pop()
 
+    def export(self) -> None:
+        """F9: this kick to an MP4 clip, made by a child process while the game goes on."""
+        running = getattr(self.app, "clip_export", None)
+        if running is not None and not running.done:
+            return  # one clip at a time; the HUD shows its progress
+        from game.media.background_export import BackgroundExport, clips_folder, one_kick_replay
+
+        clip = clips_folder() / time.strftime("kick-%Y%m%d-%H%M%S.mp4")
+        replay = one_kick_replay(self.result, self.sides, getattr(self.app, "physics_source", ""))
+        try:
+            self.app.clip_export = BackgroundExport(replay, clip)
+        except OSError as exc:
+            self.export_problem = f"Export failed: {exc.strerror or exc}"
+
+    def export_status(self) -> str:
+        running = getattr(self.app, "clip_export", None)
+        if self.export_problem:
+            return self.export_problem
+        return running.message if running is not None else "F9 to save a clip"
+
     def view(self) -> Frame:
         frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL)
-        frame.hud = HudView(message="Replay (shoot to skip)", aim=self.kick.public_aim,
+        frame.hud = HudView(message=f"Replay (shoot to skip) - {self.export_status()}",
+                            aim=self.kick.public_aim,
                             names=(self.sides[0].name, self.sides[1].name))
         return frame
 

@@ -72,3 +72,31 @@ class FakeClock:
 
     def __call__(self) -> float:
         return self.now
+
+
+def one_kick_replay(path: Path):
+    """Save a replay of one CPU kick to `path`; returns (the KickResult, the sides).
+
+    Recorded on the match package's quick stand-in world; an export re-simulates it for real.
+    """
+    from game import replay as replay_files
+    from game.input.actions import Controls
+    from game.match import standin
+    from game.match.session import MatchSession, Side
+
+    def world(setup):
+        return standin.MatchWorld(preset=setup.preset,
+                                  keeper=standin.KeeperSpec(**setup.keeper), wind=setup.wind,
+                                  seed=setup.seed)
+
+    session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
+                           preset="low", world_factory=world)
+    idle = [Controls(), Controls()]
+    for _ in range(60 * 60):
+        session.step(idle)
+        if session.kick.phase == "done":
+            break
+    match = replay_files.match_from_session(session)
+    assert len(match.kicks) == 1
+    replay_files.save(replay_files.Replay("standin", [match]), path)
+    return session.results[0], session.sides

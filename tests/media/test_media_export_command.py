@@ -10,35 +10,17 @@ from pathlib import Path
 
 import av
 import pytest
-
-from game import replay as replay_files
-from game.input.actions import Controls
-from game.match import standin
-from game.match.session import MatchSession, Side
+from media_helpers import one_kick_replay
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _standin(setup):
-    return standin.MatchWorld(preset=setup.preset, keeper=standin.KeeperSpec(**setup.keeper),
-                              wind=setup.wind, seed=setup.seed)
-
-
 @pytest.fixture(scope="module")
-def one_kick_replay(tmp_path_factory) -> tuple[Path, int]:
-    """A saved replay of one CPU kick (recorded quickly; the export re-simulates it for real)."""
-    session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
-                           preset="low", world_factory=_standin)
-    idle = [Controls(), Controls()]
-    for _ in range(60 * 60):
-        session.step(idle)
-        if session.kick.phase == "done":
-            break
-    match = replay_files.match_from_session(session)
-    assert len(match.kicks) == 1
+def one_kick(tmp_path_factory) -> tuple[Path, int]:
+    """A saved replay of one CPU kick, and its number of steps."""
     path = tmp_path_factory.mktemp("replay") / "one_kick.json"
-    replay_files.save(replay_files.Replay("standin", [match]), path)
-    return path, len(match.kicks[0].inputs)
+    result, _ = one_kick_replay(path)
+    return path, len(result.inputs)
 
 
 def _main(*args: str, **popen) -> subprocess.Popen:
@@ -50,8 +32,8 @@ def _main(*args: str, **popen) -> subprocess.Popen:
 
 
 @pytest.mark.gl
-def test_a_replay_exports_to_a_clip_of_every_step(one_kick_replay, tmp_path):
-    replay, steps = one_kick_replay
+def test_a_replay_exports_to_a_clip_of_every_step(one_kick, tmp_path):
+    replay, steps = one_kick
     clip = tmp_path / "clips" / "kick.mp4"
     run = _main("--replay", str(replay), "--export", str(clip), "--size", "320x240")
     out, err = run.communicate(timeout=300)
@@ -69,8 +51,8 @@ def test_a_replay_exports_to_a_clip_of_every_step(one_kick_replay, tmp_path):
 
 
 @pytest.mark.gl
-def test_stopping_an_export_leaves_no_clip(one_kick_replay, tmp_path):
-    replay, _ = one_kick_replay
+def test_stopping_an_export_leaves_no_clip(one_kick, tmp_path):
+    replay, _ = one_kick
     clip = tmp_path / "kick.mp4"
     run = _main("--replay", str(replay), "--export", str(clip), "--size", "320x240")
     first = run.stderr.readline()  # the bar's first line: frame 1 is encoded
@@ -92,8 +74,8 @@ def test_export_arguments_that_cannot_work_are_refused(args, message):
     assert run.returncode == 2 and message in err
 
 
-def test_an_odd_size_or_a_missing_replay_is_named(one_kick_replay, tmp_path):
-    replay, _ = one_kick_replay
+def test_an_odd_size_or_a_missing_replay_is_named(one_kick, tmp_path):
+    replay, _ = one_kick
     run = _main("--replay", str(replay), "--export", str(tmp_path / "x.mp4"), "--size", "321x240")
     _, err = run.communicate(timeout=60)
     assert run.returncode == 2 and "even width and height, e.g. 320x240" in err
