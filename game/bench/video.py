@@ -4,7 +4,9 @@ Measures, on a 1280x720 H.264 clip made here (moving stripes and grain, so the e
 - decode: PyAV decode + conversion to RGB, ms per frame (what the player's thread spends);
 - upload: glTexSubImage2D of one frame into the preallocated texture, ms per frame, finished
   with glFinish (offscreen Mesa EGL, the same route as the gl tests);
-- export: ClipWriter encoding 720p RGB frames to H.264, frames per second.
+- export: ClipWriter encoding 720p RGB frames to H.264, frames per second;
+- replay -> clip: one replayed kick exported at 720p through the game's GL renderer, frames per
+  second, all of it (re-simulated physics, drawing, glReadPixels, encoding).
 """
 
 from __future__ import annotations
@@ -69,8 +71,48 @@ def bench_decode(path: Path) -> tuple[list[float], list[np.ndarray]]:
     return times, images
 
 
-def bench_upload(images: list[np.ndarray]) -> tuple[list[float] | None, str]:
-    """Upload times in ms, or None and the reason GL was not available."""
+def one_kick_replay():
+    """A replay of one CPU kick, recorded on the match package's quick stand-in world."""
+    from game import replay as replay_files
+    from game.input.actions import Controls
+    from game.match import standin
+    from game.match.session import MatchSession, Side
+
+    def world(setup):
+        return standin.MatchWorld(preset=setup.preset,
+                                  keeper=standin.KeeperSpec(**setup.keeper), wind=setup.wind,
+                                  seed=setup.seed)
+
+    session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
+                           world_factory=world)
+    idle = [Controls(), Controls()]
+    while session.kick.phase != "done":
+        session.step(idle)
+    return replay_files.Replay("standin", [replay_files.match_from_session(session)])
+
+
+def bench_replay_export(folder: Path) -> tuple[float | None, int]:
+    """Replay to clip at 720p in the current GL context: physics + draw + read-back + encode."""
+    from game.media.replay_export import export_replay, replay_kicks, replay_steps
+    from game.render.gl import GLRenderer
+    from game.render.window import read_pixels
+
+    replay = one_kick_replay()
+    renderer = GLRenderer(*SIZE)
+
+    def draw(frame):
+        renderer.draw(frame)
+        return read_pixels(*SIZE)
+
+    frames = replay_steps(replay_kicks(replay))
+    start = time.perf_counter()
+    export_replay(replay, folder / "replay.mp4", SIZE, draw)
+    return frames / (time.perf_counter() - start), frames
+
+
+def bench_upload(images: list[np.ndarray], folder: Path | None = None
+                 ) -> tuple[list[float] | None, str, tuple[float | None, int]]:
+    """Upload times in ms (or None and why GL was not there), and the replay export's fps."""
     from game import display_env
 
     try:
@@ -80,7 +122,7 @@ def bench_upload(images: list[np.ndarray]) -> tuple[list[float] | None, str]:
         from game.render.window import open_window
 
         pygame.display.init()
-        open_window(64, 64, vsync=False, resizable=False)
+        open_window(*SIZE, vsync=False, resizable=False)
         from game.render.video_texture import VideoTexture, finish, renderer_name
 
         renderer = renderer_name()
@@ -94,16 +136,19 @@ def bench_upload(images: list[np.ndarray]) -> tuple[list[float] | None, str]:
             finish()
             times.append((time.perf_counter() - start) * 1000.0)
         texture.delete()
+        replay = bench_replay_export(folder) if folder is not None else (None, 0)
         pygame.display.quit()
-        return times, renderer
+        return times, renderer, replay
     except Exception as exc:  # a bench without GL still reports decode and export
-        return None, f"no GL: {exc.__class__.__name__}: {exc}"
+        return None, f"no GL: {exc.__class__.__name__}: {exc}", (None, 0)
 
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m game.bench video", description=__doc__)
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--frames", type=int, default=120, help="frames in the test clip")
+    parser.add_argument("--no-replay", dest="replay", action="store_false",
+                        help="skip exporting a replayed kick (physics + GL renderer)")
     args = parser.parse_args(argv)
     if args.frames < 2:
         parser.error("--frames must be at least 2")
@@ -114,7 +159,8 @@ def main(argv: list[str]) -> int:
         export_fps = bench_export(pictures, clip)
         clip_kb = os.path.getsize(clip) / 1024
         decode, images = bench_decode(clip)
-    upload, gl_note = bench_upload(images)
+        upload, gl_note, (replay_fps, replay_frames) = bench_upload(
+            images, Path(folder) if args.replay else None)
 
     def median(values: list[float] | None) -> float | None:
         return round(statistics.median(values), 3) if values else None
@@ -131,7 +177,8 @@ def main(argv: list[str]) -> int:
         "export_fps": round(export_fps, 1),
         "export_clip_kb": round(clip_kb, 1),
         "gl": gl_note,
-        "replay_export_fps": None,  # rendering a replay to MP4 is not wired yet (see README)
+        "replay_export_fps": round(replay_fps, 1) if replay_fps else None,
+        "replay_export_frames": replay_frames,
     }
     if args.json:
         print(json.dumps(result))
@@ -147,6 +194,9 @@ def main(argv: list[str]) -> int:
         print(f"  texture upload   not measured ({gl_note})")
     print(f"  export (encode)  {result['export_fps']:.1f} frames/s "
           f"({result['export_clip_kb']:.0f} KB for {args.frames} frames)")
+    if replay_fps:
+        print(f"  replay -> clip   {result['replay_export_fps']:.1f} frames/s "
+              f"(one kick, {replay_frames} frames: physics + draw + read-back + encode)")
     return 0
 
 
