@@ -39,6 +39,7 @@ Report = Callable[[str], None]
 
 DEFAULT_SIZE = (640, 360)  # a title card's size when there is no video to take it from
 BUFFER_FRAMES = 6  # decoded pictures held ahead of the clock: 6 x 2.7 MB at 720p
+FIRST_FRAME_WAIT = 0.1  # s the first update() may wait for frame 0; later ones never wait
 
 
 class VideoProblem(Exception):
@@ -278,6 +279,7 @@ class VideoPlayer:
         self._end: _End | None = None
         self._card_until = math.inf
         self._changed = False
+        self._waited_first = False
         self._start = clock()
         try:
             container, stream, info = open_video(self.path)
@@ -341,6 +343,11 @@ class VideoPlayer:
                 self.finished = True
             return changed
         assert self._decoder is not None
+        if not self._waited_first:
+            # Once, for frame 0 (a few ms to open and decode): a screen that has just opened
+            # shows the video's first picture rather than a black flash.
+            self._waited_first = True
+            wait = max(wait, FIRST_FRAME_WAIT)
         due = math.floor(now * self.fps + 1e-6)
         self._decoder.due = due
         newest: _Picture | None = None

@@ -28,6 +28,8 @@ class CharacterSelect(State):
                        for i in range(2)]
         self.locked = [cpu[0] is not None, cpu[1] is not None]
         self.message = ""
+        self.panel = None  # game.media VideoPlayer looping the highlighted keeper's intro
+        self.panel_id = ""
 
     def update(self, controls: list[Controls], system: frozenset[str]) -> None:
         super().update(controls, system)
@@ -38,6 +40,7 @@ class CharacterSelect(State):
             self.choice = [c % len(roster) for c in self.choice]
             self.message = "; ".join(self.app.roster_problems[:3]) or "characters reloaded"
         if "back" in system:
+            self.close_panel()
             self.app.pop()
             return
         for i, c in enumerate(controls):
@@ -68,8 +71,38 @@ class CharacterSelect(State):
             sides.append(Side(name=f"{who}: {pick.name}", character=pick.id,
                               keeper=dict(pick.keeper), cpu=self.cpu[i], primary=pick.primary,
                               secondary=pick.secondary))
-        self.app.replace(MatchState(self.app, (sides[0], sides[1]),
-                                    picks=(roster[self.choice[0]], roster[self.choice[1]])))
+        picks = (roster[self.choice[0]], roster[self.choice[1]])
+
+        def match() -> MatchState:
+            return MatchState(self.app, (sides[0], sides[1]), picks=picks)
+
+        self.close_panel()
+        if self.app.headless or self.app.autoplay:
+            self.app.replace(match())  # nobody watching: straight to the kick
+            return
+        from game.states.intro import IntroState
+
+        self.app.replace(IntroState(self.app, picks, then=match))
+
+    def close_panel(self) -> None:
+        if self.panel is not None:
+            self.panel.close()
+        self.panel, self.panel_id = None, ""
+
+    def panel_view(self, shown):
+        """The highlighted keeper's intro, looping in the preview panel (not in headless runs)."""
+        if self.app.headless:
+            return None
+        if shown.id != self.panel_id:
+            from game.states.intro import STEP_SECONDS, player_for
+
+            self.close_panel()
+            self.panel = player_for(shown, lambda: self.steps * STEP_SECONDS, loop=True)
+            self.panel_id = shown.id
+        if self.panel is None:
+            return None
+        self.panel.update()
+        return self.panel.view("panel")
 
     def view(self) -> Frame:
         roster = self.app.roster
@@ -82,7 +115,11 @@ class CharacterSelect(State):
             status.append(f"{who}: {pick.name}{mark}")
         open_ = [i for i in range(2) if not self.locked[i]]
         shown = roster[self.choice[open_[0] if open_ else 0]]
-        return Frame(scene="select", menu=MenuView(
+        frame = Frame(scene="select", menu=MenuView(
             title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
             subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
             preview=shown.id, picks=tuple(roster[c].id for c in self.choice)))
+        frame.video_view = self.panel_view(shown)
+        if frame.video_view is not None:
+            frame.video = frame.video_view.key
+        return frame
