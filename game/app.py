@@ -24,7 +24,8 @@ from game.audio import Audio
 from game.input.hub import InputHub
 from game.settings import PLAYERS, Settings, load_all
 
-FRAME_DT = 1.0 / 60.0
+FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importing physics here
+# would load numba before the loading screen is up)
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
@@ -99,6 +100,7 @@ class App:
         self.physics_source = ""
         self.roster: tuple = ()
         self.content = None
+        self.data_dirs: list[str] = []
         self.roster_problems: list[str] = []
         self.startup_s: float | None = None
         self.matches_started = 0
@@ -142,7 +144,11 @@ class App:
         from game.states.menu import TitleMenu
 
         while self.stack and not isinstance(self.top, TitleMenu):
-            self.stack.pop()
+            session = getattr(self.stack.pop(), "session", None)
+            if session is not None and not session.finished and session.results:
+                self.matches.append({"score": list(session.rules.score), "winner": None,
+                                     "winner_side": None, "kicks": session.rules.kicks_taken,
+                                     "abandoned": True})
         if not self.stack:
             self.push(TitleMenu(self))
         else:
@@ -159,8 +165,9 @@ class App:
         """
         from game.states.roster import load_roster
 
-        self.roster, self.content, self.roster_problems = load_roster(self.content)
-        _report([p for p in self.roster_problems if "(warning" not in p])
+        self.roster, self.content, self.roster_problems, warnings = load_roster(
+            self.content, self.data_dirs)
+        _report([p for p in self.roster_problems if p not in warnings])
 
     def power_of(self, character_id: str):
         """The content Power of a character id, or None (no content, no such character)."""
@@ -205,7 +212,10 @@ class App:
             _report([f"settings could not be saved ({exc}); they last until you quit"])
 
     def debug_numbers(self) -> dict[str, float]:
+        stats = getattr(self.renderer, "stats", None)
         return {"frame_ms": round(self.last_frame_ms, 2), "frames": self.frames,
+                "draw_calls": int(getattr(stats, "draw_calls", 0)),
+                "render_cpu_ms": round(float(getattr(stats, "cpu_ms", 0.0)), 2),
                 "memory_mb": round(memory_mb(), 1)}
 
     # the summary -----------------------------------------------------------------------------
@@ -306,6 +316,11 @@ class App:
             return
         if "debug" in system:
             self.debug = not self.debug
+        if "fullscreen" in system and not self.headless:
+            try:
+                pygame.display.toggle_fullscreen()
+            except pygame.error as exc:
+                _report([f"fullscreen cannot be toggled here ({exc}); set window.fullscreen"])
         self.top.update(controls, system)
         self.steps += 1
 
@@ -343,7 +358,9 @@ class PlaceholderRenderer:
 
         self.scene = PlaceholderScene()
         self.width, self.height = width, height
-        self.stats = {"draw_calls": 1, "cpu_ms": 0.0}
+        from game.render.null import NullStats
+
+        self.stats = NullStats(draw_calls=1)
 
     def draw(self, frame) -> None:
         self.scene.draw(self.width, self.height)
@@ -371,7 +388,9 @@ def screenshot_state(app: App, name: str):
     sides = (Side(f"CPU ({a.name})", a.id, dict(a.keeper), "hard", a.primary, a.secondary),
              Side(f"CPU ({b.name})", b.id, dict(b.keeper), "hard", b.primary, b.secondary))
     match = MatchState(app, sides, picks=(a, b), seed=app.seed)
-    idle = [type(app.input.players[0].take())() for _ in range(2)]
+    from game.input.actions import Controls
+
+    idle = [Controls(), Controls()]
     if name == "match":
         kick = match.session.kick
         while not kick.struck and kick.steps < 60 * 20:
@@ -382,8 +401,8 @@ def screenshot_state(app: App, name: str):
     while match.session.step(idle) is None:
         pass
     replay = KickReplay(app, match.session.results[-1], sides)
-    while not replay.kick.struck:
-        replay._advance()
+    while not replay.kick.struck and replay._advance():
+        pass
     for _ in range(10):
         replay._advance()
     return replay
@@ -438,6 +457,7 @@ def run(args: Namespace, route: str) -> int:
                   headless=headless, user_settings=user_path,
                   save_replay=Path(args.save_replay) if getattr(args, "save_replay", None)
                   else None, replay_file=replay_file, started=started)
+        app.data_dirs = list(getattr(args, "data", None) or [])
         if args.screenshot:
             return _screenshot(app, args, width, height)
         from game.states.loading import LoadingState

@@ -42,7 +42,11 @@ P_LINE_BACK = 24  # z of the goal line's back edge
 P_HALF_WIDTH = 25
 P_HEIGHT = 26
 P_FRAME_DT = 27
-N_PARAMS = 28
+P_NET_FRICTION = 28  # share of the ball's sliding speed the taut net takes per reaction
+P_PUSH_LIMIT = 29  # most the reaction may move the ball in one round (m)
+P_TOLERANCE = 30  # rounds stop once no spring is over its limit by more than this share
+P_DIAGNOSTICS = 31  # 1.0: measure the strain of every constrained spring at the end of a frame
+N_PARAMS = 32
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -78,7 +82,8 @@ S_CONSTRAINT_RES = 3  # largest relative over-stretch left by the last constrain
 S_EVENTS = 4  # number of rows written to events
 S_CONTACT_SUBSTEPS = 5  # substeps with ball-net contact
 S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the frame
-N_STATS = 7
+S_HELD_DEPTH = 7  # deepest mass the constraint held inside the ball before the reaction (m)
+N_STATS = 8
 
 # event kinds (rows of events: kind, time, speed)
 EV_POST = 1.0
@@ -92,33 +97,42 @@ EV_GROUND = 5.0
 def vertex_normals(pos, tri, normals):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed."""
     n = pos.shape[0]
-    for i in range(n):
-        normals[i, 0] = 0.0
-        normals[i, 1] = 0.0
-        normals[i, 2] = 0.0
+    normals[:] = 0.0
     for t in range(tri.shape[0]):
         a = tri[t, 0]
         b = tri[t, 1]
         c = tri[t, 2]
-        e1x = pos[b, 0] - pos[a, 0]
-        e1y = pos[b, 1] - pos[a, 1]
-        e1z = pos[b, 2] - pos[a, 2]
-        e2x = pos[c, 0] - pos[a, 0]
-        e2y = pos[c, 1] - pos[a, 1]
-        e2z = pos[c, 2] - pos[a, 2]
+        ax = pos[a, 0]
+        ay = pos[a, 1]
+        az = pos[a, 2]
+        e1x = pos[b, 0] - ax
+        e1y = pos[b, 1] - ay
+        e1z = pos[b, 2] - az
+        e2x = pos[c, 0] - ax
+        e2y = pos[c, 1] - ay
+        e2z = pos[c, 2] - az
         nx = e1y * e2z - e1z * e2y
         ny = e1z * e2x - e1x * e2z
         nz = e1x * e2y - e1y * e2x
-        for v in (a, b, c):
-            normals[v, 0] += nx
-            normals[v, 1] += ny
-            normals[v, 2] += nz
+        normals[a, 0] += nx
+        normals[a, 1] += ny
+        normals[a, 2] += nz
+        normals[b, 0] += nx
+        normals[b, 1] += ny
+        normals[b, 2] += nz
+        normals[c, 0] += nx
+        normals[c, 1] += ny
+        normals[c, 2] += nz
     for i in range(n):
-        ln = math.sqrt(normals[i, 0] ** 2 + normals[i, 1] ** 2 + normals[i, 2] ** 2)
+        x = normals[i, 0]
+        y = normals[i, 1]
+        z = normals[i, 2]
+        ln = math.sqrt(x * x + y * y + z * z)
         if ln > 1e-8:  # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
-            normals[i, 0] /= ln
-            normals[i, 1] /= ln
-            normals[i, 2] /= ln
+            inv = 1.0 / ln
+            normals[i, 0] = x * inv
+            normals[i, 1] = y * inv
+            normals[i, 2] = z * inv
         else:
             normals[i, 0] = 0.0
             normals[i, 1] = 0.0
@@ -131,10 +145,10 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, t
     """One symplectic Euler step as the seed writes it: F(t) -> v(t+dt) -> P(t+dt).
 
     F = spring forces - K (l - l0 l/|l|) + mu g - C_dis v + C_vi [n . (u - v)] n.
+    The normals n are the caller's (refreshed once per frame: they turn slowly, and a
+    per-substep refresh cost as much as the spring forces).
     """
     n = pos.shape[0]
-    if tri.shape[0] > 0:
-        vertex_normals(pos, tri, normals)
     for i in range(n):
         vx = vel[i, 0]
         vy = vel[i, 1]
@@ -181,6 +195,8 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
 
     A spring longer than its limit is shortened to exactly the limit: both ends free, both move
     toward the middle; one end fixed, only the free end moves; both fixed, untouched.
+    Springs are visited in build order, which runs away from the pins (a flag's pole, the
+    net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
@@ -277,17 +293,18 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, stiffness, re
     fix_vel = prm[P_PROVOT_VEL] > 0.5
     inv_dt = 1.0 / dt
     residual = 0.0
+    vertex_normals(pos, tri, normals)
     for _ in range(n_sub):
         cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri, c_wind,
                                c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2], gravity,
                                dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
+            ground_pass(pos, vel, inv_mass)
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
-            if residual < 1e-6:
+            if residual <= prm[P_TOLERANCE]:
                 break
-        ground_pass(pos, vel, inv_mass)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
@@ -383,7 +400,7 @@ def ball_ground(ball, prm, dt, time, events, stats):
             ball[B_SPIN + 2] *= 0.5
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def add_event(events, stats, kind, time, speed):
     """Append one event row if there is room (the buffer is sized well above one frame's)."""
     n = int(stats[S_EVENTS])
@@ -394,7 +411,7 @@ def add_event(events, stats, kind, time, speed):
         stats[S_EVENTS] = n + 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def closest_on_segment(px, py, pz, ax, ay, az, bx, by, bz):
     """Parameter t in [0, 1] of the point of segment ab closest to p."""
     ex = bx - ax
@@ -453,7 +470,7 @@ def ball_posts(ball, prm, segs, time, track, events, stats):
     ball[B_ON_POST] = 1.0 if touched else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def unit_or(x, y, z, fx, fy, fz):
     """(x, y, z) normalised, or the fallback direction when it has no length."""
     n = math.sqrt(x * x + y * y + z * z)
@@ -547,7 +564,7 @@ def ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events, 
     ball[B_ON_KEEPER] = 1.0 if touched else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ball_held(ball, caps1, alpha, caps0):
     """A caught ball rides with the part that holds it."""
     k = int(ball[B_CAUGHT])
@@ -611,13 +628,14 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
 
 
 @njit(cache=True)
-def net_ball_reaction(pos, ball, prm, lo, hi):
+def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
     The push is along the depth-weighted mean direction from those masses to the centre, by the
-    depth needed to clear them (at most r per round), and the ball loses its speed into the net
-    along that direction: a taut net stops the ball like a wall with no bounce, never speeding
-    it up. Returns the largest depth of a mass still inside the ball afterwards.
+    depth needed to clear them but at most the ball's own motion into them this substep; the
+    ball loses its speed into the net along that direction and a share of its sliding speed to
+    friction: a taut net stops the ball like a wall with no bounce, never speeding it up.
+    Returns the largest depth of a mass still inside the ball afterwards (the residual).
     """
     r = prm[P_RADIUS]
     r2 = r * r
@@ -629,6 +647,7 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
         sy = 0.0
         sz = 0.0
         found = False
+        deepest = 0.0
         for i in range(lo, hi):
             dx = pos[i, 0] - cx
             dy = pos[i, 1] - cy
@@ -638,6 +657,7 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
                 continue
             found = True
             d = math.sqrt(d2)
+            deepest = max(deepest, r - d)
             if d > 1e-9:
                 w = (r - d) / d
                 sx += w * dx
@@ -652,6 +672,8 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
         if not found:
             return 0.0
         nx, ny, nz = unit_or(sx, sy, sz, 0.0, 0.0, -1.0)  # from the ball toward the masses
+        if _round == 0:
+            stats[S_HELD_DEPTH] = max(stats[S_HELD_DEPTH], deepest)
         push = 0.0
         for i in range(lo, hi):
             dx = pos[i, 0] - cx
@@ -667,15 +689,23 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
             need = math.sqrt(max(0.0, r2 - perp2)) + along
             if need > push:
                 push = need
-        push = min(push, r)
+        # undo at most this substep's own motion into the net (plus a hair): a bigger push
+        # would lift the ball, i.e. add energy, and make a ball at rest in the net hop about
+        vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+        push = min(push, prm[P_PUSH_LIMIT] + max(vn, 0.0) * dt)
         ball[B_POS] -= push * nx
         ball[B_POS + 1] -= push * ny
         ball[B_POS + 2] -= push * nz
-        vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         if vn > 0.0:
             ball[B_VEL] -= vn * nx
             ball[B_VEL + 1] -= vn * ny
             ball[B_VEL + 2] -= vn * nz
+            vn = 0.0
+        # friction of the twine: the sliding part of the velocity shrinks (never grows)
+        keep = 1.0 - prm[P_NET_FRICTION]
+        for c in range(3):
+            normal = vn * (nx, ny, nz)[c]
+            ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
     depth = 0.0
     cx = ball[B_POS]
     cy = ball[B_POS + 1]
@@ -690,7 +720,7 @@ def net_ball_reaction(pos, ball, prm, lo, hi):
     return depth
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def track_line(ball, prev_z, prm, time, track):
     """Goal-line bookkeeping: where the centre crossed z = 0, and when the whole ball was over."""
     z = ball[B_POS + 2]
@@ -716,9 +746,9 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
     """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
 
     Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
-    up to `iterations` rounds of (Provot constraint, ball-net projection, net-ground) stopping
-    when both hold; a last constraint pass; and the reaction that pushes the ball out of masses
-    the taut net still holds inside it. Net arrays may be empty (a world without a net).
+    up to `iterations` rounds of (ball-net projection, net-ground, Provot constraint), stopping
+    once both hold; then the reaction that pushes the ball out of masses the taut net still
+    holds inside it. Net arrays may be empty (a world without a net).
     """
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
@@ -729,6 +759,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
     r = prm[P_RADIUS]
     n_nodes = pos.shape[0]
     stats[S_PENETRATION] = 0.0
+    stats[S_HELD_DEPTH] = 0.0
     stats[S_CONTACT_SUBSTEPS] = 0.0
     residual = 0.0
     # the net's bounds at the start of the frame decide whether contact can happen at all
@@ -751,6 +782,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
                 and lo_x - margin < ball[B_POS] < hi_x + margin
                 and lo_y - margin < ball[B_POS + 1] < hi_y + margin
                 and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
+    vertex_normals(pos, tri, normals)
     for sub in range(n_sub):
         time = time0 + (sub + 1) * dt
         alpha = (sub + 1) / n_sub
@@ -772,20 +804,19 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
         touching = False
         entry_speed = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
         for _it in range(iterations):
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
             pushed = 0
             if near_net:
                 pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes)
                 if pushed > 0:
                     touching = True
             ground_pass(pos, vel, inv_mass)
-            if residual < 1e-6 and pushed == 0:
-                break
-        if near_net and touching:
+            # the constraint goes last, so the strain bound holds when the substep ends
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
-            depth = net_ball_reaction(pos, ball, prm, 0, n_nodes)
+            if residual <= prm[P_TOLERANCE] and pushed == 0:
+                break
+        if near_net and touching:
+            depth = net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
             if ball[B_POS + 1] < r:
                 ball[B_POS + 1] = r
             stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
@@ -795,9 +826,13 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
                 add_event(events, stats, EV_NET, time, entry_speed)
             ball[B_IN_NET] = time
     if n_nodes > 0:
-        stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
-        stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
-                                           n_structural + n_shear)
+        if prm[P_DIAGNOSTICS] > 0.5:
+            stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
+            stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
+                                               n_structural + n_shear)
+        else:
+            stats[S_STRAIN_STRUCT] = 1.0
+            stats[S_STRAIN_SHEAR] = 1.0
         stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
     else:
         stats[S_STRAIN_STRUCT] = 1.0

@@ -19,11 +19,12 @@ class PhysicsPreset:
     solver: str = "springs"  # the seed's mass-spring + Provot ("xpbd" is planned, issue 8)
     # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
-    substeps: int = 5
+    substeps: int = 4
     max_substeps: int = 200
-    stability_safety: float = 0.8  # dt <= safety * sqrt(2 m / sum k)
+    stability_safety: float = 0.95  # dt <= safety * sqrt(2 m / sum k)
     ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
     iterations: int = 2  # constraint + collision rounds per substep (seed: "until both hold")
+    constraint_tolerance: float = 1e-3  # "holds": no spring over its limit by more than 0.1%
     # Provot's critical deformation rate per family (None: unconstrained)
     tau_structural: float | None = 0.10
     tau_shear: float | None = 0.10
@@ -36,20 +37,23 @@ class PhysicsPreset:
     net_depth: float = 1.5  # m behind the goal line (box net: roof, back, sides)
     net_slack: float = 0.02  # rest lengths 2% longer than the frame distances: the net hangs
     net_ea_structural: float = 4.8  # N  (k = 40 N/m at 0.12 m)
-    net_ea_shear: float = 2.0
-    net_ea_flexion: float = 1.0
+    net_ea_shear: float = 1.0
+    net_ea_flexion: float = 0.5
     net_damping: float = 1.0  # 1/s: C_dis = damping * node mass
     net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
     net_contact_gap: float = 0.004  # the seed's delta: masses are put at r + delta
+    net_friction: float = 0.05  # share of the ball's sliding speed lost per taut-net contact
+    net_push_slack: float = 0.001  # m the reaction may move the ball beyond undoing its motion
     # flags (polyester, 110-155 g/m^2)
     flags: int = 2
     flag_size: tuple[float, float] = (0.9, 0.6)  # m along, m down
-    flag_cells: tuple[int, int] = (18, 12)
+    flag_cells: tuple[int, int] = (12, 8)
     flag_density: float = 0.13  # kg/m^2
     flag_ea_structural: float = 0.5
     flag_ea_shear: float = 0.15
     flag_ea_flexion: float = 0.05
     flag_damping: float = 0.3
+    flag_iterations: int = 4  # constraint rounds per flag substep (flags are small: cheap)
     flag_wind: float = 3.0
     # ball
     drag_coefficient: float = 0.25
@@ -76,7 +80,7 @@ class PhysicsPreset:
 
 
 PRESETS: dict[str, PhysicsPreset] = {
-    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(12, 8)),
+    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(9, 6)),
     "medium": PhysicsPreset(name="medium"),
     "high": PhysicsPreset(name="high", substeps=8, iterations=4, net_spacing=0.09,
                           flag_cells=(24, 16)),

@@ -22,7 +22,7 @@ class _App:
     """What intro and select ask of the app; `replaced` records the state that took over."""
 
     def __init__(self, headless: bool = False) -> None:
-        self.roster, self.content, self.roster_problems = load_roster()
+        self.roster, self.content, self.roster_problems, _ = load_roster()
         self.headless = headless
         self.autoplay = False
         self.audio = _Audio()
