@@ -16,7 +16,7 @@ class PhysicsPreset:
     """All numbers the world is built from. Stiffness is given as EA (N): k = EA / rest length."""
 
     name: str
-    solver: str = "springs"  # the seed's mass-spring + Provot ("xpbd" is planned, issue 8)
+    solver: str = "springs"  # "springs": the seed's mass-spring + Provot; "xpbd": game.physics.xpbd
     # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
     substeps: int = 5
@@ -65,6 +65,10 @@ class PhysicsPreset:
     catch_speed: float = 12.0  # m/s relative to the hands: slower balls are held
     kick_timeout: float = 6.0  # s after the kick: the kick is over whatever happens
     settle_after: float = 1.0  # s after the outcome: the kick is settled
+    # XPBD (solver "xpbd"): compliance alpha (m/N) of every cloth distance constraint;
+    # None: 1/k from the material's EA, the same stiffness the springs have
+    compliance: float | None = None
+    why: str = ""  # one line: where this preset sits on the work-precision front (docs/ACCURACY.md)
 
     def with_changes(self, **changes: object) -> PhysicsPreset:
         """This preset with some knobs changed (unknown names are a clear error)."""

@@ -9,6 +9,7 @@ calls one numba kernel for ball + net + keeper and one per flag, then reads the 
 from __future__ import annotations
 
 import math
+import time as clock
 import warnings
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -16,6 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from game.physics import kernels as K
+from game.physics import xpbd
 from game.physics.cloth import Cloth
 from game.physics.constants import (
     AIR_DENSITY,
@@ -35,6 +37,7 @@ from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mas
 from game.physics.presets import PhysicsPreset, get_preset
 
 OUTCOMES = ("goal", "saved", "post", "wide", "over")
+SOLVERS = ("springs", "xpbd")
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
 
@@ -80,16 +83,22 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: floa
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
+    arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
     for _ in range(int(seconds / FRAME_DT)):
-        run_cloth(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
+        if arrays is not None:
+            xpbd.run_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, preset.iterations, stats)
+        else:
+            run_cloth(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
     cloth.substeps = 0
     _REST_CACHE[key] = cloth.positions.copy()
     cloth.settle_here()
 
 
 def substeps_for(cloth: Cloth, preset: PhysicsPreset, dt: float) -> int:
-    """Fewest substeps that keep a cloth inside its spring stability bound (and the preset's)."""
-    bound = cloth.stable_dt() * preset.stability_safety
+    """Fewest substeps that keep a cloth inside its spring stability bound (and the preset's).
+
+    XPBD has no such bound: it takes the preset's substeps."""
+    bound = cloth.stable_dt() * preset.stability_safety if preset.solver == "springs" else math.inf
     need = math.ceil(dt / bound) if math.isfinite(bound) and bound > 0 else 1
     return max(1, math.ceil(preset.substeps * dt / FRAME_DT), need)
 
@@ -119,8 +128,8 @@ class MatchWorld:
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
                  net: bool | None = None, flags: int | None = None) -> None:
         self.preset = get_preset(preset)
-        if self.preset.solver != "springs":
-            raise ValueError(f"physics solver {self.preset.solver!r} is not built yet")
+        if self.preset.solver not in SOLVERS:
+            raise ValueError(f"physics solver {self.preset.solver!r}: one of {', '.join(SOLVERS)}")
         self.seed = int(seed)
         rng = np.random.default_rng(self.seed)
         self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
@@ -147,6 +156,12 @@ class MatchWorld:
         self._flag_stats = np.zeros(K.N_STATS)
         self._events_buf = K.empty_events()
         self._net_arrays = self._cloth_arrays(self.net)
+        # XPBD's own arrays per cloth (compliance, multipliers, previous positions)
+        self._xpbd: dict[str, xpbd.XpbdCloth] = {}
+        if self.preset.solver == "xpbd":
+            self._xpbd = {c.name: xpbd.prepare(c, self.preset.compliance) for c in self.cloths}
+        self.last_step_ms = 0.0
+        self.mean_step_ms = 0.0
         # hooks for powers (defaults per ARCHITECTURE.md)
         self.keeper_scale = 1.0
         self.keeper_speed_factor = 1.0
@@ -303,6 +318,7 @@ class MatchWorld:
 
     def step(self, dt: float = FRAME_DT) -> None:
         """Advance one frame (FRAME_DT; a longer dt, e.g. a hiccup, takes more substeps)."""
+        started = clock.perf_counter()
         self.events = [e for e in self.events if e.kind == "kick" and e.time == self.time]
         self._set_ball_params()
         wind = self.wind_at(self.time)
@@ -319,12 +335,15 @@ class MatchWorld:
         a = self._net_arrays
         st = self._stats
         st[K.S_EVENTS] = 0.0
-        K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
-                      a["inv_mass"], a["mass"], a["springs"], a["stiffness"], a["rest"],
-                      a["max_len"], a["n_con"], a["n_struct"], a["n_shear"], a["tri"],
-                      a["c_wind"], a["c_damp"], a["force"], a["normals"], self._ball,
-                      self._track, self._segs, caps0, caps1, self._catchable,
-                      self._events_buf, st)
+        if self._xpbd:
+            self._xpbd_match_frame(n_sub, dt, caps0, caps1)
+        else:
+            K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
+                          a["inv_mass"], a["mass"], a["springs"], a["stiffness"], a["rest"],
+                          a["max_len"], a["n_con"], a["n_struct"], a["n_shear"], a["tri"],
+                          a["c_wind"], a["c_damp"], a["force"], a["normals"], self._ball,
+                          self._track, self._segs, caps0, caps1, self._catchable,
+                          self._events_buf, st)
         self._caps_prev = caps1.copy()
         self._count("ball", n_sub if self.kick_time is not None else 0)
         self._count("keeper", 1)
@@ -346,7 +365,11 @@ class MatchWorld:
         fs = self._flag_stats
         for flag in self.flags:
             n_flag = substeps_for(flag, self.preset, dt)
-            run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)
+            if self._xpbd:
+                xpbd.run_cloth(flag, self._xpbd[flag.name], self._prm, n_flag, dt / n_flag,
+                               self.preset.iterations, fs)
+            else:
+                run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)
             self._count(flag.name, n_flag)
             if fs[K.S_FINITE] < 0.5:
                 finite = False
@@ -362,6 +385,25 @@ class MatchWorld:
         self._turn_ball(dt)
         self.time += dt
         self._decide()
+        self.last_step_ms = (clock.perf_counter() - started) * 1e3
+        self.mean_step_ms = self.last_step_ms if self.mean_step_ms == 0.0 else (
+            self.mean_step_ms + 0.05 * (self.last_step_ms - self.mean_step_ms))
+
+    def _xpbd_match_frame(self, n_sub: int, dt: float, caps0: np.ndarray,
+                          caps1: np.ndarray) -> None:
+        """The match kernel with the net under XPBD (game.physics.xpbd)."""
+        a = self._net_arrays
+        if self.net is not None:
+            x = self._xpbd[self.net.name]
+            prev, compliance, lam = x.prev, x.compliance, x.lam
+        else:
+            prev, compliance, lam = a["force"], a["rest"], a["rest"]
+        xpbd.match_frame(n_sub, dt / n_sub, self.preset.iterations, self.time, self._prm,
+                         a["pos"], a["vel"], prev, a["inv_mass"], a["mass"], a["springs"],
+                         a["rest"], compliance, lam, a["max_len"], a["n_con"], a["n_struct"],
+                         a["n_shear"], a["tri"], a["c_wind"], a["c_damp"], a["normals"],
+                         self._ball, self._track, self._segs, caps0, caps1, self._catchable,
+                         self._events_buf, self._stats)
 
     def _count(self, name: str, n: int) -> None:
         self.component_steps[name] = self.component_steps.get(name, 0) + n
@@ -488,6 +530,23 @@ class MatchWorld:
                 "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
                 "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
                 "substeps": float(self.last_substeps)}
+
+    def debug_stats(self) -> dict[str, float | int | str]:
+        """Plain numbers for the debug overlay (F3): the preset and what this frame cost.
+
+        preset, solver, substeps (ball + net, last frame), iterations, physics_ms (last
+        frame's step), physics_ms_mean (smoothed over about 20 frames), max_strain (largest
+        length / rest length of any structural or shear spring of any cloth now).
+        """
+        strain = 1.0
+        for cloth in self.cloths:
+            a, b, _ = cloth.family_counts
+            strain = max(strain, float(K.max_strain(cloth.positions, cloth.springs,
+                                                    cloth.rest_length, 0, a + b)))
+        return {"preset": self.preset.name, "solver": self.preset.solver,
+                "substeps": int(self.last_substeps), "iterations": int(self.preset.iterations),
+                "physics_ms": float(self.last_step_ms),
+                "physics_ms_mean": float(self.mean_step_ms), "max_strain": strain}
 
     def place_ball(self, position: tuple[float, float, float],
                    velocity: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:

@@ -1,0 +1,343 @@
+"""XPBD cloth: the second solver for the net and flags (Macklin, Mueller, Chentanez 2016).
+
+The same masses, pins, spring topology (structural, shear, flexion), gravity, damping and wind as
+the seed's mass-spring cloth, but each spring is a distance constraint C = |xi - xj| - l0 with
+compliance alpha (m/N; 1/k gives the springs' stiffness) solved on positions: per substep the
+masses are predicted from the external forces, every constraint's Lagrange multiplier starts at
+zero, `iterations` Gauss-Seidel passes apply
+
+    d_lambda = (-C - alpha~ lambda) / (w_i + w_j + alpha~),   alpha~ = alpha / dt^2,
+
+and the velocity is the position change over dt. Provot's critical rate stays, as a hard
+(zero-compliance) limit on structural and shear lengths inside the same pass. The ball is one
+more constrained body: a net mass inside it is pushed to r + delta and the ball takes its
+mass-weighted share of the correction; masses the taut net still holds inside the ball then
+push it back by the seed's reaction rule (a node weighs 1/200 of the ball, too little for a
+few Gauss-Seidel passes to stop it alone).
+Pinned masses have zero inverse mass and never move. Unlike the springs, this has no stability
+bound on dt (`Small Steps in Physics Simulation`, Macklin et al. 2019: it trades that for
+stiffness lost when iterations or substeps are few).
+
+Kernels follow game.physics.kernels: flat numba loops over contiguous float64, cache=True, no
+fastmath. `XpbdCloth` holds the per-cloth arrays XPBD adds (compliance, multipliers, previous
+positions); the world builds it once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from game.physics import kernels as K
+from game.physics.cloth import Cloth
+
+
+@dataclass
+class XpbdCloth:
+    """Arrays one cloth needs under XPBD, built once (see `prepare`)."""
+
+    compliance: np.ndarray  # (S,) m/N per distance constraint
+    lam: np.ndarray  # (S,) Lagrange multipliers, reset to zero every substep
+    prev: np.ndarray  # (N, 3) positions at the start of the substep
+
+
+def prepare(cloth: Cloth, compliance: float | None = None) -> XpbdCloth:
+    """XPBD arrays for a cloth: alpha = 1/k per spring (the springs' stiffness), or one value."""
+    n_springs = len(cloth.springs)
+    if compliance is None:
+        with np.errstate(divide="ignore"):
+            alpha = np.where(cloth.stiffness > 0, 1.0 / cloth.stiffness, np.inf)
+        alpha = np.where(np.isfinite(alpha), alpha, 1e30)  # k = 0: a constraint that never acts
+    else:
+        if not compliance >= 0.0:
+            raise ValueError(f"XPBD compliance {compliance!r} must be a number >= 0 (m/N)")
+        alpha = np.full(n_springs, float(compliance))
+    return XpbdCloth(compliance=np.ascontiguousarray(alpha, dtype=np.float64),
+                     lam=np.zeros(n_springs), prev=np.zeros_like(cloth.positions))
+
+
+@njit(cache=True)
+def predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, wx, wy, wz, gravity, dt):
+    """Remember positions, then move free masses by their velocity after the external forces.
+
+    External forces are the seed's: gravity, viscous damping -C_dis v and wind along the normal
+    C_vi [n . (u - v)] n. Pinned masses (inverse mass 0) stay where they are.
+    """
+    for i in range(pos.shape[0]):
+        prev[i, 0] = pos[i, 0]
+        prev[i, 1] = pos[i, 1]
+        prev[i, 2] = pos[i, 2]
+        w = inv_mass[i]
+        if w == 0.0:
+            continue
+        vx = vel[i, 0]
+        vy = vel[i, 1]
+        vz = vel[i, 2]
+        nx = normals[i, 0]
+        ny = normals[i, 1]
+        nz = normals[i, 2]
+        fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
+        cd = c_damp[i]
+        vel[i, 0] = vx + dt * w * (fw * nx - cd * vx)
+        vel[i, 1] = vy + dt * w * (fw * ny - cd * vy - mass[i] * gravity)
+        vel[i, 2] = vz + dt * w * (fw * nz - cd * vz)
+        pos[i, 0] += dt * vel[i, 0]
+        pos[i, 1] += dt * vel[i, 1]
+        pos[i, 2] += dt * vel[i, 2]
+
+
+@njit(cache=True)
+def solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len, n_constrained,
+                    inv_dt2):
+    """One Gauss-Seidel pass over every distance constraint (XPBD update, then the hard limit).
+
+    Returns the largest relative over-stretch beyond the critical rate met in the pass.
+    """
+    worst = 0.0
+    for s in range(springs.shape[0]):
+        i = springs[s, 0]
+        j = springs[s, 1]
+        wi = inv_mass[i]
+        wj = inv_mass[j]
+        wsum = wi + wj
+        if wsum == 0.0:
+            continue
+        dx = pos[i, 0] - pos[j, 0]
+        dy = pos[i, 1] - pos[j, 1]
+        dz = pos[i, 2] - pos[j, 2]
+        length = np.sqrt(dx * dx + dy * dy + dz * dz)
+        if length < 1e-12:
+            continue
+        nx = dx / length
+        ny = dy / length
+        nz = dz / length
+        a_t = compliance[s] * inv_dt2
+        dl = (rest[s] - length - a_t * lam[s]) / (wsum + a_t)
+        lam[s] += dl
+        # Provot's limit as a zero-compliance inequality: the new length is length + wsum dl
+        new_length = length + wsum * dl
+        if s < n_constrained and new_length > max_len[s]:
+            excess = new_length - max_len[s]
+            over = excess / rest[s]
+            if over > worst:
+                worst = over
+            dl -= excess / wsum
+        pos[i, 0] += wi * dl * nx
+        pos[i, 1] += wi * dl * ny
+        pos[i, 2] += wi * dl * nz
+        pos[j, 0] -= wj * dl * nx
+        pos[j, 1] -= wj * dl * ny
+        pos[j, 2] -= wj * dl * nz
+    return worst
+
+
+@njit(cache=True)
+def ground_project(pos, inv_mass):
+    """The ground as a position constraint: free masses stay at y >= 0."""
+    for i in range(pos.shape[0]):
+        if pos[i, 1] < 0.0 and inv_mass[i] > 0.0:
+            pos[i, 1] = 0.0
+
+
+@njit(cache=True)
+def update_velocities(pos, vel, prev, inv_mass, inv_dt):
+    """v = (x - x_prev) / dt; pinned masses keep zero velocity."""
+    for i in range(pos.shape[0]):
+        if inv_mass[i] == 0.0:
+            vel[i, 0] = 0.0
+            vel[i, 1] = 0.0
+            vel[i, 2] = 0.0
+            continue
+        vel[i, 0] = (pos[i, 0] - prev[i, 0]) * inv_dt
+        vel[i, 1] = (pos[i, 1] - prev[i, 1]) * inv_dt
+        vel[i, 2] = (pos[i, 2] - prev[i, 2]) * inv_dt
+
+
+@njit(cache=True)
+def ball_contacts(pos, inv_mass, ball, prm, shift):
+    """Net masses inside the ball go to r + delta; the ball takes its mass-weighted share.
+
+    A contact constraint C = |x - c| - (r + delta) >= 0 with zero compliance between a mass
+    (inverse mass w) and the ball (1 / M). A mass exactly at the centre goes along the ball's
+    motion (no division by zero). The ball's position moves at once (Gauss-Seidel) and its
+    displacement is summed into `shift` for the velocity update. Returns masses pushed.
+    """
+    r = prm[K.P_RADIUS]
+    gap = r + prm[K.P_DELTA]
+    w_ball = 1.0 / prm[K.P_MASS]
+    r2 = r * r
+    pushed = 0
+    for i in range(pos.shape[0]):
+        w = inv_mass[i]
+        if w == 0.0:
+            continue
+        dx = pos[i, 0] - ball[K.B_POS]
+        dy = pos[i, 1] - ball[K.B_POS + 1]
+        dz = pos[i, 2] - ball[K.B_POS + 2]
+        d2 = dx * dx + dy * dy + dz * dz
+        if not d2 < r2:
+            continue
+        d = np.sqrt(d2)
+        if d > 1e-9:
+            nx = dx / d
+            ny = dy / d
+            nz = dz / d
+        else:
+            nx, ny, nz = K.unit_or(ball[K.B_VEL], ball[K.B_VEL + 1], ball[K.B_VEL + 2],
+                                   0.0, 0.0, -1.0)
+        dl = (gap - d) / (w + w_ball)
+        pos[i, 0] += w * dl * nx
+        pos[i, 1] += w * dl * ny
+        pos[i, 2] += w * dl * nz
+        bx = w_ball * dl * nx
+        by = w_ball * dl * ny
+        bz = w_ball * dl * nz
+        ball[K.B_POS] -= bx
+        ball[K.B_POS + 1] -= by
+        ball[K.B_POS + 2] -= bz
+        shift[0] -= bx
+        shift[1] -= by
+        shift[2] -= bz
+        pushed += 1
+    return pushed
+
+
+@njit(cache=True)
+def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, springs, rest,
+                compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, c_wind,
+                c_damp, normals, stats):
+    """All substeps of one frame for a cloth nothing else touches (a flag), under XPBD."""
+    gravity = prm[K.P_GRAVITY]
+    inv_dt = 1.0 / dt
+    inv_dt2 = inv_dt * inv_dt
+    residual = 0.0
+    K.vertex_normals(pos, tri, normals)
+    for _ in range(n_sub):
+        predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, prm[K.P_WIND],
+                prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
+        lam[:] = 0.0
+        for _it in range(iterations):
+            residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
+                                       n_constrained, inv_dt2)
+            ground_project(pos, inv_mass)
+        update_velocities(pos, vel, prev, inv_mass, inv_dt)
+        K.ground_pass(pos, vel, inv_mass)
+    stats[K.S_STRAIN_STRUCT] = K.max_strain(pos, springs, rest, 0, n_structural)
+    stats[K.S_STRAIN_SHEAR] = K.max_strain(pos, springs, rest, n_structural,
+                                           n_structural + n_shear)
+    stats[K.S_CONSTRAINT_RES] = residual
+    stats[K.S_FINITE] = 1.0 if K.all_finite(pos, vel) else 0.0
+
+
+@njit(cache=True)
+def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mass, springs,
+                rest, compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, c_wind,
+                c_damp, normals, ball, track, segs, caps0, caps1, catchable, events, stats):
+    """One match frame with the net under XPBD: the same ball, posts, keeper and bookkeeping
+    as kernels.match_frame, the net solved on positions with the ball as a constrained body.
+
+    Per substep: predict the net; fly the ball and bounce it off ground, posts and keeper; then
+    `iterations` passes of (distance constraints, ball contacts, ground); while touching, a
+    last distance pass and the seed's reaction (kernels.net_ball_reaction); velocities from
+    the position change. The ball's share of the contact corrections goes into its velocity
+    too (v += shift / dt), clamped so the contacts never speed the ball up.
+    """
+    gravity = prm[K.P_GRAVITY]
+    inv_dt = 1.0 / dt
+    inv_dt2 = inv_dt * inv_dt
+    active = prm[K.P_BALL_ACTIVE] > 0.5
+    ball_dt = dt * prm[K.P_BALL_TIME]
+    r = prm[K.P_RADIUS]
+    n_nodes = pos.shape[0]
+    stats[K.S_PENETRATION] = 0.0
+    stats[K.S_CONTACT_SUBSTEPS] = 0.0
+    residual = 0.0
+    shift = np.zeros(3)
+    lo = np.full(3, 1e30)
+    hi = np.full(3, -1e30)
+    for i in range(n_nodes):
+        for c in range(3):
+            lo[c] = min(lo[c], pos[i, c])
+            hi[c] = max(hi[c], pos[i, c])
+    speed0 = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2 + ball[K.B_VEL + 2] ** 2)
+    margin = r + 0.5 + speed0 * prm[K.P_FRAME_DT] * prm[K.P_BALL_TIME]
+    near_net = n_nodes > 0 and active
+    for c in range(3):
+        near_net = near_net and lo[c] - margin < ball[K.B_POS + c] < hi[c] + margin
+    if n_nodes > 0:
+        K.vertex_normals(pos, tri, normals)
+    for sub in range(n_sub):
+        time = time0 + (sub + 1) * dt
+        alpha = (sub + 1) / n_sub
+        if n_nodes > 0:
+            predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, prm[K.P_WIND],
+                    prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
+        if active:
+            if ball[K.B_CAUGHT] >= 0.0:
+                K.ball_held(ball, caps1, alpha, caps0)
+            else:
+                prev_z = ball[K.B_POS + 2]
+                K.ball_flight(ball, prm, ball_dt)
+                K.ball_ground(ball, prm, ball_dt, time, events, stats)
+                K.ball_posts(ball, prm, segs, time, track, events, stats)
+                K.ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events,
+                              stats)
+                K.track_line(ball, prev_z, prm, time, track)
+        lam[:] = 0.0
+        shift[:] = 0.0
+        touching = False
+        entry_speed = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2
+                              + ball[K.B_VEL + 2] ** 2)
+        for _it in range(iterations):
+            residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
+                                       n_constrained, inv_dt2)
+            if near_net and ball[K.B_CAUGHT] < 0.0:
+                if ball_contacts(pos, inv_mass, ball, prm, shift) > 0:
+                    touching = True
+            ground_project(pos, inv_mass)
+        if touching:
+            # the taut net's hold: one more distance pass, then the seed's reaction pushes the
+            # ball out of masses the limits keep inside it (GS alone cannot: at 200:1 the
+            # ball's share of each contact is 0.6%, and a 30 m/s ball went through the net)
+            residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
+                                       n_constrained, inv_dt2)
+            depth = K.net_ball_reaction(pos, ball, prm, 0, n_nodes)
+            if ball[K.B_POS + 1] < r:
+                ball[K.B_POS + 1] = r
+            for c in range(3):
+                ball[K.B_VEL + c] += shift[c] * inv_dt
+            speed = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2 + ball[K.B_VEL + 2] ** 2)
+            if speed > entry_speed > 0.0:
+                for c in range(3):
+                    ball[K.B_VEL + c] *= entry_speed / speed
+            stats[K.S_PENETRATION] = max(stats[K.S_PENETRATION], depth)
+            stats[K.S_CONTACT_SUBSTEPS] += 1.0
+            if time - ball[K.B_IN_NET] > 0.15 and entry_speed > 1.0:
+                K.add_event(events, stats, K.EV_NET, time, entry_speed)
+            ball[K.B_IN_NET] = time
+        if n_nodes > 0:
+            update_velocities(pos, vel, prev, inv_mass, inv_dt)
+            K.ground_pass(pos, vel, inv_mass)
+    if n_nodes > 0:
+        stats[K.S_STRAIN_STRUCT] = K.max_strain(pos, springs, rest, 0, n_structural)
+        stats[K.S_STRAIN_SHEAR] = K.max_strain(pos, springs, rest, n_structural,
+                                               n_structural + n_shear)
+        stats[K.S_FINITE] = 1.0 if K.all_finite(pos, vel) else 0.0
+    else:
+        stats[K.S_STRAIN_STRUCT] = 1.0
+        stats[K.S_STRAIN_SHEAR] = 1.0
+        stats[K.S_FINITE] = 1.0
+    stats[K.S_CONSTRAINT_RES] = residual
+
+
+def run_cloth(cloth: Cloth, arrays: XpbdCloth, prm: np.ndarray, n_sub: int, dt: float,
+              iterations: int, stats: np.ndarray) -> None:
+    """All substeps of one frame for a lone cloth under XPBD (one kernel call)."""
+    a, b, _ = cloth.family_counts
+    cloth_frame(n_sub, dt, iterations, prm, cloth.positions, cloth.velocities, arrays.prev,
+                cloth.inv_mass, cloth.masses, cloth.springs, cloth.rest_length,
+                arrays.compliance, arrays.lam, cloth.max_length, cloth.n_constrained, a, b,
+                cloth.triangles, cloth.wind_coefficient, cloth.damping, cloth.normals, stats)
+    cloth.substeps += n_sub
