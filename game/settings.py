@@ -293,6 +293,8 @@ def render_config_yaml() -> str:
             if section == "controls":
                 lines.append("# Key names as pygame spells them ('w', 'left shift', 'up', '[').")
                 lines.append("# One key may not serve two actions, across both players.")
+            if section == "physics":
+                lines.extend(_preset_reasons())
             lines.append(f"{section}:")
         if len(parts) == 3:
             if parts[1] != player:
@@ -306,6 +308,17 @@ def render_config_yaml() -> str:
         note = s.help if s.kind == "key" else f"{s.help}; {s.allowed()}"
         lines.append(f"{indent + leaf + ': ' + value:<30} # {note}")
     return "\n".join(lines) + "\n"
+
+
+def _preset_reasons() -> list[str]:
+    """Comment lines saying why each physics preset is what it is (from the presets' own
+    `why`, chosen on the work-precision plot in docs/ACCURACY.md)."""
+    from game.physics.presets import PRESETS as PHYSICS_PRESETS  # lazy: pulls in numba
+
+    lines = ["# Physics presets (docs/ACCURACY.md: what accuracy costs in time):"]
+    for name, preset in PHYSICS_PRESETS.items():
+        lines.append(f"#   {name}: {preset.why}")
+    return lines
 
 
 def user_settings_path() -> Path:

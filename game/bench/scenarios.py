@@ -1,0 +1,256 @@
+"""The work-precision scenarios: each runs at one preset and measures cost and state.
+
+A scenario is a short, fixed piece of play (a shot into the net, a net in steady wind, a flag in
+a gust, a lone mass on a spring). `run(name, preset, seconds)` plays it and returns a `Run`: the
+physics milliseconds per 60 Hz frame, the cloth's displacement from its rest shape sampled
+every 0.1 s, the ball's final state, the largest strain and whether the ball went through the
+net. `compare(run, reference)` turns two runs into errors in physical units. Meshes of different
+spacing are compared node by node through each node's nearest neighbour in the reference's rest
+shape (displacements are smooth, positions of different meshes are not comparable).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from game.physics import kernels as K
+from game.physics import xpbd
+from game.physics.cloth import springs_cloth
+from game.physics.constants import FRAME_DT, GOAL_HALF_WIDTH, GOAL_HEIGHT, NET_FRONT_Z
+from game.physics.presets import PhysicsPreset
+from game.physics.world import MatchWorld, Shot, substeps_for
+
+SAMPLE_EVERY = 6  # frames (0.1 s) between cloth samples
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One piece of play to measure, `seconds` long (`quick_seconds` in a --quick sweep)."""
+
+    name: str
+    title: str
+    seconds: float
+    quick_seconds: float
+    shot: Shot | None = None
+    wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    gust: float = 0.0
+    net: bool = True
+    flags: int = 0
+    error_key: str = "cloth_rms_m"  # the error drawn on the work-precision plot
+
+
+SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
+    # shots: the kick, 0.37 s of flight, then the impact; the path of a ball rolling about in
+    # the net afterwards is chaotic (two runs at 80 and 160 substeps ended 1-2 m apart after
+    # 2 s), so the plotted error is how deep the ball went, which converges
+    Scenario("back_net_30", "30 m/s into the back of the net", 1.0, 0.7,
+             shot=Shot(30.0, 1.8, 1.0), error_key="ball_depth_error_m"),
+    Scenario("top_corner_40", "40 m/s into the top corner", 1.0, 0.7,
+             shot=Shot(40.0, 3.2, 2.1), error_key="ball_depth_error_m"),
+    Scenario("net_wind", "net at rest in a steady 10 m/s wind", 2.0, 0.6,
+             wind=(0.0, 0.0, -10.0)),
+    Scenario("flag_gust", "flag in a gusting 8 m/s wind", 2.0, 0.6, wind=(-8.0, 0.0, 0.0),
+             gust=0.6, net=False, flags=1),
+    Scenario("spring", "a mass on a spring (exact solution)", 1.0, 0.4, net=False,
+             error_key="spring_error_m"),
+)}
+
+
+@dataclass
+class Run:
+    """What one scenario run measured (numbers in SI units)."""
+
+    scenario: str
+    ms_per_frame: float  # CPU time of this process (other work on the machine disturbs it less)
+    frames: int
+    substeps_mean: float  # ball + net (or the lone cloth) per frame, as the world chose them
+    rest: np.ndarray | None = None  # (N, 3) the cloth's rest shape (for mesh matching)
+    samples: list[np.ndarray] = field(default_factory=list)  # displacements every 0.1 s
+    ball_position: np.ndarray | None = None
+    ball_speed: float = 0.0
+    ball_depth: float = math.nan  # m: how far behind the goal line the ball went (-min z)
+    max_strain: float = 1.0  # largest structural / shear L / l0 of any cloth over the run
+    tunnelled: bool = False
+    finite: bool = True
+    spring_error_m: float = math.nan  # mass on a spring: largest |x - exact| over the run
+    energy_drift: float = math.nan  # mass on a spring: (E_end - E_0) / E_0
+
+
+def mesh_preset(preset: PhysicsPreset, spacing: float) -> PhysicsPreset:
+    """The mesh knob: the same net and flags, cut into cells of h (flags 0.05 m at h = 0.12).
+
+    The world's own scaling is a different net at each spacing (twine per node, so a finer
+    mesh is heavier and stiffer per square metre). Here the material stays the same: node mass
+    goes with h^2 and EA with h, so mass per area and membrane stiffness EA / h do not change
+    and only the discretisation does.
+    """
+    ratio = spacing / preset.net_spacing
+    cells = (max(2, round(preset.flag_cells[0] / ratio)),
+             max(2, round(preset.flag_cells[1] / ratio)))
+    flag_ratio = preset.flag_cells[0] / cells[0]
+    return preset.with_changes(
+        net_spacing=spacing, net_node_mass=preset.net_node_mass * ratio,
+        net_ea_structural=preset.net_ea_structural * ratio,
+        net_ea_shear=preset.net_ea_shear * ratio, net_ea_flexion=preset.net_ea_flexion * ratio,
+        flag_cells=cells, flag_ea_structural=preset.flag_ea_structural * flag_ratio,
+        flag_ea_shear=preset.flag_ea_shear * flag_ratio,
+        flag_ea_flexion=preset.flag_ea_flexion * flag_ratio)
+
+
+def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
+    """Play scenario `name` at `preset` for `seconds` (default: the scenario's length)."""
+    scenario = SCENARIOS[name]
+    seconds = scenario.seconds if seconds is None else seconds
+    if name == "spring":
+        return run_spring(preset, seconds)
+    world = MatchWorld(preset, wind=scenario.wind, net=scenario.net, flags=scenario.flags)
+    world.set_wind(scenario.wind, scenario.gust)
+    cloth = world.net if world.net is not None else world.flags[0]
+    rest = cloth.rest_positions.copy()
+    if scenario.shot is not None:
+        world.kick(scenario.shot)
+    frames = round(seconds / FRAME_DT)
+    out = Run(name, 0.0, frames, 0.0, rest=rest)
+    spent = 0.0
+    substeps = 0
+    strain = 1.0
+    deepest = math.inf
+    for frame in range(frames):
+        started = time.process_time()
+        world.step()
+        spent += time.process_time() - started
+        substeps += world.last_substeps
+        strain = max(strain, float(world.debug_stats()["max_strain"]))
+        deepest = min(deepest, float(world.ball_position[2]))
+        if (frame + 1) % SAMPLE_EVERY == 0:
+            out.samples.append(cloth.positions - rest)
+    if world.net is None:
+        substeps = cloth.substeps
+    out.ms_per_frame = spent * 1e3 / frames
+    out.substeps_mean = substeps / frames
+    if scenario.shot is not None:
+        out.ball_position = world.ball_position
+        out.ball_speed = float(np.linalg.norm(world.ball_velocity))
+        out.ball_depth = -deepest
+    out.max_strain = strain
+    out.finite = bool(world.finite and world.nonfinite_frames == 0)
+    out.tunnelled = bool(scenario.shot is not None and went_through(world, preset))
+    return out
+
+
+def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
+    """The ball crossed the line inside the mouth and ended outside the net's box (or lost)."""
+    if world.crossing is None or not world.finite:
+        return not world.finite
+    x, y = world.crossing
+    if abs(x) >= GOAL_HALF_WIDTH or y >= GOAL_HEIGHT:
+        return False
+    p = world.ball_position
+    slack = 0.25  # m: the net bulges outward under the ball
+    inside = (abs(p[0]) < GOAL_HALF_WIDTH + slack and p[1] < GOAL_HEIGHT + slack
+              and -preset.net_depth - slack < p[2] < -NET_FRONT_Z + 0.5)
+    return not inside
+
+
+# --- a mass on a spring ----------------------------------------------------------------------
+
+SPRING_K = 40.0  # N/m: the net's structural spring at 0.12 m
+SPRING_MASS = 0.0025  # kg: one net node
+SPRING_REST = 0.12  # m
+SPRING_STRETCH = 0.03  # m: the start, released from rest
+
+
+def spring_exact(t: float) -> float:
+    """Length of the undamped spring at time t: l0 + A cos(w t)."""
+    omega = math.sqrt(SPRING_K / SPRING_MASS)
+    return SPRING_REST + SPRING_STRETCH * math.cos(omega * t)
+
+
+def spring_energy(cloth) -> float:
+    v2 = float((cloth.velocities[1] ** 2).sum())
+    stretch = float(np.linalg.norm(cloth.positions[1] - cloth.positions[0])) - SPRING_REST
+    return 0.5 * SPRING_MASS * v2 + 0.5 * SPRING_K * stretch**2
+
+
+def run_spring(preset: PhysicsPreset, seconds: float) -> Run:
+    """One free mass on one spring to a pinned anchor, no gravity, no damping."""
+    pos = np.array([[0.0, 0.0, 0.0], [SPRING_REST + SPRING_STRETCH, 0.0, 0.0]])
+    cloth = springs_cloth("spring", pos, np.full(2, SPRING_MASS), np.array([True, False]),
+                          np.array([[0, 1]]), np.array([SPRING_K]), np.array([SPRING_REST]))
+    prm = np.zeros(K.N_PARAMS)
+    prm[K.P_ITERATIONS] = preset.iterations
+    stats = np.zeros(K.N_STATS)
+    n_sub = substeps_for(cloth, preset, FRAME_DT)
+    dt = FRAME_DT / n_sub
+    arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
+    cloth.positions[:, 1] = 1.0  # above the ground pass
+    e0 = spring_energy(cloth)
+    frames = round(seconds / FRAME_DT)
+    worst = 0.0
+    spent = 0.0
+    for frame in range(frames):
+        started = time.process_time()
+        if arrays is not None:
+            xpbd.run_cloth(cloth, arrays, prm, n_sub, dt, preset.iterations, stats)
+        else:
+            K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
+                          cloth.masses, cloth.springs, cloth.stiffness, cloth.rest_length,
+                          cloth.max_length, 0, 1, 0, cloth.triangles, cloth.wind_coefficient,
+                          cloth.damping, cloth.force, cloth.normals, stats)
+        spent += time.process_time() - started
+        length = float(np.linalg.norm(cloth.positions[1] - cloth.positions[0]))
+        worst = max(worst, abs(length - spring_exact((frame + 1) * FRAME_DT)))
+    finite = bool(np.isfinite(cloth.positions).all())
+    out = Run("spring", spent * 1e3 / frames, frames, float(n_sub))
+    out.finite = finite
+    out.spring_error_m = worst if finite else math.inf
+    out.energy_drift = (spring_energy(cloth) - e0) / e0 if finite else math.inf
+    return out
+
+
+# --- errors against a reference ---------------------------------------------------------------
+
+def nearest_rest(rest: np.ndarray, reference_rest: np.ndarray) -> np.ndarray:
+    """For each node of `rest`, the index of the nearest node of `reference_rest` (chunked)."""
+    out = np.empty(len(rest), dtype=np.int64)
+    ref_sq = (reference_rest**2).sum(axis=1)
+    for start in range(0, len(rest), 512):
+        block = rest[start:start + 512]
+        d2 = ref_sq[None, :] - 2.0 * block @ reference_rest.T
+        out[start:start + 512] = np.argmin(d2, axis=1)
+    return out
+
+
+def compare(run: Run, reference: Run, tau: float = 0.10) -> dict[str, float | bool]:
+    """Errors of `run` against `reference` in physical units (NaN where they do not apply)."""
+    errors: dict[str, float | bool] = {
+        "ms_per_frame": run.ms_per_frame,
+        "substeps_mean": run.substeps_mean,
+        "finite": run.finite,
+        "excess_strain": max(0.0, run.max_strain - (1.0 + tau)),
+        "tunnelled": run.tunnelled,
+        "cloth_rms_m": math.nan,
+        "ball_position_error_m": math.nan,
+        "ball_speed_error_m_s": math.nan,
+        "ball_depth_error_m": math.nan,
+        "spring_error_m": run.spring_error_m,
+        "energy_drift": run.energy_drift,
+    }
+    if run.samples and reference.samples and run.finite:
+        match = nearest_rest(run.rest, reference.rest)
+        count = min(len(run.samples), len(reference.samples))
+        sq = [((run.samples[k] - reference.samples[k][match]) ** 2).sum(axis=1).mean()
+              for k in range(count)]
+        errors["cloth_rms_m"] = float(math.sqrt(sum(sq) / count))
+    elif run.samples and not run.finite:
+        errors["cloth_rms_m"] = math.inf
+    if run.ball_position is not None and reference.ball_position is not None:
+        errors["ball_position_error_m"] = float(np.linalg.norm(run.ball_position
+                                                               - reference.ball_position))
+        errors["ball_speed_error_m_s"] = abs(run.ball_speed - reference.ball_speed)
+        errors["ball_depth_error_m"] = abs(run.ball_depth - reference.ball_depth)
+    return errors

@@ -1,0 +1,99 @@
+"""XPBD cloth basics: pins hold, stiff constraints keep their length, compliance softens."""
+
+import numpy as np
+
+from game.physics import kernels as K
+from game.physics import xpbd
+from game.physics.cloth import ClothMaterial, grid_cloth, springs_cloth
+from game.physics.constants import FRAME_DT
+from game.physics.presets import get_preset
+from game.physics.world import MatchWorld, Shot
+
+
+def flag(tau=None):
+    material = ClothMaterial(ea=(0.5, 0.15, 0.05), tau=(tau, tau, None), damping=0.3, wind=3.0)
+    return grid_cloth("flag", (0.0, 2.0, 0.0), (0.6, 0.0, 0.0), (0.0, -0.4, 0.0), (6, 4), 0.13,
+                      material)
+
+
+def run(cloth, arrays, frames, substeps=5, iterations=2, wind=(0.0, 0.0, 0.0)):
+    prm = np.zeros(K.N_PARAMS)
+    prm[K.P_GRAVITY] = 9.81
+    prm[K.P_WIND:K.P_WIND + 3] = wind
+    stats = np.zeros(K.N_STATS)
+    for _ in range(frames):
+        xpbd.run_cloth(cloth, arrays, prm, substeps, FRAME_DT / substeps, iterations, stats)
+    return stats
+
+
+def test_a_pinned_node_never_moves_in_wind_and_gravity():
+    cloth = flag(tau=0.1)
+    pinned = cloth.pinned.copy()
+    before = cloth.positions[pinned].copy()
+    run(cloth, xpbd.prepare(cloth), 60, wind=(-8.0, 0.0, 3.0))
+    assert pinned.sum() == 5
+    assert np.array_equal(cloth.positions[pinned], before)
+    assert np.all(cloth.velocities[pinned] == 0.0)
+    free = ~pinned
+    assert np.abs(cloth.positions[free] - cloth.rest_positions[free]).max() > 0.05
+
+
+def test_a_stiff_xpbd_chain_holds_its_length():
+    n = 11
+    pos = np.zeros((n, 3))
+    pos[:, 0] = np.arange(n) * 0.1  # starts horizontal, swings down under gravity
+    pos[:, 1] = 2.0
+    pinned = np.zeros(n, dtype=bool)
+    pinned[0] = True
+    links = np.stack([np.arange(n - 1), np.arange(1, n)], axis=1)
+    chain = springs_cloth("chain", pos, np.full(n, 0.01), pinned, links,
+                          np.full(n - 1, 1e3), np.full(n - 1, 0.1))
+    run(chain, xpbd.prepare(chain, compliance=0.0), 60, substeps=10, iterations=20)
+    lengths = np.linalg.norm(np.diff(chain.positions, axis=0), axis=1)
+    assert np.abs(lengths / 0.1 - 1.0).max() < 0.01
+    assert chain.positions[-1, 1] < 1.5  # it did swing down: it was not just frozen
+
+
+def test_xpbd_at_high_compliance_stretches_more_than_at_low():
+    strains = {}
+    for alpha in (1e-5, 1e-1):
+        cloth = flag(tau=None)  # no critical rate: only the compliance holds it
+        run(cloth, xpbd.prepare(cloth, compliance=alpha), 90)
+        strains[alpha] = float(cloth.strains("structural").max())
+    assert strains[1e-1] > strains[1e-5] + 0.05
+    assert strains[1e-5] < 1.01
+
+
+def test_xpbd_keeps_the_critical_rate_as_a_hard_limit():
+    cloth = flag(tau=0.1)
+    run(cloth, xpbd.prepare(cloth, compliance=1.0), 90, iterations=8)
+    assert cloth.strains("structural").max() < 1.1 + 0.01
+
+
+def test_a_shot_into_an_xpbd_net_stays_in_and_is_deterministic():
+    finals = []
+    for _ in range(2):
+        world = MatchWorld(get_preset("medium", solver="xpbd"), flags=0)
+        world.kick(Shot(35.0, 1.5, 1.0))
+        for _ in range(90):
+            world.step()
+        finals.append((world.ball_position, world.net.positions.copy()))
+    assert world.outcome.kind == "goal"
+    assert world.finite
+    p = finals[0][0]
+    assert -1.5 - 0.3 < p[2] < 0.0 and abs(p[0]) < 3.66 + 0.3  # inside the net's box
+    assert np.array_equal(finals[0][0], finals[1][0])
+    assert np.array_equal(finals[0][1], finals[1][1])
+
+
+def test_debug_stats_are_plain_numbers_for_the_overlay():
+    world = MatchWorld(get_preset("low"), flags=1)
+    world.step()
+    stats = world.debug_stats()
+    assert set(stats) == {"preset", "solver", "substeps", "iterations", "physics_ms",
+                          "physics_ms_mean", "max_strain"}
+    assert stats["preset"] == "low" and stats["solver"] == world.preset.solver
+    assert stats["substeps"] == world.last_substeps >= world.preset.substeps
+    assert stats["iterations"] == world.preset.iterations
+    assert stats["physics_ms"] > 0.0
+    assert 1.0 <= stats["max_strain"] < 1.2
