@@ -14,6 +14,14 @@ audio:
   effects_volume: 1.0          # Kick, post, net, whistle; a number from 0.0 to 1.0
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
+# Physics presets (docs/ACCURACY.md: what accuracy costs in time):
+#   low: the cheapest point on the front that never let a ball through (0.8-0.95 ms); the net may
+#     stretch up to ~0.1 past the 10% limit in wind
+#   medium: the knee of the front (1.0-1.3 ms): strain within ~0.06 of the limit; the next point
+#     down the front (8 iterations) costs 2x for half the depth error
+#   high: substeps first, as Macklin et al. 2019 found (they cut the wind and strain errors most
+#     per ms), 4 iterations for the ball in the net: ~4.2-4.8 ms, 4x less depth error on a 30 m/s
+#     shot, strain within 0.01
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 

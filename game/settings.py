@@ -313,11 +313,14 @@ def render_config_yaml() -> str:
 def _preset_reasons() -> list[str]:
     """Comment lines saying why each physics preset is what it is (from the presets' own
     `why`, chosen on the work-precision plot in docs/ACCURACY.md)."""
+    import textwrap
+
     from game.physics.presets import PRESETS as PHYSICS_PRESETS  # lazy: pulls in numba
 
     lines = ["# Physics presets (docs/ACCURACY.md: what accuracy costs in time):"]
     for name, preset in PHYSICS_PRESETS.items():
-        lines.append(f"#   {name}: {preset.why}")
+        lines.extend(textwrap.wrap(f"{name}: {preset.why}", 98, initial_indent="#   ",
+                                   subsequent_indent="#     "))
     return lines
 
 

@@ -42,9 +42,10 @@ class Sweep:
     substeps: tuple[int, ...]
     iterations: tuple[int, ...]
     spacings: tuple[float, ...]  # net mesh spacing (m); flags scale with it
-    reference_substeps: int
+    reference_substeps: int  # the time reference: the base mesh, finest in time
     reference_iterations: int
-    reference_spacing: float
+    reference_spacing: float  # the mesh reference: finest mesh, and no coarser in time
+    mesh_reference_substeps: int
     quick: bool = False  # scenarios run for their quick_seconds
     scenarios: tuple[str, ...] = tuple(S.SCENARIOS)
 
@@ -55,9 +56,10 @@ class Sweep:
 
 FULL = Sweep(substeps=(2, 3, 5, 10, 20, 40), iterations=(1, 2, 4, 8, 16),
              spacings=(0.24, 0.18, 0.12, 0.09), reference_substeps=120,
-             reference_iterations=16, reference_spacing=0.06)
+             reference_iterations=16, reference_spacing=0.06, mesh_reference_substeps=40)
 QUICK = Sweep(substeps=(2, 5, 10), iterations=(1, 4), spacings=(0.24, 0.12),
-              reference_substeps=20, reference_iterations=8, reference_spacing=0.12,
+              reference_substeps=20, reference_iterations=8, reference_spacing=0.09,
+              mesh_reference_substeps=10,
               quick=True)
 
 
@@ -70,17 +72,29 @@ def setting(knob: str, value: float, solver: str, base: PhysicsPreset = BASE) ->
 
 
 def reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
-    """The finest setting: the seed's springs with the most substeps, iterations and nodes."""
-    preset = base.with_changes(solver="springs", substeps=sweep.reference_substeps,
+    """The time reference: the seed's springs on the base mesh, most substeps and iterations.
+
+    The substeps and iterations lines are measured against it: on a different mesh the net is
+    a different discretisation, and its difference (measured: ~0.4 m in how deep a 30 m/s
+    ball goes between 0.12 m and 0.06 m meshes) would hide every time-stepping error.
+    """
+    return base.with_changes(solver="springs", substeps=sweep.reference_substeps,
+                             iterations=sweep.reference_iterations)
+
+
+def mesh_reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
+    """The mesh reference: the finest mesh, and as many substeps as any swept setting."""
+    preset = base.with_changes(solver="springs", substeps=sweep.mesh_reference_substeps,
                                iterations=sweep.reference_iterations)
     return S.mesh_preset(preset, sweep.reference_spacing)
 
 
 def is_finest(sweep: Sweep) -> bool:
-    """The reference is at least as fine as every swept setting, on every knob."""
+    """Each reference is at least as fine as every setting measured against it, on every knob."""
     return (sweep.reference_substeps >= max(sweep.substeps)
             and sweep.reference_iterations >= max(sweep.iterations)
-            and sweep.reference_spacing <= min(sweep.spacings))
+            and sweep.reference_spacing <= min(sweep.spacings)
+            and sweep.mesh_reference_substeps >= max(sweep.substeps))
 
 
 def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict:
@@ -89,12 +103,18 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
     say = progress or (lambda text: None)
     cache: dict[tuple[str, PhysicsPreset], dict] = {}
     reference = reference_preset(sweep)
+    mesh_reference = mesh_reference_preset(sweep)
     for name in sweep.scenarios:
         scenario = S.SCENARIOS[name]
         seconds = scenario.quick_seconds if sweep.quick else scenario.seconds
         say(f"{name}: reference")
         ref_run = S.run(name, reference, seconds)
         ref_errors = S.compare(ref_run, ref_run)  # zeros, but the spring's is against exact
+        mesh_ref_run = ref_run
+        if name != "spring":
+            say(f"{name}: mesh reference")
+            mesh_ref_run = S.run(name, mesh_reference, seconds)
+        mesh_ref_errors = S.compare(mesh_ref_run, ref_run)
         points = []
         for solver in SOLVERS:
             for knob in KNOBS:
@@ -105,22 +125,35 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
                     key = (name, preset)
                     if key not in cache:
                         say(f"{name}: {solver} {knob}={value}")
-                        cache[key] = S.compare(S.run(name, preset, seconds), ref_run)
+                        against = mesh_ref_run if knob == "mesh" else ref_run
+                        cache[key] = S.compare(S.run(name, preset, seconds), against)
                     points.append(dict(solver=solver, knob=knob, value=value, **cache[key]))
         preset_points = {}
         if include_presets:
             for pname, preset in PRESETS.items():
                 say(f"{name}: preset {pname}")
-                preset_points[pname] = S.compare(S.run(name, preset, seconds), ref_run)
+                against = ref_run if preset.net_spacing == BASE.net_spacing else mesh_ref_run
+                preset_points[pname] = S.compare(S.run(name, preset, seconds), against)
         results["scenarios"][name] = dict(title=scenario.title, seconds=seconds,
                                           error_key=scenario.error_key, reference=ref_errors,
+                                          mesh_reference=mesh_ref_errors,
                                           points=points, presets=preset_points)
     results["presets"] = {n: dict(solver=p.solver, substeps=p.substeps,
                                   iterations=p.iterations, net_spacing=p.net_spacing,
                                   why=p.why) for n, p in PRESETS.items()}
-    results["pareto"] = pareto(results["scenarios"].get(PARETO_SCENARIO, {}).get("points", []),
-                               S.SCENARIOS[PARETO_SCENARIO].error_key)
+    results["pareto"] = match_front(results)
     return results
+
+
+def match_front(results: dict) -> list[dict]:
+    """The Pareto front on the everyday shot, leaving out any setting that let a ball through
+    the net (or went non-finite) in any scenario."""
+    unsafe = {(p["solver"], p["knob"], p["value"])
+              for sc in results["scenarios"].values() for p in sc["points"]
+              if p["tunnelled"] or not p["finite"]}
+    points = results["scenarios"].get(PARETO_SCENARIO, {}).get("points", [])
+    safe = [p for p in points if (p["solver"], p["knob"], p["value"]) not in unsafe]
+    return pareto(safe, S.SCENARIOS[PARETO_SCENARIO].error_key)
 
 
 def pareto(points: list[dict], error_key: str) -> list[dict]:
@@ -168,6 +201,7 @@ AXIS_LABELS = {"spring_error_m": "largest |x - exact| (m)",
 def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str:
     """The Markdown report: method, presets with reasons, one table per scenario."""
     ref = reference_preset(sweep)
+    mref = mesh_reference_preset(sweep)
     lines = [
         "# What accuracy costs: the work-precision sweep",
         "",
@@ -181,9 +215,14 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str
         "alpha = 1/k, with the same 10% limit as a hard constraint). The world may add "
         "substeps beyond the knob (the springs' stability bound, and no more than half a ball "
         "radius of travel per substep near the goal): `substeps/frame` is what it took. "
-        f"Reference: springs, {ref.substeps} substeps, {ref.iterations} iterations, "
-        f"mesh {ref.net_spacing:g} m (finer than every swept setting); the mass on a spring is "
-        "compared with its exact solution instead.",
+        f"References (springs, finer than every setting measured against them): the "
+        f"substeps and iterations lines against {ref.substeps} substeps x {ref.iterations} "
+        f"iterations on the same {ref.net_spacing:g} m mesh; the mesh lines against a "
+        f"{mref.net_spacing:g} m mesh at {mref.substeps} x {mref.iterations} (same material: "
+        "node mass goes with h^2 and EA with h). A different mesh is a different "
+        "discretisation of the net, and that difference alone (the `mesh` reference row, "
+        "against the time reference) is larger than any time-stepping error here. The mass on "
+        "a spring is compared with its exact solution.",
         "",
         "The plot draws, per scenario, the error named in its axis: for the shots how deep the "
         "ball went behind the line (the ball's later path in the net is chaotic and does not "
@@ -210,14 +249,16 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str
     front = results.get("pareto", [])
     if front:
         key = S.SCENARIOS[PARETO_SCENARIO].error_key
-        lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (cheapest first): " + "; ".join(
+        lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (cheapest first; settings that let "
+                  "a ball through the net in any scenario left out): " + "; ".join(
             f"{p['solver']} {knob_label(p['knob'], p['value'])} "
             f"({fmt(p['ms_per_frame'])} ms, {fmt(p[key])} m)" for p in front) + "."]
     for name, sc in results["scenarios"].items():
         lines += ["", f"## {name}: {sc['title']} ({sc['seconds']:g} s)", ""]
         head = "| solver | setting | " + " | ".join(t for _, t in COLUMNS) + " |"
         lines += [head, "|" + "---|" * (len(COLUMNS) + 2)]
-        rows = [("reference", "finest", sc["reference"])]
+        rows = [("reference", "time", sc["reference"]),
+                ("reference", "mesh (vs time ref.)", sc["mesh_reference"])]
         rows += [(p["solver"], knob_label(p["knob"], p["value"]), p) for p in sc["points"]]
         rows += [(f"preset {n}", "", e) for n, e in sc["presets"].items()]
         for solver, label, e in rows:
@@ -255,6 +296,10 @@ def plot(results: dict, path: Path) -> str:
                         label=f"{knob} ({solver})")
                 ax.annotate(knob_label(knob, pts[-1]["value"]).split(" = ")[-1],
                             (pts[-1]["ms_per_frame"], pts[-1][key]), fontsize=6)
+                through = [p for p in pts if p["tunnelled"]]
+                if through:
+                    ax.plot([p["ms_per_frame"] for p in through], [p[key] for p in through],
+                            "x", color="red", ms=8, mew=2)
         for pname, e in sc["presets"].items():
             if math.isfinite(e[key]) and e[key] > 0:
                 ax.plot(e["ms_per_frame"], e[key], marks.get(pname, "*"), color="black",
@@ -271,7 +316,8 @@ def plot(results: dict, path: Path) -> str:
     spare = axes.ravel()[-1] if len(names) < rows * cols else axes.ravel()[0]
     spare.legend(handles, labels, loc="center" if spare is not axes.ravel()[0] else "best",
                  fontsize=8)
-    fig.suptitle("Work-precision: error against physics time (solid springs, dashed XPBD)")
+    fig.suptitle("Work-precision: error against physics time (solid springs, dashed XPBD; "
+                 "red x: the ball went through the net)")
     fig.tight_layout()
     tmp = path.with_suffix(".tmp.png")
     fig.savefig(tmp, dpi=110)
@@ -286,6 +332,7 @@ def write_text(path: Path, text: str) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
     with os.fdopen(fd, "w", encoding="utf-8") as f:
         f.write(text)
+    os.chmod(tmp, 0o644)
     os.replace(tmp, path)
 
 
@@ -300,6 +347,51 @@ def clean(value):
     return value
 
 
+def restore(value):
+    """Undo `clean` for numbers read back from JSON: null becomes NaN."""
+    if isinstance(value, dict):
+        return {k: (math.nan if v is None and k not in ("plot", "plot_note") else restore(v))
+                for k, v in value.items()}
+    if isinstance(value, list):
+        return [restore(v) for v in value]
+    return value
+
+
+def write_outputs(results: dict, sweep: Sweep, elapsed: float, out: Path) -> tuple[str, str]:
+    """The plot and the Markdown table into `out`; returns (table text, plot note)."""
+    out.mkdir(parents=True, exist_ok=True)
+    note = plot(results, out / "accuracy.png")
+    text = markdown(results, sweep, elapsed, note)
+    write_text(out / "ACCURACY.md", text)
+    return text, note
+
+
+def replot(path: Path, out: Path | None) -> int:
+    """Redraw table and plot from a saved `--json` run, with the presets' current reasons."""
+    try:
+        results = restore(json.loads(path.read_text(encoding="utf-8")))
+    except (OSError, ValueError) as exc:
+        print(f"{path}: cannot read a saved accuracy run ({exc})", file=sys.stderr)
+        return 2
+    for name, saved in results["presets"].items():
+        preset = PRESETS.get(name)
+        same = preset is not None and (preset.solver, preset.substeps, preset.iterations,
+                                       preset.net_spacing) == (
+            saved["solver"], saved["substeps"], saved["iterations"], saved["net_spacing"])
+        if not same:
+            print(f"{path}: preset {name!r} changed since that run; rerun the sweep",
+                  file=sys.stderr)
+            return 2
+        saved["why"] = preset.why
+    results["pareto"] = match_front(results)
+    sweep = QUICK if results.get("quick") else FULL
+    out = out or (ROOT / ("out/accuracy_quick" if results.get("quick") else "docs"))
+    _, note = write_outputs(results, sweep, float(results.get("seconds", 0.0)), out)
+    plotted = f"; {note}" if note else f" and {out / 'accuracy.png'}"
+    print(f"wrote {out / 'ACCURACY.md'}{plotted}")
+    return 0
+
+
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m game.bench accuracy",
                                      description=__doc__.split("\n\n")[0])
@@ -308,10 +400,14 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--out", type=Path, default=None,
                         help="folder for ACCURACY.md and accuracy.png "
                              "(default docs/, or out/accuracy_quick/ with --quick)")
+    parser.add_argument("--replot", type=Path, metavar="JSON",
+                        help="redraw table and plot from a saved --json run (no simulation)")
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return int(exc.code or 0)
+    if args.replot:
+        return replot(args.replot, args.out)
     sweep = QUICK if args.quick else FULL
     out = args.out or (ROOT / ("out/accuracy_quick" if args.quick else "docs"))
     started = time.perf_counter()
@@ -323,13 +419,11 @@ def main(argv: list[str]) -> int:
     S.run("spring", BASE.with_changes(solver="xpbd"), 0.1)  # compile / load kernels first
     results = run_sweep(sweep, progress)
     elapsed = time.perf_counter() - started
-    out.mkdir(parents=True, exist_ok=True)
-    note = plot(results, out / "accuracy.png")
-    text = markdown(results, sweep, elapsed, note)
-    write_text(out / "ACCURACY.md", text)
+    text, note = write_outputs(results, sweep, elapsed, out)
     results.update(quick=args.quick, seconds=elapsed, table=str(out / "ACCURACY.md"),
                    plot=None if note else str(out / "accuracy.png"), plot_note=note or None,
-                   reference=asdict(reference_preset(sweep)))
+                   reference=asdict(reference_preset(sweep)),
+                   mesh_reference=asdict(mesh_reference_preset(sweep)))
     if args.json:
         print(json.dumps(clean(results), default=str))
     else:

@@ -143,17 +143,34 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
 
 
 def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
-    """The ball crossed the line inside the mouth and ended outside the net's box (or lost)."""
-    if world.crossing is None or not world.finite:
-        return not world.finite
+    """The ball crossed the line inside the mouth and its centre ended outside the net.
+
+    Outside means beyond the nearest net node along that node's outward normal in the rest
+    shape (the normal pointing away from the middle of the goal): a ball the net holds in a
+    deep bulge is still inside; one that slipped between nodes is not.
+    """
+    if not world.finite:
+        return True
+    if world.crossing is None or world.net is None:
+        return False
     x, y = world.crossing
     if abs(x) >= GOAL_HALF_WIDTH or y >= GOAL_HEIGHT:
         return False
+    net = world.net
+    rest = net.rest_positions
+    tri = net.triangles
+    # triangle normals turned away from the middle of the goal (patches are wound either way),
+    # summed onto their corners
+    faces = np.cross(rest[tri[:, 1]] - rest[tri[:, 0]], rest[tri[:, 2]] - rest[tri[:, 0]])
+    middle = np.array([0.0, 0.5 * GOAL_HEIGHT, NET_FRONT_Z - 0.5 * preset.net_depth])
+    centres = rest[tri].mean(axis=1)
+    faces[((centres - middle) * faces).sum(axis=1) < 0.0] *= -1.0
+    normals = np.zeros_like(rest)
+    for corner in range(3):
+        np.add.at(normals, tri[:, corner], faces)
     p = world.ball_position
-    slack = 0.25  # m: the net bulges outward under the ball
-    inside = (abs(p[0]) < GOAL_HALF_WIDTH + slack and p[1] < GOAL_HEIGHT + slack
-              and -preset.net_depth - slack < p[2] < -NET_FRONT_Z + 0.5)
-    return not inside
+    nearest = int(np.argmin(((net.positions - p) ** 2).sum(axis=1)))
+    return float((p - net.positions[nearest]) @ normals[nearest]) > 0.0
 
 
 # --- a mass on a spring ----------------------------------------------------------------------

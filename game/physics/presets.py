@@ -81,11 +81,23 @@ class PhysicsPreset:
         return replace(self, **changes)
 
 
+# Chosen from the work-precision front in docs/ACCURACY.md (`python -m game.bench accuracy`);
+# `why` is shown there and in config.yaml's comment. All keep the regulation 0.12 m net: at
+# 0.18 m and coarser a 40 m/s shot went through it.
 PRESETS: dict[str, PhysicsPreset] = {
-    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(12, 8)),
-    "medium": PhysicsPreset(name="medium"),
-    "high": PhysicsPreset(name="high", substeps=8, iterations=4, net_spacing=0.09,
-                          flag_cells=(24, 16)),
+    "low": PhysicsPreset(
+        name="low", substeps=4, iterations=1, flag_cells=(12, 8),
+        why="the cheapest point on the front that never let a ball through (0.8-0.95 ms); the "
+            "net may stretch up to ~0.1 past the 10% limit in wind"),
+    "medium": PhysicsPreset(
+        name="medium",
+        why="the knee of the front (1.0-1.3 ms): strain within ~0.06 of the limit; the next "
+            "point down the front (8 iterations) costs 2x for half the depth error"),
+    "high": PhysicsPreset(
+        name="high", substeps=20, iterations=4, flag_cells=(24, 16),
+        why="substeps first, as Macklin et al. 2019 found (they cut the wind and strain errors "
+            "most per ms), 4 iterations for the ball in the net: ~4.2-4.8 ms, 4x less depth "
+            "error on a 30 m/s shot, strain within 0.01"),
 }
 DEFAULT_PRESET = "medium"
 

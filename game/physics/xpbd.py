@@ -242,7 +242,7 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     `iterations` passes of (distance constraints, ball contacts, ground); while touching, a
     last distance pass and the seed's reaction (kernels.net_ball_reaction); velocities from
     the position change. The ball's share of the contact corrections goes into its velocity
-    too (v += shift / dt), clamped so the contacts never speed the ball up.
+    only where it slows the ball (never a bounce back out, never faster).
     """
     gravity = prm[K.P_GRAVITY]
     inv_dt = 1.0 / dt
@@ -253,6 +253,7 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     n_nodes = pos.shape[0]
     stats[K.S_PENETRATION] = 0.0
     stats[K.S_CONTACT_SUBSTEPS] = 0.0
+    stats[K.S_HELD_DEPTH] = 0.0
     residual = 0.0
     shift = np.zeros(3)
     lo = np.full(3, 1e30)
@@ -303,15 +304,19 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
             # ball's share of each contact is 0.6%, and a 30 m/s ball went through the net)
             residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
                                        n_constrained, inv_dt2)
-            depth = K.net_ball_reaction(pos, ball, prm, 0, n_nodes)
+            depth = K.net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
             if ball[K.B_POS + 1] < r:
                 ball[K.B_POS + 1] = r
-            for c in range(3):
-                ball[K.B_VEL + c] += shift[c] * inv_dt
-            speed = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2 + ball[K.B_VEL + 2] ** 2)
-            if speed > entry_speed > 0.0:
-                for c in range(3):
-                    ball[K.B_VEL + c] *= entry_speed / speed
+            # the ball's share of the contacts as velocity (PBD: v = dx / dt), kept only where
+            # it slows the ball: a net may stop it, never throw it back out or speed it up
+            v2 = ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2 + ball[K.B_VEL + 2] ** 2
+            if v2 > 1e-12:
+                along = (shift[0] * ball[K.B_VEL] + shift[1] * ball[K.B_VEL + 1]
+                         + shift[2] * ball[K.B_VEL + 2]) * inv_dt / v2
+                if along < 0.0:
+                    keep = max(0.0, 1.0 + along)
+                    for c in range(3):
+                        ball[K.B_VEL + c] *= keep
             stats[K.S_PENETRATION] = max(stats[K.S_PENETRATION], depth)
             stats[K.S_CONTACT_SUBSTEPS] += 1.0
             if time - ball[K.B_IN_NET] > 0.15 and entry_speed > 1.0:

@@ -36,18 +36,28 @@ def test_flag_error_against_a_fine_reference_falls_as_substeps_rise():
 def test_the_reference_run_is_the_finest_setting():
     for sweep in (A.FULL, A.QUICK):
         assert A.is_finest(sweep)
-        ref = A.reference_preset(sweep)
+        time_ref = A.reference_preset(sweep)
+        mesh_ref = A.mesh_reference_preset(sweep)
         for solver in A.SOLVERS:
             for knob in A.KNOBS:
                 for value in sweep.values(knob):
                     p = A.setting(knob, value, solver)
+                    ref = mesh_ref if knob == "mesh" else time_ref
+                    assert ref.solver == "springs"
                     assert ref.substeps >= p.substeps
                     assert ref.iterations >= p.iterations
                     assert ref.net_spacing <= p.net_spacing
                     assert ref.flag_cells[0] >= p.flag_cells[0]
+                    if knob != "mesh":  # the same mesh: only the time stepping differs
+                        assert ref.net_spacing == p.net_spacing
     coarse = A.Sweep(substeps=(5, 80), iterations=(2,), spacings=(0.12,),
-                     reference_substeps=40, reference_iterations=2, reference_spacing=0.12)
+                     reference_substeps=40, reference_iterations=2, reference_spacing=0.12,
+                     mesh_reference_substeps=80)
     assert not A.is_finest(coarse)
+    coarse_mesh = A.Sweep(substeps=(5, 10), iterations=(2,), spacings=(0.09, 0.12),
+                          reference_substeps=40, reference_iterations=2,
+                          reference_spacing=0.12, mesh_reference_substeps=10)
+    assert not A.is_finest(coarse_mesh)
 
 
 def test_the_mesh_knob_keeps_the_material_and_changes_only_the_cells():
@@ -73,7 +83,7 @@ def test_a_pareto_front_keeps_only_settings_nothing_beats():
 def test_a_spring_only_sweep_gives_a_table_and_falling_errors():
     sweep = A.Sweep(substeps=(2, 10), iterations=(1,), spacings=(0.12,),
                     reference_substeps=20, reference_iterations=1, reference_spacing=0.12,
-                    quick=True, scenarios=("spring",))
+                    mesh_reference_substeps=10, quick=True, scenarios=("spring",))
     results = A.run_sweep(sweep, include_presets=False)
     pts = [p for p in results["scenarios"]["spring"]["points"]
            if p["solver"] == "springs" and p["knob"] == "substeps"]
@@ -88,8 +98,25 @@ def test_a_spring_only_sweep_gives_a_table_and_falling_errors():
 def test_every_preset_says_why_and_config_yaml_shows_it():
     from game import settings
 
-    text = settings.render_config_yaml()
+    lines = settings.render_config_yaml().splitlines()
+    comment = " ".join(line.lstrip("# ") for line in lines[:lines.index("physics:")]
+                       if line.startswith("#   "))
     for name, preset in PRESETS.items():
         assert len(preset.why) > 20, name
-        assert preset.why in text
+        assert f"{name}: {preset.why}" in comment
     assert np.all([n in settings.PRESETS for n in PRESETS])
+
+
+def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, monkeypatch):
+    import sys
+
+    sweep = A.Sweep(substeps=(2,), iterations=(1,), spacings=(0.12,), reference_substeps=10,
+                    reference_iterations=1, reference_spacing=0.12, mesh_reference_substeps=2,
+                    quick=True, scenarios=("spring",))
+    results = A.run_sweep(sweep, include_presets=False)
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib now fails
+    text, note = A.write_outputs(results, sweep, 1.0, tmp_path)
+    assert "plot skipped" in note and "matplotlib" in note
+    assert not (tmp_path / "accuracy.png").exists()
+    assert (tmp_path / "ACCURACY.md").read_text() == text
+    assert note in text

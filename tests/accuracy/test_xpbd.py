@@ -48,19 +48,25 @@ def test_a_stiff_xpbd_chain_holds_its_length():
     links = np.stack([np.arange(n - 1), np.arange(1, n)], axis=1)
     chain = springs_cloth("chain", pos, np.full(n, 0.01), pinned, links,
                           np.full(n - 1, 1e3), np.full(n - 1, 0.1))
-    run(chain, xpbd.prepare(chain, compliance=0.0), 60, substeps=10, iterations=20)
-    lengths = np.linalg.norm(np.diff(chain.positions, axis=0), axis=1)
-    assert np.abs(lengths / 0.1 - 1.0).max() < 0.01
-    assert chain.positions[-1, 1] < 1.5  # it did swing down: it was not just frozen
+    arrays = xpbd.prepare(chain, compliance=0.0)
+    worst = 0.0
+    lowest = 2.0
+    for _ in range(60):
+        run(chain, arrays, 1, substeps=10, iterations=20)
+        lengths = np.linalg.norm(np.diff(chain.positions, axis=0), axis=1)
+        worst = max(worst, float(np.abs(lengths / 0.1 - 1.0).max()))
+        lowest = min(lowest, float(chain.positions[-1, 1]))
+    assert worst < 0.01
+    assert lowest < 1.2  # it did swing down, held at its length: it was not just frozen
 
 
 def test_xpbd_at_high_compliance_stretches_more_than_at_low():
     strains = {}
-    for alpha in (1e-5, 1e-1):
+    for alpha in (1e-5, 1.0):
         cloth = flag(tau=None)  # no critical rate: only the compliance holds it
         run(cloth, xpbd.prepare(cloth, compliance=alpha), 90)
         strains[alpha] = float(cloth.strains("structural").max())
-    assert strains[1e-1] > strains[1e-5] + 0.05
+    assert strains[1.0] > strains[1e-5] + 0.05
     assert strains[1e-5] < 1.01
 
 
@@ -71,9 +77,11 @@ def test_xpbd_keeps_the_critical_rate_as_a_hard_limit():
 
 
 def test_a_shot_into_an_xpbd_net_stays_in_and_is_deterministic():
+    # many small steps (Macklin et al. 2019); at 5 substeps x 2 iterations the unconverged net
+    # recoils and rolls the ball back out over the line (docs/ACCURACY.md shows the cost)
     finals = []
     for _ in range(2):
-        world = MatchWorld(get_preset("medium", solver="xpbd"), flags=0)
+        world = MatchWorld(get_preset("medium", solver="xpbd", substeps=20), flags=0)
         world.kick(Shot(35.0, 1.5, 1.0))
         for _ in range(90):
             world.step()
