@@ -54,10 +54,10 @@ class Sweep:
                 "mesh": self.spacings}[knob]
 
 
-FULL = Sweep(substeps=(2, 3, 5, 10, 20, 40), iterations=(1, 2, 4, 8, 16),
+FULL = Sweep(substeps=(2, 3, 4, 10, 20, 40), iterations=(1, 2, 4, 8, 16),
              spacings=(0.24, 0.18, 0.12, 0.09), reference_substeps=120,
              reference_iterations=16, reference_spacing=0.06, mesh_reference_substeps=40)
-QUICK = Sweep(substeps=(2, 5, 10), iterations=(1, 4), spacings=(0.24, 0.12),
+QUICK = Sweep(substeps=(2, 4, 10), iterations=(1, 4), spacings=(0.24, 0.12),
               reference_substeps=20, reference_iterations=8, reference_spacing=0.09,
               mesh_reference_substeps=10,
               quick=True)
@@ -209,8 +209,9 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str
         f"This run took {elapsed:.0f} s on a 2-core machine shared with other work, so the "
         "milliseconds are noisy (compare shapes and ratios, not the last digit).",
         "",
-        "Each knob is varied alone around the base setting (substeps 5, iterations 2, net "
-        "mesh 0.12 m) under both cloth solvers: `springs` (the seed's mass-spring cloth, "
+        f"Each knob is varied alone around the base setting (substeps {BASE.substeps}, "
+        f"iterations {BASE.iterations}, net mesh {BASE.net_spacing:g} m: the default "
+        "PhysicsPreset) under both cloth solvers: `springs` (the seed's mass-spring cloth, "
         "symplectic Euler, Provot's 10% limit) and `xpbd` (compliant distance constraints, "
         "alpha = 1/k, with the same 10% limit as a hard constraint). The world may add "
         "substeps beyond the knob (the springs' stability bound, and no more than half a ball "

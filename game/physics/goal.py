@@ -2,7 +2,8 @@
 
 The net is four patches sharing edge masses: a roof from the crossbar back to a rear top bar,
 a back wall from that bar down to the ground, and two sides. It is tied on along the posts,
-the crossbar and the rear bar, and pegged along the ground at the back and sides.
+the crossbar, the rear bar and the two rear corner stanchions, and pegged along the ground at
+the back and sides.
 """
 
 from __future__ import annotations
@@ -12,7 +13,13 @@ import math
 import numpy as np
 
 from game.physics.cloth import Cloth, ClothMaterial, build_cloth, grid_cloth
-from game.physics.constants import GOAL_HALF_WIDTH, GOAL_HEIGHT, NET_FRONT_Z, POST_RADIUS
+from game.physics.constants import (
+    GOAL_HALF_WIDTH,
+    GOAL_HEIGHT,
+    NET_FRONT_Z,
+    NET_GROUND_TIE,
+    POST_RADIUS,
+)
 from game.physics.presets import PhysicsPreset
 
 POST_NAMES = ("left post", "right post", "crossbar")
@@ -51,7 +58,7 @@ def build_net(preset: PhysicsPreset) -> Cloth:
     n2 = math.ceil(GOAL_HEIGHT / h)  # back / side cells top to bottom
     xs = np.linspace(-GOAL_HALF_WIDTH, GOAL_HALF_WIDTH, nx + 1)
     roof_z = zf + (-depth - zf) * np.arange(n1 + 1) / n1
-    back_y = GOAL_HEIGHT * (1 - np.arange(n2 + 1) / n2)
+    back_y = GOAL_HEIGHT - (GOAL_HEIGHT - NET_GROUND_TIE) * np.arange(n2 + 1) / n2
     prof_y = np.concatenate([np.full(n1 + 1, GOAL_HEIGHT), back_y[1:]])
     prof_z = np.concatenate([roof_z, np.full(n2, -depth)])
     n_prof = n1 + n2 + 1
@@ -63,6 +70,7 @@ def build_net(preset: PhysicsPreset) -> Cloth:
     positions = [main.reshape(-1, 3)]
     pinned = [np.zeros((nx + 1, n_prof), dtype=bool)]
     pinned[0][:, [0, n1, n1 + n2]] = True  # crossbar, rear bar, ground at the back
+    pinned[0][[0, nx], n1:] = True  # the rear stanchions at the back corners
     patches = [main_ids]
     next_id = main_ids.size
     for edge in (0, nx):  # left side at x = -3.66, right side at +3.66
@@ -76,7 +84,7 @@ def build_net(preset: PhysicsPreset) -> Cloth:
         a, b = np.nonzero(fresh)
         side = np.zeros((count, 3))
         side[:, 0] = xs[edge]
-        side[:, 1] = GOAL_HEIGHT * (1 - b / n2)
+        side[:, 1] = GOAL_HEIGHT - (GOAL_HEIGHT - NET_GROUND_TIE) * b / n2
         side[:, 2] = zf + (-depth - zf) * a / n1
         positions.append(side)
         pin = (a == 0) | (b == n2)  # tied to the post, pegged on the ground

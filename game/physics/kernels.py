@@ -44,7 +44,9 @@ P_HEIGHT = 26
 P_FRAME_DT = 27
 P_NET_FRICTION = 28  # share of the ball's sliding speed the taut net takes per reaction
 P_PUSH_LIMIT = 29  # most the reaction may move the ball in one round (m)
-N_PARAMS = 30
+P_TOLERANCE = 30  # rounds stop once no spring is over its limit by more than this share
+P_DIAGNOSTICS = 31  # 1.0: measure the strain of every constrained spring at the end of a frame
+N_PARAMS = 32
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -95,33 +97,42 @@ EV_GROUND = 5.0
 def vertex_normals(pos, tri, normals):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed."""
     n = pos.shape[0]
-    for i in range(n):
-        normals[i, 0] = 0.0
-        normals[i, 1] = 0.0
-        normals[i, 2] = 0.0
+    normals[:] = 0.0
     for t in range(tri.shape[0]):
         a = tri[t, 0]
         b = tri[t, 1]
         c = tri[t, 2]
-        e1x = pos[b, 0] - pos[a, 0]
-        e1y = pos[b, 1] - pos[a, 1]
-        e1z = pos[b, 2] - pos[a, 2]
-        e2x = pos[c, 0] - pos[a, 0]
-        e2y = pos[c, 1] - pos[a, 1]
-        e2z = pos[c, 2] - pos[a, 2]
+        ax = pos[a, 0]
+        ay = pos[a, 1]
+        az = pos[a, 2]
+        e1x = pos[b, 0] - ax
+        e1y = pos[b, 1] - ay
+        e1z = pos[b, 2] - az
+        e2x = pos[c, 0] - ax
+        e2y = pos[c, 1] - ay
+        e2z = pos[c, 2] - az
         nx = e1y * e2z - e1z * e2y
         ny = e1z * e2x - e1x * e2z
         nz = e1x * e2y - e1y * e2x
-        for v in (a, b, c):
-            normals[v, 0] += nx
-            normals[v, 1] += ny
-            normals[v, 2] += nz
+        normals[a, 0] += nx
+        normals[a, 1] += ny
+        normals[a, 2] += nz
+        normals[b, 0] += nx
+        normals[b, 1] += ny
+        normals[b, 2] += nz
+        normals[c, 0] += nx
+        normals[c, 1] += ny
+        normals[c, 2] += nz
     for i in range(n):
-        ln = math.sqrt(normals[i, 0] ** 2 + normals[i, 1] ** 2 + normals[i, 2] ** 2)
+        x = normals[i, 0]
+        y = normals[i, 1]
+        z = normals[i, 2]
+        ln = math.sqrt(x * x + y * y + z * z)
         if ln > 1e-8:  # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
-            normals[i, 0] /= ln
-            normals[i, 1] /= ln
-            normals[i, 2] /= ln
+            inv = 1.0 / ln
+            normals[i, 0] = x * inv
+            normals[i, 1] = y * inv
+            normals[i, 2] = z * inv
         else:
             normals[i, 0] = 0.0
             normals[i, 1] = 0.0
@@ -184,6 +195,8 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
 
     A spring longer than its limit is shortened to exactly the limit: both ends free, both move
     toward the middle; one end fixed, only the free end moves; both fixed, untouched.
+    Springs are visited in build order, which runs away from the pins (a flag's pole, the
+    net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
@@ -290,7 +303,7 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, stiffness, re
             ground_pass(pos, vel, inv_mass)
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
-            if residual < 1e-6:
+            if residual <= prm[P_TOLERANCE]:
                 break
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
@@ -387,7 +400,7 @@ def ball_ground(ball, prm, dt, time, events, stats):
             ball[B_SPIN + 2] *= 0.5
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def add_event(events, stats, kind, time, speed):
     """Append one event row if there is room (the buffer is sized well above one frame's)."""
     n = int(stats[S_EVENTS])
@@ -398,7 +411,7 @@ def add_event(events, stats, kind, time, speed):
         stats[S_EVENTS] = n + 1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def closest_on_segment(px, py, pz, ax, ay, az, bx, by, bz):
     """Parameter t in [0, 1] of the point of segment ab closest to p."""
     ex = bx - ax
@@ -457,7 +470,7 @@ def ball_posts(ball, prm, segs, time, track, events, stats):
     ball[B_ON_POST] = 1.0 if touched else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def unit_or(x, y, z, fx, fy, fz):
     """(x, y, z) normalised, or the fallback direction when it has no length."""
     n = math.sqrt(x * x + y * y + z * z)
@@ -551,7 +564,7 @@ def ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events, 
     ball[B_ON_KEEPER] = 1.0 if touched else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ball_held(ball, caps1, alpha, caps0):
     """A caught ball rides with the part that holds it."""
     k = int(ball[B_CAUGHT])
@@ -707,7 +720,7 @@ def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     return depth
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def track_line(ball, prev_z, prm, time, track):
     """Goal-line bookkeeping: where the centre crossed z = 0, and when the whole ball was over."""
     z = ball[B_POS + 2]
@@ -800,7 +813,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
             # the constraint goes last, so the strain bound holds when the substep ends
             residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
                                    inv_dt, fix_vel)
-            if residual < 1e-6 and pushed == 0:
+            if residual <= prm[P_TOLERANCE] and pushed == 0:
                 break
         if near_net and touching:
             depth = net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
@@ -813,9 +826,13 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
                 add_event(events, stats, EV_NET, time, entry_speed)
             ball[B_IN_NET] = time
     if n_nodes > 0:
-        stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
-        stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
-                                           n_structural + n_shear)
+        if prm[P_DIAGNOSTICS] > 0.5:
+            stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
+            stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
+                                               n_structural + n_shear)
+        else:
+            stats[S_STRAIN_STRUCT] = 1.0
+            stats[S_STRAIN_SHEAR] = 1.0
         stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
     else:
         stats[S_STRAIN_STRUCT] = 1.0

@@ -19,11 +19,12 @@ class PhysicsPreset:
     solver: str = "springs"  # "springs": the seed's mass-spring + Provot; "xpbd": game.physics.xpbd
     # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
-    substeps: int = 5
+    substeps: int = 4
     max_substeps: int = 200
-    stability_safety: float = 0.9  # dt <= safety * sqrt(2 m / sum k)
+    stability_safety: float = 0.95  # dt <= safety * sqrt(2 m / sum k)
     ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
     iterations: int = 2  # constraint + collision rounds per substep (seed: "until both hold")
+    constraint_tolerance: float = 1e-3  # "holds": no spring over its limit by more than 0.1%
     # Provot's critical deformation rate per family (None: unconstrained)
     tau_structural: float | None = 0.10
     tau_shear: float | None = 0.10
@@ -32,12 +33,12 @@ class PhysicsPreset:
     # net
     net: bool = True
     net_spacing: float = 0.12  # m; regulation nets are no coarser than 0.12 m
-    net_node_mass: float = 0.0025  # kg per node at 0.12 m (scaled with spacing)
+    net_node_mass: float = 0.002  # kg per node at 0.12 m (scaled with spacing)
     net_depth: float = 1.5  # m behind the goal line (box net: roof, back, sides)
     net_slack: float = 0.02  # rest lengths 2% longer than the frame distances: the net hangs
     net_ea_structural: float = 4.8  # N  (k = 40 N/m at 0.12 m)
-    net_ea_shear: float = 2.0
-    net_ea_flexion: float = 1.0
+    net_ea_shear: float = 1.0
+    net_ea_flexion: float = 0.5
     net_damping: float = 1.0  # 1/s: C_dis = damping * node mass
     net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
     net_contact_gap: float = 0.004  # the seed's delta: masses are put at r + delta
@@ -46,12 +47,13 @@ class PhysicsPreset:
     # flags (polyester, 110-155 g/m^2)
     flags: int = 2
     flag_size: tuple[float, float] = (0.9, 0.6)  # m along, m down
-    flag_cells: tuple[int, int] = (18, 12)
+    flag_cells: tuple[int, int] = (12, 8)
     flag_density: float = 0.13  # kg/m^2
     flag_ea_structural: float = 0.5
     flag_ea_shear: float = 0.15
     flag_ea_flexion: float = 0.05
     flag_damping: float = 0.3
+    flag_iterations: int = 4  # constraint rounds per flag substep (flags are small: cheap)
     flag_wind: float = 3.0
     # ball
     drag_coefficient: float = 0.25
@@ -86,7 +88,7 @@ class PhysicsPreset:
 # 0.18 m and coarser a 40 m/s shot went through it.
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
-        name="low", substeps=4, iterations=1, flag_cells=(12, 8),
+        name="low", substeps=4, iterations=1, flag_cells=(9, 6),
         why="the cheapest point on the front that never let a ball through (0.8-0.95 ms); the "
             "net may stretch up to ~0.1 past the 10% limit in wind"),
     "medium": PhysicsPreset(

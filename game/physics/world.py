@@ -81,6 +81,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, seconds: floa
     prm[K.P_GRAVITY] = GRAVITY
     prm[K.P_ITERATIONS] = preset.iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = preset.constraint_tolerance
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
@@ -127,11 +128,14 @@ class MatchWorld:
     def __init__(self, preset: str | PhysicsPreset = "medium", keeper: KeeperSpec | None = None,
                  wind: tuple[float, float, float] = (0.0, 0.0, 0.0), seed: int = 0,
                  net: bool | None = None, flags: int | None = None,
-                 goalkeeper: bool = True) -> None:
+                 goalkeeper: bool = True, diagnostics: bool = True) -> None:
         self.preset = get_preset(preset)
         if self.preset.solver not in SOLVERS:
             raise ValueError(f"physics solver {self.preset.solver!r}: one of {', '.join(SOLVERS)}")
         self.seed = int(seed)
+        # strain statistics cost a pass over the springs per frame: tools and tests want them,
+        # a match may turn them off (max_strain_* then stay at 1.0)
+        self.diagnostics = bool(diagnostics)
         rng = np.random.default_rng(self.seed)
         self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
         want_net = self.preset.net if net is None else bool(net)
@@ -199,10 +203,12 @@ class MatchWorld:
         self._ball[K.B_POS:K.B_POS + 3] = (PENALTY_MARK[0], BALL_RADIUS, PENALTY_MARK[1])
         self._ball[K.B_CAUGHT] = -1.0
         self._ball[K.B_IN_NET] = -1e9
+        self._prm[K.P_BALL_ACTIVE] = 0.0
         self._track[:] = -1.0
         self._track[K.T_CROSSED] = 0.0
         self._track[K.T_IN_MOUTH] = 0.0
         self.ball_orientation = np.eye(3)
+        self._turns = 0
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
         self.max_penetration = 0.0
@@ -241,6 +247,9 @@ class MatchWorld:
             raise RuntimeError("the ball was already kicked: reset() first")
         if not (math.isfinite(shot.speed) and shot.speed > 0):
             raise ValueError(f"shot speed {shot.speed!r} must be a positive number")
+        numbers = (shot.aim_x, shot.aim_y, *shot.spin)
+        if len(shot.spin) != 3 or not all(math.isfinite(float(v)) for v in numbers):
+            raise ValueError(f"shot aim and spin must be finite numbers (spin: 3 of them): {shot}")
         self.shot = shot
         self.kick_time = self.time
         pos = self._ball[K.B_POS:K.B_POS + 3]
@@ -252,7 +261,10 @@ class MatchWorld:
 
     def set_wind(self, u: tuple[float, float, float], gust: float = 0.0) -> None:
         """Mean wind velocity (m/s) and gust strength (0..1: the wind swings by that share)."""
-        self.wind = np.asarray(u, dtype=np.float64).copy()
+        wind = np.asarray(u, dtype=np.float64).copy()
+        if wind.shape != (3,) or not np.isfinite(wind).all() or not math.isfinite(gust):
+            raise ValueError(f"wind {u!r} (gust {gust!r}) must be 3 finite numbers and one more")
+        self.wind = wind
         self.gust = float(gust)
 
     # --- stepping ---------------------------------------------------------------------------
@@ -267,6 +279,16 @@ class MatchWorld:
         return self.wind * (1.0 + self.gust * g)
 
     def _set_ball_params(self) -> None:
+        """The numbers the kernels read: fixed ones once, the power hooks every frame."""
+        prm = self._prm
+        if prm[K.P_MASS] == 0.0:
+            self._set_fixed_params()
+        prm[K.P_CATCH_SPEED] = self.catch_speed
+        prm[K.P_BALL_TIME] = self.ball_time_scale
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
+        prm[K.P_ITERATIONS] = self.preset.iterations
+
+    def _set_fixed_params(self) -> None:
         pr = self.preset
         prm = self._prm
         prm[K.P_GRAVITY] = GRAVITY
@@ -295,6 +317,8 @@ class MatchWorld:
         prm[K.P_FRAME_DT] = FRAME_DT
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
+        prm[K.P_TOLERANCE] = pr.constraint_tolerance
+        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -370,6 +394,7 @@ class MatchWorld:
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
         fs = self._flag_stats
+        self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         for flag in self.flags:
             n_flag = substeps_for(flag, self.preset, dt)
             if self._xpbd:
@@ -430,8 +455,11 @@ class MatchWorld:
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
         rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
         m = rot @ self.ball_orientation
-        u, _, vt = np.linalg.svd(m)  # keep it a rotation despite rounding
-        self.ball_orientation = u @ vt
+        self._turns += 1
+        if self._turns % 120 == 0:  # now and then, wash out rounding so it stays a rotation
+            u, _, vt = np.linalg.svd(m)
+            m = u @ vt
+        self.ball_orientation = m
 
     # --- outcome ----------------------------------------------------------------------------
 

@@ -12,7 +12,13 @@ import pytest
 
 from game.physics import FRAME_DT, KeeperSpec, MatchWorld, Outcome, Shot
 from game.physics import kernels as K
-from game.physics.constants import AIR_DENSITY, BALL_AREA, BALL_MASS, BALL_RADIUS
+from game.physics.constants import (
+    AIR_DENSITY,
+    BALL_AREA,
+    BALL_MASS,
+    BALL_RADIUS,
+    NET_GROUND_TIE,
+)
 from game.physics.keeper import PART_NAMES
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,7 +78,7 @@ def test_the_net_is_regulation(world):
     assert lo[2] == pytest.approx(-world.preset.net_depth)  # real depth: roof, back, sides
     # tied along posts, crossbar and rear bar, pegged on the ground
     pinned = net.rest_positions[net.pinned]
-    assert (np.isclose(pinned[:, 1], 0.0) | np.isclose(pinned[:, 1], 2.44)
+    assert (np.isclose(pinned[:, 1], NET_GROUND_TIE) | np.isclose(pinned[:, 1], 2.44)
             | (np.abs(pinned[:, 0]) > 3.65)).all()
 
 
@@ -297,3 +303,21 @@ def test_steps_are_counted_per_component():
 def test_keeper_numbers_out_of_range_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"KeeperSpec.{field}"):
         KeeperSpec(**{field: value})
+
+
+def test_bad_inputs_are_refused_clearly_and_the_world_goes_on():
+    world = MatchWorld(net=False, flags=0)
+    with pytest.raises(ValueError, match="shot speed"):
+        world.kick(Shot(-3.0, 0.0, 1.0))
+    with pytest.raises(ValueError, match="finite"):
+        world.kick(Shot(20.0, float("nan"), 1.0))
+    with pytest.raises(ValueError, match="wind"):
+        world.set_wind((1.0, float("inf"), 0.0))
+    world.keeper_move(float("nan"))  # a broken input device: the keeper just stands
+    world.step()
+    assert world.keeper_state == "stand"
+    world.kick(Shot(20.0, 1.0, 1.0))  # the refused kicks left no trace
+    world.step()
+    assert world.ball_position[2] < 11.0
+    with pytest.raises(RuntimeError, match="already kicked"):
+        world.kick(Shot(20.0, 1.0, 1.0))
