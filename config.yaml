@@ -15,13 +15,12 @@ audio:
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
-#   low: the cheapest point on the front that never let a ball through (0.8-0.95 ms); the net may
-#     stretch up to ~0.1 past the 10% limit in wind
-#   medium: the knee of the front (1.0-1.3 ms): strain within ~0.06 of the limit; the next point
-#     down the front (8 iterations) costs 2x for half the depth error
-#   high: substeps first, as Macklin et al. 2019 found (they cut the wind and strain errors most
-#     per ms), 4 iterations for the ball in the net: ~4.2-4.8 ms, 4x less depth error on a 30 m/s
-#     shot, strain within 0.01
+#   low: the cheapest setting (about 1 ms here) that never let a ball through; the net may stretch
+#     up to 0.08 past the 10% limit
+#   medium: about low's cost with strain held within 0.045 of the limit; every step further down
+#     the front costs 2-7x
+#   high: substeps, not iterations (as Macklin et al. 2019 found): 40 cut the error in how deep a
+#     30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; ~6-7 ms
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 

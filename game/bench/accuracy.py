@@ -189,7 +189,7 @@ COLUMNS = [("ms_per_frame", "ms/frame"), ("substeps_mean", "substeps/frame"),
            ("cloth_rms_m", "RMS cloth (m)"), ("ball_position_error_m", "ball pos (m)"),
            ("ball_speed_error_m_s", "ball speed (m/s)"), ("ball_depth_error_m", "ball depth (m)"),
            ("excess_strain", "strain > 1.1"),
-           ("spring_error_m", "spring |x - exact| (m)"), ("energy_drift", "energy drift"),
+           ("spring_error_m", "spring vs exact (m)"), ("energy_drift", "energy drift"),
            ("tunnelled", "tunnelled")]
 
 

@@ -89,17 +89,16 @@ class PhysicsPreset:
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(9, 6),
-        why="the cheapest point on the front that never let a ball through (0.8-0.95 ms); the "
-            "net may stretch up to ~0.1 past the 10% limit in wind"),
+        why="the cheapest setting (about 1 ms here) that never let a ball through; the net "
+            "may stretch up to 0.08 past the 10% limit"),
     "medium": PhysicsPreset(
         name="medium",
-        why="the knee of the front (1.0-1.3 ms): strain within ~0.06 of the limit; the next "
-            "point down the front (8 iterations) costs 2x for half the depth error"),
+        why="about low's cost with strain held within 0.045 of the limit; every step further "
+            "down the front costs 2-7x"),
     "high": PhysicsPreset(
-        name="high", substeps=20, iterations=4, flag_cells=(24, 16),
-        why="substeps first, as Macklin et al. 2019 found (they cut the wind and strain errors "
-            "most per ms), 4 iterations for the ball in the net: ~4.2-4.8 ms, 4x less depth "
-            "error on a 30 m/s shot, strain within 0.01"),
+        name="high", substeps=40, iterations=2, flag_cells=(24, 16),
+        why="substeps, not iterations (as Macklin et al. 2019 found): 40 cut the error in how "
+            "deep a 30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; ~6-7 ms"),
 }
 DEFAULT_PRESET = "medium"
 
