@@ -15,12 +15,12 @@ audio:
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
-#   low: the cheapest setting (about 1 ms here) that never let a ball through; the net may stretch
-#     up to 0.08 past the 10% limit
-#   medium: about low's cost with strain held within 0.045 of the limit; every step further down
-#     the front costs 2-7x
-#   high: substeps, not iterations (as Macklin et al. 2019 found): 40 cut the error in how deep a
-#     30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; ~6-7 ms
+#   low: 4 substeps x 1 round: the cheapest setting that never let a ball through; the net may
+#     stretch up to 0.08 past the 10% limit
+#   medium: 8 rounds cost little (Provot's pass stops once the net holds): on the front, a fifth
+#     less depth error than 2 rounds (0.37 vs 0.45 m), strain within 0.02
+#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 cut the error in how deep a 30
+#     m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; 2-10x medium's time
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 

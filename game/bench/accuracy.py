@@ -68,7 +68,9 @@ def setting(knob: str, value: float, solver: str, base: PhysicsPreset = BASE) ->
     preset = base.with_changes(solver=solver)
     if knob == "mesh":
         return S.mesh_preset(preset, float(value))
-    return preset.with_changes(**{knob: int(value)})
+    if knob == "iterations":  # the net's rounds and the flags' together
+        return preset.with_changes(iterations=int(value), flag_iterations=int(value))
+    return preset.with_changes(substeps=int(value))
 
 
 def reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
@@ -79,13 +81,15 @@ def reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
     ball goes between 0.12 m and 0.06 m meshes) would hide every time-stepping error.
     """
     return base.with_changes(solver="springs", substeps=sweep.reference_substeps,
-                             iterations=sweep.reference_iterations)
+                             iterations=sweep.reference_iterations,
+                             flag_iterations=sweep.reference_iterations)
 
 
 def mesh_reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
     """The mesh reference: the finest mesh, and as many substeps as any swept setting."""
     preset = base.with_changes(solver="springs", substeps=sweep.mesh_reference_substeps,
-                               iterations=sweep.reference_iterations)
+                               iterations=sweep.reference_iterations,
+                               flag_iterations=sweep.reference_iterations)
     return S.mesh_preset(preset, sweep.reference_spacing)
 
 

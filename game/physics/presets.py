@@ -89,16 +89,16 @@ class PhysicsPreset:
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(9, 6),
-        why="the cheapest setting (about 1 ms here) that never let a ball through; the net "
+        why="4 substeps x 1 round: the cheapest setting that never let a ball through; the net "
             "may stretch up to 0.08 past the 10% limit"),
     "medium": PhysicsPreset(
-        name="medium",
-        why="about low's cost with strain held within 0.045 of the limit; every step further "
-            "down the front costs 2-7x"),
+        name="medium", iterations=8,
+        why="8 rounds cost little (Provot's pass stops once the net holds): on the front, a "
+            "fifth less depth error than 2 rounds (0.37 vs 0.45 m), strain within 0.02"),
     "high": PhysicsPreset(
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
-        why="substeps, not iterations (as Macklin et al. 2019 found): 40 cut the error in how "
-            "deep a 30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; ~6-7 ms"),
+        why="substeps, not rounds (as Macklin et al. 2019 found): 40 cut the error in how deep "
+            "a 30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; 2-10x medium's time"),
 }
 DEFAULT_PRESET = "medium"
 

@@ -88,7 +88,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: i
     arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
     for _ in range(int(seconds / FRAME_DT)):
         if arrays is not None:
-            xpbd.run_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, preset.iterations, stats)
+            xpbd.run_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
         else:
             run_cloth(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
     cloth.substeps = 0
@@ -400,7 +400,7 @@ class MatchWorld:
             n_flag = substeps_for(flag, self.preset, dt)
             if self._xpbd:
                 xpbd.run_cloth(flag, self._xpbd[flag.name], self._prm, n_flag, dt / n_flag,
-                               self.preset.iterations, fs)
+                               self.preset.flag_iterations, fs)
             else:
                 run_cloth(flag, self._prm, n_flag, dt / n_flag, fs)
             self._count(flag.name, n_flag)

@@ -26,9 +26,9 @@ def test_springs_keep_energy_and_xpbd_loses_it_on_a_stiff_light_spring():
 
 
 def test_flag_error_against_a_fine_reference_falls_as_substeps_rise():
-    reference = S.run("flag_gust", TINY.with_changes(substeps=40, iterations=8), 0.5)
-    errors = [S.compare(S.run("flag_gust", TINY.with_changes(substeps=n, solver="xpbd",
-                                                               iterations=8), 0.5),
+    fine = TINY.with_changes(iterations=8, flag_iterations=8)
+    reference = S.run("flag_gust", fine.with_changes(substeps=40), 0.5)
+    errors = [S.compare(S.run("flag_gust", fine.with_changes(substeps=n, solver="xpbd"), 0.5),
                         reference)["cloth_rms_m"] for n in (2, 8, 32)]
     assert errors[0] > errors[1] > errors[2]
 
@@ -46,6 +46,7 @@ def test_the_reference_run_is_the_finest_setting():
                     assert ref.solver == "springs"
                     assert ref.substeps >= p.substeps
                     assert ref.iterations >= p.iterations
+                    assert ref.flag_iterations >= p.flag_iterations
                     assert ref.net_spacing <= p.net_spacing
                     assert ref.flag_cells[0] >= p.flag_cells[0]
                     if knob != "mesh":  # the same mesh: only the time stepping differs
