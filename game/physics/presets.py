@@ -16,7 +16,7 @@ class PhysicsPreset:
     """All numbers the world is built from. Stiffness is given as EA (N): k = EA / rest length."""
 
     name: str
-    solver: str = "springs"  # the seed's mass-spring + Provot ("xpbd" is planned, issue 8)
+    solver: str = "springs"  # "springs": the seed's mass-spring + Provot; "xpbd": game.physics.xpbd
     # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
     substeps: int = 4
@@ -69,6 +69,10 @@ class PhysicsPreset:
     catch_speed: float = 12.0  # m/s relative to the hands: slower balls are held
     kick_timeout: float = 6.0  # s after the kick: the kick is over whatever happens
     settle_after: float = 1.0  # s after the outcome: the kick is settled
+    # XPBD (solver "xpbd"): compliance alpha (m/N) of every cloth distance constraint;
+    # None: 1/k from the material's EA, the same stiffness the springs have
+    compliance: float | None = None
+    why: str = ""  # one line: where this preset sits on the work-precision front (docs/ACCURACY.md)
 
     def with_changes(self, **changes: object) -> PhysicsPreset:
         """This preset with some knobs changed (unknown names are a clear error)."""
@@ -79,11 +83,22 @@ class PhysicsPreset:
         return replace(self, **changes)
 
 
+# Chosen from the work-precision front in docs/ACCURACY.md (`python -m game.bench accuracy`);
+# `why` is shown there and in config.yaml's comment. All keep the regulation 0.12 m net: at
+# 0.18 m and coarser a 40 m/s shot went through it.
 PRESETS: dict[str, PhysicsPreset] = {
-    "low": PhysicsPreset(name="low", substeps=4, iterations=1, flag_cells=(9, 6)),
-    "medium": PhysicsPreset(name="medium"),
-    "high": PhysicsPreset(name="high", substeps=8, iterations=4, net_spacing=0.09,
-                          flag_cells=(24, 16)),
+    "low": PhysicsPreset(
+        name="low", substeps=4, iterations=1, flag_cells=(9, 6),
+        why="4 substeps x 1 round: the cheapest setting that never let a ball through; the net "
+            "may stretch up to 0.08 past the 10% limit"),
+    "medium": PhysicsPreset(
+        name="medium", iterations=8,
+        why="8 rounds cost little (Provot's pass stops once the net holds): on the front, a "
+            "fifth less depth error than 2 rounds (0.37 vs 0.45 m), strain within 0.02"),
+    "high": PhysicsPreset(
+        name="high", substeps=40, iterations=2, flag_cells=(24, 16),
+        why="substeps, not rounds (as Macklin et al. 2019 found): 40 cut the error in how deep "
+            "a 30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; 2-10x medium's time"),
 }
 DEFAULT_PRESET = "medium"
 
