@@ -153,16 +153,14 @@ def cloth_costs(batches: int) -> dict:
     dt = 0.5 * cloth.stable_dt()
 
     def numba_substep() -> None:
-        K.vertex_normals(cloth.positions, cloth.triangles, cloth.normals)
-        K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
-                                 cloth.springs, cloth.stiffness, cloth.rest_length,
-                                 cloth.triangles, cloth.wind_coefficient, cloth.damping,
-                                 wind[0], wind[1], wind[2], 9.81, dt, cloth.force, cloth.normals)
+        K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals,
+                         cloth.force)
+        numba_forces()
 
     def numba_forces() -> None:
         K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
-                                 cloth.springs, cloth.stiffness, cloth.rest_length,
-                                 cloth.triangles, cloth.wind_coefficient, cloth.damping,
+                                 cloth.springs, cloth.spring_runs, cloth.stiffness,
+                                 cloth.rest_length, cloth.wind_coefficient, cloth.damping,
                                  wind[0], wind[1], wind[2], 9.81, dt, cloth.force, cloth.normals)
 
     def numba_constraint() -> None:

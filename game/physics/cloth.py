@@ -44,6 +44,23 @@ def patch_triangles(ids: np.ndarray) -> np.ndarray:
     return np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
 
 
+def index_runs(items: np.ndarray) -> np.ndarray:
+    """(R, 2) int32 rows (first item, count): the maximal stretches of consecutive items (rows of
+    masses) in which every column goes up by one from item to item.
+
+    In such a run the ends sit at fixed index offsets, so the kernels handle it with straight
+    loops over contiguous slices (vectorised) instead of a scatter per item. A grid patch's
+    springs and triangles come in runs as built (a row, or a whole family direction); anything
+    else is a run of one. The runs only describe the items' order; they never reorder them.
+    """
+    if len(items) == 0:
+        return np.zeros((0, 2), dtype=np.int32)
+    step = (np.diff(items, axis=0) == 1).all(axis=1)
+    starts = np.flatnonzero(np.concatenate([[True], ~step]))
+    counts = np.diff(np.concatenate([starts, [len(items)]]))
+    return np.ascontiguousarray(np.stack([starts, counts], axis=1), dtype=np.int32)
+
+
 def unique_pairs(pairs: np.ndarray) -> np.ndarray:
     """Drop repeated springs (patches share edges), keeping first-seen order for locality."""
     if len(pairs) == 0:
@@ -85,14 +102,20 @@ class Cloth:
     uvs: np.ndarray | None = None  # (N, 2) float32
     substeps: int = 0  # substeps taken since construction (for the world's step counts)
     resets: int = 0  # times this cloth was reset after going non-finite
-    force: np.ndarray = field(default=None, repr=False)  # scratch
+    force: np.ndarray = field(default=None, repr=False)  # (6, N) scratch of the force kernels
     normals: np.ndarray = field(default=None, repr=False)  # scratch
+    spring_runs: np.ndarray = field(default=None, repr=False)  # index_runs(springs)
+    triangle_runs: np.ndarray = field(default=None, repr=False)  # index_runs(triangles)
     _stable_dt: float | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         n = len(self.positions)
         if self.force is None:
-            self.force = np.zeros((n, 3))
+            self.force = np.zeros((6, n))  # positions and force sums, one row per component
+        if self.spring_runs is None:
+            self.spring_runs = index_runs(self.springs)
+        if self.triangle_runs is None:
+            self.triangle_runs = index_runs(self.triangles)
         if self.normals is None:
             self.normals = np.zeros((n, 3))
 

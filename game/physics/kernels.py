@@ -93,100 +93,201 @@ EV_CATCH = 4.0
 EV_GROUND = 5.0
 
 
-@njit(cache=True)
-def vertex_normals(pos, tri, normals):
-    """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed."""
+RUN_CHUNK = 256  # items per vectorised batch of a run: the batch's scratch stays in L1
+
+
+@njit(cache=True, error_model="numpy")
+def vertex_normals(pos, tri, tri_runs, normals, work):
+    """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
+
+    Triangles are taken run by run (cloth.index_runs: corners at fixed index offsets), a batch
+    of cross products at a time, then added to the three corner ranges: straight-line loops
+    over contiguous arrays that LLVM vectorises (the per-triangle scatter did not).
+    error_model="numpy": a division never raises, so the loops have no exception branches.
+    `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
+    """
     n = pos.shape[0]
-    normals[:] = 0.0
-    for t in range(tri.shape[0]):
-        a = tri[t, 0]
-        b = tri[t, 1]
-        c = tri[t, 2]
-        ax = pos[a, 0]
-        ay = pos[a, 1]
-        az = pos[a, 2]
-        e1x = pos[b, 0] - ax
-        e1y = pos[b, 1] - ay
-        e1z = pos[b, 2] - az
-        e2x = pos[c, 0] - ax
-        e2y = pos[c, 1] - ay
-        e2z = pos[c, 2] - az
-        nx = e1y * e2z - e1z * e2y
-        ny = e1z * e2x - e1x * e2z
-        nz = e1x * e2y - e1y * e2x
-        normals[a, 0] += nx
-        normals[a, 1] += ny
-        normals[a, 2] += nz
-        normals[b, 0] += nx
-        normals[b, 1] += ny
-        normals[b, 2] += nz
-        normals[c, 0] += nx
-        normals[c, 1] += ny
-        normals[c, 2] += nz
+    if n == 0:
+        return
+    x = work[0]
+    y = work[1]
+    z = work[2]
+    sx = work[3]
+    sy = work[4]
+    sz = work[5]
+    p = pos.reshape(3 * n)  # flat views: a fixed stride of 3 that LLVM can vectorise
     for i in range(n):
-        x = normals[i, 0]
-        y = normals[i, 1]
-        z = normals[i, 2]
-        ln = math.sqrt(x * x + y * y + z * z)
-        if ln > 1e-8:  # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
-            inv = 1.0 / ln
-            normals[i, 0] = x * inv
-            normals[i, 1] = y * inv
-            normals[i, 2] = z * inv
-        else:
-            normals[i, 0] = 0.0
-            normals[i, 1] = 0.0
-            normals[i, 2] = 0.0
+        x[i] = p[3 * i]
+        y[i] = p[3 * i + 1]
+        z[i] = p[3 * i + 2]
+    sx[:] = 0.0
+    sy[:] = 0.0
+    sz[:] = 0.0
+    tmp = np.empty((3, RUN_CHUNK))
+    tx = tmp[0]
+    ty = tmp[1]
+    tz = tmp[2]
+    for r in range(tri_runs.shape[0]):
+        first = tri_runs[r, 0]
+        count = tri_runs[r, 1]
+        a0 = tri[first, 0]
+        ob = tri[first, 1] - a0
+        oc = tri[first, 2] - a0
+        done = 0
+        while done < count:
+            m = min(RUN_CHUNK, count - done)
+            ia = a0 + done
+            ib = ia + ob
+            ic = ia + oc
+            xa = x[ia:ia + m]
+            ya = y[ia:ia + m]
+            za = z[ia:ia + m]
+            xb = x[ib:ib + m]
+            yb = y[ib:ib + m]
+            zb = z[ib:ib + m]
+            xc = x[ic:ic + m]
+            yc = y[ic:ic + m]
+            zc = z[ic:ic + m]
+            for t in range(m):
+                e1x = xb[t] - xa[t]
+                e1y = yb[t] - ya[t]
+                e1z = zb[t] - za[t]
+                e2x = xc[t] - xa[t]
+                e2y = yc[t] - ya[t]
+                e2z = zc[t] - za[t]
+                tx[t] = e1y * e2z - e1z * e2y
+                ty[t] = e1z * e2x - e1x * e2z
+                tz[t] = e1x * e2y - e1y * e2x
+            for start in (ia, ib, ic):
+                ax = sx[start:start + m]
+                ay = sy[start:start + m]
+                az = sz[start:start + m]
+                for t in range(m):
+                    ax[t] += tx[t]
+                    ay[t] += ty[t]
+                    az[t] += tz[t]
+            done += m
+    for i in range(n):
+        nx = sx[i]
+        ny = sy[i]
+        nz = sz[i]
+        ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+        inv = 1.0 / ln
+        # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
+        ok = ln > 1e-8
+        sx[i] = nx * inv if ok else 0.0
+        sy[i] = ny * inv if ok else 0.0
+        sz[i] = nz * inv if ok else 0.0
+    out = normals.reshape(3 * n)
+    for i in range(n):
+        out[3 * i] = sx[i]
+        out[3 * i + 1] = sy[i]
+        out[3 * i + 2] = sz[i]
 
 
-@njit(cache=True)
-def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri, c_wind,
-                           c_damp, wx, wy, wz, gravity, dt, force, normals):
+@njit(cache=True, error_model="numpy")
+def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                           c_wind, c_damp, wx, wy, wz, gravity, dt, work, normals):
     """One symplectic Euler step as the seed writes it: F(t) -> v(t+dt) -> P(t+dt).
 
     F = spring forces - K (l - l0 l/|l|) + mu g - C_dis v + C_vi [n . (u - v)] n.
     The normals n are the caller's (refreshed once per frame: they turn slowly, and a
     per-substep refresh cost as much as the spring forces).
+
+    Springs go run by run (cloth.index_runs: a stretch of springs whose first ends are
+    consecutive masses and whose second ends sit at one index offset, which is how a grid
+    patch's springs are built): a batch of spring forces from contiguous slices of the
+    (6, N) scratch `work` (rows 0-2 positions, rows 3-5 force sums), then added to the first
+    ends' range and taken from the second ends'. No scatter, no exception branches
+    (error_model="numpy"), so LLVM vectorises sqrt and division; a force sum only sees its
+    terms in another order than a spring-by-spring loop (rounding-level differences).
     """
     n = pos.shape[0]
+    if n == 0:
+        return
+    x = work[0]
+    y = work[1]
+    z = work[2]
+    fx = work[3]
+    fy = work[4]
+    fz = work[5]
+    p = pos.reshape(3 * n)  # flat views: a fixed stride of 3 that LLVM can vectorise
+    v = vel.reshape(3 * n)
+    nrm = normals.reshape(3 * n)
     for i in range(n):
-        vx = vel[i, 0]
-        vy = vel[i, 1]
-        vz = vel[i, 2]
-        nx = normals[i, 0]
-        ny = normals[i, 1]
-        nz = normals[i, 2]
+        x[i] = p[3 * i]
+        y[i] = p[3 * i + 1]
+        z[i] = p[3 * i + 2]
+        vx = v[3 * i]
+        vy = v[3 * i + 1]
+        vz = v[3 * i + 2]
+        nx = nrm[3 * i]
+        ny = nrm[3 * i + 1]
+        nz = nrm[3 * i + 2]
         fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
         cd = c_damp[i]
-        force[i, 0] = fw * nx - cd * vx
-        force[i, 1] = fw * ny - cd * vy - mass[i] * gravity
-        force[i, 2] = fw * nz - cd * vz
-    for s in range(springs.shape[0]):
-        i = springs[s, 0]
-        j = springs[s, 1]
-        dx = pos[i, 0] - pos[j, 0]
-        dy = pos[i, 1] - pos[j, 1]
-        dz = pos[i, 2] - pos[j, 2]
-        length = math.sqrt(dx * dx + dy * dy + dz * dz)
-        if length > 1e-12:
-            c = -stiffness[s] * (1.0 - rest[s] / length)
-            fx = c * dx
-            fy = c * dy
-            fz = c * dz
-            force[i, 0] += fx
-            force[i, 1] += fy
-            force[i, 2] += fz
-            force[j, 0] -= fx
-            force[j, 1] -= fy
-            force[j, 2] -= fz
+        fx[i] = fw * nx - cd * vx
+        fy[i] = fw * ny - cd * vy - mass[i] * gravity
+        fz[i] = fw * nz - cd * vz
+    tmp = np.empty((3, RUN_CHUNK))
+    tx = tmp[0]
+    ty = tmp[1]
+    tz = tmp[2]
+    for r in range(spring_runs.shape[0]):
+        first = spring_runs[r, 0]
+        count = spring_runs[r, 1]
+        a0 = springs[first, 0]
+        offset = springs[first, 1] - a0
+        done = 0
+        while done < count:
+            m = min(RUN_CHUNK, count - done)
+            s0 = first + done
+            i0 = a0 + done
+            j0 = i0 + offset
+            xi = x[i0:i0 + m]
+            yi = y[i0:i0 + m]
+            zi = z[i0:i0 + m]
+            xj = x[j0:j0 + m]
+            yj = y[j0:j0 + m]
+            zj = z[j0:j0 + m]
+            k = stiffness[s0:s0 + m]
+            l0 = rest[s0:s0 + m]
+            for t in range(m):
+                dx = xi[t] - xj[t]
+                dy = yi[t] - yj[t]
+                dz = zi[t] - zj[t]
+                length = math.sqrt(dx * dx + dy * dy + dz * dz)
+                c = -k[t] * (1.0 - l0[t] / length)
+                ok = length > 1e-12  # a collapsed (or NaN) spring has no direction: no force
+                tx[t] = c * dx if ok else 0.0
+                ty[t] = c * dy if ok else 0.0
+                tz[t] = c * dz if ok else 0.0
+            ax = fx[i0:i0 + m]
+            ay = fy[i0:i0 + m]
+            az = fz[i0:i0 + m]
+            for t in range(m):
+                ax[t] += tx[t]
+                ay[t] += ty[t]
+                az[t] += tz[t]
+            bx = fx[j0:j0 + m]
+            by = fy[j0:j0 + m]
+            bz = fz[j0:j0 + m]
+            for t in range(m):
+                bx[t] -= tx[t]
+                by[t] -= ty[t]
+                bz[t] -= tz[t]
+            done += m
     for i in range(n):
         w = inv_mass[i] * dt
-        vel[i, 0] += w * force[i, 0]
-        vel[i, 1] += w * force[i, 1]
-        vel[i, 2] += w * force[i, 2]
-        pos[i, 0] += dt * vel[i, 0]
-        pos[i, 1] += dt * vel[i, 1]
-        pos[i, 2] += dt * vel[i, 2]
+        vx = v[3 * i] + w * fx[i]
+        vy = v[3 * i + 1] + w * fy[i]
+        vz = v[3 * i + 2] + w * fz[i]
+        v[3 * i] = vx
+        v[3 * i + 1] = vy
+        v[3 * i + 2] = vz
+        p[3 * i] = x[i] + dt * vx
+        p[3 * i + 1] = y[i] + dt * vy
+        p[3 * i + 2] = z[i] + dt * vz
 
 
 @njit(cache=True)
@@ -284,20 +385,20 @@ def all_finite(pos, vel):
 
 
 @njit(cache=True)
-def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, stiffness, rest, max_len,
-                n_constrained, n_structural, n_shear, tri, c_wind, c_damp, force, normals,
-                stats):
+def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                max_len, n_constrained, n_structural, n_shear, tri, tri_runs, c_wind, c_damp,
+                force, normals, stats):
     """All substeps of one frame for a cloth that nothing else touches (a flag)."""
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
     fix_vel = prm[P_PROVOT_VEL] > 0.5
     inv_dt = 1.0 / dt
     residual = 0.0
-    vertex_normals(pos, tri, normals)
+    vertex_normals(pos, tri, tri_runs, normals, force)
     for _ in range(n_sub):
-        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri, c_wind,
-                               c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2], gravity,
-                               dt, force, normals)
+        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                               c_wind, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
+                               gravity, dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
@@ -741,9 +842,10 @@ def track_line(ball, prev_z, prm, time, track):
 
 
 @njit(cache=True)
-def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffness, rest,
-                max_len, n_constrained, n_structural, n_shear, tri, c_wind, c_damp, force,
-                normals, ball, track, segs, caps0, caps1, catchable, events, stats):
+def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring_runs,
+                stiffness, rest, max_len, n_constrained, n_structural, n_shear, tri, tri_runs,
+                c_wind, c_damp, force, normals, ball, track, segs, caps0, caps1, catchable,
+                events, stats):
     """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
 
     Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
@@ -783,14 +885,14 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, stiffn
                 and lo_x - margin < ball[B_POS] < hi_x + margin
                 and lo_y - margin < ball[B_POS + 1] < hi_y + margin
                 and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
-    vertex_normals(pos, tri, normals)
+    vertex_normals(pos, tri, tri_runs, normals, force)
     for sub in range(n_sub):
         time = time0 + (sub + 1) * dt
         alpha = (sub + 1) / n_sub
         if n_nodes > 0:
-            cloth_forces_integrate(pos, vel, inv_mass, mass, springs, stiffness, rest, tri,
-                                   c_wind, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
-                                   gravity, dt, force, normals)
+            cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
+                                   rest, c_wind, c_damp, prm[P_WIND], prm[P_WIND + 1],
+                                   prm[P_WIND + 2], gravity, dt, force, normals)
         if active:
             if ball[B_CAUGHT] >= 0.0:
                 ball_held(ball, caps1, alpha, caps0)

@@ -101,16 +101,19 @@ def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.nd
     """All substeps of one frame for a lone cloth (one kernel call)."""
     a, b, _ = cloth.family_counts
     K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
-                  cloth.masses, cloth.springs, cloth.stiffness, cloth.rest_length,
-                  cloth.max_length, cloth.n_constrained, a, b, cloth.triangles,
-                  cloth.wind_coefficient, cloth.damping, cloth.force, cloth.normals, stats)
+                  cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
+                  cloth.rest_length, cloth.max_length, cloth.n_constrained, a, b,
+                  cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
+                  cloth.force, cloth.normals, stats)
     cloth.substeps += n_sub
 
 
 def _empty_cloth_arrays() -> dict[str, np.ndarray]:
     z3 = np.zeros((0, 3))
     return dict(pos=z3, vel=z3.copy(), inv_mass=np.zeros(0), mass=np.zeros(0),
-                springs=np.zeros((0, 2), dtype=np.int32), stiffness=np.zeros(0),
+                springs=np.zeros((0, 2), dtype=np.int32),
+                spring_runs=np.zeros((0, 2), dtype=np.int32),
+                tri_runs=np.zeros((0, 2), dtype=np.int32), stiffness=np.zeros(0),
                 rest=np.zeros(0), max_len=np.zeros(0), tri=np.zeros((0, 3), dtype=np.int32),
                 c_wind=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(), normals=z3.copy())
 
@@ -180,7 +183,8 @@ class MatchWorld:
             return dict(_empty_cloth_arrays(), n_con=0, n_struct=0, n_shear=0)
         a, b, _ = cloth.family_counts
         return dict(pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
-                    mass=cloth.masses, springs=cloth.springs, stiffness=cloth.stiffness,
+                    mass=cloth.masses, springs=cloth.springs, spring_runs=cloth.spring_runs,
+                    tri_runs=cloth.triangle_runs, stiffness=cloth.stiffness,
                     rest=cloth.rest_length, max_len=cloth.max_length, tri=cloth.triangles,
                     c_wind=cloth.wind_coefficient, c_damp=cloth.damping, force=cloth.force,
                     normals=cloth.normals, n_con=cloth.n_constrained, n_struct=a, n_shear=b)
@@ -369,9 +373,10 @@ class MatchWorld:
         st[K.S_FINITE] = 1.0
         if n_sub > 0:
             K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
-                          a["inv_mass"], a["mass"], a["springs"], a["stiffness"], a["rest"],
-                          a["max_len"], a["n_con"], a["n_struct"], a["n_shear"], a["tri"],
-                          a["c_wind"], a["c_damp"], a["force"], a["normals"], self._ball,
+                          a["inv_mass"], a["mass"], a["springs"], a["spring_runs"],
+                          a["stiffness"], a["rest"], a["max_len"], a["n_con"], a["n_struct"],
+                          a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_damp"],
+                          a["force"], a["normals"], self._ball,
                           self._track, self._segs, caps0, caps1, self._catchable,
                           self._events_buf, st)
         self._caps_prev = caps1.copy()

@@ -165,7 +165,7 @@ def test_a_collapsed_cell_gets_no_wind_force_and_stays_finite():
                       material)
     corner = [0, 1, 5, 6]  # masses of the first cell of the first two columns collapse together
     flag.positions[corner] = flag.positions[6]
-    K.vertex_normals(flag.positions, flag.triangles, flag.normals)
+    K.vertex_normals(flag.positions, flag.triangles, flag.triangle_runs, flag.normals, flag.force)
     lengths = np.linalg.norm(flag.normals, axis=1)
     assert np.isfinite(flag.normals).all()
     assert np.all((np.abs(lengths - 1) < 1e-12) | (lengths == 0))

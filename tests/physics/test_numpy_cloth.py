@@ -21,10 +21,11 @@ def test_numpy_and_numba_substeps_agree_to_rounding():
     wind = np.array([6.0, 0.5, -2.0])
     dt = 0.5 * cloth.stable_dt()
     for _ in range(20):
-        K.vertex_normals(cloth.positions, cloth.triangles, cloth.normals)
+        K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals,
+                         cloth.force)
         K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
-                                 cloth.springs, cloth.stiffness, cloth.rest_length,
-                                 cloth.triangles, cloth.wind_coefficient, cloth.damping,
+                                 cloth.springs, cloth.spring_runs, cloth.stiffness,
+                                 cloth.rest_length, cloth.wind_coefficient, cloth.damping,
                                  *wind, 9.81, dt, cloth.force, cloth.normals)
         ref.update_normals()
         ref.substep(wind, 9.81, dt)
