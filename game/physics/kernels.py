@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, uintp
 
 # --- match parameters (prm) -----------------------------------------------------------------
 P_GRAVITY = 0  # m/s^2 (positive number, acts along -y)
@@ -102,7 +102,7 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
 
     Triangles are taken run by run (cloth.index_runs: corners at fixed index offsets), a batch
     of cross products at a time, then added to the three corner ranges: straight-line loops
-    over contiguous arrays that LLVM vectorises (the per-triangle scatter did not).
+    over contiguous stretches that LLVM vectorises (the per-triangle scatter did not).
     error_model="numpy": a division never raises, so the loops have no exception branches.
     `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
     """
@@ -115,14 +115,13 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
     sx = work[3]
     sy = work[4]
     sz = work[5]
-    p = pos.reshape(3 * n)  # flat views: a fixed stride of 3 that LLVM can vectorise
     for i in range(n):
-        x[i] = p[3 * i]
-        y[i] = p[3 * i + 1]
-        z[i] = p[3 * i + 2]
-    sx[:] = 0.0
-    sy[:] = 0.0
-    sz[:] = 0.0
+        x[i] = pos[i, 0]
+        y[i] = pos[i, 1]
+        z[i] = pos[i, 2]
+        sx[i] = 0.0
+        sy[i] = 0.0
+        sz[i] = 0.0
     tmp = np.empty((3, RUN_CHUNK))
     tx = tmp[0]
     ty = tmp[1]
@@ -139,33 +138,26 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
             ia = a0 + done
             ib = ia + ob
             ic = ia + oc
-            xa = x[ia:ia + m]
-            ya = y[ia:ia + m]
-            za = z[ia:ia + m]
-            xb = x[ib:ib + m]
-            yb = y[ib:ib + m]
-            zb = z[ib:ib + m]
-            xc = x[ic:ic + m]
-            yc = y[ic:ic + m]
-            zc = z[ic:ic + m]
             for t in range(m):
-                e1x = xb[t] - xa[t]
-                e1y = yb[t] - ya[t]
-                e1z = zb[t] - za[t]
-                e2x = xc[t] - xa[t]
-                e2y = yc[t] - ya[t]
-                e2z = zc[t] - za[t]
+                a = uintp(ia + t)  # unsigned: no negative-index wraparound, so it vectorises
+                b = uintp(ib + t)
+                c = uintp(ic + t)
+                e1x = x[b] - x[a]
+                e1y = y[b] - y[a]
+                e1z = z[b] - z[a]
+                e2x = x[c] - x[a]
+                e2y = y[c] - y[a]
+                e2z = z[c] - z[a]
                 tx[t] = e1y * e2z - e1z * e2y
                 ty[t] = e1z * e2x - e1x * e2z
                 tz[t] = e1x * e2y - e1y * e2x
-            for start in (ia, ib, ic):
-                ax = sx[start:start + m]
-                ay = sy[start:start + m]
-                az = sz[start:start + m]
+            for corner in range(3):
+                start = ia if corner == 0 else (ib if corner == 1 else ic)
                 for t in range(m):
-                    ax[t] += tx[t]
-                    ay[t] += ty[t]
-                    az[t] += tz[t]
+                    a = uintp(start + t)
+                    sx[a] += tx[t]
+                    sy[a] += ty[t]
+                    sz[a] += tz[t]
             done += m
     for i in range(n):
         nx = sx[i]
@@ -178,11 +170,10 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
         sx[i] = nx * inv if ok else 0.0
         sy[i] = ny * inv if ok else 0.0
         sz[i] = nz * inv if ok else 0.0
-    out = normals.reshape(3 * n)
     for i in range(n):
-        out[3 * i] = sx[i]
-        out[3 * i + 1] = sy[i]
-        out[3 * i + 2] = sz[i]
+        normals[i, 0] = sx[i]
+        normals[i, 1] = sy[i]
+        normals[i, 2] = sz[i]
 
 
 @njit(cache=True, error_model="numpy")
@@ -196,7 +187,7 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
 
     Springs go run by run (cloth.index_runs: a stretch of springs whose first ends are
     consecutive masses and whose second ends sit at one index offset, which is how a grid
-    patch's springs are built): a batch of spring forces from contiguous slices of the
+    patch's springs are built): a batch of spring forces from contiguous stretches of the
     (6, N) scratch `work` (rows 0-2 positions, rows 3-5 force sums), then added to the first
     ends' range and taken from the second ends'. No scatter, no exception branches
     (error_model="numpy"), so LLVM vectorises sqrt and division; a force sum only sees its
@@ -211,19 +202,16 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
     fx = work[3]
     fy = work[4]
     fz = work[5]
-    p = pos.reshape(3 * n)  # flat views: a fixed stride of 3 that LLVM can vectorise
-    v = vel.reshape(3 * n)
-    nrm = normals.reshape(3 * n)
     for i in range(n):
-        x[i] = p[3 * i]
-        y[i] = p[3 * i + 1]
-        z[i] = p[3 * i + 2]
-        vx = v[3 * i]
-        vy = v[3 * i + 1]
-        vz = v[3 * i + 2]
-        nx = nrm[3 * i]
-        ny = nrm[3 * i + 1]
-        nz = nrm[3 * i + 2]
+        x[i] = pos[i, 0]
+        y[i] = pos[i, 1]
+        z[i] = pos[i, 2]
+        vx = vel[i, 0]
+        vy = vel[i, 1]
+        vz = vel[i, 2]
+        nx = normals[i, 0]
+        ny = normals[i, 1]
+        nz = normals[i, 2]
         fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
         cd = c_damp[i]
         fx[i] = fw * nx - cd * vx
@@ -244,50 +232,41 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
             s0 = first + done
             i0 = a0 + done
             j0 = i0 + offset
-            xi = x[i0:i0 + m]
-            yi = y[i0:i0 + m]
-            zi = z[i0:i0 + m]
-            xj = x[j0:j0 + m]
-            yj = y[j0:j0 + m]
-            zj = z[j0:j0 + m]
-            k = stiffness[s0:s0 + m]
-            l0 = rest[s0:s0 + m]
             for t in range(m):
-                dx = xi[t] - xj[t]
-                dy = yi[t] - yj[t]
-                dz = zi[t] - zj[t]
+                i = uintp(i0 + t)  # unsigned: no negative-index wraparound, so it vectorises
+                j = uintp(j0 + t)
+                s = uintp(s0 + t)
+                dx = x[i] - x[j]
+                dy = y[i] - y[j]
+                dz = z[i] - z[j]
                 length = math.sqrt(dx * dx + dy * dy + dz * dz)
-                c = -k[t] * (1.0 - l0[t] / length)
+                c = -stiffness[s] * (1.0 - rest[s] / length)
                 ok = length > 1e-12  # a collapsed (or NaN) spring has no direction: no force
                 tx[t] = c * dx if ok else 0.0
                 ty[t] = c * dy if ok else 0.0
                 tz[t] = c * dz if ok else 0.0
-            ax = fx[i0:i0 + m]
-            ay = fy[i0:i0 + m]
-            az = fz[i0:i0 + m]
             for t in range(m):
-                ax[t] += tx[t]
-                ay[t] += ty[t]
-                az[t] += tz[t]
-            bx = fx[j0:j0 + m]
-            by = fy[j0:j0 + m]
-            bz = fz[j0:j0 + m]
+                i = uintp(i0 + t)
+                fx[i] += tx[t]
+                fy[i] += ty[t]
+                fz[i] += tz[t]
             for t in range(m):
-                bx[t] -= tx[t]
-                by[t] -= ty[t]
-                bz[t] -= tz[t]
+                j = uintp(j0 + t)
+                fx[j] -= tx[t]
+                fy[j] -= ty[t]
+                fz[j] -= tz[t]
             done += m
     for i in range(n):
         w = inv_mass[i] * dt
-        vx = v[3 * i] + w * fx[i]
-        vy = v[3 * i + 1] + w * fy[i]
-        vz = v[3 * i + 2] + w * fz[i]
-        v[3 * i] = vx
-        v[3 * i + 1] = vy
-        v[3 * i + 2] = vz
-        p[3 * i] = x[i] + dt * vx
-        p[3 * i + 1] = y[i] + dt * vy
-        p[3 * i + 2] = z[i] + dt * vz
+        vx = vel[i, 0] + w * fx[i]
+        vy = vel[i, 1] + w * fy[i]
+        vz = vel[i, 2] + w * fz[i]
+        vel[i, 0] = vx
+        vel[i, 1] = vy
+        vel[i, 2] = vz
+        pos[i, 0] = x[i] + dt * vx
+        pos[i, 1] = y[i] + dt * vy
+        pos[i, 2] = z[i] + dt * vz
 
 
 @njit(cache=True)
