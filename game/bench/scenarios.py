@@ -215,9 +215,10 @@ def run_spring(preset: PhysicsPreset, seconds: float) -> Run:
             xpbd.run_cloth(cloth, arrays, prm, n_sub, dt, preset.iterations, stats)
         else:
             K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
-                          cloth.masses, cloth.springs, cloth.stiffness, cloth.rest_length,
-                          cloth.max_length, 0, 1, 0, cloth.triangles, cloth.wind_coefficient,
-                          cloth.damping, cloth.force, cloth.normals, stats)
+                          cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
+                          cloth.rest_length, cloth.max_length, 0, 1, 0, cloth.triangles,
+                          cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
+                          cloth.force, cloth.normals, stats)
         spent += time.process_time() - started
         length = float(np.linalg.norm(cloth.positions[1] - cloth.positions[0]))
         worst = max(worst, abs(length - spring_exact((frame + 1) * FRAME_DT)))

@@ -465,9 +465,9 @@ class MatchWorld:
         xpbd.match_frame(n_sub, dt / n_sub, self.preset.iterations, self.time, self._prm,
                          a["pos"], a["vel"], prev, a["inv_mass"], a["mass"], a["springs"],
                          a["rest"], compliance, lam, a["max_len"], a["n_con"], a["n_struct"],
-                         a["n_shear"], a["tri"], a["c_wind"], a["c_damp"], a["normals"],
-                         self._ball, self._track, self._segs, caps0, caps1, self._catchable,
-                         self._events_buf, self._stats)
+                         a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_damp"],
+                         a["normals"], a["force"], self._ball, self._track, self._segs, caps0,
+                         caps1, self._catchable, self._events_buf, self._stats)
 
     def wake(self, cloth: str | None = None) -> None:
         """A power touches a cloth (or all of them): it steps again from the next frame."""

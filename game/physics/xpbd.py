@@ -206,14 +206,14 @@ def ball_contacts(pos, inv_mass, ball, prm, shift):
 
 @njit(cache=True)
 def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, springs, rest,
-                compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, c_wind,
-                c_damp, normals, stats):
+                compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, tri_runs,
+                c_wind, c_damp, normals, work, stats):
     """All substeps of one frame for a cloth nothing else touches (a flag), under XPBD."""
     gravity = prm[K.P_GRAVITY]
     inv_dt = 1.0 / dt
     inv_dt2 = inv_dt * inv_dt
     residual = 0.0
-    K.vertex_normals(pos, tri, normals)
+    K.vertex_normals(pos, tri, tri_runs, normals, work)
     for _ in range(n_sub):
         predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, prm[K.P_WIND],
                 prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
@@ -233,8 +233,9 @@ def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, spri
 
 @njit(cache=True)
 def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mass, springs,
-                rest, compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, c_wind,
-                c_damp, normals, ball, track, segs, caps0, caps1, catchable, events, stats):
+                rest, compliance, lam, max_len, n_constrained, n_structural, n_shear, tri,
+                tri_runs, c_wind, c_damp, normals, work, ball, track, segs, caps0, caps1,
+                catchable, events, stats):
     """One match frame with the net under XPBD: the same ball, posts, keeper and bookkeeping
     as kernels.match_frame, the net solved on positions with the ball as a constrained body.
 
@@ -268,7 +269,7 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     for c in range(3):
         near_net = near_net and lo[c] - margin < ball[K.B_POS + c] < hi[c] + margin
     if n_nodes > 0:
-        K.vertex_normals(pos, tri, normals)
+        K.vertex_normals(pos, tri, tri_runs, normals, work)
     for sub in range(n_sub):
         time = time0 + (sub + 1) * dt
         alpha = (sub + 1) / n_sub
@@ -344,5 +345,6 @@ def run_cloth(cloth: Cloth, arrays: XpbdCloth, prm: np.ndarray, n_sub: int, dt: 
     cloth_frame(n_sub, dt, iterations, prm, cloth.positions, cloth.velocities, arrays.prev,
                 cloth.inv_mass, cloth.masses, cloth.springs, cloth.rest_length,
                 arrays.compliance, arrays.lam, cloth.max_length, cloth.n_constrained, a, b,
-                cloth.triangles, cloth.wind_coefficient, cloth.damping, cloth.normals, stats)
+                cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
+                cloth.normals, cloth.force, stats)
     cloth.substeps += n_sub
