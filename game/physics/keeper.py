@@ -23,6 +23,26 @@ PART_NAMES = ("head", "torso", "arm_l", "arm_r", "hand_l", "hand_r", "leg_l", "l
 CATCHING_PARTS = ("torso", "arm_l", "arm_r", "hand_l", "hand_r")
 DIVES = ("none", "left", "right", "up")
 KEEPER_Z = 0.25  # the keeper stands just off his line (the line is at z = 0)
+# The dive (docs/PHYSICS.md, "Keeper"): a push-off of PUSH_TIME in which the pelvis accelerates
+# from rest to the take-off velocity (`dive` m/s, DIVE_ANGLE_DEG above the horizontal) and drops
+# to a crouch; then a ballistic flight, the body rolling from PUSH_ROLL_DEG to LYING_ROLL_DEG as it
+# lands on its side, arms over the head within ARMS_TIME; on landing the body keeps LANDING_KEEP
+# of its lateral speed and slides to rest at SLIDE_DECEL. A jump pushes off straight up at
+# JUMP_SHARE of the dive speed.
+PUSH_TIME = 0.15  # s
+DIVE_ANGLE_DEG = 30.0
+BODY_SHARE = 0.65  # of the dive speed the pelvis takes off with; the rest is the arms' swing
+CROUCH = 0.42  # pelvis height at take-off, share of the standing height
+PUSH_ROLL_DEG = 25.0
+LYING_ROLL_DEG = 80.0
+ARMS_TIME = 0.25  # s
+LANDING_KEEP = 0.15
+SLIDE_DECEL = 8.0  # m/s^2
+JUMP_SHARE = 0.5
+ROLL_RATE = 8.0  # rad/s: how fast a diver turns his trunk toward the ball he sees
+MAX_ROLL_DEG = 100.0
+ARM_RATE = 20.0  # rad/s: how fast an arm swings toward the ball
+ARM_LUNGE = 0.4  # m beyond the arm's length within which the hand still goes for the ball
 RANGES = {
     "height": (1.60, 2.10),
     "reach": (0.55, 1.10),
@@ -111,6 +131,13 @@ class KeeperBody:
         self.roll = 0.0
         self.raise_ = 0.0
         self.launch_time = -1.0
+        self.push_from = self.pelvis.copy()
+        self.takeoff = np.zeros(3)
+        self.flight_time = 0.0
+        self.in_air = False
+        self.grounded = False
+        self.target: tuple[float, float] | None = None
+        self.arm_dirs = np.array([self.default_arm(1.0), self.default_arm(-1.0)])
         self.capsules = self.pose()
 
     def standing_height(self) -> float:
@@ -130,9 +157,17 @@ class KeeperBody:
         self.dive_called = time
         return True
 
-    def update(self, time: float, dt: float, kick_time: float | None) -> None:
-        """Advance one frame: side-step, or launch and fly a dive, then re-pose the capsules."""
+    def update(self, time: float, dt: float, kick_time: float | None,
+               ball: tuple[np.ndarray, np.ndarray] | None = None) -> None:
+        """Advance one frame: side-step, or launch and fly a dive, then re-pose the capsules.
+
+        `ball` (position, velocity) lets a diver turn his body toward the ball, once his
+        reaction time after the kick has passed (he sees it as a person would).
+        """
         spec = self.spec
+        self.target = None
+        if ball is not None and kick_time is not None and time >= kick_time + spec.reaction:
+            self.target = crossing_point(ball[0], ball[1], float(self.pelvis[2]))
         kind = self.dive_kind
         if kind in ("left", "right", "up") and not self.launched:
             earliest = self.dive_called
@@ -150,53 +185,150 @@ class KeeperBody:
             self.state = "stand" if abs(vx) < 1e-6 else ("step_right" if vx > 0 else "step_left")
         else:
             self.fly(time, dt)
+        self.steer_arms(dt)
         self.capsules = self.pose()
 
+    def default_arm(self, side: float) -> np.ndarray:
+        d = arm_direction(side, self.raise_)
+        return d / np.linalg.norm(d)
+
+    def rotation(self) -> np.ndarray:
+        """Body to world rotation for the current roll (tilts +y toward the dive side)."""
+        side = -1.0 if self.state == "dive_left" else 1.0
+        c, sn = math.cos(self.roll * side), math.sin(self.roll * side)
+        return np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])
+
+    def steer_arms(self, dt: float) -> None:
+        """Each arm swings (at most ARM_RATE) toward the ball the keeper sees, when it will pass
+        within reach of that shoulder; otherwise toward its stance / dive pose."""
+        t = self.template
+        s = self.scale
+        rot = self.rotation()
+        target = None
+        if self.target is not None:
+            world = np.array([self.target[0], self.target[1], self.pelvis[2]])
+            target = rot.T @ ((world - self.pelvis) / s)
+        reach = float(t["arm_r_len"])
+        for i, (key, side) in enumerate((("shoulder_l", 1.0), ("shoulder_r", -1.0))):
+            want = self.default_arm(side)
+            if target is not None:
+                d = target - t[key]
+                dist = float(np.linalg.norm(d))
+                if 1e-6 < dist < reach + ARM_LUNGE:
+                    want = d / dist
+            now = self.arm_dirs[i]
+            cos_a = max(-1.0, min(1.0, float(now @ want)))
+            angle = math.acos(cos_a)
+            step = ARM_RATE * dt
+            if angle <= step or angle < 1e-9:
+                self.arm_dirs[i] = want
+            else:  # turn by `step` toward `want` in their common plane
+                perp = want - cos_a * now
+                perp /= np.linalg.norm(perp)
+                self.arm_dirs[i] = math.cos(step) * now + math.sin(step) * perp
+
     def launch(self, kind: str, time: float) -> None:
+        """Start the push-off: the body leaves the ground PUSH_TIME later at `dive` m/s."""
         speed = self.spec.dive * self.speed_factor
+        self.push_from = self.pelvis.copy()
         if kind == "up":
-            self.velocity[:] = (0.0, 0.75 * speed, 0.0)
+            self.takeoff = np.array([0.0, JUMP_SHARE * speed, 0.0])
             self.state = "jump"
         else:
             side = -1.0 if kind == "left" else 1.0
-            angle = math.radians(20.0)
-            self.velocity[:] = (side * speed * math.cos(angle), speed * math.sin(angle), 0.0)
+            angle = math.radians(DIVE_ANGLE_DEG)
+            body = BODY_SHARE * speed
+            self.takeoff = np.array([side * body * math.cos(angle), body * math.sin(angle), 0.0])
             self.state = "dive_left" if side < 0 else "dive_right"
+            # the roll reaches LYING_ROLL as the body lands: flight time from take-off height
+            y0 = self.crouch_height() + 0.0
+            vy = float(self.takeoff[1])
+            drop = max(0.0, y0 - self.lying_height())
+            self.flight_time = (vy + math.sqrt(vy * vy + 2.0 * GRAVITY * drop)) / GRAVITY
         self.launched = True
         self.launch_time = time
+        self.grounded = False
+
+    def crouch_height(self) -> float:
+        """Pelvis height at take-off: the keeper loads his legs as he pushes (CROUCH H)."""
+        return CROUCH * self.spec.height * self.scale
+
+    def lying_height(self) -> float:
+        """Pelvis height of a keeper lying on his side (the torso's radius)."""
+        return float(self.template["torso_r"]) * self.scale
 
     def fly(self, time: float, dt: float) -> None:
-        """Ballistic pelvis, body rolling toward the dive side, arms going over the head."""
+        """Push-off, then a ballistic pelvis, the body rolling toward the dive side, arms going
+        over the head; a diver lands on his side and slides a little; a jumper lands on his feet.
+        """
         t = time + dt - self.launch_time
-        self.raise_ = min(1.0, t / 0.15)
-        rest_y = 0.15 * self.scale * self.spec.height / 1.88  # lying on the side
-        if self.state == "jump":
+        self.raise_ = min(1.0, t / ARMS_TIME)
+        jump = self.state == "jump"
+        if t < PUSH_TIME:
+            # the legs load, then drive: velocity grows as u^2 from rest to the take-off
+            # velocity (so the pelvis moves v T u^3 / 3); a diver drops to his crouch
+            u = t / PUSH_TIME
+            before = self.pelvis.copy()
+            self.pelvis[0] = self.push_from[0] + self.takeoff[0] * PUSH_TIME * u ** 3 / 3.0
+            base = self.push_from[1]
+            if not jump:
+                base += (self.crouch_height() - self.push_from[1]) * u * (2.0 - u)
+            self.pelvis[1] = base + self.takeoff[1] * PUSH_TIME * u ** 3 / 3.0
+            self.velocity[:] = (self.pelvis - before) / dt
+            if not jump:
+                self.roll = math.radians(PUSH_ROLL_DEG) * u
+            return
+        if not self.in_air:
+            self.in_air = True
+            self.velocity[:] = self.takeoff
+        if jump:
             rest_y = self.standing_height()
         else:
-            self.roll = math.radians(70.0) * min(1.0, t / 0.3)
-        self.velocity[1] -= GRAVITY * dt
+            rest_y = self.lying_height()
+            self.roll = self.steer_roll(t, dt)
+        if not self.grounded:
+            self.velocity[1] -= GRAVITY * dt
         self.pelvis += self.velocity * dt
-        if self.pelvis[1] <= rest_y and self.velocity[1] < 0:
+        if self.pelvis[1] <= rest_y and self.velocity[1] <= 0:
             self.pelvis[1] = rest_y
             self.velocity[1] = 0.0
+            if not self.grounded:
+                self.grounded = True
+                self.velocity[0] *= 0.0 if jump else LANDING_KEEP
             # sliding on the grass
             v = abs(self.velocity[0])
-            self.velocity[0] = math.copysign(max(0.0, v - 8.0 * dt), self.velocity[0])
+            self.velocity[0] = math.copysign(max(0.0, v - SLIDE_DECEL * dt), self.velocity[0])
+
+    def steer_roll(self, t: float, dt: float) -> float:
+        """The body's roll this frame: on its own it goes from PUSH_ROLL_DEG to LYING_ROLL_DEG
+        over the flight; a keeper who sees the ball turns his trunk toward where it will cross
+        (at most ROLL_RATE), so his hands go up for a high ball and down for a low one."""
+        flight = max(t - PUSH_TIME, 0.0) / max(self.flight_time, 1e-6)
+        planned = math.radians(PUSH_ROLL_DEG + (LYING_ROLL_DEG - PUSH_ROLL_DEG)
+                               * min(1.0, flight))
+        if self.grounded:
+            want = math.radians(LYING_ROLL_DEG)
+        elif self.target is None:
+            want = planned
+        else:
+            side = -1.0 if self.state == "dive_left" else 1.0
+            shoulders = self.pelvis[1] + float(self.template["shoulder_l"][1]) * self.scale * 0.5
+            dx = side * (self.target[0] - self.pelvis[0])
+            dy = self.target[1] - shoulders
+            want = min(math.radians(MAX_ROLL_DEG), max(0.0, math.atan2(dx, dy)))
+        step = ROLL_RATE * dt
+        return self.roll + max(-step, min(step, want - self.roll))
 
     def pose(self) -> np.ndarray:
         """(8, 7) capsules in world space for the current state (spheres have a == b)."""
         t = self.template
         s = self.scale
-        side = -1.0 if self.state == "dive_left" else 1.0
-        roll = self.roll * side
-        c, sn = math.cos(roll), math.sin(roll)
-        rot = np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])  # tilts +y toward +x side
+        rot = self.rotation()
         arm_len = float(t["arm_r_len"])
         hand_r = float(t["hand_rad"])
         pts = []
-        for shoulder_key, arm_side in (("shoulder_l", 1.0), ("shoulder_r", -1.0)):
-            d = arm_direction(arm_side, self.raise_)
-            d /= np.linalg.norm(d)
+        for i, shoulder_key in enumerate(("shoulder_l", "shoulder_r")):
+            d = self.arm_dirs[i]
             sh = t[shoulder_key]
             pts.append((sh, sh + d * (arm_len - hand_r)))
         (sl, hl), (sr, hr) = pts
@@ -212,7 +344,22 @@ class KeeperBody:
         caps[:, 0:3] = (a * s) @ rot.T + self.pelvis
         caps[:, 3:6] = (b * s) @ rot.T + self.pelvis
         caps[:, 6] = radii * s
+        # no part sinks into the grass: a crouching or lying keeper bends his knees and arms
+        np.maximum(caps[:, 1], caps[:, 6], out=caps[:, 1])
+        np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
         return caps
+
+
+def crossing_point(position: np.ndarray, velocity: np.ndarray, z: float
+                   ) -> tuple[float, float] | None:
+    """Where a ball in flight will pass the plane at depth z (straight line, gravity), or None
+    when it is not coming toward that plane."""
+    vz = float(velocity[2])
+    if vz > -1.0 or float(position[2]) < z:
+        return None
+    t = (float(position[2]) - z) / -vz
+    return (float(position[0] + velocity[0] * t),
+            float(position[1] + velocity[1] * t - 0.5 * GRAVITY * t * t))
 
 
 def catching_mask() -> np.ndarray:

@@ -355,7 +355,10 @@ class MatchWorld:
         self.keeper.scale = self.keeper_scale
         self.keeper.speed_factor = self.keeper_speed_factor
         if self.has_keeper:  # a world without a keeper never poses one
-            self.keeper.update(self.time, dt, self.kick_time)
+            ball = None
+            if self.kick_time is not None and self._ball[K.B_CAUGHT] < 0:
+                ball = (self._ball[K.B_POS:K.B_POS + 3], self._ball[K.B_VEL:K.B_VEL + 3])
+            self.keeper.update(self.time, dt, self.kick_time, ball)
         caps1 = self.keeper_capsules
         # a sleeping net is handed to the kernel as no net at all: it costs nothing
         net_on = self.net is not None and (

@@ -136,9 +136,10 @@ def test_a_dive_the_right_way_saves_and_the_wrong_way_concedes(world):
     run_kick(world, shot, dive="left")
     assert world.outcome.kind == "goal"
     assert world.keeper_state == "dive_left"
-    # the parry sent the ball away with the keeper's own velocity in it: +x and back out
+    # the keeper's own velocity went into the ball: it was carried on toward +x, never in
     run_kick(world, shot, dive="right")
-    assert world.ball_position[2] > 1.0
+    assert world.ball_position[0] > shot.aim_x + 0.3
+    assert not world.entered_goal
 
 
 def test_a_slow_ball_into_the_keeper_is_caught_and_a_fast_one_parried(world):
