@@ -175,6 +175,11 @@ class App:
         character = self.content.characters.get(character_id)
         return character.power if character is not None else None
 
+    @property
+    def powerups(self) -> dict:
+        """The loaded power-ups (id -> content PowerUp) that may appear in a match."""
+        return dict(self.content.powerups) if self.content is not None else {}
+
     def after_loading(self) -> None:
         from game.states.menu import TitleMenu
 

@@ -78,6 +78,7 @@ class HudView:
     message: str = ""
     names: tuple[str, str] = ("Player 1", "Player 2")
     specials: tuple[str, str] = ("", "")  # per side: the keeper's power and whether it is left
+    powerup: str = ""  # the kick's power-up and whom it is for ("...: on" while it runs)
 
 
 @dataclass

@@ -11,6 +11,7 @@ Format (JSON, UTF-8), version 1:
                   "kicks": [{"index": 0, "kicker": 0, "seed": 123, "preset": "medium",
                              "keeper": {...}, "wind": [1.2, 0.0, 0.0],
                              "powers": ["titan", null], "powers_started": [[40, 1]],
+                             "powerup": "big_gloves" | null,
                              "inputs": [[p1, p2, n], ...], "outcome": "goal",
                              "ball": ["0x1.2p+1", "0x1.cp-4", "-0x1.8p+0"]}]}]}
 
@@ -19,7 +20,9 @@ Format (JSON, UTF-8), version 1:
 game.settings.ACTIONS). `powers` names the character whose special power each side had (looked
 up in the content at playback), `powers_started` the [step, side] where a power started: a replay
 starts powers there rather than re-judging the special key, because whether a press worked
-depended on uses and cooldown left over from earlier kicks. Files are written atomically.
+depended on uses and cooldown left over from earlier kicks. `powerup` names the power-up that
+appeared for the kick (drawn from its seed; recorded so a replay applies the same one at the
+strike; missing in older files: none). Files are written atomically.
 """
 
 from __future__ import annotations
@@ -97,6 +100,7 @@ def _kick_json(k: ReplayKick | KickResult) -> dict[str, Any]:
     s = k.setup
     return {"index": s.index, "kicker": s.kicker, "seed": s.seed, "preset": s.preset,
             "keeper": dict(s.keeper), "wind": list(s.wind), "powers": list(s.powers),
+            "powerup": s.powerup,
             "inputs": run_length(k.inputs), "powers_started": [list(a) for a in k.activations],
             "outcome": k.outcome, "ball": list(k.ball_hex)}
 
@@ -162,7 +166,8 @@ def load(path: Path) -> Replay:
                                   _need(k, "keeper", dict, kw), kw),
                               wind=tuple(float(w) for w in wind),
                               preset=_need(k, "preset", str, kw),
-                              powers=_powers(k.get("powers", [None, None]), kw))
+                              powers=_powers(k.get("powers", [None, None]), kw),
+                              powerup=_powerup(k.get("powerup"), kw))
             runs = _need(k, "inputs", list, kw)
             if not all(isinstance(r, list) and len(r) == 3 and all(isinstance(v, int) for v in r)
                        for r in runs):
@@ -183,6 +188,12 @@ def _powers(value, where: str) -> tuple[str | None, str | None]:
             and all(v is None or isinstance(v, str) for v in value)):
         raise ReplayError(f"{where}.powers: expected two character ids (or null)")
     return (value[0], value[1])
+
+
+def _powerup(value, where: str) -> str | None:
+    if value is not None and not isinstance(value, str):
+        raise ReplayError(f"{where}.powerup: expected a power-up id (or null)")
+    return value
 
 
 def _keeper(tree: dict, where: str) -> dict[str, float]:

@@ -52,6 +52,7 @@ class KickSetup:
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     preset: str = "medium"
     powers: tuple[str | None, str | None] = (None, None)  # character whose power each side has
+    powerup: str | None = None  # id of the power-up that appeared for this kick (content)
 
 
 @dataclass
@@ -71,6 +72,8 @@ class Kick:
     powers: tuple = (None, None)  # per side: a game.content PowerState, or None
     activations: list[tuple[int, int]] = field(default_factory=list)  # (step, side) power started
     forced: dict[int, tuple[int, ...]] | None = None  # replays: step -> sides whose power starts
+    powerup: object | None = None  # the kick's power-up (game.content PowerUp), or None
+    powerup_state: object | None = None  # its one-use PowerState once it has been applied
 
     @property
     def kicker(self) -> int:
@@ -150,12 +153,37 @@ class Kick:
             self.world.keeper_dive(kind)
             self.dived = True
 
+    @property
+    def powerup_for(self) -> int | None:
+        """The side the kick's power-up is for (the side its effects help), or None."""
+        if self.powerup is None:
+            return None
+        return self.keeper if powerup_helps_keeper(self.powerup) else self.kicker
+
+    @property
+    def powerup_on(self) -> bool:
+        """The power-up's effects are running now."""
+        state = self.powerup_state
+        return state is not None and state.is_active(self.world)
+
+    def _apply_powerup(self) -> None:
+        """At the strike: the power-up's effects start (content runtime, the world's hooks).
+        Its effects last seconds, so starting them as the ball leaves covers its flight."""
+        if self.powerup is None or self.powerup_state is not None:
+            return
+        from game.content import PowerState
+
+        self.powerup_state = PowerState(self.powerup.power())
+        self.powerup_state.use(self.world)
+
     def _powers(self, controls: tuple[Controls, Controls]) -> None:
         """The keeping side's special key starts its power (content runtime, world hooks).
 
         A replay starts powers where the record says they started, since whether a press worked
         depended on uses and cooldown from earlier kicks, which the replay does not rerun.
         """
+        if self.powerup_state is not None:
+            self.powerup_state.update(self.world)
         for side, power in enumerate(self.powers):
             if power is None:
                 continue
@@ -179,3 +207,32 @@ class Kick:
         )
         self.world.kick(self.shot)
         self.power = None
+        self._apply_powerup()
+
+
+KEEPER_EFFECTS = ("speed_burst", "slow_ball", "sticky_gloves")
+
+
+def powerup_helps_keeper(powerup) -> bool:
+    """Whose side a power-up is on, read from its effects: a keeper who grows, speeds up,
+    slows the ball or catches better is helped; anything else (a shrunk keeper, wind alone)
+    is the kicker's."""
+    for effect in powerup.effects:
+        if effect.kind in KEEPER_EFFECTS:
+            return True
+        if effect.kind == "grow" and float(effect.param("scale")) > 1.0:
+            return True
+    return False
+
+
+def draw_powerup(seed: int, powerups) -> str | None:
+    """The power-up that appears for a kick, from the kick's seed: each power-up in id order is
+    tried with its `chance`; the first that comes up appears (at most one a kick). The same seed
+    and content always give the same answer; the replay records the id as well."""
+    if not powerups:
+        return None
+    rng = np.random.default_rng([seed, 4])
+    for ident in sorted(powerups):
+        if rng.uniform() < float(powerups[ident].chance):
+            return ident
+    return None

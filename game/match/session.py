@@ -14,7 +14,7 @@ import numpy as np
 
 from game.input.actions import Controls
 from game.match.cpu import CpuKeeper, CpuKicker
-from game.match.kick import Kick, KickSetup
+from game.match.kick import Kick, KickSetup, draw_powerup
 from game.match.rules import Shootout
 from game.match.world import physics
 
@@ -57,10 +57,14 @@ def make_replay_world(setup: KickSetup):
     return make_world(setup, scene="replay")
 
 
-def start_kick(setup: KickSetup, world_factory: Callable = make_world, powers=(None, None)) -> Kick:
+def start_kick(setup: KickSetup, world_factory: Callable = make_world, powers=(None, None),
+               powerups=None) -> Kick:
+    """A kick's fresh world and state. `powerups` (id -> content PowerUp) supplies the
+    power-up `setup.powerup` names; one it lacks (content changed since) is left out."""
     world = world_factory(setup)
     world.reset()
-    return Kick(setup=setup, world=world, powers=tuple(powers))
+    powerup = (powerups or {}).get(setup.powerup) if setup.powerup else None
+    return Kick(setup=setup, world=world, powers=tuple(powers), powerup=powerup)
 
 
 def power_states(power_of: Callable | None, characters) -> tuple:
@@ -78,13 +82,15 @@ def power_states(power_of: Callable | None, characters) -> tuple:
 
 
 def replay_kick(setup: KickSetup, inputs: list[tuple[int, int]],
-                world_factory: Callable = make_world, activations=(), power_of=None):
+                world_factory: Callable = make_world, activations=(), power_of=None,
+                powerups=None):
     """Play a recorded kick again; yields the Kick after each step.
 
     `activations` ((step, side) pairs) start powers where they started in the original kick;
-    `power_of` maps a character id to its content Power.
+    `power_of` maps a character id to its content Power; `powerups` (id -> PowerUp) gives the
+    power-up the setup names, applied at the strike as in the match.
     """
-    kick = start_kick(setup, world_factory, power_states(power_of, setup.powers))
+    kick = start_kick(setup, world_factory, power_states(power_of, setup.powers), powerups)
     forced: dict[int, tuple[int, ...]] = {}
     for step, side in activations:
         forced[int(step)] = forced.get(int(step), ()) + (int(side),)
@@ -112,8 +118,9 @@ class MatchSession:
 
     def __init__(self, sides: tuple[Side, Side], seed: int = 0, preset: str = "medium",
                  world_factory: Callable = make_world, first: int = 0,
-                 power_of: Callable | None = None):
+                 power_of: Callable | None = None, powerups=None):
         self.sides = sides
+        self.powerups = dict(powerups or {})  # id -> content PowerUp that may appear
         self.power_of = power_of
         self.powers = power_states(power_of, [s.character for s in sides])
         self.seed = seed
@@ -139,7 +146,8 @@ class MatchSession:
                          keeper=dict(self.sides[1 - kicker].keeper), wind=(wind_x, 0.0, 0.0),
                          preset=self.preset, powers=tuple(
                              s.character if p is not None else None
-                             for s, p in zip(self.sides, self.powers, strict=True)))
+                             for s, p in zip(self.sides, self.powers, strict=True)),
+                         powerup=draw_powerup(seed, self.powerups))
 
     def next_kick(self) -> None:
         """Set up the next kick (call after a kick is done and its replay shown)."""
@@ -147,7 +155,7 @@ class MatchSession:
             self.kick = None
             return
         setup = self.setup_for(self.rules.kicks_taken)
-        self.kick = start_kick(setup, self.world_factory, self.powers)
+        self.kick = start_kick(setup, self.world_factory, self.powers, self.powerups)
         kicker, keeper = self.sides[setup.kicker], self.sides[1 - setup.kicker]
         self.cpu_kicker = CpuKicker(kicker.cpu, setup.seed) if kicker.cpu else None
         self.cpu_keeper = CpuKeeper(keeper.cpu, setup.seed) if keeper.cpu else None

@@ -32,7 +32,8 @@ class MatchState(State):
         self.picks = picks
         self.session = MatchSession(
             sides, seed=app.next_match_seed() if seed is None else seed,
-            preset=app.settings["physics.preset"], power_of=app.power_of)
+            preset=app.settings["physics.preset"], power_of=app.power_of,
+            powerups=app.powerups)
         self.waiting = False  # a kick ended and its replay is showing
         self.last: KickResult | None = None
         self.app.begin_match(self.session)
@@ -86,6 +87,9 @@ class MatchState(State):
             message = OUTCOME_WORDS.get(self.last.outcome, self.last.outcome)
         else:
             message = PHASE_HINTS[kick.phase].format(kicker=kicker, keeper=keeper)
+        powerup = self.powerup_text()
+        if powerup and kick.phase == "aim":
+            message = f"{powerup}! {message}"
         if rules.sudden_death and not rules.finished:
             message = ("Sudden death. " + message).strip()
         power = kick.power if kick.phase == "power" else (
@@ -94,7 +98,19 @@ class MatchState(State):
                        power=power, spin=kick.spin if kick.struck else 0.0,
                        aim=kick.public_aim, message=message,
                        names=(self.sides[0].name, self.sides[1].name),
-                       specials=tuple(self.special_text(side) for side in (0, 1)))
+                       specials=tuple(self.special_text(side) for side in (0, 1)),
+                       powerup=powerup)
+
+    def powerup_text(self) -> str:
+        """"Power-up Big Gloves for B (keeper)" while one is in the kick, ": on" while its
+        effects run. Reads the kick without changing it."""
+        kick = self.session.kick
+        if kick.powerup is None:
+            return ""
+        side = kick.powerup_for
+        role = "keeper" if side == kick.keeper else "kicker"
+        text = f"Power-up {kick.powerup.name} for {self.sides[side].name} ({role})"
+        return text + (": on" if kick.powerup_on else "")
 
     def special_text(self, side: int) -> str:
         """"Colossus: 2 left" for the HUD. Reads the power's state without advancing it: a view

@@ -28,7 +28,8 @@ class KickReplay(State):
         self.result = result
         self.sides = sides
         self.playback = replay_kick(result.setup, result.inputs, activations=result.activations,
-                                    power_of=app.power_of, world_factory=make_replay_world)
+                                    power_of=app.power_of, world_factory=make_replay_world,
+                                    powerups=app.powerups)
         self.kick = next(self.playback)
         watch(self.kick.world, BEHIND_GOAL, app)
         self.strike_time: float | None = None
@@ -91,7 +92,7 @@ class ReplayFilePlayback(State):
             return
         match, record = self.queue[self.current]
         self.playback = replay_kick(record.setup, record.inputs, activations=record.activations,
-                                    power_of=self.app.power_of)
+                                    power_of=self.app.power_of, powerups=self.app.powerups)
         self.kick = next(self.playback, None)
 
     def update(self, controls, system) -> None:
