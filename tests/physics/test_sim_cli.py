@@ -39,9 +39,10 @@ def test_spin_wind_dive_and_preset_flags_are_used(capsys):
     saved = run_json(capsys, "--speed", "22", "--aim", "2.0", "1.2", "--dive", "right",
                      "--preset", "low")
     assert saved["outcome"] == "saved" and saved["preset"] == "low"
-    curled = run_json(capsys, "--speed", "30", "--aim", "0", "1.5", "--spin", "0", "60", "0",
+    # aimed 2 m left of the keeper: a ball aimed at him meets his hands before the line
+    curled = run_json(capsys, "--speed", "30", "--aim", "-2.0", "1.5", "--spin", "0", "60", "0",
                       "--wind", "0", "0", "0", "--seconds", "0.5")
-    assert curled["crossing"][0] < -0.6
+    assert curled["crossing"][0] < -2.0 - 0.6
 
 
 @pytest.mark.parametrize("args", [
