@@ -241,7 +241,7 @@ class KeeperBody:
             self.takeoff = np.array([side * body * math.cos(angle), body * math.sin(angle), 0.0])
             self.state = "dive_left" if side < 0 else "dive_right"
             # the roll reaches LYING_ROLL as the body lands: flight time from take-off height
-            y0 = self.crouch_height() + 0.0
+            y0 = self.crouch_height()
             vy = float(self.takeoff[1])
             drop = max(0.0, y0 - self.lying_height())
             self.flight_time = (vy + math.sqrt(vy * vy + 2.0 * GRAVITY * drop)) / GRAVITY
