@@ -58,6 +58,7 @@ class _App:
     physics_source = "game.physics"
     clip_export = None
     audio = _Audio()
+    powerups: dict = {}
 
     def power_of(self, character_id):
         return None
