@@ -3,8 +3,9 @@
 The loop drains an accumulator in fixed 1/60 s steps, at most MAX_STEPS_PER_FRAME per drawn frame
 (a slow frame drops the backlog instead of spiralling), and steps only the top state of the stack.
 Headless runs advance exactly one step per frame, so they are deterministic. The renderer is handed
-in: GLRenderer (or the placeholder until it exists) for a window or a screenshot, NullRenderer for
-SDL's dummy driver; this module never imports OpenGL.
+in: GLRenderer for a window or a screenshot, NullRenderer for SDL's dummy driver; this module
+never imports OpenGL (game.render.window, handed to `App.window` for F11 and the settings
+screen, imports it only to read pixels).
 """
 
 from __future__ import annotations
@@ -113,6 +114,8 @@ class App:
         self.replay_identical: bool | None = None
         self.memory: dict[str, float] = {"start": round(memory_mb(), 1)}
         self.last_frame_ms = 0.0
+        self.fullscreen = bool(settings["window.fullscreen"]) and not headless
+        self.window = None  # game.render.window when there is a real window (run() sets it)
 
     # the stack ------------------------------------------------------------------------------
     @property
@@ -201,15 +204,40 @@ class App:
         """Settings from the settings screen: validated, saved atomically, applied at once."""
         settings, problems = settings_module.merge([(settings_module.nest(values), "settings")])
         _report(problems)
+        before = self.settings
         self.settings = settings
         self.input.rebind({p: settings.bindings(p) for p in PLAYERS})
         self.audio.set_volumes(settings)
+        self.apply_window(before, settings)
         try:
             path = settings_module.save_user_settings(settings, self.base_settings,
                                                       self.user_settings)
             _report([f"settings saved to {path}"])
         except OSError as exc:
             _report([f"settings could not be saved ({exc}); they last until you quit"])
+
+    # the window -------------------------------------------------------------------------------
+    def resize(self, width: int, height: int) -> None:
+        """The window's drawable size changed: the renderer draws at the new size from now on."""
+        if width > 0 and height > 0:
+            self.renderer.resize(int(width), int(height))
+
+    def toggle_fullscreen(self) -> None:
+        """F11: window <-> fullscreen in the same GL context, then draw at the new size."""
+        if self.window is None:  # headless or a screenshot: there is no window to change
+            return
+        self.fullscreen = not self.fullscreen
+        self.resize(*self.window.toggle_fullscreen())
+
+    def apply_window(self, before: Settings, after: Settings) -> None:
+        """Settings changed on the settings screen: size and fullscreen take effect now."""
+        if self.window is None:
+            return
+        if bool(after["window.fullscreen"]) != self.fullscreen:
+            self.toggle_fullscreen()
+        size = (after["window.width"], after["window.height"])
+        if not self.fullscreen and size != (before["window.width"], before["window.height"]):
+            self.resize(*self.window.set_window_size(*size))
 
     def debug_numbers(self) -> dict[str, float]:
         stats = getattr(self.renderer, "stats", None)
@@ -301,9 +329,10 @@ class App:
 
     # the loop ---------------------------------------------------------------------------------
     def handle(self, event) -> None:
-        if event.type in (pygame.VIDEORESIZE, pygame.WINDOWSIZECHANGED):
-            width, height = pygame.display.get_window_size()
-            self.renderer.resize(width, height)
+        if event.type == pygame.VIDEORESIZE:
+            self.resize(*getattr(event, "size", pygame.display.get_window_size()))
+        elif event.type == pygame.WINDOWSIZECHANGED:
+            self.resize(getattr(event, "x", 0), getattr(event, "y", 0))
         self.input.handle(event)
         if self.input.messages:
             _report(self.input.messages)
@@ -316,11 +345,8 @@ class App:
             return
         if "debug" in system:
             self.debug = not self.debug
-        if "fullscreen" in system and not self.headless:
-            try:
-                pygame.display.toggle_fullscreen()
-            except pygame.error as exc:
-                _report([f"fullscreen cannot be toggled here ({exc}); set window.fullscreen"])
+        if "fullscreen" in system:  # no window (headless, screenshots): nothing to toggle
+            self.toggle_fullscreen()
         self.top.update(controls, system)
         self.steps += 1
 
@@ -337,36 +363,14 @@ class App:
 
 
 def make_renderer(route: str, width: int, height: int):
-    """NullRenderer under the dummy driver; GLRenderer once game.render.gl exists, else the
-    foundations' placeholder scene behind the same draw(frame) method."""
+    """NullRenderer under the dummy driver, GLRenderer otherwise (an import error is real)."""
     if route == "dummy":
         from game.render.null import NullRenderer
 
         return NullRenderer(width, height)
-    try:
-        from game.render.gl import GLRenderer
-    except ImportError:
-        return PlaceholderRenderer(width, height)
+    from game.render.gl import GLRenderer
+
     return GLRenderer(width, height)
-
-
-class PlaceholderRenderer:
-    """The foundations' scene behind the renderer's methods, until game.render.gl lands."""
-
-    def __init__(self, width: int, height: int):
-        from game.render.placeholder import PlaceholderScene
-
-        self.scene = PlaceholderScene()
-        self.width, self.height = width, height
-        from game.render.null import NullStats
-
-        self.stats = NullStats(draw_calls=1)
-
-    def draw(self, frame) -> None:
-        self.scene.draw(self.width, self.height)
-
-    def resize(self, width: int, height: int) -> None:
-        self.width, self.height = width, height
 
 
 def screenshot_state(app: App, name: str):
@@ -458,6 +462,11 @@ def run(args: Namespace, route: str) -> int:
                   save_replay=Path(args.save_replay) if getattr(args, "save_replay", None)
                   else None, replay_file=replay_file, started=started)
         app.data_dirs = list(getattr(args, "data", None) or [])
+        if route == "window":
+            from game.render import window
+
+            app.window = window
+            app.fullscreen = bool(fullscreen)
         if args.screenshot:
             return _screenshot(app, args, width, height)
         from game.states.loading import LoadingState

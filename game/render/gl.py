@@ -153,7 +153,17 @@ def _in_view(vp: np.ndarray, centres: np.ndarray, radius: float) -> np.ndarray:
 
 
 def _excitement(frame: Frame) -> float:
-    """How much the crowd jumps: all out while the HUD shouts a goal, else not at all."""
+    """How much the crowd jumps, from the scene's `Frame.crowd`: "still" never moves (not even
+    for a goal), "cheering" jumps all the time, "idle" stands until the HUD shouts a goal.
+
+    Only a jumping crowd needs drawing every frame; a standing one is part of the still
+    camera's cached picture.
+    """
+    mood = getattr(frame, "crowd", "idle")
+    if mood == "still":
+        return 0.0
+    if mood == "cheering":
+        return 1.0
     if frame.hud is not None and "GOAL" in frame.hud.message.upper():
         return 1.0
     return 0.0
@@ -188,6 +198,7 @@ class GLRenderer:
         self._last_draw: float | None = None
         self._debug_lines: list[str] = []
         self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
+        self._panel_video: tuple[float, float, float, float] | None = None  # select's layout
         # the still-camera background (see draw); static_cache = False always draws it live
         self.static_cache = True
         self._last_camera: tuple | None = None
@@ -344,8 +355,7 @@ class GLRenderer:
         self._capsules(vp, rows)
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
-        if frame.scene != "select":
-            self._cloth_slots(frame, draw_vp=vp)
+        self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
         self._screen(frame, cam)
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
@@ -471,16 +481,16 @@ class GLRenderer:
 
     def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
         parts = []
-        if in_world:
+        if in_world:  # select's keeper stands in its preview panel, not on the pitch
             parts += [body_rows(k) for k in frame.keepers]
             if frame.kicker is not None:
                 parts.append(kicker_pose(frame.kicker))
-            for cloth in frame.cloths:
-                if _is_flag(cloth):
-                    slot = self._slot(cloth)
-                    x, z, top = slot.pole(np.asarray(cloth.positions))
-                    parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
-                                          dtype=np.float32))
+        for cloth in frame.cloths:
+            if _is_flag(cloth):
+                slot = self._slot(cloth)
+                x, z, top = slot.pole(np.asarray(cloth.positions))
+                parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
+                                      dtype=np.float32))
         if not parts:
             return np.zeros((0, CAPSULE_FLOATS), dtype=np.float32)
         return np.concatenate(parts)[:MAX_CAPSULES]
@@ -615,6 +625,7 @@ class GLRenderer:
         batch = self.ui
         w, h = self.width, self.height
         batch.begin(w, h)
+        self._panel_video = None  # set by _preview when select shows its video beside a body
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
@@ -660,9 +671,7 @@ class GLRenderer:
             self._videos[view.key] = tex
         tex.show_view(view)
         if view.placement == "panel":
-            x0, y0, x1, y1 = ui.preview_rect(batch)
-            pad = 20 * batch.scale
-            x0, y0, x1, y1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * batch.scale
+            x0, y0, x1, y1 = self._panel_video or ui.preview_layout(batch, False, True)[1]
         else:
             x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
             batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
@@ -682,7 +691,10 @@ class GLRenderer:
             flag = self.texture(DEFAULT_FLAG)
         name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
         rows = [body_rows(k) for k in frame.keepers]
-        ui.draw_preview_panel(batch, name, flag, large_flag=not rows)
+        video = getattr(frame, "video_view", None)
+        body_rect, self._panel_video, flag_rect = ui.preview_layout(
+            batch, bool(rows), video is not None and video.placement == "panel")
+        ui.draw_preview_panel(batch, name, flag, large_flag=not rows, flag_rect=flag_rect)
         picks = getattr(menu, "picks", ())  # each player's current character, if the state says
         ui.draw_picks(batch, [self.texture(f"textures/flag_{c}.png")
                               or self.texture(DEFAULT_FLAG) for c in picks[:2]])
@@ -690,7 +702,7 @@ class GLRenderer:
         if not rows:  # no body in the frame: the character's flag fills the panel instead
             return
         rows = np.concatenate(rows)[:MAX_CAPSULES]
-        x0, y0, x1, y1 = ui.preview_rect(batch)
+        x0, y0, x1, y1 = body_rect
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
         ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])

@@ -237,17 +237,48 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
 
 
-def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:
+Rect = tuple[float, float, float, float]
+
+
+def preview_rect(ui: UiBatch) -> Rect:
     """The character-select preview panel, in pixels from the top-left: x0, y0, x1, y1."""
     s, w, h = ui.scale, ui.width, ui.height
-    return (w * 0.56, h * 0.24, w * 0.56 + 460 * s, h * 0.24 + 430 * s)
+    x0 = w * 0.56
+    return (x0, h * 0.24, x0 + min(540 * s, w - x0 - 16 * s), h * 0.24 + 430 * s)
+
+
+def preview_layout(ui: UiBatch, body: bool, video: bool) -> tuple[Rect | None, Rect | None,
+                                                                     Rect | None]:
+    """Where the preview panel puts the keeper's 3D figure, his looping intro and his flag.
+
+    Both: the figure stands in a column on the left, the video (16:9) and the flag under it
+    fill the right. One alone fills the panel above the name line. Returns (body, video, flag)
+    rectangles, None for what is not shown.
+    """
+    s = ui.scale
+    x0, y0, x1, y1 = preview_rect(ui)
+    pad = 20 * s
+    ix0, iy0, ix1, iy1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * s
+    if body and video:
+        split = ix0 + (ix1 - ix0) * 0.34
+        vx0 = split + 12 * s
+        vh = (ix1 - vx0) * 9 / 16
+        flag = (ix1 - 112 * s, iy0 + vh + 16 * s, ix1, iy0 + vh + 86 * s)
+        return (ix0, iy0, split, iy1), (vx0, iy0, ix1, iy0 + vh), flag
+    flag = (x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s)
+    if body:
+        return (ix0, iy0, ix1, iy1), None, flag
+    if video:
+        return None, (ix0, iy0, ix1, iy1), None
+    return None, None, None
 
 
 def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
-                       large_flag: bool = False) -> None:
+                       large_flag: bool = False, flag_rect: Rect | None = None) -> None:
     """The panel behind the 3D preview: frame, the character's flag and name.
 
-    large_flag: no body to show, so the flag fills the panel (it is the character's emblem).
+    large_flag: no body to show, so the flag fills the panel (it is the character's emblem);
+    otherwise the flag goes in flag_rect (preview_layout's), or is left out when that is None.
     """
     s = ui.scale
     x0, y0, x1, y1 = preview_rect(ui)
@@ -259,9 +290,8 @@ def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
         fx, fy = x0 + 40 * s, y0 + 40 * s
         ui.rect(fx - 4 * s, fy - 4 * s, fx + fw + 4 * s, fy + fh + 4 * s, (0.9, 0.9, 0.9, 1))
         ui.rect(fx, fy, fx + fw, fy + fh, WHITE, flag_texture, (0, 1, 1, 0))
-    elif flag_texture is not None:
-        ui.rect(x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s, WHITE, flag_texture,
-                (0, 1, 1, 0))
+    elif flag_texture is not None and flag_rect is not None:
+        ui.rect(*flag_rect, WHITE, flag_texture, (0, 1, 1, 0))
     ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)
 
 

@@ -45,6 +45,19 @@ def toggle_fullscreen() -> tuple[int, int]:
     return pygame.display.get_window_size()
 
 
+def set_window_size(width: int, height: int) -> tuple[int, int]:
+    """Resize the window in place (the settings screen's resolution), keeping the GL context:
+    set_mode would make a new window and, on some platforms, a new context without our buffers.
+    Returns the size the window has now."""
+    try:
+        from pygame._sdl2.video import Window
+
+        Window.from_display_module().size = (int(width), int(height))
+    except (ImportError, AttributeError, pygame.error) as exc:
+        print(f"shootout: the window cannot be resized here ({exc}); restart to apply")
+    return pygame.display.get_window_size()
+
+
 def read_pixels(width: int, height: int) -> np.ndarray:
     """The back buffer as an (height, width, 3) uint8 array, top row first."""
     from OpenGL import GL

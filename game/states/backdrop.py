@@ -14,7 +14,6 @@ from game.frame import Camera, ClothView
 from game.physics.constants import FRAME_DT
 from game.scenes import default_scenes
 
-FLAG_COLOURS = ((0.85, 0.15, 0.15), (0.15, 0.3, 0.85))
 BACKDROP_CAMERA = Camera(eye=(-9.0, 1.6, 6.0), target=(-6.0, 1.4, 0.0), fov_y_deg=40.0)
 
 
@@ -65,15 +64,14 @@ class Backdrop:
             self.crowd_time += FRAME_DT
             self.crowd_steps += 1
 
-    def cloth_views(self) -> list[ClothView]:
-        """The backdrop's cloths as views of the physics arrays (none without a world)."""
+    def cloth_views(self, textures: tuple[str, str] | None = None) -> list[ClothView]:
+        """The backdrop's cloths as views of the physics arrays (none without a world).
+
+        textures: the two flags' pictures (game.states.scene.flag_textures); default flags
+        when the screen has no keepers to fly them for.
+        """
         if self.world is None:
             return []
-        views = []
-        if self.world.net is not None:
-            views.append(ClothView("net", self.world.net.positions, self.world.net.triangles))
-        for name, flag, colour in zip(("flag_left", "flag_right"), self.world.flags,
-                                      FLAG_COLOURS, strict=False):
-            views.append(ClothView(name, flag.positions, flag.triangles, uvs=flag.uvs,
-                                   colour=colour))
-        return views
+        from game.states.scene import DEFAULT_FLAG, cloth_views
+
+        return cloth_views(self.world, textures or (DEFAULT_FLAG, DEFAULT_FLAG))

@@ -40,6 +40,7 @@ class TitleMenu(MenuState):
         frame = super().view()
         frame.cloths = self.backdrop.cloth_views()
         frame.crowd = self.backdrop.effects.crowd
+        frame.time = self.backdrop.crowd_time  # the crowd's clock: stopped when it is still
         return frame
 
     def on_side(self, direction: int) -> None:

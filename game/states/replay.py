@@ -13,7 +13,7 @@ from game.frame import Frame, HudView
 from game.match.session import KickResult, Side, make_replay_world, replay_kick
 from game.states.backdrop import watch
 from game.states.base import State
-from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, pitch_frame
+from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, physics_debug, pitch_frame
 
 SLOW_MOTION = 2  # frames shown per physics step
 FAST_FORWARD = 12  # steps per frame through the aim and the meter (nothing to see there)
@@ -89,10 +89,12 @@ class KickReplay(State):
         return running.message if running is not None else "F9 to save a clip"
 
     def view(self) -> Frame:
-        frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL)
+        frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL, self.app.content)
         frame.hud = HudView(message=f"Replay (shoot to skip) - {self.export_status()}",
                             aim=self.kick.public_aim,
                             names=(self.sides[0].name, self.sides[1].name))
+        if self.app.debug:
+            frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
         return frame
 
 
@@ -140,8 +142,10 @@ class ReplayFilePlayback(State):
         if self.kick is None:
             return Frame(scene="replay")
         match, _ = self.queue[min(self.current, len(self.queue) - 1)]
-        frame = pitch_frame("replay", self.kick, match.sides, BEHIND_KICKER)
+        frame = pitch_frame("replay", self.kick, match.sides, BEHIND_KICKER, self.app.content)
         frame.hud = HudView(message=f"Replay: kick {self.current + 1} of {len(self.queue)}",
                             aim=self.kick.public_aim,
                             names=(match.sides[0].name, match.sides[1].name))
+        if self.app.debug:
+            frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
         return frame

@@ -10,6 +10,7 @@ from game.frame import Frame, HudView, MenuView
 from game.match.session import MatchSession
 from game.states.backdrop import Backdrop
 from game.states.base import State
+from game.states.scene import flag_textures
 
 AUTOPLAY_WAIT = 30
 
@@ -37,8 +38,9 @@ class ResultsState(State):
         winner = sides[rules.winner].name if rules.winner is not None else "Nobody"
         how = "in sudden death" if rules.went_to_sudden_death else (
             "early" if rules.ended_early else "after five kicks each")
-        return Frame(scene="results", cloths=self.backdrop.cloth_views(),
-                     crowd=self.backdrop.effects.crowd,
+        flags = flag_textures(self.app.content, (side.character for side in sides))
+        return Frame(scene="results", cloths=self.backdrop.cloth_views(flags),
+                     crowd=self.backdrop.effects.crowd, time=self.backdrop.crowd_time,
                      hud=HudView(score=(a, b), kicks=rules.dots(),
                                  names=(sides[0].name, sides[1].name)),
                      menu=MenuView(title=f"{winner} wins {max(a, b)}-{min(a, b)}",

@@ -7,6 +7,7 @@ depends on the kicker's aim before the strike: the kicker's run-up path is the s
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -19,6 +20,34 @@ BEHIND_GOAL = Camera(eye=(2.6, 2.3, -5.0), target=(0.0, 0.9, 6.0), fov_y_deg=55.
 RUNUP_START = np.array([-1.7, 0.0, 13.8])
 RUNUP_END = np.array([-0.35, 0.0, 11.3])
 RUNUP_FACING = math.atan2(RUNUP_END[0] - RUNUP_START[0], RUNUP_START[2] - RUNUP_END[2])
+DATA_DIR = Path(__file__).resolve().parents[2] / "data"
+DEFAULT_FLAG = "textures/flag_default.png"  # the flag flown for a keeper without his own
+FLAG_NAMES = ("flag_left", "flag_right")
+FLAG_COLOURS = ((0.85, 0.15, 0.15), (0.15, 0.3, 0.85))  # only if a texture cannot be read
+
+
+def flag_texture(content, character_id: str | None) -> str:
+    """The texture a character's flag carries: its YAML `flag` (a path under data/ when it lies
+    there, else absolute, as a mod's does), or the default flag when it names none or a missing
+    file."""
+    characters = getattr(content, "characters", None) or {}
+    character = characters.get(character_id) if character_id else None
+    path = getattr(character, "flag", None)
+    if path is None or "flag" in getattr(character, "missing_files", ()):
+        return DEFAULT_FLAG
+    path = Path(path)
+    try:
+        return path.resolve().relative_to(DATA_DIR).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def flag_textures(content, character_ids) -> tuple[str, str]:
+    """Left flag for the first side's keeper, right flag for the second's (default flags when a
+    screen has no keepers yet)."""
+    ids = list(character_ids or ())[:2]
+    ids += [None] * (2 - len(ids))
+    return flag_texture(content, ids[0]), flag_texture(content, ids[1])
 
 
 def kicker_view(kick: Kick, side: Side) -> KickerView:
@@ -28,22 +57,25 @@ def kicker_view(kick: Kick, side: Side) -> KickerView:
                       primary=side.primary)
 
 
-def cloth_views(world) -> list[ClothView]:
+def cloth_views(world, textures: tuple[str, str] = (DEFAULT_FLAG, DEFAULT_FLAG)
+                ) -> list[ClothView]:
+    """The net and the flags as views of the world's arrays; flag i carries textures[i]."""
     views = []
     if getattr(world, "net", None) is not None:  # a preset may leave the net out
         views.append(ClothView("net", world.net.positions, world.net.triangles))
     flags = getattr(world, "flags", None) or ()
     if not isinstance(flags, list | tuple):
         flags = (flags,)
-    for name, flag in zip(("flag_left", "flag_right"), flags, strict=False):
+    for name, flag, texture, colour in zip(FLAG_NAMES, flags, textures, FLAG_COLOURS,
+                                           strict=False):
         views.append(ClothView(name, flag.positions, flag.triangles,
-                               uvs=getattr(flag, "uvs", None),
-                               colour=(0.85, 0.15, 0.15) if name == "flag_left" else
-                               (0.15, 0.3, 0.85)))
+                               uvs=getattr(flag, "uvs", None), texture=texture, colour=colour))
     return views
 
 
-def pitch_frame(scene: str, kick: Kick, sides: tuple[Side, Side], camera: Camera) -> Frame:
+def pitch_frame(scene: str, kick: Kick, sides: tuple[Side, Side], camera: Camera,
+                content=None) -> Frame:
+    """The pitch this step. `content` (game.content's) gives each side's keeper his flag."""
     world = kick.world
     keeper_side = sides[kick.keeper]
     names = tuple(getattr(world, "keeper_part_names", ()))
@@ -56,6 +88,19 @@ def pitch_frame(scene: str, kick: Kick, sides: tuple[Side, Side], camera: Camera
         ball=BallView(position=np.asarray(world.ball_position),
                       orientation=np.asarray(world.ball_orientation)),
         keepers=[keeper], kicker=kicker_view(kick, sides[kick.kicker]),
-        cloths=cloth_views(world), wind=tuple(float(w) for w in kick.setup.wind),
+        cloths=cloth_views(world, flag_textures(content, (s.character for s in sides))),
+        wind=tuple(float(w) for w in kick.setup.wind),
         crowd=getattr(getattr(world, "scene", None), "crowd", "idle"),
         time=float(world.time))
+
+
+def physics_debug(world) -> dict[str, float | int | str]:
+    """The world's F3 numbers (game.physics' debug_stats: preset, solver, substeps, iterations,
+    physics_ms, physics_ms_mean, max_strain), rounded for the overlay; {} for a stand-in world."""
+    stats = getattr(world, "debug_stats", None)
+    if stats is None:
+        return {}
+    out: dict[str, float | int | str] = {}
+    for key, value in stats().items():
+        out[key] = round(value, 3) if isinstance(value, float) else value
+    return out

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from game.frame import Frame, MenuView
+from game.frame import BodyView, Frame, MenuView
 from game.input.actions import Controls
 from game.match.session import Side
 from game.states.backdrop import Backdrop
 from game.states.base import State
+from game.states.scene import flag_textures
 
 AUTOPLAY_WAIT = 20
 
@@ -32,6 +33,7 @@ class CharacterSelect(State):
         self.backdrop = Backdrop("select", preset=app.settings["physics.preset"])
         self.panel = None  # game.media VideoPlayer looping the highlighted keeper's intro
         self.panel_id = ""
+        self._bodies: dict[str, BodyView] = {}  # character id -> its standing keeper
 
     def update(self, controls: list[Controls], system: frozenset[str]) -> None:
         super().update(controls, system)
@@ -41,6 +43,7 @@ class CharacterSelect(State):
             self.app.load_roster()
             roster = self.app.roster
             self.choice = [c % len(roster) for c in self.choice]
+            self._bodies.clear()  # a keeper's numbers may have been edited
             self.message = "; ".join(self.app.roster_problems[:3]) or "characters reloaded"
         if "back" in system:
             self.close_panel()
@@ -107,6 +110,25 @@ class CharacterSelect(State):
         self.panel.update()
         return self.panel.view("panel")
 
+    def preview_body(self, pick) -> BodyView | None:
+        """The highlighted keeper standing, as physics poses him (game.physics.keeper), sized
+        from his character's numbers and in his colours: the preview panel's 3D figure."""
+        body = self._bodies.get(pick.id)
+        if body is None:
+            try:
+                from game.physics import KeeperSpec
+                from game.physics.keeper import PART_NAMES, KeeperBody
+            except ImportError:
+                return None
+            try:
+                capsules = KeeperBody(KeeperSpec(**pick.keeper)).capsules.copy()
+            except (TypeError, ValueError):  # numbers the physics refuses: no figure, no crash
+                return None
+            body = BodyView(capsules=capsules, names=PART_NAMES, primary=pick.primary,
+                            secondary=pick.secondary, state="stand", label=pick.name)
+            self._bodies[pick.id] = body
+        return body
+
     def view(self) -> Frame:
         roster = self.app.roster
         names = tuple(p.name for p in roster)
@@ -118,11 +140,15 @@ class CharacterSelect(State):
             status.append(f"{who}: {pick.name}{mark}")
         open_ = [i for i in range(2) if not self.locked[i]]
         shown = roster[self.choice[open_[0] if open_ else 0]]
-        frame = Frame(scene="select", cloths=self.backdrop.cloth_views(),
-                      crowd=self.backdrop.effects.crowd, menu=MenuView(
+        picks = tuple(roster[c].id for c in self.choice)
+        body = self.preview_body(shown)
+        frame = Frame(scene="select", cloths=self.backdrop.cloth_views(
+            flag_textures(self.app.content, picks)), keepers=[body] if body else [],
+                      crowd=self.backdrop.effects.crowd, time=self.backdrop.crowd_time,
+                      menu=MenuView(
             title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
             subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
-            preview=shown.id, picks=tuple(roster[c].id for c in self.choice)))
+            preview=shown.id, picks=picks))
         frame.video_view = self.panel_view(shown)
         if frame.video_view is not None:
             frame.video = frame.video_view.key

@@ -1,0 +1,124 @@
+"""What the renderer does with the real states' data: the scene's crowd mood, the F3 physics
+numbers, select's keeper beside its looping intro, and a real match's flag textures."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from game.render import samples
+
+pytestmark = pytest.mark.gl
+
+W, H = 640, 360
+
+
+@pytest.fixture(scope="module")
+def renderer(gl_window):
+    from game.render.gl import GLRenderer
+
+    return GLRenderer(W, H)
+
+
+def render(renderer, frame) -> np.ndarray:
+    from game.render.window import read_pixels
+
+    renderer.draw(frame)
+    return read_pixels(W, H).astype(int)
+
+
+def changed(a, b) -> int:
+    return int((np.abs(a - b).max(axis=2) > 8).sum())
+
+
+def test_the_crowd_follows_the_scenes_mood_in_one_instanced_draw(renderer, monkeypatch):
+    monkeypatch.setattr(renderer, "static_cache", False)
+    frame = samples.sample_frame("match", 1.0)
+    frame.hud.message = ""
+
+    def at(time, crowd, message=""):
+        frame.time, frame.crowd, frame.hud.message = time, crowd, message
+        return render(renderer, frame)
+
+    assert changed(at(1.0, "cheering"), at(1.3, "cheering")) > 500  # the fans jump
+    assert renderer.stats.by_pass["crowd"] == 1
+    assert changed(at(1.0, "still"), at(1.3, "still")) == 0  # not a fan moves
+    still = at(1.0, "still")
+    goal = at(1.3, "still", "GOAL!")
+    hud_rows = slice(0, 110)  # the scoreboard and the message, not the stands
+    assert changed(still[110:], goal[110:]) == 0  # still means still, even for a goal
+    assert changed(still[hud_rows], goal[hud_rows]) > 0
+    assert changed(at(1.0, "idle"), at(1.3, "idle")) == 0  # idle stands ...
+    assert changed(at(1.0, "idle", "GOAL!")[110:], at(1.3, "idle", "GOAL!")[110:]) > 500
+
+
+def test_the_f3_overlay_lists_a_real_worlds_physics_numbers(renderer):
+    from game.physics import MatchWorld
+    from game.states.scene import physics_debug
+
+    world = MatchWorld(preset="medium", seed=0)
+    for _ in range(3):
+        world.step()
+    frame = samples.sample_frame("match", 1.0)
+    plain = render(renderer, frame)
+    frame.debug = physics_debug(world)
+    renderer._debug_lines = []
+    shown = render(renderer, frame)
+    lines = renderer.debug_lines(frame)
+    for key in ("preset", "solver", "substeps", "iterations", "physics_ms_mean", "max_strain"):
+        assert any(line.startswith(key + " ") for line in lines), key
+    assert "preset medium" in lines
+    assert any(line.startswith("physics ") and line.endswith(" ms") for line in lines)
+    s = H / 720
+    last = (12 + 22 * (len(lines) - 1)) * s  # the top of the last line
+    rows = slice(int(last), int(last + 16 * s))
+    assert changed(shown[rows, 10:120], plain[rows, 10:120]) > 20  # every line is drawn
+
+
+def test_select_shows_the_keeper_and_his_looping_intro_side_by_side(renderer):
+    from game.render import ui
+
+    frame = samples.sample_frame("select", 1.0)
+    (keeper,) = frame.keepers
+    keeper.primary = (0.1, 0.9, 0.1)  # a shirt no panel or flag has
+    image = np.zeros((90, 160, 3), dtype=np.uint8)
+    image[:] = (250, 20, 200)  # a magenta picture
+    frame.video_view = SimpleNamespace(key="panel.mp4", image=image, serial=1, placement="panel")
+    pixels = render(renderer, frame)
+    body, video, _ = ui.preview_layout(renderer.ui, True, True)
+
+    def region(rect):
+        x0, y0, x1, y1 = (int(v) for v in rect)
+        return pixels[y0:y1, x0:x1].reshape(-1, 3)
+
+    shirt = region(body)
+    green = (shirt[:, 1] > shirt[:, 0] + 60) & (shirt[:, 1] > shirt[:, 2] + 60)
+    assert green.sum() > 100  # the keeper stands in his column
+    film = region(video)
+    magenta = (film[:, 0] > 200) & (film[:, 2] > 150) & (film[:, 1] < 70)
+    assert magenta.mean() > 0.8  # the intro fills its own place, not the keeper's
+    column = region(body)
+    assert ((column[:, 0] > 200) & (column[:, 2] > 150) & (column[:, 1] < 70)).sum() == 0
+
+
+def test_a_real_match_frame_flies_the_keepers_flag_textures(renderer, tmp_path):
+    from game.app import App
+    from game.render.camera import project
+    from game.render.null import NullRenderer
+    from game.settings import load_all
+    from tests.play.test_integration import match_state
+
+    settings, base, _ = load_all(None, tmp_path / "user.yaml")  # no set_mode: GL stays
+    app = App(settings, base, NullRenderer(W, H), headless=True)
+    app.load_roster()
+    state, a, _ = match_state(app)
+    frame = state.view()
+    flag = next(c for c in frame.cloths if c.name == "flag_left")
+    assert flag.texture == f"textures/flag_{a.id}.png"
+    centre = project(frame.camera, flag.positions.mean(axis=0), W, H)
+    cx, cy = int(centre[0]), int(centre[1])
+    window = (slice(cy - 3, cy + 4), slice(cx - 3, cx + 4))
+    textured = render(renderer, frame)[window].reshape(-1, 3).mean(0)
+    flag.texture = None  # the plain cloth it flew before: its colour
+    plain = render(renderer, frame)[window].reshape(-1, 3).mean(0)
+    assert np.abs(textured - plain).max() > 30
