@@ -9,7 +9,7 @@ import time
 
 STARTED = time.perf_counter()  # the loading screen's "time to the menu" counts from here
 
-STATES = ("menu", "select", "match", "replay")
+STATES = ("menu", "select", "match", "replay", "pause", "settings", "results")
 
 
 def parse_size(text: str) -> tuple[int, int]:

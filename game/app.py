@@ -116,6 +116,7 @@ class App:
         self.last_frame_ms = 0.0
         self.fullscreen = bool(settings["window.fullscreen"]) and not headless
         self.window = None  # game.render.window when there is a real window (run() sets it)
+        self.keep_replays = True  # a screenshot's shootout must not replace the player's last
 
     # the stack ------------------------------------------------------------------------------
     @property
@@ -277,7 +278,7 @@ class App:
         if self.save_replay_path is not None:
             self.saved_matches.append(match)
             self._save_replay(self.save_replay_path, self.saved_matches)
-        elif not self.headless:
+        elif not self.headless and self.keep_replays:
             base = os.environ.get("XDG_DATA_HOME") or os.path.join(
                 os.path.expanduser("~"), ".local", "share")
             self._save_replay(Path(base) / "shootout" / "replays" / "last.json", [match])
@@ -374,7 +375,8 @@ def make_renderer(route: str, width: int, height: int):
 
 
 def screenshot_state(app: App, name: str):
-    """A state to photograph: menus as they open, a match or replay mid-kick (CPU players)."""
+    """A state to photograph: menus as they open, a match, pause or replay mid-kick, the
+    results of a whole shootout (CPU players)."""
     from game.match.session import Side
     from game.states.match import MatchState
     from game.states.menu import TitleMenu
@@ -383,10 +385,15 @@ def screenshot_state(app: App, name: str):
 
     app.load_roster()
     app.physics_source = "screenshot"
+    app.keep_replays = False
     if name == "menu":
         return TitleMenu(app)
     if name == "select":
         return CharacterSelect(app, cpu=(None, "normal"))
+    if name == "settings":
+        from game.states.settings_menu import SettingsMenu
+
+        return SettingsMenu(app)
     roster = app.roster
     a, b = roster[0], roster[1 % len(roster)]
     sides = (Side(f"CPU ({a.name})", a.id, dict(a.keeper), "hard", a.primary, a.secondary),
@@ -395,13 +402,24 @@ def screenshot_state(app: App, name: str):
     from game.input.actions import Controls
 
     idle = [Controls(), Controls()]
-    if name == "match":
+    if name in ("match", "pause"):
         kick = match.session.kick
         while not kick.struck and kick.steps < 60 * 20:
             match.session.step(idle)
         for _ in range(12):  # the ball in flight
             match.session.step(idle)
+        if name == "pause":
+            from game.states.pause import PauseState
+
+            return PauseState(app, match)
         return match
+    if name == "results":  # a whole CPU shootout, played to its end
+        from game.states.results import ResultsState
+
+        while not match.session.finished:
+            if match.session.step(idle) is not None and not match.session.finished:
+                match.session.next_kick()
+        return ResultsState(app, match.session)
     while match.session.step(idle) is None:
         pass
     replay = KickReplay(app, match.session.results[-1], sides)

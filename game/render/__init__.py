@@ -4,9 +4,9 @@ It draws the plain frame description that states hand it (`game.frame.Frame`); i
 into physics or rules. `null.NullRenderer` stands in for it under SDL's dummy driver.
 
 May import: OpenGL, pygame (window, fonts, images), numpy, game.frame. The one exception is
-`samples` (development frames for tests, the benchmark and screenshots), which reads a real
+`samples` (development frames for the tests and the render benchmark), which reads a real
 `game.physics.MatchWorld` when there is one. Modules: `gl` (GLRenderer and its passes),
 `stadium` / `meshes` / `bodies` (geometry as numpy, no GL), `camera` (the projection maths
 tests share), `programs` / `shaders` (GLSL), `gpu` (buffers, textures, counted draws), `text`
-and `ui` (cached font textures, HUD, menus), `window` (the context, pixels, PNGs), `preview`.
+and `ui` (cached font textures, HUD, menus), `window` (the context, F11, resizing, pixels, PNGs).
 """

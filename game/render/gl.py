@@ -132,6 +132,8 @@ class _ClothSlot:
 
 
 DEFAULT_FLAG = "textures/flag_default.png"
+# F3 keys the overlay's first lines already show from the renderer's own numbers
+SHOWN_BY_RENDERER = ("physics_ms", "frame_ms", "draw_calls")
 
 
 def _is_flag(cloth: ClothView) -> bool:
@@ -742,7 +744,7 @@ class GLRenderer:
             if "physics_ms" in d:
                 lines.append(f"physics {float(d['physics_ms']):5.2f} ms")
             for k, v in d.items():
-                if k != "physics_ms":
+                if k not in SHOWN_BY_RENDERER:
                     lines.append(f"{k} {v:.2f}" if isinstance(v, float) else f"{k} {v}")
             self._debug_lines = lines
         return self._debug_lines

@@ -1,11 +1,11 @@
-"""Hand-built Frames for every scene, so the renderer, its tests, benchmark and screenshots have
+"""Hand-built Frames for every scene, so the renderer's tests and its benchmark have
 something true to draw before (and besides) the game's real states.
 
 When game.physics is there, the net, the flags, the keeper's capsules and the ball in the replay
 come from a real MatchWorld (settled, then a shot into the top corner), computed once per process;
 without it, plausible grids made here stand in. This module is development data for the renderer
-(its tests, benchmark, screenshots): the renderer itself never imports physics, and nothing here
-imports OpenGL.
+(its tests and benchmark; the README's screenshots come from the real states): the renderer
+itself never imports physics, and nothing here imports OpenGL.
 """
 
 from __future__ import annotations

@@ -170,8 +170,12 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
             ui.rect(ax + dx0 * s, ay + dy0 * s, ax + dx1 * s, ay + dy1 * s, ACCENT)
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
-        ui.label(hud.message, cx, h * 0.17, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
-                 align="center", bold=True)
+        size = 34.0 if replay else 72.0  # a replay's line is a hint, not a shout
+        wide = ui.text.get(hud.message, max(8, int(round(size * s))), True).width
+        if wide > 0.9 * w:  # a long line ("Replay (shoot to skip) - ...") shrinks to fit
+            size = max(20.0, size * 0.9 * w / wide)
+        ui.label(hud.message, cx, h * 0.17, size,
+                 colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center", bold=True)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
         ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)
@@ -215,11 +219,25 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
         ui.label(menu.subtitle, cx, top + 82 * s, 24, align="center")
     y = max(h * 0.36, top + 130 * s)
     row = 54 * s
-    half = 230 * s
-    ui.rect(cx - half - 12 * s, y - 16 * s, cx + half + 12 * s,
-            y + row * max(len(menu.items), 1) + 4 * s, PANEL)
-    for i, item in enumerate(menu.items):
+    # a long list (settings) scrolls with the selection instead of running off the screen,
+    # and the panel is as wide as its widest line
+    fits = max(3, int((h - y - 70 * s) // row))
+    first = 0
+    if len(menu.items) > fits:
+        first = min(max(0, menu.selected - fits // 2), len(menu.items) - fits)
+    items = list(enumerate(menu.items))[first:first + fits]
+    px = max(8, int(round(30 * s)))
+    widest = max((ui.text.get(item, px, True).width for _, item in items), default=0)
+    half = max(230 * s, widest / 2 + 20 * s)
+    rows = max(len(items), 1)
+    ui.rect(cx - half - 12 * s, y - 16 * s, cx + half + 12 * s, y + row * rows + 4 * s, PANEL)
+    if first > 0:
+        ui.rect(cx - 30 * s, y - 12 * s, cx + 30 * s, y - 8 * s, ACCENT)  # more above
+    if first + len(items) < len(menu.items):
+        ui.rect(cx - 30 * s, y + row * rows - 4 * s, cx + 30 * s, y + row * rows, ACCENT)
+    for i, item in items:
         chosen = i == menu.selected
+        i -= first
         if chosen:
             ui.rect(cx - half, y + i * row, cx + half, y + i * row + row - 8 * s,
                     (ACCENT[0], ACCENT[1], ACCENT[2], 0.92))
@@ -228,12 +246,12 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
                  bold=chosen, shadow=not chosen)
     if menu.progress is not None:  # the loading screen's bar
         p = min(max(float(menu.progress), 0.0), 1.0)
-        by = y + row * max(len(menu.items), 1) + 56 * s
+        by = y + row * rows + 56 * s
         ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
         ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
                 by + 12 * s, ACCENT)
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
-        ui.label(menu.footer, cx, y + row * max(len(menu.items), 1) + 18 * s, 20,
+        ui.label(menu.footer, cx, y + row * rows + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
 
 

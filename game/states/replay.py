@@ -89,11 +89,12 @@ class KickReplay(State):
         return running.message if running is not None else "F9 to save a clip"
 
     def view(self) -> Frame:
-        frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL, self.app.content)
+        frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL,
+                             getattr(self.app, "content", None))
         frame.hud = HudView(message=f"Replay (shoot to skip) - {self.export_status()}",
                             aim=self.kick.public_aim,
                             names=(self.sides[0].name, self.sides[1].name))
-        if self.app.debug:
+        if getattr(self.app, "debug", False):
             frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
         return frame
 
@@ -142,10 +143,11 @@ class ReplayFilePlayback(State):
         if self.kick is None:
             return Frame(scene="replay")
         match, _ = self.queue[min(self.current, len(self.queue) - 1)]
-        frame = pitch_frame("replay", self.kick, match.sides, BEHIND_KICKER, self.app.content)
+        frame = pitch_frame("replay", self.kick, match.sides, BEHIND_KICKER,
+                             getattr(self.app, "content", None))
         frame.hud = HudView(message=f"Replay: kick {self.current + 1} of {len(self.queue)}",
                             aim=self.kick.public_aim,
                             names=(match.sides[0].name, match.sides[1].name))
-        if self.app.debug:
+        if getattr(self.app, "debug", False):
             frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
         return frame
