@@ -18,6 +18,7 @@ if not os.environ.get("SHOOTOUT_GL_DEBUG"):
     OpenGL.ERROR_CHECKING = False
 
 import ctypes  # noqa: E402
+import math  # noqa: E402
 import time  # noqa: E402
 from dataclasses import dataclass, field  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -51,6 +52,7 @@ from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # n
 DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 MAX_CAPSULES = 256
 SKY_CLEAR = (0.01, 0.015, 0.035)
+HUD_PULSE_HZ = 20  # steps per second of the HUD message's pulse and the replay's blink
 POLE_COLOUR = (0.82, 0.82, 0.85)
 # the fans' shirts: home reds and whites, away blues and yellows, a few neutrals
 CROWD_SHIRTS = ((0.85, 0.1, 0.12), (0.95, 0.95, 0.95), (0.7, 0.06, 0.08), (0.12, 0.3, 0.85),
@@ -201,6 +203,8 @@ class GLRenderer:
         self._debug_lines: list[str] = []
         self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
         self._panel_video: tuple[float, float, float, float] | None = None  # select's layout
+        self._hud_key: tuple | None = None  # what the HUD showed last frame (see _hud)
+        self._hud_quads: list[tuple] = []
         # the still-camera background (see draw); static_cache = False always draws it live
         self.static_cache = True
         self._last_camera: tuple | None = None
@@ -633,7 +637,7 @@ class GLRenderer:
             if frame.hud.aim is not None:
                 x, y, _ = project(cam, (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
                 aim_px = (x, y)
-            ui.draw_hud(batch, frame.hud, aim_px, frame.scene == "replay", frame.time)
+            self._hud(batch, frame, aim_px)
         if frame.menu is not None:
             if frame.scene in ("menu", "settings", "results"):
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
@@ -654,6 +658,31 @@ class GLRenderer:
         batch.flush()
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
+
+    def _hud(self, batch: ui.UiBatch, frame: Frame, aim_px) -> None:
+        """The HUD's quads, laid out again only when what they show changed.
+
+        Laying the HUD out is most of the renderer's Python per frame; a HUD that reads the same
+        (every HudView field, the aim's pixel, the screen size, the message's pulse and the
+        replay's blink, which step HUD_PULSE_HZ times a second, and no text texture evicted)
+        reuses last frame's quads, and
+        UiBatch.flush then sees the same quads and uploads nothing.
+        """
+        hud, replay = frame.hud, frame.scene == "replay"
+        clock = (math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ
+                 if hud.message or replay else 0.0)
+        key = (list(vars(hud).values()), aim_px, replay, batch.width, batch.height, clock,
+               batch.text.evicted)  # a text texture deleted since: lay out (and make) again
+        try:
+            same = key == self._hud_key
+        except ValueError:  # an array-valued field: compare no further, lay it out again
+            same = False
+        if same:
+            batch.extend(self._hud_quads)
+            return
+        mark = batch.mark()
+        ui.draw_hud(batch, hud, aim_px, replay, clock)
+        self._hud_quads, self._hud_key = batch.since(mark), key
 
     def _video(self, batch: ui.UiBatch, view) -> None:
         """A video's current picture: full screen (letterboxed) or in the select panel.

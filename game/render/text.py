@@ -35,6 +35,7 @@ class TextCache:
         self._fonts: dict[tuple[int, bool], pygame.font.Font] = {}
         self._cache: OrderedDict[tuple[str, int, bool], TextTexture] = OrderedDict()
         self.created = 0
+        self.evicted = 0  # textures deleted to make room: quads kept from before may name one
 
     def font(self, size: int, bold: bool = False) -> pygame.font.Font:
         key = (size, bold)
@@ -64,6 +65,7 @@ class TextCache:
         while len(self._cache) > MAX_CACHED:
             _, old = self._cache.popitem(last=False)
             GL.glDeleteTextures([old.texture])
+            self.evicted += 1
         return entry
 
     def __len__(self) -> int:

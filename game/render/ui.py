@@ -62,6 +62,17 @@ class UiBatch:
         self.width, self.height = width, height
         self._quads = []
 
+    def mark(self) -> int:
+        """Where the next quad goes: with since(), the quads one layout added (for reuse)."""
+        return len(self._quads)
+
+    def since(self, mark: int) -> list[tuple]:
+        return self._quads[mark:]
+
+    def extend(self, quads: list[tuple]) -> None:
+        """Quads laid out on an earlier frame, added again as they were."""
+        self._quads.extend(quads)
+
     @property
     def scale(self) -> float:
         return self.height / 720.0

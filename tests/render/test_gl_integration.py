@@ -122,3 +122,22 @@ def test_a_real_match_frame_flies_the_keepers_flag_textures(renderer, tmp_path):
     flag.texture = None  # the plain cloth it flew before: its colour
     plain = render(renderer, frame)[window].reshape(-1, 3).mean(0)
     assert np.abs(textured - plain).max() > 30
+
+
+def test_an_unchanged_hud_is_not_laid_out_again_and_looks_the_same(renderer, monkeypatch):
+    from game.render import ui
+
+    calls = []
+    real = ui.draw_hud
+    monkeypatch.setattr(ui, "draw_hud", lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setattr(renderer, "static_cache", False)  # the same 3D picture every time
+    frame = samples.sample_frame("match", 1.0)
+    first = render(renderer, frame)
+    laid_out = len(calls)
+    again = render(renderer, frame)
+    assert len(calls) == laid_out  # the same HUD: last frame's quads
+    assert changed(first, again) == 0
+    frame.hud.score = (3, 1)  # a goal: the scoreboard must change at once
+    scored = render(renderer, frame)
+    assert len(calls) == laid_out + 1
+    assert changed(first[:110], scored[:110]) > 20
