@@ -39,17 +39,24 @@ def replay_steps(kicks: list[tuple[object, object]]) -> int:
 
 
 def replay_frames(kicks: list[tuple[object, object]], power_of=None,
-                  world_factory: Callable | None = None) -> Iterator[Frame]:
-    """Every step of every kick as the Frame the replay screen would draw."""
+                  world_factory: Callable | None = None, content=None) -> Iterator[Frame]:
+    """Every step of every kick as the Frame the replay screen would draw.
+
+    content: game.content's, for each keeper's flag (None: the shipped characters').
+    """
     from game.match.session import make_world, replay_kick
     from game.states.scene import BEHIND_KICKER, pitch_frame
 
+    if content is None:
+        from game.content import load_content
+
+        content = load_content()
     factory = world_factory or make_world
     for number, (match, record) in enumerate(kicks, start=1):
         playback = replay_kick(record.setup, record.inputs, world_factory=factory,
                                activations=record.activations, power_of=power_of)
         for kick in playback:
-            frame = pitch_frame("replay", kick, match.sides, BEHIND_KICKER)
+            frame = pitch_frame("replay", kick, match.sides, BEHIND_KICKER, content)
             frame.hud = HudView(message=f"Replay: kick {number} of {len(kicks)}",
                                 aim=kick.public_aim,
                                 names=(match.sides[0].name, match.sides[1].name))
