@@ -115,5 +115,5 @@ class MatchState(State):
         if self.app.debug:
             frame.debug = {**physics_debug(kick.world), "phase": kick.phase,
                            "world_time": round(kick.world.time, 3), "steps": kick.steps,
-                           "physics": self.app.physics_source, **self.app.debug_numbers()}
+                           "world": self.app.physics_source, **self.app.debug_numbers()}
         return frame
