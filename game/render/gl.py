@@ -18,6 +18,7 @@ if not os.environ.get("SHOOTOUT_GL_DEBUG"):
     OpenGL.ERROR_CHECKING = False
 
 import ctypes  # noqa: E402
+import math  # noqa: E402
 import time  # noqa: E402
 from dataclasses import dataclass, field  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -51,6 +52,7 @@ from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # n
 DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 MAX_CAPSULES = 256
 SKY_CLEAR = (0.01, 0.015, 0.035)
+HUD_PULSE_HZ = 20  # steps per second of the HUD message's pulse and the replay's blink
 POLE_COLOUR = (0.82, 0.82, 0.85)
 # the fans' shirts: home reds and whites, away blues and yellows, a few neutrals
 CROWD_SHIRTS = ((0.85, 0.1, 0.12), (0.95, 0.95, 0.95), (0.7, 0.06, 0.08), (0.12, 0.3, 0.85),
@@ -132,6 +134,8 @@ class _ClothSlot:
 
 
 DEFAULT_FLAG = "textures/flag_default.png"
+# F3 keys the overlay's first lines already show from the renderer's own numbers
+SHOWN_BY_RENDERER = ("physics_ms", "frame_ms", "draw_calls")
 
 
 def _is_flag(cloth: ClothView) -> bool:
@@ -153,7 +157,17 @@ def _in_view(vp: np.ndarray, centres: np.ndarray, radius: float) -> np.ndarray:
 
 
 def _excitement(frame: Frame) -> float:
-    """How much the crowd jumps: all out while the HUD shouts a goal, else not at all."""
+    """How much the crowd jumps, from the scene's `Frame.crowd`: "still" never moves (not even
+    for a goal), "cheering" jumps all the time, "idle" stands until the HUD shouts a goal.
+
+    Only a jumping crowd needs drawing every frame; a standing one is part of the still
+    camera's cached picture.
+    """
+    mood = getattr(frame, "crowd", "idle")
+    if mood == "still":
+        return 0.0
+    if mood == "cheering":
+        return 1.0
     if frame.hud is not None and "GOAL" in frame.hud.message.upper():
         return 1.0
     return 0.0
@@ -188,6 +202,9 @@ class GLRenderer:
         self._last_draw: float | None = None
         self._debug_lines: list[str] = []
         self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
+        self._panel_video: tuple[float, float, float, float] | None = None  # select's layout
+        self._hud_key: tuple | None = None  # what the HUD showed last frame (see _hud)
+        self._hud_quads: list[tuple] = []
         # the still-camera background (see draw); static_cache = False always draws it live
         self.static_cache = True
         self._last_camera: tuple | None = None
@@ -344,8 +361,7 @@ class GLRenderer:
         self._capsules(vp, rows)
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
-        if frame.scene != "select":
-            self._cloth_slots(frame, draw_vp=vp)
+        self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
         self._screen(frame, cam)
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
@@ -471,16 +487,16 @@ class GLRenderer:
 
     def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
         parts = []
-        if in_world:
+        if in_world:  # select's keeper stands in its preview panel, not on the pitch
             parts += [body_rows(k) for k in frame.keepers]
             if frame.kicker is not None:
                 parts.append(kicker_pose(frame.kicker))
-            for cloth in frame.cloths:
-                if _is_flag(cloth):
-                    slot = self._slot(cloth)
-                    x, z, top = slot.pole(np.asarray(cloth.positions))
-                    parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
-                                          dtype=np.float32))
+        for cloth in frame.cloths:
+            if _is_flag(cloth):
+                slot = self._slot(cloth)
+                x, z, top = slot.pole(np.asarray(cloth.positions))
+                parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
+                                      dtype=np.float32))
         if not parts:
             return np.zeros((0, CAPSULE_FLOATS), dtype=np.float32)
         return np.concatenate(parts)[:MAX_CAPSULES]
@@ -615,12 +631,13 @@ class GLRenderer:
         batch = self.ui
         w, h = self.width, self.height
         batch.begin(w, h)
+        self._panel_video = None  # set by _preview when select shows its video beside a body
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
                 x, y, _ = project(cam, (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
                 aim_px = (x, y)
-            ui.draw_hud(batch, frame.hud, aim_px, frame.scene == "replay", frame.time)
+            self._hud(batch, frame, aim_px)
         if frame.menu is not None:
             if frame.scene in ("menu", "settings", "results"):
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
@@ -642,6 +659,31 @@ class GLRenderer:
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
 
+    def _hud(self, batch: ui.UiBatch, frame: Frame, aim_px) -> None:
+        """The HUD's quads, laid out again only when what they show changed.
+
+        Laying the HUD out is most of the renderer's Python per frame; a HUD that reads the same
+        (every HudView field, the aim's pixel, the screen size, the message's pulse and the
+        replay's blink, which step HUD_PULSE_HZ times a second, and no text texture evicted)
+        reuses last frame's quads, and
+        UiBatch.flush then sees the same quads and uploads nothing.
+        """
+        hud, replay = frame.hud, frame.scene == "replay"
+        clock = (math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ
+                 if hud.message or replay else 0.0)
+        key = (list(vars(hud).values()), aim_px, replay, batch.width, batch.height, clock,
+               batch.text.evicted)  # a text texture deleted since: lay out (and make) again
+        try:
+            same = key == self._hud_key
+        except ValueError:  # an array-valued field: compare no further, lay it out again
+            same = False
+        if same:
+            batch.extend(self._hud_quads)
+            return
+        mark = batch.mark()
+        ui.draw_hud(batch, hud, aim_px, replay, clock)
+        self._hud_quads, self._hud_key = batch.since(mark), key
+
     def _video(self, batch: ui.UiBatch, view) -> None:
         """A video's current picture: full screen (letterboxed) or in the select panel.
 
@@ -660,9 +702,7 @@ class GLRenderer:
             self._videos[view.key] = tex
         tex.show_view(view)
         if view.placement == "panel":
-            x0, y0, x1, y1 = ui.preview_rect(batch)
-            pad = 20 * batch.scale
-            x0, y0, x1, y1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * batch.scale
+            x0, y0, x1, y1 = self._panel_video or ui.preview_layout(batch, False, True)[1]
         else:
             x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
             batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
@@ -682,7 +722,10 @@ class GLRenderer:
             flag = self.texture(DEFAULT_FLAG)
         name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
         rows = [body_rows(k) for k in frame.keepers]
-        ui.draw_preview_panel(batch, name, flag, large_flag=not rows)
+        video = getattr(frame, "video_view", None)
+        body_rect, self._panel_video, flag_rect = ui.preview_layout(
+            batch, bool(rows), video is not None and video.placement == "panel")
+        ui.draw_preview_panel(batch, name, flag, large_flag=not rows, flag_rect=flag_rect)
         picks = getattr(menu, "picks", ())  # each player's current character, if the state says
         ui.draw_picks(batch, [self.texture(f"textures/flag_{c}.png")
                               or self.texture(DEFAULT_FLAG) for c in picks[:2]])
@@ -690,7 +733,7 @@ class GLRenderer:
         if not rows:  # no body in the frame: the character's flag fills the panel instead
             return
         rows = np.concatenate(rows)[:MAX_CAPSULES]
-        x0, y0, x1, y1 = ui.preview_rect(batch)
+        x0, y0, x1, y1 = body_rect
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
         ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])
@@ -730,7 +773,7 @@ class GLRenderer:
             if "physics_ms" in d:
                 lines.append(f"physics {float(d['physics_ms']):5.2f} ms")
             for k, v in d.items():
-                if k != "physics_ms":
+                if k not in SHOWN_BY_RENDERER:
                     lines.append(f"{k} {v:.2f}" if isinstance(v, float) else f"{k} {v}")
             self._debug_lines = lines
         return self._debug_lines

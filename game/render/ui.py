@@ -62,6 +62,17 @@ class UiBatch:
         self.width, self.height = width, height
         self._quads = []
 
+    def mark(self) -> int:
+        """Where the next quad goes: with since(), the quads one layout added (for reuse)."""
+        return len(self._quads)
+
+    def since(self, mark: int) -> list[tuple]:
+        return self._quads[mark:]
+
+    def extend(self, quads: list[tuple]) -> None:
+        """Quads laid out on an earlier frame, added again as they were."""
+        self._quads.extend(quads)
+
     @property
     def scale(self) -> float:
         return self.height / 720.0
@@ -170,8 +181,12 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
             ui.rect(ax + dx0 * s, ay + dy0 * s, ax + dx1 * s, ay + dy1 * s, ACCENT)
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
-        ui.label(hud.message, cx, h * 0.17, 72, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
-                 align="center", bold=True)
+        size = 34.0 if replay else 72.0  # a replay's line is a hint, not a shout
+        wide = ui.text.get(hud.message, max(8, int(round(size * s))), True).width
+        if wide > 0.9 * w:  # a long line ("Replay (shoot to skip) - ...") shrinks to fit
+            size = max(20.0, size * 0.9 * w / wide)
+        ui.label(hud.message, cx, h * 0.17, size,
+                 colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center", bold=True)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
         ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)
@@ -215,11 +230,25 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
         ui.label(menu.subtitle, cx, top + 82 * s, 24, align="center")
     y = max(h * 0.36, top + 130 * s)
     row = 54 * s
-    half = 230 * s
-    ui.rect(cx - half - 12 * s, y - 16 * s, cx + half + 12 * s,
-            y + row * max(len(menu.items), 1) + 4 * s, PANEL)
-    for i, item in enumerate(menu.items):
+    # a long list (settings) scrolls with the selection instead of running off the screen,
+    # and the panel is as wide as its widest line
+    fits = max(3, int((h - y - 70 * s) // row))
+    first = 0
+    if len(menu.items) > fits:
+        first = min(max(0, menu.selected - fits // 2), len(menu.items) - fits)
+    items = list(enumerate(menu.items))[first:first + fits]
+    px = max(8, int(round(30 * s)))
+    widest = max((ui.text.get(item, px, True).width for _, item in items), default=0)
+    half = max(230 * s, widest / 2 + 20 * s)
+    rows = max(len(items), 1)
+    ui.rect(cx - half - 12 * s, y - 16 * s, cx + half + 12 * s, y + row * rows + 4 * s, PANEL)
+    if first > 0:
+        ui.rect(cx - 30 * s, y - 12 * s, cx + 30 * s, y - 8 * s, ACCENT)  # more above
+    if first + len(items) < len(menu.items):
+        ui.rect(cx - 30 * s, y + row * rows - 4 * s, cx + 30 * s, y + row * rows, ACCENT)
+    for i, item in items:
         chosen = i == menu.selected
+        i -= first
         if chosen:
             ui.rect(cx - half, y + i * row, cx + half, y + i * row + row - 8 * s,
                     (ACCENT[0], ACCENT[1], ACCENT[2], 0.92))
@@ -228,26 +257,57 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
                  bold=chosen, shadow=not chosen)
     if menu.progress is not None:  # the loading screen's bar
         p = min(max(float(menu.progress), 0.0), 1.0)
-        by = y + row * max(len(menu.items), 1) + 56 * s
+        by = y + row * rows + 56 * s
         ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
         ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
                 by + 12 * s, ACCENT)
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
-        ui.label(menu.footer, cx, y + row * max(len(menu.items), 1) + 18 * s, 20,
+        ui.label(menu.footer, cx, y + row * rows + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
 
 
-def preview_rect(ui: UiBatch) -> tuple[float, float, float, float]:
+Rect = tuple[float, float, float, float]
+
+
+def preview_rect(ui: UiBatch) -> Rect:
     """The character-select preview panel, in pixels from the top-left: x0, y0, x1, y1."""
     s, w, h = ui.scale, ui.width, ui.height
-    return (w * 0.56, h * 0.24, w * 0.56 + 460 * s, h * 0.24 + 430 * s)
+    x0 = w * 0.56
+    return (x0, h * 0.24, x0 + min(540 * s, w - x0 - 16 * s), h * 0.24 + 430 * s)
+
+
+def preview_layout(ui: UiBatch, body: bool, video: bool) -> tuple[Rect | None, Rect | None,
+                                                                     Rect | None]:
+    """Where the preview panel puts the keeper's 3D figure, his looping intro and his flag.
+
+    Both: the figure stands in a column on the left, the video (16:9) and the flag under it
+    fill the right. One alone fills the panel above the name line. Returns (body, video, flag)
+    rectangles, None for what is not shown.
+    """
+    s = ui.scale
+    x0, y0, x1, y1 = preview_rect(ui)
+    pad = 20 * s
+    ix0, iy0, ix1, iy1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * s
+    if body and video:
+        split = ix0 + (ix1 - ix0) * 0.34
+        vx0 = split + 12 * s
+        vh = (ix1 - vx0) * 9 / 16
+        flag = (ix1 - 112 * s, iy0 + vh + 16 * s, ix1, iy0 + vh + 86 * s)
+        return (ix0, iy0, split, iy1), (vx0, iy0, ix1, iy0 + vh), flag
+    flag = (x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s)
+    if body:
+        return (ix0, iy0, ix1, iy1), None, flag
+    if video:
+        return None, (ix0, iy0, ix1, iy1), None
+    return None, None, None
 
 
 def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
-                       large_flag: bool = False) -> None:
+                       large_flag: bool = False, flag_rect: Rect | None = None) -> None:
     """The panel behind the 3D preview: frame, the character's flag and name.
 
-    large_flag: no body to show, so the flag fills the panel (it is the character's emblem).
+    large_flag: no body to show, so the flag fills the panel (it is the character's emblem);
+    otherwise the flag goes in flag_rect (preview_layout's), or is left out when that is None.
     """
     s = ui.scale
     x0, y0, x1, y1 = preview_rect(ui)
@@ -259,9 +319,8 @@ def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
         fx, fy = x0 + 40 * s, y0 + 40 * s
         ui.rect(fx - 4 * s, fy - 4 * s, fx + fw + 4 * s, fy + fh + 4 * s, (0.9, 0.9, 0.9, 1))
         ui.rect(fx, fy, fx + fw, fy + fh, WHITE, flag_texture, (0, 1, 1, 0))
-    elif flag_texture is not None:
-        ui.rect(x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s, WHITE, flag_texture,
-                (0, 1, 1, 0))
+    elif flag_texture is not None and flag_rect is not None:
+        ui.rect(*flag_rect, WHITE, flag_texture, (0, 1, 1, 0))
     ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)
 
 
