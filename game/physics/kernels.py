@@ -720,6 +720,12 @@ def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     """
     r = prm[P_RADIUS]
     r2 = r * r
+    # the contact shell: a mass the projection put at r + delta and the taut net then pulled
+    # back past half the gap is holding the ball (a ball at rest in the net), though no
+    # longer inside it; without the shell a resting ball lost its speed into the net only on
+    # the substeps a mass happened to end inside, and fell and was pushed up in between
+    shell = r + 0.5 * prm[P_DELTA]
+    shell2 = shell * shell
     for _round in range(2):
         cx = ball[B_POS]
         cy = ball[B_POS + 1]
@@ -734,13 +740,13 @@ def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
             dy = pos[i, 1] - cy
             dz = pos[i, 2] - cz
             d2 = dx * dx + dy * dy + dz * dz
-            if not d2 < r2:
+            if not d2 < shell2:
                 continue
             found = True
             d = math.sqrt(d2)
             deepest = max(deepest, r - d)
             if d > 1e-9:
-                w = (r - d) / d
+                w = (shell - d) / d
                 sx += w * dx
                 sy += w * dy
                 sz += w * dz

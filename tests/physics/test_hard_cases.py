@@ -242,17 +242,27 @@ def test_a_50_ms_frame_hiccup_takes_more_substeps_and_loses_nothing(world):
     assert world.nonfinite_frames == 0
 
 
-def test_a_ball_dropped_on_the_roof_comes_to_rest_on_it(world):
+@pytest.mark.parametrize(("rounds", "top_speed", "top_range"), [(8, 0.035, 0.005),
+                                                               (2, 0.005, 0.002)],
+                         ids=["8 rounds (medium)", "2 rounds"])
+def test_a_ball_dropped_on_the_roof_comes_to_rest_on_it(world, rounds, top_speed, top_range):
+    """Measured over the last second: 8 rounds 0.027 m/s and 4.2 mm, 2 rounds 0.002 m/s and
+    1.2 mm (before the reaction's contact shell: 0.13 m/s and 10 mm, 0.11 m/s and 2.4 mm)."""
+    if rounds != world.preset.iterations:
+        world = MatchWorld(get_preset(world.preset, iterations=rounds), flags=0,
+                           goalkeeper=False)
     world.reset()
     world.place_ball((0.0, 2.9, -0.8))
-    speeds, heights = [], []
+    speeds, heights, places = [], [], []
     for _ in range(300):
         world.step()
         speeds.append(float(np.linalg.norm(world.ball_velocity)))
         heights.append(float(world.ball_position[1]))
+        places.append(world.ball_position.copy())
     assert min(heights) > 2.0  # held by the roof, not fallen through it
-    assert max(speeds[-60:]) < 0.3  # and at rest, not hopping about
-    assert max(heights[-60:]) - min(heights[-60:]) < 0.01
+    assert max(speeds[-60:]) < top_speed  # and at rest, not hopping about
+    assert max(heights[-60:]) - min(heights[-60:]) < top_range
+    assert np.linalg.norm(places[-1] - places[-60]) < 0.01  # not creeping along the roof
     assert world.max_penetration < 0.01
 
 
