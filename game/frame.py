@@ -79,6 +79,7 @@ class HudView:
     names: tuple[str, str] = ("Player 1", "Player 2")
     specials: tuple[str, str] = ("", "")  # per side: the keeper's power and whether it is left
     powerup: str = ""  # the kick's power-up and whom it is for ("...: on" while it runs)
+    progress: float | None = None  # 0..1 while a clip export runs (drawn as a bar), else None
 
 
 @dataclass

@@ -187,6 +187,12 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
             size = max(20.0, size * 0.9 * w / wide)
         ui.label(hud.message, cx, h * 0.17, size,
                  colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center", bold=True)
+    if hud.progress is not None:  # a clip export running in the background
+        p = min(max(float(hud.progress), 0.0), 1.0)
+        half, by = 200 * s, h * 0.17 + 48 * s
+        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
+        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
+                by + 12 * s, ACCENT)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
         ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)

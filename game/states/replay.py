@@ -92,9 +92,12 @@ class KickReplay(State):
     def view(self) -> Frame:
         frame = pitch_frame("replay", self.kick, self.sides, BEHIND_GOAL,
                              getattr(self.app, "content", None))
+        running = getattr(self.app, "clip_export", None)
+        exporting = running is not None and not running.done
         frame.hud = HudView(message=f"Replay (shoot to skip) - {self.export_status()}",
                             aim=self.kick.public_aim,
-                            names=(self.sides[0].name, self.sides[1].name))
+                            names=(self.sides[0].name, self.sides[1].name),
+                            progress=running.fraction if exporting else None)
         if getattr(self.app, "debug", False):
             frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
         return frame

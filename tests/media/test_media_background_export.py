@@ -73,6 +73,7 @@ class _Recorder:
     def __init__(self, replay, clip, size=(1280, 720), *, terminal=True):
         self.replay, self.clip, self.done = replay, Path(clip), False
         self.message = "Exporting clip   0%"
+        self.fraction = 0.0
         _Recorder.made.append(self)
 
 
@@ -86,6 +87,7 @@ def test_f9_in_the_replay_screen_exports_just_that_kick(kick, tmp_path, monkeypa
     app = _App()
     screen = KickReplay(app, result, sides)
     assert screen.view().hud.message.endswith("F9 to save a clip")
+    assert screen.view().hud.progress is None  # no bar until a clip is being made
     screen.update([], frozenset({"export"}))
     screen.update([], frozenset({"export"}))  # again while it runs: still one clip
     assert len(_Recorder.made) == 1
@@ -97,3 +99,7 @@ def test_f9_in_the_replay_screen_exports_just_that_kick(kick, tmp_path, monkeypa
     assert record.inputs == result.inputs and record.ball_hex == result.ball_hex
     assert app.clip_export is made
     assert screen.view().hud.message.endswith("Exporting clip   0%")
+    made.fraction = 0.42
+    assert screen.view().hud.progress == 0.42  # the in-game bar follows the child's progress
+    made.done = True
+    assert screen.view().hud.progress is None

@@ -141,3 +141,32 @@ def test_an_unchanged_hud_is_not_laid_out_again_and_looks_the_same(renderer, mon
     scored = render(renderer, frame)
     assert len(calls) == laid_out + 1
     assert changed(first[:110], scored[:110]) > 20
+
+
+def test_a_running_clip_export_shows_a_filling_bar_in_the_replay_hud(renderer, monkeypatch):
+    from game.render import ui
+
+    monkeypatch.setattr(renderer, "static_cache", False)
+    frame = samples.sample_frame("replay", 1.0)
+    frame.hud.progress = None
+    plain = render(renderer, frame)
+    frame.hud.progress = 0.0
+    empty = render(renderer, frame)
+    frame.hud.progress = 0.75
+    filled = render(renderer, frame)
+    h, w = plain.shape[:2]
+    assert changed(plain, empty) > 0  # the bar's frame appears
+    row = filled[int(h * 0.17 + 48 * ui_scale(renderer) + 7 * ui_scale(renderer))]
+    accent = np.round(np.array(ui.ACCENT[:3]) * 255)
+    lit = np.abs(row.astype(int) - accent).max(axis=1) <= 40
+    left, right = lit[: w // 2].sum(), lit[w // 2:].sum()
+    assert left > 50 and right > 10  # three quarters full: past the middle
+    frame.hud.progress = 0.25
+    quarter = render(renderer, frame)[int(h * 0.17 + 48 * ui_scale(renderer)
+                                          + 7 * ui_scale(renderer))]
+    lit_q = np.abs(quarter.astype(int) - accent).max(axis=1) <= 40
+    assert lit_q[w // 2:].sum() < right  # a quarter full: less of the bar is lit
+
+
+def ui_scale(renderer) -> float:
+    return renderer.height / 720.0
