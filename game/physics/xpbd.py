@@ -162,7 +162,9 @@ def ball_contacts(pos, inv_mass, ball, prm, shift):
     A contact constraint C = |x - c| - (r + delta) >= 0 with zero compliance between a mass
     (inverse mass w) and the ball (1 / M). A mass exactly at the centre goes along the ball's
     motion (no division by zero). The ball's position moves at once (Gauss-Seidel) and its
-    displacement is summed into `shift` for the velocity update. Returns masses pushed.
+    displacement is summed into `shift` for the velocity update. Returns how many masses were
+    inside the ball, tied ones included: those stay put and leave the ball to the reaction
+    (counting only free ones let a ball through the pinned rear bar untouched).
     """
     r = prm[K.P_RADIUS]
     gap = r + prm[K.P_DELTA]
@@ -170,15 +172,16 @@ def ball_contacts(pos, inv_mass, ball, prm, shift):
     r2 = r * r
     pushed = 0
     for i in range(pos.shape[0]):
-        w = inv_mass[i]
-        if w == 0.0:
-            continue
         dx = pos[i, 0] - ball[K.B_POS]
         dy = pos[i, 1] - ball[K.B_POS + 1]
         dz = pos[i, 2] - ball[K.B_POS + 2]
         d2 = dx * dx + dy * dy + dz * dz
         if not d2 < r2:
             continue
+        pushed += 1
+        w = inv_mass[i]
+        if w == 0.0:
+            continue  # a tied mass (rear bar, posts, pegs) cannot move: the reaction pushes
         d = np.sqrt(d2)
         if d > 1e-9:
             nx = dx / d
@@ -200,7 +203,6 @@ def ball_contacts(pos, inv_mass, ball, prm, shift):
         shift[0] -= bx
         shift[1] -= by
         shift[2] -= bz
-        pushed += 1
     return pushed
 
 

@@ -1,6 +1,7 @@
 """XPBD cloth basics: pins hold, stiff constraints keep their length, compliance softens."""
 
 import numpy as np
+import pytest
 
 from game.physics import kernels as K
 from game.physics import xpbd
@@ -8,6 +9,7 @@ from game.physics.cloth import ClothMaterial, grid_cloth, springs_cloth
 from game.physics.constants import FRAME_DT
 from game.physics.presets import get_preset
 from game.physics.world import MatchWorld, Shot
+from game.sim.__main__ import run_shot
 
 
 def flag(tau=None):
@@ -105,3 +107,18 @@ def test_debug_stats_are_plain_numbers_for_the_overlay():
     assert stats["iterations"] == world.preset.iterations
     assert stats["physics_ms"] > 0.0
     assert 1.0 <= stats["max_strain"] < 1.2
+
+
+@pytest.mark.parametrize("iterations", [1, 4, 8, 16])
+@pytest.mark.parametrize("shot", [Shot(40.0, 3.2, 2.1), Shot(45.0, 1.8, 1.0)],
+                         ids=["40 m/s top corner", "45 m/s back net"])
+def test_xpbd_keeps_hard_shots_in_the_net_at_any_iteration_count(iterations, shot):
+    # at 4+ iterations the 40 m/s corner shot used to pass through the pinned rear bar: the
+    # contact counted only free masses, so no reaction pushed the ball out of the tied ones
+    preset = get_preset("medium", solver="xpbd", iterations=iterations, flags=0)
+    report = run_shot(shot, preset=preset, seconds=1.0)
+    assert report["outcome"] == "goal"
+    assert not report["ball_escaped"]
+    assert report["finite"]
+    x, y, z = report["ball_final_position"]
+    assert z > -preset.net_depth - 0.5 and abs(x) < 3.66 + 0.5  # held by the net's box
