@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from game.bench import scenarios as S
 from game.physics import kernels as K
 from game.physics import xpbd
 from game.physics.cloth import ClothMaterial, grid_cloth, springs_cloth
@@ -122,3 +123,17 @@ def test_xpbd_keeps_hard_shots_in_the_net_at_any_iteration_count(iterations, sho
     assert report["finite"]
     x, y, z = report["ball_final_position"]
     assert z > -preset.net_depth - 0.5 and abs(x) < 3.66 + 0.5  # held by the net's box
+
+
+@pytest.mark.parametrize("substeps", [4, 40])
+def test_xpbd_spring_loses_energy_exactly_as_implicit_euler_does(substeps):
+    # one linear constraint, multipliers from zero each substep: XPBD is backward Euler, whose
+    # energy shrinks by 1 / (1 + h^2 w^2) per step; damping applied twice, or a velocity not
+    # (x - x_prev) / h, would break the match (the sweep's -1 drift is this, not a bug)
+    seconds = 0.25
+    run = S.run_spring(get_preset("medium", solver="xpbd", substeps=substeps), seconds)
+    h = FRAME_DT / substeps
+    steps = round(seconds / FRAME_DT) * substeps
+    expected = (1.0 + h * h * S.SPRING_K / S.SPRING_MASS) ** -steps
+    assert abs((1.0 + run.energy_drift) / expected - 1.0) < 1e-6
+    assert 1.0 + run.energy_drift < 0.2  # and it does lose most of it within a quarter second
