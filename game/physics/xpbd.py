@@ -4,16 +4,20 @@ The same masses, pins, spring topology (structural, shear, flexion), gravity, da
 the seed's mass-spring cloth, but each spring is a distance constraint C = |xi - xj| - l0 with
 compliance alpha (m/N; 1/k gives the springs' stiffness) solved on positions: per substep the
 masses are predicted from the external forces, every constraint's Lagrange multiplier starts at
-zero, `iterations` Gauss-Seidel passes apply
+zero, up to `iterations` Gauss-Seidel passes apply
 
     d_lambda = (-C - alpha~ lambda) / (w_i + w_j + alpha~),   alpha~ = alpha / dt^2,
 
-and the velocity is the position change over dt. Provot's critical rate stays, as a hard
-(zero-compliance) limit on structural and shear lengths inside the same pass. The ball is one
-more constrained body: a net mass inside it is pushed to r + delta and the ball takes its
-mass-weighted share of the correction; masses the taut net still holds inside the ball then
-push it back by the seed's reaction rule (a node weighs 1/200 of the ball, too little for a
-few Gauss-Seidel passes to stop it alone).
+and the velocity is the position change over dt. As the springs' rounds do, the passes stop
+early once they hold: a pass moved no mass by more than `STILL_SHARE` of the preset's
+`constraint_tolerance` times the shortest rest length (12 um on the net), and no net mass was
+in the ball.
+Provot's critical rate stays, as a hard (zero-compliance) limit on structural and shear
+lengths inside the same pass. The ball is one more constrained body: a net mass inside it is
+pushed to r + delta and the ball takes its mass-weighted share of the correction; masses the
+taut net still holds inside the ball, and tied masses (rear bar, pegs) it reaches, then push
+it back by the seed's reaction rule (a node weighs 1/200 of the ball, too little for a few
+Gauss-Seidel passes to stop it alone).
 Pinned masses have zero inverse mass and never move. Unlike the springs, this has no stability
 bound on dt (`Small Steps in Physics Simulation`, Macklin et al. 2019: it trades that for
 stiffness lost when iterations or substeps are few).
@@ -32,6 +36,12 @@ from numba import njit
 
 from game.physics import kernels as K
 from game.physics.cloth import Cloth
+
+# Passes stop once none moves a mass by more than this share of the constraint tolerance times
+# the shortest rest length. Measured (docs/ACCURACY.md's scenarios, 16 passes): at 1 (0.1 mm
+# on the net) a 30 m/s ball's depth error grew from 0.34 to 0.41 m; at 0.1 it stayed within
+# 0.01 m of never stopping, at a third of the cost.
+STILL_SHARE = 0.1
 
 
 @dataclass
@@ -104,17 +114,18 @@ def solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len, n_co
         wsum = wi + wj
         if wsum == 0.0:
             continue
+        # the two reciprocals do not wait on each other (nor the first on the positions):
+        # ~8% faster than dividing by each, in a pass whose springs share masses in a chain
+        a_t = compliance[s] * inv_dt2
+        inv_den = 1.0 / (wsum + a_t)
         dx = pos[i, 0] - pos[j, 0]
         dy = pos[i, 1] - pos[j, 1]
         dz = pos[i, 2] - pos[j, 2]
         length = np.sqrt(dx * dx + dy * dy + dz * dz)
         if length < 1e-12:
             continue
-        nx = dx / length
-        ny = dy / length
-        nz = dz / length
-        a_t = compliance[s] * inv_dt2
-        dl = (rest[s] - length - a_t * lam[s]) / (wsum + a_t)
+        inv_len = 1.0 / length
+        dl = (rest[s] - length - a_t * lam[s]) * inv_den
         lam[s] += dl
         # Provot's limit as a zero-compliance inequality: the new length is length + wsum dl
         new_length = length + wsum * dl
@@ -124,13 +135,42 @@ def solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len, n_co
             if over > worst:
                 worst = over
             dl -= excess / wsum
-        pos[i, 0] += wi * dl * nx
-        pos[i, 1] += wi * dl * ny
-        pos[i, 2] += wi * dl * nz
-        pos[j, 0] -= wj * dl * nx
-        pos[j, 1] -= wj * dl * ny
-        pos[j, 2] -= wj * dl * nz
+        step = dl * inv_len  # along the unit direction d / length
+        si = wi * step
+        sj = wj * step
+        pos[i, 0] += si * dx
+        pos[i, 1] += si * dy
+        pos[i, 2] += si * dz
+        pos[j, 0] -= sj * dx
+        pos[j, 1] -= sj * dy
+        pos[j, 2] -= sj * dz
     return worst
+
+
+@njit(cache=True)
+def moved_since(pos, before):
+    """Largest coordinate change of any mass since `before`, which then takes the positions.
+
+    Measured on the masses, not per constraint: near the hard limits neighbouring constraints
+    undo each other's corrections within a pass, and only the net motion says whether another
+    pass would change anything.
+    """
+    largest = 0.0
+    for i in range(pos.shape[0]):
+        for c in range(3):
+            largest = max(largest, abs(pos[i, c] - before[i, c]))
+            before[i, c] = pos[i, c]
+    return largest
+
+
+@njit(cache=True)
+def settle_length(rest, tolerance):
+    """How little a pass must move every mass to count as converged: STILL_SHARE x tolerance x
+    the shortest rest length (0: never stop early)."""
+    shortest = np.inf
+    for s in range(rest.shape[0]):
+        shortest = min(shortest, rest[s])
+    return STILL_SHARE * tolerance * shortest if rest.shape[0] > 0 else 0.0
 
 
 @njit(cache=True)
@@ -214,16 +254,21 @@ def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, spri
     gravity = prm[K.P_GRAVITY]
     inv_dt = 1.0 / dt
     inv_dt2 = inv_dt * inv_dt
+    still = settle_length(rest, prm[K.P_TOLERANCE])
+    before = np.empty_like(pos)
     residual = 0.0
     K.vertex_normals(pos, tri, normals)
     for _ in range(n_sub):
         predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, prm[K.P_WIND],
                 prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
         lam[:] = 0.0
+        before[:] = pos
         for _it in range(iterations):
             residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
                                        n_constrained, inv_dt2)
             ground_project(pos, inv_mass)
+            if moved_since(pos, before) < still:
+                break
         update_velocities(pos, vel, prev, inv_mass, inv_dt)
         K.ground_pass(pos, vel, inv_mass)
     stats[K.S_STRAIN_STRUCT] = K.max_strain(pos, springs, rest, 0, n_structural)
@@ -241,7 +286,8 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     as kernels.match_frame, the net solved on positions with the ball as a constrained body.
 
     Per substep: predict the net; fly the ball and bounce it off ground, posts and keeper; then
-    `iterations` passes of (distance constraints, ball contacts, ground); while touching, a
+    up to `iterations` passes of (distance constraints, ball contacts, ground), stopping once
+    both hold; while touching, a
     last distance pass and the seed's reaction (kernels.net_ball_reaction); velocities from
     the position change. The ball's share of the contact corrections goes into its velocity
     only where it slows the ball (never a bounce back out, never faster).
@@ -253,6 +299,8 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     ball_dt = dt * prm[K.P_BALL_TIME]
     r = prm[K.P_RADIUS]
     n_nodes = pos.shape[0]
+    still = settle_length(rest, prm[K.P_TOLERANCE])
+    before = np.empty_like(pos)
     stats[K.S_PENETRATION] = 0.0
     stats[K.S_CONTACT_SUBSTEPS] = 0.0
     stats[K.S_HELD_DEPTH] = 0.0
@@ -293,13 +341,18 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
         touching = False
         entry_speed = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2
                               + ball[K.B_VEL + 2] ** 2)
+        before[:] = pos
         for _it in range(iterations):
             residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
                                        n_constrained, inv_dt2)
+            pushed = 0
             if near_net and ball[K.B_CAUGHT] < 0.0:
-                if ball_contacts(pos, inv_mass, ball, prm, shift) > 0:
+                pushed = ball_contacts(pos, inv_mass, ball, prm, shift)
+                if pushed > 0:
                     touching = True
             ground_project(pos, inv_mass)
+            if moved_since(pos, before) < still and pushed == 0:
+                break  # as the springs' rounds: stop once constraints and contacts hold
         if touching:
             # the taut net's hold: one more distance pass, then the seed's reaction pushes the
             # ball out of masses the limits keep inside it (GS alone cannot: at 200:1 the

@@ -137,3 +137,21 @@ def test_xpbd_spring_loses_energy_exactly_as_implicit_euler_does(substeps):
     expected = (1.0 + h * h * S.SPRING_K / S.SPRING_MASS) ** -steps
     assert abs((1.0 + run.energy_drift) / expected - 1.0) < 1e-6
     assert 1.0 + run.energy_drift < 0.2  # and it does lose most of it within a quarter second
+
+
+def test_xpbd_passes_stop_once_they_hold_and_change_nothing_that_shows():
+    # the preset's tolerance (1e-3) against never stopping early
+    finals = {}
+    for tolerance in (0.0, 1e-3):
+        cloth = flag(tau=0.1)
+        arrays = xpbd.prepare(cloth)
+        prm = np.zeros(K.N_PARAMS)
+        prm[K.P_GRAVITY] = 9.81
+        prm[K.P_WIND:K.P_WIND + 3] = (-6.0, 0.0, 2.0)
+        prm[K.P_TOLERANCE] = tolerance
+        stats = np.zeros(K.N_STATS)
+        for _ in range(60):
+            xpbd.run_cloth(cloth, arrays, prm, 4, FRAME_DT / 4, 16, stats)
+        finals[tolerance] = cloth.positions.copy()
+    gap = np.abs(finals[1e-3] - finals[0.0]).max()
+    assert 0.0 < gap < 1e-3  # it did stop early, and where it stopped is within 1 mm
