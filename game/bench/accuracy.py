@@ -151,10 +151,12 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
 
 def match_front(results: dict) -> list[dict]:
     """The Pareto front on the everyday shot, leaving out any setting that let a ball through
-    the net (or went non-finite) in any scenario."""
+    the net (or went non-finite) in any scenario, and nets coarser than the regulation 0.12 m
+    (issue 3): no preset may ship one, whatever it costs (XPBD holds a 0.18 m net now)."""
     unsafe = {(p["solver"], p["knob"], p["value"])
               for sc in results["scenarios"].values() for p in sc["points"]
-              if p["tunnelled"] or not p["finite"]}
+              if p["tunnelled"] or not p["finite"]
+              or (p["knob"] == "mesh" and p["value"] > BASE.net_spacing + 1e-9)}
     points = results["scenarios"].get(PARETO_SCENARIO, {}).get("points", [])
     safe = [p for p in points if (p["solver"], p["knob"], p["value"]) not in unsafe]
     return pareto(safe, S.SCENARIOS[PARETO_SCENARIO].error_key)
@@ -217,7 +219,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str
         f"iterations {BASE.iterations}, net mesh {BASE.net_spacing:g} m: the default "
         "PhysicsPreset) under both cloth solvers: `springs` (the seed's mass-spring cloth, "
         "symplectic Euler, Provot's 10% limit) and `xpbd` (compliant distance constraints, "
-        "alpha = 1/k, with the same 10% limit as a hard constraint). The world may add "
+        "alpha = 1/k, with the same 10% limit as a hard constraint; like the springs' rounds, "
+        "its passes stop once they hold). The world may add "
         "substeps beyond the knob (the springs' stability bound, and no more than half a ball "
         "radius of travel per substep near the goal): `substeps/frame` is what it took. "
         f"References (springs, finer than every setting measured against them): the "
@@ -239,7 +242,9 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str
         "reference; `ball depth`: how far behind the goal line it went, against the "
         "reference; `strain > 1.1`: the largest structural or shear strain beyond the critical "
         "rate over the run; `energy drift`: (E_end - E_0) / E_0 of the undamped "
-        "spring; `tunnelled`: the ball crossed into the goal and ended outside the net.",
+        "spring (XPBD's is backward Euler's (1 + h^2 w^2)^-N, to 1e-10: the damping of an "
+        "implicit step, not a bug; tests/accuracy/test_xpbd.py); `tunnelled`: the ball "
+        "crossed into the goal and ended outside the net.",
         "",
         f"![work-precision plot](accuracy.png) {plot_note}",
         "",
@@ -255,7 +260,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str
     if front:
         key = S.SCENARIOS[PARETO_SCENARIO].error_key
         lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (cheapest first; settings that let "
-                  "a ball through the net in any scenario left out): " + "; ".join(
+                  "a ball through the net in any scenario, and nets coarser than the "
+                  f"regulation {BASE.net_spacing:g} m, left out): " + "; ".join(
             f"{p['solver']} {knob_label(p['knob'], p['value'])} "
             f"({fmt(p['ms_per_frame'])} ms, {fmt(p[key])} m)" for p in front) + "."]
     for name, sc in results["scenarios"].items():
@@ -421,7 +427,11 @@ def main(argv: list[str]) -> int:
         if not args.json:
             print(f"  [{time.perf_counter() - started:5.1f} s] {text}", file=sys.stderr)
 
-    S.run("spring", BASE.with_changes(solver="xpbd"), 0.1)  # compile / load kernels first
+    # compile / load every kernel first (the match kernels too: a stale cache once put 128 ms
+    # of compiling into the first XPBD shot's row)
+    S.run("spring", BASE.with_changes(solver="xpbd"), 0.1)
+    S.run(PARETO_SCENARIO, BASE.with_changes(solver="xpbd"), 0.05)
+    S.run(PARETO_SCENARIO, BASE, 0.05)
     results = run_sweep(sweep, progress)
     elapsed = time.perf_counter() - started
     text, note = write_outputs(results, sweep, elapsed, out)

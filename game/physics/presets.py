@@ -84,8 +84,8 @@ class PhysicsPreset:
 
 
 # Chosen from the work-precision front in docs/ACCURACY.md (`python -m game.bench accuracy`);
-# `why` is shown there and in config.yaml's comment. All keep the regulation 0.12 m net: at
-# 0.18 m and coarser a 40 m/s shot went through it.
+# `why` is shown there and in config.yaml's comment. All keep the regulation 0.12 m net
+# (issue 3): with the springs, at 0.18 m and coarser a 40 m/s shot went through it.
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(9, 6),

@@ -81,6 +81,19 @@ def test_a_pareto_front_keeps_only_settings_nothing_beats():
     assert [(p["ms_per_frame"], p["e"]) for p in front] == [(1, 10), (2, 5), (4, 1)]
 
 
+def test_the_match_front_leaves_out_nets_coarser_than_regulation_and_tunnelling_settings():
+    def point(knob, value, ms, err, tunnelled=False):
+        return dict(solver="xpbd", knob=knob, value=value, ms_per_frame=ms,
+                    ball_depth_error_m=err, finite=True, tunnelled=tunnelled)
+    back = [point("mesh", 0.18, 1.0, 0.03), point("mesh", 0.09, 4.0, 0.2),
+            point("iterations", 1, 2.0, 0.4), point("substeps", 40, 9.0, 0.1)]
+    corner = [dict(p, tunnelled=p["knob"] == "substeps") for p in back]
+    results = {"scenarios": {A.PARETO_SCENARIO: {"points": back},
+                             "top_corner_40": {"points": corner}}}
+    front = [(p["knob"], p["value"]) for p in A.match_front(results)]
+    assert front == [("iterations", 1), ("mesh", 0.09)]
+
+
 def test_a_spring_only_sweep_gives_a_table_and_falling_errors():
     sweep = A.Sweep(substeps=(2, 10), iterations=(1,), spacings=(0.12,),
                     reference_substeps=20, reference_iterations=1, reference_spacing=0.12,
