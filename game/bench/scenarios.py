@@ -20,7 +20,13 @@ import numpy as np
 from game.physics import kernels as K
 from game.physics import xpbd
 from game.physics.cloth import springs_cloth
-from game.physics.constants import FRAME_DT, GOAL_HALF_WIDTH, GOAL_HEIGHT, NET_FRONT_Z
+from game.physics.constants import (
+    BALL_RADIUS,
+    FRAME_DT,
+    GOAL_HALF_WIDTH,
+    GOAL_HEIGHT,
+    NET_FRONT_Z,
+)
 from game.physics.presets import PhysicsPreset
 from game.physics.world import MatchWorld, Shot, substeps_for
 
@@ -146,8 +152,9 @@ def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
     """The ball crossed the line inside the mouth and its centre ended outside the net.
 
     Outside means beyond the nearest net node along that node's outward normal in the rest
-    shape (the normal pointing away from the middle of the goal): a ball the net holds in a
-    deep bulge is still inside; one that slipped between nodes is not.
+    shape (the normal pointing away from the middle of the goal), with no net further out
+    along that line: a ball the net holds in a deep bulge or a fold is still inside; one that
+    slipped between nodes is not.
     """
     if not world.finite:
         return True
@@ -170,7 +177,16 @@ def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
         np.add.at(normals, tri[:, corner], faces)
     p = world.ball_position
     nearest = int(np.argmin(((net.positions - p) ** 2).sum(axis=1)))
-    return float((p - net.positions[nearest]) @ normals[nearest]) > 0.0
+    n = normals[nearest] / max(float(np.linalg.norm(normals[nearest])), 1e-12)
+    if float((p - net.positions[nearest]) @ n) <= 0.0:
+        return False
+    # beyond that node, but a fold of net may still lie further out, wrapped behind the ball
+    # (a ball resting on the ground in the back net's crease, where the normals turn down):
+    # it is inside while some net node is further out along n within a radius of its line
+    rel = net.positions - p
+    out = rel @ n
+    side = np.linalg.norm(rel - out[:, None] * n[None, :], axis=1)
+    return not bool(np.any((out > 0.0) & (side < BALL_RADIUS)))
 
 
 # --- a mass on a spring ----------------------------------------------------------------------
