@@ -1,13 +1,16 @@
 """XPBD cloth basics: pins hold, stiff constraints keep their length, compliance softens."""
 
 import numpy as np
+import pytest
 
+from game.bench import scenarios as S
 from game.physics import kernels as K
 from game.physics import xpbd
 from game.physics.cloth import ClothMaterial, grid_cloth, springs_cloth
 from game.physics.constants import FRAME_DT
 from game.physics.presets import get_preset
 from game.physics.world import MatchWorld, Shot
+from game.sim.__main__ import run_shot
 
 
 def flag(tau=None):
@@ -105,3 +108,50 @@ def test_debug_stats_are_plain_numbers_for_the_overlay():
     assert stats["iterations"] == world.preset.iterations
     assert stats["physics_ms"] > 0.0
     assert 1.0 <= stats["max_strain"] < 1.2
+
+
+@pytest.mark.parametrize("iterations", [1, 4, 8, 16])
+@pytest.mark.parametrize("shot", [Shot(40.0, 3.2, 2.1), Shot(45.0, 1.8, 1.0)],
+                         ids=["40 m/s top corner", "45 m/s back net"])
+def test_xpbd_keeps_hard_shots_in_the_net_at_any_iteration_count(iterations, shot):
+    # at 4+ iterations the 40 m/s corner shot used to pass through the pinned rear bar: the
+    # contact counted only free masses, so no reaction pushed the ball out of the tied ones
+    preset = get_preset("medium", solver="xpbd", iterations=iterations, flags=0)
+    report = run_shot(shot, preset=preset, seconds=1.0)
+    assert report["outcome"] == "goal"
+    assert not report["ball_escaped"]
+    assert report["finite"]
+    x, y, z = report["ball_final_position"]
+    assert z > -preset.net_depth - 0.5 and abs(x) < 3.66 + 0.5  # held by the net's box
+
+
+@pytest.mark.parametrize("substeps", [4, 40])
+def test_xpbd_spring_loses_energy_exactly_as_implicit_euler_does(substeps):
+    # one linear constraint, multipliers from zero each substep: XPBD is backward Euler, whose
+    # energy shrinks by 1 / (1 + h^2 w^2) per step; damping applied twice, or a velocity not
+    # (x - x_prev) / h, would break the match (the sweep's -1 drift is this, not a bug)
+    seconds = 0.25
+    run = S.run_spring(get_preset("medium", solver="xpbd", substeps=substeps), seconds)
+    h = FRAME_DT / substeps
+    steps = round(seconds / FRAME_DT) * substeps
+    expected = (1.0 + h * h * S.SPRING_K / S.SPRING_MASS) ** -steps
+    assert abs((1.0 + run.energy_drift) / expected - 1.0) < 1e-6
+    assert 1.0 + run.energy_drift < 0.2  # and it does lose most of it within a quarter second
+
+
+def test_xpbd_passes_stop_once_they_hold_and_change_nothing_that_shows():
+    # the preset's tolerance (1e-3) against never stopping early
+    finals = {}
+    for tolerance in (0.0, 1e-3):
+        cloth = flag(tau=0.1)
+        arrays = xpbd.prepare(cloth)
+        prm = np.zeros(K.N_PARAMS)
+        prm[K.P_GRAVITY] = 9.81
+        prm[K.P_WIND:K.P_WIND + 3] = (-6.0, 0.0, 2.0)
+        prm[K.P_TOLERANCE] = tolerance
+        stats = np.zeros(K.N_STATS)
+        for _ in range(60):
+            xpbd.run_cloth(cloth, arrays, prm, 4, FRAME_DT / 4, 16, stats)
+        finals[tolerance] = cloth.positions.copy()
+    gap = np.abs(finals[1e-3] - finals[0.0]).max()
+    assert 0.0 < gap < 1e-3  # it did stop early, and where it stopped is within 1 mm
