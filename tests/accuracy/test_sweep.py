@@ -81,6 +81,19 @@ def test_a_pareto_front_keeps_only_settings_nothing_beats():
     assert [(p["ms_per_frame"], p["e"]) for p in front] == [(1, 10), (2, 5), (4, 1)]
 
 
+def test_the_match_front_leaves_out_nets_coarser_than_regulation_and_tunnelling_settings():
+    def point(knob, value, ms, err, tunnelled=False):
+        return dict(solver="xpbd", knob=knob, value=value, ms_per_frame=ms,
+                    ball_depth_error_m=err, finite=True, tunnelled=tunnelled)
+    back = [point("mesh", 0.18, 1.0, 0.03), point("mesh", 0.09, 4.0, 0.2),
+            point("iterations", 1, 2.0, 0.4), point("substeps", 40, 9.0, 0.1)]
+    corner = [dict(p, tunnelled=p["knob"] == "substeps") for p in back]
+    results = {"scenarios": {A.PARETO_SCENARIO: {"points": back},
+                             "top_corner_40": {"points": corner}}}
+    front = [(p["knob"], p["value"]) for p in A.match_front(results)]
+    assert front == [("iterations", 1), ("mesh", 0.09)]
+
+
 def test_a_spring_only_sweep_gives_a_table_and_falling_errors():
     sweep = A.Sweep(substeps=(2, 10), iterations=(1,), spacings=(0.12,),
                     reference_substeps=20, reference_iterations=1, reference_spacing=0.12,
@@ -121,3 +134,13 @@ def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, 
     assert not (tmp_path / "accuracy.png").exists()
     assert (tmp_path / "ACCURACY.md").read_text() == text
     assert note in text
+
+
+def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net_is_not():
+    # XPBD at 40 substeps rolls the corner shot down onto the ground behind the back net's
+    # rest plane, the net wrapped behind it: the nearest node's normal there points down
+    held = S.run("top_corner_40", A.setting("substeps", 40, "xpbd"), 1.0)
+    assert held.ball_position[2] < -A.BASE.net_depth  # deeper than the rest shape's back
+    assert not held.tunnelled
+    through = S.run("top_corner_40", A.setting("mesh", 0.24, "springs"), 1.0)
+    assert through.ball_position[2] < -A.BASE.net_depth - 3.0 and through.tunnelled
