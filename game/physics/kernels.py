@@ -710,21 +710,28 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
 
 @njit(cache=True)
 def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
+    """The seed's reaction counting only masses inside the ball (XPBD's contact calls this)."""
+    return net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, prm[P_RADIUS])
+
+
+@njit(cache=True)
+def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
-    The push is along the depth-weighted mean direction from those masses to the centre, by the
-    depth needed to clear them but at most the ball's own motion into them this substep; the
-    ball loses its speed into the net along that direction and a share of its sliding speed to
-    friction: a taut net stops the ball like a wall with no bounce, never speeding it up.
+    The push is along the depth-weighted mean direction from the masses within `shell` of the
+    centre (r or more) to the centre, by the depth needed to clear those inside r but at most
+    the ball's own motion into them this substep; the ball loses its speed into the net along
+    that direction and a share of its sliding speed to friction: a taut net stops the ball like
+    a wall with no bounce, never speeding it up.
+    The springs' contact passes shell = r + delta / 2: a mass the projection put at r + delta
+    and the taut net pulled back past half the gap holds the ball (a ball at rest in the net)
+    though it is no longer inside it; counting only masses inside r, a resting ball lost its
+    speed into the net only on the substeps one happened to end inside, and fell and was pushed
+    back up in between (docs/PHYSICS.md).
     Returns the largest depth of a mass still inside the ball afterwards (the residual).
     """
     r = prm[P_RADIUS]
     r2 = r * r
-    # the contact shell: a mass the projection put at r + delta and the taut net then pulled
-    # back past half the gap is holding the ball (a ball at rest in the net), though no
-    # longer inside it; without the shell a resting ball lost its speed into the net only on
-    # the substeps a mass happened to end inside, and fell and was pushed up in between
-    shell = r + 0.5 * prm[P_DELTA]
     shell2 = shell * shell
     for _round in range(2):
         cx = ball[B_POS]
@@ -904,7 +911,8 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
             if residual <= prm[P_TOLERANCE] and pushed == 0:
                 break
         if near_net and touching:
-            depth = net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
+            depth = net_ball_reaction_within(pos, ball, prm, ball_dt, 0, n_nodes, stats,
+                                             r + 0.5 * prm[P_DELTA])
             if ball[B_POS + 1] < r:
                 ball[B_POS + 1] = r
             stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
