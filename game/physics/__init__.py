@@ -8,11 +8,15 @@ them; a scene's effects and the world built from them (`scene`), sleeping and cu
 docs/ARCHITECTURE.md; model and numbers: docs/PHYSICS.md; scenes and sleeping: docs/SCENES.md.
 """
 
-from game.physics.cloth import Cloth
-from game.physics.constants import FRAME_DT
-from game.physics.keeper import KeeperSpec
-from game.physics.presets import PRESETS, PhysicsPreset, get_preset
-from game.physics.world import Event, MatchWorld, Outcome, Shot
+from game.physics.kernel_cache import clear_if_sources_changed
+
+clear_if_sources_changed()  # before any kernel module loads its cached machine code
+
+from game.physics.cloth import Cloth  # noqa: E402
+from game.physics.constants import FRAME_DT  # noqa: E402
+from game.physics.keeper import KeeperSpec  # noqa: E402
+from game.physics.presets import PRESETS, PhysicsPreset, get_preset  # noqa: E402
+from game.physics.world import Event, MatchWorld, Outcome, Shot  # noqa: E402
 
 __all__ = ["FRAME_DT", "PRESETS", "Cloth", "Event", "KeeperSpec", "MatchWorld", "Outcome",
            "PhysicsPreset", "Shot", "get_preset"]
