@@ -9,8 +9,9 @@ Reports
 - draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live).
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
-The simulation is game.physics.MatchWorld (net, flags, keeper, ball; a shot every ~2 s) when it
-is importable, else the sample frame's waving flags.
+The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
+ball, sleeping; a shot every ~2 s in a 3 m/s crosswind) when game.physics is importable, else
+the sample frame's waving flags.
 """
 
 from __future__ import annotations
@@ -42,10 +43,17 @@ def _sample_simulation(frame):
 
 def _physics_simulation(frame, preset: str):
     from game.frame import BodyView, ClothView
-    from game.physics import KeeperSpec, MatchWorld, Shot
+    from game.physics import KeeperSpec, Shot
+    from game.physics.scene import compose_world
+    from game.scenes import default_scenes
+    from game.states.backdrop import watch
 
-    world = MatchWorld(preset=preset, keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2),
-                       wind=(3.0, 0.0, 0.6), seed=0)
+    # the world a match kick gets (game.match.session.make_world): the match scene's parts,
+    # sleeping and culling, here with a 3 m/s crosswind so the cloths stay busy
+    world = compose_world(default_scenes().get("match"), preset=preset,
+                          keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2), wind=(3.0, 0.0, 0.6),
+                          seed=0)
+    watch(world, frame.camera)  # culling sees what this camera sees, as in a match
     cloths = [ClothView(name="net", positions=world.net.positions,
                         triangles=world.net.triangles)]
     for i, flag in enumerate(world.flags):
@@ -78,7 +86,7 @@ def _physics_simulation(frame, preset: str):
         frame.keepers[0].capsules = world.keeper_capsules
         frame.time += 1 / 60
 
-    return step, f"game.physics.MatchWorld ({preset})"
+    return step, f"match scene world, game.physics ({preset})"
 
 
 def main(argv: list[str]) -> int:
