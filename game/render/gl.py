@@ -20,7 +20,6 @@ if not os.environ.get("SHOOTOUT_GL_DEBUG"):
 import ctypes  # noqa: E402
 import math  # noqa: E402
 import time  # noqa: E402
-from dataclasses import dataclass, field  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -48,6 +47,7 @@ from game.render.meshes import (  # noqa: E402  # noqa: E402
 )
 from game.render.shaders import program  # noqa: E402
 from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # noqa: E402
+from game.render.stats import RenderStats  # noqa: E402
 
 DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 MAX_CAPSULES = 256
@@ -57,18 +57,6 @@ POLE_COLOUR = (0.82, 0.82, 0.85)
 # the fans' shirts: home reds and whites, away blues and yellows, a few neutrals
 CROWD_SHIRTS = ((0.85, 0.1, 0.12), (0.95, 0.95, 0.95), (0.7, 0.06, 0.08), (0.12, 0.3, 0.85),
                 (0.95, 0.8, 0.1), (0.08, 0.15, 0.45), (0.15, 0.15, 0.15), (0.85, 0.1, 0.12))
-
-
-@dataclass
-class RenderStats:
-    """What the last frame cost: draw calls (all of them, by pass) and CPU milliseconds."""
-
-    draw_calls: int = 0
-    cpu_ms: float = 0.0
-    by_pass: dict[str, int] = field(default_factory=dict)
-    instances: dict[str, int] = field(default_factory=dict)
-    fps: float = 0.0
-    frame_ms: float = 0.0
 
 
 class _Program:

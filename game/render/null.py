@@ -6,21 +6,8 @@ tests read `frames` and `last` to see what would have been drawn. Imports no Ope
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from game.frame import Frame
-
-
-@dataclass
-class NullStats:
-    """The fields of the GL renderer's stats, all zero: nothing is drawn."""
-
-    draw_calls: int = 0
-    cpu_ms: float = 0.0
-    by_pass: dict[str, int] = field(default_factory=dict)
-    instances: dict[str, int] = field(default_factory=dict)
-    fps: float = 0.0
-    frame_ms: float = 0.0
+from game.render.stats import RenderStats  # all zero here: nothing is drawn
 
 
 class NullRenderer:
@@ -29,7 +16,7 @@ class NullRenderer:
         self.frames = 0
         self.last: Frame | None = None
         self.scenes: dict[str, int] = {}
-        self.stats = NullStats()
+        self.stats = RenderStats()
 
     def draw(self, frame: Frame) -> None:
         self.frames += 1
