@@ -160,3 +160,16 @@ def test_settings_apply_the_resolution_and_fullscreen_without_a_restart(tmp_path
     app.apply_settings(values)
     assert app.window.toggles == 1 and app.fullscreen
     assert np.array_equal((app.renderer.width, app.renderer.height), (1920, 1080))
+
+
+def test_closing_the_window_quits_from_any_screen(tmp_path):
+    from game.states.menu import TitleMenu
+
+    app = make_app(tmp_path)
+    app.push(TitleMenu(app))
+    run_frames(app, 2)
+    assert app.running
+    frames = app.frames
+    run_frames(app, 3, {0: [pygame.event.Event(pygame.QUIT)]})
+    assert not app.running
+    assert app.frames == frames  # nothing more is drawn once the window is closed
