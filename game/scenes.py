@@ -17,7 +17,6 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 from game.content.fields import Checker, Field, Problem, shown_path
 from game.content.safe_yaml import ContentFileError, Document, read_document
@@ -41,8 +40,7 @@ FALLBACK: dict[str, SceneEffects] = {
 
 
 def _choice(name: str, help: str, choices: tuple[str, ...], example: str) -> Field:
-    # `suffixes` carries the allowed words (Field has no slot of its own for them)
-    return Field(name, "choice", help, required=False, suffixes=choices, example=example)
+    return Field(name, "choice", help, required=False, choices=choices, example=example)
 
 
 WIND_FIELDS = (
@@ -76,37 +74,6 @@ SCENE_FIELDS = (
 )
 
 
-class SceneChecker(Checker):
-    """The content Checker plus the two kinds scene files need: true/false and a word."""
-
-    def _check_flag(self, f: Field, value: Any, path: tuple) -> Any:
-        if not isinstance(value, bool):
-            self.fail(path, f"{_shown(value)} is not allowed; expected true or false")
-            return _Bad
-        return value
-
-    def _check_choice(self, f: Field, value: Any, path: tuple) -> Any:
-        if not isinstance(value, str) or value not in f.suffixes:
-            self.fail(path, f"{_shown(value)} is not allowed; expected one of: "
-                      + ", ".join(f.suffixes))
-            return _Bad
-        return value
-
-
-class _Bad:
-    """Marks a value already reported. The content Checker's own marker is private, so a bad
-    value may land in the checked map as this; it is never read, since any reported problem
-    makes the file broken and `check_scene_file` returns no scene for it."""
-
-
-def _shown(value: Any) -> str:
-    if isinstance(value, str):
-        return f"'{value}'"
-    if isinstance(value, dict | list):
-        return "a map" if isinstance(value, dict) else "a list"
-    return repr(value)
-
-
 @dataclass
 class Scenes:
     """Every scene's effects, and what was wrong with the files."""
@@ -133,7 +100,7 @@ def _check(path: Path) -> tuple[SceneEffects | None, list[Problem], Document | N
         document = read_document(path)
     except ContentFileError as exc:
         return None, [Problem(shown, max(exc.line, 1), "", exc.message)], None
-    checker = SceneChecker(document, shown, path.parent)
+    checker = Checker(document, shown, path.parent)
     data = checker.check_object(SCENE_FIELDS, document.data, ())
     if checker.broken:
         return None, checker.problems, document

@@ -20,8 +20,9 @@ from game.content.safe_yaml import Document, dotted
 COLOUR_PATTERN = r"^#[0-9a-fA-F]{6}$"
 
 # kinds: int, number, text, colour, path, vector (3 numbers), object (sub-fields), list (of one
-# object declaration chosen by a `type` discriminator: the power's effects).
-KINDS = ("int", "number", "text", "colour", "path", "vector", "object", "list")
+# object declaration chosen by a `type` discriminator: the power's effects), flag (true/false),
+# choice (one of `choices`: the scene files' words).
+KINDS = ("int", "number", "text", "colour", "path", "vector", "object", "list", "flag", "choice")
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,7 @@ class Field:
     fields: tuple[Field, ...] = ()  # object: its fields
     at_least_one_of: tuple[str, ...] = ()  # object: of these optional fields, one must be given
     suffixes: tuple[str, ...] = ()  # path: allowed file endings
+    choices: tuple[str, ...] = ()  # choice: the allowed words
     max_length: int = 64  # text
     min_items: int = 1  # list
     max_items: int = 4  # list
@@ -69,6 +71,10 @@ class Field:
                     + " or ".join(self.suffixes))
         if self.kind == "list":
             return f"a list of {self.min_items} to {self.max_items} effects"
+        if self.kind == "flag":
+            return "true or false"
+        if self.kind == "choice":
+            return "one of: " + ", ".join(self.choices)
         return "a map of the fields below"
 
 
@@ -221,6 +227,16 @@ class Checker:
                       missing_file=True)
         return target
 
+    def _check_flag(self, f: Field, value: Any, path: tuple) -> Any:
+        if not isinstance(value, bool):
+            return self._wrong(f, value, path)
+        return value
+
+    def _check_choice(self, f: Field, value: Any, path: tuple) -> Any:
+        if not isinstance(value, str) or value not in f.choices:
+            return self._wrong(f, value, path)
+        return value
+
     def _check_object(self, f: Field, value: Any, path: tuple) -> Any:
         if not isinstance(value, dict):
             return self._wrong(f, value, path)
@@ -293,6 +309,10 @@ def json_schema_of(f: Field) -> dict[str, Any]:
         out.update(type="string", minLength=1, maxLength=f.max_length)
     elif f.kind == "colour":
         out.update(type="string", pattern=COLOUR_PATTERN)
+    elif f.kind == "flag":
+        out["type"] = "boolean"
+    elif f.kind == "choice":
+        out["enum"] = list(f.choices)
     elif f.kind == "path":
         ends = "|".join(re.escape(s) for s in f.suffixes)
         out.update(type="string", pattern=rf"^(?![/\\])(?![A-Za-z]:)[^\\]*({ends})$")
