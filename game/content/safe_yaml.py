@@ -132,7 +132,7 @@ class _Walker:
                 raise ContentFileError(key_line, "field names must be plain text")
             key = key_node.value
             if key in out:
-                raise ContentFileError(key_line, f"{_dotted(path + (key,))}: given twice "
+                raise ContentFileError(key_line, f"{dotted(path + (key,))}: given twice "
                                        f"(first on line {lines[path + (key,)]})")
             lines[path + (key,)] = key_line
             out[key] = self.value(value_node, path + (key,), lines, depth + 1)
@@ -146,12 +146,9 @@ def _tag_words(tag: str) -> str:
     return f"the tag {tag}"
 
 
-def _dotted(path: _FieldPath) -> str:
+def dotted(path: _FieldPath) -> str:
     """'power.effects[0].scale' for ('power', 'effects', 0, 'scale')."""
     out = ""
     for part in path:
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else part)
     return out or "(file)"
-
-
-dotted = _dotted
