@@ -376,7 +376,7 @@ class GLRenderer:
         self._crowd(vp, frame, excite)
         self._static(vp)
         self._sky(cam, vp)
-        self._glows(cam, self.width, self.height)
+        self._glows()
 
     def _draw_background(self, vp: np.ndarray, cam: Camera, frame: Frame,
                          excite: float) -> None:
@@ -501,10 +501,9 @@ class GLRenderer:
             r = float(ball.radius)
             p = np.asarray(ball.position, dtype=np.float32)
             rows = np.concatenate([rows, np.array([(*p, *p, r, 0, 0, 0)], np.float32)])
-        if len(rows) == 0:
-            self._upload_capsules(rows)
-            return
         self._upload_capsules(rows)
+        if len(rows) == 0:
+            return
         prog = self.p_capsule
         GL.glUseProgram(prog.id)
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
@@ -524,10 +523,9 @@ class GLRenderer:
         GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glDepthMask(GL.GL_TRUE)
         GL.glDisable(GL.GL_BLEND)
-        self._rows_uploaded = len(rows) - (1 if ball is not None else 0)
 
-    def _capsules(self, vp: np.ndarray, rows: np.ndarray, count: int | None = None) -> None:
-        n = len(rows) if count is None else count
+    def _capsules(self, vp: np.ndarray, rows: np.ndarray) -> None:
+        n = len(rows)
         if n == 0:
             return
         prog = self.p_capsule
@@ -597,7 +595,7 @@ class GLRenderer:
             self.counter.elements("net", GL.GL_LINES, slot.line_count, slot.tri_count)
         GL.glDisable(GL.GL_BLEND)
 
-    def _glows(self, cam: Camera, w: int, h: int) -> None:
+    def _glows(self) -> None:
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
         GL.glDepthMask(GL.GL_FALSE)
