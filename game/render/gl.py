@@ -19,6 +19,7 @@ if not os.environ.get("SHOOTOUT_GL_DEBUG"):
 
 import ctypes  # noqa: E402
 import math  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -30,7 +31,7 @@ from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
 from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
 from game.render.camera import look_at, perspective, project, view_projection  # noqa: E402
-from game.render.gpu import (  # noqa: E402  # noqa: E402
+from game.render.gpu import (  # noqa: E402
     Attribute,
     Counter,
     instance_buffer,
@@ -38,7 +39,7 @@ from game.render.gpu import (  # noqa: E402  # noqa: E402
     upload_texture,
     vertex_array,
 )
-from game.render.meshes import (  # noqa: E402  # noqa: E402
+from game.render.meshes import (  # noqa: E402
     CROWD_BLOCK,
     capsule_template,
     spectator_template,
@@ -296,9 +297,7 @@ class GLRenderer:
         tex = None
         try:
             tex = upload_texture(load_image(path), repeat=repeat)
-        except (OSError, ValueError, Exception) as exc:  # pygame.error is an Exception
-            import sys
-
+        except Exception as exc:  # OSError, ValueError, pygame.error: any unreadable file
             print(f"shootout: texture {path}: {exc}; drawing it plain", file=sys.stderr)
         self._textures[relative] = tex
         return tex
