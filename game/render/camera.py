@@ -57,7 +57,12 @@ def project(camera: Camera, point, width: int, height: int) -> tuple[float, floa
 
     Depth is the eye-space distance along the view direction; negative means behind the camera.
     """
-    p = view_projection(camera, width, height) @ np.array([*point, 1.0])
+    return project_with(view_projection(camera, width, height), point, width, height)
+
+
+def project_with(vp: np.ndarray, point, width: int, height: int) -> tuple[float, float, float]:
+    """`project` for a view-projection already made (the renderer has this frame's)."""
+    p = vp @ np.array([*point, 1.0])
     w = p[3]
     if abs(w) < 1e-12:
         return (math.nan, math.nan, 0.0)

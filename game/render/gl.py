@@ -30,7 +30,7 @@ from OpenGL.raw.GL.VERSION.GL_1_0 import glTexImage2D as raw_tex_image_2d  # noq
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
 from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
-from game.render.camera import look_at, perspective, project, view_projection  # noqa: E402
+from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
 from game.render.gpu import (  # noqa: E402
     Attribute,
     Counter,
@@ -349,7 +349,7 @@ class GLRenderer:
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
         self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
-        self._screen(frame, cam)
+        self._screen(frame)
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
         self.stats.instances = dict(self.counter.instances)
@@ -609,7 +609,7 @@ class GLRenderer:
         GL.glDisable(GL.GL_BLEND)
 
     # -- 2D ------------------------------------------------------------------------------
-    def _screen(self, frame: Frame, cam: Camera) -> None:
+    def _screen(self, frame: Frame) -> None:
         GL.glDisable(GL.GL_DEPTH_TEST)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
@@ -620,7 +620,8 @@ class GLRenderer:
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
-                x, y, _ = project(cam, (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
+                x, y, _ = project_with(self._proj @ self._view,
+                                       (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
                 aim_px = (x, y)
             self._hud(batch, frame, aim_px)
         if frame.menu is not None:
