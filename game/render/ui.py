@@ -77,6 +77,10 @@ class UiBatch:
     def scale(self) -> float:
         return self.height / 720.0
 
+    def text_px(self, size: float) -> int:
+        """A label's font size in pixels at this screen's scale (8 at the least)."""
+        return max(8, int(round(size * self.scale)))
+
     def rect(self, x0: float, y0: float, x1: float, y1: float, colour, texture: int | None = None,
              uv=(0.0, 0.0, 1.0, 1.0)) -> None:
         self._quads.append((x0, y0, x1, y1, *uv, *colour, texture or self.white))
@@ -87,7 +91,7 @@ class UiBatch:
     def label(self, text: str, x: float, y: float, size: float, colour=WHITE,
               align: str = "left", bold: bool = False, shadow: bool = True) -> tuple[float, float]:
         """Text with its top at y; x is its left, centre or right edge. Returns (w, h) drawn."""
-        px = max(8, int(round(size * self.scale)))
+        px = self.text_px(size)
         t = self.text.get(text, px, bold)
         w, h = t.width, t.height
         if align == "center":
@@ -169,7 +173,7 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
                 x = cx + 80 * s + i * step
             ui.disc(x, top + 62 * s, r, colour)
     if hud.turn:
-        tw = ui.text.get(hud.turn, max(8, int(round(24 * s)))).width
+        tw = ui.text.get(hud.turn, ui.text_px(24)).width
         ui.rect(cx - tw / 2 - 18 * s, h - 64 * s, cx + tw / 2 + 18 * s, h - 22 * s, PANEL)
         ui.label(hud.turn, cx, h - 60 * s, 24, align="center")
     if hud.power is not None:
@@ -182,7 +186,7 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
         size = 34.0 if replay else 72.0  # a replay's line is a hint, not a shout
-        wide = ui.text.get(hud.message, max(8, int(round(size * s))), True).width
+        wide = ui.text.get(hud.message, ui.text_px(size), True).width
         if wide > 0.9 * w:  # a long line ("Replay (shoot to skip) - ...") shrinks to fit
             size = max(20.0, size * 0.9 * w / wide)
         ui.label(hud.message, cx, h * 0.17, size,
@@ -243,7 +247,7 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
     if len(menu.items) > fits:
         first = min(max(0, menu.selected - fits // 2), len(menu.items) - fits)
     items = list(enumerate(menu.items))[first:first + fits]
-    px = max(8, int(round(30 * s)))
+    px = ui.text_px(30)
     widest = max((ui.text.get(item, px, True).width for _, item in items), default=0)
     half = max(230 * s, widest / 2 + 20 * s)
     rows = max(len(items), 1)
