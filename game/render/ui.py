@@ -192,16 +192,21 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
         ui.label(hud.message, cx, h * 0.17, size,
                  colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center", bold=True)
     if hud.progress is not None:  # a clip export running in the background
-        p = min(max(float(hud.progress), 0.0), 1.0)
-        half, by = 200 * s, h * 0.17 + 48 * s
-        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
-        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
-                by + 12 * s, ACCENT)
+        _progress_bar(ui, cx, 200 * s, h * 0.17 + 48 * s, hud.progress)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
         ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)
         ui.disc(44 * s, 44 * s, 8 * s, (0.95, 0.15, 0.15, blink))
         ui.label("REPLAY", 60 * s, 30 * s, 24, bold=True)
+
+
+def _progress_bar(ui: UiBatch, cx: float, half: float, top: float, progress: float) -> None:
+    """A bar 2 * half wide centred on cx, filled to `progress` (clamped to 0..1)."""
+    s = ui.scale
+    p = min(max(float(progress), 0.0), 1.0)
+    ui.rect(cx - half, top, cx + half, top + 14 * s, PANEL)
+    ui.rect(cx - half + 2 * s, top + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
+            top + 12 * s, ACCENT)
 
 
 def _power_meter(ui: UiBatch, power: float, spin: float) -> None:
@@ -266,11 +271,7 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
         ui.label(item, cx, y + i * row + 6 * s, 30, colour=colour, align="center",
                  bold=chosen, shadow=not chosen)
     if menu.progress is not None:  # the loading screen's bar
-        p = min(max(float(menu.progress), 0.0), 1.0)
-        by = y + row * rows + 56 * s
-        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
-        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
-                by + 12 * s, ACCENT)
+        _progress_bar(ui, cx, half, y + row * rows + 56 * s, menu.progress)
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
         ui.label(menu.footer, cx, y + row * rows + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
