@@ -93,17 +93,10 @@ def one_kick_replay():
 
 def bench_replay_export(folder: Path) -> tuple[float | None, int]:
     """Replay to clip at 720p in the current GL context: physics + draw + read-back + encode."""
-    from game.media.replay_export import export_replay, replay_kicks, replay_steps
-    from game.render.gl import GLRenderer
-    from game.render.window import read_pixels
+    from game.media.replay_export import context_draw, export_replay, replay_kicks, replay_steps
 
     replay = one_kick_replay()
-    renderer = GLRenderer(*SIZE)
-
-    def draw(frame):
-        renderer.draw(frame)
-        return read_pixels(*SIZE)
-
+    draw = context_draw(SIZE)
     frames = replay_steps(replay_kicks(replay))
     start = time.perf_counter()
     export_replay(replay, folder / "replay.mp4", SIZE, draw)

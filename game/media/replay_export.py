@@ -102,12 +102,19 @@ def gl_draw(size: tuple[int, int]) -> Draw:
     """
     import pygame
 
+    from game.render.window import open_window
+
+    pygame.display.init()
+    open_window(*size, vsync=False, resizable=False, title="Shootout export")
+    return context_draw(size)
+
+
+def context_draw(size: tuple[int, int]) -> Draw:
+    """The game's renderer drawing into the current GL context and reading the pixels back."""
     from game.render.gl import GLRenderer
-    from game.render.window import open_window, read_pixels
+    from game.render.window import read_pixels
 
     width, height = size
-    pygame.display.init()
-    open_window(width, height, vsync=False, resizable=False, title="Shootout export")
     renderer = GLRenderer(width, height)
 
     def draw(frame: Frame) -> np.ndarray:
