@@ -46,7 +46,6 @@ def body_rows(body: BodyView) -> np.ndarray:
     if heads:  # hair on the back and top of the head (keepers face the kicker, +z)
         hair = rows[heads].copy()
         r = hair[:, 6:7]
-        hair[:, [0, 3]] += 0.0
         hair[:, [1, 4]] += 0.22 * r
         hair[:, [2, 5]] -= 0.2 * r
         hair[:, 6:7] = 0.97 * r
