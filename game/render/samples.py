@@ -18,6 +18,7 @@ import numpy as np
 
 from game.frame import BallView, BodyView, Camera, ClothView, Frame, HudView, KickerView, MenuView
 from game.render.bodies import sample_keeper
+from game.render.stadium import POST_INSIDE_X, POST_WIDTH
 
 SCENES = ("menu", "select", "match", "replay", "results", "pause", "settings")
 
@@ -31,7 +32,7 @@ KEEPER_COLOURS = {  # primary (shirt), secondary (gloves, shorts) for sample cha
 }
 
 NET_COLUMNS, NET_ROWS = 64, 30
-NET_HALF_WIDTH = 3.66 + 0.06  # the net hangs from the posts' centre lines
+NET_HALF_WIDTH = POST_INSIDE_X + POST_WIDTH / 2  # the net hangs from the posts' centre lines
 
 
 def grid_triangles(columns: int, rows: int) -> np.ndarray:
