@@ -19,6 +19,7 @@ if not os.environ.get("SHOOTOUT_GL_DEBUG"):
 
 import ctypes  # noqa: E402
 import math  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -29,8 +30,8 @@ from OpenGL.raw.GL.VERSION.GL_1_0 import glTexImage2D as raw_tex_image_2d  # noq
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
 from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
-from game.render.camera import look_at, perspective, project, view_projection  # noqa: E402
-from game.render.gpu import (  # noqa: E402  # noqa: E402
+from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
+from game.render.gpu import (  # noqa: E402
     Attribute,
     Counter,
     instance_buffer,
@@ -38,7 +39,7 @@ from game.render.gpu import (  # noqa: E402  # noqa: E402
     upload_texture,
     vertex_array,
 )
-from game.render.meshes import (  # noqa: E402  # noqa: E402
+from game.render.meshes import (  # noqa: E402
     CROWD_BLOCK,
     capsule_template,
     spectator_template,
@@ -296,9 +297,7 @@ class GLRenderer:
         tex = None
         try:
             tex = upload_texture(load_image(path), repeat=repeat)
-        except (OSError, ValueError, Exception) as exc:  # pygame.error is an Exception
-            import sys
-
+        except Exception as exc:  # OSError, ValueError, pygame.error: any unreadable file
             print(f"shootout: texture {path}: {exc}; drawing it plain", file=sys.stderr)
         self._textures[relative] = tex
         return tex
@@ -350,7 +349,7 @@ class GLRenderer:
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
         self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
-        self._screen(frame, cam)
+        self._screen(frame)
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
         self.stats.instances = dict(self.counter.instances)
@@ -376,7 +375,7 @@ class GLRenderer:
         self._crowd(vp, frame, excite)
         self._static(vp)
         self._sky(cam, vp)
-        self._glows(cam, self.width, self.height)
+        self._glows()
 
     def _draw_background(self, vp: np.ndarray, cam: Camera, frame: Frame,
                          excite: float) -> None:
@@ -501,10 +500,9 @@ class GLRenderer:
             r = float(ball.radius)
             p = np.asarray(ball.position, dtype=np.float32)
             rows = np.concatenate([rows, np.array([(*p, *p, r, 0, 0, 0)], np.float32)])
-        if len(rows) == 0:
-            self._upload_capsules(rows)
-            return
         self._upload_capsules(rows)
+        if len(rows) == 0:
+            return
         prog = self.p_capsule
         GL.glUseProgram(prog.id)
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
@@ -524,10 +522,9 @@ class GLRenderer:
         GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glDepthMask(GL.GL_TRUE)
         GL.glDisable(GL.GL_BLEND)
-        self._rows_uploaded = len(rows) - (1 if ball is not None else 0)
 
-    def _capsules(self, vp: np.ndarray, rows: np.ndarray, count: int | None = None) -> None:
-        n = len(rows) if count is None else count
+    def _capsules(self, vp: np.ndarray, rows: np.ndarray) -> None:
+        n = len(rows)
         if n == 0:
             return
         prog = self.p_capsule
@@ -597,7 +594,7 @@ class GLRenderer:
             self.counter.elements("net", GL.GL_LINES, slot.line_count, slot.tri_count)
         GL.glDisable(GL.GL_BLEND)
 
-    def _glows(self, cam: Camera, w: int, h: int) -> None:
+    def _glows(self) -> None:
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
         GL.glDepthMask(GL.GL_FALSE)
@@ -612,7 +609,7 @@ class GLRenderer:
         GL.glDisable(GL.GL_BLEND)
 
     # -- 2D ------------------------------------------------------------------------------
-    def _screen(self, frame: Frame, cam: Camera) -> None:
+    def _screen(self, frame: Frame) -> None:
         GL.glDisable(GL.GL_DEPTH_TEST)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
@@ -623,7 +620,8 @@ class GLRenderer:
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
-                x, y, _ = project(cam, (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
+                x, y, _ = project_with(self._proj @ self._view,
+                                       (frame.hud.aim[0], frame.hud.aim[1], 0.0), w, h)
                 aim_px = (x, y)
             self._hud(batch, frame, aim_px)
         if frame.menu is not None:

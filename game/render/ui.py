@@ -77,6 +77,10 @@ class UiBatch:
     def scale(self) -> float:
         return self.height / 720.0
 
+    def text_px(self, size: float) -> int:
+        """A label's font size in pixels at this screen's scale (8 at the least)."""
+        return max(8, int(round(size * self.scale)))
+
     def rect(self, x0: float, y0: float, x1: float, y1: float, colour, texture: int | None = None,
              uv=(0.0, 0.0, 1.0, 1.0)) -> None:
         self._quads.append((x0, y0, x1, y1, *uv, *colour, texture or self.white))
@@ -87,7 +91,7 @@ class UiBatch:
     def label(self, text: str, x: float, y: float, size: float, colour=WHITE,
               align: str = "left", bold: bool = False, shadow: bool = True) -> tuple[float, float]:
         """Text with its top at y; x is its left, centre or right edge. Returns (w, h) drawn."""
-        px = max(8, int(round(size * self.scale)))
+        px = self.text_px(size)
         t = self.text.get(text, px, bold)
         w, h = t.width, t.height
         if align == "center":
@@ -169,7 +173,7 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
                 x = cx + 80 * s + i * step
             ui.disc(x, top + 62 * s, r, colour)
     if hud.turn:
-        tw = ui.text.get(hud.turn, max(8, int(round(24 * s)))).width
+        tw = ui.text.get(hud.turn, ui.text_px(24)).width
         ui.rect(cx - tw / 2 - 18 * s, h - 64 * s, cx + tw / 2 + 18 * s, h - 22 * s, PANEL)
         ui.label(hud.turn, cx, h - 60 * s, 24, align="center")
     if hud.power is not None:
@@ -182,22 +186,27 @@ def draw_hud(ui: UiBatch, hud: HudView, aim_px: tuple[float, float] | None, repl
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
         size = 34.0 if replay else 72.0  # a replay's line is a hint, not a shout
-        wide = ui.text.get(hud.message, max(8, int(round(size * s))), True).width
+        wide = ui.text.get(hud.message, ui.text_px(size), True).width
         if wide > 0.9 * w:  # a long line ("Replay (shoot to skip) - ...") shrinks to fit
             size = max(20.0, size * 0.9 * w / wide)
         ui.label(hud.message, cx, h * 0.17, size,
                  colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center", bold=True)
     if hud.progress is not None:  # a clip export running in the background
-        p = min(max(float(hud.progress), 0.0), 1.0)
-        half, by = 200 * s, h * 0.17 + 48 * s
-        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
-        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
-                by + 12 * s, ACCENT)
+        _progress_bar(ui, cx, 200 * s, h * 0.17 + 48 * s, hud.progress)
     if replay:
         blink = 1.0 if (time % 1.0) < 0.6 else 0.25
         ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)
         ui.disc(44 * s, 44 * s, 8 * s, (0.95, 0.15, 0.15, blink))
         ui.label("REPLAY", 60 * s, 30 * s, 24, bold=True)
+
+
+def _progress_bar(ui: UiBatch, cx: float, half: float, top: float, progress: float) -> None:
+    """A bar 2 * half wide centred on cx, filled to `progress` (clamped to 0..1)."""
+    s = ui.scale
+    p = min(max(float(progress), 0.0), 1.0)
+    ui.rect(cx - half, top, cx + half, top + 14 * s, PANEL)
+    ui.rect(cx - half + 2 * s, top + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
+            top + 12 * s, ACCENT)
 
 
 def _power_meter(ui: UiBatch, power: float, spin: float) -> None:
@@ -243,7 +252,7 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
     if len(menu.items) > fits:
         first = min(max(0, menu.selected - fits // 2), len(menu.items) - fits)
     items = list(enumerate(menu.items))[first:first + fits]
-    px = max(8, int(round(30 * s)))
+    px = ui.text_px(30)
     widest = max((ui.text.get(item, px, True).width for _, item in items), default=0)
     half = max(230 * s, widest / 2 + 20 * s)
     rows = max(len(items), 1)
@@ -262,11 +271,7 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
         ui.label(item, cx, y + i * row + 6 * s, 30, colour=colour, align="center",
                  bold=chosen, shadow=not chosen)
     if menu.progress is not None:  # the loading screen's bar
-        p = min(max(float(menu.progress), 0.0), 1.0)
-        by = y + row * rows + 56 * s
-        ui.rect(cx - half, by, cx + half, by + 14 * s, PANEL)
-        ui.rect(cx - half + 2 * s, by + 2 * s, cx - half + 2 * s + (2 * half - 4 * s) * p,
-                by + 12 * s, ACCENT)
+        _progress_bar(ui, cx, half, y + row * rows + 56 * s, menu.progress)
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
         ui.label(menu.footer, cx, y + row * rows + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
