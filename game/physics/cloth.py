@@ -10,6 +10,7 @@ contiguous float64 / int32 and are updated in place, so views handed to the rend
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -119,9 +120,12 @@ class Cloth:
         if self.normals is None:
             self.normals = np.zeros((n, 3))
 
-    @property
+    @cached_property
     def n_constrained(self) -> int:
-        """Springs [0, n_constrained) are under Provot's constraint."""
+        """Springs [0, n_constrained) are under Provot's constraint.
+
+        Cached: max_length is fixed once a cloth is built, and every frame's kernel call reads
+        this (it was a flatnonzero over all springs per call)."""
         finite = np.flatnonzero(np.isfinite(self.max_length))
         return int(finite[-1] + 1) if len(finite) else 0
 
