@@ -18,11 +18,11 @@ import numpy as np
 
 from game.physics import kernels as K
 from game.physics.cloth import Cloth
-from game.physics.constants import FRAME_DT, GRAVITY
+from game.physics.constants import FRAME_DT
 from game.physics.keeper import PART_NAMES, KeeperSpec
 from game.physics.presets import PhysicsPreset, get_preset
 from game.physics.sleep import SleepRule, settle_to_rest
-from game.physics.world import MatchWorld, run_cloth, substeps_for
+from game.physics.world import MatchWorld, run_cloth, still_air_params, substeps_for
 
 WIND_MODES = ("off", "steady", "gusting")
 CROWD_MODES = ("still", "idle", "cheering")
@@ -83,10 +83,8 @@ def _rest_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
         cloth.positions[:] = _RESTED[key]
         cloth.settle_here()
         return
-    prm = np.zeros(K.N_PARAMS)  # still air
-    prm[K.P_GRAVITY] = GRAVITY
-    prm[K.P_ITERATIONS] = iterations
-    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm = still_air_params(preset, iterations)
+    prm[K.P_TOLERANCE] = 0.0  # as it always was here: every round runs, no early stop
     stats = np.zeros(K.N_STATS)
 
     def step_frame(c: Cloth) -> None:
@@ -111,9 +109,9 @@ def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
     world = MatchWorld(preset=preset, keeper=keeper, seed=seed, net=effects.net,
                        flags=effects.flags, ball=effects.ball, goalkeeper=effects.keeper,
                        sleep=effects.sleep_rule(rule))
-    flag_rounds = getattr(preset, "flag_iterations", preset.iterations)
     for cloth in world.cloths:
-        _rest_cloth(cloth, preset, preset.iterations if cloth is world.net else flag_rounds)
+        _rest_cloth(cloth, preset,
+                    preset.iterations if cloth is world.net else preset.flag_iterations)
     spec = effects.wind
     if spec.mode != "off":
         velocity = spec.velocity if wind is None else wind

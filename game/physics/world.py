@@ -72,6 +72,16 @@ class Event(NamedTuple):
 _REST_CACHE: dict[tuple, np.ndarray] = {}
 
 
+def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
+    """Kernel parameters for hanging a lone cloth to rest: gravity, still air, no ball."""
+    prm = np.zeros(K.N_PARAMS)
+    prm[K.P_GRAVITY] = GRAVITY
+    prm[K.P_ITERATIONS] = iterations
+    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = preset.constraint_tolerance
+    return prm
+
+
 def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: int,
                   seconds: float = 1.5) -> None:
     """Let a cloth hang under gravity in still air and make that its rest state (cached)."""
@@ -79,11 +89,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: i
         cloth.positions[:] = _REST_CACHE[key]
         cloth.settle_here()
         return
-    prm = np.zeros(K.N_PARAMS)
-    prm[K.P_GRAVITY] = GRAVITY
-    prm[K.P_ITERATIONS] = iterations
-    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
-    prm[K.P_TOLERANCE] = preset.constraint_tolerance
+    prm = still_air_params(preset, iterations)
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
