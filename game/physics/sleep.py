@@ -232,7 +232,7 @@ class ClothSchedule:
     def ball_box(self, dt: float) -> tuple[np.ndarray, np.ndarray] | None:
         """Bounds the ball can reach over the coming lookahead (None: no ball in play)."""
         w = self.world
-        if not getattr(w, "has_ball", True) or w.kick_time is None:
+        if not w.has_ball or w.kick_time is None:
             return None
         rule = self.rule
         ahead = max(dt, rule.ball_lookahead) * max(float(w.ball_time_scale), 1e-9)

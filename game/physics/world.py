@@ -237,9 +237,9 @@ class MatchWorld:
         self._slow_since: float | None = None
         for cloth in self.cloths:
             cloth.reset()
-        if getattr(self, "schedule", None) is not None:
+        if self.schedule is not None:
             self.schedule.reset()
-        self.keeper.scale = getattr(self, "keeper_scale", 1.0)
+        self.keeper.scale = self.keeper_scale
         self.keeper.reset()
         self._caps_prev = self.keeper_capsules.copy()
 
