@@ -311,10 +311,10 @@ class MatchWorld:
         prm[K.P_ITERATIONS] = self.preset.iterations
 
     def _set_fixed_params(self) -> None:
+        """The numbers that never change (the hooks: _set_ball_params, which calls this)."""
         pr = self.preset
         prm = self._prm
         prm[K.P_GRAVITY] = GRAVITY
-        prm[K.P_ITERATIONS] = pr.iterations
         prm[K.P_DELTA] = pr.net_contact_gap
         prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
         prm[K.P_RADIUS] = BALL_RADIUS
@@ -330,8 +330,6 @@ class MatchWorld:
         prm[K.P_E_POST] = pr.post_restitution
         prm[K.P_E_KEEPER] = pr.keeper_restitution
         prm[K.P_MU_KEEPER] = pr.keeper_friction
-        prm[K.P_CATCH_SPEED] = self.catch_speed
-        prm[K.P_BALL_TIME] = self.ball_time_scale
         prm[K.P_INERTIA] = BALL_INERTIA
         prm[K.P_LINE_BACK] = GOAL_LINE_BACK
         prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
@@ -340,7 +338,6 @@ class MatchWorld:
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
         prm[K.P_TOLERANCE] = pr.constraint_tolerance
-        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
