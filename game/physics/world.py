@@ -72,6 +72,16 @@ class Event(NamedTuple):
 _REST_CACHE: dict[tuple, np.ndarray] = {}
 
 
+def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
+    """Kernel parameters for hanging a lone cloth to rest: gravity, still air, no ball."""
+    prm = np.zeros(K.N_PARAMS)
+    prm[K.P_GRAVITY] = GRAVITY
+    prm[K.P_ITERATIONS] = iterations
+    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = preset.constraint_tolerance
+    return prm
+
+
 def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: int,
                   seconds: float = 1.5) -> None:
     """Let a cloth hang under gravity in still air and make that its rest state (cached)."""
@@ -79,11 +89,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: i
         cloth.positions[:] = _REST_CACHE[key]
         cloth.settle_here()
         return
-    prm = np.zeros(K.N_PARAMS)
-    prm[K.P_GRAVITY] = GRAVITY
-    prm[K.P_ITERATIONS] = iterations
-    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
-    prm[K.P_TOLERANCE] = preset.constraint_tolerance
+    prm = still_air_params(preset, iterations)
     stats = np.zeros(K.N_STATS)
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
@@ -231,9 +237,9 @@ class MatchWorld:
         self._slow_since: float | None = None
         for cloth in self.cloths:
             cloth.reset()
-        if getattr(self, "schedule", None) is not None:
+        if self.schedule is not None:
             self.schedule.reset()
-        self.keeper.scale = getattr(self, "keeper_scale", 1.0)
+        self.keeper.scale = self.keeper_scale
         self.keeper.reset()
         self._caps_prev = self.keeper_capsules.copy()
 
@@ -305,10 +311,10 @@ class MatchWorld:
         prm[K.P_ITERATIONS] = self.preset.iterations
 
     def _set_fixed_params(self) -> None:
+        """The numbers that never change (the hooks: _set_ball_params, which calls this)."""
         pr = self.preset
         prm = self._prm
         prm[K.P_GRAVITY] = GRAVITY
-        prm[K.P_ITERATIONS] = pr.iterations
         prm[K.P_DELTA] = pr.net_contact_gap
         prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
         prm[K.P_RADIUS] = BALL_RADIUS
@@ -324,8 +330,6 @@ class MatchWorld:
         prm[K.P_E_POST] = pr.post_restitution
         prm[K.P_E_KEEPER] = pr.keeper_restitution
         prm[K.P_MU_KEEPER] = pr.keeper_friction
-        prm[K.P_CATCH_SPEED] = self.catch_speed
-        prm[K.P_BALL_TIME] = self.ball_time_scale
         prm[K.P_INERTIA] = BALL_INERTIA
         prm[K.P_LINE_BACK] = GOAL_LINE_BACK
         prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
@@ -334,7 +338,6 @@ class MatchWorld:
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
         prm[K.P_TOLERANCE] = pr.constraint_tolerance
-        prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
