@@ -40,16 +40,13 @@ def kick_seed(match_seed: int, index: int) -> int:
 
 
 def make_world(setup: KickSetup, scene: str = "match"):
-    api = physics()
-    if api.source == "game.physics":  # the world its scene declares (data/scenes/, game.scenes)
-        from game.physics.scene import compose_world
-        from game.scenes import default_scenes
+    """A kick's world as its scene declares it (data/scenes/, game.scenes)."""
+    from game.physics.scene import compose_world
+    from game.scenes import default_scenes
 
-        return compose_world(default_scenes().get(scene), preset=setup.preset,
-                             keeper=api.KeeperSpec(**setup.keeper), wind=setup.wind,
-                             seed=setup.seed)
-    return api.MatchWorld(preset=setup.preset, keeper=api.KeeperSpec(**setup.keeper),
-                          wind=setup.wind, seed=setup.seed)
+    return compose_world(default_scenes().get(scene), preset=setup.preset,
+                         keeper=physics().KeeperSpec(**setup.keeper), wind=setup.wind,
+                         seed=setup.seed)
 
 
 def make_replay_world(setup: KickSetup):

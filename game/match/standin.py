@@ -1,8 +1,9 @@
-"""A ballistic stand-in for `game.physics.MatchWorld`, used only while game.physics is absent.
+"""A ballistic stand-in for `game.physics.MatchWorld`: a cheap world factory for media tests and
+the video benchmark, which need kicks but not cloth.
 
 It keeps the contract in docs/ARCHITECTURE.md (same constructor, methods and attributes) with the
 crudest physics that decides a kick: a point ball under gravity, a keeper as a box of capsules that
-slides and dives, a rigid net. `game.match.world` picks the real world whenever it can be imported.
+slides and dives, a rigid net. The game itself always plays on game.physics (`game.match.world`).
 """
 
 from __future__ import annotations
