@@ -10,7 +10,7 @@ from game.frame import Frame, HudView
 from game.match.session import KickResult, MatchSession, Side
 from game.states.backdrop import watch
 from game.states.base import State
-from game.states.scene import BEHIND_KICKER, physics_debug, pitch_frame
+from game.states.scene import BEHIND_KICKER, debug_overlay, pitch_frame
 
 EVENT_SOUNDS = {"kick": "kick", "post": "post", "net": "net", "keeper": "kick", "catch": "kick"}
 OUTCOME_WORDS = {"goal": "GOAL!", "saved": "Saved!", "post": "Off the post!", "wide": "Wide!",
@@ -128,8 +128,7 @@ class MatchState(State):
         kick = self.session.kick
         frame = pitch_frame("match", kick, self.sides, BEHIND_KICKER, self.app.content)
         frame.hud = self.hud()
-        if self.app.debug:
-            frame.debug = {**physics_debug(kick.world), "phase": kick.phase,
-                           "world_time": round(kick.world.time, 3), "steps": kick.steps,
-                           "world": self.app.physics_source, **self.app.debug_numbers()}
+        frame.debug = debug_overlay(self.app, kick.world, phase=kick.phase,
+                                    world_time=round(kick.world.time, 3), steps=kick.steps,
+                                    world=self.app.physics_source)
         return frame

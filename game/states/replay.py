@@ -13,7 +13,7 @@ from game.frame import Frame, HudView
 from game.match.session import KickResult, Side, make_replay_world, replay_kick
 from game.states.backdrop import watch
 from game.states.base import State
-from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, physics_debug, pitch_frame
+from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, debug_overlay, pitch_frame
 
 SLOW_MOTION = 2  # frames shown per physics step
 FAST_FORWARD = 12  # steps per frame through the aim and the meter (nothing to see there)
@@ -98,8 +98,7 @@ class KickReplay(State):
                             aim=self.kick.public_aim,
                             names=(self.sides[0].name, self.sides[1].name),
                             progress=running.fraction if exporting else None)
-        if getattr(self.app, "debug", False):
-            frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
+        frame.debug = debug_overlay(self.app, self.kick.world)
         return frame
 
 
@@ -152,6 +151,5 @@ class ReplayFilePlayback(State):
         frame.hud = HudView(message=f"Replay: kick {self.current + 1} of {len(self.queue)}",
                             aim=self.kick.public_aim,
                             names=(match.sides[0].name, match.sides[1].name))
-        if getattr(self.app, "debug", False):
-            frame.debug = {**physics_debug(self.kick.world), **self.app.debug_numbers()}
+        frame.debug = debug_overlay(self.app, self.kick.world)
         return frame

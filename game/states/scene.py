@@ -104,3 +104,11 @@ def physics_debug(world) -> dict[str, float | int | str]:
     for key, value in stats().items():
         out[key] = round(value, 3) if isinstance(value, float) else value
     return out
+
+
+def debug_overlay(app, world, /, **extra) -> dict[str, float | int | str] | None:
+    """The F3 overlay of a pitch screen: the world's numbers, the screen's own `extra`, then the
+    app's (frame rate, memory); None while F3 is off."""
+    if not getattr(app, "debug", False):
+        return None
+    return {**physics_debug(world), **extra, **app.debug_numbers()}
