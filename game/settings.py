@@ -376,7 +376,10 @@ def load_all(config_path: Path | None = None,
     that is not YAML, or not a mapping, is reported, kept as a backup beside it, and replaced by an
     empty one (the defaults), so the next start is clean and nothing the player wrote is lost.
     """
-    base, messages = load_settings(config_path)
+    config = str(config_path or DEFAULT_CONFIG)
+    config_tree, messages = read_yaml(Path(config))  # read once: merged alone and under the user's
+    base, problems = merge([(config_tree, config)])
+    messages = messages + problems
     user_path = Path(user_path or user_settings_path())
     if not user_path.exists():
         return base, base, messages
@@ -391,8 +394,7 @@ def load_all(config_path: Path | None = None,
         except OSError as exc:
             where = f"could not back it up ({exc.strerror}); using the defaults"
         return base, base, messages + [f"{p}; {where}" for p in problems]
-    config = str(config_path or DEFAULT_CONFIG)
-    settings, problems = merge([(read_yaml(Path(config))[0], config), (tree, str(user_path))])
+    settings, problems = merge([(config_tree, config), (tree, str(user_path))])
     problems = [p for p in problems if not p.startswith(config)]  # already in `messages`
     return settings, base, messages + problems
 
