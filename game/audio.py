@@ -13,7 +13,6 @@ from typing import Any
 
 SOUNDS_DIR = Path(__file__).resolve().parent.parent / "data" / "sounds"
 NAMES = ("kick", "post", "net", "whistle", "crowd", "crowd_cheer", "crowd_groan")
-LOOPS = {"crowd"}
 
 
 def _stderr(line: str) -> None:
