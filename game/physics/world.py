@@ -183,6 +183,7 @@ class MatchWorld:
             self._xpbd = {c.name: xpbd.prepare(c, self.preset.compliance) for c in self.cloths}
         self.last_step_ms = 0.0
         self.mean_step_ms = 0.0
+        self._timed_steps = 0
         # hooks for powers (defaults per ARCHITECTURE.md)
         self.keeper_scale = 1.0
         self.keeper_speed_factor = 1.0
@@ -456,8 +457,11 @@ class MatchWorld:
             self.schedule.after(dt)
         self._decide()
         self.last_step_ms = (clock.perf_counter() - started) * 1e3
-        self.mean_step_ms = self.last_step_ms if self.mean_step_ms == 0.0 else (
-            self.mean_step_ms + 0.05 * (self.last_step_ms - self.mean_step_ms))
+        self._timed_steps += 1
+        if self._timed_steps == 2:  # a world's first step may hold numba's compile: not in the mean
+            self.mean_step_ms = self.last_step_ms
+        elif self._timed_steps > 2:
+            self.mean_step_ms += 0.05 * (self.last_step_ms - self.mean_step_ms)
 
     def _xpbd_match_frame(self, a: dict, net_on: bool, n_sub: int, dt: float,
                           caps0: np.ndarray, caps1: np.ndarray) -> None:
