@@ -8,6 +8,7 @@ from KickerView.run_up, because no physics moves him.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -40,9 +41,9 @@ def body_rows(body: BodyView) -> np.ndarray:
     caps = np.asarray(body.capsules, dtype=np.float64).reshape(-1, 7)
     rows = np.empty((len(caps), CAPSULE_FLOATS), dtype=np.float32)
     rows[:, :7] = caps
-    names = body.names if len(body.names) == len(caps) else ("torso",) * len(caps)
-    rows[:, 7:] = [part_colour(n, body.primary, body.secondary) for n in names]
-    heads = [i for i, n in enumerate(names) if n.lower() == "head"]
+    names = tuple(body.names) if len(body.names) == len(caps) else ("torso",) * len(caps)
+    colours, heads = _dress(names, _rgb(body.primary), _rgb(body.secondary))
+    rows[:, 7:] = colours
     if heads:  # hair on the back and top of the head (keepers face the kicker, +z)
         hair = rows[heads].copy()
         r = hair[:, 6:7]
@@ -52,6 +53,18 @@ def body_rows(body: BodyView) -> np.ndarray:
         hair[:, 7:] = HAIR
         rows = np.concatenate([rows, hair])
     return rows
+
+
+def _rgb(colour) -> tuple[float, float, float]:
+    return tuple(float(c) for c in colour)
+
+
+@lru_cache(maxsize=64)
+def _dress(names: tuple[str, ...], primary, secondary) -> tuple[np.ndarray, list[int]]:
+    """Each part's colour and which rows are heads: the same for a body's whole life."""
+    colours = np.array([part_colour(n, primary, secondary) for n in names], dtype=np.float32)
+    colours.flags.writeable = False  # shared by every frame that asks
+    return colours.reshape(-1, 3), [i for i, n in enumerate(names) if n.lower() == "head"]
 
 
 def _smooth(t: float) -> float:
@@ -78,14 +91,20 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
     state keeps counting) is the follow-through. At run_up = 1 the right boot is 0.35 m in front
     of `position` and just off the ground: where the state puts the ball.
     """
-    s = float(kicker.run_up)
-    yaw = float(kicker.facing)
+    return _kicker_rows(_rgb(kicker.position), float(kicker.facing), float(kicker.run_up),
+                        _rgb(kicker.primary))
+
+
+@lru_cache(maxsize=8)
+def _kicker_rows(position, yaw: float, s: float, primary) -> np.ndarray:
+    """kicker_pose's rows for one pose (a kicker standing at the mark asks for the same one
+    every frame until the run-up starts)."""
     # facing 0 runs toward -z (the goal); a positive facing turns toward +x, the kicker's right
     fwd = np.array([math.sin(yaw), 0.0, -math.cos(yaw)])
     right = np.array([math.cos(yaw), 0.0, math.sin(yaw)])
     up = np.array([0.0, 1.0, 0.0])
-    base = np.asarray(kicker.position, dtype=np.float64)
-    shirt = tuple(kicker.primary)
+    base = np.asarray(position, dtype=np.float64)
+    shirt = primary
     shorts = (0.95, 0.95, 0.95)
     sock = tuple(0.85 * c for c in shirt)
 
@@ -138,7 +157,9 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
         hand = elbow + 0.28 * (-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
         cap(shoulder, elbow, 0.06, shirt)
         cap(elbow, hand, 0.05, SKIN)
-    return np.array(rows, dtype=np.float32)
+    out = np.array(rows, dtype=np.float32)
+    out.flags.writeable = False  # cached: callers copy (np.concatenate) and never write
+    return out
 
 
 KEEPER_PARTS = ("head", "torso", "pelvis", "upper_arm_l", "forearm_l", "hand_l", "upper_arm_r",

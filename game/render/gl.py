@@ -99,7 +99,7 @@ class _ClothSlot:
         GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, GL.GL_STATIC_DRAW)
         GL.glBindVertexArray(0)
         self.rest = np.array(cloth.positions, dtype=np.float64)
-        self.pinned = np.ones(n, dtype=bool)
+        self.still = np.arange(n)  # nodes that have never moved: at first all, soon the pins
         self.uploads = 0
 
     def matches(self, cloth: ClothView) -> bool:
@@ -113,8 +113,9 @@ class _ClothSlot:
 
     def pole(self, positions: np.ndarray) -> tuple[float, float, float] | None:
         """A flag's pole: under the nodes that have never moved (the ones pinned to it)."""
-        self.pinned &= np.all(np.abs(positions - self.rest) < 1e-7, axis=1)
-        fixed = positions[self.pinned] if 0 < self.pinned.sum() < self.nodes else None
+        still = self.still  # only these can still be pins, so only these are looked at
+        self.still = still[np.all(np.abs(positions[still] - self.rest[still]) < 1e-7, axis=1)]
+        fixed = positions[self.still] if 0 < len(self.still) < self.nodes else None
         if fixed is None:  # nothing has moved yet: guess the edge nearest the goal's centre
             near = np.abs(positions[:, 0]).min()
             fixed = positions[np.abs(np.abs(positions[:, 0]) - near) < 1e-3]
@@ -197,6 +198,7 @@ class GLRenderer:
         # the still-camera background (see draw); static_cache = False always draws it live
         self.static_cache = True
         self._last_camera: tuple | None = None
+        self._vp: np.ndarray | None = None  # view-projection of _last_camera
         self._background_key: tuple | None = None
         self._background: tuple[int, int, int] | None = None
         self._background_buffers: list[int] = []
@@ -212,11 +214,15 @@ class GLRenderer:
         self.p_static = _Program(programs.STATIC_VERT, programs.COLOUR_FRAG, "static",
                                  ("u_vp", *keys))
         self.p_capsule = _Program(programs.CAPSULE_VERT, programs.RGBA_FRAG, "capsule",
-                                  ("u_vp", "u_shadow", "u_lamp", "u_shadow_alpha", *keys))
+                                  ("u_vp", *keys))
+        self.p_shadow = _Program(programs.SHADOW_VERT, programs.SHADOW_FRAG, "shadow",
+                                 ("u_vp", "u_lamp", "u_shadow_alpha"))
         self.p_ball = _Program(programs.BALL_VERT, programs.BALL_FRAG, "ball",
                                ("u_vp", "u_model", "u_texture", *keys))
         self.p_cloth = _Program(programs.CLOTH_VERT, programs.CLOTH_FRAG, "cloth",
-                                ("u_vp", "u_mode", "u_colour", "u_texture", *keys))
+                                ("u_vp", "u_colour", "u_texture", *keys))
+        self.p_twine = _Program(programs.TWINE_VERT, programs.TWINE_FRAG, "twine",
+                                ("u_vp", "u_colour"))
         self.p_crowd = _Program(programs.CROWD_VERT, programs.COLOUR_FRAG, "crowd",
                                 ("u_vp", "u_time", "u_excite", "u_shirts"))
         self.p_glow = _Program(programs.GLOW_VERT, programs.GLOW_FRAG, "glow",
@@ -267,7 +273,7 @@ class GLRenderer:
         GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
                         GL.GL_DYNAMIC_DRAW)
         self.capsule_vao, self.capsule_index_count = self._capsule_mesh(6, 10)
-        self.shadow_vao, self.shadow_index_count = self._capsule_mesh(4, 6)
+        self.shadow_vao = self._shadow_quads()
         verts, idx = uv_sphere()
         self.ball_index_count = len(idx)
         self.ball_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
@@ -278,6 +284,18 @@ class GLRenderer:
     def _capsule_mesh(self, rings: int, segments: int) -> tuple[int, int]:
         verts, idx = capsule_template(rings, segments)
         vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)], indices=idx)
+        self._capsule_instances(vao)
+        return vao, len(idx)
+
+    def _shadow_quads(self) -> int:
+        """One ground quad a capsule (corners -1..1), placed by SHADOW_VERT from the capsule."""
+        corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
+        vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
+        self._capsule_instances(vao)
+        return vao
+
+    def _capsule_instances(self, vao: int) -> None:
+        """Attach the capsule rows (ends, radius, colour; one per instance) to a VAO."""
         GL.glBindVertexArray(vao)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
         stride = CAPSULE_FLOATS * 4
@@ -287,7 +305,6 @@ class GLRenderer:
                                      ctypes.c_void_p(offset * 4))
             GL.glVertexAttribDivisor(loc, 1)
         GL.glBindVertexArray(0)
-        return vao, len(idx)
 
     def texture(self, relative: str, repeat: bool = False) -> int | None:
         """A texture from data/ loaded with pygame's image loader, once; None if unreadable."""
@@ -319,9 +336,6 @@ class GLRenderer:
         w, h = self.width, self.height
         target = int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING))
         cam = frame.camera
-        self._view = look_at(cam.eye, cam.target, cam.up)
-        self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
-        vp = (self._proj @ self._view).astype(np.float32)
         excite = _excitement(frame)
         # The stadium, crowd, sky and lamps only change when the camera does (or the crowd
         # jumps). Once the camera holds still, they are drawn once into an offscreen picture
@@ -331,6 +345,11 @@ class GLRenderer:
                excite)
         still = key == self._last_camera
         self._last_camera = key
+        if not still or self._vp is None:  # the matrices follow the camera, not the frame
+            self._view = look_at(cam.eye, cam.target, cam.up)
+            self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
+            self._vp = (self._proj @ self._view).astype(np.float32)
+        vp = self._vp
         if self.static_cache and still and excite == 0.0:
             if self._background_key != key:
                 self._draw_background(vp, cam, frame, excite)
@@ -366,7 +385,9 @@ class GLRenderer:
         GL.glClear(clear)
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthFunc(GL.GL_LEQUAL)
-        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_CULL_FACE)  # bodies and the ball turn it on for themselves
+        GL.glCullFace(GL.GL_BACK)
+        GL.glFrontFace(GL.GL_CCW)
         GL.glDisable(GL.GL_BLEND)
 
     def _scenery(self, vp: np.ndarray, cam: Camera, frame: Frame, excite: float) -> None:
@@ -494,7 +515,8 @@ class GLRenderer:
         GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
 
     def _shadows(self, vp: np.ndarray, rows: np.ndarray, frame: Frame) -> None:
-        """Flattened bodies on the grass, one pass per tower; stencil stops double darkening."""
+        """Bodies' and the ball's shadows on the grass, one pass per tower (SHADOW_VERT); the
+        stencil keeps two capsules from darkening one pixel twice for the same tower."""
         ball = frame.ball if frame.scene != "select" else None
         if ball is not None:
             r = float(ball.radius)
@@ -503,10 +525,9 @@ class GLRenderer:
         self._upload_capsules(rows)
         if len(rows) == 0:
             return
-        prog = self.p_capsule
+        prog = self.p_shadow
         GL.glUseProgram(prog.id)
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
-        GL.glUniform1i(prog.u["u_shadow"], 1)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
         GL.glDepthMask(GL.GL_FALSE)
@@ -517,8 +538,7 @@ class GLRenderer:
             GL.glStencilFunc(GL.GL_NOTEQUAL, i + 1, 0xFF)
             GL.glUniform3f(prog.u["u_lamp"], *lamp)
             GL.glUniform1f(prog.u["u_shadow_alpha"], alpha)
-            self.counter.elements_instanced("shadow", GL.GL_TRIANGLES, self.shadow_index_count,
-                                            len(rows))
+            self.counter.arrays_instanced("shadow", GL.GL_TRIANGLES, 6, len(rows))
         GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glDepthMask(GL.GL_TRUE)
         GL.glDisable(GL.GL_BLEND)
@@ -530,9 +550,10 @@ class GLRenderer:
         prog = self.p_capsule
         GL.glUseProgram(prog.id)
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
-        GL.glUniform1i(prog.u["u_shadow"], 0)
         GL.glBindVertexArray(self.capsule_vao)
+        GL.glEnable(GL.GL_CULL_FACE)  # closed and wound outward: the far side never shows
         self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
+        GL.glDisable(GL.GL_CULL_FACE)
 
     def _ball(self, vp: np.ndarray, frame: Frame) -> None:
         ball = frame.ball
@@ -545,7 +566,9 @@ class GLRenderer:
         GL.glActiveTexture(GL.GL_TEXTURE0)
         GL.glBindTexture(GL.GL_TEXTURE_2D, self.ball_texture or self.ui.white)
         GL.glBindVertexArray(self.ball_vao)
+        GL.glEnable(GL.GL_CULL_FACE)
         self.counter.elements("ball", GL.GL_TRIANGLES, self.ball_index_count)
+        GL.glDisable(GL.GL_CULL_FACE)
 
     def _slot(self, cloth: ClothView) -> _ClothSlot:
         slot = self._cloths.get(cloth.name)
@@ -555,7 +578,7 @@ class GLRenderer:
         return slot
 
     def _cloth_slots(self, frame: Frame, draw_vp: np.ndarray | None) -> None:
-        """Flags opaque first, then the net's twine and its faint veil, blended."""
+        """Flags opaque first, then the net's twine, blended."""
         if draw_vp is None:
             return
         prog = self.p_cloth
@@ -575,7 +598,6 @@ class GLRenderer:
                     tex = self.texture(cloth.texture) or self.texture(DEFAULT_FLAG)
                 if tex is None:
                     tint = tuple(cloth.colour)
-                GL.glUniform1i(prog.u["u_mode"], 1)
                 GL.glUniform4f(prog.u["u_colour"], *tint, 1.0)
                 GL.glBindTexture(GL.GL_TEXTURE_2D, tex or self.ui.white)
                 GL.glBindVertexArray(slot.vao)
@@ -586,7 +608,9 @@ class GLRenderer:
             return
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
-        GL.glUniform1i(prog.u["u_mode"], 0)
+        prog = self.p_twine
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, draw_vp)
         for cloth, slot in nets:
             GL.glBindVertexArray(slot.vao)
             r, g, b = cloth.colour

@@ -1,9 +1,10 @@
 """GLSL 330 core sources for every pass the renderer draws.
 
-Lighting is done per vertex where it can be (llvmpipe shades pixels on the CPU, so fragment work
-is the expensive kind): two key lights from the floodlight towers, a sky/ground hemisphere term
-and an ambient floor. Shadows are planar: each body is flattened onto the grass along the ray
-from a tower's lamps.
+Lighting is done per vertex where it can be (llvmpipe shades pixels on the CPU, on its worker
+threads): two key lights from the floodlight towers, a sky/ground hemisphere term and an ambient
+floor. llvmpipe also sets up every primitive on the thread that submits it, so passes with many
+small primitives are kept few. Shadows fall on the grass from two towers' lamps, computed per
+pixel against each capsule (SHADOW_VERT).
 """
 
 LIGHTING = """
@@ -48,9 +49,6 @@ layout(location = 3) in vec3 i_b;
 layout(location = 4) in float i_radius;
 layout(location = 5) in vec3 i_colour;
 uniform mat4 u_vp;
-uniform int u_shadow;        // 1: flatten onto the grass along the ray from u_lamp
-uniform vec3 u_lamp;
-uniform float u_shadow_alpha;
 out vec4 v_colour;
 """ + LIGHTING + """
 void main() {
@@ -62,16 +60,100 @@ void main() {
     vec3 z = cross(x, y);
     vec3 n = a_sphere.x * x + a_sphere.y * y + a_sphere.z * z;
     vec3 p = mix(i_a, i_b, a_end) + i_radius * n;
-    if (u_shadow == 1) {
-        float h = max(u_lamp.y - p.y, 0.05);
-        float t = (u_lamp.y - 0.016) / h;
-        p = u_lamp + (p - u_lamp) * t;
-        p.y = 0.016;
-        v_colour = vec4(0.0, 0.0, 0.0, u_shadow_alpha);
-    } else {
-        v_colour = vec4(floodlit(n, i_colour) + 0.08 * pow(max(n.y, 0.0), 4.0), 1.0);
-    }
+    v_colour = vec4(floodlit(n, i_colour) + 0.08 * pow(max(n.y, 0.0), 4.0), 1.0);
     gl_Position = u_vp * vec4(p, 1.0);
+}
+"""
+
+# A capsule's shadow on the grass from one lamp, worked out per pixel: a quad on the ground
+# round where the capsule's ends fall along the lamp's rays, and for each of its pixels the
+# question "does the ray from here to the lamp pass within the radius of the capsule's axis?"
+# Two triangles a capsule instead of a flattened mesh of dozens: llvmpipe sets up every
+# triangle on the submitting thread, while pixels are shaded on its worker threads.
+GROUND_SHADOW = "0.016"  # metres above the grass, so the shadow never fights it for depth
+
+SHADOW_VERT = """
+#version 330 core
+layout(location = 0) in vec2 a_corner;   // -1 .. 1 along the shadow, then across it
+layout(location = 2) in vec3 i_a;
+layout(location = 3) in vec3 i_b;
+layout(location = 4) in float i_radius;
+uniform mat4 u_vp;
+uniform vec3 u_lamp;
+out vec3 v_ground;
+flat out vec3 v_a;
+flat out vec3 v_b;
+flat out float v_radius;
+const float GROUND = """ + GROUND_SHADOW + """;
+vec2 onto_ground(vec3 p, out float reach) {
+    // where the lamp's ray through p meets the ground, and how far the shadow of a ball of
+    // i_radius there can reach (longer the lower the lamp stands over it)
+    float h = max(u_lamp.y - p.y, 0.05);
+    float t = (u_lamp.y - GROUND) / h;
+    reach = i_radius * t * length(u_lamp - p) / h;
+    return (u_lamp + (p - u_lamp) * t).xz;
+}
+void main() {
+    float ra, rb;
+    vec2 pa = onto_ground(i_a, ra);
+    vec2 pb = onto_ground(i_b, rb);
+    vec2 d = pb - pa;
+    float len = length(d);
+    vec2 along = len > 1e-5 ? d / len : vec2(1.0, 0.0);
+    vec2 across = vec2(-along.y, along.x);
+    float reach = max(ra, rb) * 1.05 + 0.02;
+    vec2 xz = 0.5 * (pa + pb) + along * a_corner.x * (0.5 * len + reach)
+              + across * a_corner.y * reach;
+    v_ground = vec3(xz.x, GROUND, xz.y);
+    v_a = i_a;
+    v_b = i_b;
+    v_radius = i_radius;
+    gl_Position = u_vp * vec4(v_ground, 1.0);
+}
+"""
+
+SHADOW_FRAG = """
+#version 330 core
+in vec3 v_ground;
+flat in vec3 v_a;
+flat in vec3 v_b;
+flat in float v_radius;
+uniform vec3 u_lamp;
+uniform float u_shadow_alpha;
+out vec4 frag;
+// the least distance between segments p0-p1 and a-b (clamped closest points; p0 != p1)
+float segments_apart(vec3 p0, vec3 p1, vec3 a, vec3 b) {
+    vec3 d1 = p1 - p0;
+    vec3 d2 = b - a;
+    vec3 r = p0 - a;
+    float l1 = dot(d1, d1);
+    float l2 = dot(d2, d2);
+    float c = dot(d1, r);
+    float s;
+    float t = 0.0;
+    if (l2 < 1e-8) {  // a ball: the axis is a point
+        s = clamp(-c / l1, 0.0, 1.0);
+    } else {
+        float f = dot(d2, r);
+        float k = dot(d1, d2);
+        float den = l1 * l2 - k * k;
+        s = den > 1e-8 ? clamp((k * f - c * l2) / den, 0.0, 1.0) : 0.0;
+        t = (k * s + f) / l2;
+        if (t < 0.0) {
+            t = 0.0;
+            s = clamp(-c / l1, 0.0, 1.0);
+        } else if (t > 1.0) {
+            t = 1.0;
+            s = clamp((k - c) / l1, 0.0, 1.0);
+        }
+    }
+    return length(p0 + d1 * s - (a + d2 * t));
+}
+void main() {
+    // a hard edge: a softened one would leave its stencil mark on pixels it only half
+    // darkened, and an overlapping capsule could not finish them (light seams)
+    if (segments_apart(v_ground, u_lamp, v_a, v_b) > v_radius) discard;
+    frag = vec4(0.0, 0.0, 0.0, u_shadow_alpha);
 }
 """
 
@@ -127,22 +209,34 @@ CLOTH_FRAG = """
 #version 330 core
 in vec3 v_world;
 in vec2 v_uv;
-uniform int u_mode;        // 0: net twine (flat colour), 1: textured flag, 2: net veil
-uniform vec4 u_colour;
+uniform vec4 u_colour;     // a tint (white for a textured flag)
 uniform sampler2D u_texture;
 uniform vec3 u_key0;
 uniform vec3 u_key1;
 out vec4 frag;
 void main() {
-    if (u_mode == 1) {
-        // the cloth's normal from screen-space derivatives: no per-frame normals on the CPU
-        vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
-        float k = 0.55 * abs(dot(n, u_key0)) + 0.45 * abs(dot(n, u_key1));
-        frag = vec4(texture(u_texture, v_uv).rgb * u_colour.rgb * (0.35 + 0.8 * k), 1.0);
-    } else {
-        frag = u_colour;
-    }
+    // the cloth's normal from screen-space derivatives: no per-frame normals on the CPU
+    vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
+    float k = 0.55 * abs(dot(n, u_key0)) + 0.45 * abs(dot(n, u_key1));
+    frag = vec4(texture(u_texture, v_uv).rgb * u_colour.rgb * (0.35 + 0.8 * k), 1.0);
 }
+"""
+
+# The net's twine: position in, one colour out, nothing interpolated. llvmpipe sets every line
+# up on the submitting thread and pays for each value carried to the pixels; the net is
+# thousands of lines, so it carries none.
+TWINE_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_vp;
+void main() { gl_Position = u_vp * vec4(a_position, 1.0); }
+"""
+
+TWINE_FRAG = """
+#version 330 core
+uniform vec4 u_colour;
+out vec4 frag;
+void main() { frag = u_colour; }
 """
 
 CROWD_VERT = """

@@ -2,7 +2,9 @@
 
 Everything 2D is a list of textured quads in pixels; `UiBatch.flush` uploads them with one
 glBufferSubData into a buffer made once, and issues one draw per run of quads that share a
-texture (a solid panel uses a 1x1 white texture), so a whole HUD is a handful of draw calls.
+texture. Text, the white of solid panels and the dots' disc share one atlas
+(game.render.text), so a whole HUD is one draw call; only pictures with textures of their own
+(flags, a video) start another.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from game.frame import HudView, MenuView
 from game.render import programs
 from game.render.gpu import Attribute, Counter, upload_texture, vertex_array
 from game.render.shaders import program
-from game.render.text import TextCache
+from game.render.text import Atlas, TextCache
 
 MAX_QUADS = 2048
 QUAD_FLOATS = 6 * 8
@@ -49,9 +51,15 @@ class UiBatch:
         self.vao, self.vbo, _ = vertex_array(
             None, [Attribute(0, 2, 0), Attribute(1, 2, 2), Attribute(2, 4, 4)], dynamic=True,
             capacity_bytes=MAX_QUADS * QUAD_FLOATS * 4)
+        # a 1x1 white texture for 3D passes that draw untextured (the ball with no image)
         self.white = upload_texture(np.full((1, 1, 4), 255, dtype=np.uint8), mipmaps=False)
-        self.disc_texture = upload_texture(_disc_pixels(), mipmaps=False)
-        self.text = TextCache()
+        self.atlas = Atlas()
+        x, y = self.atlas.place(np.full((4, 4, 4), 255, dtype=np.uint8), permanent=True)
+        u, v = (x + 2) / self.atlas.size, (y + 2) / self.atlas.size  # inside, so all white
+        self.white_uv = (u, v, u, v)
+        disc = _disc_pixels()
+        self.disc_uv = self.atlas.uv(*self.atlas.place(disc, permanent=True), *disc.shape[1::-1])
+        self.text = TextCache(self.atlas)
         self._quads: list[tuple] = []
         self._uploaded: list[tuple] = []  # what the buffer holds now
         self.width = 1
@@ -83,10 +91,13 @@ class UiBatch:
 
     def rect(self, x0: float, y0: float, x1: float, y1: float, colour, texture: int | None = None,
              uv=(0.0, 0.0, 1.0, 1.0)) -> None:
-        self._quads.append((x0, y0, x1, y1, *uv, *colour, texture or self.white))
+        """A quad; with no texture, solid colour (the atlas's white, whatever uv says)."""
+        if not texture:
+            texture, uv = self.atlas.texture, self.white_uv
+        self._quads.append((x0, y0, x1, y1, *uv, *colour, texture))
 
     def disc(self, cx: float, cy: float, r: float, colour) -> None:
-        self.rect(cx - r, cy - r, cx + r, cy + r, colour, self.disc_texture)
+        self.rect(cx - r, cy - r, cx + r, cy + r, colour, self.atlas.texture, self.disc_uv)
 
     def label(self, text: str, x: float, y: float, size: float, colour=WHITE,
               align: str = "left", bold: bool = False, shadow: bool = True) -> tuple[float, float]:
@@ -98,11 +109,10 @@ class UiBatch:
             x -= w / 2
         elif align == "right":
             x -= w
-        # v = 1 is the image's top row (see upload_texture)
         if shadow:
             o = max(1.0, px / 16)
-            self.rect(x + o, y + o, x + o + w, y + o + h, SHADOW, t.texture, (0, 1, 1, 0))
-        self.rect(x, y, x + w, y + h, colour, t.texture, (0, 1, 1, 0))
+            self.rect(x + o, y + o, x + o + w, y + o + h, SHADOW, t.texture, t.uv)
+        self.rect(x, y, x + w, y + h, colour, t.texture, t.uv)
         return w, h
 
     # -- drawing -------------------------------------------------------------------------

@@ -51,7 +51,7 @@ def test_pause_dims_the_match_behind_its_menu(renderer):
     paused = render(renderer, samples.sample_frame("pause", 1.0))
     bottom = slice(int(H * 0.8), H)
     assert paused[bottom].mean() < 0.7 * match[bottom].mean()
-    assert renderer.stats.by_pass["ui"] > 1
+    assert renderer.stats.by_pass["ui"] > 1  # the HUD, then the pause layer over it
 
 
 def test_the_goal_posts_are_white_where_the_camera_projects_them(renderer):
@@ -82,6 +82,33 @@ def test_the_ball_is_drawn_where_the_camera_projects_it(renderer):
     assert patch.max() > 60  # the ball changes what is at its projected centre
     assert not is_grass(at(with_ball, centre))
     assert is_grass(at(without, centre))
+
+
+def test_the_ball_casts_a_shadow_along_each_towers_rays_and_nowhere_else(renderer):
+    from game.render.camera import project
+    from game.render.stadium import SHADOW_LIGHTS
+
+    frame = samples.sample_frame("match", 1.0)
+    frame.keepers, frame.kicker = [], None  # only the ball casts a shadow
+    ball = np.array([1.5, 1.2, 8.0])  # in the air, clear of the net and the goal
+    frame.ball.position = ball
+    frame.ball.radius = 0.6  # a shadow some pixels wide at this distance
+    lit = render(renderer, frame)
+    frame.ball.position = np.array([0.0, -5.0, 11.0])  # under the pitch: no shadow at all
+    bare = render(renderer, frame)
+    for lamp in SHADOW_LIGHTS:
+        lamp = np.asarray(lamp)
+        t = lamp[1] / (lamp[1] - ball[1])  # the lamp's ray through the ball meets y = 0
+        ground = lamp + (ball - lamp) * t
+        shade = at(lit, project(frame.camera, ground, W, H))
+        assert shade.sum() < 0.85 * at(bare, project(frame.camera, ground, W, H)).sum()
+        # 2 m to the side of the lamp's ray (3 shadow radii), the grass is as with no ball
+        across = np.array([lamp[2] - ground[2], 0.0, ground[0] - lamp[0]])
+        sides = [ground + k * across / np.linalg.norm(across) for k in (2.0, -2.0)]
+        on_screen = [np.array(project(frame.camera, p, W, H)[:2]) for p in sides]
+        ball_xy = np.array(project(frame.camera, ball, W, H)[:2])
+        xy = max(on_screen, key=lambda q: np.linalg.norm(q - ball_xy))  # not behind the ball
+        assert np.abs(at(lit, xy) - at(bare, xy)).max() <= 2
 
 
 def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
@@ -150,7 +177,8 @@ def test_the_crowd_is_thousands_of_spectators_in_one_instanced_draw(renderer, mo
     assert renderer.stats.by_pass["crowd"] == 1
 
 
-def test_hud_text_textures_are_made_once_and_then_reused(renderer, monkeypatch):
+def test_hud_text_is_rendered_once_into_the_atlas_and_the_hud_is_one_draw(renderer,
+                                                                          monkeypatch):
     from OpenGL import GL
 
     frame = samples.sample_frame("match", 1.0)
@@ -158,12 +186,44 @@ def test_hud_text_textures_are_made_once_and_then_reused(renderer, monkeypatch):
     made = []
     real = GL.glGenTextures
     monkeypatch.setattr(GL, "glGenTextures", lambda n: made.append(n) or real(n))
-    created = renderer.ui.text.created
+    text = renderer.ui.text
+    created, writes = text.created, renderer.ui.atlas.writes
     render(renderer, frame)
-    assert made == [] and renderer.ui.text.created == created
+    assert made == [] and text.created == created and renderer.ui.atlas.writes == writes
+    assert renderer.stats.by_pass["ui"] == 1  # text, panels and dots: one texture, one draw
     frame.hud.message = "SAVED!"
     render(renderer, frame)
-    assert renderer.ui.text.created == created + 1 and len(made) == 1
+    # a new string is written into the atlas: no texture is made for it
+    assert text.created == created + 1 and renderer.ui.atlas.writes == writes + 1
+    assert made == []
+
+
+def test_a_full_atlas_starts_again_and_the_hud_is_laid_out_afresh(gl_window):
+    from game.render.gl import GLRenderer
+    from game.render.text import ATLAS_SIZE
+
+    small = GLRenderer(W, H)
+    frame = samples.sample_frame("match", 1.0)
+    render(small, frame)
+    before = render(small, frame)  # the still camera's picture, as every later frame draws it
+    text = small.ui.text
+    # strings of one height fill shelves across the atlas until none is left
+    i = 0
+    while text.evicted == 0:
+        text.get(f"filler {i:05d} " * 12, 40)
+        i += 1
+        assert i < ATLAS_SIZE  # it must fill at some point
+    assert len(text) == 1  # only the string that did not fit, in a fresh atlas
+    after = render(small, frame)  # the HUD's cached quads named texels now reused
+    assert np.abs(after - before).max() <= 2
+
+
+def test_a_string_larger_than_the_atlas_gets_a_texture_of_its_own(renderer):
+    from game.render.text import ATLAS_SIZE
+
+    atlas = renderer.ui.atlas
+    big = renderer.ui.text.get("W" * (ATLAS_SIZE // 20), 60)
+    assert big.width > atlas.size and big.own and big.texture != atlas.texture
 
 
 def test_resize_draws_into_the_new_size(renderer):
