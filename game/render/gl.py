@@ -41,9 +41,9 @@ from game.render.gpu import (  # noqa: E402
 )
 from game.render.meshes import (  # noqa: E402
     CROWD_BLOCK,
-    capsule_template,
     spectator_template,
     twine_edges,
+    unit_cube,
     uv_sphere,
 )
 from game.render.shaders import program  # noqa: E402
@@ -213,8 +213,8 @@ class GLRenderer:
         keys = ("u_key0", "u_key1")
         self.p_static = _Program(programs.STATIC_VERT, programs.COLOUR_FRAG, "static",
                                  ("u_vp", *keys))
-        self.p_capsule = _Program(programs.CAPSULE_VERT, programs.RGBA_FRAG, "capsule",
-                                  ("u_vp", *keys))
+        self.p_capsule = _Program(programs.CAPSULE_VERT, programs.CAPSULE_FRAG, "capsule",
+                                  ("u_vp", "u_eye", *keys))
         self.p_shadow = _Program(programs.SHADOW_VERT, programs.SHADOW_FRAG, "shadow",
                                  ("u_vp", "u_lamp", "u_shadow_alpha"))
         self.p_ball = _Program(programs.BALL_VERT, programs.BALL_FRAG, "ball",
@@ -272,7 +272,7 @@ class GLRenderer:
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
         GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
                         GL.GL_DYNAMIC_DRAW)
-        self.capsule_vao, self.capsule_index_count = self._capsule_mesh(6, 10)
+        self.capsule_vao, self.capsule_index_count = self._capsule_boxes()
         self.shadow_vao = self._shadow_quads()
         verts, idx = uv_sphere()
         self.ball_index_count = len(idx)
@@ -281,9 +281,10 @@ class GLRenderer:
         self.ball_texture = self.texture("textures/ball.png", repeat=True)
         self.sky_vao = GL.glGenVertexArrays(1)
 
-    def _capsule_mesh(self, rings: int, segments: int) -> tuple[int, int]:
-        verts, idx = capsule_template(rings, segments)
-        vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 1, 3)], indices=idx)
+    def _capsule_boxes(self) -> tuple[int, int]:
+        """The unit cube, wound outward, that CAPSULE_VERT fits round each capsule."""
+        verts, idx = unit_cube()
+        vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0)], indices=idx)
         self._capsule_instances(vao)
         return vao, len(idx)
 
@@ -364,7 +365,7 @@ class GLRenderer:
         in_world = frame.scene != "select"
         rows = self._capsule_rows(frame, in_world)
         self._shadows(vp, rows, frame)
-        self._capsules(vp, rows)
+        self._capsules(vp, rows, cam.eye)
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
         self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
@@ -543,15 +544,16 @@ class GLRenderer:
         GL.glDepthMask(GL.GL_TRUE)
         GL.glDisable(GL.GL_BLEND)
 
-    def _capsules(self, vp: np.ndarray, rows: np.ndarray) -> None:
+    def _capsules(self, vp: np.ndarray, rows: np.ndarray, eye) -> None:
         n = len(rows)
         if n == 0:
             return
         prog = self.p_capsule
         GL.glUseProgram(prog.id)
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform3f(prog.u["u_eye"], *(float(c) for c in eye))
         GL.glBindVertexArray(self.capsule_vao)
-        GL.glEnable(GL.GL_CULL_FACE)  # closed and wound outward: the far side never shows
+        GL.glEnable(GL.GL_CULL_FACE)  # the box's far faces: each pixel is traced once
         self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
         GL.glDisable(GL.GL_CULL_FACE)
 
@@ -765,7 +767,7 @@ class GLRenderer:
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDisable(GL.GL_BLEND)
         self._upload_capsules(rows)
-        self._capsules(vp, rows)
+        self._capsules(vp, rows, eye)
         GL.glDisable(GL.GL_DEPTH_TEST)
         GL.glEnable(GL.GL_BLEND)
         GL.glDisable(GL.GL_SCISSOR_TEST)

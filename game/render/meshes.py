@@ -130,30 +130,16 @@ def uv_sphere(rings: int = 16, segments: int = 24) -> tuple[np.ndarray, np.ndarr
     return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
 
 
-def capsule_template(rings: int = 6, segments: int = 10) -> tuple[np.ndarray, np.ndarray]:
-    """A unit sphere split at its equator for instanced capsules.
-
-    Vertices (n, 4): x, y, z on the unit sphere (y along the capsule's axis) and `end` (0: this
-    vertex sits on end a, 1: on end b). The equator exists twice, once per end, and the band
-    between the copies becomes the capsule's cylinder when the ends move apart.
-    """
-    half = rings // 2
-    verts = []
-    lat_rows = [(-math.pi / 2 + math.pi * i / rings, 0.0) for i in range(half + 1)]
-    lat_rows += [(-math.pi / 2 + math.pi * i / rings, 1.0) for i in range(half, rings + 1)]
-    for lat, end in lat_rows:
-        for j in range(segments + 1):
-            lon = 2 * math.pi * j / segments
-            verts.append((math.cos(lat) * math.cos(lon), math.sin(lat),
-                          math.cos(lat) * math.sin(lon), end))
-    idx = []
-    row = segments + 1
-    for i in range(len(lat_rows) - 1):
-        for j in range(segments):
-            a, b = i * row + j, i * row + j + 1
-            c, d = a + row, b + row
-            idx += [a, c, b, b, c, d]
-    return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
+def unit_cube() -> tuple[np.ndarray, np.ndarray]:
+    """The cube -1..1: its 8 corners (8, 3) and 12 triangles wound counter-clockwise seen from
+    outside (36 indices)."""
+    corners = np.array([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)],
+                       dtype=np.float32)  # corner index = 4 * (x > 0) + 2 * (y > 0) + (z > 0)
+    faces = [(0, 1, 3, 2), (4, 6, 7, 5),  # -x, +x
+             (0, 4, 5, 1), (2, 3, 7, 6),  # -y, +y
+             (0, 2, 6, 4), (1, 5, 7, 3)]  # -z, +z
+    idx = [i for a, b, c, d in faces for i in (a, b, c, a, c, d)]
+    return corners, np.array(idx, dtype=np.uint32)
 
 
 CROWD_BLOCK = 8  # spectators per instance: llvmpipe pays per instance, so seat them in blocks

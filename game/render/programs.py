@@ -40,17 +40,24 @@ out vec4 frag;
 void main() { frag = vec4(v_colour, 1.0); }
 """
 
+# Bodies are capsules traced per pixel: each is drawn as the box round it (12 triangles, the
+# far half culled), and each pixel of the box asks where the ray from the eye meets the
+# capsule, if it does, writing that point's depth and lighting it by its true normal. A mesh
+# smooth enough for the kicker close up was 140 triangles a capsule, each set up by llvmpipe
+# on the submitting thread; pixels are shaded on its worker threads.
 CAPSULE_VERT = """
 #version 330 core
-layout(location = 0) in vec3 a_sphere;   // unit sphere, y along the capsule's axis
-layout(location = 1) in float a_end;     // 0: end a, 1: end b
+layout(location = 0) in vec3 a_corner;   // a corner of the unit cube, -1 .. 1
 layout(location = 2) in vec3 i_a;
 layout(location = 3) in vec3 i_b;
 layout(location = 4) in float i_radius;
 layout(location = 5) in vec3 i_colour;
 uniform mat4 u_vp;
-out vec4 v_colour;
-""" + LIGHTING + """
+out vec3 v_world;
+flat out vec3 v_a;
+flat out vec3 v_b;
+flat out float v_radius;
+flat out vec3 v_colour;
 void main() {
     vec3 axis = i_b - i_a;
     float len = length(axis);
@@ -58,10 +65,64 @@ void main() {
     vec3 helper = abs(y.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
     vec3 x = normalize(cross(helper, y));
     vec3 z = cross(x, y);
-    vec3 n = a_sphere.x * x + a_sphere.y * y + a_sphere.z * z;
-    vec3 p = mix(i_a, i_b, a_end) + i_radius * n;
-    v_colour = vec4(floodlit(n, i_colour) + 0.08 * pow(max(n.y, 0.0), 4.0), 1.0);
-    gl_Position = u_vp * vec4(p, 1.0);
+    float r = i_radius * 1.02;  // a little room, so the edge pixels are inside the box
+    v_world = 0.5 * (i_a + i_b) + a_corner.x * r * x + a_corner.y * (0.5 * len + r) * y
+              + a_corner.z * r * z;
+    v_a = i_a;
+    v_b = i_b;
+    v_radius = i_radius;
+    v_colour = i_colour;
+    gl_Position = u_vp * vec4(v_world, 1.0);
+}
+"""
+
+CAPSULE_FRAG = """
+#version 330 core
+in vec3 v_world;
+flat in vec3 v_a;
+flat in vec3 v_b;
+flat in float v_radius;
+flat in vec3 v_colour;
+uniform mat4 u_vp;
+uniform vec3 u_eye;
+out vec4 frag;
+""" + LIGHTING + """
+// the nearest t > 0 where ro + t rd (rd of unit length) meets a ball of radius r round c
+float ball_hit(vec3 ro, vec3 rd, vec3 c, float r) {
+    vec3 oc = ro - c;
+    float b = dot(oc, rd);
+    float h = b * b - (dot(oc, oc) - r * r);
+    return h < 0.0 ? -1.0 : -b - sqrt(h);
+}
+// the same for the capsule a-b of radius r: its side (a cylinder between the ends) or a cap
+float capsule_hit(vec3 ro, vec3 rd, vec3 a, vec3 b, float r) {
+    vec3 ba = b - a;
+    float ll = dot(ba, ba);
+    if (ll < 1e-10) return ball_hit(ro, rd, a, r);
+    vec3 oa = ro - a;
+    float bard = dot(ba, rd);
+    float baoa = dot(ba, oa);
+    float k2 = ll - bard * bard;
+    float k1 = ll * dot(oa, rd) - baoa * bard;
+    float k0 = ll * dot(oa, oa) - baoa * baoa - r * r * ll;
+    float h = k1 * k1 - k2 * k0;
+    if (h < 0.0) return -1.0;  // misses even the endless cylinder round the axis
+    float t = k2 > 1e-10 ? (-k1 - sqrt(h)) / k2 : 0.0;  // (along the axis: no side to hit)
+    float along = baoa + t * bard;  // where on the axis, times its length
+    if (k2 > 1e-10 && along > 0.0 && along < ll) return t;
+    return ball_hit(ro, rd, along <= 0.0 ? a : b, r);  // past an end: that end's cap
+}
+void main() {
+    vec3 rd = normalize(v_world - u_eye);
+    float t = capsule_hit(u_eye, rd, v_a, v_b, v_radius);
+    if (t <= 0.0) discard;
+    vec3 p = u_eye + rd * t;
+    vec3 ba = v_b - v_a;
+    float s = clamp(dot(p - v_a, ba) / max(dot(ba, ba), 1e-10), 0.0, 1.0);
+    vec3 n = normalize(p - (v_a + s * ba));
+    vec4 clip = u_vp * vec4(p, 1.0);
+    gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
+    frag = vec4(floodlit(n, v_colour) + 0.08 * pow(max(n.y, 0.0), 4.0), 1.0);
 }
 """
 
@@ -155,13 +216,6 @@ void main() {
     if (segments_apart(v_ground, u_lamp, v_a, v_b) > v_radius) discard;
     frag = vec4(0.0, 0.0, 0.0, u_shadow_alpha);
 }
-"""
-
-RGBA_FRAG = """
-#version 330 core
-in vec4 v_colour;
-out vec4 frag;
-void main() { frag = v_colour; }
 """
 
 BALL_VERT = """

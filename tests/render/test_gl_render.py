@@ -84,6 +84,31 @@ def test_the_ball_is_drawn_where_the_camera_projects_it(renderer):
     assert is_grass(at(without, centre))
 
 
+def test_a_traced_capsule_covers_its_radius_and_no_more_in_its_own_colour(renderer):
+    from game.frame import BodyView
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    frame.kicker, frame.ball = None, None
+    a, b, r = np.array([-2.0, 1.0, 6.0]), np.array([2.0, 1.0, 6.0]), 0.3  # lying across
+    red = (0.9, 0.05, 0.05)
+    frame.keepers = [BodyView(capsules=np.array([[*a, *b, r]]), names=("torso",),
+                              primary=red, secondary=red)]
+    pixels = render(renderer, frame)
+    up = np.array([0.0, 1.0, 0.0])
+    for x in (-1.0, 0.0, 1.0):  # along the side
+        centre = np.array([x, 1.0, 6.0])
+        inside = at(pixels, project(frame.camera, centre + 0.8 * r * up, W, H))
+        assert inside[0] > 2 * inside[1] and inside[0] > 2 * inside[2], inside
+        outside = at(pixels, project(frame.camera, centre + 1.3 * r * up, W, H))
+        assert not (outside[0] > 2 * outside[1] and outside[0] > 2 * outside[2]), outside
+    # a cap: the round end reaches r past b along the axis, and not 1.3 r
+    tip = at(pixels, project(frame.camera, b + np.array([0.8 * r, 0.0, 0.0]), W, H))
+    assert tip[0] > 2 * tip[1], tip
+    past = at(pixels, project(frame.camera, b + np.array([1.3 * r, 0.0, 0.0]), W, H))
+    assert not past[0] > 2 * past[1], past
+
+
 def test_the_ball_casts_a_shadow_along_each_towers_rays_and_nowhere_else(renderer):
     from game.render.camera import project
     from game.render.stadium import SHADOW_LIGHTS
