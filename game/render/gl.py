@@ -41,7 +41,7 @@ from game.render.gpu import (  # noqa: E402
 )
 from game.render.meshes import (  # noqa: E402
     CROWD_BLOCK,
-    spectator_template,
+    crowd_block_quad,
     twine_edges,
     unit_cube,
     uv_sphere,
@@ -223,7 +223,7 @@ class GLRenderer:
                                 ("u_vp", "u_colour", "u_texture", *keys))
         self.p_twine = _Program(programs.TWINE_VERT, programs.TWINE_FRAG, "twine",
                                 ("u_vp", "u_colour"))
-        self.p_crowd = _Program(programs.CROWD_VERT, programs.COLOUR_FRAG, "crowd",
+        self.p_crowd = _Program(programs.CROWD_VERT, programs.CROWD_FRAG, "crowd",
                                 ("u_vp", "u_time", "u_excite", "u_shirts"))
         self.p_glow = _Program(programs.GLOW_VERT, programs.GLOW_FRAG, "glow",
                                ("u_view", "u_proj"))
@@ -247,12 +247,10 @@ class GLRenderer:
         self.static_vao, _, _ = vertex_array(
             unique, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
                      Attribute(3, 1, 9)], indices=index.ravel())
-        spectator, spectator_idx = spectator_template()
-        self.spectator_indices = len(spectator_idx)
+        corners, block_idx = crowd_block_quad()
+        self.spectator_indices = len(block_idx)
         self.crowd_size = len(stadium.crowd)
-        self.crowd_vao, _, _ = vertex_array(
-            spectator, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 1, 6),
-                        Attribute(3, 1, 7)], indices=spectator_idx)
+        self.crowd_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)], indices=block_idx)
         self.crowd_blocks = stadium.crowd
         self.crowd_centres = crowd_centres(stadium.crowd)
         self.crowd_vbo = instance_buffer(

@@ -142,33 +142,37 @@ def unit_cube() -> tuple[np.ndarray, np.ndarray]:
     return corners, np.array(idx, dtype=np.uint32)
 
 
-CROWD_BLOCK = 8  # spectators per instance: llvmpipe pays per instance, so seat them in blocks
+CROWD_BLOCK = 8  # spectators per instance: one quad a block, its fans drawn per pixel
 SEAT_SPACING = 0.5  # metres between neighbours on a terrace
+# One spectator, in metres from the middle of his seat (x across, y up): a torso narrowing
+# from the shoulders' half width at its bottom to 85% of it at its top, and a head above.
+FAN_HALF_WIDTH = 0.23
+FAN_TORSO = (0.30, 0.86)  # bottom and top above the seat
+FAN_HEAD_HALF_WIDTH = 0.11
+FAN_HEAD = (0.88, 1.14)  # chin and crown
+FAN_SHIFT = 0.06  # each fan sits up to this far to either side of his seat's middle
+FAN_SIZE = (0.92, 1.08)  # and is this much smaller or larger than the figure above
+FAN_JUMP = 0.35  # metres a fan jumps at most when the crowd cheers
 
 
-def spectator_template(block: int = CROWD_BLOCK,
-                       spacing: float = SEAT_SPACING) -> tuple[np.ndarray, np.ndarray]:
-    """`block` seated spectators side by side along +x, facing +z; vertices and indices.
+def crowd_block_quad() -> tuple[np.ndarray, np.ndarray]:
+    """The quad that holds a block of CROWD_BLOCK fans side by side along +x, facing +z.
 
-    Vertex layout (8 floats): position (3), normal-ish (3), part (0 shirt, 1 head), seat (the
-    spectator's index in the block, so the shader can give each one a look of their own).
-    Two quads a spectator: on a software rasteriser every vertex counts.
+    Vertices (4, 2) are corners 0..1 along the row and up (CROWD_VERT stretches them over the
+    fans, up to the top of a jump when the crowd cheers); CROWD_FRAG draws each fan in it.
     """
-    w, t0, t1 = 0.23, 0.30, 0.86  # half shoulder width, torso bottom and top above the seat
-    hw, h0, h1 = 0.11, 0.88, 1.14  # half head width, chin and crown
-    one = [
-        (-w, t0, 0.0, 0, 0.3, 1, 0), (w, t0, 0.0, 0, 0.3, 1, 0),
-        (w * 0.85, t1, -0.05, 0, 0.9, 0.6, 0), (-w * 0.85, t1, -0.05, 0, 0.9, 0.6, 0),
-        (-hw, h0, 0.02, 0, 0.2, 1, 1), (hw, h0, 0.02, 0, 0.2, 1, 1),
-        (hw, h1, 0.0, 0, 0.6, 1, 1), (-hw, h1, 0.0, 0, 0.6, 1, 1),
-    ]
-    quad_idx = [0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7]
-    verts, idx = [], []
-    for seat in range(block):
-        for x, y, z, nx, ny, nz, part in one:
-            verts.append((x + seat * spacing, y, z, nx, ny, nz, part, seat))
-        idx += [i + len(one) * seat for i in quad_idx]
-    return np.array(verts, dtype=np.float32), np.array(idx, dtype=np.uint32)
+    corners = np.array([(0, 0), (1, 0), (1, 1), (0, 1)], dtype=np.float32)
+    return corners, np.array([0, 1, 2, 0, 2, 3], dtype=np.uint32)
+
+
+def crowd_block_extent(block: int = CROWD_BLOCK, spacing: float = SEAT_SPACING):
+    """The quad's reach in the block's frame: (x0, x1), (y0, y1) with the crowd standing still.
+
+    Wide and tall enough for the largest fan shifted furthest, at either end of the row.
+    """
+    reach = FAN_HALF_WIDTH * FAN_SIZE[1] + FAN_SHIFT * FAN_SIZE[1] + 0.01
+    return ((-reach, (block - 1) * spacing + reach),
+            (FAN_TORSO[0] * FAN_SIZE[0] - 0.01, FAN_HEAD[1] * FAN_SIZE[1] + 0.01))
 
 
 def twine_edges(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:

@@ -7,6 +7,8 @@ small primitives are kept few. Shadows fall on the grass from two towers' lamps,
 pixel against each capsule (SHADOW_VERT).
 """
 
+from game.render import meshes
+
 LIGHTING = """
 uniform vec3 u_key0;  // unit vectors toward the two floodlight towers that cast shadows
 uniform vec3 u_key1;
@@ -293,48 +295,101 @@ out vec4 frag;
 void main() { frag = u_colour; }
 """
 
-CROWD_VERT = """
+_FAN = {  # the figure's numbers (game.render.meshes) as GLSL literals
+    "BLOCK": str(meshes.CROWD_BLOCK), "SPACING": f"{meshes.SEAT_SPACING:.6f}",
+    "HALF_WIDTH": f"{meshes.FAN_HALF_WIDTH:.6f}", "SHIFT": f"{meshes.FAN_SHIFT:.6f}",
+    "TORSO0": f"{meshes.FAN_TORSO[0]:.6f}", "TORSO1": f"{meshes.FAN_TORSO[1]:.6f}",
+    "HEAD_HALF_WIDTH": f"{meshes.FAN_HEAD_HALF_WIDTH:.6f}",
+    "HEAD0": f"{meshes.FAN_HEAD[0]:.6f}", "HEAD1": f"{meshes.FAN_HEAD[1]:.6f}",
+    "SIZE0": f"{meshes.FAN_SIZE[0]:.6f}", "SIZE1": f"{meshes.FAN_SIZE[1]:.6f}",
+    "JUMP": f"{meshes.FAN_JUMP:.6f}",
+    "X0": f"{meshes.crowd_block_extent()[0][0]:.6f}",
+    "X1": f"{meshes.crowd_block_extent()[0][1]:.6f}",
+    "Y0": f"{meshes.crowd_block_extent()[1][0]:.6f}",
+    "Y1": f"{meshes.crowd_block_extent()[1][1]:.6f}",
+}
+
+
+def _fan(source: str) -> str:
+    for name, value in _FAN.items():
+        source = source.replace(f"@{name}@", value)
+    return source
+
+
+# The crowd: one quad a block of fans, and each of its pixels works out which fan, if any,
+# covers it. As a mesh the crowd was 4 triangles a fan, some 9,000 in view, each set up by
+# llvmpipe on the submitting thread; as quads it is 2 a block of 8.
+CROWD_VERT = _fan("""
 #version 330 core
-// Kept free of transcendentals: llvmpipe runs vertex shaders on the submitting thread, and this
-// one runs for every vertex of thousands of spectators.
-layout(location = 0) in vec3 a_position;  // within the block: seat k sits k * spacing along x
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in float a_part;     // 0 shirt, 1 head
-layout(location = 3) in float a_seat;     // which spectator of the block
+layout(location = 0) in vec2 a_corner;    // 0 .. 1 along the row, 0 .. 1 up
 layout(location = 4) in vec3 i_place;     // block start x, y, z
 layout(location = 5) in vec2 i_facing;    // cos and sin of the block's facing about y
 layout(location = 6) in float i_block;    // the block's number (its fans keep their looks)
 uniform mat4 u_vp;
-uniform float u_time;
 uniform float u_excite;   // 0 calm .. 1 a goal: the crowd jumps
+out vec2 v_local;         // metres in the block: x along the row from seat 0, y up
+flat out float v_block;
+flat out float v_shade;
+void main() {
+    float x = mix(@X0@, @X1@, a_corner.x);
+    float y = mix(@Y0@, @Y1@ + @JUMP@ * u_excite, a_corner.y);
+    v_local = vec2(x, y);
+    v_block = i_block;
+    v_shade = clamp(1.05 - (i_place.y - 1.4) * 0.035, 0.55, 1.0);  // the back rows dimmer
+    float c = i_facing.x, s = i_facing.y;
+    gl_Position = u_vp * vec4(i_place + vec3(x * c, y, -x * s), 1.0);
+}
+""")
+
+CROWD_FRAG = _fan("""
+#version 330 core
+in vec2 v_local;
+flat in float v_block;
+flat in float v_shade;
+uniform float u_time;
+uniform float u_excite;
 uniform vec3 u_shirts[8];
-out vec3 v_colour;
+out vec4 frag;
 uint mix_bits(uint x) {  // a small integer hash: one spectator, one look
     x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
     return x;
 }
-void main() {
-    uint h = mix_bits(uint(i_block) * 8u + uint(a_seat));
+// whether the fan in seat k covers point q of the block, and in what colour
+bool fan(int k, vec2 q, out vec3 colour) {
+    colour = vec3(0.0);
+    if (k < 0 || k >= @BLOCK@) return false;
+    uint h = mix_bits(uint(v_block) * 8u + uint(k));
     float h0 = float(h & 255u) / 255.0;
     float h1 = float((h >> 8u) & 255u) / 255.0;
     float h2 = float((h >> 16u) & 255u) / 255.0;
-    vec3 local = a_position;
-    local.x += (h1 - 0.5) * 0.12;
-    local *= (h2 < 0.07) ? 0.0 : 0.92 + 0.16 * h1;   // a few empty seats
-    float c = i_facing.x, s = i_facing.y;
-    vec3 p = vec3(local.x * c + local.z * s, local.y, -local.x * s + local.z * c);
-    if (u_excite > 0.0) {  // jumping: a triangle wave per spectator, no sin()
+    if (h2 < 0.07) return false;  // a few empty seats
+    float size = mix(@SIZE0@, @SIZE1@, h1);
+    float jump = 0.0;
+    if (u_excite > 0.0) {  // jumping: a triangle wave per spectator
         float t = fract(u_time * 1.8 + h0);
-        p.y += u_excite * 0.35 * max(1.0 - abs(t * 4.0 - 1.0), 0.0);
+        jump = u_excite * @JUMP@ * max(1.0 - abs(t * 4.0 - 1.0), 0.0);
     }
-    vec3 skin = mix(vec3(0.95, 0.76, 0.62), vec3(0.42, 0.28, 0.2), h1);
-    vec3 shirt = u_shirts[int(h0 * 7.999)] * (0.75 + 0.25 * h2);
-    vec3 base = a_part > 0.5 ? skin : shirt;
-    float depth_shade = clamp(1.05 - (i_place.y - 1.4) * 0.035, 0.55, 1.0);
-    v_colour = base * (0.42 + 0.3 * a_normal.z) * depth_shade;
-    gl_Position = u_vp * vec4(i_place + p, 1.0);
+    // the point in the figure's own metres (seat middle at x = 0, seat at y = 0)
+    float x = (q.x - float(k) * @SPACING@) / size - (h1 - 0.5) * 2.0 * @SHIFT@;
+    float y = (q.y - jump) / size;
+    if (y >= @HEAD0@ && y <= @HEAD1@ && abs(x) <= @HEAD_HALF_WIDTH@) {
+        colour = mix(vec3(0.95, 0.76, 0.62), vec3(0.42, 0.28, 0.2), h1) * 0.72;
+        return true;
+    }
+    float up = (y - @TORSO0@) / (@TORSO1@ - @TORSO0@);
+    if (up < 0.0 || up > 1.0 || abs(x) > @HALF_WIDTH@ * mix(1.0, 0.85, up)) return false;
+    // the shirt: lit from the front, less so where it turns up toward the shoulders
+    colour = u_shirts[int(h0 * 7.999)] * (0.75 + 0.25 * h2) * (0.72 - 0.12 * up);
+    return true;
 }
-"""
+void main() {
+    int k = int(floor(v_local.x / @SPACING@ + 0.5));  // the nearest seat, then its neighbours
+    vec3 colour;
+    if (!fan(k, v_local, colour) && !fan(k - 1, v_local, colour)
+            && !fan(k + 1, v_local, colour)) discard;
+    frag = vec4(colour * v_shade, 1.0);
+}
+""")
 
 GLOW_VERT = """
 #version 330 core
