@@ -6,7 +6,10 @@ Reports
 - cpu_ms: this process's main-thread CPU time per frame before the swap, which is simulation +
   Python + GL submission (Mesa's vertex work runs on the submitting thread), split into sim_ms
   and render_cpu_ms; render_wall_ms is the draw call's wall time (it includes waits on llvmpipe);
-- draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live).
+- cpu_ms_median and cpu_ms_p95 of the same per-frame numbers (a mean can hide slow frames);
+- draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live);
+- cpu_ms_moving_camera: the mean over a further --moving-frames frames drawn as a moving
+  camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
 The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
@@ -94,6 +97,8 @@ def main(argv: list[str]) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--frames", type=int, default=300)
+    p.add_argument("--moving-frames", type=int, default=120,
+                   help="frames drawn as a moving camera draws them (0: skip)")
     p.add_argument("--size", default="1280x720")
     p.add_argument("--preset", default="medium", help="physics preset (default medium)")
     p.add_argument("--no-physics", action="store_true", help="render only: sample flags")
@@ -127,30 +132,40 @@ def main(argv: list[str]) -> int:
         step()
         renderer.draw(frame)
         pygame.display.flip()
-    sim, cpu, wall_draw, calls = [], [], [], []
+    def run(frames: int) -> tuple[list[float], list[float], list[float], list[int]]:
+        """Per frame: simulation CPU ms, CPU ms up to the swap, draw wall ms, draw calls."""
+        sim, cpu, wall_draw, calls = [], [], [], []
+        for _ in range(frames):
+            c0 = time.thread_time()
+            step()
+            c1 = time.thread_time()
+            d0 = time.perf_counter()
+            renderer.draw(frame)
+            wall_draw.append((time.perf_counter() - d0) * 1000.0)
+            c2 = time.thread_time()
+            sim.append((c1 - c0) * 1000.0)
+            cpu.append((c2 - c0) * 1000.0)
+            calls.append(renderer.stats.draw_calls)
+            pygame.display.flip()
+        return sim, cpu, wall_draw, calls
+
     t0 = time.perf_counter()
-    for _ in range(args.frames):
-        c0 = time.thread_time()
-        step()
-        c1 = time.thread_time()
-        d0 = time.perf_counter()
-        renderer.draw(frame)
-        wall_draw.append((time.perf_counter() - d0) * 1000.0)
-        c2 = time.thread_time()
-        sim.append((c1 - c0) * 1000.0)
-        cpu.append((c2 - c0) * 1000.0)
-        calls.append(renderer.stats.draw_calls)
-        pygame.display.flip()
+    sim, cpu, wall_draw, calls = run(args.frames)
     wall = time.perf_counter() - t0
-    renderer.static_cache = False  # one frame as a moving camera draws it, for its counts
+    renderer.static_cache = False  # as a moving camera draws: everything live
     renderer.draw(frame)
     live = renderer.stats
+    moving_cpu = run(args.moving_frames)[1]
     pygame.quit()
     mean = statistics.mean
+    sim, wall_draw, calls = sim[:args.frames], wall_draw[:args.frames], calls[:args.frames]
     result = {
         "scene": "match", "size": f"{w}x{h}", "frames": args.frames, "simulation": simulation,
         "fps": round(args.frames / wall, 1),
         "cpu_ms": round(mean(cpu), 3),
+        "cpu_ms_median": round(statistics.median(cpu), 3),
+        "cpu_ms_p95": round(sorted(cpu)[int(0.95 * (len(cpu) - 1))], 3),
+        "cpu_ms_moving_camera": round(mean(moving_cpu), 3) if moving_cpu else None,
         "sim_ms": round(mean(sim), 3),
         "render_cpu_ms": round(mean(cpu) - mean(sim), 3),
         "render_wall_ms": round(mean(wall_draw), 3),

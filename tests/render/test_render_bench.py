@@ -1,0 +1,39 @@
+"""`python -m game.bench render --json` reports what issue 6 asks for, in one JSON object.
+
+The timings themselves are not asserted (speed is the benchmark's to show); their relations
+and the counts are.
+"""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.gl
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_the_render_bench_prints_fps_cpu_ms_and_draw_calls_for_the_match_scene():
+    out = subprocess.run(
+        [sys.executable, "-m", "game.bench", "render", "--json", "--frames", "12",
+         "--moving-frames", "4", "--size", "320x180"],
+        cwd=ROOT, capture_output=True, text=True, timeout=300, check=True)
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    assert result["scene"] == "match" and result["size"] == "320x180"
+    assert result["frames"] == 12
+    assert result["simulation"].startswith("match scene world")
+    assert result["fps"] > 0
+    assert 0 < result["sim_ms"] < result["cpu_ms"]
+    assert result["cpu_ms_median"] <= result["cpu_ms_p95"]
+    assert result["cpu_ms_moving_camera"] > 0
+    assert result["render_cpu_ms"] == pytest.approx(result["cpu_ms"] - result["sim_ms"],
+                                                    abs=2e-3)
+    # a still camera draws the stadium from its picture: fewer draws than a moving one
+    assert 0 < result["draw_calls"] < result["draw_calls_moving_camera"] <= 50
+    assert result["crowd_draws_moving_camera"] == 1
+    assert result["spectators"] >= 2000
+    assert result["targets"] == {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
+    assert isinstance(result["meets_targets"], bool)
