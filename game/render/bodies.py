@@ -27,12 +27,12 @@ def part_colour(name: str, primary, secondary) -> tuple[float, float, float]:
         return SKIN
     if any(k in n for k in ("hand", "glove", "fist", "palm")):
         return tuple(secondary)
+    if any(k in n for k in ("shin", "lower_leg", "calf", "sock")):  # before "leg" below
+        return tuple(0.8 * c for c in primary)
     if any(k in n for k in ("pelvis", "hip", "thigh", "leg", "shorts")):
         return tuple(secondary)
     if any(k in n for k in ("foot", "boot")):
         return BOOT
-    if any(k in n for k in ("shin", "lower_leg", "calf", "sock")):
-        return tuple(0.8 * c for c in primary)
     return tuple(primary)
 
 

@@ -63,6 +63,10 @@ def test_keeper_parts_wear_shirt_gloves_and_shorts():
     assert part_colour("hand_l", shirt, kit) == kit
     assert part_colour("thigh_r", shirt, kit) == kit
     assert part_colour("head", shirt, kit) != shirt
+    socks = tuple(0.8 * c for c in shirt)
+    assert part_colour("shin_l", shirt, kit) == socks
+    assert part_colour("lower_leg_r", shirt, kit) == socks  # a sock, though it says "leg"
+    assert part_colour("upper_leg_r", shirt, kit) == kit
 
 
 def test_the_stadium_seats_thousands_and_the_goal_is_where_the_laws_put_it():
