@@ -66,15 +66,17 @@ def replay_frames(kicks: list[tuple[object, object]], power_of=None,
 def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: Draw, *,
                   only_last: bool = False, power_of=None, world_factory: Callable | None = None,
                   progress: Progress | None = None,
-                  cancelled: Callable[[], bool] | None = None) -> Path | None:
+                  cancelled: Callable[[], bool] | None = None, content=None) -> Path | None:
     """Render the replay's kicks (or only the last) to an H.264 clip at 60 fps.
 
+    content: game.content's, for the keepers' flags (None: the shipped characters').
     Returns the clip's path, or None if cancelled (no clip written, an older one kept).
     """
     kicks = replay_kicks(replay, only_last)
     if not kicks:
         raise ValueError("the replay has no kicks to export")
-    pictures = (draw(frame) for frame in replay_frames(kicks, power_of, world_factory))
+    pictures = (draw(frame)
+                for frame in replay_frames(kicks, power_of, world_factory, content))
     return export_clip(pictures, path, size, CLIP_FPS, total_frames=replay_steps(kicks),
                        progress=progress, cancelled=cancelled)
 
@@ -82,11 +84,9 @@ def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: 
 DEFAULT_SIZE = (1280, 720)
 
 
-def _power_lookup():
-    """Character id -> its special Power, from the shipped content (as the game looks it up)."""
-    from game.content import load_content
-
-    characters = load_content().characters
+def _power_lookup(content):
+    """Character id -> its special Power, from loaded content (as the game looks it up)."""
+    characters = content.characters
 
     def power_of(character_id: str):
         character = characters.get(character_id)
@@ -164,8 +164,12 @@ def export_command(args) -> int:
     else:
         bar = ProgressBar(f"export {clip.name}")
     try:
+        from game.content import load_content
+
+        content = load_content()  # once: the powers and the flags both come from it
         draw = gl_draw(size)
-        written = export_replay(replay, clip, size, draw, power_of=_power_lookup(), progress=bar)
+        written = export_replay(replay, clip, size, draw, power_of=_power_lookup(content),
+                                progress=bar, content=content)
     except KeyboardInterrupt:
         print(f"\nshootout: export cancelled; no clip written to {clip}", file=sys.stderr)
         return 130
