@@ -1,9 +1,11 @@
 """The OpenGL 3.3 core renderer: draws a game.frame.Frame as a floodlit stadium, HUD and menus.
 
-One frame, in order: sky; the static stadium (one buffer, one draw); the crowd (one instanced
-draw); planar shadows of keepers, kicker and ball from two towers; bodies (one instanced capsule
-draw); the ball; flags and the net from their cloth arrays (each one buffer updated in place);
-lamp glows; then the 2D layers. About 15-25 draw calls a match frame.
+One frame, in order: the crowd (one instanced draw), the static stadium (one buffer, one
+draw), sky and lamp glows, or, for a camera that holds still, a copy of that picture; shadows of
+keepers, kicker and ball from two towers; bodies (one instanced draw of traced capsules); the
+ball; flags and the net from their cloth arrays (each one buffer updated in place); then the 2D
+layers. About 9-12 draw calls a match frame. Why passes are drawn per pixel rather than as
+meshes: see docs/ARCHITECTURE.md (llvmpipe sets up every primitive on this thread).
 """
 
 from __future__ import annotations
@@ -52,6 +54,8 @@ from game.render.stats import RenderStats  # noqa: E402
 
 DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 MAX_CAPSULES = 256
+# two triangles -1..1: a quad each glow and each capsule's shadow is stretched over
+QUAD_CORNERS = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
 SKY_CLEAR = (0.01, 0.015, 0.035)
 HUD_PULSE_HZ = 20  # steps per second of the HUD message's pulse and the replay's blink
 POLE_COLOUR = (0.82, 0.82, 0.85)
@@ -259,13 +263,11 @@ class GLRenderer:
         self._crowd_key: bytes | None = None
         self.crowd_visible = 0
         self.spectators = self.crowd_size * CROWD_BLOCK
-        corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
         self.glow_count = len(stadium.glows)
-        self.glow_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
+        self.glow_vao, _, _ = vertex_array(QUAD_CORNERS, [Attribute(0, 2, 0)])
         instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)], 0,
                         stadium.glows)
-        # one instance buffer of capsules, read by a detailed mesh (bodies) and a coarse one
-        # (their shadows, flattened on the grass, where facets never show)
+        # one instance buffer of capsules, read by the bodies' boxes and the shadows' quads
         self.capsule_vbo = GL.glGenBuffers(1)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
         GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
@@ -288,8 +290,7 @@ class GLRenderer:
 
     def _shadow_quads(self) -> int:
         """One ground quad a capsule (corners -1..1), placed by SHADOW_VERT from the capsule."""
-        corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1)], np.float32)
-        vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)])
+        vao, _, _ = vertex_array(QUAD_CORNERS, [Attribute(0, 2, 0)])
         self._capsule_instances(vao)
         return vao
 
