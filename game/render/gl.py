@@ -325,6 +325,7 @@ class GLRenderer:
     # -- one frame -----------------------------------------------------------------------
     def draw(self, frame: Frame) -> None:
         start = time.perf_counter()
+        cpu_start = time.thread_time()
         if self._last_draw is not None:
             dt = start - self._last_draw
             self.stats.frame_ms = dt * 1000.0
@@ -372,7 +373,8 @@ class GLRenderer:
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
         self.stats.instances = dict(self.counter.instances)
-        self.stats.cpu_ms = (time.perf_counter() - start) * 1000.0
+        self.stats.cpu_ms = (time.thread_time() - cpu_start) * 1000.0
+        self.stats.draw_ms = (time.perf_counter() - start) * 1000.0
 
     def _frame_state(self, w: int, h: int, clear: int | None = None) -> None:
         GL.glViewport(0, 0, w, h)
@@ -779,7 +781,7 @@ class GLRenderer:
             self._debug_at = now
             d = frame.debug or {}
             lines = [f"fps {self.stats.fps:5.1f}", f"frame {self.stats.frame_ms:5.2f} ms",
-                     f"cpu {self.stats.cpu_ms:5.2f} ms",
+                     f"cpu {self.stats.cpu_ms:5.2f} ms (draw {self.stats.draw_ms:5.2f} wall)",
                      f"draw calls {self.stats.draw_calls}"]
             if "physics_ms" in d:
                 lines.append(f"physics {float(d['physics_ms']):5.2f} ms")

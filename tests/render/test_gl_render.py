@@ -1,5 +1,7 @@
 """The stadium renderer on real Mesa GL: what should be on screen is where the camera puts it."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -275,6 +277,11 @@ def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(rendere
     assert lines[0].startswith("fps") and lines[1].startswith("frame")
     assert f"draw calls {calls}" in lines
     assert "physics  1.25 ms" in lines and "substeps 8" in lines
+    # cpu is the drawing thread's CPU time, never more than the draw's wall time
+    stats = renderer.stats
+    assert 0 < stats.cpu_ms <= stats.draw_ms + 0.05
+    cpu, wall = re.fullmatch(r"cpu +([\d.]+) ms \(draw +([\d.]+) wall\)", lines[2]).groups()
+    assert 0 < float(cpu) <= float(wall) + 0.05  # (the numbers of the frame before this one)
     corner = (slice(10, 60), slice(10, 120))
     assert np.abs(shown[corner] - plain[corner]).max() > 60  # drawn in the top-left corner
 
