@@ -554,8 +554,13 @@ class GLRenderer:
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
         GL.glUniform3f(prog.u["u_eye"], *(float(c) for c in eye))
         GL.glBindVertexArray(self.capsule_vao)
-        GL.glEnable(GL.GL_CULL_FACE)  # the box's far faces: each pixel is traced once
+        # Only the box's far faces: they cover the same pixels as its near ones, so each pixel
+        # is traced once, and they are still there when the eye is inside a box (a camera
+        # beside a capsule), where every near face would be behind it.
+        GL.glEnable(GL.GL_CULL_FACE)
+        GL.glCullFace(GL.GL_FRONT)
         self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
+        GL.glCullFace(GL.GL_BACK)
         GL.glDisable(GL.GL_CULL_FACE)
 
     def _ball(self, vp: np.ndarray, frame: Frame) -> None:

@@ -111,6 +111,21 @@ def test_a_traced_capsule_covers_its_radius_and_no_more_in_its_own_colour(render
     assert not past[0] > 2 * past[1], past
 
 
+def test_a_capsule_whose_box_holds_the_eye_is_still_drawn(renderer):
+    from game.frame import BodyView, Camera
+
+    frame = samples.sample_frame("match", 1.0)
+    frame.kicker, frame.ball = None, None
+    frame.camera = Camera(eye=(0.0, 2.7, 20.0), target=(0.0, 2.7, 0.0))
+    # the axis 0.8 m below and 0.8 m ahead of the eye, radius 1: the eye is 1.13 m from the
+    # axis (outside the capsule) but inside the box round it; straight ahead meets it at 0.2 m
+    red = (0.9, 0.05, 0.05)
+    frame.keepers = [BodyView(capsules=np.array([[-2.0, 1.9, 19.2, 2.0, 1.9, 19.2, 1.0]]),
+                              names=("torso",), primary=red, secondary=red)]
+    centre = render(renderer, frame)[H // 2, W // 2]
+    assert centre[0] > 2 * centre[1] and centre[0] > 2 * centre[2], centre
+
+
 def test_the_ball_casts_a_shadow_along_each_towers_rays_and_nowhere_else(renderer):
     from game.render.camera import project
     from game.render.stadium import SHADOW_LIGHTS
