@@ -2,14 +2,17 @@
 
 Each frame: one simulation step, the Frame updated from it, `GLRenderer.draw`, a buffer swap.
 Reports
-- fps: frames per wall-clock second, swaps included (llvmpipe rasterises on its own threads);
+- fps: frames per wall-clock second, every frame drawn to the end: after each swap the frame
+  is fenced and the one before it waited for (game.render.window.FrameFence), since a swap on
+  the offscreen route presents nothing and would let llvmpipe run frames together; llvmpipe
+  rasterises on its own threads, so one frame's CPU work overlaps the last one's pixels;
 - cpu_ms: this process's main-thread CPU time per frame before the swap, which is simulation +
   Python + GL submission (Mesa's vertex work runs on the submitting thread), split into sim_ms
   and render_cpu_ms; render_wall_ms is the draw call's wall time (it includes waits on llvmpipe);
 - cpu_ms_median and cpu_ms_p95 of the same per-frame numbers (a mean can hide slow frames);
 - draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live);
-- cpu_ms_moving_camera: the mean over a further --moving-frames frames drawn as a moving
-  camera draws them (stadium, crowd, sky and lamps live), as in a replay.
+- cpu_ms_moving_camera and fps_moving_camera: a further --moving-frames frames drawn as a
+  moving camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
 The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
@@ -115,7 +118,7 @@ def main(argv: list[str]) -> int:
 
     from game.render import samples
     from game.render.gl import GLRenderer
-    from game.render.window import open_window
+    from game.render.window import FrameFence, open_window
 
     pygame.init()
     open_window(w, h, vsync=False, resizable=False)
@@ -128,10 +131,13 @@ def main(argv: list[str]) -> int:
         step, simulation = _physics_simulation(frame, args.preset)
     except ImportError:
         step, simulation = _sample_simulation(frame)
+    fence = FrameFence(in_flight=1)
     for _ in range(30):  # warm up: first-sight buffers, text textures, numba caches
         step()
         renderer.draw(frame)
         pygame.display.flip()
+        fence.presented()
+    fence.drain()
     def run(frames: int) -> tuple[list[float], list[float], list[float], list[int]]:
         """Per frame: simulation CPU ms, CPU ms up to the swap, draw wall ms, draw calls."""
         sim, cpu, wall_draw, calls = [], [], [], []
@@ -147,6 +153,8 @@ def main(argv: list[str]) -> int:
             cpu.append((c2 - c0) * 1000.0)
             calls.append(renderer.stats.draw_calls)
             pygame.display.flip()
+            fence.presented()
+        fence.drain()
         return sim, cpu, wall_draw, calls
 
     t0 = time.perf_counter()
@@ -155,7 +163,9 @@ def main(argv: list[str]) -> int:
     renderer.static_cache = False  # as a moving camera draws: everything live
     renderer.draw(frame)
     live = renderer.stats
+    t1 = time.perf_counter()
     moving_cpu = run(args.moving_frames)[1]
+    moving_wall = time.perf_counter() - t1
     pygame.quit()
     mean = statistics.mean
     sim, wall_draw, calls = sim[:args.frames], wall_draw[:args.frames], calls[:args.frames]
@@ -166,6 +176,7 @@ def main(argv: list[str]) -> int:
         "cpu_ms_median": round(statistics.median(cpu), 3),
         "cpu_ms_p95": round(sorted(cpu)[int(0.95 * (len(cpu) - 1))], 3),
         "cpu_ms_moving_camera": round(mean(moving_cpu), 3) if moving_cpu else None,
+        "fps_moving_camera": round(len(moving_cpu) / moving_wall, 1) if moving_cpu else None,
         "sim_ms": round(mean(sim), 3),
         "render_cpu_ms": round(mean(cpu) - mean(sim), 3),
         "render_wall_ms": round(mean(wall_draw), 3),

@@ -43,7 +43,7 @@ from game.render.gpu import (  # noqa: E402
 )
 from game.render.meshes import (  # noqa: E402
     CROWD_BLOCK,
-    crowd_block_quad,
+    crowd_block_quads,
     twine_edges,
     unit_cube,
     uv_sphere,
@@ -251,10 +251,10 @@ class GLRenderer:
         self.static_vao, _, _ = vertex_array(
             unique, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
                      Attribute(3, 1, 9)], indices=index.ravel())
-        corners, block_idx = crowd_block_quad()
-        self.spectator_indices = len(block_idx)
+        fans, fan_idx = crowd_block_quads()
+        self.spectator_indices = len(fan_idx)
         self.crowd_size = len(stadium.crowd)
-        self.crowd_vao, _, _ = vertex_array(corners, [Attribute(0, 2, 0)], indices=block_idx)
+        self.crowd_vao, _, _ = vertex_array(fans, [Attribute(0, 3, 0)], indices=fan_idx)
         self.crowd_blocks = stadium.crowd
         self.crowd_centres = crowd_centres(stadium.crowd)
         self.crowd_vbo = instance_buffer(

@@ -142,7 +142,7 @@ def unit_cube() -> tuple[np.ndarray, np.ndarray]:
     return corners, np.array(idx, dtype=np.uint32)
 
 
-CROWD_BLOCK = 8  # spectators per instance: one quad a block, its fans drawn per pixel
+CROWD_BLOCK = 8  # spectators per instance: llvmpipe pays per instance, so seat them in blocks
 SEAT_SPACING = 0.5  # metres between neighbours on a terrace
 # One spectator, in metres from the middle of his seat (x across, y up): a torso narrowing
 # from the shoulders' half width at its bottom to 85% of it at its top, and a head above.
@@ -155,24 +155,17 @@ FAN_SIZE = (0.92, 1.08)  # and is this much smaller or larger than the figure ab
 FAN_JUMP = 0.35  # metres a fan jumps at most when the crowd cheers
 
 
-def crowd_block_quad() -> tuple[np.ndarray, np.ndarray]:
-    """The quad that holds a block of CROWD_BLOCK fans side by side along +x, facing +z.
+def crowd_block_quads(block: int = CROWD_BLOCK) -> tuple[np.ndarray, np.ndarray]:
+    """A quad for each of a block's `block` fans: vertices (4 * block, 3) and 6 indices a quad.
 
-    Vertices (4, 2) are corners 0..1 along the row and up (CROWD_VERT stretches them over the
-    fans, up to the top of a jump when the crowd cheers); CROWD_FRAG draws each fan in it.
+    A vertex is (across, up, seat): across and up run 0..1 over the fan's figure and CROWD_VERT
+    sizes and places it (his seat along +x, facing +z); CROWD_FRAG cuts it to his shape.
     """
-    corners = np.array([(0, 0), (1, 0), (1, 1), (0, 1)], dtype=np.float32)
-    return corners, np.array([0, 1, 2, 0, 2, 3], dtype=np.uint32)
-
-
-def crowd_block_extent(block: int = CROWD_BLOCK, spacing: float = SEAT_SPACING):
-    """The quad's reach in the block's frame: (x0, x1), (y0, y1) with the crowd standing still.
-
-    Wide and tall enough for the largest fan shifted furthest, at either end of the row.
-    """
-    reach = FAN_HALF_WIDTH * FAN_SIZE[1] + FAN_SHIFT * FAN_SIZE[1] + 0.01
-    return ((-reach, (block - 1) * spacing + reach),
-            (FAN_TORSO[0] * FAN_SIZE[0] - 0.01, FAN_HEAD[1] * FAN_SIZE[1] + 0.01))
+    corners = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    verts = np.array([(x, y, seat) for seat in range(block) for x, y in corners],
+                     dtype=np.float32)
+    idx = [4 * seat + i for seat in range(block) for i in (0, 1, 2, 0, 2, 3)]
+    return verts, np.array(idx, dtype=np.uint32)
 
 
 def twine_edges(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:

@@ -303,10 +303,6 @@ _FAN = {  # the figure's numbers (game.render.meshes) as GLSL literals
     "HEAD0": f"{meshes.FAN_HEAD[0]:.6f}", "HEAD1": f"{meshes.FAN_HEAD[1]:.6f}",
     "SIZE0": f"{meshes.FAN_SIZE[0]:.6f}", "SIZE1": f"{meshes.FAN_SIZE[1]:.6f}",
     "JUMP": f"{meshes.FAN_JUMP:.6f}",
-    "X0": f"{meshes.crowd_block_extent()[0][0]:.6f}",
-    "X1": f"{meshes.crowd_block_extent()[0][1]:.6f}",
-    "Y0": f"{meshes.crowd_block_extent()[1][0]:.6f}",
-    "Y1": f"{meshes.crowd_block_extent()[1][1]:.6f}",
 }
 
 
@@ -316,26 +312,45 @@ def _fan(source: str) -> str:
     return source
 
 
-# The crowd: one quad a block of fans, and each of its pixels works out which fan, if any,
-# covers it. As a mesh the crowd was 4 triangles a fan, some 9,000 in view, each set up by
-# llvmpipe on the submitting thread; as quads it is 2 a block of 8.
+# The crowd: one quad a fan, cut to his shape per pixel. As a mesh (a quad for the torso and
+# one for the head) the crowd was 4 triangles a fan, some 9,000 in view, each set up by llvmpipe
+# on the submitting thread; one quad a block of eight, searched per pixel for its fan, moved
+# too much work onto llvmpipe's pixel threads. Each fan's look (hashed from his block and seat)
+# is worked out per vertex and handed to his pixels unchanged.
 CROWD_VERT = _fan("""
 #version 330 core
-layout(location = 0) in vec2 a_corner;    // 0 .. 1 along the row, 0 .. 1 up
+layout(location = 0) in vec3 a_corner;    // x, y: 0 .. 1 across and up the fan; z: his seat
 layout(location = 4) in vec3 i_place;     // block start x, y, z
 layout(location = 5) in vec2 i_facing;    // cos and sin of the block's facing about y
 layout(location = 6) in float i_block;    // the block's number (its fans keep their looks)
 uniform mat4 u_vp;
+uniform float u_time;
 uniform float u_excite;   // 0 calm .. 1 a goal: the crowd jumps
-out vec2 v_local;         // metres in the block: x along the row from seat 0, y up
-flat out float v_block;
-flat out float v_shade;
+uniform vec3 u_shirts[8];
+out vec2 v_fan;           // metres in the fan's own figure: x from his middle, y up
+flat out vec3 v_shirt;
+flat out vec3 v_skin;
+uint mix_bits(uint x) {  // a small integer hash: one spectator, one look
+    x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
+    return x;
+}
 void main() {
-    float x = mix(@X0@, @X1@, a_corner.x);
-    float y = mix(@Y0@, @Y1@ + @JUMP@ * u_excite, a_corner.y);
-    v_local = vec2(x, y);
-    v_block = i_block;
-    v_shade = clamp(1.05 - (i_place.y - 1.4) * 0.035, 0.55, 1.0);  // the back rows dimmer
+    uint h = mix_bits(uint(i_block) * 8u + uint(a_corner.z));
+    float h0 = float(h & 255u) / 255.0;
+    float h1 = float((h >> 8u) & 255u) / 255.0;
+    float h2 = float((h >> 16u) & 255u) / 255.0;
+    float size = h2 < 0.07 ? 0.0 : mix(@SIZE0@, @SIZE1@, h1);  // a few empty seats: no quad
+    float jump = 0.0;
+    if (u_excite > 0.0) {  // jumping: a triangle wave per spectator, no sin()
+        float t = fract(u_time * 1.8 + h0);
+        jump = u_excite * @JUMP@ * max(1.0 - abs(t * 4.0 - 1.0), 0.0);
+    }
+    v_fan = vec2(mix(-@HALF_WIDTH@, @HALF_WIDTH@, a_corner.x), mix(@TORSO0@, @HEAD1@, a_corner.y));
+    float x = a_corner.z * @SPACING@ + (v_fan.x + (h1 - 0.5) * 2.0 * @SHIFT@) * size;
+    float y = v_fan.y * size + jump;
+    float shade = clamp(1.05 - (i_place.y - 1.4) * 0.035, 0.55, 1.0);  // the back rows dimmer
+    v_shirt = u_shirts[int(h0 * 7.999)] * (0.75 + 0.25 * h2) * shade;
+    v_skin = mix(vec3(0.95, 0.76, 0.62), vec3(0.42, 0.28, 0.2), h1) * 0.72 * shade;
     float c = i_facing.x, s = i_facing.y;
     gl_Position = u_vp * vec4(i_place + vec3(x * c, y, -x * s), 1.0);
 }
@@ -343,51 +358,21 @@ void main() {
 
 CROWD_FRAG = _fan("""
 #version 330 core
-in vec2 v_local;
-flat in float v_block;
-flat in float v_shade;
-uniform float u_time;
-uniform float u_excite;
-uniform vec3 u_shirts[8];
+in vec2 v_fan;
+flat in vec3 v_shirt;
+flat in vec3 v_skin;
 out vec4 frag;
-uint mix_bits(uint x) {  // a small integer hash: one spectator, one look
-    x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
-    return x;
-}
-// whether the fan in seat k covers point q of the block, and in what colour
-bool fan(int k, vec2 q, out vec3 colour) {
-    colour = vec3(0.0);
-    if (k < 0 || k >= @BLOCK@) return false;
-    uint h = mix_bits(uint(v_block) * 8u + uint(k));
-    float h0 = float(h & 255u) / 255.0;
-    float h1 = float((h >> 8u) & 255u) / 255.0;
-    float h2 = float((h >> 16u) & 255u) / 255.0;
-    if (h2 < 0.07) return false;  // a few empty seats
-    float size = mix(@SIZE0@, @SIZE1@, h1);
-    float jump = 0.0;
-    if (u_excite > 0.0) {  // jumping: a triangle wave per spectator
-        float t = fract(u_time * 1.8 + h0);
-        jump = u_excite * @JUMP@ * max(1.0 - abs(t * 4.0 - 1.0), 0.0);
-    }
-    // the point in the figure's own metres (seat middle at x = 0, seat at y = 0)
-    float x = (q.x - float(k) * @SPACING@) / size - (h1 - 0.5) * 2.0 * @SHIFT@;
-    float y = (q.y - jump) / size;
-    if (y >= @HEAD0@ && y <= @HEAD1@ && abs(x) <= @HEAD_HALF_WIDTH@) {
-        colour = mix(vec3(0.95, 0.76, 0.62), vec3(0.42, 0.28, 0.2), h1) * 0.72;
-        return true;
+void main() {
+    float x = abs(v_fan.x), y = v_fan.y;
+    if (y >= @HEAD0@) {
+        if (x > @HEAD_HALF_WIDTH@) discard;
+        frag = vec4(v_skin, 1.0);
+        return;
     }
     float up = (y - @TORSO0@) / (@TORSO1@ - @TORSO0@);
-    if (up < 0.0 || up > 1.0 || abs(x) > @HALF_WIDTH@ * mix(1.0, 0.85, up)) return false;
+    if (up > 1.0 || x > @HALF_WIDTH@ * mix(1.0, 0.85, up)) discard;  // the neck, the shoulders
     // the shirt: lit from the front, less so where it turns up toward the shoulders
-    colour = u_shirts[int(h0 * 7.999)] * (0.75 + 0.25 * h2) * (0.72 - 0.12 * up);
-    return true;
-}
-void main() {
-    int k = int(floor(v_local.x / @SPACING@ + 0.5));  // the nearest seat, then its neighbours
-    vec3 colour;
-    if (!fan(k, v_local, colour) && !fan(k - 1, v_local, colour)
-            && !fan(k + 1, v_local, colour)) discard;
-    frag = vec4(colour * v_shade, 1.0);
+    frag = vec4(v_shirt * (0.72 - 0.12 * up), 1.0);
 }
 """)
 

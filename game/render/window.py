@@ -87,3 +87,33 @@ def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+class FrameFence:
+    """Lets at most `in_flight` presented frames wait for the driver, as a swap chain does.
+
+    On the offscreen route a swap presents nothing, so nothing makes llvmpipe finish a frame
+    before the next one starts; a benchmark counting swaps there counts frames that may never
+    have been drawn (it read 290 fps where frames finished at about 85). After each swap, call
+    `presented()`: it fences the frame and waits until the frame `in_flight` swaps ago is fully
+    drawn, so the next frame's CPU work still overlaps the last one's rasterising.
+    """
+
+    def __init__(self, in_flight: int = 1) -> None:
+        self.in_flight = max(0, int(in_flight))
+        self._fences: list = []
+
+    def presented(self) -> None:
+        from OpenGL import GL
+
+        self._fences.append(GL.glFenceSync(GL.GL_SYNC_GPU_COMMANDS_COMPLETE, 0))
+        while len(self._fences) > self.in_flight:
+            fence = self._fences.pop(0)
+            GL.glClientWaitSync(fence, GL.GL_SYNC_FLUSH_COMMANDS_BIT, 10_000_000_000)  # 10 s
+            GL.glDeleteSync(fence)
+
+    def drain(self) -> None:
+        """Wait for every frame still in flight (before reading timings, or closing)."""
+        in_flight, self.in_flight = self.in_flight, 0
+        self.presented()
+        self.in_flight = in_flight

@@ -28,7 +28,7 @@ def test_the_render_bench_prints_fps_cpu_ms_and_draw_calls_for_the_match_scene()
     assert result["fps"] > 0
     assert 0 < result["sim_ms"] < result["cpu_ms"]
     assert result["cpu_ms_median"] <= result["cpu_ms_p95"]
-    assert result["cpu_ms_moving_camera"] > 0
+    assert result["cpu_ms_moving_camera"] > 0 and result["fps_moving_camera"] > 0
     assert result["render_cpu_ms"] == pytest.approx(result["cpu_ms"] - result["sim_ms"],
                                                     abs=2e-3)
     # a still camera draws the stadium from its picture: fewer draws than a moving one
