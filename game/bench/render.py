@@ -23,6 +23,7 @@ the sample frame's waving flags.
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import statistics
 import sys
@@ -162,7 +163,7 @@ def main(argv: list[str]) -> int:
     wall = time.perf_counter() - t0
     renderer.static_cache = False  # as a moving camera draws: everything live
     renderer.draw(frame)
-    live = renderer.stats
+    live = copy.copy(renderer.stats)  # draw updates stats in place
     t1 = time.perf_counter()
     moving_cpu = run(args.moving_frames)[1]
     moving_wall = time.perf_counter() - t1

@@ -27,7 +27,6 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 from OpenGL import GL  # noqa: E402
-from OpenGL.raw.GL.VERSION.GL_1_0 import glTexImage2D as raw_tex_image_2d  # noqa: E402
 
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
@@ -36,6 +35,7 @@ from game.render.camera import look_at, perspective, project_with, view_projecti
 from game.render.gpu import (  # noqa: E402
     Attribute,
     Counter,
+    empty_texture,
     instance_buffer,
     load_image,
     upload_texture,
@@ -295,7 +295,8 @@ class GLRenderer:
         return vao
 
     def _capsule_instances(self, vao: int) -> None:
-        """Attach the capsule rows (ends, radius, colour; one per instance) to a VAO."""
+        """Attach the capsule rows (ends, radius, colour; one per instance) to a VAO, at the
+        locations programs.CAPSULE_ROWS declares."""
         GL.glBindVertexArray(vao)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
         stride = CAPSULE_FLOATS * 4
@@ -388,8 +389,6 @@ class GLRenderer:
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthFunc(GL.GL_LEQUAL)
         GL.glDisable(GL.GL_CULL_FACE)  # bodies and the ball turn it on for themselves
-        GL.glCullFace(GL.GL_BACK)
-        GL.glFrontFace(GL.GL_CCW)
         GL.glDisable(GL.GL_BLEND)
 
     def _scenery(self, vp: np.ndarray, cam: Camera, frame: Frame, excite: float) -> None:
@@ -420,16 +419,9 @@ class GLRenderer:
             GL.glDeleteFramebuffers(1, [fbo])
             GL.glDeleteTextures(self._background_buffers)
         fbo = GL.glGenFramebuffers(1)
-        colour, depth = GL.glGenTextures(2)
-        for tex, internal, fmt, kind in (
-                (colour, GL.GL_RGBA8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE),
-                (depth, GL.GL_DEPTH24_STENCIL8, GL.GL_DEPTH_STENCIL, GL.GL_UNSIGNED_INT_24_8)):
-            GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
-            # the raw entry point: PyOpenGL's wrapper has no converter for UNSIGNED_INT_24_8
-            raw_tex_image_2d(GL.GL_TEXTURE_2D, 0, internal, w, h, 0, fmt, kind, None)
-            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
-            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+        colour = empty_texture(w, h, filtering=GL.GL_NEAREST)
+        depth = empty_texture(w, h, GL.GL_DEPTH24_STENCIL8, GL.GL_DEPTH_STENCIL,
+                              GL.GL_UNSIGNED_INT_24_8, GL.GL_NEAREST)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
         GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D,
                                   colour, 0)
@@ -560,7 +552,6 @@ class GLRenderer:
         GL.glEnable(GL.GL_CULL_FACE)
         GL.glCullFace(GL.GL_FRONT)
         self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
-        GL.glCullFace(GL.GL_BACK)
         GL.glDisable(GL.GL_CULL_FACE)
 
     def _ball(self, vp: np.ndarray, frame: Frame) -> None:
@@ -574,7 +565,8 @@ class GLRenderer:
         GL.glActiveTexture(GL.GL_TEXTURE0)
         GL.glBindTexture(GL.GL_TEXTURE_2D, self.ball_texture or self.ui.white)
         GL.glBindVertexArray(self.ball_vao)
-        GL.glEnable(GL.GL_CULL_FACE)
+        GL.glEnable(GL.GL_CULL_FACE)  # a closed sphere wound outward: its far half never shows
+        GL.glCullFace(GL.GL_BACK)
         self.counter.elements("ball", GL.GL_TRIANGLES, self.ball_index_count)
         GL.glDisable(GL.GL_CULL_FACE)
 

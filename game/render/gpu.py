@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 from OpenGL import GL
+from OpenGL.raw.GL.VERSION.GL_1_0 import glTexImage2D as raw_tex_image_2d
 
 FLOAT = 4
 
@@ -80,6 +81,23 @@ def instance_buffer(vao: int, attributes: list[Attribute], capacity_bytes: int,
         GL.glVertexAttribDivisor(a.location, 1)
     GL.glBindVertexArray(0)
     return vbo
+
+
+def empty_texture(width: int, height: int, internal: int = GL.GL_RGBA8,
+                  fmt: int = GL.GL_RGBA, kind: int = GL.GL_UNSIGNED_BYTE,
+                  filtering: int = GL.GL_LINEAR) -> int:
+    """A texture with storage but no pixels yet (a render target, an atlas filled piecewise),
+    clamped at its edges: nothing is uploaded, so no pixels are made on the CPU for it."""
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    # the raw entry point: PyOpenGL's wrapper has no converter for UNSIGNED_INT_24_8
+    raw_tex_image_2d(GL.GL_TEXTURE_2D, 0, internal, width, height, 0, fmt, kind, None)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, filtering)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, filtering)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    return int(tex)
 
 
 def upload_texture(pixels: np.ndarray, *, repeat: bool = False, mipmaps: bool = True) -> int:

@@ -42,19 +42,24 @@ out vec4 frag;
 void main() { frag = vec4(v_colour, 1.0); }
 """
 
+# One capsule a row of the instance buffer (game.render.gl._capsule_instances): its ends, radius
+# and colour, read by the bodies' and the shadows' vertex shaders alike.
+CAPSULE_ROWS = """
+layout(location = 2) in vec3 i_a;
+layout(location = 3) in vec3 i_b;
+layout(location = 4) in float i_radius;
+layout(location = 5) in vec3 i_colour;
+"""
+
 # Bodies are capsules traced per pixel: each is drawn as the box round it (12 triangles, the
-# far half culled), and each pixel of the box asks where the ray from the eye meets the
+# near half culled), and each pixel of the box asks where the ray from the eye meets the
 # capsule, if it does, writing that point's depth and lighting it by its true normal. A mesh
 # smooth enough for the kicker close up was 140 triangles a capsule, each set up by llvmpipe
 # on the submitting thread; pixels are shaded on its worker threads.
 CAPSULE_VERT = """
 #version 330 core
 layout(location = 0) in vec3 a_corner;   // a corner of the unit cube, -1 .. 1
-layout(location = 2) in vec3 i_a;
-layout(location = 3) in vec3 i_b;
-layout(location = 4) in float i_radius;
-layout(location = 5) in vec3 i_colour;
-uniform mat4 u_vp;
+""" + CAPSULE_ROWS + """uniform mat4 u_vp;
 out vec3 v_world;
 flat out vec3 v_a;
 flat out vec3 v_b;
@@ -138,10 +143,7 @@ GROUND_SHADOW = "0.016"  # metres above the grass, so the shadow never fights it
 SHADOW_VERT = """
 #version 330 core
 layout(location = 0) in vec2 a_corner;   // -1 .. 1 along the shadow, then across it
-layout(location = 2) in vec3 i_a;
-layout(location = 3) in vec3 i_b;
-layout(location = 4) in float i_radius;
-uniform mat4 u_vp;
+""" + CAPSULE_ROWS + """uniform mat4 u_vp;
 uniform vec3 u_lamp;
 out vec3 v_ground;
 flat out vec3 v_a;
@@ -335,7 +337,7 @@ uint mix_bits(uint x) {  // a small integer hash: one spectator, one look
     return x;
 }
 void main() {
-    uint h = mix_bits(uint(i_block) * 8u + uint(a_corner.z));
+    uint h = mix_bits(uint(i_block) * @BLOCK@u + uint(a_corner.z));
     float h0 = float(h & 255u) / 255.0;
     float h1 = float((h >> 8u) & 255u) / 255.0;
     float h2 = float((h >> 16u) & 255u) / 255.0;

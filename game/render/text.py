@@ -20,7 +20,7 @@ import numpy as np
 import pygame
 from OpenGL import GL
 
-from game.render.gpu import upload_texture
+from game.render.gpu import empty_texture, upload_texture
 
 ATLAS_SIZE = 2048  # texels a side (16 MiB of RGBA8); smaller only if GL cannot make one this big
 PAD = 1  # transparent texels round each image, so linear filtering never reads a neighbour
@@ -46,8 +46,9 @@ class Atlas:
     def __init__(self, size: int = ATLAS_SIZE) -> None:
         limit = int(GL.glGetIntegerv(GL.GL_MAX_TEXTURE_SIZE))
         self.size = min(size, limit)
-        self.texture = upload_texture(np.zeros((self.size, self.size, 4), np.uint8),
-                                      mipmaps=False)
+        # no pixels to start with: every image is written with its transparent border, and
+        # nothing outside those borders is ever sampled
+        self.texture = empty_texture(self.size, self.size)
         self.floor = 0  # rows below this hold the permanent images
         self._shelves: list[list[int]] = []  # [y, height, x of the first free column]
         self._top = 0  # first row no shelf uses

@@ -108,12 +108,16 @@ class FrameFence:
 
         self._fences.append(GL.glFenceSync(GL.GL_SYNC_GPU_COMMANDS_COMPLETE, 0))
         while len(self._fences) > self.in_flight:
-            fence = self._fences.pop(0)
-            GL.glClientWaitSync(fence, GL.GL_SYNC_FLUSH_COMMANDS_BIT, 10_000_000_000)  # 10 s
-            GL.glDeleteSync(fence)
+            self._wait(self._fences.pop(0))
 
     def drain(self) -> None:
-        """Wait for every frame still in flight (before reading timings, or closing)."""
-        in_flight, self.in_flight = self.in_flight, 0
-        self.presented()
-        self.in_flight = in_flight
+        """Wait for every presented frame still in flight (before reading timings)."""
+        while self._fences:
+            self._wait(self._fences.pop(0))
+
+    @staticmethod
+    def _wait(fence) -> None:
+        from OpenGL import GL
+
+        GL.glClientWaitSync(fence, GL.GL_SYNC_FLUSH_COMMANDS_BIT, 10_000_000_000)  # 10 s
+        GL.glDeleteSync(fence)
