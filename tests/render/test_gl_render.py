@@ -86,6 +86,40 @@ def test_the_ball_is_drawn_where_the_camera_projects_it(renderer):
     assert is_grass(at(without, centre))
 
 
+def test_the_balls_texture_turns_with_its_orientation(renderer):
+    from game.frame import Camera
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    ball = np.array([0.0, 0.11, 11.0])
+    frame.kicker, frame.keepers = None, []
+    frame.ball.position = ball
+    frame.camera = Camera(eye=(0.0, 0.4, 11.8), target=tuple(ball), fov_y_deg=30.0)
+    frame.ball.orientation = np.identity(3)
+    still = render(renderer, frame)
+    c, s = np.cos(0.7), np.sin(0.7)  # turned 40 degrees about its vertical axis
+    frame.ball.orientation = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    turned = render(renderer, frame)
+    x, y, _ = project(frame.camera, ball, W, H)
+    r = 20  # pixels: well inside the ball's disc from this close
+    disc = (slice(int(y) - r, int(y) + r), slice(int(x) - r, int(x) + r))
+    assert np.abs(turned[disc] - still[disc]).max(axis=2).mean() > 20  # the panels moved
+    assert np.abs(turned[:40] - still[:40]).max() <= 2  # and nothing else did
+
+
+def test_a_keeper_wears_his_shirt_where_his_torso_is(renderer):
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    frame.kicker = None  # nobody between the camera and the goal
+    keeper = frame.keepers[0]
+    keeper.primary = (0.1, 0.2, 0.95)  # a blue shirt
+    torso = keeper.capsules[list(keeper.names).index("torso")]
+    middle = (torso[0:3] + torso[3:6]) / 2
+    rgb = at(render(renderer, frame), project(frame.camera, middle, W, H))
+    assert rgb[2] > rgb[0] + 40 and rgb[2] > rgb[1] + 20, rgb
+
+
 def test_a_traced_capsule_covers_its_radius_and_no_more_in_its_own_colour(renderer):
     from game.frame import BodyView
     from game.render.camera import project
