@@ -99,8 +99,10 @@ def open_video(path: str | os.PathLike) -> tuple[av.container.InputContainer, av
             raise VideoProblem(path, f"has no video stream (found: {', '.join(kinds)})")
         stream = container.streams.video[0]
         context = stream.codec_context
-        if context is None or not stream.width or not stream.height:
-            raise VideoProblem(path, f"unsupported video codec {stream.codec_context.name!r}")
+        if context is None:  # FFmpeg knows no decoder for it; the stream then has no size either
+            raise VideoProblem(path, "unsupported video codec (FFmpeg has no decoder for it)")
+        if not stream.width or not stream.height:
+            raise VideoProblem(path, f"unsupported video codec {context.name!r}")
         rate = stream.average_rate or stream.guessed_rate or stream.base_rate
         fps = float(rate) if rate else 0.0
         if not (1.0 <= fps <= 240.0):

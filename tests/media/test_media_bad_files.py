@@ -30,6 +30,26 @@ def _audio_only(path: Path) -> Path:
     return path
 
 
+def _unknown_codec(path: Path) -> Path:
+    """A Matroska video whose codec id no FFmpeg decoder knows: the stream has no codec context."""
+    with av.open(str(path), "w", format="matroska") as container:
+        stream = container.add_stream("libx264", rate=30)
+        stream.width, stream.height = SIZE
+        stream.pix_fmt = "yuv420p"
+        for n in range(5):
+            frame = av.VideoFrame.from_ndarray(np.zeros((SIZE[1], SIZE[0], 3), np.uint8),
+                                               format="rgb24")
+            frame.pts = n
+            for packet in stream.encode(frame):
+                container.mux(packet)
+        for packet in stream.encode():
+            container.mux(packet)
+    data = path.read_bytes()
+    assert data.count(b"V_MPEG4/ISO/AVC") == 1
+    path.write_bytes(data.replace(b"V_MPEG4/ISO/AVC", b"V_SHOOTOUT/NONE"))
+    return path
+
+
 def _cut(source: Path, path: Path, fraction: float) -> Path:
     data = source.read_bytes()
     path.write_bytes(data[:int(len(data) * fraction)])
@@ -49,6 +69,8 @@ def make_bad_file(kind: str, folder: Path) -> Path:
         path.write_text("name: Titan\ncolours: [red, white]\n" * 40)
     elif kind == "audio_only":
         _audio_only(path)
+    elif kind == "unknown_codec":
+        _unknown_codec(path)
     elif kind == "subtitles_only":
         path.write_text("1\n00:00:01,000 --> 00:00:02,000\nGoal!\n\n"
                         "2\n00:00:03,000 --> 00:00:04,000\nSaved!\n")
@@ -69,7 +91,7 @@ def make_bad_file(kind: str, folder: Path) -> Path:
     return path
 
 
-BAD_KINDS = ["missing", "empty", "garbage", "text", "audio_only", "subtitles_only",
+BAD_KINDS = ["missing", "empty", "garbage", "text", "audio_only", "subtitles_only", "unknown_codec",
              "index_last_cut_10", "index_last_cut_50", "index_last_cut_90",
              "index_first_cut_5", "index_first_cut_40", "index_first_cut_80",
              "index_first_cut_98", "grainy_cut_30", "grainy_cut_70"]
@@ -156,3 +178,12 @@ def test_a_missing_video_gets_a_card_of_the_default_size(tmp_path, clock):
         assert player.size == (640, 360)
         assert player.image.shape == (360, 640, 3)
         assert player.info is None
+
+
+def test_a_video_no_decoder_knows_says_so(tmp_path, clock):
+    messages: list[str] = []
+    with VideoPlayer(make_bad_file("unknown_codec", tmp_path), title="Titan", clock=clock,
+                     report=messages.append) as player:
+        assert player.fallback and player.info is None
+    assert messages == [f"video {tmp_path / 'unknown_codec.mp4'}: unsupported video codec "
+                        "(FFmpeg has no decoder for it); showing a title card instead"]
