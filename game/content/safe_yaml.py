@@ -114,7 +114,11 @@ class _Walker:
             if node.tag not in _SCALAR_TAGS:
                 raise ContentFileError(line, f"{_tag_words(node.tag)} is not allowed here: "
                                        "content holds plain text, numbers, lists and maps")
-            return self.loader.construct_object(node, deep=True)
+            try:
+                return self.loader.construct_object(node, deep=True)
+            except ValueError:  # an int past Python's 4300-digit limit on reading numbers
+                raise ContentFileError(line, f"{dotted(path)}: the number "
+                                       f"{node.value[:12]}... is too long to read") from None
         if isinstance(node, yaml.SequenceNode):
             if node.tag != _YAML + "seq":
                 raise ContentFileError(line, f"{_tag_words(node.tag)} is not allowed on a list")

@@ -81,6 +81,13 @@ def test_merge_keys_are_refused(tmp_path, capsys):
                                        "write each field out")
 
 
+def test_a_number_too_long_to_read_is_a_problem_not_a_crash(tmp_path, capsys):
+    path = write_character(tmp_path, "name: Titan\nformat: " + "9" * 5000 + "\n")
+    assert only_line(path, capsys) == (f"{shown(path)}:2: format: the number 999999999999... "
+                                       "is too long to read")
+    assert load_content(base_dir=tmp_path).characters == {}
+
+
 def test_a_file_that_is_not_text(tmp_path, capsys):
     path = write_character(tmp_path, "")
     path.write_bytes(b"format: 1\nname: \xff\xfe\n")
