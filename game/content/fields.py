@@ -217,12 +217,18 @@ class Checker:
                       "(forward slashes, no drive or leading /)")
             return _BAD
         root = self.folder.resolve()
-        target = (root / value).resolve()
+        try:
+            target = (root / value).resolve()
+            found = target.is_file()
+        except (OSError, ValueError) as exc:  # a NUL byte, a name too long for the file system
+            self.fail(path, f"{_show(value)} is not a file name this system can use "
+                      f"({getattr(exc, 'strerror', None) or exc})")
+            return _BAD
         if not target.is_relative_to(root):
             self.fail(path, f"'{value}' points outside its content folder "
                       f"({shown_path(self.folder)}); paths may not leave it")
             return _BAD
-        if not target.is_file():
+        if not found:
             self.fail(path, f"'{value}' does not exist (looked for {shown_path(target)})",
                       missing_file=True)
         return target

@@ -126,6 +126,23 @@ def test_a_path_outside_its_folder_is_refused(content_folder, capsys, outside):
         "blitz", "frost", "gale", "velcro"}
 
 
+@pytest.mark.parametrize(("name", "why"), [
+    ('"textures/a\\0b.png"', "embedded null byte"),
+    ("textures/" + "x" * 300 + ".png", "File name too long"),
+])
+def test_a_path_the_system_cannot_use_is_a_problem_not_a_crash(content_folder, capsys, name,
+                                                                why):
+    where = shown(titan(content_folder))
+    line = edit(titan(content_folder), "flag: textures/flag_titan.png", f"flag: {name}")
+    code, lines = check_lines(titan(content_folder), capsys)
+    assert code == 1
+    assert len(lines) == 1
+    assert lines[0].startswith(f"{where}:{line}: flag: 'textures/")
+    assert lines[0].endswith(f"is not a file name this system can use ({why})")
+    assert load_content(base_dir=content_folder).characters.keys() == {
+        "blitz", "frost", "gale", "velcro"}
+
+
 def test_a_symlink_out_of_the_folder_is_refused(content_folder, capsys):
     where = shown(titan(content_folder))
     (content_folder.parent / "secret.png").write_bytes(b"not yours")
