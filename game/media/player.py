@@ -32,7 +32,7 @@ import av
 import numpy as np
 
 from game.frame import VideoView
-from game.media.titlecard import title_card
+from game.media.titlecard import CARD_COLOURS, title_card
 
 Clock = Callable[[], float]
 Report = Callable[[str], None]
@@ -307,7 +307,7 @@ class VideoPlayer:
         A character whose YAML names no video gets its title card, reported like a missing file.
         """
         colours = getattr(character, "colours", {}) or {}
-        pair = (colours.get("shirt", (0.15, 0.25, 0.55)), colours.get("gloves", (0.95, 0.8, 0.2)))
+        pair = (colours.get("shirt", CARD_COLOURS[0]), colours.get("gloves", CARD_COLOURS[1]))
         video = character.video
         if video is None:
             source = getattr(character, "source", character.name)
@@ -407,7 +407,7 @@ class VideoPlayer:
         self.serial += 1
         if self._decoder is not None:
             self._decoder.stop()
-        primary, secondary = self.colours or ((0.15, 0.25, 0.55), (0.95, 0.8, 0.2))
+        primary, secondary = self.colours or CARD_COLOURS
         return title_card(self.title, self.size, primary=primary, secondary=secondary)
 
     def view(self, placement: str = "full") -> VideoView:

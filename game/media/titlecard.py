@@ -54,6 +54,8 @@ GLYPHS: dict[str, str] = {
     "?": ".###. #...# ....# ...#. ..#.. ..... ..#..",
 }
 GLYPH_W, GLYPH_H = 5, 7
+Colour = tuple[float, float, float]
+CARD_COLOURS: tuple[Colour, Colour] = ((0.15, 0.25, 0.55), (0.95, 0.8, 0.2))  # no kit colours
 
 
 def text_mask(text: str) -> np.ndarray:
@@ -76,8 +78,8 @@ def _as_bytes(colour: tuple[float, float, float]) -> np.ndarray:
 
 
 def title_card(name: str, size: tuple[int, int], *,
-               primary: tuple[float, float, float] = (0.15, 0.25, 0.55),
-               secondary: tuple[float, float, float] = (0.95, 0.8, 0.2)) -> np.ndarray:
+               primary: Colour = CARD_COLOURS[0],
+               secondary: Colour = CARD_COLOURS[1]) -> np.ndarray:
     """An (height, width, 3) uint8 picture: the name in white on the character's colours.
 
     Colours are 0..1 like the rest of the game. The name is scaled by a whole number so its
