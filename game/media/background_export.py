@@ -22,7 +22,7 @@ import time
 import weakref
 from pathlib import Path
 
-DEFAULT_SIZE = (1280, 720)
+from game.media.export import CLIP_SIZE, ProgressBar
 
 
 def clips_folder() -> Path:
@@ -45,17 +45,17 @@ def one_kick_replay(result, sides, physics: str = ""):
 class BackgroundExport:
     """One clip being made by a child process; poll `fraction`, `done`, `message`."""
 
-    def __init__(self, replay, clip: str | os.PathLike, size: tuple[int, int] = DEFAULT_SIZE,
+    def __init__(self, replay, clip: str | os.PathLike, size: tuple[int, int] = CLIP_SIZE,
                  *, terminal: bool = True) -> None:
         from game import replay as replay_files
-        from game.media.export import ProgressBar
+        from game.media.replay_export import replay_kicks, replay_steps
 
         self.clip = Path(clip)
         # The same bar as the command line's, on the game's terminal (off in tests).
         self._bar = ProgressBar(f"export {self.clip.name}") if terminal else None
         self.size = size
         self.done_frames = 0
-        self.total_frames = sum(len(k.inputs) for m in replay.matches for k in m.kicks)
+        self.total_frames = replay_steps(replay_kicks(replay))
         self.returncode: int | None = None
         self.error = ""
         self._finished = threading.Event()

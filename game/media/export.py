@@ -21,6 +21,7 @@ import av
 import numpy as np
 
 Progress = Callable[[int, int], None]  # (frames written, frames expected; 0 when unknown)
+CLIP_SIZE = (1280, 720)  # an exported replay clip's size when none is asked for
 
 
 class ProgressBar:

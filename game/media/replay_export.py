@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from game.frame import Frame, HudView
-from game.media.export import Progress, export_clip
+from game.media.export import CLIP_SIZE, Progress, export_clip
 from game.physics import FRAME_DT
 
 CLIP_FPS = round(1.0 / FRAME_DT)  # one clip frame per physics step: real speed
@@ -81,9 +81,6 @@ def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: 
                        progress=progress, cancelled=cancelled)
 
 
-DEFAULT_SIZE = (1280, 720)
-
-
 def _power_lookup(content):
     """Character id -> its special Power, from loaded content (as the game looks it up)."""
     characters = content.characters
@@ -137,7 +134,7 @@ def export_command(args) -> int:
     except replay_files.ReplayError as exc:
         print(f"shootout: {exc}", file=sys.stderr)
         return 2
-    size = tuple(args.size) if args.size else DEFAULT_SIZE
+    size = tuple(args.size) if args.size else CLIP_SIZE
     if size[0] % 2 or size[1] % 2:
         print(f"shootout: --size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
               f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}", file=sys.stderr)
