@@ -58,7 +58,10 @@ def load_content(extra_dirs: Iterable[str | os.PathLike] = (),
         if not folder.is_dir():
             content.problems.append(f"{_shown(folder)}: content folder not found; skipped")
             continue
-        for path, kind in content_files(folder, content.problems):
+        notes: list[Problem] = []
+        files = content_files(folder, notes)
+        content.problems += [str(note) for note in notes]
+        for path, kind in files:
             loaded, problems = check_file(path, kind, folder)
             for problem in problems:
                 if problem.missing_file:
@@ -87,14 +90,15 @@ def reload_content(previous: Content) -> Content:
     return load_content(previous.folders[1:], base_dir=previous.folders[0])
 
 
-def content_files(folder: Path, problems: list[str]) -> list[tuple[Path, str]]:
-    """(file, kind) for each content file in a content folder, in name order."""
+def content_files(folder: Path, problems: list[Problem]) -> list[tuple[Path, str]]:
+    """(file, kind) for each content file in a content folder, in name order; a folder with
+    too many files adds a problem to `problems`."""
     found = []
     for sub, kind in FOLDERS.items():
         files = sorted((folder / sub).glob("*.yaml")) + sorted((folder / sub).glob("*.yml"))
         if len(files) > MAX_FILES_PER_FOLDER:
-            problems.append(f"{_shown(folder / sub)}: {len(files)} files; only the first "
-                            f"{MAX_FILES_PER_FOLDER} are read")
+            problems.append(Problem(_shown(folder / sub), 0, "", f"{len(files)} files; only "
+                                    f"the first {MAX_FILES_PER_FOLDER} are read"))
             files = files[:MAX_FILES_PER_FOLDER]
         found += [(path, kind) for path in files]
     return found
@@ -128,7 +132,7 @@ def check_paths(paths: Sequence[str | os.PathLike] = (),
     """
     targets: list[tuple[Path, str, Path]] = []  # file, kind, its content folder
     problems: list[Problem] = []
-    notes: list[str] = []
+    notes: list[Problem] = []
     if paths:
         roots = [Path(p) for p in paths] + [Path(d) for d in extra_dirs]
     else:
@@ -149,7 +153,7 @@ def check_paths(paths: Sequence[str | os.PathLike] = (),
             targets += [(p, k, root) for p, k in content_files(root, notes)]
         else:
             problems.append(Problem(_shown(root), 0, "", "no such file or folder"))
-    problems += [Problem(note.split(": ", 1)[0], 0, "", note.split(": ", 1)[1]) for note in notes]
+    problems += notes
     for path, kind, folder in targets:
         problems += check_file(path, kind, folder)[1]
     return problems, len(targets)
