@@ -155,12 +155,22 @@ FLAGS = {"titan": flag_titan, "blitz": flag_blitz, "frost": flag_frost, "gale": 
          "velcro": flag_velcro, "default": flag_default}
 
 
+def save_png(surface: pygame.Surface, path: Path) -> None:
+    """Write a PNG under a temporary name, then rename it: a stopped run leaves no broken one.
+
+    The temporary name ends in .png too, since pygame picks the format from the name.
+    """
+    tmp = path.with_name(f".{path.stem}.tmp.png")
+    pygame.image.save(surface, str(tmp))
+    os.replace(tmp, path)
+
+
 def main() -> int:
     pygame.font.init()
     OUT.mkdir(parents=True, exist_ok=True)
-    pygame.image.save(_surface_from(ball_pixels()), str(OUT / "ball.png"))
+    save_png(_surface_from(ball_pixels()), OUT / "ball.png")
     for name, make in FLAGS.items():
-        pygame.image.save(make(), str(OUT / f"flag_{name}.png"))
+        save_png(make(), OUT / f"flag_{name}.png")
     print(f"wrote ball.png and {len(FLAGS)} flags to {OUT}")
     return 0
 
