@@ -18,6 +18,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from game.content.effects import Power
 from game.content.fields import Checker, Problem
 from game.content.fields import shown_path as _shown
 from game.content.safe_yaml import ContentFileError, read_document
@@ -39,6 +40,11 @@ class Content:
     warnings: list[str] = field(default_factory=list)  # those of `problems` that skipped nothing
     folders: tuple[Path, ...] = ()
     overridden: dict[str, Path] = field(default_factory=dict)  # id -> the file it replaced
+
+    def power_of(self, character_id: str) -> Power | None:
+        """A character's special power by id, None for an unknown id (a match's `power_of`)."""
+        character = self.characters.get(character_id)
+        return character.power if character is not None else None
 
 
 def content_folders(extra_dirs: Iterable[str | os.PathLike] = (),

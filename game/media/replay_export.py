@@ -81,17 +81,6 @@ def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: 
                        progress=progress, cancelled=cancelled)
 
 
-def _power_lookup(content):
-    """Character id -> its special Power, from loaded content (as the game looks it up)."""
-    characters = content.characters
-
-    def power_of(character_id: str):
-        character = characters.get(character_id)
-        return character.power if character is not None else None
-
-    return power_of
-
-
 def gl_draw(size: tuple[int, int]) -> Draw:
     """An offscreen GL window of the clip's size and the game's renderer drawing into it.
 
@@ -165,7 +154,7 @@ def export_command(args) -> int:
 
         content = load_content()  # once: the powers and the flags both come from it
         draw = gl_draw(size)
-        written = export_replay(replay, clip, size, draw, power_of=_power_lookup(content),
+        written = export_replay(replay, clip, size, draw, power_of=content.power_of,
                                 progress=bar, content=content)
     except KeyboardInterrupt:
         print(f"\nshootout: export cancelled; no clip written to {clip}", file=sys.stderr)

@@ -231,6 +231,16 @@ def test_a_mod_folder_adds_a_character_and_overrides_one_by_name(tmp_path):
     assert content.problems == []
 
 
+def test_a_power_is_looked_up_by_character_id_after_mods(tmp_path):
+    base = make_content_folder(tmp_path / "data")
+    mod = make_content_folder(tmp_path / "mod", characters=("titan",), powerups=())
+    edit(titan(mod), "  name: Colossus", "  name: Titanic")
+    content = load_content([mod], base_dir=base)
+    assert content.power_of("titan").name == "Titanic"  # the mod's, not the base folder's
+    assert content.power_of("frost") is content.characters["frost"].power
+    assert content.power_of("nobody") is None
+
+
 def test_check_takes_mod_folders(tmp_path, capsys):
     mod = make_content_folder(tmp_path / "mod", characters=("gale",), powerups=())
     line = edit(mod / "characters" / "gale.yaml", "      gust: 0.3", "      gust: -1")
