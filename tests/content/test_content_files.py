@@ -126,6 +126,23 @@ def test_a_path_outside_its_folder_is_refused(content_folder, capsys, outside):
         "blitz", "frost", "gale", "velcro"}
 
 
+@pytest.mark.parametrize(("name", "why"), [
+    ('"textures/a\\0b.png"', "embedded null byte"),
+    ("textures/" + "x" * 300 + ".png", "File name too long"),
+])
+def test_a_path_the_system_cannot_use_is_a_problem_not_a_crash(content_folder, capsys, name,
+                                                                why):
+    where = shown(titan(content_folder))
+    line = edit(titan(content_folder), "flag: textures/flag_titan.png", f"flag: {name}")
+    code, lines = check_lines(titan(content_folder), capsys)
+    assert code == 1
+    assert len(lines) == 1
+    assert lines[0].startswith(f"{where}:{line}: flag: 'textures/")
+    assert lines[0].endswith(f"is not a file name this system can use ({why})")
+    assert load_content(base_dir=content_folder).characters.keys() == {
+        "blitz", "frost", "gale", "velcro"}
+
+
 def test_a_symlink_out_of_the_folder_is_refused(content_folder, capsys):
     where = shown(titan(content_folder))
     (content_folder.parent / "secret.png").write_bytes(b"not yours")
@@ -212,6 +229,16 @@ def test_a_mod_folder_adds_a_character_and_overrides_one_by_name(tmp_path):
     assert content.characters["titan"].source == titan(tmp_path / "mod2")
     assert content.overridden == {"character:titan": titan(base)}
     assert content.problems == []
+
+
+def test_a_power_is_looked_up_by_character_id_after_mods(tmp_path):
+    base = make_content_folder(tmp_path / "data")
+    mod = make_content_folder(tmp_path / "mod", characters=("titan",), powerups=())
+    edit(titan(mod), "  name: Colossus", "  name: Titanic")
+    content = load_content([mod], base_dir=base)
+    assert content.power_of("titan").name == "Titanic"  # the mod's, not the base folder's
+    assert content.power_of("frost") is content.characters["frost"].power
+    assert content.power_of("nobody") is None
 
 
 def test_check_takes_mod_folders(tmp_path, capsys):
