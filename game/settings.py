@@ -255,6 +255,8 @@ def read_yaml(path: Path) -> tuple[dict[str, Any], list[str]]:
         return {}, [f"{path}: not found; using the built-in defaults"]
     except OSError as exc:
         return {}, [f"{path}: cannot be read ({exc.strerror}); using the built-in defaults"]
+    except UnicodeDecodeError as exc:
+        return {}, [f"{path}: not UTF-8 text (byte {exc.start}); using the built-in defaults"]
     try:
         tree = yaml.safe_load(text)
     except yaml.YAMLError as exc:

@@ -82,6 +82,8 @@ def load(path: Path) -> dict[int, list[tuple[str, int]]]:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ScriptError(f"{path}: cannot be read ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise ScriptError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     return parse(text, str(path))
 
 

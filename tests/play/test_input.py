@@ -91,3 +91,12 @@ def test_events_from_an_unknown_pad_are_ignored(hub):
     hub.handle(pad(pygame.JOYBUTTONDOWN, instance_id=99, button=0, joy=0))
     (p1, p2), _ = hub.take()
     assert not p1.held and not p2.held
+
+
+def test_a_script_that_is_not_utf8_names_the_file(tmp_path):
+    from game.input import script
+
+    path = tmp_path / "keys.txt"
+    path.write_bytes(b"10 tap \xe9\n")
+    with pytest.raises(script.ScriptError, match="keys.txt: not UTF-8"):
+        script.load(path)

@@ -67,3 +67,14 @@ def test_a_save_that_fails_leaves_the_old_file(tmp_path, monkeypatch):
         pass
     assert user.read_text() == "audio:\n  master_volume: 0.5\n"
     assert [p.name for p in tmp_path.iterdir()] == ["settings.yaml"]
+
+
+def test_a_file_that_is_not_utf8_counts_as_broken(tmp_path):
+    user = tmp_path / "settings.yaml"
+    broken = b"audio:\n  master_volume: 0.3 \xe9\n"
+    user.write_bytes(broken)
+    settings, base, messages = S.load_all(None, user)
+    assert dict(settings) == dict(base)
+    assert len(messages) == 1 and str(user) in messages[0] and "not UTF-8" in messages[0]
+    backups = list(tmp_path.glob("settings.yaml.broken-*"))
+    assert len(backups) == 1 and backups[0].read_bytes() == broken  # kept byte for byte
