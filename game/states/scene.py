@@ -7,6 +7,7 @@ depends on the kicker's aim before the strike: the kicker's run-up path is the s
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -35,11 +36,17 @@ def flag_texture(content, character_id: str | None) -> str:
     path = getattr(character, "flag", None)
     if path is None or "flag" in getattr(character, "missing_files", ()):
         return DEFAULT_FLAG
-    path = Path(path)
+    return _texture_name(str(path))
+
+
+@lru_cache(maxsize=64)
+def _texture_name(path: str) -> str:
+    """`path` under data/ as the renderer names it, else as given. Cached: every pitch frame
+    asks for both flags, and resolve() walks the file system (about 30 us a flag)."""
     try:
-        return path.resolve().relative_to(DATA_DIR).as_posix()
+        return Path(path).resolve().relative_to(DATA_DIR).as_posix()
     except ValueError:
-        return str(path)
+        return path
 
 
 def flag_textures(content, character_ids) -> tuple[str, str]:
