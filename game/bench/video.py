@@ -78,13 +78,8 @@ def one_kick_replay():
     from game.match import standin
     from game.match.session import MatchSession, Side
 
-    def world(setup):
-        return standin.MatchWorld(preset=setup.preset,
-                                  keeper=standin.KeeperSpec(**setup.keeper), wind=setup.wind,
-                                  seed=setup.seed)
-
     session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
-                           world_factory=world)
+                           world_factory=standin.world_for)
     idle = [Controls(), Controls()]
     while session.kick.phase != "done":
         session.step(idle)

@@ -68,6 +68,13 @@ def _grid(nx: int, ny: int, origin, du, dv) -> Cloth:
     return Cloth(np.ascontiguousarray(pos), tris, uvs)
 
 
+def world_for(setup) -> MatchWorld:
+    """A kick's stand-in world from its KickSetup: the `world_factory` that MatchSession and
+    replay_kick take in place of the real one."""
+    return MatchWorld(preset=setup.preset, keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
+                      seed=setup.seed)
+
+
 class MatchWorld:
     """One kick's world: ball, keeper, a rigid net and two still flags."""
 

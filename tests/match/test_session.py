@@ -8,10 +8,7 @@ from game.input.actions import Controls
 from game.match import standin
 from game.match.session import MatchSession, Side, replay_kick
 
-
-def standin_world(setup):
-    return standin.MatchWorld(preset=setup.preset, keeper=standin.KeeperSpec(**setup.keeper),
-                              wind=setup.wind, seed=setup.seed)
+standin_world = standin.world_for
 
 
 IDLE = [Controls(), Controls()]

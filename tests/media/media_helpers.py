@@ -84,13 +84,8 @@ def one_kick_replay(path: Path):
     from game.match import standin
     from game.match.session import MatchSession, Side
 
-    def world(setup):
-        return standin.MatchWorld(preset=setup.preset,
-                                  keeper=standin.KeeperSpec(**setup.keeper), wind=setup.wind,
-                                  seed=setup.seed)
-
     session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
-                           preset="low", world_factory=world)
+                           preset="low", world_factory=standin.world_for)
     idle = [Controls(), Controls()]
     for _ in range(60 * 60):
         session.step(idle)

@@ -15,10 +15,8 @@ from game.media.replay_export import CLIP_FPS, export_replay, replay_kicks, repl
 SIZE = (64, 48)
 
 
-def standin_world(setup):
-    """The match package's quick ballistic world: the export path is the same, only faster."""
-    return standin.MatchWorld(preset=setup.preset, keeper=standin.KeeperSpec(**setup.keeper),
-                              wind=setup.wind, seed=setup.seed)
+# The match package's quick ballistic world: the export path is the same, only faster.
+standin_world = standin.world_for
 
 
 @pytest.fixture(scope="module")
