@@ -284,9 +284,8 @@ class App:
             self.saved_matches.append(match)
             self._save_replay(self.save_replay_path, self.saved_matches)
         elif not self.headless and self.keep_replays:
-            base = os.environ.get("XDG_DATA_HOME") or os.path.join(
-                os.path.expanduser("~"), ".local", "share")
-            self._save_replay(Path(base) / "shootout" / "replays" / "last.json", [match])
+            path = settings_module.user_data_dir() / "replays" / "last.json"
+            self._save_replay(path, [match])
 
     def _save_replay(self, path: Path, matches: list) -> None:
         from game import replay

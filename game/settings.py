@@ -337,6 +337,13 @@ def user_settings_path() -> Path:
     return Path(base) / "shootout" / "settings.yaml"
 
 
+def user_data_dir() -> Path:
+    """Where the game keeps what a player makes besides settings: saved replays, clips."""
+    base = os.environ.get("XDG_DATA_HOME") or os.path.join(os.path.expanduser("~"), ".local",
+                                                           "share")
+    return Path(base) / "shootout"
+
+
 def atomic_write_text(path: Path, text: str) -> Path:
     """Write `text` to a temporary file beside `path`, then rename it over `path`.
 

@@ -8,7 +8,8 @@ complete), `replay_export` (a saved replay re-simulated and drawn by a renderer 
 a child process makes the clip while the game goes on).
 
 May import: av, numpy, the standard library, and game.frame (plain data: `VideoView`);
-replay_export also builds frames with game.replay / game.match / game.states.scene. No OpenGL
+replay_export also builds frames with game.replay / game.match / game.states.scene, and
+background_export asks game.settings for the player's data folder (beside saved replays). No OpenGL
 here: pictures leave this package as numpy arrays, `game.render.video_texture` uploads them, and
 only replay_export's command-line entry opens the GL renderer (lazily, after choosing the route).
 """

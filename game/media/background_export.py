@@ -27,9 +27,9 @@ DEFAULT_SIZE = (1280, 720)
 
 def clips_folder() -> Path:
     """Where exported clips go: beside the game's saved replays, in the user's data folder."""
-    base = os.environ.get("XDG_DATA_HOME") or os.path.join(os.path.expanduser("~"), ".local",
-                                                           "share")
-    return Path(base) / "shootout" / "clips"
+    from game.settings import user_data_dir
+
+    return user_data_dir() / "clips"
 
 
 def one_kick_replay(result, sides, physics: str = ""):
