@@ -122,8 +122,8 @@ def _need(tree: dict, key: str, kind, where: str):
         raise ReplayError(f"{where}: missing field {key!r}")
     value = tree[key]
     if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
-        raise ReplayError(f"{where}.{key}: expected {getattr(kind, '__name__', kind)}, "
-                          f"got {type(value).__name__}")
+        names = " or ".join(k.__name__ for k in (kind if isinstance(kind, tuple) else (kind,)))
+        raise ReplayError(f"{where}.{key}: expected {names}, got {type(value).__name__}")
     return value
 
 
@@ -151,16 +151,18 @@ def load(path: Path) -> Replay:
             sw = f"{mw}.sides[{si}]"
             sides.append(Side(name=_need(s, "name", str, sw), character=str(s.get(
                 "character", "default")), keeper=_keeper(_need(s, "keeper", dict, sw), sw),
-                cpu=s.get("cpu"), primary=tuple(s.get("primary", (0.85, 0.15, 0.15))),
-                secondary=tuple(s.get("secondary", (0.1, 0.1, 0.1)))))
+                cpu=s.get("cpu"), primary=_numbers(s.get("primary", [0.85, 0.15, 0.15]), 3,
+                                                   f"{sw}.primary"),
+                secondary=_numbers(s.get("secondary", [0.1, 0.1, 0.1]), 3, f"{sw}.secondary")))
         if len(sides) != 2:
             raise ReplayError(f"{mw}.sides: expected two sides")
         match = ReplayMatch(seed=_need(m, "seed", int, mw), preset=_need(m, "preset", str, mw),
-                            sides=(sides[0], sides[1]), score=tuple(m.get("score", (0, 0))),
+                            sides=(sides[0], sides[1]),
+                            score=_numbers(m.get("score", [0, 0]), 2, f"{mw}.score"),
                             winner=m.get("winner"))
         for ki, k in enumerate(_need(m, "kicks", list, mw)):
             kw = f"{mw}.kicks[{ki}]"
-            wind = _need(k, "wind", list, kw)
+            wind = _numbers(_need(k, "wind", list, kw), 3, f"{kw}.wind")
             setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
                               seed=_need(k, "seed", int, kw), keeper=_keeper(
                                   _need(k, "keeper", dict, kw), kw),
@@ -168,6 +170,8 @@ def load(path: Path) -> Replay:
                               preset=_need(k, "preset", str, kw),
                               powers=_powers(k.get("powers", [None, None]), kw),
                               powerup=_powerup(k.get("powerup"), kw))
+            if setup.kicker not in (0, 1):
+                raise ReplayError(f"{kw}.kicker: expected side 0 or 1, got {setup.kicker}")
             runs = _need(k, "inputs", list, kw)
             if not all(isinstance(r, list) and len(r) == 3 and all(isinstance(v, int) for v in r)
                        for r in runs):
@@ -181,6 +185,14 @@ def load(path: Path) -> Replay:
                                           [(a[0], a[1]) for a in started]))
         replay.matches.append(match)
     return replay
+
+
+def _numbers(value, count: int, where: str) -> tuple:
+    """`count` numbers (a wind, a colour, a score) as a tuple, or a ReplayError naming the field."""
+    if not (isinstance(value, list) and len(value) == count
+            and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
+        raise ReplayError(f"{where}: expected a list of {count} numbers")
+    return tuple(value)
 
 
 def _powers(value, where: str) -> tuple[str | None, str | None]:
