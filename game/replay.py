@@ -34,7 +34,7 @@ from typing import Any
 
 from game.match.kick import KickSetup
 from game.match.session import KickResult, MatchSession, Side
-from game.settings import atomic_write_text
+from game.settings import PRESETS, atomic_write_text
 
 FORMAT = "shootout-replay"
 VERSION = 1
@@ -156,7 +156,7 @@ def load(path: Path) -> Replay:
                 secondary=_numbers(s.get("secondary", [0.1, 0.1, 0.1]), 3, f"{sw}.secondary")))
         if len(sides) != 2:
             raise ReplayError(f"{mw}.sides: expected two sides")
-        match = ReplayMatch(seed=_need(m, "seed", int, mw), preset=_need(m, "preset", str, mw),
+        match = ReplayMatch(seed=_need(m, "seed", int, mw), preset=_preset(m, mw),
                             sides=(sides[0], sides[1]),
                             score=_numbers(m.get("score", [0, 0]), 2, f"{mw}.score"),
                             winner=m.get("winner"))
@@ -167,7 +167,7 @@ def load(path: Path) -> Replay:
                               seed=_need(k, "seed", int, kw), keeper=_keeper(
                                   _need(k, "keeper", dict, kw), kw),
                               wind=tuple(float(w) for w in wind),
-                              preset=_need(k, "preset", str, kw),
+                              preset=_preset(k, kw),
                               powers=_powers(k.get("powers", [None, None]), kw),
                               powerup=_powerup(k.get("powerup"), kw))
             if setup.kicker not in (0, 1):
@@ -193,6 +193,14 @@ def _numbers(value, count: int, where: str) -> tuple:
             and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
         raise ReplayError(f"{where}: expected a list of {count} numbers")
     return tuple(value)
+
+
+def _preset(tree: dict, where: str) -> str:
+    """A physics preset name (game.settings.PRESETS): an unknown one would fail mid-playback."""
+    preset = _need(tree, "preset", str, where)
+    if preset not in PRESETS:
+        raise ReplayError(f"{where}.preset: {preset!r} is not one of {', '.join(PRESETS)}")
+    return preset
 
 
 def _powers(value, where: str) -> tuple[str | None, str | None]:

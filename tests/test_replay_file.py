@@ -32,6 +32,7 @@ def test_a_saved_replay_reads_back_the_same(tmp_path):
     ("matches[0].kicks[0].wind", lambda t: t["matches"][0]["kicks"][0].update(wind=["a", 0, 0])),
     ("matches[0].kicks[0].wind", lambda t: t["matches"][0]["kicks"][0].update(wind=[1.0])),
     ("matches[0].kicks[0].kicker", lambda t: t["matches"][0]["kicks"][0].update(kicker=2)),
+    ("matches[0].kicks[0].preset", lambda t: t["matches"][0]["kicks"][0].update(preset="ultra")),
     ("matches[0].score", lambda t: t["matches"][0].update(score=3)),
     ("matches[0].sides[1].primary", lambda t: t["matches"][0]["sides"][1].update(primary=7)),
     ("matches[0].kicks[0].keeper.height",
@@ -44,5 +45,5 @@ def test_a_damaged_field_is_named(tmp_path, field, damage):
     path.write_text(json.dumps(tree))
     with pytest.raises(replay.ReplayError) as caught:
         replay.load(path)
-    assert str(caught.value).startswith(f"{path}.{field}: expected ")
+    assert str(caught.value).startswith(f"{path}.{field}: ")
     assert "<class" not in str(caught.value)  # plain words, not Python's type reprs
