@@ -158,10 +158,6 @@ class Settings(Mapping[str, Any]):
             values[k.replace("__", ".")] = v
         return Settings(values)
 
-    def nested(self) -> dict[str, Any]:
-        """The settings as nested dicts, the shape config.yaml has."""
-        return nest(self._values)
-
 
 def defaults() -> Settings:
     return Settings({s.key: s.default for s in DECLARATIONS})

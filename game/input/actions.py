@@ -40,9 +40,6 @@ class Controls:
         return float((positive in self.held) - (negative in self.held))
 
 
-IDLE = Controls()
-
-
 class PlayerInput:
     """Pressed-sets per source for one player, read once per fixed step."""
 
