@@ -400,7 +400,7 @@ def load_all(config_path: Path | None = None,
             where = f"could not back it up ({exc.strerror}); using the defaults"
         return base, base, messages + [f"{p}; {where}" for p in problems]
     settings, problems = merge([(config_tree, config), (tree, str(user_path))])
-    problems = [p for p in problems if not p.startswith(config)]  # already in `messages`
+    problems = [p for p in problems if p not in messages]  # config.yaml's own: said once
     return settings, base, messages + problems
 
 

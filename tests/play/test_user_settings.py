@@ -78,3 +78,13 @@ def test_a_file_that_is_not_utf8_counts_as_broken(tmp_path):
     assert len(messages) == 1 and str(user) in messages[0] and "not UTF-8" in messages[0]
     backups = list(tmp_path.glob("settings.yaml.broken-*"))
     assert len(backups) == 1 and backups[0].read_bytes() == broken  # kept byte for byte
+
+
+def test_a_clash_in_config_yaml_is_reported_once(tmp_path):
+    config = tmp_path / "config.yaml"
+    config.write_text("controls:\n  player1:\n    up: s\n")
+    user = tmp_path / "settings.yaml"
+    user.write_text("audio:\n  master_volume: 0.5\n")
+    settings, _, messages = S.load_all(config, user)
+    assert len(messages) == 1 and "bound twice" in messages[0]
+    assert settings["controls.player1.up"] == "w" and settings["audio.master_volume"] == 0.5
