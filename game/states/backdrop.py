@@ -10,7 +10,7 @@ are culled (game.physics.sleep).
 
 from __future__ import annotations
 
-from game.frame import Camera, ClothView
+from game.frame import Camera, ClothView, Frame
 from game.physics.constants import FRAME_DT
 from game.scenes import default_scenes
 
@@ -75,3 +75,11 @@ class Backdrop:
         from game.states.scene import DEFAULT_FLAG, cloth_views
 
         return cloth_views(self.world, textures or (DEFAULT_FLAG, DEFAULT_FLAG))
+
+    def dress(self, frame: Frame, textures: tuple[str, str] | None = None) -> Frame:
+        """Put the backdrop into a screen's frame: its cloths, its crowd, and the crowd's own
+        clock as the frame's time (stopped while the crowd is still)."""
+        frame.cloths = self.cloth_views(textures)
+        frame.crowd = self.effects.crowd
+        frame.time = self.crowd_time
+        return frame

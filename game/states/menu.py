@@ -37,11 +37,7 @@ class TitleMenu(MenuState):
         super().update(controls, system)
 
     def view(self):
-        frame = super().view()
-        frame.cloths = self.backdrop.cloth_views()
-        frame.crowd = self.backdrop.effects.crowd
-        frame.time = self.backdrop.crowd_time  # the crowd's clock: stopped when it is still
-        return frame
+        return self.backdrop.dress(super().view())
 
     def on_side(self, direction: int) -> None:
         if self.selected in (1, 2):

@@ -39,10 +39,10 @@ class ResultsState(State):
         how = "in sudden death" if rules.went_to_sudden_death else (
             "early" if rules.ended_early else "after five kicks each")
         flags = flag_textures(self.app.content, (side.character for side in sides))
-        return Frame(scene="results", cloths=self.backdrop.cloth_views(flags),
-                     crowd=self.backdrop.effects.crowd, time=self.backdrop.crowd_time,
-                     hud=HudView(score=(a, b), kicks=rules.dots(),
-                                 names=(sides[0].name, sides[1].name)),
-                     menu=MenuView(title=f"{winner} wins {max(a, b)}-{min(a, b)}",
-                                   subtitle=f"decided {how}", items=("Continue",),
-                                   footer="Enter to continue"))
+        frame = Frame(scene="results",
+                      hud=HudView(score=(a, b), kicks=rules.dots(),
+                                  names=(sides[0].name, sides[1].name)),
+                      menu=MenuView(title=f"{winner} wins {max(a, b)}-{min(a, b)}",
+                                    subtitle=f"decided {how}", items=("Continue",),
+                                    footer="Enter to continue"))
+        return self.backdrop.dress(frame, flags)

@@ -142,13 +142,12 @@ class CharacterSelect(State):
         shown = roster[self.choice[open_[0] if open_ else 0]]
         picks = tuple(roster[c].id for c in self.choice)
         body = self.preview_body(shown)
-        frame = Frame(scene="select", cloths=self.backdrop.cloth_views(
-            flag_textures(self.app.content, picks)), keepers=[body] if body else [],
-                      crowd=self.backdrop.effects.crowd, time=self.backdrop.crowd_time,
-                      menu=MenuView(
+        menu = MenuView(
             title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
             subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
-            preview=shown.id, picks=picks))
+            preview=shown.id, picks=picks)
+        frame = self.backdrop.dress(Frame(scene="select", keepers=[body] if body else [],
+                                          menu=menu), flag_textures(self.app.content, picks))
         frame.video_view = self.panel_view(shown)
         if frame.video_view is not None:
             frame.video = frame.video_view.key
