@@ -394,10 +394,14 @@ def load_all(config_path: Path | None = None,
         backup = user_path.with_name(f"{user_path.name}.broken-{stamp}")
         try:
             os.replace(user_path, backup)
-            atomic_write_text(user_path, USER_HEADER)
-            where = f"kept it as {backup} and started from the defaults"
         except OSError as exc:
             where = f"could not back it up ({exc.strerror}); using the defaults"
+        else:
+            where = f"kept it as {backup} and started from the defaults"
+            try:  # a fresh file says where settings go; without one the defaults hold anyway
+                atomic_write_text(user_path, USER_HEADER)
+            except OSError:
+                pass
         return base, base, messages + [f"{p}; {where}" for p in problems]
     settings, problems = merge([(config_tree, config), (tree, str(user_path))])
     problems = [p for p in problems if p not in messages]  # config.yaml's own: said once

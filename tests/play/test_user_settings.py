@@ -88,3 +88,20 @@ def test_a_clash_in_config_yaml_is_reported_once(tmp_path):
     settings, _, messages = S.load_all(config, user)
     assert len(messages) == 1 and "bound twice" in messages[0]
     assert settings["controls.player1.up"] == "w" and settings["audio.master_volume"] == 0.5
+
+
+def test_a_backed_up_file_is_said_to_be_kept_even_if_no_fresh_one_can_be_written(tmp_path,
+                                                                                  monkeypatch):
+    user = tmp_path / "settings.yaml"
+    user.write_text("audio: [\n")
+
+    def full_disk(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(S, "atomic_write_text", full_disk)
+    settings, base, messages = S.load_all(None, user)
+    assert dict(settings) == dict(base)
+    backups = list(tmp_path.glob("settings.yaml.broken-*"))
+    assert len(backups) == 1 and backups[0].read_text() == "audio: [\n"
+    assert len(messages) == 1 and f"kept it as {backups[0]}" in messages[0]
+    assert "could not back it up" not in messages[0]
