@@ -70,6 +70,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--frames must be at least 1")
     if args.kicks is not None and args.kicks < 1:
         parser.error("--kicks must be at least 1")
+    if args.seed < 0:  # seeds feed numpy's SeedSequence, which takes no negative numbers
+        parser.error("--seed must be 0 or more")
     if args.headless and args.screenshot:
         parser.error("--headless and --screenshot do not go together (a screenshot needs GL)")
     if args.headless and args.autoplay and args.script:

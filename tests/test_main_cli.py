@@ -33,6 +33,12 @@ def test_bad_size_is_a_usage_error():
     assert "1280x720" in result.stderr
 
 
+def test_a_negative_seed_is_a_usage_error():
+    result = run_main("--headless", "--autoplay", "--seed", "-1")
+    assert result.returncode == 2
+    assert "--seed must be 0 or more" in result.stderr
+
+
 def test_no_display_says_how_to_take_a_screenshot():
     result = run_main()
     assert result.returncode == 1
