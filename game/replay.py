@@ -156,7 +156,7 @@ def load(path: Path) -> Replay:
                 secondary=_numbers(s.get("secondary", [0.1, 0.1, 0.1]), 3, f"{sw}.secondary")))
         if len(sides) != 2:
             raise ReplayError(f"{mw}.sides: expected two sides")
-        match = ReplayMatch(seed=_need(m, "seed", int, mw), preset=_preset(m, mw),
+        match = ReplayMatch(seed=_seed(m, mw), preset=_preset(m, mw),
                             sides=(sides[0], sides[1]),
                             score=_numbers(m.get("score", [0, 0]), 2, f"{mw}.score"),
                             winner=m.get("winner"))
@@ -164,7 +164,7 @@ def load(path: Path) -> Replay:
             kw = f"{mw}.kicks[{ki}]"
             wind = _numbers(_need(k, "wind", list, kw), 3, f"{kw}.wind")
             setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
-                              seed=_need(k, "seed", int, kw), keeper=_keeper(
+                              seed=_seed(k, kw), keeper=_keeper(
                                   _need(k, "keeper", dict, kw), kw),
                               wind=tuple(float(w) for w in wind),
                               preset=_preset(k, kw),
@@ -193,6 +193,14 @@ def _numbers(value, count: int, where: str) -> tuple:
             and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
         raise ReplayError(f"{where}: expected a list of {count} numbers")
     return tuple(value)
+
+
+def _seed(tree: dict, where: str) -> int:
+    """A seed: numpy's SeedSequence (every world and CPU draw) takes no negative ones."""
+    seed = _need(tree, "seed", int, where)
+    if seed < 0:
+        raise ReplayError(f"{where}.seed: {seed} is negative")
+    return seed
 
 
 def _preset(tree: dict, where: str) -> str:

@@ -33,6 +33,7 @@ def test_a_saved_replay_reads_back_the_same(tmp_path):
     ("matches[0].kicks[0].wind", lambda t: t["matches"][0]["kicks"][0].update(wind=[1.0])),
     ("matches[0].kicks[0].kicker", lambda t: t["matches"][0]["kicks"][0].update(kicker=2)),
     ("matches[0].kicks[0].preset", lambda t: t["matches"][0]["kicks"][0].update(preset="ultra")),
+    ("matches[0].kicks[0].seed", lambda t: t["matches"][0]["kicks"][0].update(seed=-5)),
     ("matches[0].score", lambda t: t["matches"][0].update(score=3)),
     ("matches[0].sides[1].primary", lambda t: t["matches"][0]["sides"][1].update(primary=7)),
     ("matches[0].kicks[0].keeper.height",
