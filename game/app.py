@@ -381,7 +381,6 @@ def make_renderer(route: str, width: int, height: int):
 def screenshot_state(app: App, name: str):
     """A state to photograph: menus as they open, a match, pause or replay mid-kick, the
     results of a whole shootout (CPU players)."""
-    from game.match.session import Side
     from game.states.match import MatchState
     from game.states.menu import TitleMenu
     from game.states.replay import KickReplay
@@ -400,8 +399,7 @@ def screenshot_state(app: App, name: str):
         return SettingsMenu(app)
     roster = app.roster
     a, b = roster[0], roster[1 % len(roster)]
-    sides = (Side(f"CPU ({a.name})", a.id, dict(a.keeper), "hard", a.primary, a.secondary),
-             Side(f"CPU ({b.name})", b.id, dict(b.keeper), "hard", b.primary, b.secondary))
+    sides = (a.side(f"CPU ({a.name})", "hard"), b.side(f"CPU ({b.name})", "hard"))
     match = MatchState(app, sides, picks=(a, b), seed=app.seed)
     from game.input.actions import Controls
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from game.match.session import DEFAULT_KEEPER
+from game.match.session import DEFAULT_KEEPER, Side
 
 
 @dataclass(frozen=True)
@@ -16,6 +16,11 @@ class Pick:
     secondary: tuple[float, float, float] = (0.1, 0.1, 0.1)
     power: str = ""
     character: object | None = None  # the content Character, for its power
+
+    def side(self, name: str, cpu: str | None = None) -> Side:
+        """This pick on one side of a match: his keeper numbers (a copy) and his colours."""
+        return Side(name=name, character=self.id, keeper=dict(self.keeper), cpu=cpu,
+                    primary=self.primary, secondary=self.secondary)
 
 
 BUILT_IN = (

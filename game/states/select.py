@@ -10,7 +10,6 @@ import numpy as np
 
 from game.frame import BodyView, Frame, MenuView
 from game.input.actions import Controls
-from game.match.session import Side
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.scene import flag_textures
@@ -74,9 +73,7 @@ class CharacterSelect(State):
         for i in range(2):
             pick = roster[self.choice[i]]
             who = f"Player {i + 1}" + (f" (CPU {self.cpu[i]})" if self.cpu[i] else "")
-            sides.append(Side(name=f"{who}: {pick.name}", character=pick.id,
-                              keeper=dict(pick.keeper), cpu=self.cpu[i], primary=pick.primary,
-                              secondary=pick.secondary))
+            sides.append(pick.side(f"{who}: {pick.name}", self.cpu[i]))
         picks = (roster[self.choice[0]], roster[self.choice[1]])
 
         def match() -> MatchState:
