@@ -34,7 +34,7 @@ from typing import Any
 
 from game.match.kick import KickSetup
 from game.match.session import KickResult, MatchSession, Side
-from game.settings import atomic_write_text
+from game.settings import PRESETS, atomic_write_text
 
 FORMAT = "shootout-replay"
 VERSION = 1
@@ -122,8 +122,8 @@ def _need(tree: dict, key: str, kind, where: str):
         raise ReplayError(f"{where}: missing field {key!r}")
     value = tree[key]
     if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
-        raise ReplayError(f"{where}.{key}: expected {getattr(kind, '__name__', kind)}, "
-                          f"got {type(value).__name__}")
+        names = " or ".join(k.__name__ for k in (kind if isinstance(kind, tuple) else (kind,)))
+        raise ReplayError(f"{where}.{key}: expected {names}, got {type(value).__name__}")
     return value
 
 
@@ -151,23 +151,27 @@ def load(path: Path) -> Replay:
             sw = f"{mw}.sides[{si}]"
             sides.append(Side(name=_need(s, "name", str, sw), character=str(s.get(
                 "character", "default")), keeper=_keeper(_need(s, "keeper", dict, sw), sw),
-                cpu=s.get("cpu"), primary=tuple(s.get("primary", (0.85, 0.15, 0.15))),
-                secondary=tuple(s.get("secondary", (0.1, 0.1, 0.1)))))
+                cpu=s.get("cpu"), primary=_numbers(s.get("primary", [0.85, 0.15, 0.15]), 3,
+                                                   f"{sw}.primary"),
+                secondary=_numbers(s.get("secondary", [0.1, 0.1, 0.1]), 3, f"{sw}.secondary")))
         if len(sides) != 2:
             raise ReplayError(f"{mw}.sides: expected two sides")
-        match = ReplayMatch(seed=_need(m, "seed", int, mw), preset=_need(m, "preset", str, mw),
-                            sides=(sides[0], sides[1]), score=tuple(m.get("score", (0, 0))),
+        match = ReplayMatch(seed=_seed(m, mw), preset=_preset(m, mw),
+                            sides=(sides[0], sides[1]),
+                            score=_numbers(m.get("score", [0, 0]), 2, f"{mw}.score"),
                             winner=m.get("winner"))
         for ki, k in enumerate(_need(m, "kicks", list, mw)):
             kw = f"{mw}.kicks[{ki}]"
-            wind = _need(k, "wind", list, kw)
+            wind = _numbers(_need(k, "wind", list, kw), 3, f"{kw}.wind")
             setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
-                              seed=_need(k, "seed", int, kw), keeper=_keeper(
+                              seed=_seed(k, kw), keeper=_keeper(
                                   _need(k, "keeper", dict, kw), kw),
                               wind=tuple(float(w) for w in wind),
-                              preset=_need(k, "preset", str, kw),
+                              preset=_preset(k, kw),
                               powers=_powers(k.get("powers", [None, None]), kw),
                               powerup=_powerup(k.get("powerup"), kw))
+            if setup.kicker not in (0, 1):
+                raise ReplayError(f"{kw}.kicker: expected side 0 or 1, got {setup.kicker}")
             runs = _need(k, "inputs", list, kw)
             if not all(isinstance(r, list) and len(r) == 3 and all(isinstance(v, int) for v in r)
                        for r in runs):
@@ -181,6 +185,30 @@ def load(path: Path) -> Replay:
                                           [(a[0], a[1]) for a in started]))
         replay.matches.append(match)
     return replay
+
+
+def _numbers(value, count: int, where: str) -> tuple:
+    """`count` numbers (a wind, a colour, a score) as a tuple, or a ReplayError naming the field."""
+    if not (isinstance(value, list) and len(value) == count
+            and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
+        raise ReplayError(f"{where}: expected a list of {count} numbers")
+    return tuple(value)
+
+
+def _seed(tree: dict, where: str) -> int:
+    """A seed: numpy's SeedSequence (every world and CPU draw) takes no negative ones."""
+    seed = _need(tree, "seed", int, where)
+    if seed < 0:
+        raise ReplayError(f"{where}.seed: {seed} is negative")
+    return seed
+
+
+def _preset(tree: dict, where: str) -> str:
+    """A physics preset name (game.settings.PRESETS): an unknown one would fail mid-playback."""
+    preset = _need(tree, "preset", str, where)
+    if preset not in PRESETS:
+        raise ReplayError(f"{where}.preset: {preset!r} is not one of {', '.join(PRESETS)}")
+    return preset
 
 
 def _powers(value, where: str) -> tuple[str | None, str | None]:

@@ -158,10 +158,6 @@ class Settings(Mapping[str, Any]):
             values[k.replace("__", ".")] = v
         return Settings(values)
 
-    def nested(self) -> dict[str, Any]:
-        """The settings as nested dicts, the shape config.yaml has."""
-        return nest(self._values)
-
 
 def defaults() -> Settings:
     return Settings({s.key: s.default for s in DECLARATIONS})
@@ -255,6 +251,8 @@ def read_yaml(path: Path) -> tuple[dict[str, Any], list[str]]:
         return {}, [f"{path}: not found; using the built-in defaults"]
     except OSError as exc:
         return {}, [f"{path}: cannot be read ({exc.strerror}); using the built-in defaults"]
+    except UnicodeDecodeError as exc:
+        return {}, [f"{path}: not UTF-8 text (byte {exc.start}); using the built-in defaults"]
     try:
         tree = yaml.safe_load(text)
     except yaml.YAMLError as exc:
@@ -335,6 +333,13 @@ def user_settings_path() -> Path:
     return Path(base) / "shootout" / "settings.yaml"
 
 
+def user_data_dir() -> Path:
+    """Where the game keeps what a player makes besides settings: saved replays, clips."""
+    base = os.environ.get("XDG_DATA_HOME") or os.path.join(os.path.expanduser("~"), ".local",
+                                                           "share")
+    return Path(base) / "shootout"
+
+
 def atomic_write_text(path: Path, text: str) -> Path:
     """Write `text` to a temporary file beside `path`, then rename it over `path`.
 
@@ -389,13 +394,17 @@ def load_all(config_path: Path | None = None,
         backup = user_path.with_name(f"{user_path.name}.broken-{stamp}")
         try:
             os.replace(user_path, backup)
-            atomic_write_text(user_path, USER_HEADER)
-            where = f"kept it as {backup} and started from the defaults"
         except OSError as exc:
             where = f"could not back it up ({exc.strerror}); using the defaults"
+        else:
+            where = f"kept it as {backup} and started from the defaults"
+            try:  # a fresh file says where settings go; without one the defaults hold anyway
+                atomic_write_text(user_path, USER_HEADER)
+            except OSError:
+                pass
         return base, base, messages + [f"{p}; {where}" for p in problems]
     settings, problems = merge([(config_tree, config), (tree, str(user_path))])
-    problems = [p for p in problems if not p.startswith(config)]  # already in `messages`
+    problems = [p for p in problems if p not in messages]  # config.yaml's own: said once
     return settings, base, messages + problems
 
 

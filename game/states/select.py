@@ -10,7 +10,6 @@ import numpy as np
 
 from game.frame import BodyView, Frame, MenuView
 from game.input.actions import Controls
-from game.match.session import Side
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.scene import flag_textures
@@ -74,9 +73,7 @@ class CharacterSelect(State):
         for i in range(2):
             pick = roster[self.choice[i]]
             who = f"Player {i + 1}" + (f" (CPU {self.cpu[i]})" if self.cpu[i] else "")
-            sides.append(Side(name=f"{who}: {pick.name}", character=pick.id,
-                              keeper=dict(pick.keeper), cpu=self.cpu[i], primary=pick.primary,
-                              secondary=pick.secondary))
+            sides.append(pick.side(f"{who}: {pick.name}", self.cpu[i]))
         picks = (roster[self.choice[0]], roster[self.choice[1]])
 
         def match() -> MatchState:
@@ -142,13 +139,12 @@ class CharacterSelect(State):
         shown = roster[self.choice[open_[0] if open_ else 0]]
         picks = tuple(roster[c].id for c in self.choice)
         body = self.preview_body(shown)
-        frame = Frame(scene="select", cloths=self.backdrop.cloth_views(
-            flag_textures(self.app.content, picks)), keepers=[body] if body else [],
-                      crowd=self.backdrop.effects.crowd, time=self.backdrop.crowd_time,
-                      menu=MenuView(
+        menu = MenuView(
             title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
             subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
-            preview=shown.id, picks=picks))
+            preview=shown.id, picks=picks)
+        frame = self.backdrop.dress(Frame(scene="select", keepers=[body] if body else [],
+                                          menu=menu), flag_textures(self.app.content, picks))
         frame.video_view = self.panel_view(shown)
         if frame.video_view is not None:
             frame.video = frame.video_view.key

@@ -67,3 +67,41 @@ def test_a_save_that_fails_leaves_the_old_file(tmp_path, monkeypatch):
         pass
     assert user.read_text() == "audio:\n  master_volume: 0.5\n"
     assert [p.name for p in tmp_path.iterdir()] == ["settings.yaml"]
+
+
+def test_a_file_that_is_not_utf8_counts_as_broken(tmp_path):
+    user = tmp_path / "settings.yaml"
+    broken = b"audio:\n  master_volume: 0.3 \xe9\n"
+    user.write_bytes(broken)
+    settings, base, messages = S.load_all(None, user)
+    assert dict(settings) == dict(base)
+    assert len(messages) == 1 and str(user) in messages[0] and "not UTF-8" in messages[0]
+    backups = list(tmp_path.glob("settings.yaml.broken-*"))
+    assert len(backups) == 1 and backups[0].read_bytes() == broken  # kept byte for byte
+
+
+def test_a_clash_in_config_yaml_is_reported_once(tmp_path):
+    config = tmp_path / "config.yaml"
+    config.write_text("controls:\n  player1:\n    up: s\n")
+    user = tmp_path / "settings.yaml"
+    user.write_text("audio:\n  master_volume: 0.5\n")
+    settings, _, messages = S.load_all(config, user)
+    assert len(messages) == 1 and "bound twice" in messages[0]
+    assert settings["controls.player1.up"] == "w" and settings["audio.master_volume"] == 0.5
+
+
+def test_a_backed_up_file_is_said_to_be_kept_even_if_no_fresh_one_can_be_written(tmp_path,
+                                                                                  monkeypatch):
+    user = tmp_path / "settings.yaml"
+    user.write_text("audio: [\n")
+
+    def full_disk(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(S, "atomic_write_text", full_disk)
+    settings, base, messages = S.load_all(None, user)
+    assert dict(settings) == dict(base)
+    backups = list(tmp_path.glob("settings.yaml.broken-*"))
+    assert len(backups) == 1 and backups[0].read_text() == "audio: [\n"
+    assert len(messages) == 1 and f"kept it as {backups[0]}" in messages[0]
+    assert "could not back it up" not in messages[0]
