@@ -175,10 +175,7 @@ class App:
 
     def power_of(self, character_id: str):
         """The content Power of a character id, or None (no content, no such character)."""
-        if self.content is None:
-            return None
-        character = self.content.characters.get(character_id)
-        return character.power if character is not None else None
+        return self.content.power_of(character_id) if self.content is not None else None
 
     @property
     def powerups(self) -> dict:

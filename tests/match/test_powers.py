@@ -7,11 +7,7 @@ from game.match.session import MatchSession, Side, replay_kick
 from .test_session import standin_world
 
 CONTENT = load_content()
-
-
-def power_of(character_id):
-    character = CONTENT.characters.get(character_id)
-    return character.power if character else None
+power_of = CONTENT.power_of
 
 
 def titan_keeps():
