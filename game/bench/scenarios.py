@@ -28,7 +28,7 @@ from game.physics.constants import (
     NET_FRONT_Z,
 )
 from game.physics.presets import PhysicsPreset
-from game.physics.world import MatchWorld, Shot, substeps_for
+from game.physics.world import MatchWorld, Shot, step_cloth, substeps_for
 
 SAMPLE_EVERY = 6  # frames (0.1 s) between cloth samples
 
@@ -227,14 +227,7 @@ def run_spring(preset: PhysicsPreset, seconds: float) -> Run:
     spent = 0.0
     for frame in range(frames):
         started = time.process_time()
-        if arrays is not None:
-            xpbd.run_cloth(cloth, arrays, prm, n_sub, dt, preset.iterations, stats)
-        else:
-            K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
-                          cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
-                          cloth.rest_length, cloth.max_length, 0, 1, 0, cloth.triangles,
-                          cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
-                          cloth.force, cloth.normals, stats)
+        step_cloth(cloth, arrays, prm, n_sub, dt, preset.iterations, stats)
         spent += time.process_time() - started
         length = float(np.linalg.norm(cloth.positions[1] - cloth.positions[0]))
         worst = max(worst, abs(length - spring_exact((frame + 1) * FRAME_DT)))

@@ -94,10 +94,7 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: i
     n_sub = substeps_for(cloth, preset, FRAME_DT)
     arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
     for _ in range(int(seconds / FRAME_DT)):
-        if arrays is not None:
-            xpbd.run_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
-        else:
-            run_cloth(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
+        step_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
     cloth.substeps = 0
     _REST_CACHE[key] = cloth.positions.copy()
     cloth.settle_here()
@@ -121,6 +118,16 @@ def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.nd
                   cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
                   cloth.force, cloth.normals, stats)
     cloth.substeps += n_sub
+
+
+def step_cloth(cloth: Cloth, arrays: xpbd.XpbdCloth | None, prm: np.ndarray, n_sub: int,
+               dt: float, iterations: int, stats: np.ndarray) -> None:
+    """All substeps of one frame for a lone cloth under its solver: XPBD when given its
+    arrays, else the springs (whose rounds are prm's P_ITERATIONS)."""
+    if arrays is not None:
+        xpbd.run_cloth(cloth, arrays, prm, n_sub, dt, iterations, stats)
+    else:
+        run_cloth(cloth, prm, n_sub, dt, stats)
 
 
 def _empty_cloth_arrays() -> dict[str, np.ndarray]:
@@ -434,11 +441,8 @@ class MatchWorld:
             if frames == 0:
                 continue
             n_flag = substeps_for(flag, self.preset, dt * frames)
-            if self._xpbd:
-                xpbd.run_cloth(flag, self._xpbd[flag.name], self._prm, n_flag,
-                               dt * frames / n_flag, self.preset.flag_iterations, fs)
-            else:
-                run_cloth(flag, self._prm, n_flag, dt * frames / n_flag, fs)
+            step_cloth(flag, self._xpbd.get(flag.name), self._prm, n_flag, dt * frames / n_flag,
+                       self.preset.flag_iterations, fs)
             self._count(flag.name, n_flag)
             if fs[K.S_FINITE] < 0.5:
                 finite = False
