@@ -14,15 +14,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from game.physics import kernels as K
-from game.physics.cloth import Cloth
-from game.physics.constants import FRAME_DT
 from game.physics.keeper import PART_NAMES, KeeperSpec
 from game.physics.presets import PhysicsPreset, get_preset
-from game.physics.sleep import SleepRule, settle_to_rest
-from game.physics.world import MatchWorld, run_cloth, still_air_params, substeps_for
+from game.physics.sleep import SleepRule
+from game.physics.world import MatchWorld, relaxed_cloth
 
 WIND_MODES = ("off", "steady", "gusting")
 CROWD_MODES = ("still", "idle", "cheering")
@@ -70,32 +65,6 @@ class SceneEffects:
         return SceneEffects(**{**self.__dict__, **changes})
 
 
-_RESTED: dict[tuple[PhysicsPreset, str], np.ndarray] = {}
-
-
-def _rest_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
-    """Give a cloth a rest state that is really at rest, so it can fall asleep (cached).
-
-    `iterations`: the constraint rounds the world steps this cloth with (the rest shape
-    depends on them)."""
-    key = (preset, cloth.name)
-    if key in _RESTED:
-        cloth.positions[:] = _RESTED[key]
-        cloth.settle_here()
-        return
-    prm = still_air_params(preset, iterations)
-    prm[K.P_TOLERANCE] = 0.0  # as it always was here: every round runs, no early stop
-    stats = np.zeros(K.N_STATS)
-
-    def step_frame(c: Cloth) -> None:
-        n = substeps_for(c, preset, FRAME_DT)
-        run_cloth(c, prm, n, FRAME_DT / n, stats)
-
-    settle_to_rest(cloth, step_frame)
-    cloth.substeps = 0
-    _RESTED[key] = cloth.positions.copy()
-
-
 def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
                   keeper: KeeperSpec | None = None,
                   wind: tuple[float, float, float] | None = None, seed: int = 0,
@@ -110,8 +79,8 @@ def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
                        flags=effects.flags, ball=effects.ball, goalkeeper=effects.keeper,
                        sleep=effects.sleep_rule(rule))
     for cloth in world.cloths:
-        _rest_cloth(cloth, preset,
-                    preset.iterations if cloth is world.net else preset.flag_iterations)
+        relaxed_cloth(cloth, preset,
+                      preset.iterations if cloth is world.net else preset.flag_iterations)
     spec = effects.wind
     if spec.mode != "off":
         velocity = spec.velocity if wind is None else wind

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import time as clock
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -35,7 +36,7 @@ from game.physics.constants import (
 from game.physics.goal import POST_NAMES, build_flags, build_net, goal_frame
 from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
 from game.physics.presets import PhysicsPreset, get_preset
-from game.physics.sleep import ClothSchedule, SleepRule
+from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
 OUTCOMES = ("goal", "saved", "post", "wide", "over")
 SOLVERS = ("springs", "xpbd")
@@ -69,7 +70,9 @@ class Event(NamedTuple):
     speed: float  # m/s (impact speed)
 
 
+# rest shapes by (how, preset, cloth name, iterations): a process builds many worlds of a preset
 _REST_CACHE: dict[tuple, np.ndarray] = {}
+HANG_SECONDS = 1.5  # how long settled_cloth lets a cloth hang
 
 
 def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
@@ -82,22 +85,51 @@ def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
     return prm
 
 
-def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: int,
-                  seconds: float = 1.5) -> None:
-    """Let a cloth hang under gravity in still air and make that its rest state (cached)."""
-    if key in _REST_CACHE:
-        cloth.positions[:] = _REST_CACHE[key]
-        cloth.settle_here()
-        return
-    prm = still_air_params(preset, iterations)
-    stats = np.zeros(K.N_STATS)
-    n_sub = substeps_for(cloth, preset, FRAME_DT)
-    arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
-    for _ in range(int(seconds / FRAME_DT)):
-        step_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
-    cloth.substeps = 0
-    _REST_CACHE[key] = cloth.positions.copy()
+def _cached_rest(cloth: Cloth, key: tuple, settle: Callable[[], None]) -> None:
+    """Make the shape `settle()` leaves the cloth in its rest state, settling once per key."""
+    shape = _REST_CACHE.get(key)
+    if shape is None:
+        settle()
+        cloth.substeps = 0
+        shape = _REST_CACHE[key] = cloth.positions.copy()
+    cloth.positions[:] = shape
     cloth.settle_here()
+
+
+def settled_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
+    """Let a cloth hang under gravity in still air and make that its rest state (cached).
+
+    `iterations`: the constraint rounds the world steps this cloth with."""
+    def hang() -> None:
+        prm = still_air_params(preset, iterations)
+        stats = np.zeros(K.N_STATS)
+        n_sub = substeps_for(cloth, preset, FRAME_DT)
+        arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
+        for _ in range(int(HANG_SECONDS / FRAME_DT)):
+            step_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
+
+    _cached_rest(cloth, ("hung", preset, cloth.name, iterations), hang)
+
+
+def relaxed_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
+    """Give a (settled) cloth a rest state that is really at rest, so it can fall asleep
+    (game.physics.sleep.settle_to_rest; cached). A scene's world does this after
+    settled_cloth, whose shape it starts from; it steps the springs whatever the solver.
+
+    `iterations`: the constraint rounds the world steps this cloth with (the rest shape
+    depends on them)."""
+    def relax() -> None:
+        prm = still_air_params(preset, iterations)
+        prm[K.P_TOLERANCE] = 0.0  # as it always was here: every round runs, no early stop
+        stats = np.zeros(K.N_STATS)
+
+        def step_frame(c: Cloth) -> None:
+            n = substeps_for(c, preset, FRAME_DT)
+            run_cloth(c, prm, n, FRAME_DT / n, stats)
+
+        settle_to_rest(cloth, step_frame)
+
+    _cached_rest(cloth, ("relaxed", preset, cloth.name, iterations), relax)
 
 
 def substeps_for(cloth: Cloth, preset: PhysicsPreset, dt: float) -> int:
@@ -161,14 +193,13 @@ class MatchWorld:
         n_flags = self.preset.flags if flags is None else int(flags)
         if not 0 <= n_flags <= 2:
             raise ValueError(f"flags = {n_flags}: the goal has room for 0 to 2 flags")
-        key = (self.preset,)
         self.net: Cloth | None = None
         if want_net:
             self.net = build_net(self.preset)
-            settled_cloth(self.net, self.preset, key + ("net",), self.preset.iterations)
+            settled_cloth(self.net, self.preset, self.preset.iterations)
         self.flags: list[Cloth] = build_flags(self.preset, n_flags)
         for flag in self.flags:
-            settled_cloth(flag, self.preset, key + (flag.name,), self.preset.flag_iterations)
+            settled_cloth(flag, self.preset, self.preset.flag_iterations)
         # a scene without a ball never integrates it (game.physics.scene)
         self.has_ball = bool(ball)
         self.keeper = KeeperBody(keeper or KeeperSpec())
