@@ -107,7 +107,6 @@ class Cloth:
     normals: np.ndarray = field(default=None, repr=False)  # scratch
     spring_runs: np.ndarray = field(default=None, repr=False)  # index_runs(springs)
     triangle_runs: np.ndarray = field(default=None, repr=False)  # index_runs(triangles)
-    _stable_dt: float | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         n = len(self.positions)
@@ -132,15 +131,9 @@ class Cloth:
     def stable_dt(self) -> float:
         """The symplectic Euler bound dt < sqrt(2 m / sum k) (Gershgorin), worst free mass.
 
-        Cached: masses and stiffness are fixed once a cloth is built (call refresh_bound()
-        after changing them).
+        Cached: masses and stiffness are fixed once a cloth is built.
         """
-        if self._stable_dt is None:
-            self._stable_dt = self._bound()
-        return self._stable_dt
-
-    def refresh_bound(self) -> None:
-        self._stable_dt = None
+        return self._bound
 
     @property
     def pinned(self) -> np.ndarray:
@@ -156,6 +149,7 @@ class Cloth:
         self.rest_positions[:] = self.positions
         self.velocities[:] = 0.0
 
+    @cached_property
     def _bound(self) -> float:
         n = len(self.positions)
         ksum = (np.bincount(self.springs[:, 0], self.stiffness, minlength=n)
