@@ -132,11 +132,13 @@ def relaxed_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
     _cached_rest(cloth, ("relaxed", preset, cloth.name, iterations), relax)
 
 
-def substeps_for(cloth: Cloth, preset: PhysicsPreset, dt: float) -> int:
+def substeps_for(cloth: Cloth | None, preset: PhysicsPreset, dt: float) -> int:
     """Fewest substeps that keep a cloth inside its spring stability bound (and the preset's).
 
-    XPBD has no such bound: it takes the preset's substeps."""
-    bound = cloth.stable_dt() * preset.stability_safety if preset.solver == "springs" else math.inf
+    XPBD, or no cloth at all (a world without a net), has no such bound: the preset's
+    substeps."""
+    springs = cloth is not None and preset.solver == "springs"
+    bound = cloth.stable_dt() * preset.stability_safety if springs else math.inf
     need = math.ceil(dt / bound) if math.isfinite(bound) and bound > 0 else 1
     return max(1, math.ceil(preset.substeps * dt / FRAME_DT), need)
 
@@ -382,8 +384,7 @@ class MatchWorld:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
         may move at most `ball_travel` radii per substep (no tunnelling through net or posts)."""
         pr = self.preset
-        n = substeps_for(self.net, pr, dt) if self.net is not None else max(
-            1, math.ceil(pr.substeps * dt / FRAME_DT))
+        n = substeps_for(self.net, pr, dt)
         if self.kick_time is not None and self._ball[K.B_CAUGHT] < 0:
             pos = self._ball[K.B_POS:K.B_POS + 3]
             speed = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3]))
