@@ -144,11 +144,11 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
         out.ball_depth = -deepest
     out.max_strain = strain
     out.finite = bool(world.finite and world.nonfinite_frames == 0)
-    out.tunnelled = bool(scenario.shot is not None and went_through(world, preset))
+    out.tunnelled = bool(scenario.shot is not None and went_through(world))
     return out
 
 
-def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
+def went_through(world: MatchWorld) -> bool:
     """The ball crossed the line inside the mouth and its centre ended outside the net.
 
     Outside means beyond the nearest net node along that node's outward normal in the rest
@@ -169,7 +169,7 @@ def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
     # triangle normals turned away from the middle of the goal (patches are wound either way),
     # summed onto their corners
     faces = np.cross(rest[tri[:, 1]] - rest[tri[:, 0]], rest[tri[:, 2]] - rest[tri[:, 0]])
-    middle = np.array([0.0, 0.5 * GOAL_HEIGHT, NET_FRONT_Z - 0.5 * preset.net_depth])
+    middle = np.array([0.0, 0.5 * GOAL_HEIGHT, NET_FRONT_Z - 0.5 * world.preset.net_depth])
     centres = rest[tri].mean(axis=1)
     faces[((centres - middle) * faces).sum(axis=1) < 0.0] *= -1.0
     normals = np.zeros_like(rest)
