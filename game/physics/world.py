@@ -531,10 +531,11 @@ class MatchWorld:
 
     def _turn_ball(self, dt: float) -> None:
         w = self._ball[K.B_SPIN:K.B_SPIN + 3]
-        angle = float(np.linalg.norm(w)) * dt * self.ball_time_scale
+        rate = float(np.linalg.norm(w))
+        angle = rate * dt * self.ball_time_scale
         if angle < 1e-12:
             return
-        k = w / np.linalg.norm(w)
+        k = w / rate
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
         rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
         m = rot @ self.ball_orientation
