@@ -12,7 +12,7 @@ Plain Python over game.physics: no YAML, no pygame, no OpenGL.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from game.physics.keeper import PART_NAMES, KeeperSpec
 from game.physics.presets import PhysicsPreset, get_preset
@@ -58,11 +58,11 @@ class SceneEffects:
         if not (self.sleeping or self.culling):
             return None
         base = rule or SleepRule()
-        return SleepRule(**{**base.__dict__, "sleeping": self.sleeping, "culling": self.culling})
+        return replace(base, sleeping=self.sleeping, culling=self.culling)
 
     def with_changes(self, **changes: object) -> SceneEffects:
         """The same scene with some effects changed (tests, the benchmark's on/off runs)."""
-        return SceneEffects(**{**self.__dict__, **changes})
+        return replace(self, **changes)
 
 
 def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
