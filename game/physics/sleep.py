@@ -177,11 +177,8 @@ class ClothSchedule:
         net = world.net
         self.clocks: dict[str, ClothClock] = {
             c.name: ClothClock(c, cullable=c is not net) for c in world.cloths}
-        for clock in self.clocks.values():
-            cloth_motion(clock.cloth.positions, clock.cloth.velocities, clock.cloth.inv_mass,
-                         clock.bounds)
         self.camera: CameraView | None = None
-        self._hooks = self._hook_values()
+        self.reset()  # the cloths' bounds and the hooks as they are now
 
     @property
     def world(self):
