@@ -31,6 +31,7 @@ from game.bench.scenes import scene_costs
 from game.physics import PRESETS, MatchWorld, Shot
 from game.physics import kernels as K
 from game.physics.cloth import ClothMaterial, grid_cloth
+from game.physics.constants import GRAVITY
 from game.physics.numpy_cloth import NumpyCloth
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -161,7 +162,7 @@ def cloth_costs(batches: int) -> dict:
         K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                                  cloth.springs, cloth.spring_runs, cloth.stiffness,
                                  cloth.rest_length, cloth.wind_coefficient, cloth.damping,
-                                 wind[0], wind[1], wind[2], 9.81, dt, cloth.force, cloth.normals)
+                                 wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force, cloth.normals)
 
     def numba_constraint() -> None:
         K.provot_pass(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
@@ -169,10 +170,10 @@ def cloth_costs(batches: int) -> dict:
 
     def numpy_substep() -> None:
         ref.update_normals()
-        ref.substep(wind, 9.81, dt)
+        ref.substep(wind, GRAVITY, dt)
 
     def numpy_forces() -> None:
-        ref.substep(wind, 9.81, dt)
+        ref.substep(wind, GRAVITY, dt)
 
     nb, nb_med = best_and_median(time_batches(numba_substep, 3, 60 * batches))
     nf, _ = best_and_median(time_batches(numba_forces, 3, 60 * batches))

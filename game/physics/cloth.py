@@ -14,6 +14,8 @@ from functools import cached_property
 
 import numpy as np
 
+from game.physics.constants import GRAVITY
+
 FAMILIES = ("structural", "shear", "flexion")
 
 
@@ -159,7 +161,7 @@ class Cloth:
             return float("inf")
         return float(np.sqrt(2.0 * self.masses[free] / ksum[free]).min())
 
-    def energy(self, gravity: float = 9.81) -> float:
+    def energy(self, gravity: float = GRAVITY) -> float:
         """Kinetic + gravitational + spring energy (for tests of the integrator)."""
         v2 = (self.velocities**2).sum(axis=1)
         kinetic = 0.5 * float((self.masses * v2).sum())
