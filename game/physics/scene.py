@@ -21,7 +21,6 @@ from game.physics.world import MatchWorld, relaxed_cloth
 
 WIND_MODES = ("off", "steady", "gusting")
 CROWD_MODES = ("still", "idle", "cheering")
-COMPONENTS = ("net", "flags", "ball", "keeper", "wind")  # what `scene_work` reports
 
 
 @dataclass(frozen=True)

@@ -38,7 +38,6 @@ from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mas
 from game.physics.presets import PhysicsPreset, get_preset
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
-OUTCOMES = ("goal", "saved", "post", "wide", "over")
 SOLVERS = ("springs", "xpbd")
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
