@@ -28,7 +28,7 @@ from game.physics.constants import (
     NET_FRONT_Z,
 )
 from game.physics.presets import PhysicsPreset
-from game.physics.world import MatchWorld, Shot, substeps_for
+from game.physics.world import MatchWorld, Shot, step_cloth, substeps_for
 
 SAMPLE_EVERY = 6  # frames (0.1 s) between cloth samples
 
@@ -144,11 +144,11 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
         out.ball_depth = -deepest
     out.max_strain = strain
     out.finite = bool(world.finite and world.nonfinite_frames == 0)
-    out.tunnelled = bool(scenario.shot is not None and went_through(world, preset))
+    out.tunnelled = bool(scenario.shot is not None and went_through(world))
     return out
 
 
-def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
+def went_through(world: MatchWorld) -> bool:
     """The ball crossed the line inside the mouth and its centre ended outside the net.
 
     Outside means beyond the nearest net node along that node's outward normal in the rest
@@ -169,7 +169,7 @@ def went_through(world: MatchWorld, preset: PhysicsPreset) -> bool:
     # triangle normals turned away from the middle of the goal (patches are wound either way),
     # summed onto their corners
     faces = np.cross(rest[tri[:, 1]] - rest[tri[:, 0]], rest[tri[:, 2]] - rest[tri[:, 0]])
-    middle = np.array([0.0, 0.5 * GOAL_HEIGHT, NET_FRONT_Z - 0.5 * preset.net_depth])
+    middle = np.array([0.0, 0.5 * GOAL_HEIGHT, NET_FRONT_Z - 0.5 * world.preset.net_depth])
     centres = rest[tri].mean(axis=1)
     faces[((centres - middle) * faces).sum(axis=1) < 0.0] *= -1.0
     normals = np.zeros_like(rest)
@@ -227,14 +227,7 @@ def run_spring(preset: PhysicsPreset, seconds: float) -> Run:
     spent = 0.0
     for frame in range(frames):
         started = time.process_time()
-        if arrays is not None:
-            xpbd.run_cloth(cloth, arrays, prm, n_sub, dt, preset.iterations, stats)
-        else:
-            K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
-                          cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
-                          cloth.rest_length, cloth.max_length, 0, 1, 0, cloth.triangles,
-                          cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
-                          cloth.force, cloth.normals, stats)
+        step_cloth(cloth, arrays, prm, n_sub, dt, preset.iterations, stats)
         spent += time.process_time() - started
         length = float(np.linalg.norm(cloth.positions[1] - cloth.positions[0]))
         worst = max(worst, abs(length - spring_exact((frame + 1) * FRAME_DT)))

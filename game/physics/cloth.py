@@ -14,6 +14,8 @@ from functools import cached_property
 
 import numpy as np
 
+from game.physics.constants import GRAVITY
+
 FAMILIES = ("structural", "shear", "flexion")
 
 
@@ -107,7 +109,6 @@ class Cloth:
     normals: np.ndarray = field(default=None, repr=False)  # scratch
     spring_runs: np.ndarray = field(default=None, repr=False)  # index_runs(springs)
     triangle_runs: np.ndarray = field(default=None, repr=False)  # index_runs(triangles)
-    _stable_dt: float | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         n = len(self.positions)
@@ -132,15 +133,9 @@ class Cloth:
     def stable_dt(self) -> float:
         """The symplectic Euler bound dt < sqrt(2 m / sum k) (Gershgorin), worst free mass.
 
-        Cached: masses and stiffness are fixed once a cloth is built (call refresh_bound()
-        after changing them).
+        Cached: masses and stiffness are fixed once a cloth is built.
         """
-        if self._stable_dt is None:
-            self._stable_dt = self._bound()
-        return self._stable_dt
-
-    def refresh_bound(self) -> None:
-        self._stable_dt = None
+        return self._bound
 
     @property
     def pinned(self) -> np.ndarray:
@@ -156,6 +151,7 @@ class Cloth:
         self.rest_positions[:] = self.positions
         self.velocities[:] = 0.0
 
+    @cached_property
     def _bound(self) -> float:
         n = len(self.positions)
         ksum = (np.bincount(self.springs[:, 0], self.stiffness, minlength=n)
@@ -165,7 +161,7 @@ class Cloth:
             return float("inf")
         return float(np.sqrt(2.0 * self.masses[free] / ksum[free]).min())
 
-    def energy(self, gravity: float = 9.81) -> float:
+    def energy(self, gravity: float = GRAVITY) -> float:
         """Kinetic + gravitational + spring energy (for tests of the integrator)."""
         v2 = (self.velocities**2).sum(axis=1)
         kinetic = 0.5 * float((self.masses * v2).sum())

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import time as clock
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -35,9 +36,8 @@ from game.physics.constants import (
 from game.physics.goal import POST_NAMES, build_flags, build_net, goal_frame
 from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
 from game.physics.presets import PhysicsPreset, get_preset
-from game.physics.sleep import ClothSchedule, SleepRule
+from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
-OUTCOMES = ("goal", "saved", "post", "wide", "over")
 SOLVERS = ("springs", "xpbd")
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
@@ -69,7 +69,9 @@ class Event(NamedTuple):
     speed: float  # m/s (impact speed)
 
 
+# rest shapes by (how, preset, cloth name, iterations): a process builds many worlds of a preset
 _REST_CACHE: dict[tuple, np.ndarray] = {}
+HANG_SECONDS = 1.5  # how long settled_cloth lets a cloth hang
 
 
 def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
@@ -82,32 +84,60 @@ def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
     return prm
 
 
-def settled_cloth(cloth: Cloth, preset: PhysicsPreset, key: tuple, iterations: int,
-                  seconds: float = 1.5) -> None:
-    """Let a cloth hang under gravity in still air and make that its rest state (cached)."""
-    if key in _REST_CACHE:
-        cloth.positions[:] = _REST_CACHE[key]
-        cloth.settle_here()
-        return
-    prm = still_air_params(preset, iterations)
-    stats = np.zeros(K.N_STATS)
-    n_sub = substeps_for(cloth, preset, FRAME_DT)
-    arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
-    for _ in range(int(seconds / FRAME_DT)):
-        if arrays is not None:
-            xpbd.run_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
-        else:
-            run_cloth(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
-    cloth.substeps = 0
-    _REST_CACHE[key] = cloth.positions.copy()
+def _cached_rest(cloth: Cloth, key: tuple, settle: Callable[[], None]) -> None:
+    """Make the shape `settle()` leaves the cloth in its rest state, settling once per key."""
+    shape = _REST_CACHE.get(key)
+    if shape is None:
+        settle()
+        cloth.substeps = 0
+        shape = _REST_CACHE[key] = cloth.positions.copy()
+    cloth.positions[:] = shape
     cloth.settle_here()
 
 
-def substeps_for(cloth: Cloth, preset: PhysicsPreset, dt: float) -> int:
+def settled_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
+    """Let a cloth hang under gravity in still air and make that its rest state (cached).
+
+    `iterations`: the constraint rounds the world steps this cloth with."""
+    def hang() -> None:
+        prm = still_air_params(preset, iterations)
+        stats = np.zeros(K.N_STATS)
+        n_sub = substeps_for(cloth, preset, FRAME_DT)
+        arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
+        for _ in range(int(HANG_SECONDS / FRAME_DT)):
+            step_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
+
+    _cached_rest(cloth, ("hung", preset, cloth.name, iterations), hang)
+
+
+def relaxed_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
+    """Give a (settled) cloth a rest state that is really at rest, so it can fall asleep
+    (game.physics.sleep.settle_to_rest; cached). A scene's world does this after
+    settled_cloth, whose shape it starts from; it steps the springs whatever the solver.
+
+    `iterations`: the constraint rounds the world steps this cloth with (the rest shape
+    depends on them)."""
+    def relax() -> None:
+        prm = still_air_params(preset, iterations)
+        prm[K.P_TOLERANCE] = 0.0  # as it always was here: every round runs, no early stop
+        stats = np.zeros(K.N_STATS)
+
+        def step_frame(c: Cloth) -> None:
+            n = substeps_for(c, preset, FRAME_DT)
+            run_cloth(c, prm, n, FRAME_DT / n, stats)
+
+        settle_to_rest(cloth, step_frame)
+
+    _cached_rest(cloth, ("relaxed", preset, cloth.name, iterations), relax)
+
+
+def substeps_for(cloth: Cloth | None, preset: PhysicsPreset, dt: float) -> int:
     """Fewest substeps that keep a cloth inside its spring stability bound (and the preset's).
 
-    XPBD has no such bound: it takes the preset's substeps."""
-    bound = cloth.stable_dt() * preset.stability_safety if preset.solver == "springs" else math.inf
+    XPBD, or no cloth at all (a world without a net), has no such bound: the preset's
+    substeps."""
+    springs = cloth is not None and preset.solver == "springs"
+    bound = cloth.stable_dt() * preset.stability_safety if springs else math.inf
     need = math.ceil(dt / bound) if math.isfinite(bound) and bound > 0 else 1
     return max(1, math.ceil(preset.substeps * dt / FRAME_DT), need)
 
@@ -121,6 +151,16 @@ def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.nd
                   cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
                   cloth.force, cloth.normals, stats)
     cloth.substeps += n_sub
+
+
+def step_cloth(cloth: Cloth, arrays: xpbd.XpbdCloth | None, prm: np.ndarray, n_sub: int,
+               dt: float, iterations: int, stats: np.ndarray) -> None:
+    """All substeps of one frame for a lone cloth under its solver: XPBD when given its
+    arrays, else the springs (whose rounds are prm's P_ITERATIONS)."""
+    if arrays is not None:
+        xpbd.run_cloth(cloth, arrays, prm, n_sub, dt, iterations, stats)
+    else:
+        run_cloth(cloth, prm, n_sub, dt, stats)
 
 
 def _empty_cloth_arrays() -> dict[str, np.ndarray]:
@@ -154,14 +194,13 @@ class MatchWorld:
         n_flags = self.preset.flags if flags is None else int(flags)
         if not 0 <= n_flags <= 2:
             raise ValueError(f"flags = {n_flags}: the goal has room for 0 to 2 flags")
-        key = (self.preset,)
         self.net: Cloth | None = None
         if want_net:
             self.net = build_net(self.preset)
-            settled_cloth(self.net, self.preset, key + ("net",), self.preset.iterations)
+            settled_cloth(self.net, self.preset, self.preset.iterations)
         self.flags: list[Cloth] = build_flags(self.preset, n_flags)
         for flag in self.flags:
-            settled_cloth(flag, self.preset, key + (flag.name,), self.preset.flag_iterations)
+            settled_cloth(flag, self.preset, self.preset.flag_iterations)
         # a scene without a ball never integrates it (game.physics.scene)
         self.has_ball = bool(ball)
         self.keeper = KeeperBody(keeper or KeeperSpec())
@@ -344,8 +383,7 @@ class MatchWorld:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
         may move at most `ball_travel` radii per substep (no tunnelling through net or posts)."""
         pr = self.preset
-        n = substeps_for(self.net, pr, dt) if self.net is not None else max(
-            1, math.ceil(pr.substeps * dt / FRAME_DT))
+        n = substeps_for(self.net, pr, dt)
         if self.kick_time is not None and self._ball[K.B_CAUGHT] < 0:
             pos = self._ball[K.B_POS:K.B_POS + 3]
             speed = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3]))
@@ -434,11 +472,8 @@ class MatchWorld:
             if frames == 0:
                 continue
             n_flag = substeps_for(flag, self.preset, dt * frames)
-            if self._xpbd:
-                xpbd.run_cloth(flag, self._xpbd[flag.name], self._prm, n_flag,
-                               dt * frames / n_flag, self.preset.flag_iterations, fs)
-            else:
-                run_cloth(flag, self._prm, n_flag, dt * frames / n_flag, fs)
+            step_cloth(flag, self._xpbd.get(flag.name), self._prm, n_flag, dt * frames / n_flag,
+                       self.preset.flag_iterations, fs)
             self._count(flag.name, n_flag)
             if fs[K.S_FINITE] < 0.5:
                 finite = False
@@ -495,10 +530,11 @@ class MatchWorld:
 
     def _turn_ball(self, dt: float) -> None:
         w = self._ball[K.B_SPIN:K.B_SPIN + 3]
-        angle = float(np.linalg.norm(w)) * dt * self.ball_time_scale
+        rate = float(np.linalg.norm(w))
+        angle = rate * dt * self.ball_time_scale
         if angle < 1e-12:
             return
-        k = w / np.linalg.norm(w)
+        k = w / rate
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
         rot = np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
         m = rot @ self.ball_orientation
