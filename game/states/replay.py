@@ -7,6 +7,7 @@ is the kick itself, bit for bit, not a recording of positions.
 
 from __future__ import annotations
 
+import sys
 import time
 
 from game.frame import Frame, HudView
@@ -117,14 +118,26 @@ class ReplayFilePlayback(State):
         self._start_next()
 
     def _start_next(self) -> None:
-        self.current += 1
-        if self.current >= len(self.queue):
-            self.playback = None
-            return
-        match, record = self.queue[self.current]
-        self.playback = replay_kick(record.setup, record.inputs, activations=record.activations,
-                                    power_of=self.app.power_of, powerups=self.app.powerups)
-        self.kick = next(self.playback, None)
+        """The next kick that can be played. One whose numbers the physics refuses (a keeper
+        outside game.physics.keeper.RANGES, say) is said once, counted as not identical and
+        skipped: the file's other kicks still play."""
+        while True:
+            self.current += 1
+            if self.current >= len(self.queue):
+                self.playback = None
+                return
+            match, record = self.queue[self.current]
+            try:
+                self.playback = replay_kick(record.setup, record.inputs,
+                                            activations=record.activations,
+                                            power_of=self.app.power_of,
+                                            powerups=self.app.powerups)
+                self.kick = next(self.playback, None)
+                return
+            except ValueError as exc:
+                print(f"shootout: replay kick {self.current + 1} of {len(self.queue)} cannot be "
+                      f"played ({exc}); skipped", file=sys.stderr)
+                self.app.record_replayed_kick(match, record, "unplayable", False)
 
     def update(self, controls, system) -> None:
         super().update(controls, system)
