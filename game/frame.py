@@ -67,6 +67,22 @@ class ClothView:
     colour: tuple[float, float, float] = (0.95, 0.95, 0.95)
 
 
+FLASH_TIME = 0.8  # s a power badge flashes after a press (used or refused)
+
+
+@dataclass
+class PowerBadge:
+    """One player's special power as the match HUD shows it (a badge by that side's name)."""
+
+    name: str  # the power's name from the character's YAML
+    uses_left: int | None  # None: unlimited
+    status: str = "ready"  # "ready" | "cooling" | "on" | "spent" | "idle" (not this kick's keeper)
+    cooldown: float = 0.0  # s until it can be used again while "cooling"
+    flash: str = ""  # "used" | "refused" for a short while after a press, else ""
+    flash_age: float = 0.0  # s since that press (the flash fades over FLASH_TIME)
+    reason: str = ""  # why a refused press was refused ("no uses left", "cooling down 2.1 s")
+
+
 @dataclass
 class HudView:
     score: tuple[int, int] = (0, 0)
@@ -80,6 +96,14 @@ class HudView:
     specials: tuple[str, str] = ("", "")  # per side: the keeper's power and whether it is left
     powerup: str = ""  # the kick's power-up and whom it is for ("...: on" while it runs)
     progress: float | None = None  # 0..1 while a clip export runs (drawn as a bar), else None
+    # the result beat after a kick (game.states.match): a large banner and who did it
+    banner: str = ""  # "GOAL!" | "SAVED!" | "POST!" | "CROSSBAR!" | "WIDE!" | "OVER!" or ""
+    banner_detail: str = ""  # "Titan scores" / "Saved by Frost" / ...
+    banner_kind: str = ""  # "goal" | "miss": the banner's colour
+    banner_age: float = 0.0  # s since the banner appeared (for its entrance animation)
+    badges: tuple[PowerBadge | None, PowerBadge | None] = (None, None)  # per side
+    toast: str = ""  # a power-up announcement, drawn in its own box (not in `message`)
+    countdown: float | None = None  # s left before an idle player's kick is taken (last 3 s)
 
 
 @dataclass
@@ -127,3 +151,7 @@ class Frame:
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     time: float = 0.0
     crowd: str = "idle"  # the scene's crowd animation: still | idle | cheering (data/scenes/)
+    # power and power-up effects running now, for their visuals (one place draws them:
+    # game.render): "slow_ball", "gust", "sticky_gloves", "grow", "shrink", "speed_burst"
+    effects: tuple[str, ...] = ()
+    effect_dir: float = 0.0  # a gust's direction along x (-1 .. 1), for its wind streaks
