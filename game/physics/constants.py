@@ -18,6 +18,10 @@ GOAL_HEIGHT = 2.44
 POST_RADIUS = 0.06  # posts and crossbar 0.12 m wide
 GOAL_LINE_BACK = -POST_RADIUS  # the line is as wide as the posts; its back edge
 PENALTY_MARK = (0.0, 11.0)  # (x, z)
+# the goal area (Laws of the Game: 5.5 m from each post, 5.5 m into the field): a kick that
+# was in it and leaves it is over
+GOAL_AREA_HALF_WIDTH = GOAL_HALF_WIDTH + 5.5
+GOAL_AREA_DEPTH = 5.5
 NET_FRONT_Z = -0.07  # where the net is tied on, just behind the posts and crossbar
 # the pegged bottom rope lies on the grass: a tie at exactly y = 0 would sit exactly at the
 # ball's radius from a ball rolling over it, so the ball could slip over the pegs

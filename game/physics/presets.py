@@ -67,7 +67,10 @@ class PhysicsPreset:
     keeper_restitution: float = 0.35
     keeper_friction: float = 0.3
     catch_speed: float = 12.0  # m/s relative to the hands: slower balls are held
-    kick_timeout: float = 6.0  # s after the kick: the kick is over whatever happens
+    # s after the kick: decided whatever happens (the slowest kick from the mark that reaches
+    # the line, 6.28 m/s, comes to rest over it 6.7 s after the kick; with settle_after it
+    # stays within game.match.kick's 8 s FLIGHT_TIMEOUT)
+    kick_timeout: float = 7.0
     settle_after: float = 1.0  # s after the outcome: the kick is settled
     # XPBD (solver "xpbd"): compliance alpha (m/N) of every cloth distance constraint;
     # None: 1/k from the material's EA, the same stiffness the springs have

@@ -27,6 +27,8 @@ from game.physics.constants import (
     BALL_MASS,
     BALL_RADIUS,
     FRAME_DT,
+    GOAL_AREA_DEPTH,
+    GOAL_AREA_HALF_WIDTH,
     GOAL_HALF_WIDTH,
     GOAL_HEIGHT,
     GOAL_LINE_BACK,
@@ -39,6 +41,7 @@ from game.physics.presets import PhysicsPreset, get_preset
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
 SOLVERS = ("springs", "xpbd")
+STOP_SPEED = 0.02  # m/s: a ball slower than this at two frame ends in a row has stopped
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
 
@@ -274,7 +277,9 @@ class MatchWorld:
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
-        self._slow_since: float | None = None
+        self._was_slow = False  # the ball was under STOP_SPEED at the last frame's end
+        self._in_area = False  # the ball has been inside the goal area this kick
+        self._decided_at: float | None = None  # world time the outcome was set
         for cloth in self.cloths:
             cloth.reset()
         if self.schedule is not None:
@@ -478,6 +483,7 @@ class MatchWorld:
             if fs[K.S_FINITE] < 0.5:
                 finite = False
                 self._recover(flag)
+
         if not np.isfinite(self._ball).all():
             finite = False
             self._ball[:] = ball_before
@@ -547,37 +553,49 @@ class MatchWorld:
     # --- outcome ----------------------------------------------------------------------------
 
     def _decide(self) -> None:
+        """Set the outcome once, at the frame the kick is decided; it never changes after.
+
+        A goal at once when the whole ball is over the line between the posts and under the
+        bar; a catch at the catch; a ball that crossed the goal plane outside the mouth at the
+        crossing. Anything else waits for the ball: it has stopped (under STOP_SPEED at two
+        frame ends in a row: in flight the speed changes by g dt per frame, so an apex never
+        counts), it was in the goal area and has left it, it is far out of play, or the
+        kick's time ran out while it is still outside the goal.
+        """
         if self._outcome is not None or self.kick_time is None:
             return
+        outcome = self._decision()
+        if outcome is not None:
+            self._outcome = outcome
+            self._decided_at = self.time
+
+    def _decision(self) -> Outcome | None:
         tr = self._track
-        keeper_t = tr[K.T_KEEPER_TIME]
-        post_t = tr[K.T_POST_TIME]
         if tr[K.T_GOAL_TIME] >= 0:
-            detail = "in off the post" if post_t >= 0 else (
-                "through the keeper" if keeper_t >= 0 else "")
-            self._outcome = Outcome("goal", float(tr[K.T_GOAL_TIME]), detail)
-            return
+            detail = "in off the post" if tr[K.T_POST_TIME] >= 0 else (
+                "through the keeper" if tr[K.T_KEEPER_TIME] >= 0 else "")
+            return Outcome("goal", float(tr[K.T_GOAL_TIME]), detail)
         if tr[K.T_CATCH_TIME] >= 0:
-            self._outcome = Outcome("saved", float(tr[K.T_CATCH_TIME]), "caught")
-            return
+            return Outcome("saved", float(tr[K.T_CATCH_TIME]), "caught")
         if tr[K.T_CROSSED] > 0.5 and tr[K.T_IN_MOUTH] < 0.5:
-            self._outcome = self._miss_outcome(float(tr[K.T_CROSS_TIME]))
-            return
+            return self._miss_outcome(float(tr[K.T_CROSS_TIME]))
         pos = self._ball[K.B_POS:K.B_POS + 3]
-        vel = self._ball[K.B_VEL:K.B_VEL + 3]
-        speed = float(np.linalg.norm(vel))
-        if speed < 0.3:
-            self._slow_since = self.time if self._slow_since is None else self._slow_since
-        else:
-            self._slow_since = None
-        stopped = self._slow_since is not None and self.time - self._slow_since >= 0.3
-        going_away = pos[2] > 1.0 and vel[2] > 0.0 and (keeper_t >= 0 or post_t >= 0)
+        slow = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3])) < STOP_SPEED
+        stopped = slow and self._was_slow
+        self._was_slow = slow
+        inside = abs(pos[0]) < GOAL_AREA_HALF_WIDTH and -self.preset.net_depth - 1.0 < pos[2] \
+            < GOAL_AREA_DEPTH
+        left = self._in_area and not inside
+        self._in_area = self._in_area or inside
         out = abs(pos[0]) > 20 or pos[2] > 30 or pos[2] < -10
         timed_out = self.time - self.kick_time >= self.preset.kick_timeout
-        if stopped or going_away or out or timed_out:
-            self._outcome = self._miss_outcome(self.time)
+        if stopped or left or out or timed_out:
+            return self._miss_outcome(self.time, gone=left or out)
+        return None
 
-    def _miss_outcome(self, time: float) -> Outcome:
+    def _miss_outcome(self, time: float, gone: bool = False) -> Outcome:
+        """A kick that is no goal: by the keeper, the woodwork, where it crossed, or (`gone`:
+        it left the goal area untouched without crossing the line) wide."""
         tr = self._track
         if tr[K.T_KEEPER_TIME] >= 0:
             return Outcome("saved", float(tr[K.T_KEEPER_TIME]), "parried")
@@ -589,6 +607,9 @@ class MatchWorld:
                 return Outcome("wide", time, "wide right" if x > 0 else "wide left")
             if y >= GOAL_HEIGHT:
                 return Outcome("over", time, "over the bar")
+        if gone and tr[K.T_CROSSED] < 0.5:
+            side = self._ball[K.B_POS]
+            return Outcome("wide", time, "wide right" if side > 0 else "wide left")
         return Outcome("saved", time, "stopped short")
 
     @property
@@ -597,13 +618,14 @@ class MatchWorld:
 
     @property
     def settled(self) -> bool:
-        """The kick is over: decided a while ago, the ball at rest or gone, or timed out."""
+        """The kick is over: decided `settle_after` s ago (the banner has been shown), or the
+        kick's time and that are both spent."""
         if self.kick_time is None:
             return False
         if self.time - self.kick_time >= self.preset.kick_timeout + self.preset.settle_after:
             return True
-        return self._outcome is not None and (
-            self.time - self._outcome.time >= self.preset.settle_after)
+        return self._decided_at is not None and (
+            self.time - self._decided_at >= self.preset.settle_after)
 
     # --- state for the frame description and tools -----------------------------------------
 
