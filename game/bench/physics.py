@@ -28,7 +28,7 @@ from numba import njit
 
 from game.bench.scenes import report_lines as scene_report_lines
 from game.bench.scenes import scene_costs
-from game.physics import PRESETS, MatchWorld, Shot
+from game.physics import PRESETS, MatchWorld, Shot, get_preset
 from game.physics import kernels as K
 from game.physics.cloth import ClothMaterial, grid_cloth
 from game.physics.constants import GRAVITY
@@ -161,7 +161,8 @@ def cloth_costs(batches: int) -> dict:
     def numba_forces() -> None:
         K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                                  cloth.springs, cloth.spring_runs, cloth.stiffness,
-                                 cloth.rest_length, cloth.wind_coefficient, cloth.damping,
+                                 cloth.rest_length, cloth.wind_coefficient, cloth.skin_coefficient,
+                                 cloth.damping,
                                  wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force, cloth.normals)
 
     def numba_constraint() -> None:
@@ -248,6 +249,37 @@ def compile_times() -> dict:
             "warm_start_cpu_s": warm_cpu}
 
 
+BOUND_WINDS = (0.0, 10.0, 20.0, 40.0)  # m/s, blowing (0.6, 0, 0.8): across the net and flags
+
+
+def bound_costs(frames: int) -> dict:
+    """What holding Provot's bound costs (medium preset, no ball): ms per frame and the
+    largest strain on the net and on the flags in calm and in 10 / 20 / 40 m/s wind, with the
+    hold (tethers and constraint-only rounds, kernels.hold_bound) and without it
+    (strain_rounds = 0). Straight runs of `frames` frames from rest."""
+    out = {}
+    for wind in BOUND_WINDS:
+        for label, changes in (("held", {}),
+                               ("unheld", {"strain_rounds": 0, "strain_rounds_end": 0})):
+            world = MatchWorld(preset=get_preset("medium", **changes))
+            world.set_wind((0.6 * wind, 0.0, 0.8 * wind))
+            net = 1.0
+            spent = 0.0
+            rounds = 0.0
+            for _ in range(frames):
+                t0 = time.perf_counter()
+                world.step()
+                spent += time.perf_counter() - t0
+                stats = world.frame_stats
+                net = max(net, stats["strain_structural"], stats["strain_shear"])
+                rounds += stats["bound_rounds"]
+            out[f"{label}_{wind:g}"] = {"ms_per_frame": 1000 * spent / frames,
+                                        "max_strain_net": net,
+                                        "max_strain_flags": world.max_strain_flags,
+                                        "net_bound_rounds_per_frame": rounds / frames}
+    return out
+
+
 def run(quick: bool) -> dict:
     repeats = 2 if quick else 5
     batches = 3 if quick else 7
@@ -256,6 +288,7 @@ def run(quick: bool) -> dict:
     for name in PRESETS:
         result["presets"][name] = match_cost(name, repeats)
     result["cloth_64x64"] = cloth_costs(batches)
+    result["bound"] = bound_costs(60 if quick else 240)
     result["compile"] = compile_times()
     result["scenes"] = scene_costs(quick)  # per scene, and the match with sleeping on/off
     default = result["presets"]["medium"]["ms_per_frame"]
@@ -295,6 +328,16 @@ def report(result: dict) -> str:
               f"{c['bytes_per_substep'] / 1e6:.2f} MB per substep at "
               f"{c['measured_gflops']:.2f} GFLOP/s (dot) and {c['measured_gbytes_per_s']:.1f} GB/s "
               f"(saxpy) = {c['floor_us']:.1f} us; the substep is {c['substep_over_floor']:.1f}x it"]
+    lines += ["", "Provot's 10% bound (medium, no ball, straight runs from rest): wind m/s, "
+                  "ms/frame and largest l/l0 held vs. without the hold"]
+    b = result["bound"]
+    for wind in BOUND_WINDS:
+        held, unheld = b[f"held_{wind:g}"], b[f"unheld_{wind:g}"]
+        lines.append(
+            f"  {wind:4.0f}: held {held['ms_per_frame']:6.2f} ms, net {held['max_strain_net']:.3f},"
+            f" flags {held['max_strain_flags']:.3f} ({held['net_bound_rounds_per_frame']:.1f} "
+            f"extra net rounds/frame) | unheld {unheld['ms_per_frame']:6.2f} ms, net "
+            f"{unheld['max_strain_net']:.3f}, flags {unheld['max_strain_flags']:.3f}")
     k = result["compile"]
     lines += ["", "first start (import + build + first step): cold cache "
                   f"{k['cold_start_s']:.2f} s wall, {k['cold_start_cpu_s']:.2f} s CPU (compiling);"

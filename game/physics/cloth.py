@@ -14,9 +14,11 @@ from functools import cached_property
 
 import numpy as np
 
-from game.physics.constants import GRAVITY
+from game.physics.constants import AIR_DENSITY, GRAVITY
 
 FAMILIES = ("structural", "shear", "flexion")
+TETHER_PINS = 32  # a cloth with at most this many pins tethers each mass to TETHER_SPREAD more
+TETHER_SPREAD = 3
 
 
 def patch_springs(ids: np.ndarray) -> dict[str, np.ndarray]:
@@ -82,6 +84,9 @@ class ClothMaterial:
     damping: float  # 1/s
     wind: float  # C_vi per unit area
     slack: float = 0.0  # rest lengths longer than the built distances by this share
+    # skin-friction coefficient C_f of each side (tangential air force 0.5 rho C_f A |w_t| w_t
+    # per side, both sides)
+    skin_friction: float = 0.0
 
 
 @dataclass
@@ -101,6 +106,7 @@ class Cloth:
     family_counts: tuple[int, int, int]
     triangles: np.ndarray  # (T, 3) int32
     wind_coefficient: np.ndarray  # (N,) C_vi per mass
+    skin_coefficient: np.ndarray  # (N,) C_skin per mass: 0.5 rho (2 sides) C_f area
     damping: np.ndarray  # (N,) C_dis per mass
     uvs: np.ndarray | None = None  # (N, 2) float32
     substeps: int = 0  # substeps taken since construction (for the world's step counts)
@@ -129,6 +135,80 @@ class Cloth:
         this (it was a flatnonzero over all springs per call)."""
         finite = np.flatnonzero(np.isfinite(self.max_length))
         return int(finite[-1] + 1) if len(finite) else 0
+
+    @cached_property
+    def tethers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Long-range attachments (Kim, Tang and Ellis 2012, "Long range attachments: a method
+        to simulate inextensible clothing in computer games"): tethers from free masses to
+        pinned ones, each as long as the shortest path between them along the constrained
+        springs counted in their longest allowed lengths ((1 + tau) l0).
+
+        Returns (start (N + 1,) int32, anchor (T,) int32, limit (T,) m): mass i's tethers are
+        rows start[i]:start[i + 1]. Each free mass is tied to its nearest pin; on a cloth with
+        few pins (at most TETHER_PINS: a flag's pole) also to TETHER_SPREAD pins spread along
+        them (the pole's top, middle and bottom), which hold the far edge in strong wind.
+        If every spring holds Provot's bound, no tether is over its
+        limit, so the tethers never ask for more than the bound does; enforcing them first takes
+        out in one pass the stretch that Gauss-Seidel rounds carry one spring further per round.
+        """
+        n = len(self.positions)
+        pins = np.flatnonzero(self.inv_mass == 0.0).tolist()
+        free = self.inv_mass > 0.0
+        if not pins:
+            return np.zeros(n + 1, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0)
+        limit, nearest = self._path_limits(pins, nearest=True)
+        fields, anchors = [limit], [nearest]
+        if len(pins) <= TETHER_PINS:
+            # a few pins spread along the edge as well (a flag's pole: top, bottom, between)
+            for k in np.unique(np.linspace(0, len(pins) - 1, TETHER_SPREAD).round().astype(int)):
+                fields.append(self._path_limits([pins[k]]))
+                anchors.append(np.full(n, pins[k], dtype=np.int64))
+        if not fields:
+            return np.zeros(n + 1, dtype=np.int32), np.zeros(0, dtype=np.int32), np.zeros(0)
+        limit = np.stack(fields, axis=1)  # (N, P)
+        anchor = np.stack(anchors, axis=1)
+        keep = free[:, None] & np.isfinite(limit)
+        start = np.concatenate([[0], np.cumsum(keep.sum(axis=1))])
+        return (np.ascontiguousarray(start, dtype=np.int32),
+                np.ascontiguousarray(anchor[keep], dtype=np.int32),
+                np.ascontiguousarray(limit[keep]))
+
+    def _path_limits(self, sources: list[int], nearest: bool = False):
+        """Shortest paths from `sources` along constrained springs, in (1 + tau) l0 (Dijkstra):
+        the (N,) lengths, and with `nearest` also which source each mass is nearest to."""
+        import heapq
+
+        n = len(self.positions)
+        graph = self._spring_graph
+        best = np.full(n, np.inf)
+        origin = np.full(n, -1, dtype=np.int64)
+        heap = [(0.0, i) for i in sources]
+        for i in sources:
+            best[i] = 0.0
+            origin[i] = i
+        heapq.heapify(heap)
+        while heap:
+            d, i = heapq.heappop(heap)
+            if d > best[i]:
+                continue
+            for j, length in graph[i]:
+                if d + length < best[j]:
+                    best[j] = d + length
+                    origin[j] = origin[i]
+                    heapq.heappush(heap, (d + length, j))
+        return (best, origin) if nearest else best
+
+    @cached_property
+    def _spring_graph(self) -> list[list[tuple[int, float]]]:
+        """Neighbours of every mass along the constrained springs, with their longest allowed
+        lengths."""
+        graph: list[list[tuple[int, float]]] = [[] for _ in range(len(self.positions))]
+        c = self.n_constrained
+        for (i, j), length in zip(self.springs[:c].tolist(), self.max_length[:c].tolist(),
+                                  strict=True):
+            graph[i].append((j, length))
+            graph[j].append((i, length))
+        return graph
 
     def stable_dt(self) -> float:
         """The symplectic Euler bound dt < sqrt(2 m / sum k) (Gershgorin), worst free mass.
@@ -221,6 +301,8 @@ def build_cloth(name: str, positions: np.ndarray, masses: np.ndarray, pinned: np
         family_counts=(counts[0], counts[1], counts[2]),
         triangles=np.ascontiguousarray(np.concatenate(triangles), dtype=np.int32),
         wind_coefficient=np.ascontiguousarray(material.wind * areas, dtype=np.float64),
+        skin_coefficient=np.ascontiguousarray(AIR_DENSITY * material.skin_friction * areas,
+                                              dtype=np.float64),
         damping=np.ascontiguousarray(material.damping * masses),
         uvs=uvs,
     )
@@ -274,5 +356,6 @@ def springs_cloth(name: str, positions: np.ndarray, masses: np.ndarray, pinned: 
         family_counts=(n_springs, 0, 0),
         triangles=np.zeros((0, 3), dtype=np.int32),
         wind_coefficient=np.zeros(len(pos)),
+        skin_coefficient=np.zeros(len(pos)),
         damping=damping * masses,
     )

@@ -109,7 +109,8 @@ def build_flags(preset: PhysicsPreset, count: int) -> list[Cloth]:
     material = ClothMaterial(
         ea=(preset.flag_ea_structural, preset.flag_ea_shear, preset.flag_ea_flexion),
         tau=(preset.tau_structural, preset.tau_shear, preset.tau_flexion),
-        damping=preset.flag_damping, wind=preset.flag_wind)
+        damping=preset.flag_damping, wind=preset.flag_wind,
+        skin_friction=preset.flag_skin_friction)
     length, drop = preset.flag_size
     flags = []
     for side, (name, top) in enumerate(zip(("flag_left", "flag_right"), flag_poles(), strict=True)):

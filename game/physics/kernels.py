@@ -46,7 +46,10 @@ P_NET_FRICTION = 28  # share of the ball's sliding speed the taut net takes per 
 P_PUSH_LIMIT = 29  # most the reaction may move the ball in one round (m)
 P_TOLERANCE = 30  # rounds stop once no spring is over its limit by more than this share
 P_DIAGNOSTICS = 31  # 1.0: measure the strain of every constrained spring at the end of a frame
-N_PARAMS = 32
+P_STRAIN_ROUNDS = 32  # most extra constraint-only rounds when the rounds left it over the bound
+P_STRAIN_TOLERANCE = 33  # ...which stop once no spring is over its limit by more than this share
+P_STRAIN_ROUNDS_END = 34  # most of them at the last substep of a frame
+N_PARAMS = 35
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -83,7 +86,8 @@ S_EVENTS = 4  # number of rows written to events
 S_CONTACT_SUBSTEPS = 5  # substeps with ball-net contact
 S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the frame
 S_HELD_DEPTH = 7  # deepest mass the constraint held inside the ball before the reaction (m)
-N_STATS = 8
+S_BOUND_ROUNDS = 8  # extra constraint-only rounds this frame took to hold the bound (hold_bound)
+N_STATS = 9
 
 # event kinds (rows of events: kind, time, speed)
 EV_POST = 1.0
@@ -176,12 +180,27 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
         normals[i, 2] = sz[i]
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def air_force(c_wind, c_skin, nx, ny, nz, rx, ry, rz):
+    """The air's force on one cloth mass, from the wind relative to it (r = u - v): the seed's
+    normal term C_vi (n . r) n, and skin friction along the cloth, C_skin |r_t| r_t with
+    r_t = r - (n . r) n (where n = 0, a collapsed neighbourhood, all of r counts as sliding)."""
+    un = nx * rx + ny * ry + nz * rz
+    tx = rx - un * nx
+    ty = ry - un * ny
+    tz = rz - un * nz
+    fs = c_skin * math.sqrt(tx * tx + ty * ty + tz * tz)
+    fw = c_wind * un
+    return fw * nx + fs * tx, fw * ny + fs * ty, fw * nz + fs * tz
+
+
 @njit(cache=True, error_model="numpy")
 def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
-                           c_wind, c_damp, wx, wy, wz, gravity, dt, work, normals):
+                           c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals):
     """One symplectic Euler step as the seed writes it: F(t) -> v(t+dt) -> P(t+dt).
 
-    F = spring forces - K (l - l0 l/|l|) + mu g - C_dis v + C_vi [n . (u - v)] n.
+    F = spring forces - K (l - l0 l/|l|) + mu g - C_dis v + C_vi [n . (u - v)] n
+        + C_skin |w_t| w_t,  w_t = (u - v) - [n . (u - v)] n  (skin friction along the cloth).
     The normals n are the caller's (refreshed once per frame: they turn slowly, and a
     per-substep refresh cost as much as the spring forces).
 
@@ -212,11 +231,11 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
         nx = normals[i, 0]
         ny = normals[i, 1]
         nz = normals[i, 2]
-        fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
+        ax, ay, az = air_force(c_wind[i], c_skin[i], nx, ny, nz, wx - vx, wy - vy, wz - vz)
         cd = c_damp[i]
-        fx[i] = fw * nx - cd * vx
-        fy[i] = fw * ny - cd * vy - mass[i] * gravity
-        fz[i] = fw * nz - cd * vz
+        fx[i] = ax - cd * vx
+        fy[i] = ay - cd * vy - mass[i] * gravity
+        fz[i] = az - cd * vz
     tmp = np.empty((3, RUN_CHUNK))
     tx = tmp[0]
     ty = tmp[1]
@@ -326,6 +345,47 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
 
 
 @njit(cache=True)
+def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
+    """Long-range attachments (Cloth.tethers): a mass farther than a tether's limit from its
+    pinned anchor moves straight back to that distance (its velocity follows, as in Provot's
+    pass). Mass i's tethers are rows tether_start[i]:tether_start[i + 1]."""
+    for i in range(tether_start.shape[0] - 1):
+        for t in range(tether_start[i], tether_start[i + 1]):
+            a = anchor[t]
+            dx = pos[i, 0] - pos[a, 0]
+            dy = pos[i, 1] - pos[a, 1]
+            dz = pos[i, 2] - pos[a, 2]
+            d = math.sqrt(dx * dx + dy * dy + dz * dz)
+            if d > tether[t]:
+                f = (tether[t] - d) / d
+                pos[i, 0] += f * dx
+                pos[i, 1] += f * dy
+                pos[i, 2] += f * dz
+                if fix_vel:
+                    vel[i, 0] += f * dx * inv_dt
+                    vel[i, 1] += f * dy * inv_dt
+                    vel[i, 2] += f * dz * inv_dt
+
+
+@njit(cache=True)
+def hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained, tether_start, anchor,
+               tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
+    """Extra constraint-only rounds (tethers, then Provot) while the last pass still found a
+    spring over its limit by more than P_STRAIN_TOLERANCE: at most P_STRAIN_ROUNDS of them, or
+    P_STRAIN_ROUNDS_END at the frame's last substep (`frame_end`: the shape that is drawn and
+    measured). Returns the last pass's residual."""
+    cap = prm[P_STRAIN_ROUNDS_END] if frame_end else prm[P_STRAIN_ROUNDS]
+    for _ in range(int(cap)):
+        if residual <= prm[P_STRAIN_TOLERANCE]:
+            break
+        tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel)
+        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                               inv_dt, fix_vel)
+        stats[S_BOUND_ROUNDS] += 1.0
+    return residual
+
+
+@njit(cache=True)
 def max_strain(pos, springs, rest, start, stop):
     """Largest length / rest length over springs [start, stop) (1.0 for none)."""
     worst = 1.0
@@ -365,19 +425,20 @@ def all_finite(pos, vel):
 
 @njit(cache=True)
 def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
-                max_len, n_constrained, n_structural, n_shear, tri, tri_runs, c_wind, c_damp,
-                force, normals, stats):
+                max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
+                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, stats):
     """All substeps of one frame for a cloth that nothing else touches (a flag)."""
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
     fix_vel = prm[P_PROVOT_VEL] > 0.5
     inv_dt = 1.0 / dt
     residual = 0.0
+    stats[S_BOUND_ROUNDS] = 0.0
     vertex_normals(pos, tri, tri_runs, normals, force)
-    for _ in range(n_sub):
+    for sub in range(n_sub):
         cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
-                               c_wind, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
-                               gravity, dt, force, normals)
+                               c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1],
+                               prm[P_WIND + 2], gravity, dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
@@ -385,6 +446,9 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
                                    inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE]:
                 break
+        residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                              tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
+                              stats, sub == n_sub - 1)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
@@ -835,9 +899,10 @@ def track_line(ball, prev_z, prm, time, track):
 
 @njit(cache=True)
 def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring_runs,
-                stiffness, rest, max_len, n_constrained, n_structural, n_shear, tri, tri_runs,
-                c_wind, c_damp, force, normals, ball, track, segs, caps0, caps1, catchable,
-                events, stats):
+                stiffness, rest, max_len, n_constrained, tether_start, anchor, tether,
+                n_structural, n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals,
+                ball,
+                track, segs, caps0, caps1, catchable, events, stats):
     """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
 
     Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
@@ -856,6 +921,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
     stats[S_PENETRATION] = 0.0
     stats[S_HELD_DEPTH] = 0.0
     stats[S_CONTACT_SUBSTEPS] = 0.0
+    stats[S_BOUND_ROUNDS] = 0.0
     residual = 0.0
     # the net's bounds at the start of the frame decide whether contact can happen at all
     lo_x = 1e30
@@ -883,7 +949,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
         alpha = (sub + 1) / n_sub
         if n_nodes > 0:
             cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
-                                   rest, c_wind, c_damp, prm[P_WIND], prm[P_WIND + 1],
+                                   rest, c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1],
                                    prm[P_WIND + 2], gravity, dt, force, normals)
         if active:
             if ball[B_CAUGHT] >= 0.0:
@@ -910,6 +976,9 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
                                    inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE] and pushed == 0:
                 break
+        residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                              tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
+                              stats, sub == n_sub - 1)
         if near_net and touching:
             depth = net_ball_reaction_within(pos, ball, prm, ball_dt, 0, n_nodes, stats,
                                              r + 0.5 * prm[P_DELTA])

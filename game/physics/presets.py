@@ -25,6 +25,11 @@ class PhysicsPreset:
     ball_travel: float = 0.5  # most ball travel per substep near the goal, in ball radii
     iterations: int = 2  # constraint + collision rounds per substep (seed: "until both hold")
     constraint_tolerance: float = 1e-3  # "holds": no spring over its limit by more than 0.1%
+    # after the rounds, constraint-only rounds until it holds, at most this many per substep
+    # (Provot's 10% bound held on every cloth: docs/PHYSICS.md)
+    strain_rounds: int = 64
+    strain_rounds_end: int = 512  # at a frame's last substep: the shape drawn and measured
+    strain_tolerance: float = 4e-3  # those stop once no spring is over by more than 0.4%
     # Provot's critical deformation rate per family (None: unconstrained)
     tau_structural: float | None = 0.10
     tau_shear: float | None = 0.10
@@ -49,12 +54,17 @@ class PhysicsPreset:
     flag_size: tuple[float, float] = (0.9, 0.6)  # m along, m down
     flag_cells: tuple[int, int] = (12, 8)
     flag_density: float = 0.13  # kg/m^2
-    flag_ea_structural: float = 0.5
-    flag_ea_shear: float = 0.15
-    flag_ea_flexion: float = 0.05
+    # 4x the seed's 0.5 / 0.15 / 0.05 N: at those the flag hung 11.8% stretched under its own
+    # weight, so Provot's pass worked every substep just to hold it up (issue 15)
+    flag_ea_structural: float = 2.0
+    flag_ea_shear: float = 0.6
+    flag_ea_flexion: float = 0.2
     flag_damping: float = 0.3
     flag_iterations: int = 4  # constraint rounds per flag substep (flags are small: cheap)
     flag_wind: float = 3.0
+    # skin friction of each side, turbulent flat plate C_f = 0.074 Re_L^-1/5 (Prandtl;
+    # Schlichting, Boundary-Layer Theory, ch. 21) at 10 m/s over the 0.9 m flag (Re 6e5)
+    flag_skin_friction: float = 0.0052
     # ball
     drag_coefficient: float = 0.25
     lift_slope: float = 1.0  # C_L = min(lift_max, lift_slope * r |w| / |v|)

@@ -84,6 +84,9 @@ def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
     prm[K.P_ITERATIONS] = iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
     prm[K.P_TOLERANCE] = preset.constraint_tolerance
+    prm[K.P_STRAIN_ROUNDS] = preset.strain_rounds
+    prm[K.P_STRAIN_TOLERANCE] = preset.strain_tolerance
+    prm[K.P_STRAIN_ROUNDS_END] = preset.strain_rounds_end
     return prm
 
 
@@ -148,10 +151,13 @@ def substeps_for(cloth: Cloth | None, preset: PhysicsPreset, dt: float) -> int:
 def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.ndarray) -> None:
     """All substeps of one frame for a lone cloth (one kernel call)."""
     a, b, _ = cloth.family_counts
+    start, anchor, tether = cloth.tethers
     K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
                   cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
-                  cloth.rest_length, cloth.max_length, cloth.n_constrained, a, b,
-                  cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
+                  cloth.rest_length, cloth.max_length, cloth.n_constrained, start, anchor,
+                  tether, a, b,
+                  cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient,
+                  cloth.skin_coefficient, cloth.damping,
                   cloth.force, cloth.normals, stats)
     cloth.substeps += n_sub
 
@@ -173,7 +179,10 @@ def _empty_cloth_arrays() -> dict[str, np.ndarray]:
                 spring_runs=np.zeros((0, 2), dtype=np.int32),
                 tri_runs=np.zeros((0, 2), dtype=np.int32), stiffness=np.zeros(0),
                 rest=np.zeros(0), max_len=np.zeros(0), tri=np.zeros((0, 3), dtype=np.int32),
-                c_wind=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(), normals=z3.copy())
+                c_wind=np.zeros(0), c_skin=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(),
+                normals=z3.copy(),
+                tether_start=np.zeros(1, dtype=np.int32), anchor=np.zeros(0, dtype=np.int32),
+                tether=np.zeros(0))
 
 
 class MatchWorld:
@@ -246,11 +255,14 @@ class MatchWorld:
         if cloth is None:
             return dict(_empty_cloth_arrays(), n_con=0, n_struct=0, n_shear=0)
         a, b, _ = cloth.family_counts
-        return dict(pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
+        start, anchor, tether = cloth.tethers
+        return dict(tether_start=start, anchor=anchor, tether=tether,
+                    pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
                     mass=cloth.masses, springs=cloth.springs, spring_runs=cloth.spring_runs,
                     tri_runs=cloth.triangle_runs, stiffness=cloth.stiffness,
                     rest=cloth.rest_length, max_len=cloth.max_length, tri=cloth.triangles,
-                    c_wind=cloth.wind_coefficient, c_damp=cloth.damping, force=cloth.force,
+                    c_wind=cloth.wind_coefficient, c_skin=cloth.skin_coefficient,
+                    c_damp=cloth.damping, force=cloth.force,
                     normals=cloth.normals, n_con=cloth.n_constrained, n_struct=a, n_shear=b)
 
     def reset(self) -> None:
@@ -272,6 +284,7 @@ class MatchWorld:
         self._turns = 0
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
+        self.max_strain_flags = 1.0  # largest structural or shear l / l0 on either flag
         self.max_penetration = 0.0
         self.max_held_depth = 0.0
         self.nonfinite_frames = 0
@@ -383,6 +396,9 @@ class MatchWorld:
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
         prm[K.P_TOLERANCE] = pr.constraint_tolerance
+        prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds
+        prm[K.P_STRAIN_TOLERANCE] = pr.strain_tolerance
+        prm[K.P_STRAIN_ROUNDS_END] = pr.strain_rounds_end
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -442,8 +458,10 @@ class MatchWorld:
         elif n_sub > 0:
             K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
                           a["inv_mass"], a["mass"], a["springs"], a["spring_runs"],
-                          a["stiffness"], a["rest"], a["max_len"], a["n_con"], a["n_struct"],
-                          a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_damp"],
+                          a["stiffness"], a["rest"], a["max_len"], a["n_con"],
+                          a["tether_start"], a["anchor"], a["tether"], a["n_struct"],
+                          a["n_shear"], a["tri"],
+                          a["tri_runs"], a["c_wind"], a["c_skin"], a["c_damp"],
                           a["force"], a["normals"], self._ball,
                           self._track, self._segs, caps0, caps1, self._catchable,
                           self._events_buf, st)
@@ -483,7 +501,9 @@ class MatchWorld:
             if fs[K.S_FINITE] < 0.5:
                 finite = False
                 self._recover(flag)
-
+            elif self.diagnostics:
+                self.max_strain_flags = max(self.max_strain_flags, float(fs[K.S_STRAIN_STRUCT]),
+                                            float(fs[K.S_STRAIN_SHEAR]))
         if not np.isfinite(self._ball).all():
             finite = False
             self._ball[:] = ball_before
@@ -516,9 +536,10 @@ class MatchWorld:
         xpbd.match_frame(n_sub, dt / n_sub, self.preset.iterations, self.time, self._prm,
                          a["pos"], a["vel"], prev, a["inv_mass"], a["mass"], a["springs"],
                          a["rest"], compliance, lam, a["max_len"], a["n_con"], a["n_struct"],
-                         a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_damp"],
-                         a["normals"], a["force"], self._ball, self._track, self._segs, caps0,
-                         caps1, self._catchable, self._events_buf, self._stats)
+                         a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_skin"],
+                         a["c_damp"], a["normals"], a["force"], self._ball, self._track,
+                         self._segs, caps0, caps1, self._catchable, self._events_buf,
+                         self._stats)
 
     def wake(self, cloth: str | None = None) -> None:
         """A power touches a cloth (or all of them): it steps again from the next frame."""
@@ -676,6 +697,7 @@ class MatchWorld:
                 "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
                 "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
                 "held_depth": float(st[K.S_HELD_DEPTH]),
+                "bound_rounds": float(st[K.S_BOUND_ROUNDS]),
                 "substeps": float(self.last_substeps)}
 
     def debug_stats(self) -> dict[str, float | int | str]:

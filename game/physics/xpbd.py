@@ -69,11 +69,13 @@ def prepare(cloth: Cloth, compliance: float | None = None) -> XpbdCloth:
 
 
 @njit(cache=True)
-def predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, wx, wy, wz, gravity, dt):
+def predict(pos, vel, prev, inv_mass, mass, c_wind, c_skin, c_damp, normals, wx, wy, wz,
+            gravity, dt):
     """Remember positions, then move free masses by their velocity after the external forces.
 
-    External forces are the seed's: gravity, viscous damping -C_dis v and wind along the normal
-    C_vi [n . (u - v)] n. Pinned masses (inverse mass 0) stay where they are.
+    External forces are the seed's: gravity, viscous damping -C_dis v and the air
+    (kernels.air_force: the seed's wind along the normal C_vi [n . (u - v)] n, and skin
+    friction along the cloth). Pinned masses (inverse mass 0) stay where they are.
     """
     for i in range(pos.shape[0]):
         prev[i, 0] = pos[i, 0]
@@ -88,11 +90,11 @@ def predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, wx, wy, wz,
         nx = normals[i, 0]
         ny = normals[i, 1]
         nz = normals[i, 2]
-        fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
+        ax, ay, az = K.air_force(c_wind[i], c_skin[i], nx, ny, nz, wx - vx, wy - vy, wz - vz)
         cd = c_damp[i]
-        vel[i, 0] = vx + dt * w * (fw * nx - cd * vx)
-        vel[i, 1] = vy + dt * w * (fw * ny - cd * vy - mass[i] * gravity)
-        vel[i, 2] = vz + dt * w * (fw * nz - cd * vz)
+        vel[i, 0] = vx + dt * w * (ax - cd * vx)
+        vel[i, 1] = vy + dt * w * (ay - cd * vy - mass[i] * gravity)
+        vel[i, 2] = vz + dt * w * (az - cd * vz)
         pos[i, 0] += dt * vel[i, 0]
         pos[i, 1] += dt * vel[i, 1]
         pos[i, 2] += dt * vel[i, 2]
@@ -249,7 +251,7 @@ def ball_contacts(pos, inv_mass, ball, prm, shift):
 @njit(cache=True)
 def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, springs, rest,
                 compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, tri_runs,
-                c_wind, c_damp, normals, work, stats):
+                c_wind, c_skin, c_damp, normals, work, stats):
     """All substeps of one frame for a cloth nothing else touches (a flag), under XPBD."""
     gravity = prm[K.P_GRAVITY]
     inv_dt = 1.0 / dt
@@ -259,7 +261,7 @@ def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, spri
     residual = 0.0
     K.vertex_normals(pos, tri, tri_runs, normals, work)
     for _ in range(n_sub):
-        predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, prm[K.P_WIND],
+        predict(pos, vel, prev, inv_mass, mass, c_wind, c_skin, c_damp, normals, prm[K.P_WIND],
                 prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
         lam[:] = 0.0
         before[:] = pos
@@ -281,7 +283,7 @@ def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, spri
 @njit(cache=True)
 def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mass, springs,
                 rest, compliance, lam, max_len, n_constrained, n_structural, n_shear, tri,
-                tri_runs, c_wind, c_damp, normals, work, ball, track, segs, caps0, caps1,
+                tri_runs, c_wind, c_skin, c_damp, normals, work, ball, track, segs, caps0, caps1,
                 catchable, events, stats):
     """One match frame with the net under XPBD: the same ball, posts, keeper and bookkeeping
     as kernels.match_frame, the net solved on positions with the ball as a constrained body.
@@ -324,7 +326,7 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
         time = time0 + (sub + 1) * dt
         alpha = (sub + 1) / n_sub
         if n_nodes > 0:
-            predict(pos, vel, prev, inv_mass, mass, c_wind, c_damp, normals, prm[K.P_WIND],
+            predict(pos, vel, prev, inv_mass, mass, c_wind, c_skin, c_damp, normals, prm[K.P_WIND],
                     prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
         if active:
             if ball[K.B_CAUGHT] >= 0.0:
@@ -400,6 +402,7 @@ def run_cloth(cloth: Cloth, arrays: XpbdCloth, prm: np.ndarray, n_sub: int, dt: 
     cloth_frame(n_sub, dt, iterations, prm, cloth.positions, cloth.velocities, arrays.prev,
                 cloth.inv_mass, cloth.masses, cloth.springs, cloth.rest_length,
                 arrays.compliance, arrays.lam, cloth.max_length, cloth.n_constrained, a, b,
-                cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
+                cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient,
+                cloth.skin_coefficient, cloth.damping,
                 cloth.normals, cloth.force, stats)
     cloth.substeps += n_sub

@@ -118,6 +118,7 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
         "ball_escaped": escaped,
         "max_strain_structural": world.max_strain_structural,
         "max_strain_shear": world.max_strain_shear,
+        "max_strain_flags": world.max_strain_flags,
         "max_penetration": world.max_penetration,
         "ball_final_position": [float(v) for v in pos],
         "crossing": list(crossing) if crossing else None,

@@ -212,18 +212,20 @@ def test_wind_at_40_ms_with_gusts_keeps_the_flags_finite_and_bounded():
     assert world.nonfinite_frames == 0
     for flag in world.flags:
         assert np.isfinite(flag.positions).all()
-        # Gauss-Seidel rounds of the constraint cannot hold a 12-cell chain at 10% against a
-        # gale; it stays bounded (without the constraint these springs stretch several times)
-        assert flag.strains("structural").max() < 1.7
-        # blown downwind: on average the cloth moved 0.4-0.5 m along the wind from where it hung
-        downwind = np.array([40.0, 0.0, 10.0]) / np.hypot(40.0, 10.0)
-        assert ((flag.positions - flag.rest_positions) @ downwind).mean() > 0.25
+        # the bound holds in a gale (issue 15: tethers and rounds to a residual); before, the
+        # flag stretched to 1.7 here, and that stretch was most of what "blown 0.4-0.5 m
+        # downwind" measured, so that check went (tests/physics/test_strain_bound.py)
+        assert flag.strains("structural").max() <= 1.105
+        # still a flag hanging off its pole: no mass farther from the pole than the flag is long
+        pole = flag.rest_positions[flag.pinned]
+        reach = np.linalg.norm(flag.positions[:, None, :2] - pole[None, :, :2], axis=2).min(1)
+        assert reach.max() <= 0.9 * 1.105
     loose = MatchWorld(get_preset("medium", tau_structural=None, tau_shear=None), net=False,
                        flags=1, goalkeeper=False)
     loose.set_wind((40.0, 0.0, 10.0), gust=0.5)
     for _ in range(180):
         loose.step()
-    assert loose.flags[0].strains("structural").max() > 3.0
+    assert loose.flags[0].strains("structural").max() > 1.3  # 1.54 (x4 flag material)
 
 
 def test_a_50_ms_frame_hiccup_takes_more_substeps_and_loses_nothing(world):

@@ -25,7 +25,8 @@ def test_numpy_and_numba_substeps_agree_to_rounding():
                          cloth.force)
         K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                                  cloth.springs, cloth.spring_runs, cloth.stiffness,
-                                 cloth.rest_length, cloth.wind_coefficient, cloth.damping,
+                                 cloth.rest_length, cloth.wind_coefficient, cloth.skin_coefficient,
+                                 cloth.damping,
                                  *wind, 9.81, dt, cloth.force, cloth.normals)
         ref.update_normals()
         ref.substep(wind, 9.81, dt)

@@ -43,8 +43,8 @@ def _one_substep(cloth, springs, stiffness, rest, triangles) -> tuple[np.ndarray
     K.vertex_normals(pos, triangles, index_runs(triangles), normals, work)
     K.cloth_forces_integrate(pos, vel, cloth.inv_mass, cloth.masses, springs,
                              index_runs(springs), stiffness, rest, cloth.wind_coefficient,
-                             cloth.damping, 6.0, 0.5, -2.0, 9.81, 0.5 * cloth.stable_dt(), work,
-                             normals)
+                             cloth.skin_coefficient, cloth.damping, 6.0, 0.5, -2.0, 9.81,
+                             0.5 * cloth.stable_dt(), work, normals)
     return pos, vel
 
 

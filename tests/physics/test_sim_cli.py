@@ -15,7 +15,8 @@ from game.sim.__main__ import main
 
 ROOT = Path(__file__).resolve().parents[2]
 KEYS = {"outcome", "finite", "ball_escaped", "max_strain_structural", "max_strain_shear",
-        "ball_final_position", "frames", "substeps_per_frame", "sim_ms_per_frame"}
+        "max_strain_flags", "ball_final_position", "frames", "substeps_per_frame",
+        "sim_ms_per_frame"}
 
 
 def run_json(capsys, *args: str) -> dict:
@@ -29,7 +30,8 @@ def test_a_top_corner_shot_reports_a_goal_that_stayed_in(capsys):
     assert result["outcome"] == "goal"
     assert result["finite"] is True and result["ball_escaped"] is False
     assert result["frames"] == 120
-    assert 1.0 < result["max_strain_structural"] < 1.16
+    assert 1.0 < result["max_strain_structural"] <= 1.105
+    assert 1.0 < result["max_strain_flags"] <= 1.105
     assert result["substeps_per_frame"] > get_preset().substeps  # more near the goal
     assert len(result["ball_final_position"]) == 3
     assert result["events"][0]["kind"] == "kick"
@@ -89,5 +91,5 @@ def test_a_scenario_runs_at_any_preset_variant():
                     seconds=1.0)
     assert coarse["finite"] and fine["finite"]
     assert fine["substeps_per_frame"] >= 8 > coarse["substeps_per_frame"]
-    # more constraint rounds hold the strain closer to the 10% bound
-    assert fine["max_strain_structural"] < coarse["max_strain_structural"]
+    # the bound holds at either setting (issue 15: the rounds stop being what holds it)
+    assert max(fine["max_strain_structural"], coarse["max_strain_structural"]) <= 1.105
