@@ -990,19 +990,19 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
             if time - ball[B_IN_NET] > 0.15 and entry_speed > 1.0:
                 add_event(events, stats, EV_NET, time, entry_speed)
             ball[B_IN_NET] = time
-    if n_nodes > 0:
-        if prm[P_DIAGNOSTICS] > 0.5:
-            stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
-            stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural,
-                                               n_structural + n_shear)
-        else:
-            stats[S_STRAIN_STRUCT] = 1.0
-            stats[S_STRAIN_SHEAR] = 1.0
-        stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
-    else:
-        stats[S_STRAIN_STRUCT] = 1.0
-        stats[S_STRAIN_SHEAR] = 1.0
-        stats[S_FINITE] = 1.0
+    frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats)
+
+
+@njit(cache=True)
+def frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats):
+    """The end of a match frame's statistics, the same for both solvers: the net's largest
+    structural and shear l / l0 when P_DIAGNOSTICS is on (1.0 when off, or with no net),
+    whether it is finite, and the constraint's residual."""
+    measure = pos.shape[0] > 0 and prm[P_DIAGNOSTICS] > 0.5
+    stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural) if measure else 1.0
+    stats[S_STRAIN_SHEAR] = (max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
+                             if measure else 1.0)
+    stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
     stats[S_CONSTRAINT_RES] = residual
 
 

@@ -383,16 +383,7 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
         if n_nodes > 0:
             update_velocities(pos, vel, prev, inv_mass, inv_dt)
             K.ground_pass(pos, vel, inv_mass)
-    if n_nodes > 0:
-        stats[K.S_STRAIN_STRUCT] = K.max_strain(pos, springs, rest, 0, n_structural)
-        stats[K.S_STRAIN_SHEAR] = K.max_strain(pos, springs, rest, n_structural,
-                                               n_structural + n_shear)
-        stats[K.S_FINITE] = 1.0 if K.all_finite(pos, vel) else 0.0
-    else:
-        stats[K.S_STRAIN_STRUCT] = 1.0
-        stats[K.S_STRAIN_SHEAR] = 1.0
-        stats[K.S_FINITE] = 1.0
-    stats[K.S_CONSTRAINT_RES] = residual
+    K.frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats)
 
 
 def run_cloth(cloth: Cloth, arrays: XpbdCloth, prm: np.ndarray, n_sub: int, dt: float,

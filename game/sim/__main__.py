@@ -97,6 +97,8 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
     events = []
     escaped = False
     spent = 0.0
+    bulge = 0.0  # largest net node displacement from rest (m)
+    depth = 0.0  # deepest ball centre behind the goal plane z = 0 (m)
     while frames * FRAME_DT < limit - 1e-9:
         t0 = time.perf_counter()
         world.step()
@@ -105,6 +107,11 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
         substeps.append(world.last_substeps)
         events += [e._asdict() for e in world.events]
         escaped = escaped or went_through_net(world)
+        if world.net is not None:
+            moved = world.net.positions - world.net.rest_positions
+            bulge = max(bulge, float(np.sqrt((moved * moved).sum(axis=1)).max()))
+        if world.entered_goal:
+            depth = max(depth, -float(world.ball_position[2]))
         if seconds is None and world.settled:
             break
     outcome = world.outcome
@@ -120,6 +127,8 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
         "max_strain_shear": world.max_strain_shear,
         "max_strain_flags": world.max_strain_flags,
         "max_penetration": world.max_penetration,
+        "net_bulge": bulge,
+        "ball_depth": depth,
         "ball_final_position": [float(v) for v in pos],
         "crossing": list(crossing) if crossing else None,
         "frames": frames,

@@ -16,7 +16,7 @@ from game.sim.__main__ import main
 ROOT = Path(__file__).resolve().parents[2]
 KEYS = {"outcome", "finite", "ball_escaped", "max_strain_structural", "max_strain_shear",
         "max_strain_flags", "ball_final_position", "frames", "substeps_per_frame",
-        "sim_ms_per_frame"}
+        "sim_ms_per_frame", "net_bulge", "ball_depth"}
 
 
 def run_json(capsys, *args: str) -> dict:
@@ -32,6 +32,8 @@ def test_a_top_corner_shot_reports_a_goal_that_stayed_in(capsys):
     assert result["frames"] == 120
     assert 1.0 < result["max_strain_structural"] <= 1.105
     assert 1.0 < result["max_strain_flags"] <= 1.105
+    # the net was pushed back and the ball went in behind the line (numbers: docs/PHYSICS.md)
+    assert result["net_bulge"] > 0.05 and result["ball_depth"] > 0.2
     assert result["substeps_per_frame"] > get_preset().substeps  # more near the goal
     assert len(result["ball_final_position"]) == 3
     assert result["events"][0]["kind"] == "kick"

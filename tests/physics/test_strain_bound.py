@@ -78,3 +78,18 @@ def test_tethers_never_ask_more_than_the_bound():
     nearest = limit[start[free]]
     column = free // 9
     assert nearest == pytest.approx(column * cell)
+
+
+@pytest.mark.parametrize("solver", ["springs", "xpbd"])
+def test_diagnostics_mean_the_same_under_both_solvers(solver):
+    """diagnostics=False skips the strain pass (strain reads 1.0) under either solver; on, both
+    measure it."""
+    on = MatchWorld(preset=get_preset("medium", solver=solver), flags=0, goalkeeper=False)
+    off = MatchWorld(preset=get_preset("medium", solver=solver), flags=0, goalkeeper=False,
+                     diagnostics=False)
+    for world in (on, off):
+        world.set_wind((6.0, 0.0, 8.0))
+        for _ in range(5):
+            world.step()
+    assert off.frame_stats["strain_structural"] == 1.0 == off.frame_stats["strain_shear"]
+    assert on.frame_stats["strain_structural"] > 1.0
