@@ -15,8 +15,8 @@ audio:
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
-#   low: 4 substeps x 1 round: the cheapest setting that never let a ball through; the net may
-#     stretch up to 0.08 past the 10% limit
+#   low: 4 substeps x 1 round: the cheapest setting that never let a ball through (the 10% bound
+#     is held at every preset since issue 15)
 #   medium: 8 rounds cost little (Provot's pass stops once the net holds): on the front, a fifth
 #     less depth error than 2 rounds (0.37 vs 0.45 m), strain within 0.02
 #   high: substeps, not rounds (as Macklin et al. 2019 found): 40 cut the error in how deep a 30

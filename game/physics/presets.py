@@ -102,8 +102,8 @@ class PhysicsPreset:
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(9, 6),
-        why="4 substeps x 1 round: the cheapest setting that never let a ball through; the net "
-            "may stretch up to 0.08 past the 10% limit"),
+        why="4 substeps x 1 round: the cheapest setting that never let a ball through (the 10% "
+            "bound is held at every preset since issue 15)"),
     "medium": PhysicsPreset(
         name="medium", iterations=8,
         why="8 rounds cost little (Provot's pass stops once the net holds): on the front, a "
