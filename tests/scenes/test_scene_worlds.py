@@ -52,12 +52,14 @@ def test_the_menu_costs_a_small_fraction_of_the_match():
     menu = scene_work(run(SCENES.get("menu")))
     awake = scene_work(run(SCENES.get("match").with_changes(sleeping=False)))
     resting = scene_work(run(SCENES.get("match")))
-    # measured over 2 s (medium preset): the menu's one gusting flag never sleeps, 56,280
+    # measured over 2 s (medium preset): the menu's one gusting flag never sleeps, 84,360
     # node-substeps; the match with its cloths awake (during a kick, or in any wind)
-    # 1,383,360; the calm match whose net and flags fall asleep after 0.5 s, 346,560
+    # 1,439,520; the calm match whose net and flags fall asleep after 0.5 s, 360,600.
+    # (Before issue 15 made the flag material 4x stiffer, a flag took 4 substeps a frame, not
+    # 6: 56,280 / 1,383,360 / 346,560.)
     assert menu["net"] == menu["ball"] == menu["keeper"] == 0
-    assert menu["total"] < 0.06 * awake["total"]
-    assert menu["total"] < 0.2 * resting["total"]
+    assert menu["total"] < 0.07 * awake["total"]
+    assert menu["total"] < 0.3 * resting["total"]
     assert resting["total"] < 0.3 * awake["total"]
 
 
