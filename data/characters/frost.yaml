@@ -15,11 +15,11 @@ stats:
   reaction: 0.20
 power:
   name: Cold Snap
-  description: The ball moves at 40% speed for 0.75 seconds.
+  description: The ball moves at 60% speed for half a second.
   effects:
     - type: slow_ball
-      factor: 0.4
-      duration: 0.75
+      factor: 0.6
+      duration: 0.5
   limit:
     uses: 2
 video: videos/frost.mp4

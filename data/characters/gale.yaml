@@ -15,10 +15,11 @@ stats:
   reaction: 0.18
 power:
   name: Crosswind
-  description: A 12 m/s gust across the goal for 1.5 seconds.
+  description: A 20 m/s gust across the goal for 1.5 seconds, the way Gale holds.
   effects:
     - type: gust
-      wind: [12.0, 0.0, 0.0]
+      wind: [20.0, 0.0, 0.0]
+      towards: held
       gust: 0.3
       duration: 1.5
   limit:

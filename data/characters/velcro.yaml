@@ -15,10 +15,10 @@ stats:
   reaction: 0.22
 power:
   name: Sticky Gloves
-  description: Catches balls up to 2.5 times faster for 4 seconds.
+  description: Catches balls up to 4 times faster for 4 seconds.
   effects:
     - type: sticky_gloves
-      factor: 2.5
+      factor: 4.0
       duration: 4.0
   limit:
     cooldown: 30.0

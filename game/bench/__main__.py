@@ -11,6 +11,7 @@ BENCHMARKS = {
     "video": "decode + upload ms per 720p frame; export frames per second",
     "scenes": "physics ms per frame of each scene (data/scenes/); match sleeping on vs off",
     "accuracy": "work-precision sweep: error against time for each accuracy knob",
+    "balance": "save rate per zone and keeper, goal rate, aim, power gains, CPU round robin",
 }
 
 

@@ -27,6 +27,7 @@ from game.content.fields import Field, Variant
 # One frame's float error in an accumulated clock is ~1e-15 s; 1e-6 s is far below a 1/60 s frame.
 TIME_EPSILON = 1e-6
 
+GUST_TOWARDS = ("fixed", "held", "away")
 _DURATION = Field("duration", "number", "How long the effect lasts", minimum=0.1, maximum=10.0,
                   unit="s", example=3.0)
 
@@ -76,6 +77,11 @@ EFFECT_TYPES: dict[str, EffectType] = {t.name: t for t in (
             Field("gust", "number", "Gustiness added: the share the wind swings by (the "
                   "total stays at most 1)", required=False, minimum=0.0, maximum=1.0,
                   example=0.3),
+            Field("towards", "choice", "Which way the wind's x part blows: fixed (as "
+                  "written), held (the way the player holds left / right as it starts; none "
+                  "held: as away), away (away from the goal's centre line, the side the ball "
+                  "is heading; straight down the middle: as written)", required=False,
+                  choices=GUST_TOWARDS, example="held"),
             _DURATION)),
     EffectType(
         "sticky_gloves", "Sticky gloves: the keeper catches balls up to `factor` times faster",
@@ -105,8 +111,24 @@ class Effect:
         for key, value in self.params:
             if key == name:
                 return value
-        default = {"gust": 0.0}
+        default = {"gust": 0.0, "towards": "fixed"}
         return default[name]
+
+    def wind_sign(self, world: Any, direction: float) -> float:
+        """+1 / -1 / 0: how a gust's x part is turned as it starts (`towards`). `direction` is
+        the starting player's left / right (-1..1); "away" reads the ball's sideways motion
+        (or where it lies, before it moves); as written when neither says a side."""
+        towards = self.param("towards")
+        if towards == "fixed":
+            return 1.0
+        if towards == "held" and direction != 0:
+            return 1.0 if direction > 0 else -1.0
+        velocity = getattr(world, "ball_velocity", None)
+        position = getattr(world, "ball_position", None)
+        for side in (velocity, position):
+            if side is not None and abs(float(side[0])) > 1e-6:
+                return 1.0 if float(side[0]) > 0 else -1.0
+        return 1.0  # a ball going straight down the middle, or none: as written
 
 
 @dataclass(frozen=True)
@@ -132,6 +154,7 @@ class _Running:
     start: float
     end: float
     owner: object
+    sign: float = 1.0  # a gust's x part, turned as it started (Effect.wind_sign)
 
 
 class EffectBoard:
@@ -142,13 +165,15 @@ class EffectBoard:
         self._baseline: dict[str, Any] = {}
         self._last_now: float | None = None
 
-    def start(self, world: Any, effect: Effect, now: float, owner: object) -> None:
+    def start(self, world: Any, effect: Effect, now: float, owner: object,
+              direction: float = 0.0) -> None:
         hook = effect.type.hook
+        sign = effect.wind_sign(world, direction) if hook == "wind" else 1.0
         if self._last_now is None or now > self._last_now:
             self._last_now = now
         if hook not in self._baseline:
             self._baseline[hook] = _read_hook(world, hook)
-        self.running.append(_Running(effect, now, now + effect.duration, owner))
+        self.running.append(_Running(effect, now, now + effect.duration, owner, sign))
         self._refresh(world, hook)
 
     def update(self, world: Any, now: float) -> None:
@@ -174,14 +199,16 @@ class EffectBoard:
 
     def _refresh(self, world: Any, hook: str) -> None:
         """Recompute one hook from its baseline and the effects running on it."""
-        effects = [r.effect for r in self.running if r.effect.type.hook == hook]
+        running = [r for r in self.running if r.effect.type.hook == hook]
+        effects = [r.effect for r in running]
         if not effects:
             _write_hook(world, hook, self._baseline.pop(hook))
             return
         base = self._baseline[hook]
         if hook == "wind":
             (u, gust) = base
-            u = tuple(u[i] + sum(e.param("wind")[i] for e in effects) for i in range(3))
+            u = tuple(u[i] + sum(r.effect.param("wind")[i] * (r.sign if i == 0 else 1.0)
+                                 for r in running) for i in range(3))
             gust = min(1.0, gust + sum(e.param("gust") for e in effects))
             _write_hook(world, hook, (u, gust))
             return
@@ -277,8 +304,9 @@ class PowerState:
         """True when `use` would start the power now."""
         return self.why_not(world, now) is None
 
-    def use(self, world: Any, now: float | None = None) -> bool:
-        """Start the power's effects on `world`; False (and nothing changes) past its limit."""
+    def use(self, world: Any, now: float | None = None, direction: float = 0.0) -> bool:
+        """Start the power's effects on `world`; False (and nothing changes) past its limit.
+        `direction` (-1..1) is the player's left / right as he uses it (a `held` gust)."""
         now = world.time if now is None else now
         if not self.can_use(world, now):
             return False
@@ -286,7 +314,7 @@ class PowerState:
         self._ready_at = self._advance(now) + self.power.cooldown
         board = board_for(world)
         for effect in self.power.effects:
-            board.start(world, effect, now, owner=self)
+            board.start(world, effect, now, owner=self, direction=direction)
         return True
 
     def update(self, world: Any, now: float | None = None) -> None:

@@ -1,9 +1,15 @@
 """One kick from aim to settled ball: the phases, the kicker's hidden aim, the keeper's dive.
 
-Phases: "aim" (the kicker steers a hidden aim point and spin; the keeper shuffles along the line),
-"power" (a timed meter runs up and back; a second press of shoot locks it), "runup" (the kicker
-runs in; the keeper may now dive or jump, once), "flight" (the ball is struck; the world runs until
-it settles), "done".
+Phases: "aim" (the kicker chooses a zone and spin; the keeper shuffles along the line), "power"
+(a timed meter runs up and back; a second press of shoot locks it), "runup" (the kicker runs in;
+the keeper may now dive or jump, once), "flight" (the ball is struck; the world runs until it
+settles), "done".
+
+The aim (docs/BALANCE.md): the direction held at the strike chooses one of the goal mouth's 3x3
+zones (left / centre / right, low / middle / high; no vertical key is the middle row). How long
+each key has been held by then pushes the shot from the zone's centre toward the frame (the post,
+the bar, the grass), up to EDGE_TIME; the kick's seed draws a spread that grows with power, and
+power above OVERHIT adds spread and lift. Spin bends the ball's path, not where it ends up.
 
 Fair play on one screen: nothing the keeper can see depends on the aim or the spin before the ball
 is struck (`public_aim` is None until then, and the kicker's body does not turn). Every step takes
@@ -19,20 +25,35 @@ import numpy as np
 from game.input.actions import Controls
 from game.match.world import physics
 
-AIM_RATE = 1.1  # aim units per second while a direction is held
 SPIN_RATE = 2.0
-AIM_START = (0.0, 0.3)
 AIM_TIMEOUT = 8.0  # s: the meter starts by itself after this long
 METER_PERIOD = 1.0  # s from empty to full; then it falls back
 METER_TIMEOUT = 3.0  # s: the meter locks by itself
 RUNUP_TIME = 0.6
 FLIGHT_TIMEOUT = 8.0  # s of world time after the strike before the kick is called
 SPEED_MIN, SPEED_MAX = 12.0, 34.0  # m/s at power 0 and 1
-OVERHIT = 0.9  # power above this lifts the shot
-OVERHIT_LIFT = 7.0  # m of extra height per unit of power above OVERHIT
 SPIN_RAD_S = 30.0  # rad/s of side spin at full spin
-GOAL_AIM_X = 3.9  # aim_x = +-1 is this far from the centre (just outside the posts)
-AIM_Y_MIN, AIM_Y_SPAN = 0.15, 2.55  # aim_y = 0..1 maps to this height range
+# The aim model (docs/BALANCE.md, "Aim"). Zones: columns split the 7.32 m mouth in thirds, rows
+# the 2.44 m height. A zone's shot goes to its centre point when the keys were just pressed, and
+# toward its edge point (near the frame) the longer they were held, reaching it at EDGE_TIME.
+ZONE_EDGES_X = (-3.66, -1.22, 1.22, 3.66)  # m: left, centre, right column (the posts outside)
+ZONE_EDGES_Y = (0.0, 0.81, 1.63, 2.44)  # m: low, middle, high row (the bar on top)
+ZONE_CENTRE_X = 2.2  # m from the middle: a side column's shot held briefly
+ZONE_EDGE_X = 3.3  # m: held EDGE_TIME or longer (the ball's edge 0.25 m inside the post's)
+ZONE_CENTRE_Y = (0.35, 1.2, 1.95)  # m: each row's shot held briefly
+ZONE_EDGE_Y = (0.2, 1.2, 2.2)  # m: held EDGE_TIME or longer (the bar's underside is 2.44)
+EDGE_TIME = 1.2  # s of holding that takes the shot all the way to the edge point
+# The spread (standard deviation at the goal line, m) grows with power, and faster above OVERHIT,
+# where the shot also rises (mean lift). The kick's seed draws the two unit normals.
+SPREAD_X = (0.10, 0.15)  # m: sd = a + b power, power <= OVERHIT
+SPREAD_Y = (0.06, 0.08)
+OVERHIT = 0.9  # power above this is riskier
+OVERHIT_SPREAD = (3.0, 1.5)  # m of extra sd (x, y) per unit of power above OVERHIT
+OVERHIT_LIFT = 3.0  # m of mean extra height per unit of power above OVERHIT
+# A spinning ball curls sideways by about CURL m s / rad per (rad/s of spin) / (m/s of speed)
+# over the 11 m (measured on the low preset, 20-32 m/s, 15-30 rad/s: 0.405-0.413): the launch
+# aims that much the other way, so spin bends the path without moving the zone.
+CURL = 0.41
 
 
 def meter(t: float) -> float:
@@ -61,7 +82,9 @@ class Kick:
     world: object
     phase: str = "aim"
     phase_time: float = 0.0
-    aim: list[float] = field(default_factory=lambda: list(AIM_START))
+    aim: list[int] = field(default_factory=lambda: [0, 0])  # (column, row) held now: -1, 0, 1
+    held: list[float] = field(default_factory=lambda: [0.0, 0.0])  # s each axis has been held
+    target: tuple[float, float] | None = None  # where the struck ball was sent (goal plane, m)
     spin: float = 0.0
     power: float | None = None
     locked_power: float | None = None
@@ -98,7 +121,7 @@ class Kick:
         """The aim point on the goal plane, once it can no longer help the keeper."""
         if not self.struck:
             return None
-        return (self.shot.aim_x, self.shot.aim_y)
+        return self.target
 
     @property
     def outcome(self):
@@ -112,10 +135,13 @@ class Kick:
         self.phase_time += dt
         self.steps += 1
         if self.phase in ("aim", "power", "runup"):
-            self.aim[0] = float(np.clip(self.aim[0] + kicker.axis("left", "right") * AIM_RATE * dt,
-                                        -1.0, 1.0))
-            self.aim[1] = float(np.clip(self.aim[1] + kicker.axis("down", "up") * AIM_RATE * dt,
-                                        0.0, 1.0))
+            for axis, (neg, pos) in enumerate((("left", "right"), ("down", "up"))):
+                way = int(np.sign(kicker.axis(neg, pos)))
+                if not way:
+                    self.held[axis] = 0.0
+                else:  # a step with the key down counts from this step
+                    self.held[axis] = (self.held[axis] if way == self.aim[axis] else 0.0) + dt
+                self.aim[axis] = way
             self.spin = float(np.clip(
                 self.spin + kicker.axis("spin_left", "spin_right") * SPIN_RATE * dt, -1.0, 1.0))
         if self.phase == "aim":
@@ -147,9 +173,8 @@ class Kick:
         if self.dived or self.phase not in ("runup", "flight"):
             return
         if "shoot" in keeper.pressed:
-            side = keeper.axis("left", "right")
-            kind = "left" if side < 0 else "right" if side > 0 else "up"
             self.world.keeper_move(0.0)
+            kind = dive_kind(keeper.axis("left", "right"), keeper.axis("down", "up"))
             self.world.keeper_dive(kind)
             self.dived = True
 
@@ -193,21 +218,82 @@ class Kick:
             else:
                 wanted = (side == self.keeper and "special" in controls[side].pressed
                           and self.phase != "done")
-            if wanted and power.use(self.world):
+            if wanted and power.use(self.world, direction=controls[side].axis("left", "right")):
                 self.activations.append((self.steps, side))
 
     def _strike(self, shot_type) -> None:
         power = self.locked_power if self.locked_power is not None else 0.5
-        lift = max(0.0, power - OVERHIT) * OVERHIT_LIFT
-        self.shot = shot_type(
-            speed=SPEED_MIN + (SPEED_MAX - SPEED_MIN) * power,
-            aim_x=self.aim[0] * GOAL_AIM_X,
-            aim_y=AIM_Y_MIN + self.aim[1] * AIM_Y_SPAN + lift,
-            spin=(0.0, -self.spin * SPIN_RAD_S, 0.0),  # +spin curls to the kicker's right
-        )
+        aim = shot_aim(tuple(self.aim), tuple(self.held), power, self.spin, self.setup.seed)
+        self.target = aim.target
+        self.shot = shot_type(speed=aim.speed, aim_x=aim.launch[0], aim_y=aim.launch[1],
+                              spin=(0.0, -self.spin * SPIN_RAD_S, 0.0))
         self.world.kick(self.shot)
         self.power = None
         self._apply_powerup()
+
+
+@dataclass(frozen=True)
+class Aim:
+    """What the aim model makes of a strike: speed, where the ball is sent (the target on the
+    goal plane, spin's curl included) and the launch aim point the physics solves for."""
+
+    speed: float
+    target: tuple[float, float]
+    launch: tuple[float, float]
+
+
+def zone_point(zone: tuple[int, int], held: tuple[float, float]) -> tuple[float, float]:
+    """The point a zone's shot goes to before the spread: (column, row) in -1, 0, 1 (row -1 is
+    low, 0 the middle), each key held `held` s (from the zone's centre toward its edge)."""
+    depth = [min(max(h, 0.0), EDGE_TIME) / EDGE_TIME for h in held]
+    col, row = zone
+    x = col * (ZONE_CENTRE_X + (ZONE_EDGE_X - ZONE_CENTRE_X) * depth[0])
+    r = row + 1
+    y = ZONE_CENTRE_Y[r] + (ZONE_EDGE_Y[r] - ZONE_CENTRE_Y[r]) * depth[1]
+    return x, y
+
+
+def spread(power: float) -> tuple[float, float, float]:
+    """(sd x, sd y, mean lift) in m at the goal line for a shot struck at `power`."""
+    over = max(0.0, power - OVERHIT)
+    base = min(power, OVERHIT)
+    return (SPREAD_X[0] + SPREAD_X[1] * base + OVERHIT_SPREAD[0] * over,
+            SPREAD_Y[0] + SPREAD_Y[1] * base + OVERHIT_SPREAD[1] * over,
+            OVERHIT_LIFT * over)
+
+
+def shot_aim(zone: tuple[int, int], held: tuple[float, float], power: float, spin: float,
+             seed: int) -> Aim:
+    """The shot for a strike: the zone point, the seeded spread, and the launch aim that lets
+    spin (-1..1) curl the ball onto the target instead of off it."""
+    x, y = zone_point(zone, held)
+    sd_x, sd_y, lift = spread(power)
+    nx, ny = np.random.default_rng([seed, 5]).standard_normal(2)
+    target = (float(x + sd_x * nx), float(y + lift + sd_y * ny))
+    speed = SPEED_MIN + (SPEED_MAX - SPEED_MIN) * power
+    curl = CURL * spin * SPIN_RAD_S / speed  # +spin curls to the kicker's right (+x)
+    return Aim(speed, target, (target[0] - curl, target[1]))
+
+
+def zone_of(x: float, y: float) -> tuple[int, int] | None:
+    """The zone (column, row) a ball crossing the goal plane at (x, y) is in; None when it is
+    not cleanly inside the mouth (it would touch or miss the posts or the bar)."""
+    from game.physics.constants import BALL_RADIUS
+
+    if abs(x) > ZONE_EDGES_X[-1] - BALL_RADIUS or y > ZONE_EDGES_Y[-1] - BALL_RADIUS:
+        return None
+    col = int(np.searchsorted(ZONE_EDGES_X, x)) - 2
+    row = int(np.searchsorted(ZONE_EDGES_Y, y)) - 2
+    return max(-1, min(1, col)), max(-1, min(1, row))
+
+
+def dive_kind(side: float, up: float) -> str:
+    """The dive the keeper's keys ask for as he presses shoot: a side (with up: the high
+    diagonal dive to that top corner), or no side: a jump."""
+    if side == 0:
+        return "up"
+    name = "left" if side < 0 else "right"
+    return f"high_{name}" if up > 0 else name
 
 
 KEEPER_EFFECTS = ("speed_burst", "slow_ball", "sticky_gloves")

@@ -129,8 +129,9 @@ class MatchWorld:
         self.intent = float(np.clip(intent, -1.0, 1.0))
 
     def keeper_dive(self, kind: str) -> None:
-        if self.dive_kind is None and kind in ("left", "right", "up", "none"):
-            self.dive_kind = kind
+        if self.dive_kind is None and kind in ("left", "right", "up", "none", "high_left",
+                                               "high_right"):
+            self.dive_kind = kind.removeprefix("high_")  # a stand-in dives one way only
             self.dive_at = self.time + self.spec.reaction
 
     def kick(self, shot: Shot) -> None:

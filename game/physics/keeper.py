@@ -21,14 +21,18 @@ from game.physics.constants import GOAL_HALF_WIDTH, GRAVITY
 
 PART_NAMES = ("head", "torso", "arm_l", "arm_r", "hand_l", "hand_r", "leg_l", "leg_r")
 CATCHING_PARTS = ("torso", "arm_l", "arm_r", "hand_l", "hand_r")
-DIVES = ("none", "left", "right", "up")
+DIVES = ("none", "left", "right", "up", "high_left", "high_right")
 KEEPER_Z = 0.25  # the keeper stands just off his line (the line is at z = 0)
 # The dive (docs/PHYSICS.md, "Keeper"): a push-off of PUSH_TIME in which the pelvis accelerates
 # from rest to the take-off velocity (`dive` m/s, DIVE_ANGLE_DEG above the horizontal) and drops
 # to a crouch; then a ballistic flight, the body rolling from PUSH_ROLL_DEG to LYING_ROLL_DEG as it
 # lands on its side, arms over the head within ARMS_TIME; on landing the body keeps LANDING_KEEP
 # of its lateral speed and slides to rest at SLIDE_DECEL. A jump pushes off straight up at
-# JUMP_SHARE of the dive speed.
+# JUMP_SHARE of the dive speed. The high diagonal dive ("high_left" / "high_right", for a top
+# corner) pushes off from a shallower crouch (HIGH_CROUCH) at HIGH_DIVE_ANGLE_DEG with
+# HIGH_BODY_SHARE of the dive speed (the arms are already going up, so less of it is their
+# swing), the body rolling only to HIGH_ROLL_DEG on the way up (hands toward the corner), then
+# on to lying by the landing: it reaches higher and less far than a low dive.
 PUSH_TIME = 0.15  # s
 DIVE_ANGLE_DEG = 30.0
 BODY_SHARE = 0.65  # of the dive speed the pelvis takes off with; the rest is the arms' swing
@@ -39,6 +43,10 @@ ARMS_TIME = 0.25  # s
 LANDING_KEEP = 0.15
 SLIDE_DECEL = 8.0  # m/s^2
 JUMP_SHARE = 0.5
+HIGH_DIVE_ANGLE_DEG = 52.0
+HIGH_BODY_SHARE = 0.8
+HIGH_CROUCH = 0.5
+HIGH_ROLL_DEG = 50.0
 ROLL_RATE = 8.0  # rad/s: how fast a diver turns his trunk toward the ball he sees
 MAX_ROLL_DEG = 100.0
 ARM_RATE = 20.0  # rad/s: how fast an arm swings toward the ball
@@ -124,6 +132,7 @@ class KeeperBody:
         self.state = "stand"
         self.dive_kind: str | None = None  # chosen dive ("none" counts as the one choice)
         self.dive_called = -1.0
+        self.high = False  # the dive is the high diagonal one
         self.launched = False
         self.pelvis = np.array([0.0, 0.0, KEEPER_Z])
         self.pelvis[1] = self.standing_height()
@@ -169,7 +178,7 @@ class KeeperBody:
         if ball is not None and kick_time is not None and time >= kick_time + spec.reaction:
             self.target = crossing_point(ball[0], ball[1], float(self.pelvis[2]))
         kind = self.dive_kind
-        if kind in ("left", "right", "up") and not self.launched:
+        if kind is not None and kind != "none" and not self.launched:
             earliest = self.dive_called
             if kick_time is not None and kick_time <= self.dive_called:
                 earliest = max(earliest, kick_time + spec.reaction)
@@ -235,9 +244,10 @@ class KeeperBody:
             self.takeoff = np.array([0.0, JUMP_SHARE * speed, 0.0])
             self.state = "jump"
         else:
-            side = -1.0 if kind == "left" else 1.0
-            angle = math.radians(DIVE_ANGLE_DEG)
-            body = BODY_SHARE * speed
+            self.high = kind.startswith("high_")
+            side = -1.0 if kind.endswith("left") else 1.0
+            angle = math.radians(HIGH_DIVE_ANGLE_DEG if self.high else DIVE_ANGLE_DEG)
+            body = (HIGH_BODY_SHARE if self.high else BODY_SHARE) * speed
             self.takeoff = np.array([side * body * math.cos(angle), body * math.sin(angle), 0.0])
             self.state = "dive_left" if side < 0 else "dive_right"
             # the roll reaches LYING_ROLL as the body lands: flight time from take-off height
@@ -250,8 +260,9 @@ class KeeperBody:
         self.grounded = False
 
     def crouch_height(self) -> float:
-        """Pelvis height at take-off: the keeper loads his legs as he pushes (CROUCH H)."""
-        return CROUCH * self.spec.height * self.scale
+        """Pelvis height at take-off: the keeper loads his legs as he pushes (CROUCH H, less
+        deep for the high dive)."""
+        return (HIGH_CROUCH if self.high else CROUCH) * self.spec.height * self.scale
 
     def lying_height(self) -> float:
         """Pelvis height of a keeper lying on his side (the torso's radius)."""
@@ -303,9 +314,17 @@ class KeeperBody:
         """The body's roll this frame: on its own it goes from PUSH_ROLL_DEG to LYING_ROLL_DEG
         over the flight; a keeper who sees the ball turns his trunk toward where it will cross
         (at most ROLL_RATE), so his hands go up for a high ball and down for a low one."""
-        flight = max(t - PUSH_TIME, 0.0) / max(self.flight_time, 1e-6)
-        planned = math.radians(PUSH_ROLL_DEG + (LYING_ROLL_DEG - PUSH_ROLL_DEG)
-                               * min(1.0, flight))
+        flight = min(1.0, max(t - PUSH_TIME, 0.0) / max(self.flight_time, 1e-6))
+        if self.high:  # up to HIGH_ROLL at the top of the flight, lying by the landing
+            apex = float(self.takeoff[1]) / GRAVITY / max(self.flight_time, 1e-6)
+            if flight < apex:
+                planned = math.radians(PUSH_ROLL_DEG + (HIGH_ROLL_DEG - PUSH_ROLL_DEG)
+                                       * flight / apex)
+            else:
+                planned = math.radians(HIGH_ROLL_DEG + (LYING_ROLL_DEG - HIGH_ROLL_DEG)
+                                       * (flight - apex) / max(1.0 - apex, 1e-6))
+        else:
+            planned = math.radians(PUSH_ROLL_DEG + (LYING_ROLL_DEG - PUSH_ROLL_DEG) * flight)
         if self.grounded:
             want = math.radians(LYING_ROLL_DEG)
         elif self.target is None:

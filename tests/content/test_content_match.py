@@ -55,14 +55,14 @@ def test_titan_is_larger_for_exactly_three_seconds(characters):
         same.append(np.array_equal(grown.keeper_capsules, plain.keeper_capsules))
     big = [i for i, r in enumerate(ratio) if r > 1.0]
     assert big == list(range(30, 30 + 180))
-    assert ratio[30] == pytest.approx(1.3, rel=1e-12)
+    assert ratio[30] == pytest.approx(1.15, rel=1e-12)
     head_top = grown.keeper_capsules[0, 1] + grown.keeper_capsules[0, 6]
     assert all(same[:30]) and all(same[210:])  # then exactly the same keeper as the twin's
     assert not any(same[30:210])
     assert head_top == plain.keeper_capsules[0, 1] + plain.keeper_capsules[0, 6]
 
 
-def test_frost_slows_the_ball_for_exactly_three_quarters_of_a_second(characters):
+def test_frost_slows_the_ball_for_exactly_half_a_second(characters):
     frost = characters["frost"]
     world = world_for(frost)
     power = PowerState(frost.power)
@@ -78,10 +78,10 @@ def test_frost_slows_the_ball_for_exactly_three_quarters_of_a_second(characters)
         before = world.ball_position.copy()
         world.step()
         travel.append(float(np.linalg.norm(world.ball_position - before)))
-    slowed = [i for i, d in enumerate(travel) if d < 0.2]  # full speed moves ~0.3 m a frame
-    assert slowed == list(range(6, 6 + 45))
-    assert ended - started == pytest.approx(0.75, abs=1e-9)
-    assert travel[6] / travel[5] == pytest.approx(0.4, abs=0.02)
+    slowed = [i for i, d in enumerate(travel) if d < 0.25]  # full speed moves ~0.33 m a frame
+    assert slowed == list(range(6, 6 + 30))
+    assert ended - started == pytest.approx(0.5, abs=1e-9)
+    assert travel[6] / travel[5] == pytest.approx(0.6, abs=0.02)
 
 
 def test_gale_gust_changes_the_wind_and_the_shot(characters):
@@ -91,7 +91,8 @@ def test_gale_gust_changes_the_wind_and_the_shot(characters):
     for world in (calm, windy):
         world.kick(Shot(20.0, 2.0, 1.5))
     assert power.use(windy)
-    assert list(windy.wind) == [13.0, 0.0, 0.0] and windy.gust == 0.3
+    # no side held: away from the centre line, the way the ball heads (+x)
+    assert list(windy.wind) == [21.0, 0.0, 0.0] and windy.gust == 0.3
     for _ in range(30):
         power.update(windy)
         calm.step()
@@ -100,7 +101,7 @@ def test_gale_gust_changes_the_wind_and_the_shot(characters):
     for _ in range(60):  # 90 frames = 1.5 s after the use: the update before frame 91 ends it
         power.update(windy)
         windy.step()
-    assert list(windy.wind) == [13.0, 0.0, 0.0]
+    assert list(windy.wind) == [21.0, 0.0, 0.0]
     power.update(windy)
     assert list(windy.wind) == [1.0, 0.0, 0.0] and windy.gust == 0.0
 
@@ -151,5 +152,5 @@ def test_titan_cannot_grow_a_third_time_in_a_match(characters):
         for _ in range(int(4.0 / FRAME_DT)):
             power.update(world)
             world.step()
-    assert grown_in_kick == [(True, 1.3), (True, 1.3), (False, 1.0)]
+    assert grown_in_kick == [(True, 1.15), (True, 1.15), (False, 1.0)]
     assert power.why_not(world) == "no uses left"

@@ -43,10 +43,10 @@ def test_frost_slows_the_ball_for_exactly_its_duration(world, shipped):
     frost = shipped["frost"].power
     seen = run(world, PowerState(frost), frames=120, use_at=30)
     slowed = [i for i, scale in enumerate(seen) if scale != 1.0]
-    assert frost.effects[0].param("factor") == 0.4
-    assert frost.effects[0].duration == 0.75
-    assert slowed == list(range(30, 30 + 45))  # 0.75 s = 45 frames of 1/60 s, from the use on
-    assert {seen[i] for i in slowed} == {0.4}
+    assert frost.effects[0].param("factor") == 0.6
+    assert frost.effects[0].duration == 0.5
+    assert slowed == list(range(30, 30 + 30))  # 0.5 s = 30 frames of 1/60 s, from the use on
+    assert {seen[i] for i in slowed} == {0.6}
     assert seen[-1] == 1.0
 
 
@@ -54,16 +54,16 @@ def test_a_slowed_ball_travels_less_by_exactly_the_slowed_time(world, shipped):
     start = world.ball_position[2]
     run(world, PowerState(shipped["frost"].power), frames=120, use_at=30)
     travelled = start - world.ball_position[2]
-    # 20 m/s for (2 s - 0.75 s) plus 20 * 0.4 m/s for 0.75 s
-    assert travelled == pytest.approx(20 * (2.0 - 0.75) + 20 * 0.4 * 0.75, abs=1e-9)
+    # 20 m/s for (2 s - 0.5 s) plus 20 * 0.6 m/s for 0.5 s
+    assert travelled == pytest.approx(20 * (2.0 - 0.5) + 20 * 0.6 * 0.5, abs=1e-9)
 
 
 def test_titan_grows_then_is_his_own_size_again(world, shipped):
     seen = run(world, PowerState(shipped["titan"].power), 260, use_at=60, watch="keeper_scale")
     grown = [i for i, s in enumerate(seen) if s != 1.0]
     assert grown == list(range(60, 60 + 180))  # 3 s
-    assert seen[60] == 1.3
-    assert world.keeper_scale == 1.0  # exactly, not 1.3 / 1.3
+    assert seen[60] == 1.15
+    assert world.keeper_scale == 1.0  # exactly, not 1.15 / 1.15
 
 
 def test_blitz_speed_burst(world, shipped):
@@ -75,16 +75,16 @@ def test_blitz_speed_burst(world, shipped):
 
 def test_velcro_sticky_gloves_raise_the_catch_speed(world, shipped):
     seen = run(world, PowerState(shipped["velcro"].power), 300, use_at=0, watch="catch_speed")
-    assert seen[0] == 6.0 * 2.5
-    assert seen[239] == 15.0 and seen[240] == 6.0  # 4 s
+    assert seen[0] == 6.0 * 4.0
+    assert seen[239] == 24.0 and seen[240] == 6.0  # 4 s
 
 
 def test_gale_gust_adds_to_the_wind_and_gives_it_back(world, shipped):
     seen = run(world, PowerState(shipped["gale"].power), 120, use_at=6, watch="wind")
     assert seen[5] == (1.0, 0.0, 0.5)
-    assert seen[6] == (13.0, 0.0, 0.5)
+    assert seen[6] == (21.0, 0.0, 0.5)  # no side held, the ball straight: as written
     assert world.gust == 0.25
-    assert seen[6 + 89] == (13.0, 0.0, 0.5) and seen[6 + 90] == (1.0, 0.0, 0.5)  # 1.5 s
+    assert seen[6 + 89] == (21.0, 0.0, 0.5) and seen[6 + 90] == (1.0, 0.0, 0.5)  # 1.5 s
 
 
 def test_a_power_cannot_be_used_past_its_uses(world, shipped):
@@ -134,7 +134,7 @@ def test_a_new_kick_ends_running_effects(world, shipped):
     titan = PowerState(shipped["titan"].power)
     world.time = 2.0
     titan.use(world)
-    assert world.keeper_scale == 1.3
+    assert world.keeper_scale == 1.15
     world.reset()  # the clock goes back to 0: a new kick
     titan.update(world)
     assert world.keeper_scale == 1.0

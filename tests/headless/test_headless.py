@@ -101,11 +101,12 @@ def test_a_damaged_replay_names_the_file_and_field(headless, tmp_path):
 
 
 def two_player_script(end: int) -> str:
-    """Player 1 kicks straight and low; player 2 holds up + right the whole match, so as kicker
-    they blaze over or wide and as keeper they dive right: player 1 wins, early or in sudden death.
+    """Player 1 holds no direction, so kicks down the middle; player 2 holds down the whole match,
+    so kicks low down the middle and, as keeper, jumps (shoot with no side) into player 1's shots.
+    Player 1 jumps over player 2's low shots now and then: player 2 wins, player 1 never scores.
     Both tap their shoot key every 20 frames (meter start, meter stop, dive, replay skip)."""
     lines = ["# two players on one keyboard", "20 tap return  # Two players",
-             "40 tap left shift", "41 tap right shift", "80 down up", "80 down right"]
+             "40 tap left shift", "41 tap right shift", "80 down down"]
     for frame in range(100, end, 20):
         lines += [f"{frame} tap left shift", f"{frame} tap right shift"]
     lines += [f"{end + 10} tap return  # leave the results", f"{end + 40} quit"]
@@ -121,8 +122,8 @@ def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     assert summary["state_entries"]["menu"] == 2  # back at the menu after the results
     check_kicks_follow_the_rules(summary)
     match = summary["matches"][0]
-    assert match["winner_side"] == 1
-    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 2)
+    assert match["winner_side"] == 2
+    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 1)
     assert summary["frames"] == 6000 + 40
 
 

@@ -61,27 +61,30 @@ def test_the_keeper_cannot_dive_before_the_run_up():
     assert kick.world.dive_kind == "left"  # once per kick
 
 
-def test_holding_a_direction_moves_the_hidden_aim_and_overhit_lifts_the_shot():
+def test_the_direction_held_at_the_strike_chooses_the_zone_and_stays_hidden_until_then():
     kick = new_kick()
-    run(kick, Controls(frozenset({"right", "up"})), steps=120)
-    assert kick.aim == [1.0, 1.0]
     run(kick, press("shoot"))
-    run(kick, IDLE, steps=58)
-    run(kick, press("shoot"))  # about full power
-    run(kick, IDLE, steps=40)
-    assert kick.shot.aim_x == pytest.approx(K.GOAL_AIM_X)
-    assert kick.shot.aim_y > K.AIM_Y_MIN + K.AIM_Y_SPAN  # lifted over the bar's height
+    run(kick, IDLE, steps=44)
+    run(kick, press("shoot"))  # about 75% power
+    run(kick, Controls(frozenset({"left", "up"})), steps=30)
+    assert kick.public_aim is None and kick.aim == [-1, 1]
+    run(kick, Controls(frozenset({"right", "down"})), steps=10)  # changed his mind late
+    assert kick.struck
+    x, y = kick.public_aim
+    assert K.zone_of(x, y) == (1, -1)  # low right: the keys held at the strike
+    assert kick.held[0] == pytest.approx(6 / 60)  # held since the change of mind
 
 
 def test_cpu_kickers_get_more_precise_and_braver_with_the_level():
     spread = {}
     for level in LEVELS:
         kickers = [CpuKicker(level, seed) for seed in range(300)]
-        corners = np.mean([abs(k.target[0]) for k in kickers])
+        corners = np.mean([k.zone[0] != 0 for k in kickers])
         power_sd = np.std([k.power for k in kickers])
-        spread[level] = (corners, power_sd)
+        spread[level] = (corners, power_sd, np.mean([k.hold for k in kickers]))
     assert spread["easy"][0] < spread["normal"][0] < spread["hard"][0]
     assert spread["easy"][1] > spread["normal"][1] > spread["hard"][1]
+    assert spread["easy"][2] < spread["normal"][2] < spread["hard"][2]  # nearer the frame
 
 
 def test_a_reading_cpu_keeper_dives_toward_where_the_ball_crosses():

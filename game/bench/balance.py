@@ -1,0 +1,378 @@
+"""The duel's balance in numbers (a benchmark, never asserted): `python -m game.bench balance`.
+
+Seeded kicks over zone x power x dive timing x read for every shipped keeper, with and without
+its power, on the real physics (low preset, no net: a kick is decided at the line, so the net
+changes nothing counted here), and CPU-versus-CPU round-robin matches. docs/BALANCE.md explains
+the model and quotes these numbers.
+
+- A kick: the aim model's shot (game.match.kick.shot_aim) for the zone, held the way the README
+  teaches (the direction pressed as the power is locked, so held through the run-up), struck at
+  a power, in the match's seeded crosswind (up to 3 m/s). The same seeds for every keeper and for
+  power on and off, so differences are paired.
+- A read: "right" dives to the shot's zone (the high diagonal dive for the top row, a jump for
+  the top middle, standing still for the other middle zones), "wrong" to the other side (a
+  plain side dive, for a middle-column shot), each launched `lead` s before the strike; "none"
+  does not guess: it waits, sees the ball and dives after the strike (no sooner than the
+  keeper's reaction time).
+- A power "used well": started at the strike (a keeper who waits starts it as he dives, at the
+  strike too), holding the way back across the goal (against his dive: a `held` gust then
+  blows a shot he read back into his dive, and one he misread on wide). Its gain counts every
+  kick kept out (saved, off the frame, wide or over: a gust that blows a shot wide stopped it).
+- The mixed-read population weighs the reads READ_WEIGHTS (real keepers dive about 94% of the
+  time and pick the side of a side shot a bit under half of the time), all timings and powers
+  alike, every zone alike.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from game.match.kick import OVERHIT, RUNUP_TIME, shot_aim, zone_of
+from game.match.session import MAX_WIND
+
+ZONES = [(col, row) for row in (1, 0, -1) for col in (-1, 0, 1)]  # table order: top row first
+READS = ("right", "wrong", "none")
+# Real keepers dive left 49%, right 44% and stay 6% of the time (Bar-Eli et al. 2007, 286
+# penalties): so against a side shot they pick its side a bit under half of the time, against a
+# central one they rarely stay. "none" stands for the keeper who waits for the ball.
+READ_WEIGHTS = {"side": {"right": 0.45, "wrong": 0.4, "none": 0.15},
+                "centre": {"right": 0.1, "wrong": 0.75, "none": 0.15}}
+README_HOLD = RUNUP_TIME  # s: the README's way, direction pressed as the meter is locked
+CPU_LEVEL = "normal"
+MAX_FLIGHT = 3.0  # s after the strike before a kick that is still undecided counts as a goal
+
+
+@dataclass(frozen=True)
+class Plan:
+    powers: tuple[float, ...]
+    leads: tuple[float, ...]  # s before the strike that a guessing keeper's dive starts
+    reps: int  # seeds per cell
+    on_target_kicks: int  # keeper-less kicks per zone and power (power <= OVERHIT)
+    round_robin_matches: int  # per pair of keepers (each side kicks first in half of them)
+
+
+QUICK = Plan(powers=(0.6, 0.8, 0.95), leads=(0.3, 0.2, 0.1), reps=2, on_target_kicks=40,
+             round_robin_matches=2)
+FULL = Plan(powers=(0.5, 0.65, 0.8, 0.9, 0.97), leads=(0.4, 0.3, 0.2, 0.1, 0.0), reps=4,
+            on_target_kicks=120, round_robin_matches=6)
+
+
+def kick_seed(*parts: int) -> int:
+    return int(np.random.SeedSequence([14, *(p + 1 for p in parts)]).generate_state(1)[0])
+
+
+def wind_for(seed: int) -> tuple[float, float, float]:
+    return (float(np.random.default_rng([seed, 0]).uniform(-MAX_WIND, MAX_WIND)), 0.0, 0.0)
+
+
+def guess_dive(zone: tuple[int, int], read: str, seed: int) -> str:
+    """The dive of a keeper who guessed: to the shot's zone (right) or away from it (wrong)."""
+    col, row = zone
+    if read == "right":
+        if col == 0:
+            return "up" if row == 1 else "none"
+        side = "left" if col < 0 else "right"
+        return f"high_{side}" if row == 1 else side
+    if col == 0:  # he guessed a side: the plain dive, as most guesses are
+        return ("left", "right")[seed % 2]
+    side = "right" if col < 0 else "left"
+    return f"high_{side}" if row == 1 else side
+
+
+def seen_dive(world) -> str:
+    """The dive of a keeper who waits and reads the struck ball (where it will cross)."""
+    from game.physics.keeper import crossing_point
+
+    cross = crossing_point(world.ball_position, world.ball_velocity, 0.0)
+    if cross is None:
+        return "none"
+    x, y = cross
+    if abs(x) < 0.5:
+        return "up" if y > 1.7 else "none"
+    side = "left" if x < 0 else "right"
+    return f"high_{side}" if y > 1.5 else side
+
+
+def play(world, zone, power: float, read: str, lead: float, seed: int, keeper_power=None
+         ) -> str:
+    """One kick against a keeper; returns the outcome kind."""
+    from game.content import PowerState, end_effects
+    from game.physics import FRAME_DT, Shot
+
+    end_effects(world)
+    world.reset()
+    world.set_wind(wind_for(seed))
+    aim = shot_aim(zone, (README_HOLD, README_HOLD), power, 0.0, seed)
+    state = PowerState(keeper_power) if keeper_power is not None else None
+    kind = None
+    if read != "none":
+        kind = guess_dive(zone, read, seed)
+        world.keeper_dive(kind)
+        for _ in range(round(lead / FRAME_DT)):
+            state and state.update(world)
+            world.step()
+    world.kick(Shot(aim.speed, aim.launch[0], aim.launch[1]))
+    if read == "none":
+        kind = seen_dive(world)
+        world.keeper_dive(kind)
+    if state is not None:
+        state.use(world, direction=-direction_of(kind))
+    end = world.time + MAX_FLIGHT
+    while world.outcome is None and world.time < end:
+        state and state.update(world)
+        world.step()
+    return world.outcome.kind if world.outcome is not None else "goal"
+
+
+def direction_of(kind: str | None) -> float:
+    return -1.0 if kind and kind.endswith("left") else 1.0 if kind and kind.endswith("right") \
+        else 0.0
+
+
+def cells(plan: Plan):
+    """(zone index, power index, read, lead index, rep) of every kick against one keeper."""
+    for z in range(len(ZONES)):
+        for p in range(len(plan.powers)):
+            for rep in range(plan.reps):
+                for read in READS:
+                    leads = range(len(plan.leads)) if read != "none" else (-1,)
+                    for lead in leads:
+                        yield z, p, read, lead, rep
+
+
+def keeper_table(world, plan: Plan, keeper_power) -> dict:
+    """Outcomes of every cell against one keeper: {(z, p, read, lead, rep): kind}."""
+    out = {}
+    for z, p, read, lead, rep in cells(plan):
+        seed = kick_seed(z, p, READS.index(read), lead, rep)
+        out[(z, p, read, lead, rep)] = play(
+            world, ZONES[z], plan.powers[p], read, plan.leads[lead] if lead >= 0 else 0.0,
+            seed, keeper_power)
+    return out
+
+
+def mixed_rate(table: dict, plan: Plan, kinds: tuple[str, ...], zone: int | None = None
+               ) -> float:
+    """Share of kicks ending in `kinds`, weighing the reads READ_WEIGHTS (timings, powers and
+    seeds alike within a read); one zone, or all zones alike."""
+    if zone is None:
+        return float(np.mean([mixed_rate(table, plan, kinds, z) for z in range(len(ZONES))]))
+    weights = READ_WEIGHTS["centre" if ZONES[zone][0] == 0 else "side"]
+    total = 0.0
+    for read, weight in weights.items():
+        hits = [kind in kinds for (z, _, r, _, _), kind in table.items()
+                if r == read and z == zone]
+        total += weight * float(np.mean(hits))
+    return total
+
+
+def grid(values: list[float]) -> list[list[float]]:
+    return [[round(values[3 * r + c], 3) for c in range(3)] for r in range(3)]
+
+
+def situation_rates(table: dict, plan: Plan, kinds: tuple[str, ...]) -> dict[str, float]:
+    """Share in `kinds` per situation (read and dive timing), over zones, powers and seeds."""
+    out: dict[str, list[bool]] = {}
+    for (_, _, read, lead, _), kind in table.items():
+        name = read if lead < 0 else f"{read} {plan.leads[lead]:.2f} s early"
+        out.setdefault(name, []).append(kind in kinds)
+    return {name: float(np.mean(hits)) for name, hits in out.items()}
+
+
+def on_target(plan: Plan) -> tuple[list[list[float]], dict[str, list[list[float]]]]:
+    """Share of keeper-less kicks (power <= OVERHIT) that cross inside the aimed zone, for the
+    README's hold; and per hold time (0, the README's, EDGE_TIME), every power."""
+    from game.match.kick import EDGE_TIME
+    from game.physics import MatchWorld, Shot
+
+    world = MatchWorld(preset="low", net=False, flags=0, goalkeeper=False, diagnostics=False)
+
+    def rate(zone, hold: float, powers) -> float:
+        inside = 0
+        count = 0
+        for p, power in enumerate(powers):
+            for rep in range(plan.on_target_kicks):
+                seed = kick_seed(99, ZONES.index(zone), p, rep, round(hold * 100))
+                world.reset()
+                world.set_wind(wind_for(seed))
+                aim = shot_aim(zone, (hold, hold), power, 0.0, seed)
+                world.kick(Shot(aim.speed, aim.launch[0], aim.launch[1]))
+                while world.crossing is None and world.time < MAX_FLIGHT:
+                    world.step()
+                cross = world.crossing
+                inside += cross is not None and zone_of(*cross) == zone
+                count += 1
+        return inside / count
+
+    fair = [power for power in plan.powers if power <= OVERHIT]
+    readme = grid([rate(z, README_HOLD, fair) for z in ZONES])
+    by_hold = {f"{hold:.1f} s": grid([rate(z, hold, plan.powers) for z in ZONES])
+               for hold in (0.0, README_HOLD, EDGE_TIME)}
+    return readme, by_hold
+
+
+def round_robin(keepers: list[str], plan: Plan, content) -> dict[str, float]:
+    """Win share per keeper in CPU-versus-CPU matches (normal level), every pair, each side
+    kicking first in half of the matches; the characters' own powers, no power-ups."""
+    from game.match.session import MatchSession, Side
+    from game.physics import KeeperSpec, MatchWorld
+
+    def quick_world(setup):
+        return MatchWorld(preset="low", keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
+                          seed=setup.seed, net=False, flags=0, diagnostics=False)
+
+    wins = dict.fromkeys(keepers, 0.0)
+    played = dict.fromkeys(keepers, 0)
+    idle = [None, None]
+    for i, a in enumerate(keepers):
+        for b in keepers[i + 1:]:
+            for m in range(plan.round_robin_matches):
+                sides = tuple(Side(name, name, keeper=content.characters[name].keeper_numbers(),
+                                   cpu=CPU_LEVEL) for name in (a, b))
+                session = MatchSession(sides, seed=kick_seed(7, i, keepers.index(b), m),
+                                       preset="low", world_factory=quick_world, first=m % 2,
+                                       power_of=content.power_of)
+                from game.input.actions import Controls
+
+                idle = [Controls(), Controls()]
+                while not session.finished:
+                    if session.step(idle) is not None:
+                        session.next_kick()
+                winner = session.rules.winner
+                for side, name in enumerate((a, b)):
+                    played[name] += 1
+                    wins[name] += 1.0 if winner == side else 0.0
+    return {name: round(wins[name] / played[name], 3) for name in keepers}
+
+
+def run(plan: Plan) -> dict:
+    from game.content import load_content
+    from game.physics import KeeperSpec, MatchWorld
+
+    started = time.perf_counter()
+    content = load_content()
+    keepers = sorted(content.characters)
+    saved, kept_out = ("saved",), ("saved", "post", "wide", "over")
+    zone_save, zone_save_power, power_gain, best = {}, {}, {}, {}
+    situations = {}
+    goals = []
+    for name in keepers:
+        character = content.characters[name]
+        world = MatchWorld(preset="low", keeper=KeeperSpec(**character.keeper_numbers()),
+                           net=False, flags=0, diagnostics=False)
+        plain = keeper_table(world, plan, None)
+        powered = keeper_table(world, plan, character.power)
+        zone_save[name] = grid([mixed_rate(plain, plan, saved, z) for z in range(9)])
+        zone_save_power[name] = grid([mixed_rate(powered, plan, saved, z) for z in range(9)])
+        goals.append(mixed_rate(plain, plan, ("goal",)))
+        without = situation_rates(plain, plan, kept_out)
+        with_power = situation_rates(powered, plan, kept_out)
+        gains = {s: 100.0 * (with_power[s] - without[s]) for s in without}
+        top = max(gains, key=gains.get)
+        power_gain[name] = round(gains[top], 1)
+        best[name] = {"situation": top, "kept_out_without": round(without[top], 3),
+                      "kept_out_with": round(with_power[top], 3)}
+        situations[name] = {s: round(v, 3) for s, v in situation_rates(plain, plan, saved).items()}
+    on_target_rate, by_hold = on_target(plan)
+    robin = round_robin(keepers, plan, content)
+    return {
+        "goal_rate": round(float(np.mean(goals)), 3),
+        "zone_save_rate": zone_save,
+        "on_target_rate": on_target_rate,
+        "power_gain": power_gain,
+        "round_robin": robin,
+        "goal_rate_per_keeper": {k: round(g, 3) for k, g in zip(keepers, goals, strict=True)},
+        "zone_save_rate_with_power": zone_save_power,
+        "power_best_situation": best,
+        "save_rate_by_situation": situations,
+        "on_target_rate_by_hold": by_hold,
+        "plan": {"powers": plan.powers, "leads": plan.leads, "reps": plan.reps,
+                 "on_target_kicks": plan.on_target_kicks,
+                 "round_robin_matches": plan.round_robin_matches,
+                 "read_weights": READ_WEIGHTS, "readme_hold_s": README_HOLD,
+                 "preset": "low", "cpu_level": CPU_LEVEL},
+        "seconds": round(time.perf_counter() - started, 1),
+    }
+
+
+ROW_NAMES = ("high", "middle", "low")
+
+
+def report_lines(result: dict) -> list[str]:
+    lines = [f"goal rate (mixed reads, no powers): {result['goal_rate']:.1%}", "",
+             "save rate per zone (mixed reads; columns left, centre, right), without / with power"]
+    for name, table in result["zone_save_rate"].items():
+        lines.append(f"  {name}")
+        powered = result["zone_save_rate_with_power"][name]
+        for r, row in enumerate(table):
+            cells_ = "  ".join(f"{a:4.0%}/{b:4.0%}" for a, b in zip(row, powered[r], strict=True))
+            lines.append(f"    {ROW_NAMES[r]:<7}{cells_}")
+    lines += ["", "on target (lands in the aimed zone, power <= 90%, README hold)"]
+    for r, row in enumerate(result["on_target_rate"]):
+        lines.append(f"    {ROW_NAMES[r]:<7}" + "  ".join(f"{v:5.0%}" for v in row))
+    lines += ["", "power gain (percentage points kept out, best situation)"]
+    for name, gain in result["power_gain"].items():
+        b = result["power_best_situation"][name]
+        lines.append(f"  {name:<8}{gain:+5.1f}  ({b['situation']}: {b['kept_out_without']:.0%}"
+                     f" -> {b['kept_out_with']:.0%})")
+    lines += ["", f"round robin, CPU {CPU_LEVEL} v {CPU_LEVEL} (win share)"]
+    lines += [f"  {name:<8}{share:.0%}" for name, share in result["round_robin"].items()]
+    lines.append(f"\n{result['seconds']} s")
+    return lines
+
+
+def plot(result: dict, path: str) -> None:
+    """The save-rate tables as a picture (matplotlib, the optional `.[plot]` dependency)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(result["zone_save_rate"])
+    fig, axes = plt.subplots(2, len(names), figsize=(2.3 * len(names), 4.6))
+    for i, name in enumerate(names):
+        for j, (key, label) in enumerate((("zone_save_rate", "no power"),
+                                          ("zone_save_rate_with_power", "power"))):
+            ax = axes[j][i]
+            table = np.array(result[key][name])
+            ax.imshow(table, vmin=0.0, vmax=0.6, cmap="viridis")
+            for r in range(3):
+                for c in range(3):
+                    ax.text(c, r, f"{table[r, c]:.0%}", ha="center", va="center",
+                            color="white" if table[r, c] < 0.35 else "black", fontsize=9)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"{name}: {label}", fontsize=9)
+    fig.suptitle("Save rate per zone of the goal mouth (as the kicker sees it), mixed reads")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str]) -> int:
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # stdout carries only the result
+    parser = argparse.ArgumentParser(prog="python -m game.bench balance", description=__doc__
+                                     .splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer seeds and timings")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--plot", metavar="PNG", help="also draw the save-rate tables")
+    args = parser.parse_args(argv)
+    result = run(QUICK if args.quick else FULL)
+    if args.plot:
+        plot(result, args.plot)
+    if args.json:
+        print(json.dumps(result, indent=1))
+    else:
+        print("\n".join(report_lines(result)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
