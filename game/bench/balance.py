@@ -58,10 +58,10 @@ class Plan:
     round_robin_matches: int  # per pair of keepers (each side kicks first in half of them)
 
 
-QUICK = Plan(powers=(0.6, 0.8, 0.95), leads=(0.3, 0.2, 0.1), reps=2, on_target_kicks=40,
-             round_robin_matches=2)
-FULL = Plan(powers=(0.5, 0.65, 0.8, 0.9, 0.97), leads=(0.4, 0.3, 0.2, 0.1, 0.0), reps=4,
-            on_target_kicks=120, round_robin_matches=6)
+QUICK = Plan(powers=(0.6, 0.8, 0.95), leads=(0.4, 0.25, 0.1), reps=2, on_target_kicks=40,
+             round_robin_matches=4)
+FULL = Plan(powers=(0.5, 0.65, 0.8, 0.9, 0.97), leads=(0.5, 0.4, 0.3, 0.2, 0.1, 0.0), reps=4,
+            on_target_kicks=120, round_robin_matches=10)
 
 
 def kick_seed(*parts: int) -> int:
