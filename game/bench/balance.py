@@ -34,8 +34,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from game.match.kick import OVERHIT, RUNUP_TIME, shot_aim, zone_of
-from game.match.session import MAX_WIND
+# stdout carries only the result: pygame (imported through game.settings) stays quiet
+os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+from game.match.kick import OVERHIT, RUNUP_TIME, shot_aim, zone_of  # noqa: E402
+from game.match.session import MAX_WIND  # noqa: E402
 
 ZONES = [(col, row) for row in (1, 0, -1) for col in (-1, 0, 1)]  # table order: top row first
 READS = ("right", "wrong", "none")
@@ -249,7 +252,7 @@ def round_robin(keepers: list[str], plan: Plan, content) -> dict[str, float]:
                 for side, name in enumerate((a, b)):
                     played[name] += 1
                     wins[name] += 1.0 if winner == side else 0.0
-    return {name: round(wins[name] / played[name], 3) for name in keepers}
+    return {name: round(wins[name] / played[name], 3) for name in keepers if played[name]}
 
 
 def run(plan: Plan) -> dict:
@@ -328,12 +331,16 @@ def report_lines(result: dict) -> list[str]:
     return lines
 
 
-def plot(result: dict, path: str) -> None:
-    """The save-rate tables as a picture (matplotlib, the optional `.[plot]` dependency)."""
-    import matplotlib
+def plot(result: dict, path: str) -> str | None:
+    """The save-rate tables as a picture (matplotlib, the optional `.[plot]` dependency);
+    returns why it was skipped, or None."""
+    try:
+        import matplotlib
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return "plot skipped: matplotlib is not installed (pip install -e \".[plot]\")"
 
     names = list(result["zone_save_rate"])
     fig, axes = plt.subplots(2, len(names), figsize=(2.3 * len(names), 4.6))
@@ -354,10 +361,10 @@ def plot(result: dict, path: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+    return None
 
 
 def main(argv: list[str]) -> int:
-    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # stdout carries only the result
     parser = argparse.ArgumentParser(prog="python -m game.bench balance", description=__doc__
                                      .splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer seeds and timings")
@@ -365,8 +372,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--plot", metavar="PNG", help="also draw the save-rate tables")
     args = parser.parse_args(argv)
     result = run(QUICK if args.quick else FULL)
-    if args.plot:
-        plot(result, args.plot)
+    if args.plot and (skipped := plot(result, args.plot)):
+        print(skipped, file=sys.stderr)
     if args.json:
         print(json.dumps(result, indent=1))
     else:
