@@ -15,10 +15,10 @@ stats:
   reaction: 0.26
 power:
   name: Colossus
-  description: Grows to 1.15 times his size for 3 seconds.
+  description: Grows to 1.1 times his size for 3 seconds.
   effects:
     - type: grow
-      scale: 1.15
+      scale: 1.1
       duration: 3.0
   limit:
     uses: 2

@@ -63,7 +63,7 @@ def test_an_out_of_range_number_states_the_range(content_folder, capsys):
 
 def test_an_effect_parameter_out_of_its_range(content_folder, capsys):
     where = shown(titan(content_folder))
-    line = edit(titan(content_folder), "      scale: 1.15", "      scale: 9")
+    line = edit(titan(content_folder), "      scale: 1.1", "      scale: 9")
     code, lines = check_lines(titan(content_folder), capsys)
     assert code == 1
     assert lines == [f"{where}:{line}: power.effects[0].scale: 9 is not "

@@ -55,7 +55,7 @@ def test_titan_is_larger_for_exactly_three_seconds(characters):
         same.append(np.array_equal(grown.keeper_capsules, plain.keeper_capsules))
     big = [i for i, r in enumerate(ratio) if r > 1.0]
     assert big == list(range(30, 30 + 180))
-    assert ratio[30] == pytest.approx(1.15, rel=1e-12)
+    assert ratio[30] == pytest.approx(1.1, rel=1e-12)
     head_top = grown.keeper_capsules[0, 1] + grown.keeper_capsules[0, 6]
     assert all(same[:30]) and all(same[210:])  # then exactly the same keeper as the twin's
     assert not any(same[30:210])
@@ -152,5 +152,5 @@ def test_titan_cannot_grow_a_third_time_in_a_match(characters):
         for _ in range(int(4.0 / FRAME_DT)):
             power.update(world)
             world.step()
-    assert grown_in_kick == [(True, 1.15), (True, 1.15), (False, 1.0)]
+    assert grown_in_kick == [(True, 1.1), (True, 1.1), (False, 1.0)]
     assert power.why_not(world) == "no uses left"

@@ -62,8 +62,8 @@ def test_titan_grows_then_is_his_own_size_again(world, shipped):
     seen = run(world, PowerState(shipped["titan"].power), 260, use_at=60, watch="keeper_scale")
     grown = [i for i, s in enumerate(seen) if s != 1.0]
     assert grown == list(range(60, 60 + 180))  # 3 s
-    assert seen[60] == 1.15
-    assert world.keeper_scale == 1.0  # exactly, not 1.15 / 1.15
+    assert seen[60] == 1.1
+    assert world.keeper_scale == 1.0  # exactly, not 1.1 / 1.1
 
 
 def test_blitz_speed_burst(world, shipped):
@@ -134,7 +134,7 @@ def test_a_new_kick_ends_running_effects(world, shipped):
     titan = PowerState(shipped["titan"].power)
     world.time = 2.0
     titan.use(world)
-    assert world.keeper_scale == 1.15
+    assert world.keeper_scale == 1.1
     world.reset()  # the clock goes back to 0: a new kick
     titan.update(world)
     assert world.keeper_scale == 1.0

@@ -25,7 +25,7 @@ def test_the_keeper_grows_on_the_special_key_and_only_while_keeping():
     kick = session.kick
     assert kick.keeper == 1
     session.step([Controls(), special()])
-    assert kick.world.keeper_scale == 1.15 and kick.activations == [(1, 1)]
+    assert kick.world.keeper_scale == 1.1 and kick.activations == [(1, 1)]
     session.step([special(), Controls()])  # the kicker's special does nothing
     assert kick.activations == [(1, 1)]
     assert session.powers[1].uses_left == 1
@@ -63,7 +63,7 @@ def test_a_replayed_kick_starts_the_power_where_it_started():
     replayed = [k.world.keeper_scale for k in replay_kick(
         result.setup, result.inputs, world_factory=standin_world,
         activations=result.activations, power_of=power_of)]
-    assert replayed == live and replayed[29] == 1.0 and replayed[30] == 1.15
+    assert replayed == live and replayed[29] == 1.0 and replayed[30] == 1.1
     *_, kick = replay_kick(result.setup, result.inputs, world_factory=standin_world,
                            activations=result.activations, power_of=power_of)
     assert [float(v).hex() for v in kick.world.ball_position] == result.ball_hex

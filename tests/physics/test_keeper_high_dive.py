@@ -5,13 +5,14 @@ import numpy as np
 import pytest
 
 from game.content import load_content
-from game.match.kick import dive_kind
+from game.match.kick import RUNUP_TIME, dive_kind, zone_point
 from game.physics import KeeperSpec, MatchWorld, Shot
 from game.physics.constants import FRAME_DT
 from game.physics.keeper import PART_NAMES, KeeperBody
 
 HAND = PART_NAMES.index("hand_l")  # his left hand leads a dive to +x
-TOP_CORNER = (2.75, 2.08)  # the top-right zone's shot, held the README's way (game.match.kick)
+TOP_CORNER = zone_point((1, 1), (RUNUP_TIME, RUNUP_TIME))  # the top-right zone's shot, held
+# the README's way (game.match.kick): (2.75, 2.08)
 KEEPERS = {name: KeeperSpec(**c.keeper_numbers())
            for name, c in sorted(load_content().characters.items())}
 
