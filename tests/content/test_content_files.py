@@ -126,8 +126,18 @@ def test_a_path_outside_its_folder_is_refused(content_folder, capsys, outside):
         "blitz", "frost", "gale", "velcro"}
 
 
+def test_a_nul_in_a_path_is_refused_as_a_control_character(content_folder, capsys):
+    where = shown(titan(content_folder))
+    line = edit(titan(content_folder), "flag: textures/flag_titan.png",
+                'flag: "textures/a\\0b.png"')
+    code, lines = check_lines(titan(content_folder), capsys)
+    assert code == 1
+    assert lines == [f"{where}:{line}: flag: holds the control character \\x00"]
+    assert load_content(base_dir=content_folder).characters.keys() == {
+        "blitz", "frost", "gale", "velcro"}
+
+
 @pytest.mark.parametrize(("name", "why"), [
-    ('"textures/a\\0b.png"', "embedded null byte"),
     ("textures/" + "x" * 300 + ".png", "File name too long"),
 ])
 def test_a_path_the_system_cannot_use_is_a_problem_not_a_crash(content_folder, capsys, name,

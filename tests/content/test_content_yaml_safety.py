@@ -60,14 +60,14 @@ def test_an_object_building_tag_is_refused_not_run(tmp_path, capsys):
 def test_a_custom_tag_is_refused(tmp_path, capsys):
     path = write_character(tmp_path, "format: 1\nname: !shout Titan\n")
     assert only_line(path, capsys) == (f"{shown(path)}:2: the tag !shout is not allowed here: "
-                                       "content holds plain text, numbers, lists and maps")
+                                       "the file holds plain text, numbers, lists and maps")
 
 
 def test_an_oversized_file_is_refused_before_parsing(tmp_path, capsys):
     path = write_character(tmp_path, "format: 1\n" + "# padding\n" * (MAX_FILE_BYTES // 10))
     line = only_line(path, capsys)
-    assert line == (f"{shown(path)}:1: the file is {path.stat().st_size} bytes; content files "
-                    f"may be at most {MAX_FILE_BYTES} bytes")
+    assert line == (f"{shown(path)}:1: the file is larger than {MAX_FILE_BYTES} bytes, the most "
+                    "it may be")
 
 
 def test_a_field_given_twice(tmp_path, capsys):
@@ -84,14 +84,14 @@ def test_merge_keys_are_refused(tmp_path, capsys):
 def test_a_number_too_long_to_read_is_a_problem_not_a_crash(tmp_path, capsys):
     path = write_character(tmp_path, "name: Titan\nformat: " + "9" * 5000 + "\n")
     assert only_line(path, capsys) == (f"{shown(path)}:2: format: the number 999999999999... "
-                                       "is too long to read")
+                                       "has more than 40 characters")
     assert load_content(base_dir=tmp_path).characters == {}
 
 
 def test_a_file_that_is_not_text(tmp_path, capsys):
     path = write_character(tmp_path, "")
     path.write_bytes(b"format: 1\nname: \xff\xfe\n")
-    assert only_line(path, capsys) == f"{shown(path)}:1: the file is not UTF-8 text (byte 16)"
+    assert only_line(path, capsys) == f"{shown(path)}:2: the file is not UTF-8 text (byte 16)"
 
 
 def test_an_empty_file(tmp_path, capsys):
