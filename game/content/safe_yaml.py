@@ -12,8 +12,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from game.safe_read import MAX_DEPTH, MAX_NODES, Document, FileRefused, dotted, parse_yaml, \
-    read_text
+from game.safe_read import (
+    MAX_DEPTH,
+    MAX_NODES,
+    Document,
+    FileRefused,
+    dotted,
+    parse_yaml,
+    read_text,
+)
 
 MAX_FILE_BYTES = 64 * 1024  # a character file is ~1.5 KB; 64 KiB is generous and still harmless
 ContentFileError = FileRefused  # the name content code has always used
