@@ -180,7 +180,8 @@ def parse_yaml(text: str, strict: bool = True) -> Document:
 
     `strict` (content): a key given twice and a string with control characters refuse the file.
     Not strict (settings): a key given twice is kept in `duplicates` (the first value stays, two
-    maps are joined) and strings are returned as they are for the caller to judge one by one.
+    maps are joined), strings are returned as they are and a number too long to read comes back
+    as (the start of) its text, for the caller to judge one value at a time.
     """
     _check_depth(text)
     loader = _Loader(text)
@@ -257,15 +258,17 @@ class _Walker:
                 raise twice
             value = self.value(value_node, here + ("(again)",), depth + 1)
             if isinstance(out[key], dict) and isinstance(value, dict):
+                twice.message += "; both blocks are read"
+                self.document.duplicates.append(twice)
                 for name, item in value.items():  # two blocks of one section: both count
+                    again = self.document.lines.get(here + ("(again)", name), key_line)
                     if name in out[key]:
                         self.document.duplicates.append(FileRefused(
-                            key_line, f"{dotted(here + (name,))}: given twice (first on line "
+                            again, f"{dotted(here + (name,))}: given twice (first on line "
                             f"{self.document.lines.get(here + (name,), '?')}); the first is used"))
                     else:
                         out[key][name] = item
-                        self.document.lines[here + (name,)] = \
-                            self.document.lines.get(here + ("(again)", name), key_line)
+                        self.document.lines[here + (name,)] = again
                 return
             twice.message += "; the first is used"
             self.document.duplicates.append(twice)
@@ -278,6 +281,8 @@ class _Walker:
             raise FileRefused(line, f"{_tag_words(node.tag)} is not allowed here: "
                               "the file holds plain text, numbers, lists and maps")
         if node.tag in _NUMBER_TAGS and len(node.value) > MAX_DIGITS:
+            if not self.strict:  # settings: a wrong value that falls back alone
+                return node.value[:MAX_DIGITS] + "..."
             raise FileRefused(line, f"{dotted(path)}: the number {node.value[:12]}... has more "
                               f"than {MAX_DIGITS} characters")
         if node.tag == _YAML + "str":
@@ -291,6 +296,8 @@ class _Walker:
         try:
             return self.loader.construct_object(node, deep=True)
         except ValueError:
+            if not self.strict:
+                return node.value[:MAX_DIGITS]
             raise FileRefused(line, f"{dotted(path)}: {shown(node.value[:12])!r} cannot be read "
                               "as a number") from None
 

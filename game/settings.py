@@ -11,6 +11,7 @@ This module imports neither OpenGL nor pygame's display: it is safe for logic, t
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
 import time
 import warnings
@@ -21,12 +22,27 @@ from typing import Any
 
 import yaml
 
+from game.safe_read import FileRefused, control_character, parse_yaml, read_bytes, shown
+
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_CONFIG = ROOT / "config.yaml"
 
 PLAYERS = ("player1", "player2")
 ACTIONS = ("up", "down", "left", "right", "shoot", "spin_left", "spin_right", "special")
 PRESETS = ("low", "medium", "high")
+MAX_SETTINGS_BYTES = 64 * 1024  # config.yaml is ~4 KB, a player's file far less
+# Keys that belong to nobody: they drive menus and the app, and cannot be bound to a player's
+# action from any file or screen (game.input.hub reads them from here).
+SYSTEM_KEYS = {
+    "escape": "back",
+    "return": "confirm",
+    "keypad enter": "confirm",
+    "f3": "debug",
+    "f5": "reload",
+    "f9": "export",  # the replay screen: the kick just shown to an MP4 clip (game.media)
+    "f11": "fullscreen",
+    "p": "pause",
+}
 
 
 @dataclass(frozen=True)
@@ -67,17 +83,33 @@ class Setting:
             ok = value in self.choices
         elif self.kind == "key":
             ok = isinstance(value, str) and key_code(value) is not None
+            if ok and key_code(value) in system_key_codes():
+                return (f"{self.key}: {_value_words(value)} is a menu key (Esc, P, Return, "
+                        "F3, F5, F9, F11 stay with the menus); expected another key")
         else:  # pragma: no cover - a declaration error, caught by the tests
             raise ValueError(f"unknown setting kind {self.kind!r}")
         if ok:
             return None
-        return f"{self.key}: {value!r} is not allowed; expected {self.allowed()}"
+        return f"{self.key}: {_value_words(value)} is not allowed; expected {self.allowed()}"
+
+
+def _value_words(value: Any) -> str:
+    """A value as a message shows it: repr, control characters escaped, at most 60 characters."""
+    text = shown(repr(value))
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def system_key_codes() -> set[int]:
+    """The key codes of SYSTEM_KEYS (no player action may use one)."""
+    return {key_code(name) for name in SYSTEM_KEYS}
 
 
 def key_code(name: str) -> int | None:
     """The pygame key code for a key name, or None if pygame does not know the name."""
     import pygame  # local: only the key table is used, no display
 
+    if len(name) > 40 or control_character(name):
+        return None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # "pygame.init() has not been called": harmless here
         try:
@@ -186,84 +218,131 @@ def nest(flat: Mapping[str, Any]) -> dict[str, Any]:
     return tree
 
 
-def validate(raw: Mapping[str, Any], source: str) -> tuple[dict[str, Any], list[str]]:
-    """Check a nested settings tree. Returns (accepted flat values, messages)."""
+def validate(raw: Mapping[str, Any], source: str,
+             lines: Mapping[str, int] | None = None) -> tuple[dict[str, Any], list[str]]:
+    """Check a nested settings tree. Returns (accepted flat values, messages).
+
+    Each message is `source[:line]: key: problem; using the default ...`; `lines` (dotted key ->
+    line) adds the line where it is known.
+    """
     accepted: dict[str, Any] = {}
     messages: list[str] = []
     for key, value in flatten(raw).items():
+        where = _where(source, lines, key)
         setting = BY_KEY.get(key)
         if setting is None:
-            messages.append(f"{source}: unknown setting {key!r} ignored")
+            messages.append(f"{where}: unknown setting {shown(key)!r} ignored")
             continue
         problem = setting.check(value)
         if problem:
-            messages.append(f"{source}: {problem}; using the default {setting.default!r}")
+            messages.append(f"{where}: {problem}; using the default {setting.default!r}")
             continue
         accepted[key] = value
     return accepted, messages
 
 
-def _duplicate_bindings(values: dict[str, Any]) -> list[str]:
-    """Keys bound to more than one action (across both players): these go back to defaults."""
-    seen: dict[int, str] = {}
-    clashes: list[str] = []
-    for player in PLAYERS:
-        for action in ACTIONS:
-            key = f"controls.{player}.{action}"
-            code = key_code(values[key])
-            if code in seen:
-                clashes.append(key)
-            else:
-                seen[code] = key
-    return clashes
+def _where(source: str, lines: Mapping[str, int] | None, key: str) -> str:
+    line = (lines or {}).get(key)
+    return f"{source}:{line}" if line else source
 
 
-def merge(layers: Iterable[tuple[Mapping[str, Any], str]]) -> tuple[Settings, list[str]]:
-    """Validate each (tree, source name) layer over the declared defaults, later layers winning.
+def resolve_clashes(values: dict[str, Any], origin: Mapping[str, str]) -> list[str]:
+    """Give every key to one action only, changing as few bindings as possible (in place).
 
-    A binding that would give one key two actions is reported and both players' bindings go back
-    to the defaults, so every action stays reachable.
+    The rule: of the bindings sharing a key, the one whose default it is keeps it, else the
+    first in declaration order (player 1 before player 2, in ACTIONS order); each other one goes
+    back to its own default. A binding at its default is never moved again, and defaults share no
+    key, so this ends with every action bound to a key of its own. `origin` (setting key -> the
+    `file:line` that set it) names where each dropped binding came from.
+    """
+    messages: list[str] = []
+    keys = [s for s in DECLARATIONS if s.kind == "key"]
+    while True:
+        owners: dict[int, list[Setting]] = {}
+        for s in keys:
+            owners.setdefault(key_code(values[s.key]), []).append(s)
+        clash = next((group for group in owners.values() if len(group) > 1), None)
+        if clash is None:
+            return messages
+        keeper = next((s for s in clash if values[s.key] == s.default), clash[0])
+        for s in clash:
+            if s is keeper:
+                continue
+            where = origin.get(s.key, "controls")
+            messages.append(f"{where}: {s.key}: the key {_value_words(values[s.key])} is bound "
+                            f"twice (also to {keeper.key}); this binding uses its default "
+                            f"{s.default!r}")
+            values[s.key] = s.default
+
+
+def merge(layers: Iterable[tuple]) -> tuple[Settings, list[str]]:
+    """Validate each (tree, source name[, lines]) layer over the declared defaults, later layers
+    winning. A binding that would give one key two actions is reported and only that binding goes
+    back to its default (`resolve_clashes`), so every action stays reachable.
     """
     values = {s.key: s.default for s in DECLARATIONS}
+    origin: dict[str, str] = {}
     messages: list[str] = []
-    for tree, source in layers:
-        accepted, problems = validate(tree, source)
+    for layer in layers:
+        tree, source = layer[0], layer[1]
+        lines = layer[2] if len(layer) > 2 else None
+        accepted, problems = validate(tree, source, lines)
         values.update(accepted)
+        origin.update({k: _where(source, lines, k) for k in accepted})
         messages.extend(problems)
-    clashes = _duplicate_bindings(values)
-    if clashes:
-        messages.append(
-            "controls: the same key is bound twice ("
-            + ", ".join(f"{k}={values[k]!r}" for k in clashes)
-            + "); using the default bindings for both players"
-        )
-        for s in DECLARATIONS:
-            if s.kind == "key":
-                values[s.key] = s.default
+    messages += resolve_clashes(values, origin)
     return Settings(values), messages
 
 
-def read_yaml(path: Path) -> tuple[dict[str, Any], list[str]]:
-    """Read a settings YAML file with the safe loader. A broken file gives ({}, [message])."""
+@dataclass
+class SettingsFile:
+    """One settings file as read: its tree, the line of each dotted key, its problems.
+
+    `unreadable`: the file could not be read at all (not a regular file, too large, not UTF-8,
+    not YAML, not a mapping), so nothing of it is used. `raw`: the bytes read (None when none
+    could be), for a backup.
+    """
+
+    tree: dict[str, Any]
+    lines: dict[str, int]
+    problems: list[str]
+    unreadable: bool = False
+    raw: bytes | None = None
+
+
+def read_settings_file(path: Path) -> SettingsFile:
+    """Read a settings YAML file with the game's bounded reader; never raises."""
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        return {}, [f"{path}: not found; using the built-in defaults"]
-    except OSError as exc:
-        return {}, [f"{path}: cannot be read ({exc.strerror}); using the built-in defaults"]
+        raw = read_bytes(path, MAX_SETTINGS_BYTES)
+    except FileRefused as exc:
+        if not os.path.lexists(path):
+            return SettingsFile({}, {}, [f"{path}: not found; using the built-in defaults"], True)
+        return SettingsFile({}, {}, [f"{exc.at(str(path))}; using the built-in defaults"], True)
+    try:
+        document = parse_yaml(raw.decode("utf-8-sig"), strict=False)
     except UnicodeDecodeError as exc:
-        return {}, [f"{path}: not UTF-8 text (byte {exc.start}); using the built-in defaults"]
-    try:
-        tree = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{path}:{mark.line + 1}" if mark else str(path)
-        return {}, [f"{where}: not valid YAML ({getattr(exc, 'problem', exc)}); using defaults"]
+        line = raw[: exc.start].count(b"\n") + 1
+        return SettingsFile({}, {}, [f"{path}:{line}: not UTF-8 text (byte {exc.start}); "
+                                     "using the built-in defaults"], True, raw)
+    except FileRefused as exc:
+        return SettingsFile({}, {}, [f"{exc.at(str(path))}; using the built-in defaults"],
+                            True, raw)
+    tree = document.data
     if tree is None:
-        return {}, []
+        return SettingsFile({}, {}, [], False, raw)
     if not isinstance(tree, dict):
-        return {}, [f"{path}: expected a mapping of settings at the top; using defaults"]
-    return tree, []
+        return SettingsFile({}, {}, [f"{path}:1: expected a mapping of settings at the top; "
+                                     "using the built-in defaults"], True, raw)
+    lines = {dotted_key: line for dotted_key, line in (
+        (".".join(str(p) for p in key), line) for key, line in document.lines.items())}
+    twice = [f"{dup.at(str(path))}" for dup in document.duplicates]
+    return SettingsFile(tree, lines, twice, False, raw)
+
+
+def read_yaml(path: Path) -> tuple[dict[str, Any], list[str]]:
+    """(tree, messages) of a settings file; a file that cannot be read at all gives {}."""
+    read = read_settings_file(Path(path))
+    return read.tree, read.problems
 
 
 def load_settings(config_path: Path | None = None, *extra: Path) -> tuple[Settings, list[str]]:
@@ -340,60 +419,153 @@ def user_data_dir() -> Path:
     return Path(base) / "shootout"
 
 
+def _new_file_mode() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def atomic_write_text(path: Path, text: str) -> Path:
     """Write `text` to a temporary file beside `path`, then rename it over `path`.
 
-    A crash or a full disk leaves either the old file or the new one, never half of one.
+    A crash or a full disk leaves either the old file or the new one, never half of one; a kill
+    may leave the temporary file, which `sweep_temporary_files` removes at the next start. A path
+    that is a symlink is written through it (the link stays, its target is replaced), and the
+    file keeps the mode it had.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+    target = Path(os.path.realpath(path))
+    target.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        mode = stat.S_IMODE(os.stat(target).st_mode)
+    except OSError:
+        mode = _new_file_mode()
+    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp", dir=target.parent)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as out:
+            os.fchmod(out.fileno(), mode)
             out.write(text)
             out.flush()
             os.fsync(out.fileno())
-        os.replace(tmp, path)
+        os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    try:  # the rename itself survives a power cut only once the folder is on disk
+        folder = os.open(target.parent, os.O_RDONLY)
+        try:
+            os.fsync(folder)
+        finally:
+            os.close(folder)
+    except OSError:
+        pass
     return path
+
+
+def sweep_temporary_files(path: Path) -> list[Path]:
+    """Remove what a killed `atomic_write_text` of `path` left (`NAME.*.tmp` beside it)."""
+    target = Path(os.path.realpath(path))
+    removed = []
+    for tmp in target.parent.glob(f"{target.name}.*.tmp"):
+        try:
+            tmp.unlink()
+            removed.append(tmp)
+        except OSError:
+            pass
+    return removed
 
 
 USER_HEADER = ("# Your Shootout settings: only what differs from config.yaml. Written by the\n"
                "# game's settings screen; safe to edit (a wrong value is reported).\n")
 
 
-def save_user_settings(settings: Mapping[str, Any], base: Mapping[str, Any],
-                       path: Path | None = None) -> Path:
-    """Save the values that differ from `base` (config.yaml's merged values) atomically."""
-    changed = {k: v for k, v in settings.items() if base.get(k) != v}
+def user_settings_text(values: Mapping[str, Any], base: Mapping[str, Any]) -> str:
+    """The text the game writes for a player's settings: the header and what differs from base."""
+    changed = {s.key: values[s.key] for s in DECLARATIONS
+               if s.key in values and base.get(s.key) != values[s.key]}
     body = yaml.safe_dump(nest(changed), sort_keys=False, default_flow_style=False) \
         if changed else ""
-    return atomic_write_text(path or user_settings_path(), USER_HEADER + body)
+    return USER_HEADER + body
+
+
+def _backup_path(path: Path) -> Path:
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    backup = path.with_name(f"{path.name}.broken-{stamp}")
+    count = 1
+    while os.path.lexists(backup):
+        count += 1
+        backup = path.with_name(f"{path.name}.broken-{stamp}-{count}")
+    return backup
+
+
+def back_up(path: Path, read: SettingsFile) -> Path:
+    """Keep a settings file the game will not keep as it is: a copy of its bytes when they could
+    be read (a symlinked file keeps its link), else the thing itself moved aside (a FIFO, a
+    device link, an oversized file). Raises OSError when neither can be done."""
+    backup = _backup_path(path)
+    if read.raw is not None:
+        fd = os.open(backup, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        with os.fdopen(fd, "wb") as out:
+            out.write(read.raw)
+            out.flush()
+            os.fsync(out.fileno())
+    else:
+        os.replace(path, backup)
+    return backup
+
+
+def _keeps_everything(read: SettingsFile) -> bool:
+    """True when rewriting the file loses nothing its author wrote: every value in it is valid
+    and clash-free, no key is given twice, and its only comments are the game's own header."""
+    if read.unreadable or read.problems or read.raw is None:
+        return False
+    accepted, problems = validate(read.tree, "")
+    if problems or resolve_clashes({**{s.key: s.default for s in DECLARATIONS}, **accepted},
+                                   {}):
+        return False
+    ours = set(USER_HEADER.splitlines())
+    text = read.raw.decode("utf-8", "replace")
+    return all(line.strip() in ours for line in text.splitlines() if "#" in line)
+
+
+def save_user_settings(settings: Mapping[str, Any], base: Mapping[str, Any],
+                       path: Path | None = None) -> Path:
+    """Save the values that differ from `base` (config.yaml's merged values) atomically.
+
+    A file that holds anything the new one would drop (a refused or unknown value, a clashing
+    key, a key given twice, the player's comments) is first kept as `NAME.broken-DATE`.
+    """
+    path = Path(path or user_settings_path())
+    if os.path.lexists(path):
+        read = read_settings_file(path)
+        if not _keeps_everything(read):
+            back_up(path, read)
+    return atomic_write_text(path, user_settings_text(settings, base))
 
 
 def load_all(config_path: Path | None = None,
              user_path: Path | None = None) -> tuple[Settings, Settings, list[str]]:
     """(settings, base, messages): config.yaml merged with the player's file over it.
 
-    `base` is config.yaml alone (what the settings screen saves differences against). A user file
-    that is not YAML, or not a mapping, is reported, kept as a backup beside it, and replaced by an
-    empty one (the defaults), so the next start is clean and nothing the player wrote is lost.
+    `base` is config.yaml alone (what the settings screen saves differences against). The
+    temporary files a killed save left are removed first. A user file that cannot be read at all
+    (not a regular file, too large, not YAML, not a mapping) is reported, kept as a backup beside
+    it, and replaced by an empty one (the defaults), so the next start is clean and nothing the
+    player wrote is lost. In a readable file each bad value falls back alone, with a message.
     """
     config = str(config_path or DEFAULT_CONFIG)
-    config_tree, messages = read_yaml(Path(config))  # read once: merged alone and under the user's
-    base, problems = merge([(config_tree, config)])
-    messages = messages + problems
+    config_read = read_settings_file(Path(config))  # read once: merged alone and under the user's
+    config_layer = (config_read.tree, config, config_read.lines)
+    base, problems = merge([config_layer])
+    messages = config_read.problems + problems
     user_path = Path(user_path or user_settings_path())
-    if not user_path.exists():
+    sweep_temporary_files(user_path)
+    if not os.path.lexists(user_path):
         return base, base, messages
-    tree, problems = read_yaml(user_path)
-    if problems:
-        stamp = time.strftime("%Y%m%d-%H%M%S")
-        backup = user_path.with_name(f"{user_path.name}.broken-{stamp}")
+    read = read_settings_file(user_path)
+    if read.unreadable:
         try:
-            os.replace(user_path, backup)
+            backup = back_up(user_path, read)
         except OSError as exc:
             where = f"could not back it up ({exc.strerror}); using the defaults"
         else:
@@ -402,10 +574,10 @@ def load_all(config_path: Path | None = None,
                 atomic_write_text(user_path, USER_HEADER)
             except OSError:
                 pass
-        return base, base, messages + [f"{p}; {where}" for p in problems]
-    settings, problems = merge([(config_tree, config), (tree, str(user_path))])
+        return base, base, messages + [f"{p}; {where}" for p in read.problems]
+    settings, problems = merge([config_layer, (read.tree, str(user_path), read.lines)])
     problems = [p for p in problems if p not in messages]  # config.yaml's own: said once
-    return settings, base, messages + problems
+    return settings, base, messages + read.problems + problems
 
 
 if __name__ == "__main__":

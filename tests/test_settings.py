@@ -69,7 +69,7 @@ def test_duplicate_binding_restores_default_bindings(tmp_path):
 def test_syntax_error_names_the_line(tmp_path):
     values, messages = S.load_settings(write(tmp_path, "window:\n  width: [1280\n"))
     assert dict(values) == dict(S.defaults())
-    assert f"{tmp_path / 'config.yaml'}:" in messages[0] and "not valid YAML" in messages[0]
+    assert f"{tmp_path / 'config.yaml'}:" in messages[0] and "YAML syntax error" in messages[0]
 
 
 def test_missing_file_starts_on_defaults(tmp_path):

@@ -12,19 +12,8 @@ from collections.abc import Mapping
 import pygame
 
 from game.input.actions import Controls, PlayerInput
-from game.settings import ACTIONS, PLAYERS, key_code
+from game.settings import ACTIONS, PLAYERS, SYSTEM_KEYS, key_code
 
-# Keys that belong to nobody: they drive menus and the app, and cannot be rebound.
-SYSTEM_KEYS = {
-    "escape": "back",
-    "return": "confirm",
-    "keypad enter": "confirm",
-    "f3": "debug",
-    "f5": "reload",
-    "f9": "export",  # the replay screen: the kick just shown to an MP4 clip (game.media)
-    "f11": "fullscreen",
-    "p": "pause",
-}
 # Gamepad layout (SDL's joystick numbering on common XInput pads).
 PAD_BUTTONS = {0: "shoot", 1: "special", 2: "special", 4: "spin_left", 5: "spin_right"}
 PAD_SYSTEM_BUTTONS = {6: "back", 7: "pause"}

@@ -142,7 +142,7 @@ def test_a_broken_settings_file_is_reported_and_the_run_goes_on(headless, tmp_pa
     script.write_text("30 quit\n")
     summary, result = headless("--script", str(script))
     assert result.returncode == 0, result.stderr
-    assert f"{user}:" in result.stderr and "not valid YAML" in result.stderr
+    assert f"{user}:" in result.stderr and "YAML syntax error" in result.stderr
     assert summary["states"] == ["loading", "menu"]
     assert len(list(user.parent.glob("settings.yaml.broken-*"))) == 1
 

@@ -25,7 +25,7 @@ def test_a_broken_file_is_reported_backed_up_and_replaced(tmp_path):
     user.write_text(broken)
     settings, base, messages = S.load_all(None, user)
     assert dict(settings) == dict(base)
-    assert len(messages) == 1 and str(user) in messages[0] and "not valid YAML" in messages[0]
+    assert len(messages) == 1 and str(user) in messages[0] and "YAML syntax error" in messages[0]
     backups = list(tmp_path.glob("settings.yaml.broken-*"))
     assert len(backups) == 1 and backups[0].read_text() == broken  # nothing the player wrote lost
     assert backups[0].name in messages[0]
