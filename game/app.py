@@ -111,6 +111,7 @@ class App:
         self.matches: list[dict] = []
         self.saved_matches: list = []
         self.finite = True
+        self.refused: list[str] = []  # bad input met during the run (exit 2 at the end)
         self.replay_identical: bool | None = None
         self.memory: dict[str, float] = {"start": round(memory_mb(), 1)}
         self.last_frame_ms = 0.0
@@ -255,7 +256,8 @@ class App:
 
     def record_kick(self, session, result) -> None:
         kick = session.kick
-        self.finite = self.finite and bool(kick.world.finite)
+        self.finite = self.finite and bool(kick.world.finite) and not getattr(
+            kick.world, "nonfinite_frames", 0)
         side = result.setup.kicker
         self.kicks.append({
             "match": self._match_no, "kick": result.setup.index + 1,
@@ -351,6 +353,12 @@ class App:
             self.toggle_fullscreen()
         self.top.update(controls, system)
         self.steps += 1
+        if self.stack:  # finite is the physics' word on every step, in matches and playback
+            state = self.top
+            kick = getattr(getattr(state, "session", None), "kick", None) or getattr(
+                state, "kick", None)
+            if not getattr(getattr(kick, "world", None), "finite", True):
+                self.finite = False
 
     def frame(self, steps: int) -> None:
         """One drawn frame: the given number of fixed steps, then a draw of the top state."""
@@ -527,7 +535,7 @@ def _run_headless(app: App, script, args: Namespace) -> int:
             break
     app.audio.close()
     print(json.dumps(app.summary(mode)))
-    return 0 if app.finite else 3
+    return 3 if not app.finite else 2 if app.refused else 0
 
 
 def _run_window(app: App) -> int:

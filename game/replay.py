@@ -23,21 +23,39 @@ starts powers there rather than re-judging the special key, because whether a pr
 depended on uses and cooldown left over from earlier kicks. `powerup` names the power-up that
 appeared for the kick (drawn from its seed; recorded so a replay applies the same one at the
 strike; missing in older files: none). Files are written atomically.
+
+Files are read with the game's bounded reader (`game.safe_read`) and checked field by field
+before anything is played: at most MAX_REPLAY_BYTES, MAX_MATCHES matches, MAX_KICKS kicks a match
+(the longest shootout the rules allow), MAX_KICK_STEPS steps a kick (the longest a kick can
+last), keeper numbers inside the physics' ranges, a wind of finite numbers of at most MAX_WIND
+m/s, names without control characters. A file that breaks any of these is a ReplayError naming
+the file and the field's path (exit 2), so nothing is skipped silently.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from game.match.kick import KickSetup
+from game.match.kick import AIM_TIMEOUT, FLIGHT_TIMEOUT, METER_TIMEOUT, RUNUP_TIME, KickSetup
+from game.match.rules import MAX_KICKS
 from game.match.session import KickResult, MatchSession, Side
+from game.safe_read import FileRefused, control_character, parse_json, read_text, shown
 from game.settings import PRESETS, atomic_write_text
 
 FORMAT = "shootout-replay"
 VERSION = 1
+MAX_REPLAY_BYTES = 8 * 1024 * 1024  # a 200-kick soak's file is about 1 MB
+MAX_MATCHES = 100
+# every phase of a kick times out, so no kick is longer than all of them (60 steps a second)
+MAX_KICK_STEPS = math.ceil((AIM_TIMEOUT + METER_TIMEOUT + RUNUP_TIME + FLIGHT_TIMEOUT) * 60) + 60
+MAX_WIND = 40.0  # m/s each way: a scene's wind is at most this (game.scenes)
+MAX_CODE = 1 << 24  # a Controls code: held bits | pressed bits << 16, eight actions each
+MAX_NAME = 40
+OUTCOMES = ("goal", "saved", "post", "wide", "over")  # game.physics.world.Outcome.kind
 
 
 class ReplayError(ValueError):
@@ -131,60 +149,120 @@ def load(path: Path) -> Replay:
     """Read and check a replay file; raises ReplayError naming the file and the field."""
     path = Path(path)
     try:
-        tree = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ReplayError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ReplayError(f"{path}: cannot be read ({exc})") from None
-    except json.JSONDecodeError as exc:
-        raise ReplayError(f"{path}:{exc.lineno}: not valid JSON ({exc.msg})") from None
-    where = str(path)
+        tree = parse_json(read_text(path, MAX_REPLAY_BYTES, what="the replay file"))
+    except FileRefused as exc:
+        raise ReplayError(exc.at(shown(path))) from None
+    where = shown(path)
     if _need(tree, "format", str, where) != FORMAT:
         raise ReplayError(f"{where}.format: expected {FORMAT!r}")
     if _need(tree, "version", int, where) != VERSION:
         raise ReplayError(f"{where}.version: {tree['version']} is not supported (only {VERSION})")
-    replay = Replay(physics=str(tree.get("physics", "")))
-    for mi, m in enumerate(_need(tree, "matches", list, where)):
+    replay = Replay(physics=_text(tree.get("physics", ""), f"{where}.physics", 200))
+    matches = _need(tree, "matches", list, where)
+    _at_most(matches, MAX_MATCHES, f"{where}.matches", "matches")
+    for mi, m in enumerate(matches):
         mw = f"{where}.matches[{mi}]"
         sides = []
         for si, s in enumerate(_need(m, "sides", list, mw)[:2]):
             sw = f"{mw}.sides[{si}]"
-            sides.append(Side(name=_need(s, "name", str, sw), character=str(s.get(
-                "character", "default")), keeper=_keeper(_need(s, "keeper", dict, sw), sw),
-                cpu=s.get("cpu"), primary=_numbers(s.get("primary", [0.85, 0.15, 0.15]), 3,
-                                                   f"{sw}.primary"),
-                secondary=_numbers(s.get("secondary", [0.1, 0.1, 0.1]), 3, f"{sw}.secondary")))
+            cpu = s.get("cpu")
+            if cpu is not None:
+                cpu = _text(cpu, f"{sw}.cpu", MAX_NAME)
+            sides.append(Side(name=_text(_need(s, "name", str, sw), f"{sw}.name", MAX_NAME),
+                              character=_text(s.get("character", "default"), f"{sw}.character",
+                                              MAX_NAME),
+                              keeper=_keeper(_need(s, "keeper", dict, sw), sw), cpu=cpu,
+                              primary=_colour(s.get("primary", [0.85, 0.15, 0.15]),
+                                              f"{sw}.primary"),
+                              secondary=_colour(s.get("secondary", [0.1, 0.1, 0.1]),
+                                                f"{sw}.secondary")))
         if len(sides) != 2:
             raise ReplayError(f"{mw}.sides: expected two sides")
+        winner = m.get("winner")
+        if winner not in (None, 0, 1) or isinstance(winner, bool):
+            raise ReplayError(f"{mw}.winner: expected side 0 or 1 (or null)")
+        score = _numbers(m.get("score", [0, 0]), 2, f"{mw}.score")
+        if not all(isinstance(v, int) and 0 <= v <= MAX_KICKS for v in score):
+            raise ReplayError(f"{mw}.score: expected two goal counts from 0 to {MAX_KICKS}")
         match = ReplayMatch(seed=_seed(m, mw), preset=_preset(m, mw),
-                            sides=(sides[0], sides[1]),
-                            score=_numbers(m.get("score", [0, 0]), 2, f"{mw}.score"),
-                            winner=m.get("winner"))
-        for ki, k in enumerate(_need(m, "kicks", list, mw)):
-            kw = f"{mw}.kicks[{ki}]"
-            wind = _numbers(_need(k, "wind", list, kw), 3, f"{kw}.wind")
-            setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
-                              seed=_seed(k, kw), keeper=_keeper(
-                                  _need(k, "keeper", dict, kw), kw),
-                              wind=tuple(float(w) for w in wind),
-                              preset=_preset(k, kw),
-                              powers=_powers(k.get("powers", [None, None]), kw),
-                              powerup=_powerup(k.get("powerup"), kw))
-            if setup.kicker not in (0, 1):
-                raise ReplayError(f"{kw}.kicker: expected side 0 or 1, got {setup.kicker}")
-            runs = _need(k, "inputs", list, kw)
-            if not all(isinstance(r, list) and len(r) == 3 and all(isinstance(v, int) for v in r)
-                       for r in runs):
-                raise ReplayError(f"{kw}.inputs: expected [p1, p2, count] triples of integers")
-            started = k.get("powers_started", [])
-            if not all(isinstance(a, list) and len(a) == 2 and all(isinstance(v, int) for v in a)
-                       for a in started):
-                raise ReplayError(f"{kw}.powers_started: expected [step, side] pairs of integers")
-            match.kicks.append(ReplayKick(setup, expand(runs), _need(k, "outcome", str, kw),
-                                          [str(v) for v in _need(k, "ball", list, kw)],
-                                          [(a[0], a[1]) for a in started]))
+                            sides=(sides[0], sides[1]), score=score, winner=winner)
+        kicks = _need(m, "kicks", list, mw)
+        _at_most(kicks, MAX_KICKS, f"{mw}.kicks", "kicks (the longest shootout)")
+        for ki, k in enumerate(kicks):
+            match.kicks.append(_kick(k, f"{mw}.kicks[{ki}]"))
         replay.matches.append(match)
     return replay
+
+
+def _kick(k: dict, kw: str) -> ReplayKick:
+    wind = _numbers(_need(k, "wind", list, kw), 3, f"{kw}.wind")
+    if not all(math.isfinite(w) and abs(w) <= MAX_WIND for w in wind):
+        raise ReplayError(f"{kw}.wind: each part must be a finite number from {-MAX_WIND} to "
+                          f"{MAX_WIND} m/s")
+    setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
+                      seed=_seed(k, kw), keeper=_keeper(_need(k, "keeper", dict, kw), kw),
+                      wind=tuple(float(w) for w in wind), preset=_preset(k, kw),
+                      powers=_powers(k.get("powers", [None, None]), kw),
+                      powerup=_powerup(k.get("powerup"), kw))
+    if not 0 <= setup.index < MAX_KICKS:
+        raise ReplayError(f"{kw}.index: expected 0 to {MAX_KICKS - 1}, got {setup.index}")
+    if setup.kicker not in (0, 1):
+        raise ReplayError(f"{kw}.kicker: expected side 0 or 1, got {setup.kicker}")
+    runs = _need(k, "inputs", list, kw)
+    _at_most(runs, MAX_KICK_STEPS, f"{kw}.inputs", "runs")
+    steps = 0
+    for ri, r in enumerate(runs):
+        if not (isinstance(r, list) and len(r) == 3
+                and all(isinstance(v, int) and not isinstance(v, bool) for v in r)):
+            raise ReplayError(f"{kw}.inputs[{ri}]: expected a [p1, p2, count] triple of integers")
+        if not (0 <= r[0] < MAX_CODE and 0 <= r[1] < MAX_CODE and r[2] >= 1):
+            raise ReplayError(f"{kw}.inputs[{ri}]: codes are 0 to {MAX_CODE - 1} and the count "
+                              "at least 1")
+        steps += r[2]
+        if steps > MAX_KICK_STEPS:
+            raise ReplayError(f"{kw}.inputs[{ri}]: the kick passes {MAX_KICK_STEPS} steps, "
+                              "longer than any kick can last")
+    started = k.get("powers_started", [])
+    if not (isinstance(started, list) and len(started) <= 2 * MAX_KICK_STEPS and all(
+            isinstance(a, list) and len(a) == 2 and all(isinstance(v, int) for v in a)
+            and 0 <= a[0] <= steps and a[1] in (0, 1) for a in started)):
+        raise ReplayError(f"{kw}.powers_started: expected [step, side] pairs of integers (a step "
+                          "of the kick, side 0 or 1)")
+    outcome = _need(k, "outcome", str, kw)
+    if outcome not in OUTCOMES:
+        raise ReplayError(f"{kw}.outcome: {_text(outcome[:20], f'{kw}.outcome', 20)!r} is not "
+                          f"one of {', '.join(OUTCOMES)}")
+    ball = _need(k, "ball", list, kw)
+    try:
+        if len(ball) != 3 or not all(math.isfinite(float.fromhex(v)) for v in ball):
+            raise ValueError
+    except (TypeError, ValueError):
+        raise ReplayError(f"{kw}.ball: expected 3 finite numbers written by float.hex") from None
+    return ReplayKick(setup, expand(runs), outcome, list(ball), [(a[0], a[1]) for a in started])
+
+
+def _at_most(items: list, limit: int, where: str, what: str) -> None:
+    if len(items) > limit:
+        raise ReplayError(f"{where}: {len(items)} {what}; a replay holds at most {limit}")
+
+
+def _text(value, where: str, limit: int) -> str:
+    """A short string without control characters (names are drawn on screen and printed)."""
+    if not isinstance(value, str):
+        raise ReplayError(f"{where}: expected text, got {type(value).__name__}")
+    bad = control_character(value)
+    if bad:
+        raise ReplayError(f"{where}: holds the control character {bad}")
+    if len(value) > limit:
+        raise ReplayError(f"{where}: longer than {limit} characters")
+    return value
+
+
+def _colour(value, where: str) -> tuple:
+    colour = _numbers(value, 3, where)
+    if not all(0.0 <= c <= 1.0 for c in colour):
+        raise ReplayError(f"{where}: each part is from 0 to 1")
+    return colour
 
 
 def _numbers(value, count: int, where: str) -> tuple:
@@ -198,8 +276,8 @@ def _numbers(value, count: int, where: str) -> tuple:
 def _seed(tree: dict, where: str) -> int:
     """A seed: numpy's SeedSequence (every world and CPU draw) takes no negative ones."""
     seed = _need(tree, "seed", int, where)
-    if seed < 0:
-        raise ReplayError(f"{where}.seed: {seed} is negative")
+    if not 0 <= seed < 1 << 64:
+        raise ReplayError(f"{where}.seed: {seed} is not from 0 to 2**64 - 1")
     return seed
 
 
@@ -215,18 +293,26 @@ def _powers(value, where: str) -> tuple[str | None, str | None]:
     if not (isinstance(value, list) and len(value) == 2
             and all(v is None or isinstance(v, str) for v in value)):
         raise ReplayError(f"{where}.powers: expected two character ids (or null)")
+    for i, v in enumerate(value):
+        if v is not None:
+            _text(v, f"{where}.powers[{i}]", MAX_NAME)
     return (value[0], value[1])
 
 
 def _powerup(value, where: str) -> str | None:
     if value is not None and not isinstance(value, str):
         raise ReplayError(f"{where}.powerup: expected a power-up id (or null)")
-    return value
+    return value if value is None else _text(value, f"{where}.powerup", MAX_NAME)
 
 
 def _keeper(tree: dict, where: str) -> dict[str, float]:
+    """A keeper's numbers, each inside the range the physics accepts (KeeperSpec's)."""
+    from game.physics.keeper import RANGES
+
     out = {}
-    for key in ("height", "reach", "speed", "dive", "reaction"):
-        value = _need(tree, key, (int, float), f"{where}.keeper")
-        out[key] = float(value)
+    for key, (lo, hi) in RANGES.items():
+        value = float(_need(tree, key, (int, float), f"{where}.keeper"))
+        if not lo <= value <= hi:
+            raise ReplayError(f"{where}.keeper.{key}: {value!r} is outside {lo} to {hi}")
+        out[key] = value
     return out

@@ -327,13 +327,10 @@ def _json_number(kind):
     return parse
 
 
-def _no_constant(name: str):
-    raise FileRefused(0, f"{name} is not a number JSON allows")
-
-
 def parse_json(text: str) -> Any:
-    """JSON text to plain data: numbers of at most MAX_DIGITS characters, no NaN or Infinity,
-    nesting capped (FileRefused with the line)."""
+    """JSON text to plain data: numbers of at most MAX_DIGITS characters, nesting capped
+    (FileRefused with the line). NaN and Infinity come back as floats, for the caller's range
+    check to refuse with the field's name."""
     depth = deepest = 0
     # cheap nesting scan that ignores brackets inside strings
     for token in re.finditer(r'"(?:[^"\\]|\\.)*"|[\[\]{}]', text):
@@ -347,8 +344,7 @@ def parse_json(text: str) -> Any:
         elif char in "]}":
             depth -= 1
     try:
-        return json.loads(text, parse_int=_json_number(int), parse_float=_json_number(float),
-                          parse_constant=_no_constant)
+        return json.loads(text, parse_int=_json_number(int), parse_float=_json_number(float))
     except json.JSONDecodeError as exc:
         raise FileRefused(exc.lineno, f"not valid JSON ({exc.msg})") from None
     except RecursionError:  # pragma: no cover - the scan above caps nesting first

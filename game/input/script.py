@@ -11,16 +11,23 @@ comment; frames count from 0, one fixed step each:
 
 Example: `30 tap return` picks the first menu item; `100 hold 40 d` aims right for 40 frames.
 The events are posted to pygame's queue, so they take exactly the path a real keyboard's do.
+A script is read with the game's bounded reader (at most MAX_SCRIPT_BYTES, a regular file), and
+every frame number and hold length is below the headless run's frame limit.
 """
 
 from __future__ import annotations
 
+import re
 from collections import defaultdict
 from pathlib import Path
 
 import pygame
 
+from game.app import HEADLESS_FRAME_LIMIT
+from game.safe_read import FileRefused, read_text, shown
 from game.settings import key_code
+
+MAX_SCRIPT_BYTES = 1024 * 1024
 
 
 class ScriptError(ValueError):
@@ -37,13 +44,12 @@ def parse(text: str, source: str = "<script>") -> dict[int, list[tuple[str, int]
             continue
         where = f"{source}:{number}"
         parts = line.split(None, 2)
-        try:
-            frame = int(parts[0])
-        except ValueError:
-            raise ScriptError(f"{where}: a line starts with a frame number, not {parts[0]!r}") \
-                from None
+        frame = _count(parts[0], where, "a line starts with a frame number")
         if frame < 0:
             raise ScriptError(f"{where}: frame {frame} is negative")
+        if frame >= HEADLESS_FRAME_LIMIT:
+            raise ScriptError(f"{where}: frame {frame} is past the last frame a headless run "
+                              f"plays ({HEADLESS_FRAME_LIMIT - 1})")
         if len(parts) < 2:
             raise ScriptError(f"{where}: a command (down, up, tap, hold, quit) follows the frame")
         command = parts[1]
@@ -54,12 +60,9 @@ def parse(text: str, source: str = "<script>") -> dict[int, list[tuple[str, int]
         length = 0
         if command == "hold":
             count, _, rest = rest.partition(" ")
-            try:
-                length = int(count)
-            except ValueError:
-                raise ScriptError(f"{where}: hold needs a frame count, not {count!r}") from None
-            if length < 1:
-                raise ScriptError(f"{where}: hold needs at least 1 frame")
+            length = _count(count, where, "hold needs a frame count")
+            if not 1 <= length < HEADLESS_FRAME_LIMIT:
+                raise ScriptError(f"{where}: hold needs 1 to {HEADLESS_FRAME_LIMIT - 1} frames")
         elif command == "tap":
             length = 2
         elif command not in ("down", "up"):
@@ -67,7 +70,7 @@ def parse(text: str, source: str = "<script>") -> dict[int, list[tuple[str, int]
                               "(expected down, up, tap, hold or quit)")
         code = key_code(rest.strip())
         if code is None:
-            raise ScriptError(f"{where}: {rest.strip()!r} is not a pygame key name")
+            raise ScriptError(f"{where}: {shown(repr(rest.strip()[:40]))} is not a pygame key name")
         if command in ("down", "up"):
             events[frame].append((command, code))
         else:
@@ -76,15 +79,20 @@ def parse(text: str, source: str = "<script>") -> dict[int, list[tuple[str, int]
     return dict(events)
 
 
+def _count(text: str, where: str, what: str) -> int:
+    """A whole number of at most 12 digits (a longer one is past every limit anyway)."""
+    if not re.fullmatch(r"-?[0-9]{1,12}", text):
+        raise ScriptError(f"{where}: {what}, not {shown(repr(text[:20]))}")
+    return int(text)
+
+
 def load(path: Path) -> dict[int, list[tuple[str, int]]]:
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ScriptError(f"{path}: cannot be read ({exc.strerror})") from None
-    except UnicodeDecodeError as exc:
-        raise ScriptError(f"{path}: not UTF-8 text (byte {exc.start})") from None
-    return parse(text, str(path))
+        text = read_text(path, MAX_SCRIPT_BYTES, what="the script")
+    except FileRefused as exc:
+        raise ScriptError(exc.at(shown(path))) from None
+    return parse(text, shown(path))
 
 
 class ScriptPlayer:

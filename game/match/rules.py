@@ -3,6 +3,11 @@
 Side 0 kicks first. Kicks alternate 0, 1, 0, 1, ... Regulation is five kicks each; the shootout ends
 as soon as one side cannot catch up even by scoring every kick it has left in regulation. Level
 after five each: sudden death, one kick each per round, decided when a round ends uneven.
+
+Sudden death is bounded: if it is still level after MAX_SUDDEN_DEATH_ROUNDS rounds (50 kicks in
+all), the shootout is decided by a coin toss, `toss`, the side the match's seed picked before
+the first kick (MatchSession draws it from the seed, so a replay ends the same way). A match
+whose every kick misses (a power-up gale, two walls for keepers) still ends.
 """
 
 from __future__ import annotations
@@ -10,6 +15,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 REGULATION_KICKS = 5
+MAX_SUDDEN_DEATH_ROUNDS = 20
+MAX_KICKS = 2 * (REGULATION_KICKS + MAX_SUDDEN_DEATH_ROUNDS)  # the longest shootout there is
 
 
 @dataclass
@@ -18,6 +25,7 @@ class Shootout:
 
     regulation: int = REGULATION_KICKS
     first: int = 0
+    toss: int = 0  # the side that wins if sudden death is still level after its last round
     record_: tuple[list[bool], list[bool]] = field(default_factory=lambda: ([], []))
 
     @property
@@ -61,14 +69,23 @@ class Shootout:
         return target - taken[side]
 
     @property
+    def decided_by_toss(self) -> bool:
+        """Every sudden-death round was played and the score is still level."""
+        taken = self.taken
+        return (taken[0] == taken[1] >= self.regulation + MAX_SUDDEN_DEATH_ROUNDS
+                and self.score[0] == self.score[1])
+
+    @property
     def finished(self) -> bool:
         a, b = self.score
-        return a + self._kicks_left(0) < b or b + self._kicks_left(1) < a
+        return a + self._kicks_left(0) < b or b + self._kicks_left(1) < a or self.decided_by_toss
 
     @property
     def winner(self) -> int | None:
         if not self.finished:
             return None
+        if self.decided_by_toss:
+            return self.toss
         a, b = self.score
         return 0 if a > b else 1
 

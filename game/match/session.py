@@ -122,7 +122,9 @@ class MatchSession:
         self.powers = power_states(power_of, [s.character for s in sides])
         self.seed = seed
         self.preset = preset
-        self.rules = Shootout(first=first)
+        # the coin toss that settles a sudden death still level after its last round
+        toss = int(np.random.default_rng([seed, 1 << 20]).integers(2))
+        self.rules = Shootout(first=first, toss=toss)
         self.world_factory = world_factory
         self.shot_type = physics().Shot
         self.results: list[KickResult] = []

@@ -119,8 +119,9 @@ class ReplayFilePlayback(State):
 
     def _start_next(self) -> None:
         """The next kick that can be played. One whose numbers the physics refuses (a keeper
-        outside game.physics.keeper.RANGES, say) is said once, counted as not identical and
-        skipped: the file's other kicks still play."""
+        outside game.physics.keeper.RANGES, say, which `game.replay.load` refuses first) is said
+        once, counted as not identical and skipped: the file's other kicks still play, and the
+        run ends with exit 2."""
         while True:
             self.current += 1
             if self.current >= len(self.queue):
@@ -134,9 +135,10 @@ class ReplayFilePlayback(State):
                                             powerups=self.app.powerups)
                 self.kick = next(self.playback, None)
                 return
-            except ValueError as exc:
-                print(f"shootout: replay kick {self.current + 1} of {len(self.queue)} cannot be "
-                      f"played ({exc}); skipped", file=sys.stderr)
+            except ValueError as exc:  # bad input: the run ends with exit 2 (App.refused)
+                self.app.refused.append(f"replay kick {self.current + 1} of {len(self.queue)} "
+                                        f"cannot be played ({exc}); skipped")
+                print(f"shootout: {self.app.refused[-1]}", file=sys.stderr)
                 self.app.record_replayed_kick(match, record, "unplayable", False)
 
     def update(self, controls, system) -> None:
@@ -151,8 +153,9 @@ class ReplayFilePlayback(State):
         match, record = self.queue[self.current]
         ball = [float(v).hex() for v in self.kick.world.ball_position]
         outcome = self.kick.world.outcome
-        self.app.record_replayed_kick(match, record, outcome.kind if outcome else "wide",
-                                      ball == record.ball_hex)
+        kind = outcome.kind if outcome else "wide"
+        self.app.record_replayed_kick(match, record, kind,
+                                      ball == record.ball_hex and kind == record.outcome)
         self._start_next()
 
     def view(self) -> Frame:

@@ -164,17 +164,14 @@ def test_a_headless_run_never_imports_opengl(tmp_path):
     assert result.stdout.strip().splitlines()[-1] == "NO_OPENGL 0", result.stderr
 
 
-def test_a_replayed_kick_the_physics_refuses_is_skipped_and_the_rest_play(autoplay, headless,
-                                                                          tmp_path):
-    played, _, path, _ = autoplay
+def test_a_replayed_kick_the_physics_refuses_is_bad_input_named_by_its_field(autoplay, headless,
+                                                                             tmp_path):
+    _, _, path, _ = autoplay
     tree = json.loads(path.read_text())
     tree["matches"][0]["kicks"][0]["keeper"]["height"] = 9.0  # a nine-metre keeper
     bad = tmp_path / "giant.json"
     bad.write_text(json.dumps(tree))
     summary, result = headless("--replay", str(bad))
-    assert result.returncode == 0, result.stderr
-    assert "replay kick 1 of" in result.stderr and "skipped" in result.stderr
-    assert summary["kicks"][0]["outcome"] == "unplayable"
-    assert summary["replay_identical"] is False
-    rest = summary["kicks"][1:]
-    assert len(rest) == len(played["kicks"]) - 1 and all(k["identical"] for k in rest)
+    assert result.returncode == 2 and summary is None
+    assert result.stderr.strip() == (f"shootout: {bad}.matches[0].kicks[0].keeper.height: 9.0 "
+                                     "is outside 1.6 to 2.1")

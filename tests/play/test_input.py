@@ -98,5 +98,5 @@ def test_a_script_that_is_not_utf8_names_the_file(tmp_path):
 
     path = tmp_path / "keys.txt"
     path.write_bytes(b"10 tap \xe9\n")
-    with pytest.raises(script.ScriptError, match="keys.txt: not UTF-8"):
+    with pytest.raises(script.ScriptError, match="keys.txt:1: the script is not UTF-8"):
         script.load(path)
