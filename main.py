@@ -12,14 +12,20 @@ STARTED = time.perf_counter()  # the loading screen's "time to the menu" counts 
 STATES = ("menu", "select", "match", "replay", "pause", "settings", "results")
 
 
+MAX_SCREENSHOT_FRAMES = 10_000  # frames a screenshot may run first (under 3 minutes of play)
+MAX_KICKS = 10_000  # kicks an autoplay run may ask for (the 200-kick soak is the longest used)
+MAX_SEED = 2**63 - 1
+
+
+def _game_types():
+    """The bounded argparse types (game.cli_args), imported lazily: nothing heavy before parse."""
+    from game import cli_args
+
+    return cli_args
+
+
 def parse_size(text: str) -> tuple[int, int]:
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"size must look like 1280x720, not {text!r}") from None
-    if not (320 <= w <= 7680 and 240 <= h <= 4320):
-        raise argparse.ArgumentTypeError(f"size {w}x{h} is outside 320x240 .. 7680x4320")
-    return w, h
+    return _game_types().size(text)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -41,17 +47,19 @@ def build_parser() -> argparse.ArgumentParser:
                    help="render with the real GL pipeline (no display needed), write a PNG, quit")
     p.add_argument("--state", choices=STATES, default="match",
                    help="with --screenshot: the screen to photograph (default match, mid-kick)")
-    p.add_argument("--frames", type=int, default=1, metavar="N",
-                   help="with --screenshot: frames to run before the picture (default 1)")
+    p.add_argument("--frames", type=_game_types().count(1, MAX_SCREENSHOT_FRAMES), default=1,
+                   metavar="N", help="with --screenshot: frames to run before the picture "
+                   f"(default 1, at most {MAX_SCREENSHOT_FRAMES})")
     head = p.add_argument_group("headless runs (no window, no GL; print one JSON summary)")
     head.add_argument("--headless", action="store_true",
                       help="run under SDL's dummy driver with no window")
     head.add_argument("--autoplay", action="store_true",
                       help="CPU against CPU through menu, select, match, replay and results")
-    head.add_argument("--kicks", type=int, metavar="N",
-                      help="with --autoplay: play whole matches until N kicks have been taken")
-    head.add_argument("--seed", type=int, default=0, metavar="S",
-                      help="seed of the matches played (default 0)")
+    head.add_argument("--kicks", type=_game_types().count(1, MAX_KICKS), metavar="N",
+                      help="with --autoplay: play whole matches until N kicks have been taken "
+                      f"(at most {MAX_KICKS})")
+    head.add_argument("--seed", type=_game_types().count(-MAX_SEED, MAX_SEED), default=0,
+                      metavar="S", help="seed of the matches played (default 0)")
     head.add_argument("--script", metavar="FILE",
                       help="feed key events by frame from FILE (format: README, Headless runs)")
     p.add_argument("--save-replay", metavar="FILE", help="write the replay of the match(es)")
@@ -60,6 +68,22 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --replay: render it to an H.264 MP4 clip and quit (no display "
                         "needed; --size sets the clip's size, default 1280x720)")
     return p
+
+
+def _unwritable(target: str | None) -> str | None:
+    """Why a file cannot be written at `target` (a folder, a missing folder), or None."""
+    from pathlib import Path
+
+    if target is None:
+        return None
+    path = Path(target)
+    if path.is_dir():
+        return "is a folder; name a file"
+    if path.name in ("", ".", ".."):
+        return "names no file"
+    if path.parent != Path("") and not path.parent.is_dir() and path.parent.exists():
+        return f"{path.parent} is not a folder"
+    return None
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -82,6 +106,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--export needs --replay FILE (the replay to render)")
     if args.export and (args.headless or args.screenshot):
         parser.error("--export renders with GL offscreen: not with --headless or --screenshot")
+    for option, target in (("--screenshot", args.screenshot), ("--export", args.export),
+                           ("--save-replay", args.save_replay)):
+        problem = _unwritable(target)
+        if problem:
+            parser.error(f"{option} {target}: {problem}")
 
     # The GL platform must be chosen before anything imports OpenGL.
     from game import display_env

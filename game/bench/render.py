@@ -29,6 +29,9 @@ import statistics
 import sys
 import time
 
+from game.cli_args import count, size
+from game.settings import PRESETS
+
 TARGETS = {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
 SHOTS = ((28.0, 2.4, 1.6), (24.0, -2.8, 0.6), (30.0, 0.8, 2.1), (26.0, -1.5, 1.9))
 
@@ -100,16 +103,17 @@ def main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="python -m game.bench render", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--frames", type=int, default=300)
-    p.add_argument("--moving-frames", type=int, default=120,
+    p.add_argument("--frames", type=count(1, 100_000), default=300)
+    p.add_argument("--moving-frames", type=count(0, 100_000), default=120,
                    help="frames drawn as a moving camera draws them (0: skip)")
-    p.add_argument("--size", default="1280x720")
-    p.add_argument("--preset", default="medium", help="physics preset (default medium)")
+    p.add_argument("--size", type=size, default=(1280, 720), metavar="WxH")
+    p.add_argument("--preset", choices=PRESETS, default="medium",
+                   help="physics preset (default medium)")
     p.add_argument("--no-physics", action="store_true", help="render only: sample flags")
     p.add_argument("--no-cache", action="store_true",
                    help="draw the stadium live every frame (as a moving camera does)")
     args = p.parse_args(argv)
-    w, h = (int(v) for v in args.size.lower().split("x"))
+    w, h = args.size
 
     from game import display_env
 

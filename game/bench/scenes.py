@@ -20,6 +20,7 @@ import time
 from game.physics import Shot
 from game.physics.scene import compose_world, scene_work
 from game.scenes import SCENE_NAMES, default_scenes
+from game.settings import PRESETS
 
 WARM_FRAMES = 60  # a second of play before timing: cloths at rest have fallen asleep
 SHOT = Shot(30.0, 2.0, 1.6)  # into the side of the net, over the keeper's shoulder
@@ -132,7 +133,7 @@ def main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="python -m game.bench scenes")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--quick", action="store_true", help="fewer frames (a rough number, fast)")
-    p.add_argument("--preset", default="medium")
+    p.add_argument("--preset", choices=PRESETS, default="medium")
     args = p.parse_args(argv)
     result = scene_costs(args.quick, args.preset)
     print(json.dumps(result) if args.json else "\n".join(report_lines(result)))

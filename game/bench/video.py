@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from game.cli_args import count
+
 SIZE = (1280, 720)
 FPS = 60
 
@@ -134,7 +136,8 @@ def bench_upload(images: list[np.ndarray], folder: Path | None = None
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m game.bench video", description=__doc__)
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    parser.add_argument("--frames", type=int, default=120, help="frames in the test clip")
+    parser.add_argument("--frames", type=count(0, 100_000), default=120,
+                        help="frames in the test clip")
     parser.add_argument("--no-replay", dest="replay", action="store_false",
                         help="skip exporting a replayed kick (physics + GL renderer)")
     args = parser.parse_args(argv)

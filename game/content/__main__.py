@@ -51,10 +51,20 @@ def main(argv: list[str]) -> int:
             sys.stdout.write(text)
             return 0
         target = Path(args.output)
-        fd, temp = tempfile.mkstemp(dir=target.parent or ".", prefix=target.name, suffix=".tmp")
-        with os.fdopen(fd, "w") as out:
-            out.write(text)
-        os.replace(temp, target)
+        if target.is_dir() or not target.parent.is_dir():
+            where = "is a folder; name a file" if target.is_dir() else \
+                f"its folder {target.parent} does not exist"
+            _parser().error(f"--output {target}: {where}")
+        fd, temp = tempfile.mkstemp(dir=target.parent, prefix=target.name, suffix=".tmp")
+        try:
+            with os.fdopen(fd, "w") as out:
+                out.write(text)
+            os.replace(temp, target)
+        except OSError as exc:
+            Path(temp).unlink(missing_ok=True)
+            print(f"python -m game.content: cannot write {target}: {exc.strerror}",
+                  file=sys.stderr)
+            return 2
         return 0
     problems, checked = check_paths(args.paths, args.data)
     for problem in problems:

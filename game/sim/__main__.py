@@ -13,9 +13,14 @@ import time
 
 import numpy as np
 
+from game.cli_args import number
 from game.physics import FRAME_DT, PRESETS, KeeperSpec, MatchWorld, PhysicsPreset, Shot
 from game.physics.constants import BALL_RADIUS, GOAL_LINE_BACK
 from game.physics.keeper import DIVES
+
+MAX_AIM = 20.0  # m: well past the posts and the bar, still a shot at the goal
+MAX_SPIN = 200.0  # rad/s: about 32 turns a second, far past any real kick's
+MAX_WIND = 40.0  # m/s: a gale (scenes and replays allow the same)
 
 
 def parser() -> argparse.ArgumentParser:
@@ -24,12 +29,15 @@ def parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     s = sub.add_parser("shot", help="one kick from the penalty mark")
     s.add_argument("--speed", type=float, required=True, metavar="S", help="m/s, 1 to 60")
-    s.add_argument("--aim", type=float, nargs=2, required=True, metavar=("X", "Y"),
-                   help="point on the goal plane: metres from the centre (posts at +-3.66), height")
-    s.add_argument("--spin", type=float, nargs=3, default=(0.0, 0.0, 0.0),
-                   metavar=("WX", "WY", "WZ"), help="rad/s (+WY curls the ball toward -x)")
-    s.add_argument("--wind", type=float, nargs=3, default=(0.0, 0.0, 0.0),
-                   metavar=("UX", "UY", "UZ"), help="m/s")
+    s.add_argument("--aim", type=number(-MAX_AIM, MAX_AIM, "m"), nargs=2, required=True,
+                   metavar=("X", "Y"), help="point on the goal plane: metres from the centre "
+                   f"(posts at +-3.66), height; each within +-{MAX_AIM:g} m")
+    s.add_argument("--spin", type=number(-MAX_SPIN, MAX_SPIN, "rad/s"), nargs=3,
+                   default=(0.0, 0.0, 0.0), metavar=("WX", "WY", "WZ"),
+                   help=f"rad/s, each within +-{MAX_SPIN:g} (+WY curls the ball toward -x)")
+    s.add_argument("--wind", type=number(-MAX_WIND, MAX_WIND, "m/s"), nargs=3,
+                   default=(0.0, 0.0, 0.0), metavar=("UX", "UY", "UZ"),
+                   help=f"m/s, each within +-{MAX_WIND:g}")
     s.add_argument("--gust", type=float, default=0.0, help="gust share 0..1")
     s.add_argument("--dive", choices=DIVES, default="none",
                    help="the keeper's dive, chosen at the kick (left = -x)")
