@@ -11,6 +11,8 @@ This module imports neither OpenGL nor pygame's display: it is safe for logic, t
 from __future__ import annotations
 
 import os
+import re
+import secrets
 import stat
 import tempfile
 import time
@@ -473,6 +475,47 @@ def sweep_temporary_files(path: Path) -> list[Path]:
         except OSError:
             pass
     return removed
+
+
+# A clip being exported is written as `.NAME.PID.TOKEN.part.mp4` beside it (game.media.export).
+PARTIAL_CLIP = re.compile(r"^\..+\.(\d+)\.[0-9a-f]{8}\.part\.mp4$")
+
+
+def partial_clip_name(stem: str) -> str:
+    """A fresh temporary name for a clip being exported by this process."""
+    return f".{stem}.{os.getpid()}.{secrets.token_hex(4)}.part.mp4"
+
+
+def sweep_partial_clips(folder: Path) -> list[Path]:
+    """Remove the partial clips in `folder` that no running process is still writing (their
+    writer was killed); called at the game's start and before each export."""
+    removed = []
+    try:
+        names = os.listdir(folder)
+    except OSError:
+        return removed
+    for name in names:
+        found = PARTIAL_CLIP.match(name)
+        if found is None or _alive(int(found.group(1))):
+            continue
+        try:
+            (Path(folder) / name).unlink()
+            removed.append(Path(folder) / name)
+        except OSError:
+            pass
+    return removed
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError):
+        return True
+    return True
 
 
 USER_HEADER = ("# Your Shootout settings: only what differs from config.yaml. Written by the\n"

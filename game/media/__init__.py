@@ -9,7 +9,9 @@ a child process makes the clip while the game goes on).
 
 May import: av, numpy, the standard library, and game.frame (plain data: `VideoView`);
 replay_export also builds frames with game.replay / game.match / game.states.scene, and
-background_export asks game.settings for the player's data folder (beside saved replays). No OpenGL
+background_export asks game.settings for the player's data folder (beside saved replays), and
+export takes the partial clips' names and their sweep from game.settings (one place for every
+temporary file the game leaves to clean). No OpenGL
 here: pictures leave this package as numpy arrays, `game.render.video_texture` uploads them, and
 only replay_export's command-line entry opens the GL renderer (lazily, after choosing the route).
 """

@@ -8,8 +8,8 @@ presses Esc mid-export keeps whatever clip was there before, and never gets a br
 
 from __future__ import annotations
 
+import atexit
 import os
-import secrets
 import sys
 import time
 from collections.abc import Callable, Iterable
@@ -19,6 +19,18 @@ from typing import TextIO
 
 import av
 import numpy as np
+
+from game.settings import partial_clip_name, sweep_partial_clips
+
+_UNFINISHED: set[Path] = set()  # partial clips of this process not yet renamed or removed
+
+
+@atexit.register
+def _remove_unfinished() -> None:
+    """Any exit the process survives (sys.exit mid-export, an unhandled error) leaves no
+    partial clip; a kill is cleaned by the sweep at the next start."""
+    for path in list(_UNFINISHED):
+        path.unlink(missing_ok=True)
 
 Progress = Callable[[int, int], None]  # (frames written, frames expected; 0 when unknown)
 CLIP_SIZE = (1280, 720)  # an exported replay clip's size when none is asked for
@@ -89,9 +101,10 @@ class ClipWriter:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         # Reserve a fresh name with the user's usual permissions (mkstemp would make the clip
         # private to its owner); FFmpeg then writes into it.
-        self.temp_path = self.path.with_name(
-            f".{self.path.stem}.{os.getpid()}.{secrets.token_hex(4)}.part.mp4")
+        sweep_partial_clips(self.path.parent)  # what a killed export left here
+        self.temp_path = self.path.with_name(partial_clip_name(self.path.stem))
         os.close(os.open(self.temp_path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+        _UNFINISHED.add(self.temp_path)
         tmp = os.fspath(self.temp_path)
         try:
             # +faststart puts the index first, so a clip can be played while it is being copied.
@@ -136,6 +149,7 @@ class ClipWriter:
             self._container.close()
             self._open = False
             os.replace(self.temp_path, self.path)
+            _UNFINISHED.discard(self.temp_path)
         except BaseException:
             self.cancel()
             raise
@@ -150,6 +164,7 @@ class ClipWriter:
             except (av.FFmpegError, OSError, ValueError):
                 pass
         self.temp_path.unlink(missing_ok=True)
+        _UNFINISHED.discard(self.temp_path)
 
     def __enter__(self) -> ClipWriter:
         return self

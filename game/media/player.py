@@ -81,6 +81,10 @@ def _describe(exc: BaseException) -> str:
     return f"{exc.__class__.__name__}: {text}"
 
 
+# Larger frames cost memory for nothing on screen (an 8000x8000 intro peaked at 2.56 GB).
+MAX_VIDEO_SIZE = (1920, 1080)
+
+
 def open_video(path: str | os.PathLike) -> tuple[av.container.InputContainer, av.VideoStream,
                                                  VideoInfo]:
     """Open a file's first video stream, or raise VideoProblem saying why it cannot be played."""
@@ -103,6 +107,10 @@ def open_video(path: str | os.PathLike) -> tuple[av.container.InputContainer, av
             raise VideoProblem(path, "unsupported video codec (FFmpeg has no decoder for it)")
         if not stream.width or not stream.height:
             raise VideoProblem(path, f"unsupported video codec {context.name!r}")
+        if stream.width > MAX_VIDEO_SIZE[0] or stream.height > MAX_VIDEO_SIZE[1]:
+            raise VideoProblem(path, f"the video is {stream.width}x{stream.height}; a video may "
+                               f"be at most {MAX_VIDEO_SIZE[0]}x{MAX_VIDEO_SIZE[1]} (the "
+                               "intros are 640x360)")
         rate = stream.average_rate or stream.guessed_rate or stream.base_rate
         fps = float(rate) if rate else 0.0
         if not (1.0 <= fps <= 240.0):

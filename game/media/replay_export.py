@@ -142,6 +142,7 @@ def export_command(args) -> int:
         raise KeyboardInterrupt  # unwinds through ClipWriter, which deletes its temporary file
 
     signal.signal(signal.SIGTERM, stop)
+    signal.signal(signal.SIGHUP, stop)  # a closed terminal: the same clean stop
     from game.media.export import ProgressBar
 
     if getattr(args, "progress", "bar") == "machine":
