@@ -90,13 +90,13 @@ def read_bytes(path: str | os.PathLike, limit: int, folder: str | os.PathLike | 
     `folder`: the file must resolve (through any symlinks) to a place inside it.
     """
     real = os.path.realpath(path)
+    if _is_system(real):
+        raise FileRefused(0, f"{what} is {shown(real)}, a system file, not a regular file")
     if folder is not None:
         inside = os.path.realpath(folder)
         if os.path.commonpath([real, inside]) != inside:
             raise FileRefused(0, f"{what} is a link to {shown(real)}, outside its folder "
                               f"{shown(folder)}; only files inside the folder are read")
-    if _is_system(real):
-        raise FileRefused(0, f"{what} is {shown(real)}, a system file, not a regular file")
     try:
         fd = os.open(real, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
     except FileNotFoundError:
@@ -327,22 +327,36 @@ def _json_number(kind):
     return parse
 
 
+_JSON_TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]|-?[0-9][0-9.eE+-]{' + str(MAX_DIGITS) + ",}")
+
+
+def _line_of(text: str, offset: int) -> int:
+    return text.count("\n", 0, offset) + 1
+
+
 def parse_json(text: str) -> Any:
     """JSON text to plain data: numbers of at most MAX_DIGITS characters, nesting capped
     (FileRefused with the line). NaN and Infinity come back as floats, for the caller's range
     check to refuse with the field's name."""
-    depth = deepest = 0
-    # cheap nesting scan that ignores brackets inside strings
-    for token in re.finditer(r'"(?:[^"\\]|\\.)*"|[\[\]{}]', text):
+    depth = 0
+    # one pass over the tokens that matter (strings skipped whole, so brackets and digits inside
+    # them do not count): nesting, and numbers too long, each refused with its line
+    for token in _JSON_TOKENS.finditer(text):
         char = token.group()[0]
         if char in "[{":
             depth += 1
             if depth > MAX_DEPTH:
-                line = text.count("\n", 0, token.start()) + 1
-                raise FileRefused(line, f"values are nested more than {MAX_DEPTH} deep")
-            deepest = max(deepest, depth)
+                raise FileRefused(_line_of(text, token.start()),
+                                  f"values are nested more than {MAX_DEPTH} deep")
         elif char in "]}":
             depth -= 1
+        elif char != '"':
+            key = re.search(r'"([^"\\]{1,40})"\s*:\s*$', text[max(0, token.start() - 60):
+                                                            token.start()])
+            field_name = f"{shown(key.group(1))}: " if key else ""
+            raise FileRefused(_line_of(text, token.start()),
+                              f"{field_name}the number {token.group()[:12]}... has more than "
+                              f"{MAX_DIGITS} characters")
     try:
         return json.loads(text, parse_int=_json_number(int), parse_float=_json_number(float))
     except json.JSONDecodeError as exc:

@@ -9,6 +9,7 @@ line and field; it never raises for bad content.
 from __future__ import annotations
 
 import difflib
+import os
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -16,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from game.content.safe_yaml import Document, dotted
+from game.safe_read import shown
 
 COLOUR_PATTERN = r"^#[0-9a-fA-F]{6}$"
 
@@ -89,11 +91,13 @@ class Variant:
 
 
 def shown_path(path: Path) -> str:
-    """A path relative to the working folder when it is under it (shorter messages)."""
+    """A path relative to the working folder when it is under it (shorter messages), with any
+    control character in a file name escaped."""
     try:
-        return str(Path(path).resolve().relative_to(Path.cwd()))
+        # abspath, not resolve: a file that is a link is named by its own path, not its target
+        return shown(Path(os.path.abspath(path)).relative_to(Path.cwd().resolve()))
     except ValueError:
-        return str(path)
+        return shown(path)
 
 
 def _num(value: float | None) -> str:

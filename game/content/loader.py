@@ -23,6 +23,7 @@ from game.content.fields import Checker, Problem
 from game.content.fields import shown_path as _shown
 from game.content.safe_yaml import ContentFileError, read_document
 from game.content.schema import Character, PowerUp, check_character, check_powerup
+from game.safe_read import shown as _escaped
 
 DATA_DIR = Path(__file__).resolve().parent.parent.parent / "data"
 FOLDERS = {"characters": "character", "powerups": "powerup"}  # sub-folder -> kind of file
@@ -116,7 +117,7 @@ def check_file(path: Path, kind: str, folder: Path
     shown = _shown(path)
     ident = path.stem
     if not ID_PATTERN.match(ident):
-        return None, [Problem(shown, 1, "", f"the file name '{path.name}' must be an id: "
+        return None, [Problem(shown, 1, "", f"the file name '{_escaped(path.name)}' must be an id: "
                               "lower-case letters, digits, _ or -, at most 32, then .yaml")]
     try:
         document = read_document(path)

@@ -81,6 +81,9 @@ def parse(text: str, source: str = "<script>") -> dict[int, list[tuple[str, int]
 
 def _count(text: str, where: str, what: str) -> int:
     """A whole number of at most 12 digits (a longer one is past every limit anyway)."""
+    if re.fullmatch(r"-?[0-9]{13,}", text):
+        raise ScriptError(f"{where}: {text[:12]}...: {what} of at most 12 digits (the run "
+                          f"stops at frame {HEADLESS_FRAME_LIMIT} anyway)")
     if not re.fullmatch(r"-?[0-9]{1,12}", text):
         raise ScriptError(f"{where}: {what}, not {shown(repr(text[:20]))}")
     return int(text)

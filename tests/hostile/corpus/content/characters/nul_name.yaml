@@ -1,0 +1,26 @@
+# Titan: the biggest keeper there is, and he can be bigger still.
+format: 1
+name: "Ti\0tan"
+description: Huge and slow. Grows to fill the goal for a few seconds.
+colours:
+  shirt: "#8e2b2b"
+  shorts: "#1c1c1c"
+  gloves: "#f1c40f"
+body:
+  height: 2.04
+  reach: 0.95
+stats:
+  speed: 3.6
+  dive: 4.6
+  reaction: 0.26
+power:
+  name: Colossus
+  description: Grows to 1.3 times his size for 3 seconds.
+  effects:
+    - type: grow
+      scale: 1.3
+      duration: 3.0
+  limit:
+    uses: 2
+video: videos/titan.mp4
+flag: textures/flag_titan.png
