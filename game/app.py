@@ -442,7 +442,9 @@ def run(args: Namespace, route: str) -> int:
     user_path = Path(args.user_settings) if getattr(args, "user_settings", None) else None
     settings, base, messages = load_all(Path(args.config) if args.config else None, user_path)
     _report(messages)
-    settings_module.sweep_partial_clips(settings_module.user_data_dir() / "clips")  # killed F9s
+    data = settings_module.user_data_dir()  # what killed writers left: F9 clips, the last replay
+    settings_module.sweep_partial_clips(data / "clips")
+    settings_module.sweep_temporary_files(data / "replays" / "last.json")
     width, height = args.size or (settings["window.width"], settings["window.height"])
     fullscreen = settings["window.fullscreen"] if args.fullscreen is None else args.fullscreen
     headless = route == "dummy"

@@ -163,6 +163,10 @@ def export_command(args) -> int:
     except OSError as exc:
         print(f"shootout: cannot write {clip}: {exc.strerror or exc}", file=sys.stderr)
         return 2
+    except ValueError as exc:  # a kick the physics refuses that game.replay.load let through
+        print(f"shootout: {args.replay}: a kick cannot be played ({exc}); no clip written to "
+              f"{clip}", file=sys.stderr)
+        return 2
     frames = replay_steps(kicks)
     print(f"wrote {written}: {frames} frames, {size[0]}x{size[1]}, {frames / CLIP_FPS:.2f} s, "
           f"{len(kicks)} kick{'s' if len(kicks) != 1 else ''}")

@@ -168,3 +168,16 @@ def test_a_script_that_is_a_fifo_is_refused_at_once(tmp_path):
     result = run(["main.py", "--headless", "--script", str(path)], tmp_path, timeout=60)
     assert result.returncode == 2
     assert result.stderr.startswith(f"shootout: {path}: the script is not a regular file")
+
+
+def test_a_scene_file_that_is_a_fifo_falls_back_without_hanging(tmp_path):
+    from game.scenes import FALLBACK, SCENES_DIR, load_scenes
+
+    folder = tmp_path / "scenes"
+    shutil.copytree(SCENES_DIR, folder)
+    (folder / "match.yaml").unlink()
+    os.mkfifo(folder / "match.yaml")
+    scenes = load_scenes(folder)
+    assert scenes.get("match") == FALLBACK["match"]
+    assert scenes.problems[0] == (f"{(folder / 'match.yaml').relative_to(ROOT)}:1: the file is "
+                                  "not a regular file (a FIFO, a device or a folder)")
