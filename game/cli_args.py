@@ -3,7 +3,7 @@ inside a stated range, or argparse prints the usage and exits 2 (never a traceba
 
     p.add_argument("--wind", type=number(-40, 40, "m/s"), nargs=3)
     p.add_argument("--frames", type=count(1, 100_000))
-    p.add_argument("--size", type=size)
+    p.add_argument("--size", type=size)  # or sized(smallest, largest)
 
 May import the standard library only.
 """
@@ -49,13 +49,21 @@ def count(lo: int, hi: int):
     return parse
 
 
-def size(text: str) -> tuple[int, int]:
-    """An argparse type: WxH within MIN_SIZE .. MAX_SIZE."""
-    found = re.fullmatch(r"([0-9]{1,5})[xX]([0-9]{1,5})", text.strip())
-    if found is None:
-        raise argparse.ArgumentTypeError(f"size must look like 1280x720, not {text[:40]!r}")
-    w, h = int(found.group(1)), int(found.group(2))
-    if not (MIN_SIZE[0] <= w <= MAX_SIZE[0] and MIN_SIZE[1] <= h <= MAX_SIZE[1]):
-        raise argparse.ArgumentTypeError(
-            f"size {w}x{h} is outside {MIN_SIZE[0]}x{MIN_SIZE[1]} .. {MAX_SIZE[0]}x{MAX_SIZE[1]}")
-    return w, h
+def sized(smallest: tuple[int, int] = MIN_SIZE, largest: tuple[int, int] = MAX_SIZE):
+    """An argparse type: WxH from `smallest` to `largest`."""
+    def parse(text: str) -> tuple[int, int]:
+        found = re.fullmatch(r"([0-9]{1,5})[xX]([0-9]{1,5})", text.strip())
+        if found is None:
+            raise argparse.ArgumentTypeError(f"size must look like 1280x720, not {text[:40]!r}")
+        w, h = int(found.group(1)), int(found.group(2))
+        if not (smallest[0] <= w <= largest[0] and smallest[1] <= h <= largest[1]):
+            raise argparse.ArgumentTypeError(
+                f"size {w}x{h} is outside {smallest[0]}x{smallest[1]} .. "
+                f"{largest[0]}x{largest[1]}")
+        return w, h
+
+    parse.__name__ = "size"
+    return parse
+
+
+size = sized()  # a window's or a clip's size: window.width / window.height's ranges

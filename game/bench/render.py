@@ -29,7 +29,7 @@ import statistics
 import sys
 import time
 
-from game.cli_args import count, size
+from game.cli_args import MAX_SIZE, count, sized
 from game.settings import PRESETS
 
 TARGETS = {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
@@ -106,7 +106,8 @@ def main(argv: list[str]) -> int:
     p.add_argument("--frames", type=count(1, 100_000), default=300)
     p.add_argument("--moving-frames", type=count(0, 100_000), default=120,
                    help="frames drawn as a moving camera draws them (0: skip)")
-    p.add_argument("--size", type=size, default=(1280, 720), metavar="WxH")
+    p.add_argument("--size", type=sized((16, 16), MAX_SIZE), default=(1280, 720),
+                   metavar="WxH")
     p.add_argument("--preset", choices=PRESETS, default="medium",
                    help="physics preset (default medium)")
     p.add_argument("--no-physics", action="store_true", help="render only: sample flags")
