@@ -19,9 +19,8 @@ REPLAYS = CORPUS / "replays"
 SCRIPTS = CORPUS / "scripts"
 
 
-def check(*paths) -> tuple[int, list[str]]:
-    result = run(["-m", "game.content", "check", *map(str, paths)], CORPUS.parent / ".home",
-                 timeout=60)
+def check(*paths, home) -> tuple[int, list[str]]:
+    result = run(["-m", "game.content", "check", *map(str, paths)], home, timeout=60)
     return result.returncode, result.stdout.splitlines()
 
 
@@ -32,9 +31,10 @@ def check(*paths) -> tuple[int, list[str]]:
     ("deep.yaml", 27, "YAML syntax error: exceeded maximum nesting depth"),
     ("aliases.yaml", 34, "the file expands to more than 5000 values"),
 ])
-def test_a_hostile_content_file_is_one_problem_with_its_line_and_field(name, line, message):
+def test_a_hostile_content_file_is_one_problem_with_its_line_and_field(tmp_path, name, line,
+                                                                      message):
     path = CONTENT / "characters" / name
-    code, lines = check(path)  # a hang (an alias bomb) fails by the run's own timeout
+    code, lines = check(path, home=tmp_path)  # an alias bomb that hung would hit the timeout
     assert code == 1
     assert len(lines) == 1 and lines[0].startswith(
         f"tests/hostile/corpus/content/characters/{name}:{line}: {message}")
@@ -59,7 +59,7 @@ def test_a_content_file_that_is_not_a_plain_file_in_its_folder_is_refused(tmp_pa
     outside = tmp_path / "elsewhere.yaml"
     shutil.copyfile(ROOT / "data" / "characters" / "titan.yaml", outside)
     make(characters / "titan.yaml", outside)
-    code, lines = check(characters.parent)  # a FIFO must not hang the check
+    code, lines = check(characters.parent, home=tmp_path)  # a FIFO must not hang the check
     assert code == 1
     assert len(lines) == 1  # one line: no /proc file's text leaks into it
     assert lines[0].startswith(f"{(characters / 'titan.yaml').relative_to(ROOT)}:1: {message}")
@@ -132,19 +132,30 @@ def test_a_replay_that_is_not_a_small_regular_file_is_refused_at_once(tmp_path, 
 
 
 def test_an_edited_outcome_is_not_identical(tmp_path):
-    recorded = json.loads((REPLAYS / "outcome_edited.json").read_text())
-    original = json.loads((REPLAYS / "one_kick.json").read_text())
+    """Recorded here (not from the corpus) so that the kick is this physics' own, bit for bit."""
+    config = tmp_path / "fast.yaml"
+    config.write_text("physics:\n  preset: low\ngame:\n  replays: false\n")
+    recorded = tmp_path / "match.json"
+    result = run(["main.py", "--config", str(config), "--headless", "--autoplay",
+                  "--save-replay", str(recorded)], tmp_path, timeout=300)
+    assert result.returncode == 0
+    tree = json.loads(recorded.read_text())
+    tree["matches"][0]["kicks"] = tree["matches"][0]["kicks"][:1]
+    kick = tree["matches"][0]["kicks"][0]
+    (tmp_path / "one_kick.json").write_text(json.dumps(tree))
+    played = kick["outcome"]
+    kick["outcome"] = "goal" if played != "goal" else "saved"
+    (tmp_path / "edited.json").write_text(json.dumps(tree))
     runs = {}
-    for name in ("one_kick.json", "outcome_edited.json"):
-        result = run(["main.py", "--headless", "--replay", str(REPLAYS / name)], tmp_path,
-                     timeout=120)
+    for name in ("one_kick.json", "edited.json"):
+        result = run(["main.py", "--config", str(config), "--headless", "--replay",
+                      str(tmp_path / name)], tmp_path, timeout=120)
         assert result.returncode == 0
         runs[name] = json.loads(result.stdout)
     assert runs["one_kick.json"]["replay_identical"] is True
-    [kick] = runs["outcome_edited.json"]["kicks"]
-    assert kick["outcome"] == original["matches"][0]["kicks"][0]["outcome"]
-    assert kick["recorded_outcome"] == recorded["matches"][0]["kicks"][0]["outcome"]
-    assert kick["identical"] is False and runs["outcome_edited.json"]["replay_identical"] is False
+    [again] = runs["edited.json"]["kicks"]
+    assert again["outcome"] == played and again["recorded_outcome"] == kick["outcome"]
+    assert again["identical"] is False and runs["edited.json"]["replay_identical"] is False
 
 
 @pytest.mark.parametrize(("name", "message"), [
