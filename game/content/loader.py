@@ -158,6 +158,8 @@ def check_paths(paths: Sequence[str | os.PathLike] = (),
                         if p.parent == root]
         elif root.is_dir():
             targets += [(p, k, root) for p, k in content_files(root, notes)]
+        elif os.path.lexists(root):  # a FIFO, a device, a dangling link: never opened
+            problems.append(Problem(_shown(root), 0, "", "not a regular file or a folder"))
         else:
             problems.append(Problem(_shown(root), 0, "", "no such file or folder"))
     problems += notes

@@ -192,3 +192,12 @@ def test_a_scene_file_that_is_a_fifo_falls_back_without_hanging(tmp_path):
     assert scenes.get("match") == FALLBACK["match"]
     assert scenes.problems[0] == (f"{(folder / 'match.yaml').relative_to(ROOT)}:1: the file is "
                                   "not a regular file (a FIFO, a device or a folder)")
+
+
+def test_checking_a_fifo_by_name_says_what_it_is_without_opening_it(tmp_path):
+    characters = _content_folder(tmp_path)
+    os.mkfifo(characters / "titan.yaml")
+    code, lines = check(characters / "titan.yaml", home=tmp_path)
+    assert code == 1
+    assert lines == [f"{(characters / 'titan.yaml').relative_to(ROOT)}: not a regular file or "
+                     "a folder"]
