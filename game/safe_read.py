@@ -12,7 +12,8 @@ a download), so each is read the same careful way:
 - YAML is composed by PyYAML's safe loader after a scan of its events caps the nesting, then
   walked under a budget of values (an alias counts each time it is used), with a cap on the
   digits of a number and on the length of a string; strings with control characters are
-  refused (`check_text`); JSON is parsed with the same caps on digits and nesting.
+  refused (`control_character` finds them); JSON is parsed with the same caps on digits and
+  nesting.
 
 Every refusal is a `FileRefused(line, message)`; callers print it as `file[:line]: message`
 (the message starts with the field when there is one). `shown` makes any text safe to print:
@@ -70,13 +71,6 @@ def control_character(text: str) -> str | None:
     """The first control character in `text`, escaped ('\\x00'), or None when there is none."""
     found = _CONTROL.search(text)
     return shown(found.group()) if found else None
-
-
-def check_text(text: str, what: str, allow_newlines: bool = True) -> None:
-    """Refuse a string holding control characters (or a newline, where one cannot be)."""
-    bad = control_character(text) or (None if allow_newlines or "\n" not in text else "\\n")
-    if bad:
-        raise FileRefused(0, f"{what}: holds the control character {bad}")
 
 
 def _is_system(path: str) -> bool:
