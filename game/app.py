@@ -117,6 +117,8 @@ class App:
         self.fullscreen = bool(settings["window.fullscreen"]) and not headless
         self.window = None  # game.render.window when there is a real window (run() sets it)
         self.keep_replays = True  # a screenshot's shootout must not replace the player's last
+        self.banner_frames = 0  # drawn match frames showing the current kick's result banner
+        self.focus_lost = False  # the window lost focus since the last step (pauses a match)
 
     # the stack ------------------------------------------------------------------------------
     @property
@@ -259,13 +261,21 @@ class App:
         side = result.setup.kicker
         self.kicks.append({
             "match": self._match_no, "kick": result.setup.index + 1,
-            "kicker": session.sides[side].name, "kicker_side": side + 1,
+            "kicker": session.sides[side].name, "kicker_side": side,
             "outcome": result.outcome, "scored": result.scored,
             "score": list(session.rules.score),
             "sudden_death": result.setup.index >= 2 * session.rules.regulation,
+            "banner_frames": self.banner_frames,
+            "replay_score": None,  # set by the kick's replay when it starts (none: no replay)
         })
+        self.banner_frames = 0
         if len(self.kicks) == 10:
             self.memory["after_10_kicks"] = round(memory_mb(), 1)
+
+    def note_replay_score(self, score) -> None:
+        """The kick replay's scoreboard as it started, into the last kick's summary entry."""
+        if self.kicks and "replay_score" in self.kicks[-1]:
+            self.kicks[-1]["replay_score"] = [int(score[0]), int(score[1])]
 
     def end_match(self, session) -> None:
         from game import replay
@@ -273,7 +283,7 @@ class App:
         rules = session.rules
         self.matches.append({
             "score": list(rules.score), "winner": session.sides[rules.winner].name,
-            "winner_side": rules.winner + 1, "kicks": rules.kicks_taken,
+            "winner_side": rules.winner, "kicks": rules.kicks_taken,
             "ended_early": rules.ended_early, "sudden_death": rules.went_to_sudden_death,
         })
         match = replay.match_from_session(session)
@@ -295,7 +305,7 @@ class App:
     def record_replayed_kick(self, match, record, outcome: str, identical: bool) -> None:
         side = record.setup.kicker
         self.kicks.append({"kick": record.setup.index + 1, "kicker": match.sides[side].name,
-                           "kicker_side": side + 1, "outcome": outcome,
+                           "kicker_side": side, "outcome": outcome,
                            "recorded_outcome": record.outcome, "identical": identical})
         self.replay_identical = identical if self.replay_identical is None else (
             self.replay_identical and identical)
@@ -335,6 +345,8 @@ class App:
             self.resize(*getattr(event, "size", pygame.display.get_window_size()))
         elif event.type == pygame.WINDOWSIZECHANGED:
             self.resize(getattr(event, "x", 0), getattr(event, "y", 0))
+        elif event.type == pygame.WINDOWFOCUSLOST and not self.headless:
+            self.focus_lost = True  # the next step tells the top state ("focus_lost")
         self.input.handle(event)
         if self.input.messages:
             _report(self.input.messages)
@@ -349,6 +361,9 @@ class App:
             self.debug = not self.debug
         if "fullscreen" in system:  # no window (headless, screenshots): nothing to toggle
             self.toggle_fullscreen()
+        if self.focus_lost:
+            self.focus_lost = False
+            system = frozenset(system) | {"focus_lost"}
         self.top.update(controls, system)
         self.steps += 1
 
@@ -359,7 +374,10 @@ class App:
             if not self.running or not self.stack:
                 return  # quit during this frame: nothing more is drawn or counted
         began = time.perf_counter()
-        self.renderer.draw(self.top.view())
+        frame = self.top.view()
+        if frame.scene == "match" and frame.hud is not None and frame.hud.banner:
+            self.banner_frames += 1
+        self.renderer.draw(frame)
         self.last_frame_ms = (time.perf_counter() - began) * 1000
         self.frames += 1
 
@@ -422,10 +440,10 @@ def screenshot_state(app: App, name: str):
     while match.session.step(idle) is None:
         pass
     replay = KickReplay(app, match.session.results[-1], sides)
-    while not replay.kick.struck and replay._advance():
+    while not replay.kick.struck and replay.show._advance():
         pass
     for _ in range(10):
-        replay._advance()
+        replay.show._advance()
     return replay
 
 

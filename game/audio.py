@@ -12,7 +12,8 @@ from pathlib import Path
 from typing import Any
 
 SOUNDS_DIR = Path(__file__).resolve().parent.parent / "data" / "sounds"
-NAMES = ("kick", "post", "net", "whistle", "crowd", "crowd_cheer", "crowd_groan")
+NAMES = ("kick", "post", "net", "whistle", "crowd", "crowd_cheer", "crowd_groan", "power",
+         "refused")
 
 
 def _stderr(line: str) -> None:

@@ -53,6 +53,8 @@ class KickerView:
     facing: float  # radians about y; 0 faces -z (toward the goal)
     run_up: float  # 0 at the start of the run-up, 1 when the foot meets the ball
     primary: tuple[float, float, float] = (0.8, 0.1, 0.1)
+    # once the kick is decided: "celebrate" (arms up) or "slump" (head down); "" before
+    mood: str = ""
 
 
 @dataclass

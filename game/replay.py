@@ -11,7 +11,7 @@ Format (JSON, UTF-8), version 1:
                   "kicks": [{"index": 0, "kicker": 0, "seed": 123, "preset": "medium",
                              "keeper": {...}, "wind": [1.2, 0.0, 0.0],
                              "powers": ["titan", null], "powers_started": [[40, 1]],
-                             "powerup": "big_gloves" | null,
+                             "powerup": "big_gloves" | null, "timeouts": [8.0, 3.0] | [null, null],
                              "inputs": [[p1, p2, n], ...], "outcome": "goal",
                              "ball": ["0x1.2p+1", "0x1.cp-4", "-0x1.8p+0"]}]}]}
 
@@ -22,7 +22,10 @@ up in the content at playback), `powers_started` the [step, side] where a power 
 starts powers there rather than re-judging the special key, because whether a press worked
 depended on uses and cooldown left over from earlier kicks. `powerup` names the power-up that
 appeared for the kick (drawn from its seed; recorded so a replay applies the same one at the
-strike; missing in older files: none). Files are written atomically.
+strike; missing in older files: none). `timeouts` are the kick's idle timeouts in seconds (aim,
+meter; null: none), which a replay needs to time out where the kick did; older files lack it and
+had the fixed 8 s and 3 s. Sides are counted from 0 here as everywhere (`kicker`, `winner`: side 0
+is player 1, who kicks first). Files are written atomically.
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from game.match.kick import KickSetup
+from game.match.kick import LEGACY_TIMEOUTS, KickSetup
 from game.match.session import KickResult, MatchSession, Side
 from game.settings import PRESETS, atomic_write_text
 
@@ -100,7 +103,7 @@ def _kick_json(k: ReplayKick | KickResult) -> dict[str, Any]:
     s = k.setup
     return {"index": s.index, "kicker": s.kicker, "seed": s.seed, "preset": s.preset,
             "keeper": dict(s.keeper), "wind": list(s.wind), "powers": list(s.powers),
-            "powerup": s.powerup,
+            "powerup": s.powerup, "timeouts": list(s.timeouts),
             "inputs": run_length(k.inputs), "powers_started": [list(a) for a in k.activations],
             "outcome": k.outcome, "ball": list(k.ball_hex)}
 
@@ -169,7 +172,8 @@ def load(path: Path) -> Replay:
                               wind=tuple(float(w) for w in wind),
                               preset=_preset(k, kw),
                               powers=_powers(k.get("powers", [None, None]), kw),
-                              powerup=_powerup(k.get("powerup"), kw))
+                              powerup=_powerup(k.get("powerup"), kw),
+                              timeouts=_timeouts(k, kw))
             if setup.kicker not in (0, 1):
                 raise ReplayError(f"{kw}.kicker: expected side 0 or 1, got {setup.kicker}")
             runs = _need(k, "inputs", list, kw)
@@ -216,6 +220,20 @@ def _powers(value, where: str) -> tuple[str | None, str | None]:
             and all(v is None or isinstance(v, str) for v in value)):
         raise ReplayError(f"{where}.powers: expected two character ids (or null)")
     return (value[0], value[1])
+
+
+def _timeouts(tree: dict, where: str) -> tuple[float | None, float | None]:
+    """The kick's idle timeouts ([aim, meter] seconds, null: none). Files from before they were
+    a setting lack the field: every kick then had the old fixed ones."""
+    if "timeouts" not in tree:
+        return LEGACY_TIMEOUTS
+    value = tree["timeouts"]
+    if not (isinstance(value, list) and len(value) == 2 and all(
+            v is None or (isinstance(v, int | float) and not isinstance(v, bool)
+                          and 0.0 < float(v) <= 600.0) for v in value)):
+        raise ReplayError(f"{where}.timeouts: expected [aim, meter] seconds (0-600) or null")
+    return (None if value[0] is None else float(value[0]),
+            None if value[1] is None else float(value[1]))
 
 
 def _powerup(value, where: str) -> str | None:

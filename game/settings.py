@@ -114,6 +114,9 @@ def _declare() -> tuple[Setting, ...]:
         Setting("audio.crowd_volume", "float", 0.6, "Crowd ambience", 0.0, 1.0),
         Setting("physics.preset", "choice", "medium", "Physics quality preset", choices=PRESETS),
         Setting("game.replays", "bool", True, "Show a slow-motion replay after each kick"),
+        Setting("game.idle_timeouts", "bool", False,
+                "Take an idle player's kick for him (8 s to aim, 3 s on the meter; the last 3 s "
+                "are counted down)"),
     ]
     for player in PLAYERS:
         for action in ACTIONS:

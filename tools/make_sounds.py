@@ -83,8 +83,25 @@ def groan(rng) -> np.ndarray:
     return (3.5 * voices + moan) * np.minimum(1, t / 0.1) * np.exp(-t * 1.5)
 
 
+def power(rng) -> np.ndarray:
+    """A special power starts: a rising shimmer (two detuned sweeps)."""
+    t = _t(0.5)
+    sweep = 440 + 900 * t / 0.5
+    tone = sum(np.sin(2 * np.pi * np.cumsum(sweep * d) / RATE) for d in (1.0, 1.5, 2.01))
+    sparkle = _lowpass(rng.normal(0, 1, t.size), 6000) * 0.15
+    return (0.3 * tone + sparkle) * np.minimum(1, t / 0.02) * np.exp(-t * 4)
+
+
+def refused(rng) -> np.ndarray:
+    """A press that does nothing (no uses left, cooling down): a short low buzz, twice."""
+    t = _t(0.3)
+    buzz = np.sign(np.sin(2 * np.pi * 110 * t)) * 0.3 + 0.02 * rng.normal(0, 1, t.size)
+    gate = ((t % 0.15) < 0.1).astype(float)
+    return _lowpass(buzz * gate, 1200) * np.exp(-t * 3)
+
+
 SOUNDS = {"kick": kick, "post": post, "net": net, "whistle": whistle, "crowd": crowd,
-          "crowd_cheer": cheer, "crowd_groan": groan}
+          "crowd_cheer": cheer, "crowd_groan": groan, "power": power, "refused": refused}
 
 
 def write_wav(path: Path, samples: np.ndarray) -> None:

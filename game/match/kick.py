@@ -22,9 +22,13 @@ from game.match.world import physics
 AIM_RATE = 1.1  # aim units per second while a direction is held
 SPIN_RATE = 2.0
 AIM_START = (0.0, 0.3)
-AIM_TIMEOUT = 8.0  # s: the meter starts by itself after this long
+AIM_TIMEOUT = 8.0  # s: with idle timeouts on, the meter starts by itself after this long
 METER_PERIOD = 1.0  # s from empty to full; then it falls back
-METER_TIMEOUT = 3.0  # s: the meter locks by itself
+METER_TIMEOUT = 3.0  # s: with idle timeouts on, the meter locks by itself
+LEGACY_TIMEOUTS = (AIM_TIMEOUT, METER_TIMEOUT)  # what every kick had before they were a setting
+COUNTDOWN = 3.0  # s: the last seconds of a timeout are counted down on screen
+RESULT_BEAT = 2.0  # s the result is shown (banner, sound, camera) before the kick ends
+RESULT_SKIP_AFTER = 0.5  # s into the beat from which shoot (either player) cuts it short
 RUNUP_TIME = 0.6
 FLIGHT_TIMEOUT = 8.0  # s of world time after the strike before the kick is called
 SPEED_MIN, SPEED_MAX = 12.0, 34.0  # m/s at power 0 and 1
@@ -53,6 +57,9 @@ class KickSetup:
     preset: str = "medium"
     powers: tuple[str | None, str | None] = (None, None)  # character whose power each side has
     powerup: str | None = None  # id of the power-up that appeared for this kick (content)
+    # (aim, meter) seconds before an idle kicker's kick is taken for him; None: never (the
+    # default for people). Part of the setup because a replay must time out where the kick did.
+    timeouts: tuple[float | None, float | None] = (None, None)
 
 
 @dataclass
@@ -74,6 +81,11 @@ class Kick:
     forced: dict[int, tuple[int, ...]] | None = None  # replays: step -> sides whose power starts
     powerup: object | None = None  # the kick's power-up (game.content PowerUp), or None
     powerup_state: object | None = None  # its one-use PowerState once it has been applied
+    decided_step: int | None = None  # the step on which the world decided the outcome
+    strike_step: int | None = None  # the step on which the ball was struck
+    # special-key presses that reached a power: (step, side, started, why not); the HUD's
+    # feedback reads the last one per side
+    presses: list[tuple[int, int, bool, str]] = field(default_factory=list)
 
     @property
     def kicker(self) -> int:
@@ -104,6 +116,34 @@ class Kick:
     def outcome(self):
         return self.world.outcome
 
+    @property
+    def decided(self) -> bool:
+        """The world has decided the kick (goal, save, post, wide, over): the result beat runs."""
+        return self.decided_step is not None
+
+    @property
+    def result_age(self) -> float:
+        """Seconds since the outcome was decided (0 before)."""
+        if self.decided_step is None:
+            return 0.0
+        return (self.steps - self.decided_step) * physics().FRAME_DT
+
+    @property
+    def since_strike(self) -> float | None:
+        """Seconds since the ball was struck, or None before."""
+        if self.strike_step is None:
+            return None
+        return (self.steps - self.strike_step) * physics().FRAME_DT
+
+    @property
+    def timeout_left(self) -> float | None:
+        """Seconds before an idle kicker's aim or meter is taken for him, or None (no timeout
+        in this phase)."""
+        limit = {"aim": self.setup.timeouts[0], "power": self.setup.timeouts[1]}.get(self.phase)
+        if limit is None:
+            return None
+        return max(0.0, float(limit) - self.phase_time)
+
     def step(self, controls: tuple[Controls, Controls], shot_type) -> None:
         """One fixed step: the kicker's and keeper's inputs, then the world."""
         self.inputs.append((controls[0].code, controls[1].code))
@@ -118,13 +158,14 @@ class Kick:
                                         0.0, 1.0))
             self.spin = float(np.clip(
                 self.spin + kicker.axis("spin_left", "spin_right") * SPIN_RATE * dt, -1.0, 1.0))
+        timed_out = self._timed_out()
         if self.phase == "aim":
-            if "shoot" in kicker.pressed or self.phase_time >= AIM_TIMEOUT:
+            if "shoot" in kicker.pressed or timed_out:
                 self._enter("power")
                 self.power = 0.0
         elif self.phase == "power":
             self.power = meter(self.phase_time)
-            if "shoot" in kicker.pressed or self.phase_time >= METER_TIMEOUT:
+            if "shoot" in kicker.pressed or timed_out:
                 self.locked_power = self.power
                 self._enter("runup")
         elif self.phase == "runup" and self.phase_time >= RUNUP_TIME:
@@ -133,9 +174,26 @@ class Kick:
         self._keeper(keeper)
         self._powers(controls)
         self.world.step()
-        if self.phase == "flight" and (self.world.settled or self.phase_time >= FLIGHT_TIMEOUT
-                                       or not self.world.finite):
-            self._enter("done")
+        if self.phase == "flight":
+            if self.decided_step is None and self.world.outcome is not None:
+                self.decided_step = self.steps
+            if self._beat_over(controls) or self.phase_time >= FLIGHT_TIMEOUT \
+                    or not self.world.finite:
+                self._enter("done")
+
+    def _timed_out(self) -> bool:
+        left = self.timeout_left
+        return left is not None and left <= 0.0
+
+    def _beat_over(self, controls: tuple[Controls, Controls]) -> bool:
+        """The result has been shown for RESULT_BEAT, or a player cut it short with shoot
+        (after RESULT_SKIP_AFTER): the kick ends, and its replay or the next kick follows."""
+        if self.decided_step is None:
+            return False
+        age = self.result_age
+        if age >= RESULT_BEAT - 1e-9:
+            return True
+        return age >= RESULT_SKIP_AFTER and any("shoot" in c.pressed for c in controls)
 
     def _enter(self, phase: str) -> None:
         self.phase = phase
@@ -193,7 +251,16 @@ class Kick:
             else:
                 wanted = (side == self.keeper and "special" in controls[side].pressed
                           and self.phase != "done")
-            if wanted and power.use(self.world):
+            if not wanted:
+                continue
+            if self.forced is not None:
+                if power.use(self.world):
+                    self.activations.append((self.steps, side))
+                continue
+            why = power.why_not(self.world)
+            started = why is None and power.use(self.world)
+            self.presses.append((self.steps, side, started, "" if started else (why or "")))
+            if started:
                 self.activations.append((self.steps, side))
 
     def _strike(self, shot_type) -> None:
@@ -206,6 +273,7 @@ class Kick:
             spin=(0.0, -self.spin * SPIN_RAD_S, 0.0),  # +spin curls to the kicker's right
         )
         self.world.kick(self.shot)
+        self.strike_step = self.steps
         self.power = None
         self._apply_powerup()
 

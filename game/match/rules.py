@@ -85,6 +85,30 @@ class Shootout:
         self.record_[side].append(bool(scored))
         return side
 
+    def history(self) -> list[tuple[int, bool]]:
+        """Every kick taken, in order: (side, scored)."""
+        out = []
+        for i in range(self.kicks_taken):
+            side = self.first if i % 2 == 0 else 1 - self.first
+            out.append((side, self.record_[side][i // 2]))
+        return out
+
+    def board(self, upto: int | None = None, pending: bool | None = None
+              ) -> tuple[tuple[int, int], tuple[tuple[str, ...], tuple[str, ...]]]:
+        """(score, dots) as the scoreboard shows them after the first `upto` kicks (None: all
+        taken) and, when `pending` is not None, kick number `upto` already decided that way:
+        the HUD counts a goal the moment the ball is in, before the kick's record is made."""
+        kicks = self.history()[:upto]
+        if pending is not None:
+            i = len(kicks)
+            kicks.append((self.first if i % 2 == 0 else 1 - self.first, bool(pending)))
+        dots: tuple[list[str], list[str]] = ([], [])
+        score = [0, 0]
+        for side, scored in kicks:
+            dots[side].append("goal" if scored else "miss")
+            score[side] += int(scored)
+        return (score[0], score[1]), (tuple(dots[0]), tuple(dots[1]))
+
     def dots(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
         """The kick record for the HUD: "goal" / "miss" per kick taken, per side."""
         return tuple(tuple("goal" if s else "miss" for s in r) for r in self.record_)  # type: ignore

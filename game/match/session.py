@@ -115,8 +115,10 @@ class MatchSession:
 
     def __init__(self, sides: tuple[Side, Side], seed: int = 0, preset: str = "medium",
                  world_factory: Callable = make_world, first: int = 0,
-                 power_of: Callable | None = None, powerups=None):
+                 power_of: Callable | None = None, powerups=None,
+                 timeouts: tuple[float | None, float | None] = (None, None)):
         self.sides = sides
+        self.timeouts = timeouts  # a person's idle timeouts (aim, meter); CPU kickers need none
         self.powerups = dict(powerups or {})  # id -> content PowerUp that may appear
         self.power_of = power_of
         self.powers = power_states(power_of, [s.character for s in sides])
@@ -144,7 +146,8 @@ class MatchSession:
                          preset=self.preset, powers=tuple(
                              s.character if p is not None else None
                              for s, p in zip(self.sides, self.powers, strict=True)),
-                         powerup=draw_powerup(seed, self.powerups))
+                         powerup=draw_powerup(seed, self.powerups),
+                         timeouts=(None, None) if self.sides[kicker].cpu else self.timeouts)
 
     def next_kick(self) -> None:
         """Set up the next kick (call after a kick is done and its replay shown)."""

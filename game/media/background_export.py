@@ -32,13 +32,15 @@ def clips_folder() -> Path:
     return user_data_dir() / "clips"
 
 
-def one_kick_replay(result, sides, physics: str = ""):
-    """A game.replay.Replay holding just this kick (a KickResult) for the child to render."""
+def one_kick_replay(result, sides, physics: str = "", earlier=()):
+    """A game.replay.Replay for the child to render: this kick (a KickResult) last, after the
+    match's `earlier` KickResults, whose outcomes give the clip's scoreboard (the child renders
+    only the last kick: `--only-last`)."""
     from game import replay as replay_files
 
-    kick = replay_files.ReplayKick(result.setup, list(result.inputs), result.outcome,
-                                   list(result.ball_hex), list(result.activations))
-    match = replay_files.ReplayMatch(result.setup.seed, result.setup.preset, tuple(sides), [kick])
+    kicks = [replay_files.ReplayKick(r.setup, list(r.inputs), r.outcome, list(r.ball_hex),
+                                     list(r.activations)) for r in (*earlier, result)]
+    match = replay_files.ReplayMatch(result.setup.seed, result.setup.preset, tuple(sides), kicks)
     return replay_files.Replay(physics, [match])
 
 
@@ -48,14 +50,15 @@ class BackgroundExport:
     def __init__(self, replay, clip: str | os.PathLike, size: tuple[int, int] = CLIP_SIZE,
                  *, terminal: bool = True) -> None:
         from game import replay as replay_files
-        from game.media.replay_export import replay_kicks, replay_steps
+        from game.media.replay_export import estimated_frames, replay_kicks
 
         self.clip = Path(clip)
         # The same bar as the command line's, on the game's terminal (off in tests).
         self._bar = ProgressBar(f"export {self.clip.name}") if terminal else None
         self.size = size
         self.done_frames = 0
-        self.total_frames = replay_steps(replay_kicks(replay))
+        # a guess until the child's first progress line says exactly (it plays the physics)
+        self.total_frames = estimated_frames(replay_kicks(replay, only_last=True))
         self.returncode: int | None = None
         self.error = ""
         self._finished = threading.Event()
@@ -74,7 +77,7 @@ class BackgroundExport:
         self._process = subprocess.Popen(
             [sys.executable, "-m", "game.media.replay_export", "--replay", str(self._replay_path),
              "--export", str(self.clip), "--size", f"{size[0]}x{size[1]}",
-             "--progress", "machine"],
+             "--progress", "machine", "--only-last"],
             cwd=root, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
             stderr=self._errors, text=True)
         self._reader = threading.Thread(target=self._read, name=f"export {self.clip.name}",

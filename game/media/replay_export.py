@@ -1,8 +1,9 @@
 """A saved replay as an MP4 clip: re-simulate each kick, draw every step, encode the pictures.
 
 The kicks are played again from their records exactly as the replay screen plays them
-(`game.match.session.replay_kick`, the same camera behind the kicker, one frame per 1/60 s
-physics step), so the clip shows the kick itself, bit for bit, not a screen recording.
+(`game.states.replay.ReplayShow`: the same camera behind the goal, the same slow motion, banner
+and scoreboard, one clip frame per 1/60 s screen frame), so the clip is the replay the player
+watched, re-simulated bit for bit, not a screen recording.
 
 No OpenGL here: the caller hands in `draw(frame) -> (height, width, 3) uint8` (in the game, the
 GL renderer drawing offscreen and reading the pixels back). This module may import the replay,
@@ -18,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from game.frame import Frame, HudView
+from game.frame import Frame
 from game.media.export import CLIP_SIZE, Progress, export_clip
 from game.physics import FRAME_DT
 
@@ -33,51 +34,92 @@ def replay_kicks(replay, only_last: bool = False) -> list[tuple[object, object]]
     return kicks[-1:] if only_last else kicks
 
 
-def replay_steps(kicks: list[tuple[object, object]]) -> int:
-    """Frames the clip will have: one per recorded input step."""
+def _rules_before(match, record):
+    """The match's shootout record up to this kick, from the earlier kicks' recorded outcomes,
+    so the clip's scoreboard shows what the replay screen showed."""
+    from game.match.rules import Shootout
+
+    index, kicker = record.setup.index, record.setup.kicker
+    rules = Shootout(first=kicker if index % 2 == 0 else 1 - kicker)
+    for earlier in match.kicks:
+        if earlier.setup.index < index and not rules.finished:
+            rules.record(earlier.outcome == "goal")
+    return rules
+
+
+def _shows(kicks, power_of=None, content=None, powerups=None, world_factory=None):
+    """A game.states.replay.ReplayShow per kick: the replay screen's own frames."""
+    from game.states.replay import ReplayShow
+
+    for match, record in kicks:
+        yield ReplayShow(record.setup, record.inputs, record.activations, match.sides,
+                         _rules_before(match, record), power_of=power_of, powerups=powerups,
+                         content=content, world_factory=world_factory)
+
+
+def estimated_frames(kicks: list[tuple[object, object]]) -> int:
+    """A quick guess at the clip's length (the recorded steps), for a progress bar to start
+    from before the exact count (replay_steps) is known."""
     return sum(len(record.inputs) for _, record in kicks)
 
 
+def replay_steps(kicks: list[tuple[object, object]], power_of=None, powerups=None,
+                 world_factory=None) -> int:
+    """Frames the clip will have: the replay screen's frames for each kick (found by playing
+    the kicks' physics once without drawing)."""
+    total = 0
+    for show in _shows(kicks, power_of, powerups=powerups, world_factory=world_factory):
+        total += 1
+        while show.advance():
+            total += 1
+    return total
+
+
 def replay_frames(kicks: list[tuple[object, object]], power_of=None,
-                  world_factory: Callable | None = None, content=None) -> Iterator[Frame]:
-    """Every step of every kick as the Frame the replay screen would draw.
+                  world_factory: Callable | None = None, content=None,
+                  powerups=None) -> Iterator[Frame]:
+    """Every frame of every kick as the replay screen draws it (game.states.replay.ReplayShow:
+    the same camera, slow motion, banner and scoreboard), one clip frame per screen frame.
 
     content: game.content's, for each keeper's flag (None: the shipped characters').
+    world_factory: the kicks' worlds (None: the replay scene's, as on the replay screen).
     """
-    from game.match.session import make_world, replay_kick
-    from game.states.scene import BEHIND_KICKER, pitch_frame
-
     if content is None:
         from game.content import load_content
 
         content = load_content()
-    factory = world_factory or make_world
-    for number, (match, record) in enumerate(kicks, start=1):
-        playback = replay_kick(record.setup, record.inputs, world_factory=factory,
-                               activations=record.activations, power_of=power_of)
-        for kick in playback:
-            frame = pitch_frame("replay", kick, match.sides, BEHIND_KICKER, content)
-            frame.hud = HudView(message=f"Replay: kick {number} of {len(kicks)}",
-                                aim=kick.public_aim,
-                                names=(match.sides[0].name, match.sides[1].name))
-            yield frame
+    if powerups is None:
+        powerups = dict(content.powerups)
+    for number, show in enumerate(_shows(kicks, power_of, content, powerups, world_factory),
+                                  start=1):
+        label = "Replay" if len(kicks) == 1 else f"Replay: kick {number} of {len(kicks)}"
+        yield show.frame(label)
+        while show.advance():
+            yield show.frame(label)
 
 
 def export_replay(replay, path: str | os.PathLike, size: tuple[int, int], draw: Draw, *,
                   only_last: bool = False, power_of=None, world_factory: Callable | None = None,
                   progress: Progress | None = None,
                   cancelled: Callable[[], bool] | None = None, content=None) -> Path | None:
-    """Render the replay's kicks (or only the last) to an H.264 clip at 60 fps.
+    """Render the replay's kicks (or only the last) to an H.264 clip at 60 fps, each kick as the
+    replay screen shows it.
 
-    content: game.content's, for the keepers' flags (None: the shipped characters').
+    content: game.content's, for the keepers' flags and the power-ups (None: the shipped ones).
     Returns the clip's path, or None if cancelled (no clip written, an older one kept).
     """
     kicks = replay_kicks(replay, only_last)
     if not kicks:
         raise ValueError("the replay has no kicks to export")
-    pictures = (draw(frame)
-                for frame in replay_frames(kicks, power_of, world_factory, content))
-    return export_clip(pictures, path, size, CLIP_FPS, total_frames=replay_steps(kicks),
+    if content is None:
+        from game.content import load_content
+
+        content = load_content()
+    powerups = dict(content.powerups)
+    pictures = (draw(frame) for frame in replay_frames(kicks, power_of, world_factory, content,
+                                                       powerups))
+    return export_clip(pictures, path, size, CLIP_FPS,
+                       total_frames=replay_steps(kicks, power_of, powerups, world_factory),
                        progress=progress, cancelled=cancelled)
 
 
@@ -128,7 +170,8 @@ def export_command(args) -> int:
         print(f"shootout: --size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
               f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}", file=sys.stderr)
         return 2
-    kicks = replay_kicks(replay)
+    only_last = bool(getattr(args, "only_last", False))
+    kicks = replay_kicks(replay, only_last)
     if not kicks:
         print(f"shootout: {args.replay}: the replay has no kicks to export", file=sys.stderr)
         return 2
@@ -144,25 +187,31 @@ def export_command(args) -> int:
     signal.signal(signal.SIGTERM, stop)
     from game.media.export import ProgressBar
 
+    counted = [0]
     if getattr(args, "progress", "bar") == "machine":
-        def bar(done: int, total: int) -> None:  # for BackgroundExport's reader
+        def report(done: int, total: int) -> None:  # for BackgroundExport's reader
             print(f"progress {done} {total}", flush=True)
     else:
-        bar = ProgressBar(f"export {clip.name}")
+        report = ProgressBar(f"export {clip.name}")
+
+    def bar(done: int, total: int) -> None:
+        counted[0] = done
+        report(done, total)
+
     try:
         from game.content import load_content
 
         content = load_content()  # once: the powers and the flags both come from it
         draw = gl_draw(size)
         written = export_replay(replay, clip, size, draw, power_of=content.power_of,
-                                progress=bar, content=content)
+                                progress=bar, content=content, only_last=only_last)
     except KeyboardInterrupt:
         print(f"\nshootout: export cancelled; no clip written to {clip}", file=sys.stderr)
         return 130
     except OSError as exc:
         print(f"shootout: cannot write {clip}: {exc.strerror or exc}", file=sys.stderr)
         return 2
-    frames = replay_steps(kicks)
+    frames = counted[0]
     print(f"wrote {written}: {frames} frames, {size[0]}x{size[1]}, {frames / CLIP_FPS:.2f} s, "
           f"{len(kicks)} kick{'s' if len(kicks) != 1 else ''}")
     return 0
@@ -185,6 +234,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--size", type=_size, metavar="WxH")
     parser.add_argument("--progress", choices=("bar", "machine"), default="bar",
                         help="a terminal bar, or a 'progress DONE TOTAL' line per frame")
+    parser.add_argument("--only-last", action="store_true",
+                        help="only the file's last kick (the earlier ones give its score)")
     args = parser.parse_args(argv)
     from game import display_env
 

@@ -92,11 +92,11 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
     of `position` and just off the ground: where the state puts the ball.
     """
     return _kicker_rows(_rgb(kicker.position), float(kicker.facing), float(kicker.run_up),
-                        _rgb(kicker.primary))
+                        _rgb(kicker.primary), str(getattr(kicker, "mood", "")))
 
 
 @lru_cache(maxsize=8)
-def _kicker_rows(position, yaw: float, s: float, primary) -> np.ndarray:
+def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.ndarray:
     """kicker_pose's rows for one pose (a kicker standing at the mark asks for the same one
     every frame until the run-up starts)."""
     # facing 0 runs toward -z (the goal); a positive facing turns toward +x, the kicker's right
@@ -129,6 +129,12 @@ def _kicker_rows(position, yaw: float, s: float, primary) -> np.ndarray:
         lean, bob = 0.05 - 0.15 * follow, 0.0
         arm_r, arm_l = 0.5, -0.4
         spread = 0.9
+    if mood and s == 0.0:  # standing after the kick: straight legs
+        r_thigh = l_thigh = 0.0
+        r_knee = l_knee = 0.05
+        lean, bob = 0.0, 0.0
+    if mood == "slump":  # head down, bent over
+        lean = 0.45
     pelvis = base + up * (0.95 + bob)
     chest = pelvis + up * 0.48 * math.cos(lean) + fwd * 0.48 * math.sin(lean)
     neck = chest + up * 0.06
@@ -155,6 +161,12 @@ def _kicker_rows(position, yaw: float, s: float, primary) -> np.ndarray:
         elbow = shoulder + 0.3 * (-up * math.cos(swing) * math.cos(spread * 0.8)
                                   + fwd * math.sin(swing) + out)
         hand = elbow + 0.28 * (-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
+        if mood == "celebrate":  # both arms thrown up in a V
+            elbow = shoulder + 0.3 * (up * 0.85 + right * side * 0.5)
+            hand = elbow + 0.28 * (up * 0.9 + right * side * 0.35)
+        elif mood == "slump":  # arms hanging
+            elbow = shoulder + 0.3 * (-up + fwd * 0.25)
+            hand = elbow + 0.28 * (-up + fwd * 0.2)
         cap(shoulder, elbow, 0.06, shirt)
         cap(elbow, hand, 0.05, SKIN)
     out = np.array(rows, dtype=np.float32)

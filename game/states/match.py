@@ -1,25 +1,33 @@
 """The match screen: runs the session, plays sounds for the world's events, shows the HUD.
 
-After each kick it pushes a short replay (when enabled), then sets up the next kick; when the
-shootout is decided it goes to the results. Esc / P / a pad's start button pause it.
+The moment a kick is decided (the ball over the line, saved, off the post, wide or over) the
+result beat starts: the banner, the score on the scoreboard, the crowd, the camera closing in,
+the kicker celebrating or slumped. It lasts game.match.kick.RESULT_BEAT (shoot cuts it short
+after RESULT_SKIP_AFTER); then the kick ends, its replay plays (when enabled) and the next kick is
+set up; when the shootout is decided it goes to the results. Esc / P / a pad's start button, or
+the window losing focus, pause it.
 """
 
 from __future__ import annotations
 
 from game.frame import Frame, HudView
 from game.match.session import KickResult, MatchSession, Side
+from game.states import hud
 from game.states.backdrop import watch
 from game.states.base import State
-from game.states.scene import BEHIND_KICKER, debug_overlay, pitch_frame
+from game.states.scene import BEHIND_KICKER, debug_overlay, pitch_frame, result_camera
 
 EVENT_SOUNDS = {"kick": "kick", "post": "post", "net": "net", "keeper": "kick", "catch": "kick"}
-OUTCOME_WORDS = {"goal": "GOAL!", "saved": "Saved!", "post": "Off the post!", "wide": "Wide!",
-                 "over": "Over the bar!"}
+# the crowd at the moment of the decision (the post's clang and the net's swish come with their
+# own events, at the moment the ball meets them)
+DECISION_SOUNDS = {"goal": "crowd_cheer", "saved": "crowd_groan", "post": "crowd_groan",
+                   "wide": "crowd_groan", "over": "crowd_groan"}
 PHASE_HINTS = {
     "aim": "{kicker}: aim (direction keys, spin keys), shoot to start the meter",
     "power": "{kicker}: shoot again to set the power",
     "runup": "{keeper}: dive now (direction + shoot)",
     "flight": "",
+    "done": "",
 }
 
 
@@ -30,12 +38,15 @@ class MatchState(State):
         super().__init__(app)
         self.sides = sides
         self.picks = picks
+        timeouts = ((8.0, 3.0) if app.settings["game.idle_timeouts"] else (None, None))
         self.session = MatchSession(
             sides, seed=app.next_match_seed() if seed is None else seed,
             preset=app.settings["physics.preset"], power_of=app.power_of,
-            powerups=app.powerups)
+            powerups=app.powerups, timeouts=timeouts)
         self.waiting = False  # a kick ended and its replay is showing
         self.last: KickResult | None = None
+        self.announced = None  # the kick whose decision has been heard
+        self.pressed = 0  # special-key presses of this kick already given their sound
         self.app.begin_match(self.session)
         self.app.audio.play("whistle")
 
@@ -55,7 +66,7 @@ class MatchState(State):
 
     def update(self, controls, system) -> None:
         super().update(controls, system)
-        if system & {"back", "pause"}:
+        if system & {"back", "pause", "focus_lost"}:
             from game.states.pause import PauseState
 
             self.app.push(PauseState(self.app, self))
@@ -63,54 +74,64 @@ class MatchState(State):
         watch(self.session.kick.world, BEHIND_KICKER, self.app)
         result = self.session.step(controls)
         kick = self.session.kick
-        for event in getattr(kick.world, "events", ()):
-            sound = EVENT_SOUNDS.get(event.kind)
-            if sound:
-                self.app.audio.play(sound, min(1.0, 0.3 + float(event.speed) / 30.0))
+        self._sounds(kick)
         if result is None:
             return
         self.last = result
         self.app.record_kick(self.session, result)
-        self.app.audio.play("crowd_cheer" if result.scored else "crowd_groan")
         if self.app.settings["game.replays"]:
             from game.states.replay import KickReplay
 
             self.waiting = True
-            self.app.push(KickReplay(self.app, result, self.sides))
+            self.app.push(KickReplay(self.app, result, self.sides, self.session.rules,
+                                     earlier=self.session.results[:-1]))
         else:
             self._next()
+
+    def _sounds(self, kick) -> None:
+        """The world's events as they happen, the crowd at the decision, and the special key's
+        answer (a shimmer when the power starts, a buzz when it is refused)."""
+        for event in getattr(kick.world, "events", ()):
+            sound = EVENT_SOUNDS.get(event.kind)
+            if sound:
+                self.app.audio.play(sound, min(1.0, 0.3 + float(event.speed) / 30.0))
+        if kick.decided and self.announced is not kick:
+            self.announced = kick
+            self.app.audio.play(DECISION_SOUNDS.get(kick.outcome.kind, "crowd_groan"))
+        if self.pressed > len(kick.presses):  # a new kick's list
+            self.pressed = 0
+        for _, _, started, _ in kick.presses[self.pressed:]:
+            self.app.audio.play("power" if started else "refused", 0.8)
+        self.pressed = len(kick.presses)
 
     def hud(self) -> HudView:
         rules, kick = self.session.rules, self.session.kick
         kicker, keeper = self.sides[kick.kicker].name, self.sides[kick.keeper].name
-        if kick.phase == "done" and self.last is not None:
-            message = OUTCOME_WORDS.get(self.last.outcome, self.last.outcome)
-        else:
-            message = PHASE_HINTS[kick.phase].format(kicker=kicker, keeper=keeper)
-        powerup = self.powerup_text()
-        if powerup and kick.phase == "aim":
-            message = f"{powerup}! {message}"
+        score, dots = hud.scoreboard(rules, kick.setup.index, kick)
+        word, detail, kind = hud.banner(kick, self.sides)
+        message = "" if word else PHASE_HINTS[kick.phase].format(kicker=kicker, keeper=keeper)
+        turn = f"{kicker} to kick"
         if rules.sudden_death and not rules.finished:
-            message = ("Sudden death. " + message).strip()
+            turn = f"Sudden death: {turn}"
         power = kick.power if kick.phase == "power" else (
             kick.locked_power if kick.phase == "runup" else None)
-        return HudView(score=rules.score, kicks=rules.dots(), turn=f"{kicker} to kick",
+        countdown = hud.countdown(kick) if self.sides[kick.kicker].cpu is None else None
+        return HudView(score=score, kicks=dots, turn=turn,
                        power=power, spin=kick.spin if kick.struck else 0.0,
                        aim=kick.public_aim, message=message,
                        names=(self.sides[0].name, self.sides[1].name),
                        specials=tuple(self.special_text(side) for side in (0, 1)),
-                       powerup=powerup)
+                       powerup=hud.toast(kick, self.sides),
+                       banner=word, banner_detail=detail, banner_kind=kind,
+                       banner_age=kick.result_age,
+                       badges=tuple(hud.badge(self.session.powers[side], kick, side)
+                                    for side in (0, 1)),
+                       toast=hud.toast(kick, self.sides), countdown=countdown)
 
     def powerup_text(self) -> str:
         """"Power-up Big Gloves for B (keeper)" while one is in the kick, ": on" while its
         effects run. Reads the kick without changing it."""
-        kick = self.session.kick
-        if kick.powerup is None:
-            return ""
-        side = kick.powerup_for
-        role = "keeper" if side == kick.keeper else "kicker"
-        text = f"Power-up {kick.powerup.name} for {self.sides[side].name} ({role})"
-        return text + (": on" if kick.powerup_on else "")
+        return hud.toast(self.session.kick, self.sides)
 
     def special_text(self, side: int) -> str:
         """"Colossus: 2 left" for the HUD. Reads the power's state without advancing it: a view
@@ -126,8 +147,10 @@ class MatchState(State):
 
     def view(self) -> Frame:
         kick = self.session.kick
-        frame = pitch_frame("match", kick, self.sides, BEHIND_KICKER, self.app.content)
+        camera = result_camera(BEHIND_KICKER, kick)
+        frame = pitch_frame("match", kick, self.sides, camera, self.app.content)
         frame.hud = self.hud()
+        frame.effects, frame.effect_dir = hud.effects(kick.world)
         frame.debug = debug_overlay(self.app, kick.world, phase=kick.phase,
                                     world_time=round(kick.world.time, 3), steps=kick.steps,
                                     world=self.app.physics_source)

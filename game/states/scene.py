@@ -16,7 +16,9 @@ from game.frame import BallView, BodyView, Camera, ClothView, Frame, KickerView
 from game.match.kick import Kick
 from game.match.session import Side
 
-BEHIND_KICKER = Camera(eye=(0.0, 1.9, 17.5), target=(0.0, 1.1, 0.0), fov_y_deg=40.0)
+# High enough that the kicker, between the camera and the goal, stands below the goal mouth in
+# the picture (he hides about 1% of it at the strike; at 1.9 m it was 10%): see kicker_view.
+BEHIND_KICKER = Camera(eye=(0.0, 2.6, 17.5), target=(0.0, 1.1, 0.0), fov_y_deg=40.0)
 BEHIND_GOAL = Camera(eye=(2.6, 2.3, -5.0), target=(0.0, 0.9, 6.0), fov_y_deg=55.0)
 RUNUP_START = np.array([-1.7, 0.0, 13.8])
 RUNUP_END = np.array([-0.35, 0.0, 11.3])
@@ -57,11 +59,66 @@ def flag_textures(content, character_ids) -> tuple[str, str]:
     return flag_texture(content, ids[0]), flag_texture(content, ids[1])
 
 
+FOLLOW_THROUGH = 0.45  # s after the strike the kicking leg swings on (run_up 1 -> 1.4)
+WALK_AWAY = np.array([-0.89, 0.0, 0.45])  # then he jogs off toward the left touchline ...
+WALK_SPEED, WALK_DISTANCE = 3.0, 3.2  # m/s, m: ... out of the camera's line to the goal
+WALK_FACING = math.atan2(WALK_AWAY[0], -WALK_AWAY[2])
+
+
 def kicker_view(kick: Kick, side: Side) -> KickerView:
-    t = kick.runup
-    pos = RUNUP_START + (RUNUP_END - RUNUP_START) * t
-    return KickerView(position=tuple(float(v) for v in pos), facing=RUNUP_FACING, run_up=t,
-                      primary=side.primary)
+    """The kicker's run-up, strike and follow-through, and then his jog out of the camera's line
+    to the goal, celebrating or slumped once the kick is decided."""
+    since = kick.since_strike
+    mood = ""
+    if kick.decided and kick.outcome is not None:
+        mood = "celebrate" if kick.outcome.kind == "goal" else "slump"
+    if since is None or since < FOLLOW_THROUGH:
+        t = kick.runup if since is None else 1.0 + 0.4 * since / FOLLOW_THROUGH
+        pos = RUNUP_START + (RUNUP_END - RUNUP_START) * min(t, 1.0)
+        return KickerView(position=tuple(float(v) for v in pos), facing=RUNUP_FACING, run_up=t,
+                          primary=side.primary, mood=mood)
+    walked = min(WALK_DISTANCE, WALK_SPEED * (since - FOLLOW_THROUGH))
+    pos = RUNUP_END + WALK_AWAY * walked
+    # strides while he moves (run_up below bodies.KICK_START runs), standing once he is there
+    stride = 0.0 if walked >= WALK_DISTANCE else (walked / 1.6) % 0.82
+    return KickerView(position=tuple(float(v) for v in pos), facing=WALK_FACING, run_up=stride,
+                      primary=side.primary, mood=mood)
+
+
+PUSH_IN = 0.9  # s the camera takes to close in on the decision
+PUSH_EYE = np.array([0.0, 1.9, 8.5])  # where it closes in to, from the focus
+
+
+def _smooth(t: float) -> float:
+    t = min(max(t, 0.0), 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+def result_focus(kick: Kick) -> np.ndarray:
+    """What the result beat's camera closes in on: where the ball crossed the goal line (in the
+    net for a goal), or the ball itself near the goal (a save, the post, a miss), kept inside a
+    box around the goal so a ball flying off does not drag the camera away."""
+    world = kick.world
+    crossing = getattr(world, "crossing", None)
+    if crossing is not None and kick.outcome is not None and kick.outcome.kind == "goal":
+        point = np.array([float(crossing[0]), float(crossing[1]), -0.6])
+    else:
+        point = np.asarray(world.ball_position, dtype=np.float64).copy()
+    return np.clip(point, (-4.2, 0.4, -1.2), (4.2, 2.4, 2.0))
+
+
+def result_camera(base: Camera, kick: Kick) -> Camera:
+    """`base` until the kick is decided; then it closes in on the decision over PUSH_IN s."""
+    if not kick.decided:
+        return base
+    f = _smooth(kick.result_age / PUSH_IN)
+    if f <= 0.0:
+        return base
+    focus = result_focus(kick)
+    eye = np.asarray(base.eye) + (focus * (0.5, 0.0, 0.0) + PUSH_EYE - np.asarray(base.eye)) * f
+    target = np.asarray(base.target) + (focus - np.asarray(base.target)) * f
+    return Camera(eye=tuple(float(v) for v in eye), target=tuple(float(v) for v in target),
+                  up=base.up, fov_y_deg=base.fov_y_deg)
 
 
 def cloth_views(world, textures: tuple[str, str] = (DEFAULT_FLAG, DEFAULT_FLAG)

@@ -23,13 +23,13 @@ def check_kicks_follow_the_rules(summary: dict) -> None:
         rules = Shootout()
         for kick in kicks:
             assert not rules.finished
-            assert kick["kicker_side"] == rules.kicker + 1
+            assert kick["kicker_side"] == rules.kicker
             rules.record(kick["scored"])
             assert kick["score"] == list(rules.score)
             assert kick["scored"] == (kick["outcome"] == "goal")
         assert rules.finished, f"match {number} stopped undecided"
         assert match["score"] == list(rules.score)
-        assert match["winner_side"] == rules.winner + 1
+        assert match["winner_side"] == rules.winner
         assert match["ended_early"] == rules.ended_early
 
 
@@ -77,8 +77,11 @@ def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, he
     played = autoplay[0]
     again, result = headless("--autoplay", "--seed", "3", replays=False)
     assert result.returncode == 0, result.stderr
-    assert again["kicks"] == played["kicks"]
+    without = [{k: v for k, v in kick.items() if k != "replay_score"} for kick in again["kicks"]]
+    assert without == [{k: v for k, v in kick.items() if k != "replay_score"}
+                       for kick in played["kicks"]]
     assert "replay" not in again["states"]
+    assert all(kick["replay_score"] is None for kick in again["kicks"])  # no replay, no score
 
 
 def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
@@ -121,8 +124,8 @@ def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     assert summary["state_entries"]["menu"] == 2  # back at the menu after the results
     check_kicks_follow_the_rules(summary)
     match = summary["matches"][0]
-    assert match["winner_side"] == 1
-    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 2)
+    assert match["winner_side"] == 0
+    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 1)
     assert summary["frames"] == 6000 + 40
 
 

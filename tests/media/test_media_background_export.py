@@ -11,6 +11,7 @@ from media_helpers import one_kick_replay
 from game import replay as replay_files
 from game.media import background_export
 from game.media.background_export import BackgroundExport
+from game.media.replay_export import replay_kicks, replay_steps
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +23,7 @@ def kick(tmp_path_factory):
 
 @pytest.mark.gl
 def test_a_background_export_makes_the_clip_and_reports_progress(kick, tmp_path):
-    result, _, replay = kick
+    _, _, replay = kick
     export = BackgroundExport(replay, tmp_path / "kick.mp4", (320, 240), terminal=False)
     assert export.wait(300)
     assert export.ok, export.error
@@ -30,7 +31,8 @@ def test_a_background_export_makes_the_clip_and_reports_progress(kick, tmp_path)
     assert export.message == f"Clip saved: {tmp_path / 'kick.mp4'}"
     with av.open(str(tmp_path / "kick.mp4")) as container:
         frames = sum(1 for _ in container.decode(video=0))
-    assert frames == len(result.inputs)
+    # the replay screen's frames of the file's last kick (the child plays it on real physics)
+    assert frames == replay_steps(replay_kicks(replay, only_last=True)) == export.total_frames
     assert [p.name for p in tmp_path.iterdir()] == ["kick.mp4"]  # its replay file is gone too
 
 

@@ -17,10 +17,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.fixture(scope="module")
 def one_kick(tmp_path_factory) -> tuple[Path, int]:
-    """A saved replay of one CPU kick, and its number of steps."""
+    """A saved replay of one CPU kick, and the frames its replay screen shows."""
+    from game import replay as replay_files
+    from game.media.replay_export import replay_kicks, replay_steps
+
     path = tmp_path_factory.mktemp("replay") / "one_kick.json"
-    result, _ = one_kick_replay(path)
-    return path, len(result.inputs)
+    one_kick_replay(path)
+    return path, replay_steps(replay_kicks(replay_files.load(path)))
 
 
 def _main(*args: str, **popen) -> subprocess.Popen:

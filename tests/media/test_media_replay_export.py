@@ -1,4 +1,4 @@
-"""A saved replay exported to MP4: one clip frame per physics step of every kick, in order."""
+"""A saved replay exported to MP4: each kick as the replay screen shows it, frame for frame."""
 
 from __future__ import annotations
 
@@ -50,39 +50,59 @@ class CountingDraw:
         return numbered_picture(len(self.frames) - 1, SIZE)
 
 
-def test_the_clip_has_a_frame_per_step_at_60_fps_and_decodes_back(saved_replay, tmp_path):
+def test_the_clip_has_a_frame_per_replay_screen_frame_at_60_fps(saved_replay, tmp_path):
     draw = CountingDraw()
-    steps = replay_steps(replay_kicks(saved_replay))
+    frames = replay_steps(replay_kicks(saved_replay), world_factory=standin_world)
     path = export_replay(saved_replay, tmp_path / "kicks.mp4", SIZE, draw,
                          world_factory=standin_world)
     assert CLIP_FPS == 60
-    assert steps == sum(len(k.inputs) for k in saved_replay.matches[0].kicks) > 60
+    assert frames == len(draw.frames) > 2 * 60  # two kicks, each over a second
     with av.open(str(path)) as container:
         stream = container.streams.video[0]
         assert (stream.width, stream.height) == SIZE
-        assert container.duration / 1e6 == pytest.approx(steps / 60, abs=0.5 / 60)
+        assert container.duration / 1e6 == pytest.approx(frames / 60, abs=0.5 / 60)
         numbers = [frame_number(f.to_ndarray(format="rgb24")) for f in container.decode(stream)]
-    assert len(numbers) == steps
-    assert numbers == [n % 256 for n in range(steps)]
+    assert numbers == [n % 256 for n in range(frames)]
 
 
-def test_each_kick_is_the_recorded_kick_bit_for_bit(saved_replay, tmp_path):
+def test_each_kick_is_the_replay_screen_of_that_kick(saved_replay, tmp_path):
+    """The clip's frames are ReplayShow's, kick after kick: the kick's own world (re-simulated
+    from its record, bit for bit), with the kick's number in the HUD."""
+    from game.match.session import replay_kick
+    from game.media.replay_export import _rules_before
+    from game.states.replay import ReplayShow
+
     draw = CountingDraw()
     export_replay(saved_replay, tmp_path / "kicks.mp4", SIZE, draw, world_factory=standin_world)
-    first, second = saved_replay.matches[0].kicks
-    end_of_first = draw.frames[len(first.inputs) - 1]
-    end_of_second = draw.frames[-1]
-    assert [float(v).hex() for v in end_of_first[2]] == first.ball_hex
-    assert [float(v).hex() for v in end_of_second[2]] == second.ball_hex
+    match = saved_replay.matches[0]
+    at = 0
+    for number, record in enumerate(match.kicks, start=1):
+        show = ReplayShow(record.setup, record.inputs, record.activations, match.sides,
+                          _rules_before(match, record), world_factory=standin_world)
+        balls = [tuple(show.kick.world.ball_position)]
+        while show.advance():
+            balls.append(tuple(show.kick.world.ball_position))
+        shown = draw.frames[at:at + len(balls)]
+        assert [b for _, _, b in shown] == balls
+        assert {m for _, m, _ in shown} == {f"Replay: kick {number} of 2"}
+        # the same number of steps of the recorded inputs, played independently
+        *_, again = replay_kick(record.setup, record.inputs[:show.kick.steps],
+                                world_factory=standin_world)
+        assert [float(v).hex() for v in show.kick.world.ball_position] == [
+            float(v).hex() for v in again.world.ball_position]
+        at += len(balls)
+    assert at == len(draw.frames)
     assert {scene for scene, _, _ in draw.frames} == {"replay"}
-    assert end_of_first[1] == "Replay: kick 1 of 2" and end_of_second[1] == "Replay: kick 2 of 2"
 
 
 def test_only_the_last_kick(saved_replay, tmp_path):
     draw = CountingDraw()
     export_replay(saved_replay, tmp_path / "last.mp4", SIZE, draw, only_last=True,
                   world_factory=standin_world)
-    assert len(draw.frames) == len(saved_replay.matches[0].kicks[-1].inputs)
+    assert len(draw.frames) == replay_steps(replay_kicks(saved_replay, only_last=True),
+                                            world_factory=standin_world)
+    assert len(draw.frames) < replay_steps(replay_kicks(saved_replay),
+                                           world_factory=standin_world)
 
 
 def test_a_cancelled_replay_export_leaves_no_file(saved_replay, tmp_path):

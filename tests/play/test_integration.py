@@ -96,7 +96,7 @@ def test_f3_in_the_kick_replay_shows_the_same_numbers(tmp_path):
         pass
     replay = KickReplay(app, state.session.results[-1], state.sides)
     for _ in range(3):
-        replay._advance()
+        replay.show._advance()
     app.debug = True
     debug = replay.view().debug
     assert debug["substeps"] >= 1 and "max_strain" in debug and "preset" in debug
