@@ -26,6 +26,7 @@ physics:
 
 game:
   replays: true                # Show a slow-motion replay after each kick; true or false
+  idle_timeouts: false         # Take an idle player's kick for him (8 s to aim, 3 s on the meter; the last 3 s are counted down); true or false
 
 # Key names as pygame spells them ('w', 'left shift', 'up', '[').
 # One key may not serve two actions, across both players.

@@ -193,7 +193,7 @@ class Kick:
         age = self.result_age
         if age >= RESULT_BEAT - 1e-9:
             return True
-        return age >= RESULT_SKIP_AFTER and any("shoot" in c.pressed for c in controls)
+        return age >= RESULT_SKIP_AFTER - 1e-9 and any("shoot" in c.pressed for c in controls)
 
     def _enter(self, phase: str) -> None:
         self.phase = phase

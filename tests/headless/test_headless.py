@@ -181,3 +181,16 @@ def test_a_replayed_kick_the_physics_refuses_is_skipped_and_the_rest_play(autopl
     assert summary["replay_identical"] is False
     rest = summary["kicks"][1:]
     assert len(rest) == len(played["kicks"]) - 1 and all(k["identical"] for k in rest)
+
+
+def test_every_kick_shows_its_banner_and_its_replay_starts_from_the_score_before(autoplay):
+    """The decisive moment, counted in drawn frames: at 60 Hz each kick's result banner is on
+    screen for at least a second (nobody skips it in autoplay), and the replay that follows
+    shows the score as it stood before that kick."""
+    summary = autoplay[0]
+    assert summary["kicks"]
+    score_before = [0, 0]
+    for kick in summary["kicks"]:
+        assert kick["banner_frames"] >= 60, kick
+        assert kick["replay_score"] == score_before, kick
+        score_before = kick["score"]
