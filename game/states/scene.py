@@ -73,6 +73,7 @@ def kicker_view(kick: Kick, side: Side) -> KickerView:
     if kick.decided and kick.outcome is not None:
         mood = "celebrate" if kick.outcome.kind == "goal" else "slump"
     if since is None or since < FOLLOW_THROUGH:
+        mood = ""  # the kick swings through first; he reacts as he turns away
         t = kick.runup if since is None else 1.0 + 0.4 * since / FOLLOW_THROUGH
         pos = RUNUP_START + (RUNUP_END - RUNUP_START) * min(t, 1.0)
         return KickerView(position=tuple(float(v) for v in pos), facing=RUNUP_FACING, run_up=t,
@@ -104,7 +105,11 @@ def result_focus(kick: Kick) -> np.ndarray:
         point = np.array([float(crossing[0]), float(crossing[1]), -0.6])
     else:
         point = np.asarray(world.ball_position, dtype=np.float64).copy()
-    return np.clip(point, (-4.2, 0.4, -1.2), (4.2, 2.4, 2.0))
+    point = np.clip(point, (-4.2, 0.4, -1.2), (4.2, 2.4, 2.0))
+    return point + (GOAL_CENTRE - point) * 0.25  # a little of the goal around it
+
+
+GOAL_CENTRE = np.array([0.0, 1.0, -0.5])
 
 
 def result_camera(base: Camera, kick: Kick) -> Camera:
