@@ -107,6 +107,36 @@ class HudView:
 
 
 @dataclass
+class StatBar:
+    """One of a keeper's numbers as character select shows it: a bar and the number itself."""
+
+    label: str  # "Height"
+    value: float  # the number in the character's YAML (2.04)
+    text: str  # the number with its unit, as drawn beside the bar ("2.04 m")
+    fraction: float  # 0..1: where the value sits in game.physics.keeper.RANGES; reaction is
+    #                   turned round (a quicker keeper has the fuller bar)
+
+
+@dataclass
+class PlayerPick:
+    """One player's side of character select: his cursor, his keeper, its stats and power."""
+
+    tag: str  # "P1" / "P2": the cursor's label, drawn in the player's colour
+    who: str  # "Player 1" or "CPU normal"
+    cursor: int  # index in MenuView.items of the keeper his cursor is on
+    character: str  # that keeper's id (flag textures/flag_<id>.png)
+    name: str
+    description: str = ""  # the character's one line from the YAML
+    locked: bool = False
+    height: float = 1.88  # m: the preview draws the body to one fixed scale for both players
+    stats: tuple[StatBar, ...] = ()
+    power: str = ""  # the power's name from the YAML
+    power_text: str = ""  # its description
+    power_limit: str = ""  # "2 uses a match", "every 20 s", ...
+    hint: str = ""  # this player's keys ("A/D: choose   Left Shift: lock   ...")
+
+
+@dataclass
 class MenuView:
     title: str
     items: tuple[str, ...] = ()
@@ -116,6 +146,8 @@ class MenuView:
     preview: str | None = None  # character id shown in a preview panel (character select)
     progress: float | None = None  # 0..1: a progress bar (the loading screen)
     picks: tuple[str, ...] = ()  # per player: the character id each has on (character select)
+    players: tuple[PlayerPick, ...] = ()  # character select: each player's cursor and keeper
+    hints: str = ""  # the keys this screen answers to, drawn along the bottom of the screen
 
 
 @dataclass

@@ -197,6 +197,7 @@ class GLRenderer:
         self._debug_lines: list[str] = []
         self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
         self._panel_video: tuple[float, float, float, float] | None = None  # select's layout
+        self.select_layout: ui.SelectLayout | None = None  # the last select screen's boxes
         self._hud_key: tuple | None = None  # what the HUD showed last frame (see _hud)
         self._hud_quads: list[tuple] = []
         # the still-camera background (see draw); static_cache = False always draws it live
@@ -640,7 +641,7 @@ class GLRenderer:
         batch = self.ui
         w, h = self.width, self.height
         batch.begin(w, h)
-        self._panel_video = None  # set by _preview when select shows its video beside a body
+        self._panel_video = None  # set by _select: its intro's box under the roster
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
@@ -653,8 +654,7 @@ class GLRenderer:
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
             if frame.scene == "select":
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.45))
-                ui.draw_menu(batch, frame.menu, left=w * 0.3)
-                self._preview(frame, batch)
+                self._select(frame, batch)
             else:
                 ui.draw_menu(batch, frame.menu, below_hud=frame.hud is not None)
         view = getattr(frame, "video_view", None)  # game.frame.VideoView, from game.media
@@ -712,7 +712,7 @@ class GLRenderer:
             self._videos[view.key] = tex
         tex.show_view(view)
         if view.placement == "panel":
-            x0, y0, x1, y1 = self._panel_video or ui.preview_layout(batch, False, True)[1]
+            x0, y0, x1, y1 = self._panel_video or ui.select_layout(batch, 0).video
         else:
             x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
             batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
@@ -723,39 +723,40 @@ class GLRenderer:
         batch.rect(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, ui.WHITE, tex.texture,
                    (0.0, 0.0, 1.0, 1.0))
 
-    def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
-        """Character select: the highlighted character's flag, name and posed keeper."""
+    def _select(self, frame: Frame, batch: ui.UiBatch) -> None:
+        """Character select: the roster with both cursors, a panel per player, and each
+        player's keeper (frame.keepers, in player order) standing in his panel to one scale."""
         menu = frame.menu
-        cid = menu.preview or ""
-        flag = self.texture(f"textures/flag_{cid}.png") if cid else None
-        if cid and flag is None:
-            flag = self.texture(DEFAULT_FLAG)
-        name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
-        rows = [body_rows(k) for k in frame.keepers]
-        video = getattr(frame, "video_view", None)
-        body_rect, self._panel_video, flag_rect = ui.preview_layout(
-            batch, bool(rows), video is not None and video.placement == "panel")
-        ui.draw_preview_panel(batch, name, flag, large_flag=not rows, flag_rect=flag_rect)
-        picks = getattr(menu, "picks", ())  # each player's current character, if the state says
-        ui.draw_picks(batch, [self.texture(f"textures/flag_{c}.png")
-                              or self.texture(DEFAULT_FLAG) for c in picks[:2]])
+        layout = ui.select_layout(batch, len(menu.items))
+        self.select_layout = layout  # where it was drawn, for tests and tools
+        flags = [self.texture(f"textures/flag_{p.character}.png") or self.texture(DEFAULT_FLAG)
+                 for p in menu.players[:2]]
+        bodies = frame.keepers[:2] if len(frame.keepers) >= len(menu.players[:2]) else []
+        ui.draw_select(batch, menu, layout, flags, bool(bodies))
+        self._panel_video = layout.video
         batch.flush()
-        if not rows:  # no body in the frame: the character's flag fills the panel instead
-            return
-        rows = np.concatenate(rows)[:MAX_CAPSULES]
-        x0, y0, x1, y1 = body_rect
+        for body, rect in zip(bodies, layout.bodies, strict=False):
+            self._body_to_scale(body, rect)
+
+    def _body_to_scale(self, body, rect) -> None:
+        """One keeper in a box at ui.body_scale's fixed pixels per metre, feet on its ground
+        line: a near-orthographic camera (a narrow field of view from far off), turned a little
+        for depth, so his height in pixels is his height in metres times the same factor for
+        every keeper."""
+        rows = body_rows(body)[:MAX_CAPSULES]
+        x0, y0, x1, y1 = rect
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
-        ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])
-        r = np.concatenate([rows[:, 6], rows[:, 6]])[:, None]
-        lo, hi = (ends - r).min(0), (ends + r).max(0)
-        centre = (lo + hi) / 2
-        half = max((hi[1] - lo[1]) / 2, (hi[0] - lo[0]) / 2 * vh / max(vw, 1), 0.5) * 1.15
-        fov = 35.0
+        if vw < 2 or vh < 2:
+            return
+        centre_x = float(np.mean(rows[:, [0, 3]]))
+        centre_z = float(np.mean(rows[:, [2, 5]]))
+        half = ui.PREVIEW_METRES / 2
+        fov = 6.0
         distance = half / np.tan(np.radians(fov / 2))
-        target = (float(centre[0]), float(centre[1]), float(centre[2]))
-        eye = (target[0] + 0.35 * distance, target[1] + 0.1 * distance,
-               target[2] + 0.94 * distance)
+        turn = np.radians(20.0)
+        target = (centre_x, ui.FLOOR + half, centre_z)
+        eye = (target[0] + np.sin(turn) * distance, target[1], target[2] + np.cos(turn) * distance)
         cam = Camera(eye=eye, target=target, fov_y_deg=fov)
         vp = view_projection(cam, vw, vh).astype(np.float32)
         GL.glEnable(GL.GL_SCISSOR_TEST)

@@ -16,7 +16,18 @@ from functools import lru_cache
 
 import numpy as np
 
-from game.frame import BallView, BodyView, Camera, ClothView, Frame, HudView, KickerView, MenuView
+from game.frame import (
+    BallView,
+    BodyView,
+    Camera,
+    ClothView,
+    Frame,
+    HudView,
+    KickerView,
+    MenuView,
+    PlayerPick,
+    StatBar,
+)
 from game.render.bodies import sample_keeper
 from game.render.stadium import POST_INSIDE_X, POST_WIDTH
 
@@ -242,15 +253,27 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
                           footer="Left/Right to change"),
         )
     if scene == "select":
-        cid = "frost"
+        names = ("Titan", "Blitz", "Frost", "Gale", "Velcro")
+        players = tuple(PlayerPick(
+            tag=f"P{i + 1}", who=who, cursor=c, character=names[c].lower(), name=names[c],
+            locked=i == 1, height=1.88,
+            stats=tuple(StatBar(label, v, f"{v:.2f} {unit}", f)
+                        for label, v, unit, f in (("Height", 1.88, "m", 0.56),
+                                                  ("Reach", 0.8, "m", 0.45),
+                                                  ("Speed", 4.6, "m/s", 0.51),
+                                                  ("Dive", 5.4, "m/s", 0.49),
+                                                  ("Reaction", 0.2, "s", 0.73))),
+            power="Cold Snap", power_text="The ball moves at 40% speed for 0.75 seconds.",
+            power_limit="2 uses a match", hint="A/D: choose   Left Shift: lock")
+            for i, (who, c) in enumerate((("Player 1", 2), ("CPU normal", 0))))
         return Frame(
             scene="select", time=t,
             camera=Camera(eye=(6.0, 3.0, 20.0), target=(0.0, 1.5, 0.0), fov_y_deg=45.0),
             cloths=[net_cloth(), *_flags(t)],
-            keepers=[keeper_view(cid)],
-            menu=MenuView(title="Choose your keeper", subtitle="Player 1",
-                          items=("Titan", "Blitz", "Frost", "Gale", "Velcro"), selected=2,
-                          preview=cid, footer="Enter to pick"),
+            keepers=[keeper_view("frost"), keeper_view("titan")],
+            menu=MenuView(title="Choose your keeper", items=names, selected=2, preview="frost",
+                          picks=("frost", "titan"), players=players,
+                          hints="Esc: back   F5: reload characters"),
         )
     if scene == "results":
         return Frame(

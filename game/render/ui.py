@@ -10,6 +10,7 @@ texture. Text, the white of solid panels and the dots' disc share one atlas
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from OpenGL import GL
@@ -257,7 +258,8 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
     row = 54 * s
     # a long list (settings) scrolls with the selection instead of running off the screen,
     # and the panel is as wide as its widest line
-    fits = max(3, int((h - y - 70 * s) // row))
+    reserve = 100 if menu.hints else 70  # the hint bar along the bottom takes its own room
+    fits = max(3, int((h - y - reserve * s) // row))
     first = 0
     if len(menu.items) > fits:
         first = min(max(0, menu.selected - fits // 2), len(menu.items) - fits)
@@ -285,77 +287,264 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
         ui.label(menu.footer, cx, y + row * rows + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
+    draw_hints(ui, menu.hints)
 
 
 Rect = tuple[float, float, float, float]
 
+# -- character select ------------------------------------------------------------------------
+# Two panels, P1 on the left and P2 on the right, with the roster between them: each player's
+# cursor is a tab in his colour on his side of the roster row it is on. Every panel shows its
+# keeper to one fixed scale (PREVIEW_METRES of world from FLOOR up fill the body box), so two
+# keepers' heights compare on screen as they do on the pitch, beside a ruler in metres.
 
-def preview_rect(ui: UiBatch) -> Rect:
-    """The character-select preview panel, in pixels from the top-left: x0, y0, x1, y1."""
+PLAYER_COLOURS = ((0.3, 0.62, 1.0, 1.0), (1.0, 0.38, 0.3, 1.0))  # P1 blue, P2 red
+PREVIEW_METRES = 2.5  # world metres from the bottom of a body box to its top
+FLOOR = -0.1  # world height at the bottom of the body box: the ground sits a little above it
+DIM = (0.8, 0.82, 0.9, 1.0)
+BAR_BACK = (1.0, 1.0, 1.0, 0.14)
+
+
+@dataclass
+class SelectLayout:
+    """Where character select draws, in pixels from the top-left (x0, y0, x1, y1 each)."""
+
+    roster: Rect  # the column of keeper names between the panels
+    row: float  # height of one roster row
+    video: Rect  # the looping intro, under the roster
+    panels: tuple[Rect, Rect]  # P1's and P2's
+    bodies: tuple[Rect, Rect]  # each panel's keeper, to scale
+    stats: tuple[Rect, Rect]
+    powers: tuple[Rect, Rect]
+    message: float  # top of the footer message line (F5's result)
+    hints: Rect  # the key-hint bar along the bottom
+
+
+def select_layout(ui: UiBatch, items: int) -> SelectLayout:
+    """Character select's boxes at this screen size; `items`: how many keepers there are."""
     s, w, h = ui.scale, ui.width, ui.height
-    x0 = w * 0.56
-    return (x0, h * 0.24, x0 + min(540 * s, w - x0 - 16 * s), h * 0.24 + 430 * s)
+    pad = 16 * s
+    top, bottom = 84 * s, h - 58 * s
+    mid = min(max(0.22 * w, 200 * s), 300 * s)
+    panel_w = (w - mid - 4 * pad) / 2
+    rx0 = pad * 2 + panel_w
+    video_h = mid * 9 / 16
+    row = min(46 * s, max(20 * s, (bottom - top - video_h - pad) / max(items, 1)))
+    roster = (rx0, top, rx0 + mid, top + row * max(items, 1))
+    video = (rx0, roster[3] + pad, rx0 + mid, roster[3] + pad + video_h)
+    panels, bodies, stats, powers = [], [], [], []
+    for x0 in (pad, rx0 + mid + pad):
+        x1 = x0 + panel_w
+        panels.append((x0, top, x1, bottom))
+        inner0, inner1 = x0 + 12 * s, x1 - 12 * s
+        body_top = top + 114 * s
+        bodies.append((inner0, body_top, inner1, body_top + 190 * s))
+        stats.append((inner0, body_top + 194 * s, inner1, body_top + 194 * s + 5 * 26 * s))
+        powers.append((inner0, stats[-1][3] + 6 * s, inner1, bottom - 30 * s))
+    return SelectLayout(roster, row, video, (panels[0], panels[1]), (bodies[0], bodies[1]),
+                        (stats[0], stats[1]), (powers[0], powers[1]), bottom + 4 * s,
+                        (0.0, h - 30 * s, float(w), float(h)))
 
 
-def preview_layout(ui: UiBatch, body: bool, video: bool) -> tuple[Rect | None, Rect | None,
-                                                                     Rect | None]:
-    """Where the preview panel puts the keeper's 3D figure, his looping intro and his flag.
+def body_scale(rect: Rect) -> tuple[float, float]:
+    """(pixel row of the ground, pixels per metre) in a body box: the same for every keeper."""
+    per_m = (rect[3] - rect[1]) / PREVIEW_METRES
+    return rect[3] + FLOOR * per_m, per_m
 
-    Both: the figure stands in a column on the left, the video (16:9) and the flag under it
-    fill the right. One alone fills the panel above the name line. Returns (body, video, flag)
-    rectangles, None for what is not shown.
-    """
+
+def fitted_size(ui: UiBatch, text: str, size: float, width: float, bold: bool = False) -> float:
+    """`size`, or the smaller size at which `text` fits in `width` pixels (measured with the
+    font, so nothing is rendered into the atlas to find out)."""
+    for _ in range(6):
+        drawn = ui.text.font(ui.text_px(size), bold).size(text or " ")[0]
+        if drawn <= width or ui.text_px(size) <= 8:
+            return size
+        size *= max(0.5, 0.98 * width / drawn)
+    return size
+
+
+def fit_label(ui: UiBatch, text: str, x: float, y: float, size: float, width: float,
+              colour=WHITE, align: str = "left", bold: bool = False,
+              shadow: bool = True) -> tuple[float, float]:
+    """A label shrunk until it fits `width` pixels (its box), else as ui.label draws it."""
+    return ui.label(text, x, y, fitted_size(ui, text, size, width, bold), colour, align, bold,
+                    shadow)
+
+
+def wrapped(ui: UiBatch, text: str, size: float, width: float, lines: int) -> tuple[list[str],
+                                                                                  float]:
+    """`text` broken into at most `lines` lines of `width` pixels, shrinking the size until it
+    does: (lines, size)."""
+    words = text.split()
+    for _ in range(8):
+        font = ui.text.font(ui.text_px(size))
+        out, line = [], ""
+        for word in words:
+            trial = f"{line} {word}".strip()
+            if line and font.size(trial)[0] > width:
+                out.append(line)
+                line = word
+            else:
+                line = trial
+        if line:
+            out.append(line)
+        if len(out) <= lines and all(font.size(t)[0] <= width for t in out):
+            return out, size
+        if ui.text_px(size) <= 8:
+            break
+        size *= 0.9
+    return out[:lines], size
+
+
+def draw_select(ui: UiBatch, menu: MenuView, layout: SelectLayout,
+                flags: list[int | None], bodies: bool) -> None:
+    """Character select's 2D parts: title, the roster with both cursors, each player's panel
+    (name, ready or not, flag, stat bars, power), the F5 message and the key hints.
+
+    flags: each player's flag texture; bodies: the 3D keepers will be drawn (else each panel's
+    flag fills its body box)."""
+    s, w = ui.scale, ui.width
+    fit_label(ui, menu.title, w / 2, 18 * s, 48, w - 32 * s, ACCENT, "center", bold=True)
+    _roster(ui, menu, layout)
+    for i, pick in enumerate(menu.players[:2]):
+        _pick_panel(ui, pick, i, layout, flags[i] if i < len(flags) else None, bodies)
+    if menu.footer:
+        fit_label(ui, menu.footer, w / 2, layout.message, 18, w - 32 * s, DIM, "center")
+    draw_hints(ui, menu.hints)
+
+
+def _roster(ui: UiBatch, menu: MenuView, layout: SelectLayout) -> None:
+    """The keepers' names; a P1 tab left of the row P1's cursor is on, a P2 tab right of
+    P2's (solid once locked), and the row framed in the colour of whoever is on it."""
     s = ui.scale
-    x0, y0, x1, y1 = preview_rect(ui)
-    pad = 20 * s
-    ix0, iy0, ix1, iy1 = x0 + pad, y0 + pad, x1 - pad, y1 - 70 * s
-    if body and video:
-        split = ix0 + (ix1 - ix0) * 0.34
-        vx0 = split + 12 * s
-        vh = (ix1 - vx0) * 9 / 16
-        flag = (ix1 - 112 * s, iy0 + vh + 16 * s, ix1, iy0 + vh + 86 * s)
-        return (ix0, iy0, split, iy1), (vx0, iy0, ix1, iy0 + vh), flag
-    flag = (x1 - 130 * s, y0 + 18 * s, x1 - 18 * s, y0 + 88 * s)
-    if body:
-        return (ix0, iy0, ix1, iy1), None, flag
-    if video:
-        return None, (ix0, iy0, ix1, iy1), None
-    return None, None, None
+    x0, y0, x1, y1 = layout.roster
+    row, tab = layout.row, 40 * s
+    ui.rect(x0, y0 - 6 * s, x1, y1 + 6 * s, PANEL)
+    cursors = {}
+    for i, pick in enumerate(menu.players[:2]):
+        cursors.setdefault(pick.cursor, []).append((i, pick))
+    for n, name in enumerate(menu.items):
+        ry0, ry1 = y0 + n * row + 2 * s, y0 + (n + 1) * row - 2 * s
+        on = cursors.get(n, [])
+        if on:
+            ui.rect(x0 + tab, ry0, x1 - tab, ry1, (1.0, 1.0, 1.0, 0.16))
+            for i, pick in on:
+                colour = PLAYER_COLOURS[i]
+                edge = (x0 + tab, x0 + tab + 4 * s) if i == 0 else (x1 - tab - 4 * s, x1 - tab)
+                ui.rect(edge[0], ry0, edge[1], ry1, colour)
+                tx0, tx1 = (x0 + 2 * s, x0 + tab - 2 * s) if i == 0 else (x1 - tab + 2 * s,
+                                                                          x1 - 2 * s)
+                fill = colour if pick.locked else (colour[0], colour[1], colour[2], 0.3)
+                ui.rect(tx0, ry0, tx1, ry1, fill)
+                fit_label(ui, pick.tag, (tx0 + tx1) / 2, ry0 + (ry1 - ry0 - 18 * s) / 2, 16,
+                          tx1 - tx0 - 4 * s, align="center", bold=True)
+        size = min(24.0, (ry1 - ry0) / s * 0.75)
+        fit_label(ui, name, (x0 + x1) / 2, ry0 + (ry1 - ry0 - size * 1.2 * s) / 2, size,
+                  x1 - x0 - 2 * tab - 8 * s, WHITE if on else DIM, "center", bold=bool(on))
 
 
-def draw_preview_panel(ui: UiBatch, name: str, flag_texture: int | None,
-                       large_flag: bool = False, flag_rect: Rect | None = None) -> None:
-    """The panel behind the 3D preview: frame, the character's flag and name.
-
-    large_flag: no body to show, so the flag fills the panel (it is the character's emblem);
-    otherwise the flag goes in flag_rect (preview_layout's), or is left out when that is None.
-    """
+def _pick_panel(ui: UiBatch, pick, i: int, layout: SelectLayout, flag: int | None,
+                bodies: bool) -> None:
     s = ui.scale
-    x0, y0, x1, y1 = preview_rect(ui)
+    colour = PLAYER_COLOURS[i]
+    x0, y0, x1, y1 = layout.panels[i]
     ui.rect(x0, y0, x1, y1, PANEL)
-    ui.rect(x0, y0, x1, y0 + 3 * s, ACCENT)
-    if flag_texture is not None and large_flag:
-        fw = (x1 - x0) - 80 * s
-        fh = fw * 160 / 256
-        fx, fy = x0 + 40 * s, y0 + 40 * s
-        ui.rect(fx - 4 * s, fy - 4 * s, fx + fw + 4 * s, fy + fh + 4 * s, (0.9, 0.9, 0.9, 1))
-        ui.rect(fx, fy, fx + fw, fy + fh, WHITE, flag_texture, (0, 1, 1, 0))
-    elif flag_texture is not None and flag_rect is not None:
-        ui.rect(*flag_rect, WHITE, flag_texture, (0, 1, 1, 0))
-    ui.label(name, x0 + 20 * s, y1 - 50 * s, 32, bold=True)
+    ui.rect(x0, y0, x1, y0 + 4 * s, colour)
+    # header: the tag, who plays, and whether he has locked in
+    ui.rect(x0 + 12 * s, y0 + 12 * s, x0 + 58 * s, y0 + 38 * s, colour)
+    ui.label(pick.tag, x0 + 35 * s, y0 + 14 * s, 18, align="center", bold=True, shadow=False)
+    state = "READY" if pick.locked else "choosing"
+    sw, _ = ui.label(state, x1 - 12 * s, y0 + 14 * s, 18, ACCENT if pick.locked else DIM,
+                     "right", bold=pick.locked)
+    fit_label(ui, pick.who, x0 + 66 * s, y0 + 14 * s, 18, x1 - x0 - 90 * s - sw)
+    # the keeper's name, his flag beside it
+    bx0, by0, bx1, by1 = layout.bodies[i]
+    flag_w = 64 * s
+    fit_label(ui, pick.name, x0 + 12 * s, y0 + 42 * s, 30, x1 - x0 - flag_w - 36 * s,
+              bold=True)
+    lines, size = wrapped(ui, pick.description, 15, x1 - x0 - 24 * s, 2)
+    for n, line in enumerate(lines):  # the character's own line from his YAML
+        ui.label(line, x0 + 12 * s, y0 + 78 * s + n * size * 1.2 * s, size, DIM)
+    if flag is not None:
+        if bodies:
+            fx1, fy0 = x1 - 12 * s, y0 + 44 * s
+            ui.rect(fx1 - flag_w - 2 * s, fy0 - 2 * s, fx1 + 2 * s, fy0 + 32 * s,
+                    (0.9, 0.9, 0.9, 1))
+            ui.rect(fx1 - flag_w, fy0, fx1, fy0 + 30 * s, WHITE, flag, (0, 1, 1, 0))
+        else:  # no 3D keeper to show: his flag, his emblem, fills the body box
+            fh = min(by1 - by0, (bx1 - bx0) * 160 / 256)
+            fw = fh * 256 / 160
+            cx = (bx0 + bx1) / 2
+            ui.rect(cx - fw / 2, by0, cx + fw / 2, by0 + fh, WHITE, flag, (0, 1, 1, 0))
+    if bodies:
+        _ruler(ui, layout.bodies[i], pick.height, colour)
+    _stat_bars(ui, pick.stats, layout.stats[i], colour)
+    _power(ui, pick, layout.powers[i])
+    if pick.hint:
+        fit_label(ui, pick.hint, (x0 + x1) / 2, y1 - 26 * s, 16, x1 - x0 - 24 * s, DIM,
+                  "center")
 
 
-def draw_picks(ui: UiBatch, flags: list[int | None]) -> None:
-    """Each player's current pick as a small flag in the preview panel's bottom-right corner."""
+def _ruler(ui: UiBatch, rect: Rect, height: float, colour) -> None:
+    """A metre rule up the body box's left edge (a tick every 0.1 m, numbered every 0.5 m)
+    and a line at this keeper's height, on the same scale as the 3D body."""
     s = ui.scale
-    x0, y0, x1, y1 = preview_rect(ui)
-    for i, tex in enumerate(flags):
-        fx = x1 - (len(flags) - i) * 86 * s - 4 * s
-        fy = y1 - 52 * s
-        ui.label(f"P{i + 1}", fx + 36 * s, fy - 22 * s, 16, align="center", bold=True)
-        ui.rect(fx - 2 * s, fy - 2 * s, fx + 74 * s, fy + 46 * s, (0.9, 0.9, 0.9, 1.0))
-        if tex is not None:
-            ui.rect(fx, fy, fx + 72 * s, fy + 44 * s, WHITE, tex, (0, 1, 1, 0))
+    ground, per_m = body_scale(rect)
+    x = rect[0] + 30 * s
+    top_m = int((ground - rect[1]) / per_m * 10) / 10
+    ui.rect(x - 1 * s, ground - top_m * per_m, x + 1 * s, ground, (1, 1, 1, 0.5))
+    for tenth in range(int(round(top_m * 10)) + 1):
+        y = ground - tenth / 10 * per_m
+        major = tenth % 5 == 0
+        ui.rect(x - (8 if major else 4) * s, y - 0.5 * s, x, y + 0.5 * s, (1, 1, 1, 0.6))
+        if major:
+            ui.label(f"{tenth / 10:.1f}", x - 10 * s, y - 8 * s, 12, DIM, "right")
+    y = ground - height * per_m
+    ui.rect(x, y - 1 * s, rect[2] - 8 * s, y + 1 * s, (colour[0], colour[1], colour[2], 0.7))
+    ui.label(f"{height:.2f} m", rect[2] - 8 * s, y - 18 * s, 14, colour, "right", bold=True)
+
+
+def _stat_bars(ui: UiBatch, stats, rect: Rect, colour) -> None:
+    """One row per number: its label, a bar filled to its place in the range, the number."""
+    s = ui.scale
+    x0, y0, x1, _ = rect
+    label_w, value_w = 84 * s, 74 * s
+    for n, stat in enumerate(stats):
+        y = y0 + n * 26 * s
+        fit_label(ui, stat.label, x0, y + 2 * s, 16, label_w - 6 * s)
+        bx0, bx1 = x0 + label_w, x1 - value_w
+        ui.rect(bx0, y + 7 * s, bx1, y + 17 * s, BAR_BACK)
+        fill = min(max(float(stat.fraction), 0.0), 1.0)
+        ui.rect(bx0, y + 7 * s, bx0 + (bx1 - bx0) * fill, y + 17 * s, colour)
+        fit_label(ui, stat.text, x1, y + 2 * s, 16, value_w - 6 * s, align="right", bold=True)
+
+
+def _power(ui: UiBatch, pick, rect: Rect) -> None:
+    """The power's name and how often it may be used, then its description (wrapped)."""
+    s = ui.scale
+    x0, y0, x1, y1 = rect
+    if not pick.power:
+        return
+    lines, size = wrapped(ui, pick.power_text, 16, x1 - x0 - 16 * s,
+                          max(1, int((y1 - y0 - 32 * s) // (20 * s))))
+    y1 = min(y1, y0 + 36 * s + len(lines) * size * 1.2 * s)  # as tall as what it says
+    ui.rect(x0, y0, x1, y1, (1.0, 1.0, 1.0, 0.06))
+    name_w, _ = fit_label(ui, f"Power: {pick.power}", x0 + 8 * s, y0 + 4 * s, 20,
+                          (x1 - x0) * 0.62, ACCENT, bold=True)
+    if pick.power_limit:
+        fit_label(ui, pick.power_limit, x1 - 8 * s, y0 + 7 * s, 15,
+                  x1 - x0 - name_w - 24 * s, DIM, "right")
+    for n, line in enumerate(lines):
+        ui.label(line, x0 + 8 * s, y0 + 30 * s + n * size * 1.2 * s, size)
+
+
+def draw_hints(ui: UiBatch, hints: str) -> None:
+    """The keys a screen answers to, in a bar along the bottom of the screen."""
+    if not hints:
+        return
+    s, w, h = ui.scale, ui.width, ui.height
+    ui.rect(0, h - 30 * s, w, h, (0.0, 0.0, 0.0, 0.55))
+    fit_label(ui, hints, w / 2, h - 26 * s, 17, w - 24 * s, DIM, "center")
 
 
 def draw_overlay(ui: UiBatch, overlay: MenuView) -> None:

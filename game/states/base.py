@@ -68,9 +68,15 @@ class MenuState(State):
     def on_back(self) -> None:
         self.app.pop()
 
+    def hints(self) -> str:
+        """The key-hint line along the bottom, from the bindings in force."""
+        from game.states.hints import menu_hints
+
+        return menu_hints(self.app.settings)
+
     def menu_view(self) -> MenuView:
         return MenuView(title=self.title, items=self.menu_items(), selected=self.selected,
-                        footer=self.message)
+                        footer=self.message, hints=self.hints())
 
     def view(self) -> Frame:
         return Frame(scene=self.name, menu=self.menu_view())

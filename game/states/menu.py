@@ -39,6 +39,11 @@ class TitleMenu(MenuState):
     def view(self):
         return self.backdrop.dress(super().view())
 
+    def hints(self) -> str:
+        from game.states.hints import menu_hints
+
+        return menu_hints(self.app.settings, side="CPU level" if self.selected in (1, 2) else "")
+
     def on_side(self, direction: int) -> None:
         if self.selected in (1, 2):
             self.level = (self.level + direction) % len(LEVELS)

@@ -1,20 +1,55 @@
-"""Character select: each player cycles with their own left/right and locks in with shoot.
+"""Character select: each player moves his own cursor with his own left/right, locks in with
+his shoot and unlocks with his special; both cursors are on screen at once.
 
-CPU sides pick at random (seeded) at once. F5 reloads the characters from their YAML files, so a
-modder sees an edit without restarting.
+CPU sides pick at random (seeded) at once, and their pick is shown like a player's. Each side's
+panel shows its keeper's numbers as bars (scaled to game.physics.keeper.RANGES) with the numbers
+themselves, his power from the YAML, and his body to one fixed scale, so heights compare. F5
+reloads the characters from their YAML files, so a modder sees an edit without restarting.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from game.frame import BodyView, Frame, MenuView
+from game.frame import BodyView, Frame, MenuView, PlayerPick, StatBar
 from game.input.actions import Controls
+from game.settings import PLAYERS
 from game.states.backdrop import Backdrop
 from game.states.base import State
+from game.states.hints import select_hint, select_hints
 from game.states.scene import flag_textures
 
 AUTOPLAY_WAIT = 20
+
+# the bars in each panel: keeper number, label, unit, decimals
+STATS = (("height", "Height", "m", 2), ("reach", "Reach", "m", 2), ("speed", "Speed", "m/s", 1),
+         ("dive", "Dive", "m/s", 1), ("reaction", "Reaction", "s", 2))
+LOWER_IS_BETTER = {"reaction"}  # a keeper who reacts sooner has the fuller bar
+
+
+def stat_bars(keeper: dict[str, float]) -> tuple[StatBar, ...]:
+    """A keeper's numbers as bars: each value's place in KeeperSpec's range (clamped)."""
+    from game.physics.keeper import RANGES
+
+    bars = []
+    for key, label, unit, decimals in STATS:
+        value = float(keeper[key])
+        lo, hi = RANGES[key]
+        fraction = min(1.0, max(0.0, (value - lo) / (hi - lo)))
+        if key in LOWER_IS_BETTER:
+            fraction = 1.0 - fraction
+        bars.append(StatBar(label, value, f"{value:.{decimals}f} {unit}", fraction))
+    return tuple(bars)
+
+
+def power_limit(power) -> str:
+    """'2 uses a match', 'every 20 s', or both: how often the power may be used."""
+    parts = []
+    if power.uses is not None:
+        parts.append(f"{power.uses} use{'s' if power.uses != 1 else ''} a match")
+    if power.cooldown:
+        parts.append(f"{power.cooldown:g} s cooldown")
+    return ", ".join(parts) or "no limit"
 
 
 class CharacterSelect(State):
@@ -28,6 +63,7 @@ class CharacterSelect(State):
         self.choice = [int(rng.integers(len(roster))) if cpu[i] else i % len(roster)
                        for i in range(2)]
         self.locked = [cpu[0] is not None, cpu[1] is not None]
+        self.focus = 0 if cpu[0] is None or cpu[1] is not None else 1  # whose pick the intro shows
         self.message = ""
         self.backdrop = Backdrop("select", preset=app.settings["physics.preset"])
         self.panel = None  # game.media VideoPlayer looping the highlighted keeper's intro
@@ -55,11 +91,16 @@ class CharacterSelect(State):
                 continue
             if "left" in c.pressed:
                 self.choice[i] = (self.choice[i] - 1) % len(roster)
+                self.focus = i
             if "right" in c.pressed:
                 self.choice[i] = (self.choice[i] + 1) % len(roster)
+                self.focus = i
             if "shoot" in c.pressed:
                 self.locked[i] = True
                 self.app.audio.play("kick", 0.5)
+                open_ = [j for j in range(2) if not self.locked[j]]
+                if open_:  # the intro follows the player still choosing
+                    self.focus = open_[0]
         if self.app.autoplay and self.steps >= AUTOPLAY_WAIT:
             self.locked = [True, True]
         if all(self.locked):
@@ -126,24 +167,32 @@ class CharacterSelect(State):
             self._bodies[pick.id] = body
         return body
 
+    def player_pick(self, i: int) -> PlayerPick:
+        """Player i's side of the screen: his cursor, his keeper's numbers and power."""
+        pick = self.app.roster[self.choice[i]]
+        power = getattr(pick.character, "power", None)
+        cpu = self.cpu[i]
+        return PlayerPick(
+            tag=f"P{i + 1}", who=f"CPU {cpu}" if cpu else f"Player {i + 1}",
+            cursor=self.choice[i], character=pick.id, name=pick.name,
+            description=getattr(pick.character, "description", ""), locked=self.locked[i],
+            height=float(pick.keeper["height"]), stats=stat_bars(pick.keeper),
+            power=power.name if power else pick.power,
+            power_text=power.description if power else "",
+            power_limit=power_limit(power) if power else "",
+            hint=select_hint(self.app.settings, PLAYERS[i], cpu=cpu is not None))
+
     def view(self) -> Frame:
         roster = self.app.roster
-        names = tuple(p.name for p in roster)
-        status = []
-        for i in range(2):
-            pick = roster[self.choice[i]]
-            mark = " (ready)" if self.locked[i] else ""
-            who = f"CPU {self.cpu[i]}" if self.cpu[i] else f"Player {i + 1}"
-            status.append(f"{who}: {pick.name}{mark}")
-        open_ = [i for i in range(2) if not self.locked[i]]
-        shown = roster[self.choice[open_[0] if open_ else 0]]
+        players = tuple(self.player_pick(i) for i in range(2))
+        shown = roster[self.choice[self.focus]]
         picks = tuple(roster[c].id for c in self.choice)
-        body = self.preview_body(shown)
+        bodies = [self.preview_body(roster[c]) for c in self.choice]  # per player, or none
         menu = MenuView(
-            title="Choose your keeper", items=names, selected=self.choice[open_[0] if open_ else 0],
-            subtitle="   ".join(status), footer=self.message or "F5 reloads the characters",
-            preview=shown.id, picks=picks)
-        frame = self.backdrop.dress(Frame(scene="select", keepers=[body] if body else [],
+            title="Choose your keeper", items=tuple(p.name for p in roster),
+            selected=self.choice[self.focus], footer=self.message, preview=shown.id,
+            picks=picks, players=players, hints=select_hints())
+        frame = self.backdrop.dress(Frame(scene="select", keepers=bodies if all(bodies) else [],
                                           menu=menu), flag_textures(self.app.content, picks))
         frame.video_view = self.panel_view(shown)
         if frame.video_view is not None:

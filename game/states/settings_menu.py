@@ -12,6 +12,7 @@ import pygame
 from game.input.hub import SYSTEM_KEYS
 from game.settings import DECLARATIONS, Setting, key_code
 from game.states.base import MenuState
+from game.states.hints import key_label, menu_hints, setting_label
 
 
 def _show(setting: Setting, value) -> str:
@@ -19,7 +20,14 @@ def _show(setting: Setting, value) -> str:
         return "on" if value else "off"
     if setting.kind == "float":
         return f"{value:.2f}"
+    if setting.kind == "key":
+        return key_label(value)
     return str(value)
+
+
+def row_label(setting: Setting, value) -> str:
+    """A settings row as words: 'Player 2 - move left: Left', 'Master volume: 0.80'."""
+    return f"{setting_label(setting)}: {_show(setting, value)}"
 
 
 def changed(setting: Setting, value, direction: int):
@@ -44,10 +52,10 @@ def binding_clash(values, key: str, name: str) -> str | None:
     if code is None:
         return f"{name!r} is not a key pygame knows"
     if code in {key_code(n) for n in SYSTEM_KEYS}:
-        return f"{name!r} is a menu key"
+        return f"{key_label(name)} is a menu key"
     for s in DECLARATIONS:
         if s.kind == "key" and s.key != key and key_code(values[s.key]) == code:
-            return f"{name!r} is already {s.help}"
+            return f"{key_label(name)} is already bound to {setting_label(s)}"
     return None
 
 
@@ -63,10 +71,19 @@ class SettingsMenu(MenuState):
     def menu_items(self) -> tuple[str, ...]:
         rows = []
         for s in DECLARATIONS:
-            value = "press a key..." if s.key == self.waiting_for_key else _show(s, self.values[
-                s.key])
-            rows.append(f"{s.help}: {value}")
+            if s.key == self.waiting_for_key:
+                rows.append(f"{setting_label(s)}: press a key...")
+            else:
+                rows.append(row_label(s, self.values[s.key]))
         return tuple(rows) + ("Save and back",)
+
+    def hints(self) -> str:
+        if self.waiting_for_key is not None:
+            return "Press the new key   Esc: keep the old one"
+        s = self._setting()
+        pick = "rebind" if s is not None and s.kind == "key" else "select"
+        side = "change" if s is not None and s.kind != "key" else ""
+        return menu_hints(self.app.settings, side=side, pick=pick, back="save and back")
 
     def update(self, controls, system) -> None:
         if self.waiting_for_key is not None:
@@ -88,7 +105,7 @@ class SettingsMenu(MenuState):
             return
         self.values[key] = name
         self.waiting_for_key = None
-        self.message = f"bound to {name!r}"
+        self.message = f"bound to {key_label(name)}"
 
     def _setting(self) -> Setting | None:
         return DECLARATIONS[self.selected] if self.selected < len(DECLARATIONS) else None

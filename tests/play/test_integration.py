@@ -41,7 +41,7 @@ def test_a_keeper_without_a_flag_flies_the_default_one(tmp_path):
     assert flag_textures(None, ()) == (DEFAULT_FLAG, DEFAULT_FLAG)  # the menu: nobody yet
 
 
-def test_select_hands_the_highlighted_keeper_posed_by_physics_and_sized_from_his_numbers(
+def test_select_hands_each_players_keeper_posed_by_physics_and_sized_from_his_numbers(
         tmp_path):
     from game.physics.keeper import PART_NAMES
     from game.states.select import CharacterSelect
@@ -52,7 +52,7 @@ def test_select_hands_the_highlighted_keeper_posed_by_physics_and_sized_from_his
     for _ in range(len(app.roster)):
         frame = select.view()
         pick = app.roster[select.choice[0]]
-        (body,) = frame.keepers
+        body, _ = frame.keepers  # one per player, player 1's first
         assert body.names == PART_NAMES and body.primary == pick.primary
         assert body.capsules.shape == (len(PART_NAMES), 7)
         head = body.capsules[PART_NAMES.index("head")]

@@ -49,7 +49,8 @@ def test_remapping_refuses_a_key_that_is_already_bound(tmp_path):
     tap(app, "return")
     assert menu.waiting_for_key == "controls.player2.shoot"
     tap(app, "w")  # player 1's up
-    assert menu.waiting_for_key is not None and "already player1 up" in menu.message
+    assert menu.waiting_for_key is not None
+    assert "W is already bound to Player 1 - move up" in menu.message
     tap(app, "space")
     assert menu.waiting_for_key is None and menu.values["controls.player2.shoot"] == "space"
     tap(app, "escape")  # save and back

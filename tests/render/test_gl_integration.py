@@ -1,7 +1,6 @@
 """What the renderer does with the real states' data: the scene's crowd mood, the F3 physics
-numbers, select's keeper beside its looping intro, and a real match's flag textures."""
+numbers, and a real match's flag textures."""
 
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -73,32 +72,6 @@ def test_the_f3_overlay_lists_a_real_worlds_physics_numbers(renderer):
     last = (12 + 22 * (len(lines) - 1)) * s  # the top of the last line
     rows = slice(int(last), int(last + 16 * s))
     assert changed(shown[rows, 10:120], plain[rows, 10:120]) > 20  # every line is drawn
-
-
-def test_select_shows_the_keeper_and_his_looping_intro_side_by_side(renderer):
-    from game.render import ui
-
-    frame = samples.sample_frame("select", 1.0)
-    (keeper,) = frame.keepers
-    keeper.primary = (0.1, 0.9, 0.1)  # a shirt no panel or flag has
-    image = np.zeros((90, 160, 3), dtype=np.uint8)
-    image[:] = (250, 20, 200)  # a magenta picture
-    frame.video_view = SimpleNamespace(key="panel.mp4", image=image, serial=1, placement="panel")
-    pixels = render(renderer, frame)
-    body, video, _ = ui.preview_layout(renderer.ui, True, True)
-
-    def region(rect):
-        x0, y0, x1, y1 = (int(v) for v in rect)
-        return pixels[y0:y1, x0:x1].reshape(-1, 3)
-
-    shirt = region(body)
-    green = (shirt[:, 1] > shirt[:, 0] + 60) & (shirt[:, 1] > shirt[:, 2] + 60)
-    assert green.sum() > 100  # the keeper stands in his column
-    film = region(video)
-    magenta = (film[:, 0] > 200) & (film[:, 2] > 150) & (film[:, 1] < 70)
-    assert magenta.mean() > 0.8  # the intro fills its own place, not the keeper's
-    column = region(body)
-    assert ((column[:, 0] > 200) & (column[:, 2] > 150) & (column[:, 1] < 70)).sum() == 0
 
 
 def test_a_real_match_frame_flies_the_keepers_flag_textures(renderer, tmp_path):

@@ -347,19 +347,6 @@ def test_a_flag_without_a_texture_flies_in_its_own_colour(renderer):
     assert mean[0] > mean[1] + 40 and mean[0] > mean[2] + 40  # red, not net twine
 
 
-def test_select_without_a_body_fills_the_preview_with_the_characters_flag(renderer):
-    from game.render import ui
-
-    frame = samples.sample_frame("select", 1.0)
-    frame.keepers = []
-    frame.menu.preview = "blitz"  # black and yellow with a lightning bolt
-    pixels = render(renderer, frame)
-    x0, y0, x1, y1 = ui.preview_rect(renderer.ui)
-    panel = pixels[int(y0) + 30:int(y0) + 120, int(x0) + 40:int(x1) - 40].reshape(-1, 3)
-    yellow = (panel[:, 0] > 180) & (panel[:, 1] > 150) & (panel[:, 2] < 90)
-    assert yellow.mean() > 0.2
-
-
 def test_a_video_picture_fills_the_screen_and_is_uploaded_once_per_new_picture(renderer):
     pytest.importorskip("game.render.video_texture")
     from types import SimpleNamespace
