@@ -172,3 +172,31 @@ def test_every_select_string_stays_in_its_box(renderer, monkeypatch, size):
     for i, panel in enumerate(layout.panels):  # the long name shrank into its own panel
         names = [box for text, *box in drawn if text == LONG and inside(box, panel)]
         assert len(names) == 1, i
+
+
+@pytest.mark.parametrize("size", [(800, 600), (1920, 1080)])
+def test_settings_rows_and_the_hint_bar_stay_on_screen(renderer, monkeypatch, size):
+    from game.frame import MenuView
+    from game.render import ui
+    from game.settings import DECLARATIONS, defaults
+    from game.states.hints import menu_hints
+    from game.states.settings_menu import row_label
+
+    w, h = size
+    values = defaults()
+    rows = tuple(row_label(s, values[s.key]) for s in DECLARATIONS) + ("Save and back",)
+    hints = menu_hints(values, side="change", pick="rebind", back="save and back")
+    batch = renderer.ui
+    drawn = labels_drawn(batch, monkeypatch)
+    for selected in range(len(rows)):  # every row comes into view as the list scrolls
+        batch.begin(w, h)
+        ui.draw_menu(batch, MenuView(title="Settings", items=rows, selected=selected,
+                                     hints=hints))
+    batch.begin(W, H)
+    shown = {text for text, *_ in drawn}
+    assert set(rows) <= shown and hints in shown
+    bar = (0, h - 30 * h / 720, w, h)
+    for text, *box in drawn:
+        assert inside(box, (0, 0, w, h)), f"{text!r} leaves the {w}x{h} screen"
+        assert inside(box, bar) == (text == hints), f"{text!r} and the hint bar at {w}x{h}"
+        assert not crosses(box, bar), f"{text!r} runs into the hint bar at {w}x{h}"
