@@ -326,14 +326,15 @@ def select_layout(ui: UiBatch, items: int) -> SelectLayout:
     pad = 16 * s
     top, bottom = 84 * s, h - 58 * s
     mid = min(max(0.22 * w, 200 * s), 300 * s)
-    panel_w = (w - mid - 4 * pad) / 2
-    rx0 = pad * 2 + panel_w
+    panel_w = min((w - mid - 4 * pad) / 2, 520 * s)  # a very wide screen: centred, not stretched
+    left = (w - 2 * panel_w - mid - 2 * pad) / 2
+    rx0 = left + pad + panel_w
     video_h = mid * 9 / 16
     row = min(46 * s, max(20 * s, (bottom - top - video_h - pad) / max(items, 1)))
     roster = (rx0, top, rx0 + mid, top + row * max(items, 1))
     video = (rx0, roster[3] + pad, rx0 + mid, roster[3] + pad + video_h)
     panels, bodies, stats, powers = [], [], [], []
-    for x0 in (pad, rx0 + mid + pad):
+    for x0 in (left, rx0 + mid + pad):
         x1 = x0 + panel_w
         panels.append((x0, top, x1, bottom))
         inner0, inner1 = x0 + 12 * s, x1 - 12 * s

@@ -141,7 +141,7 @@ def crosses(box, outer) -> bool:
 LONG = "Maximilian the Immovable"  # 24 characters: the longest name content accepts
 
 
-@pytest.mark.parametrize("size", [(800, 600), (1920, 1080)])
+@pytest.mark.parametrize("size", [(800, 600), (1920, 1080), (2560, 1080), (3840, 2160)])
 def test_every_select_string_stays_in_its_box(renderer, monkeypatch, size):
     from game.render import ui
 
