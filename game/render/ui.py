@@ -287,7 +287,10 @@ def draw_menu(ui: UiBatch, menu: MenuView, left: float | None = None,
     if menu.footer:  # just under the items, so it never sits on the HUD's bottom line
         ui.label(menu.footer, cx, y + row * rows + 18 * s, 20,
                  colour=(0.8, 0.82, 0.9, 1.0), align="center")
-    draw_hints(ui, menu.hints)
+    if below_hud:  # a HUD's turn line holds the bottom: the hints go under the panel
+        draw_hints(ui, menu.hints, top=y + row * rows + (50 if menu.footer else 16) * s)
+    else:
+        draw_hints(ui, menu.hints)
 
 
 Rect = tuple[float, float, float, float]
@@ -539,13 +542,20 @@ def _power(ui: UiBatch, pick, rect: Rect) -> None:
         ui.label(line, x0 + 8 * s, y0 + 30 * s + n * size * 1.2 * s, size)
 
 
-def draw_hints(ui: UiBatch, hints: str) -> None:
-    """The keys a screen answers to, in a bar along the bottom of the screen."""
+def draw_hints(ui: UiBatch, hints: str, top: float | None = None) -> None:
+    """The keys a screen answers to, in a bar along the bottom of the screen (or, with `top`,
+    in a strip as wide as the text with its top there)."""
     if not hints:
         return
     s, w, h = ui.scale, ui.width, ui.height
-    ui.rect(0, h - 30 * s, w, h, (0.0, 0.0, 0.0, 0.55))
-    fit_label(ui, hints, w / 2, h - 26 * s, 17, w - 24 * s, DIM, "center")
+    if top is None:
+        ui.rect(0, h - 30 * s, w, h, (0.0, 0.0, 0.0, 0.55))
+        fit_label(ui, hints, w / 2, h - 26 * s, 17, w - 24 * s, DIM, "center")
+        return
+    size = fitted_size(ui, hints, 17, w - 48 * s)
+    half = ui.text.font(ui.text_px(size)).size(hints)[0] / 2 + 12 * s
+    ui.rect(w / 2 - half, top, w / 2 + half, top + 30 * s, (0.0, 0.0, 0.0, 0.55))
+    ui.label(hints, w / 2, top + 4 * s, size, DIM, "center")
 
 
 def draw_overlay(ui: UiBatch, overlay: MenuView) -> None:

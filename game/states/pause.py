@@ -20,6 +20,11 @@ class PauseState(MenuState):
             return
         super().update(controls, system)
 
+    def hints(self) -> str:
+        from game.states.hints import menu_hints
+
+        return menu_hints(self.app.settings, back="resume")
+
     def on_pick(self, item: str) -> None:
         if item == "Resume":
             self.app.pop()

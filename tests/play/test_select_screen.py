@@ -170,3 +170,15 @@ def test_every_key_setting_has_words_for_its_player_and_action():
     labels = [setting_label(s) for s in DECLARATIONS if s.kind == "key"]
     assert len(set(labels)) == len(labels) == 16
     assert all(label.startswith(("Player 1 - ", "Player 2 - ")) for label in labels)
+
+
+def test_the_pause_layer_says_esc_resumes(tmp_path):
+    from game.match.session import Side
+    from game.states.match import MatchState
+
+    app = make_app(tmp_path)
+    app.push(TitleMenu(app))
+    app.push(MatchState(app, (Side("A"), Side("B")), seed=1))
+    tap(app, "escape")
+    assert app.renderer.last.overlay.hints == (
+        "W/S or Up/Down: choose   Shift or Enter: select   Esc: resume")
