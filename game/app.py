@@ -221,9 +221,21 @@ class App:
 
     # the window -------------------------------------------------------------------------------
     def resize(self, width: int, height: int) -> None:
-        """The window's drawable size changed: the renderer draws at the new size from now on."""
-        if width > 0 and height > 0:
+        """The window's size changed: the renderer draws at the new size from now on.
+
+        With a real window the size drawn at is the drawable's, read back (an event or a
+        request says what was asked for; without a window manager that is not what happened).
+        """
+        if self.window is not None and hasattr(self.window, "drawable_size"):
+            width, height = self.window.drawable_size()
+        if width > 0 and height > 0 and (width, height) != (
+                self.renderer.width, self.renderer.height):
             self.renderer.resize(int(width), int(height))
+
+    def sync_window(self) -> None:
+        """Each drawn frame in a window: follow the drawable if it changed under us."""
+        if self.window is not None and hasattr(self.window, "drawable_size"):
+            self.resize(*self.window.drawable_size())
 
     def toggle_fullscreen(self) -> None:
         """F11: window <-> fullscreen in the same GL context, then draw at the new size."""
@@ -241,6 +253,17 @@ class App:
         size = (after["window.width"], after["window.height"])
         if not self.fullscreen and size != (before["window.width"], before["window.height"]):
             self.resize(*self.window.set_window_size(*size))
+
+    def preview_window(self, values: dict) -> None:
+        """The settings screen changed the window size or fullscreen: show it now, unsaved
+        (leaving the screen saves it; see apply_settings)."""
+        if self.window is None:
+            return
+        if bool(values["window.fullscreen"]) != self.fullscreen:
+            self.toggle_fullscreen()
+        if not self.fullscreen:
+            self.resize(*self.window.set_window_size(values["window.width"],
+                                                     values["window.height"]))
 
     def debug_numbers(self) -> dict[str, float]:
         stats = getattr(self.renderer, "stats", None)
@@ -324,6 +347,8 @@ class App:
             "score": last, "frames": self.frames, "steps": self.steps,
             "startup_s": None if self.startup_s is None else round(self.startup_s, 3),
             "finite": self.finite, "memory_mb": self.memory, "seed": self.seed,
+            # frames on which some text would not fit its box (the renderer lays it out)
+            "hud_overflow": int(getattr(self.renderer, "overflow_frames", 0)),
         }
         if self.replay_identical is not None:
             out["replay_identical"] = self.replay_identical
@@ -499,9 +524,14 @@ def run(args: Namespace, route: str) -> int:
 def _screenshot(app: App, args: Namespace, width: int, height: int) -> int:
     from game.render.window import read_pixels, save_png
 
-    app.push(screenshot_state(app, getattr(args, "state", None) or "match"))
+    state = screenshot_state(app, getattr(args, "state", None) or "match")
+    app.push(state)
     for _ in range(args.frames):
+        if not app.stack or app.top is not state:  # it ended (a replay runs out): keep its
+            break  # last picture rather than photograph whatever came after it
         app.frame(1)
+    if not app.stack or app.top is not state:
+        app.renderer.draw(state.view())
     path = save_png(read_pixels(width, height), args.screenshot)
     print(f"shootout: wrote {path} ({width}x{height})")
     return 0
@@ -538,6 +568,7 @@ def _run_window(app: App) -> int:
         for event in pygame.event.get():
             app.handle(event)
         now = time.perf_counter()
+        app.sync_window()
         app.frame(clock.advance(now - last))
         last = now
         pygame.display.flip()

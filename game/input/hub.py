@@ -60,6 +60,7 @@ class InputHub:
         kind = event.type
         if kind == pygame.KEYDOWN:
             self.last_key = event.key
+            self.system.add("any_key")  # every key, bound or not (skipping an intro)
             if event.key in self.keymap:
                 index, action = self.keymap[event.key]
                 self.players[index].press(action)
@@ -124,6 +125,8 @@ class InputHub:
             self.players[index].release(action, source)
 
     def _pad_button(self, instance: int, button: int, down: bool) -> None:
+        if down:
+            self.system.add("any_key")
         if button in PAD_BUTTONS:
             self._pad_set(instance, PAD_BUTTONS[button], down)
         elif down and button in PAD_SYSTEM_BUTTONS and instance in self.pads:

@@ -30,6 +30,7 @@ from OpenGL import GL  # noqa: E402
 
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
+from game.render.batch import UiBatch  # noqa: E402
 from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
 from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
 from game.render.gpu import (  # noqa: E402
@@ -162,7 +163,8 @@ def _excitement(frame: Frame) -> float:
         return 0.0
     if mood == "cheering":
         return 1.0
-    if frame.hud is not None and "GOAL" in frame.hud.message.upper():
+    if frame.hud is not None and ("GOAL" in frame.hud.message.upper()
+                                  or frame.hud.banner_kind == "goal"):
         return 1.0
     return 0.0
 
@@ -210,7 +212,11 @@ class GLRenderer:
         self.key0, self.key1 = _light_dirs()
         self._build_programs()
         self._build_scene()
-        self.ui = ui.UiBatch(self.counter)
+        self.ui = UiBatch(self.counter)
+        self.overflow_frames = 0  # frames on which some text did not fit (the goal is none)
+        self.cut_texts: list[ui.TextBox] = []  # the last such frame's cut strings
+        self._ball_trail: list[tuple[float, float]] = []  # the ball on screen, recent frames
+        self._effect_started: dict[str, float] = {}  # effect -> frame.time it appeared
 
     # -- setup ---------------------------------------------------------------------------
     def _build_programs(self) -> None:
@@ -641,6 +647,7 @@ class GLRenderer:
         w, h = self.width, self.height
         batch.begin(w, h)
         self._panel_video = None  # set by _preview when select shows its video beside a body
+        self._effects(batch, frame)
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
@@ -653,7 +660,7 @@ class GLRenderer:
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
             if frame.scene == "select":
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.45))
-                ui.draw_menu(batch, frame.menu, left=w * 0.3)
+                ui.draw_menu(batch, frame.menu, left=w * 0.3, right=ui.preview_rect(batch)[0])
                 self._preview(frame, batch)
             else:
                 ui.draw_menu(batch, frame.menu, below_hud=frame.hud is not None)
@@ -665,11 +672,67 @@ class GLRenderer:
             ui.draw_overlay(batch, frame.overlay)
         if frame.debug is not None:
             ui.draw_debug(batch, self.debug_lines(frame))
+        cut = batch.cut
+        if cut:
+            self.overflow_frames += 1
+            self.cut_texts = cut
         batch.flush()
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
 
-    def _hud(self, batch: ui.UiBatch, frame: Frame, aim_px) -> None:
+    def _effects(self, batch: UiBatch, frame: Frame) -> None:
+        """The running effects' screen quads (game.render.ui.draw_effects), under the HUD."""
+        now = frame.time
+        started = self._effect_started
+        for name in list(started):
+            if name not in frame.effects:
+                del started[name]
+        for name in frame.effects:
+            started.setdefault(name, now)
+        w, h = batch.width, batch.height
+        vp = self._vp
+        targets = ui.EffectTargets()
+        if frame.ball is not None and frame.scene in ("match", "replay"):
+            centre = np.asarray(frame.ball.position, dtype=np.float64)
+            x, y, depth = project_with(vp, centre, w, h)
+            if depth > 0 and math.isfinite(x):
+                _, ty, _ = project_with(vp, centre + (0.0, frame.ball.radius, 0.0), w, h)
+                radius = max(2.0, abs(y - ty))
+                trail = self._ball_trail
+                if not trail or math.hypot(x - trail[-1][0], y - trail[-1][1]) > 1.0:
+                    trail.append((x, y))
+                del trail[:-8]
+                targets.ball = (x, y, radius)
+                targets.trail = tuple(trail[:-1])
+        else:
+            self._ball_trail.clear()
+        if not frame.effects:
+            return
+        if frame.keepers and frame.scene in ("match", "replay"):
+            body = frame.keepers[0]
+            caps = np.asarray(body.capsules, dtype=np.float64)
+            ends = np.concatenate([caps[:, 0:3], caps[:, 3:6]])
+            clip = np.c_[ends, np.ones(len(ends))] @ vp.T.astype(np.float64)
+            front = clip[:, 3] > 1e-6
+            if front.any():
+                ndc = clip[front, :2] / clip[front, 3:4]
+                px = (ndc[:, 0] + 1) * 0.5 * w
+                py = (1 - ndc[:, 1]) * 0.5 * h
+                targets.keeper = (float(px.min()), float(py.min()), float(px.max()),
+                                  float(py.max()))
+                hands = []
+                for i, name in enumerate(body.names):
+                    if "hand" in name or "glove" in name:
+                        mid = (caps[i, 0:3] + caps[i, 3:6]) / 2
+                        hx, hy, d = project_with(vp, mid, w, h)
+                        if d > 0:
+                            _, ry, _ = project_with(vp, mid + (0.0, caps[i, 6], 0.0), w, h)
+                            hands.append((hx, hy, max(3.0, abs(hy - ry))))
+                targets.hands = tuple(hands)
+        ages = {name: now - t for name, t in started.items()}
+        ui.draw_effects(batch, frame.effects, frame.effect_dir, now, targets, ages)
+
+    def _hud(self, batch: UiBatch, frame: Frame, aim_px) -> None:
         """The HUD's quads, laid out again only when what they show changed.
 
         Laying the HUD out is most of the renderer's Python per frame; a HUD that reads the same
@@ -679,8 +742,9 @@ class GLRenderer:
         UiBatch.flush then sees the same quads and uploads nothing.
         """
         hud, replay = frame.hud, frame.scene == "replay"
-        clock = (math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ
-                 if hud.message or replay else 0.0)
+        animated = hud.message or replay or any(
+            b is not None and (b.status == "on" or b.flash) for b in hud.badges)
+        clock = math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ if animated else 0.0
         key = (list(vars(hud).values()), aim_px, replay, batch.width, batch.height, clock,
                batch.text.evicted)  # a text texture deleted since: lay out (and make) again
         try:
@@ -694,7 +758,7 @@ class GLRenderer:
         ui.draw_hud(batch, hud, aim_px, replay, clock)
         self._hud_quads, self._hud_key = batch.since(mark), key
 
-    def _video(self, batch: ui.UiBatch, view) -> None:
+    def _video(self, batch: UiBatch, view) -> None:
         """A video's current picture: full screen (letterboxed) or in the select panel.
 
         One VideoTexture per VideoView.key, sized once; it uploads only when `serial` changes.
@@ -723,7 +787,7 @@ class GLRenderer:
         batch.rect(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, ui.WHITE, tex.texture,
                    (0.0, 0.0, 1.0, 1.0))
 
-    def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
+    def _preview(self, frame: Frame, batch: UiBatch) -> None:
         """Character select: the highlighted character's flag, name and posed keeper."""
         menu = frame.menu
         cid = menu.preview or ""

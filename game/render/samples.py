@@ -16,7 +16,17 @@ from functools import lru_cache
 
 import numpy as np
 
-from game.frame import BallView, BodyView, Camera, ClothView, Frame, HudView, KickerView, MenuView
+from game.frame import (
+    BallView,
+    BodyView,
+    Camera,
+    ClothView,
+    Frame,
+    HudView,
+    KickerView,
+    MenuView,
+    PowerBadge,
+)
 from game.render.bodies import sample_keeper
 from game.render.stadium import POST_INSIDE_X, POST_WIDTH
 
@@ -264,3 +274,25 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
                           items=("Rematch", "Main menu"), selected=0),
         )
     raise ValueError(f"no sample frame for scene {scene!r}; one of {', '.join(SCENES)}")
+
+
+EFFECTS = ("slow_ball", "gust", "sticky_gloves", "grow", "shrink", "speed_burst")
+
+
+def moment_frame(t: float = 1.0, banner_age: float = 1.0, effects: tuple[str, ...] = EFFECTS,
+                 names: tuple[str, str] = ("Titan", "Frost")) -> Frame:
+    """The decisive moment with every new HUD field set: a result banner, both power badges
+    (one just refused), a power-up toast, an idle countdown, and the effects' visuals."""
+    frame = sample_frame("match", t)
+    frame.ball = _ball((1.2, 1.1, 5.5), 0.8)
+    frame.hud = _hud(
+        names=names, power=None, turn="Player 2 to kick",
+        banner="GOAL!", banner_detail=f"{names[0]} scores - top corner", banner_kind="goal",
+        banner_age=banner_age,
+        badges=(PowerBadge("Colossus", 2, "cooling", cooldown=2.4, flash="refused",
+                           flash_age=0.2, reason="cooling down 2.4 s"),
+                PowerBadge("Cold Snap", 1, "on", flash="used", flash_age=0.3)),
+        toast=f"Big Gloves for {names[1]} (keeper)", countdown=2.4)
+    frame.effects = tuple(effects)
+    frame.effect_dir = -0.8
+    return frame

@@ -6,10 +6,13 @@ and written into a shared atlas texture. llvmpipe pays about as much for each dr
 quads in it, and a draw ends wherever the texture changes: with every string, the white of the
 panels and the kick dots' disc in one texture, a HUD's quads go in a single draw.
 
-The atlas is filled shelf by shelf. When a string no longer fits, every string is dropped (the
-permanent images stay) and `evicted` grows by their number, so a layout kept from an earlier
-frame knows its texture coordinates are stale. A string too large for the atlas gets a texture
-of its own. `created` counts strings rendered, so tests can prove the cache works.
+The atlas is filled shelf by shelf, and it is only ever started again between frames: a string
+that does not fit while a frame is being laid out gets a texture of its own for now (`spilled`),
+and the next frame's `new_frame` drops every string (the permanent images stay) and counts them
+in `evicted`, so a layout kept from an earlier frame knows its texture coordinates are stale.
+No texel a quad of the frame being drawn points at is ever written over. A string too large
+for the atlas gets a texture of its own. `created` counts strings rendered, so tests can prove
+the cache works.
 """
 
 from __future__ import annotations
@@ -21,8 +24,10 @@ import pygame
 from OpenGL import GL
 
 from game.render.gpu import empty_texture, upload_texture
+from game.render.ui import Metrics
 
 ATLAS_SIZE = 2048  # texels a side (16 MiB of RGBA8); smaller only if GL cannot make one this big
+REFILL_AT = 0.75  # share of the atlas's rows in use past which the next frame starts it again
 PAD = 1  # transparent texels round each image, so linear filtering never reads a neighbour
 
 
@@ -95,33 +100,33 @@ class Atlas:
         s = float(self.size)
         return (x / s, (y + h) / s, (x + w) / s, y / s)
 
+    @property
+    def used(self) -> float:
+        """The share of the atlas's rows that shelves have taken."""
+        return self._top / self.size
+
     def clear(self) -> None:
         """Forget every image above the permanent band (their texels are overwritten later)."""
         self._shelves = []
         self._top = self.floor
 
 
-class TextCache:
+class TextCache(Metrics):
     """White text (tinted when drawn), keyed by string, size and weight, in an Atlas."""
 
     def __init__(self, atlas: Atlas) -> None:
-        if not pygame.font.get_init():
-            pygame.font.init()
+        super().__init__()
         self.atlas = atlas
-        self._fonts: dict[tuple[int, bool], pygame.font.Font] = {}
         self._cache: dict[tuple[str, int, bool], TextTexture] = {}
         self.created = 0
         self.evicted = 0  # strings dropped to make room: quads kept from before may name one
+        self.spilled = 0  # strings given their own texture this frame: the atlas was full
 
-    def font(self, size: int, bold: bool = False) -> pygame.font.Font:
-        key = (size, bold)
-        if key not in self._fonts:
-            name = pygame.font.match_font("dejavusans", bold=bold)
-            font = pygame.font.Font(name, size) if name else pygame.font.Font(None, size)
-            if bold and not name:
-                font.set_bold(True)
-            self._fonts[key] = font
-        return self._fonts[key]
+    def new_frame(self) -> None:
+        """Between frames: start the atlas again if it is nearly full or a string spilled."""
+        if self.spilled or self.atlas.used > REFILL_AT:
+            self._drop_all()
+        self.spilled = 0
 
     def get(self, text: str, size: int, bold: bool = False) -> TextTexture:
         key = (text, size, bold)
@@ -135,10 +140,8 @@ class TextCache:
         pixels[..., :3] = 255
         pixels[..., 3] = alpha
         at = self.atlas.place(pixels)
-        if at is None and self._cache:  # full: start the atlas again
-            self._drop_all()
-            at = self.atlas.place(pixels)
-        if at is None:  # larger than the atlas itself
+        if at is None:  # full (or larger than the atlas): never evict mid-frame, spill
+            self.spilled += w <= self.atlas.size
             entry = TextTexture(upload_texture(pixels, mipmaps=False), w, h, own=True)
         else:
             entry = TextTexture(self.atlas.texture, w, h, self.atlas.uv(*at, w, h))

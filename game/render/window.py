@@ -42,7 +42,7 @@ def toggle_fullscreen() -> tuple[int, int]:
         pygame.display.toggle_fullscreen()
     except pygame.error as exc:
         print(f"shootout: fullscreen toggle not available here: {exc}")
-    return pygame.display.get_window_size()
+    return drawable_size()
 
 
 def set_window_size(width: int, height: int) -> tuple[int, int]:
@@ -55,7 +55,53 @@ def set_window_size(width: int, height: int) -> tuple[int, int]:
         Window.from_display_module().size = (int(width), int(height))
     except (ImportError, AttributeError, pygame.error) as exc:
         print(f"shootout: the window cannot be resized here ({exc}); restart to apply")
-    return pygame.display.get_window_size()
+    return drawable_size()
+
+
+def drawable_size() -> tuple[int, int]:
+    """The size of the picture the window really shows, read back from GLX or EGL.
+
+    SDL's own idea of the window size is what it asked for: with no window manager (Xvfb) a
+    fullscreen request leaves the X window as it was while SDL reports the screen's size, and
+    a frame drawn at that size is cropped. The GL drawable is the window the server has.
+    Falls back on SDL's size where neither can be asked.
+    """
+    size = _glx_size() if os.environ.get("PYOPENGL_PLATFORM", "") != "egl" else _egl_size()
+    return size or tuple(pygame.display.get_window_size())
+
+
+def _glx_size() -> tuple[int, int] | None:
+    try:
+        import ctypes
+
+        from OpenGL import GLX
+
+        display, drawable = GLX.glXGetCurrentDisplay(), GLX.glXGetCurrentDrawable()
+        if not display or not drawable:
+            return None
+        w, h = ctypes.c_uint(0), ctypes.c_uint(0)
+        GLX.glXQueryDrawable(display, drawable, GLX.GLX_WIDTH, ctypes.byref(w))
+        GLX.glXQueryDrawable(display, drawable, GLX.GLX_HEIGHT, ctypes.byref(h))
+    except Exception:  # no GLX here (another platform, a driver without it)
+        return None
+    return (int(w.value), int(h.value)) if w.value and h.value else None
+
+
+def _egl_size() -> tuple[int, int] | None:
+    try:
+        import ctypes
+
+        from OpenGL import EGL
+
+        display, surface = EGL.eglGetCurrentDisplay(), EGL.eglGetCurrentSurface(EGL.EGL_DRAW)
+        if not display or not surface:
+            return None
+        w, h = ctypes.c_int(0), ctypes.c_int(0)
+        EGL.eglQuerySurface(display, surface, EGL.EGL_WIDTH, ctypes.byref(w))
+        EGL.eglQuerySurface(display, surface, EGL.EGL_HEIGHT, ctypes.byref(h))
+    except Exception:  # no EGL here
+        return None
+    return (int(w.value), int(h.value)) if w.value > 0 and h.value > 0 else None
 
 
 def read_pixels(width: int, height: int) -> np.ndarray:

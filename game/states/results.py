@@ -1,7 +1,8 @@
-"""The result of a shootout; Enter (or a pad's start button) goes back to the title menu.
+"""The result of a shootout; Enter or shoot goes back to the title menu, after a guard time.
 
-Shoot does not leave this screen on purpose: a keeper still hammering the dive key after the
-last kick would otherwise skip the result.
+Nothing leaves the screen for its first GUARD_STEPS, so a keeper still hammering the dive key
+after the last kick does not skip the result; Esc and P do nothing here (they used to throw the
+result away before it was read).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from game.states.base import State
 from game.states.scene import flag_textures
 
 AUTOPLAY_WAIT = 30
+GUARD_STEPS = 60  # 1 s at 60 steps a second before Enter or shoot leaves
 
 
 class ResultsState(State):
@@ -28,8 +30,8 @@ class ResultsState(State):
     def update(self, controls, system) -> None:
         super().update(controls, system)
         self.backdrop.step(self.app)
-        if system & {"confirm", "back", "pause"} or (
-                self.app.autoplay and self.steps >= AUTOPLAY_WAIT):
+        leave = self.steps > GUARD_STEPS and bool(system & {"confirm", "confirm_any"})
+        if leave or (self.app.autoplay and self.steps >= AUTOPLAY_WAIT):
             self.app.pop_to_menu()
 
     def view(self) -> Frame:
@@ -44,5 +46,5 @@ class ResultsState(State):
                                   names=(sides[0].name, sides[1].name)),
                       menu=MenuView(title=f"{winner} wins {max(a, b)}-{min(a, b)}",
                                     subtitle=f"decided {how}", items=("Continue",),
-                                    footer="Enter to continue"))
+                                    footer="Enter or shoot to continue"))
         return self.backdrop.dress(frame, flags)

@@ -54,6 +54,7 @@ def test_autoplay_plays_a_whole_match_through_every_state(autoplay):
     check_kicks_follow_the_rules(summary)
     assert summary["finite"] is True and summary["physics"] == "game.physics"
     assert summary["frames"] > 600 and summary["startup_s"] > 0
+    assert summary["hud_overflow"] == 0  # no string on any screen had to be cut
 
 
 def test_no_audio_device_means_silence_and_one_message(autoplay):
@@ -118,8 +119,11 @@ def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     summary, result = headless("--script", str(script))
     assert result.returncode == 0, result.stderr
     assert ALL_STATES <= set(summary["states"])
-    assert summary["state_entries"]["menu"] == 2  # back at the menu after the results
+    # back at the menu after each results screen (shoot leaves it after its guard time, so
+    # the script's shoot taps go on into another match)
+    assert summary["state_entries"]["menu"] == summary["state_entries"]["results"] + 1
     check_kicks_follow_the_rules(summary)
+    assert summary["hud_overflow"] == 0  # every string on every frame fitted its box
     match = summary["matches"][0]
     assert match["winner_side"] == 1
     assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 2)

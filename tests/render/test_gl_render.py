@@ -274,7 +274,7 @@ def test_hud_text_is_rendered_once_into_the_atlas_and_the_hud_is_one_draw(render
     assert made == []
 
 
-def test_a_full_atlas_starts_again_and_the_hud_is_laid_out_afresh(gl_window):
+def test_a_full_atlas_spills_mid_frame_and_starts_again_between_frames(gl_window):
     from game.render.gl import GLRenderer
     from game.render.text import ATLAS_SIZE
 
@@ -283,14 +283,16 @@ def test_a_full_atlas_starts_again_and_the_hud_is_laid_out_afresh(gl_window):
     render(small, frame)
     before = render(small, frame)  # the still camera's picture, as every later frame draws it
     text = small.ui.text
-    # strings of one height fill shelves across the atlas until none is left
+    # strings of one height fill shelves across the atlas until one does not fit
     i = 0
-    while text.evicted == 0:
-        text.get(f"filler {i:05d} " * 12, 40)
+    while text.spilled == 0:
+        entry = text.get(f"filler {i:05d} " * 4, 40)
         i += 1
         assert i < ATLAS_SIZE  # it must fill at some point
-    assert len(text) == 1  # only the string that did not fit, in a fresh atlas
-    after = render(small, frame)  # the HUD's cached quads named texels now reused
+    assert entry.own and text.evicted == 0  # mid-frame nothing on screen is written over
+    held = len(text)
+    after = render(small, frame)  # the next frame starts the atlas again, lays the HUD out
+    assert text.evicted >= held and text.spilled == 0
     assert np.abs(after - before).max() <= 2
 
 
