@@ -200,10 +200,11 @@ class Canvas:
 
     def paragraph(self, text: str, x: float, y: float, size: float, max_width: float,
                   max_lines: int = 2, colour=WHITE, align: str = "left", bold: bool = False,
-                  shadow: bool = True) -> tuple[float, float]:
-        """Text wrapped onto at most max_lines lines of max_width (shrinking if it must).
-        Returns (widest line, total height)."""
-        lines, px = self.wrap(text, size, max_width, max_lines, bold)
+                  shadow: bool = True, max_height: float | None = None,
+                  ) -> tuple[float, float]:
+        """Text on one line if it fits at its size, else wrapped onto at most max_lines lines
+        of max_width (and max_height in all), shrinking as it must. Returns (widest, height)."""
+        lines, px = self.wrap(text, size, max_width, max_lines, bold, max_height)
         widest, top = 0.0, y
         for line in lines:
             w, h = self.label(line, x, top, size, colour, align, bold, shadow, max_width, px=px)
@@ -211,7 +212,7 @@ class Canvas:
         return widest, top - y
 
     def wrap(self, text: str, size: float, max_width: float, max_lines: int = 2,
-             bold: bool = False) -> tuple[list[str], int]:
+             bold: bool = False, max_height: float | None = None) -> tuple[list[str], int]:
         """The lines (at most max_lines) text breaks into at the largest px that fits."""
         px = self.text_px(size)
         words = text.split()
@@ -222,7 +223,9 @@ class Canvas:
                     lines[-1] = f"{lines[-1]} {word}"
                 else:
                     lines.append(word)
-            fits = len(lines) <= max_lines and all(
+            tall = max_height is not None and len(lines) * self.text.size(
+                "Ag", px, bold)[1] > max_height + 0.5
+            fits = len(lines) <= max_lines and not tall and all(
                 self.text.size(line, px, bold)[0] <= max_width for line in lines)
             if fits or px <= MIN_TEXT_PX:
                 break
@@ -254,10 +257,9 @@ def draw_hud(ui: Canvas, hud: HudView, aim_px: tuple[float, float] | None, repla
     ui.rect(cx - half, top, cx + half, top + 84 * s, PANEL)
     ui.rect(cx - half, top, cx + half, top + 3 * s, ACCENT)
     ui.rect(cx - 52 * s, top + 12 * s, cx + 52 * s, top + 58 * s, (0.95, 0.95, 0.97, 1.0))
-    ui.label(hud.names[0], cx - 70 * s, top + 12 * s, 22, align="right", bold=True,
-             max_width=NAME_ROOM * s)
-    ui.label(hud.names[1], cx + 70 * s, top + 12 * s, 22, align="left", bold=True,
-             max_width=NAME_ROOM * s)
+    for side, anchor, align in ((0, cx - 70 * s, "right"), (1, cx + 70 * s, "left")):
+        ui.paragraph(hud.names[side], anchor, top + 10 * s, 22, NAME_ROOM * s, 3, align=align,
+                     bold=True, max_height=42 * s)
     ui.label(f"{hud.score[0]} - {hud.score[1]}", cx, top + 15 * s, 30,
              colour=(0.05, 0.07, 0.15, 1.0), align="center", bold=True, shadow=False,
              max_width=96 * s)
@@ -384,8 +386,9 @@ def draw_badge(ui: Canvas, badge: PowerBadge, side: int, y: float, time: float) 
     inner0, inner1 = x0 + 14 * s, x1 - 12 * s
     pip_room = 86 * s
     name_x = inner0 if side == 0 else inner1
-    ui.label(badge.name or "Power", name_x, y + 4 * s, 18, colour=text, bold=True,
-             align="left" if side == 0 else "right", max_width=inner1 - inner0 - pip_room)
+    ui.paragraph(badge.name or "Power", name_x, y + 3 * s, 18, inner1 - inner0, 2,
+                 colour=text, align="left" if side == 0 else "right", bold=True,
+                 max_height=23 * s)
     status = badge_status(badge)
     refused = badge.flash == "refused" and fade > 0.0
     if refused and badge.reason:  # why the press did nothing, in the status line's place
@@ -398,7 +401,7 @@ def draw_badge(ui: Canvas, badge: PowerBadge, side: int, y: float, time: float) 
     else:
         status_colour = (*colour, 0.8 if idle else 1.0)
     if status:
-        ui.label(status, name_x, y + 26 * s, 15, colour=status_colour, bold=True,
+        ui.label(status, name_x, y + 27 * s, 15, colour=status_colour, bold=True,
                  align="left" if side == 0 else "right", max_width=inner1 - inner0 - pip_room)
     if badge.status == "cooling" and not refused:  # a bar that empties with the cooldown
         bx0 = inner0 + 60 * s if side == 0 else inner1 - 60 * s - 70 * s
@@ -408,17 +411,20 @@ def draw_badge(ui: Canvas, badge: PowerBadge, side: int, y: float, time: float) 
     # the uses: a pip each (up to five), else a number; unlimited shows as "any"
     px0 = inner1 - pip_room + 8 * s if side == 0 else inner0
     if badge.uses_left is None:
-        ui.label("any", px0 + pip_room - 8 * s if side == 0 else px0, y + 14 * s, 16,
+        ui.label("any", px0 + pip_room - 8 * s if side == 0 else px0, y + 27 * s, 15,
                  colour=text, align="right" if side == 0 else "left", max_width=pip_room)
     elif badge.uses_left <= 5:
         for i in range(5):
             on = i < badge.uses_left
             x = px0 + (i + 0.5) * 15 * s
-            ui.disc(x, y + 24 * s, 5.5 * s, (*colour, 1.0) if on else TODO_DOT)
+            ui.disc(x, y + 36 * s, 5.5 * s, (*colour, 1.0) if on else TODO_DOT)
     else:
         ui.label(f"x{badge.uses_left}", px0 + pip_room - 8 * s if side == 0 else px0,
-                 y + 14 * s, 18, colour=text, bold=True,
+                 y + 27 * s, 15, colour=text, bold=True,
                  align="right" if side == 0 else "left", max_width=pip_room)
+
+
+TOAST_LINES = 4
 
 
 def draw_toast(ui: Canvas, text: str, y: float) -> None:
@@ -428,14 +434,15 @@ def draw_toast(ui: Canvas, text: str, y: float) -> None:
     x1 = w - 16 * s
     x0 = x1 - box_w
     caption_h = ui.text.size("POWER-UP", ui.fit("POWER-UP", 14, box_w, True), True)[1]
-    lines, px = ui.wrap(text, 20, box_w - 30 * s, 2, bold=True)
+    lines, px = ui.wrap(text, 20, box_w - 30 * s, TOAST_LINES, bold=True)
     line_h = ui.text.size("Ag", px, True)[1]
     y1 = y + 12 * s + caption_h + line_h * len(lines) + 8 * s
     ui.rect(x0, y, x1, y1, PANEL)
     ui.rect(x0, y, x0 + 5 * s, y1, ACCENT)
     ui.label("POWER-UP", x0 + 18 * s, y + 6 * s, 14, colour=ACCENT, bold=True,
              max_width=box_w - 30 * s)
-    ui.paragraph(text, x0 + 18 * s, y + 8 * s + caption_h, 20, box_w - 30 * s, 2, bold=True)
+    ui.paragraph(text, x0 + 18 * s, y + 8 * s + caption_h, 20, box_w - 30 * s, TOAST_LINES,
+                 bold=True)
 
 
 def draw_countdown(ui: Canvas, seconds: float) -> None:

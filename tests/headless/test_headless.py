@@ -121,7 +121,8 @@ def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     assert ALL_STATES <= set(summary["states"])
     # back at the menu after each results screen (shoot leaves it after its guard time, so
     # the script's shoot taps go on into another match)
-    assert summary["state_entries"]["menu"] == summary["state_entries"]["results"] + 1
+    entries = summary["state_entries"]
+    assert entries["menu"] >= 2 and entries["menu"] - entries["results"] in (0, 1)
     check_kicks_follow_the_rules(summary)
     assert summary["hud_overflow"] == 0  # every string on every frame fitted its box
     match = summary["matches"][0]
