@@ -279,16 +279,19 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
 EFFECTS = ("slow_ball", "gust", "sticky_gloves", "grow", "shrink", "speed_burst")
 
 
-def moment_frame(t: float = 1.0, banner_age: float = 1.0, effects: tuple[str, ...] = EFFECTS,
+def moment_frame(t: float = 1.0, banner_age: float | None = 1.0,
+                 effects: tuple[str, ...] = EFFECTS,
                  names: tuple[str, str] = ("Titan", "Frost")) -> Frame:
     """The decisive moment with every new HUD field set: a result banner, both power badges
-    (one just refused), a power-up toast, an idle countdown, and the effects' visuals."""
+    (one just refused), a power-up toast, an idle countdown, and the effects' visuals.
+    (The toast gives way to the banner on screen; banner_age=None leaves the banner out.)"""
     frame = sample_frame("match", t)
     frame.ball = _ball((1.2, 1.1, 5.5), 0.8)
     frame.hud = _hud(
         names=names, power=None, turn="Player 2 to kick",
-        banner="GOAL!", banner_detail=f"{names[0]} scores - top corner", banner_kind="goal",
-        banner_age=banner_age,
+        banner="GOAL!" if banner_age is not None else "",
+        banner_detail=f"{names[0]} scores - top corner", banner_kind="goal",
+        banner_age=banner_age or 0.0,
         badges=(PowerBadge("Colossus", 2, "cooling", cooldown=2.4, flash="refused",
                            flash_age=0.2, reason="cooling down 2.4 s"),
                 PowerBadge("Cold Snap", 1, "on", flash="used", flash_age=0.3)),

@@ -304,8 +304,8 @@ def draw_hud(ui: Canvas, hud: HudView, aim_px: tuple[float, float] | None, repla
                  align="center", bold=True, max_width=0.9 * w)
     if hud.progress is not None:  # a clip export running in the background
         _progress_bar(ui, cx, 200 * s, below + 48 * s, hud.progress)
-    if hud.toast:
-        draw_toast(ui, hud.toast, 18 * s if replay else top + 150 * s)
+    if hud.toast and not hud.banner:  # under the badges; the kick's result replaces it
+        draw_toast(ui, hud.toast, top + 150 * s)
     if hud.countdown is not None:
         draw_countdown(ui, float(hud.countdown))
     if replay:

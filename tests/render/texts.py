@@ -64,6 +64,10 @@ def frames(long: bool) -> list:
     moment.hud.banner_kind = "miss"
     moment.hud.message = "Replay (shoot to skip) - F9 saves the clip"
     out.append(moment)
+    aiming = samples.moment_frame(1.0, banner_age=None, names=names)  # no banner: the toast
+    aiming.hud.toast = toast
+    aiming.hud.badges = moment.hud.badges
+    out.append(aiming)
     select = samples.sample_frame("select", 1.0)
     select.menu.items = tuple(data["names"]) + ((SYNTHETIC,) if long else ())
     select.menu.subtitle = f"Player 1: {name} (ready)   CPU hard: {name}"
