@@ -56,7 +56,7 @@ class IntroState(State):
         if "quit" in system:
             self.close()
             return
-        any_key = "any_key" in system or any(c.pressed for c in controls)
+        any_key = any(c.pressed for c in controls) or bool(system)
         if self.player is not None and any_key:
             self.player.skip()
         if self.player is not None:

@@ -18,8 +18,11 @@ def check_kicks_follow_the_rules(summary: dict) -> None:
     by_match: dict[int, list[dict]] = {}
     for kick in summary["kicks"]:
         by_match.setdefault(kick["match"], []).append(kick)
-    assert len(by_match) == len(summary["matches"])
-    for (number, kicks), match in zip(sorted(by_match.items()), summary["matches"], strict=True):
+    played = sorted(by_match.items())
+    if len(played) == len(summary["matches"]) + 1:  # the run ended during a last match (a
+        played = played[:-1]  # script's shoot taps leave the results and start another)
+    assert len(played) == len(summary["matches"])
+    for (number, kicks), match in zip(played, summary["matches"], strict=True):
         rules = Shootout()
         for kick in kicks:
             assert not rules.finished

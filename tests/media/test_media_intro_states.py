@@ -137,3 +137,10 @@ def test_headless_runs_skip_the_videos(monkeypatch):
     select.update([Controls(pressed=frozenset({"shoot"}))] * 2, frozenset())
     (state,) = app.replaced
     assert isinstance(state, _Match)  # straight to the match, no intro
+
+
+def test_a_key_bound_to_nothing_skips_the_intro_too(app):
+    intro = IntroState(app, (pick(app, "gale"), pick(app, "velcro")), then=lambda: "match")
+    run_in_step(intro, 10)
+    intro.update(IDLE, frozenset({"any_key"}))  # what game.input.hub sends for such a key
+    assert intro.shown == ["gale", "velcro"]
