@@ -86,3 +86,13 @@ def test_bad_config_value_is_reported_and_the_game_still_renders(tmp_path):
     assert result.returncode == 0, result.stderr
     assert "physics.preset" in result.stderr and "low, medium, high" in result.stderr
     assert out.exists()
+
+
+@pytest.mark.gl
+def test_a_replay_screenshot_past_the_replays_end_keeps_its_last_picture(tmp_path):
+    out = tmp_path / "replay.png"
+    result = run_main("--screenshot", str(out), "--state", "replay", "--frames", "600",
+                      "--size", "320x240")
+    assert result.returncode == 0, result.stderr  # it was an IndexError in App.top
+    image = load_png(out)
+    assert image.shape == (240, 320, 3) and image.std() > 10

@@ -97,6 +97,8 @@ class SettingsMenu(MenuState):
         s = self._setting()
         if s is not None and s.kind != "key":
             self.values[s.key] = changed(s, self.values[s.key], direction)
+            if s.key in ("window.width", "window.height", "window.fullscreen"):
+                self.app.preview_window(self.values)  # seen at once; saved on leaving
 
     def on_pick(self, item: str) -> None:
         s = self._setting()

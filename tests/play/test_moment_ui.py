@@ -109,3 +109,17 @@ def test_the_settings_window_size_is_shown_as_soon_as_it_changes(tmp_path):
     app.preview_window(values)
     assert app.window.asked == [(800, 600)]
     assert (app.renderer.width, app.renderer.height) == (800, 600)
+
+
+def test_changing_the_window_width_in_settings_resizes_the_window_before_leaving(tmp_path):
+    from game.settings import DECLARATIONS
+    from game.states.settings_menu import SettingsMenu
+
+    app = make_app(tmp_path)
+    app.window = DrawableWindow((1280, 720))
+    menu = SettingsMenu(app)
+    menu.selected = [s.key for s in DECLARATIONS].index("window.width")
+    menu.on_side(-1)
+    width = menu.values["window.width"]
+    assert width != 1280 and app.window.asked == [(width, 720)]
+    assert app.renderer.width == width  # drawn at the new size already, still on the screen
