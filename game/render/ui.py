@@ -681,11 +681,11 @@ def draw_effects(ui: Canvas, effects: tuple[str, ...], direction: float, time: f
             head = -length + p * (w + 2 * length)
             if sign < 0:
                 head = w - head
-            thick = (1.0 + 1.5 * _unit(i, 5.0)) * s
+            thick = max(1.5, (2.0 + 2.0 * _unit(i, 5.0)) * s)
             for k in range(3):  # a tapered streak: fainter toward its tail
                 a0 = head - sign * length * k / 3
                 a1 = head - sign * length * (k + 1) / 3
-                alpha = strength * 0.32 * (1.0 - k / 3)
+                alpha = strength * 0.55 * (1.0 - k / 3)
                 ui.rect(min(a0, a1), y, max(a0, a1), y + thick, (0.92, 0.96, 1.0, alpha))
     if "slow_ball" in effects and at.ball is not None:  # a frosted trail and a cold halo
         bx, by, br = at.ball
@@ -701,8 +701,9 @@ def draw_effects(ui: Canvas, effects: tuple[str, ...], direction: float, time: f
     if "sticky_gloves" in effects:
         pulse = 0.75 + 0.25 * math.sin(time * 8.0)
         for hx, hy, hr in at.hands:
-            ui.disc(hx, hy, hr * 3.2, (*GLOVE_GLOW, 0.3 * pulse))
-            ui.disc(hx, hy, hr * 1.7, (*GLOVE_GLOW, 0.55 * pulse))
+            hr = max(hr, 3.0 * s)
+            ui.disc(hx, hy, hr * 4.5, (*GLOVE_GLOW, 0.3 * pulse))
+            ui.disc(hx, hy, hr * 2.2, (*GLOVE_GLOW, 0.6 * pulse))
     if at.keeper is not None:
         x0, y0, x1, y1 = at.keeper
         for name, colour, grow in (("grow", GROW, True), ("shrink", SHRINK, False)):

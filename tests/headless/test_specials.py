@@ -22,7 +22,8 @@ def test_special_keys_in_a_scripted_match_respect_the_powers_limits(headless, tm
     summary, result = headless("--script", str(script), "--save-replay", str(saved))
     assert result.returncode == 0, result.stderr
     check_kicks_follow_the_rules(summary)
-    match = json.loads(saved.read_text())["matches"][0]
+    saved_matches = json.loads(saved.read_text())["matches"]
+    match = saved_matches[0]  # (the script's shoot taps go on into more matches after it)
     characters = load_content().characters
     uses = [0, 0]
     for kick in match["kicks"]:
@@ -38,4 +39,5 @@ def test_special_keys_in_a_scripted_match_respect_the_powers_limits(headless, tm
     replayed, result = headless("--replay", str(saved))
     assert result.returncode == 0, result.stderr
     assert replayed["replay_identical"] is True
-    assert [k["outcome"] for k in replayed["kicks"]] == [k["outcome"] for k in match["kicks"]]
+    assert [k["outcome"] for k in replayed["kicks"]] == [
+        k["outcome"] for m in saved_matches for k in m["kicks"]]

@@ -125,17 +125,22 @@ def test_the_gl_renderer_draws_every_screen_with_no_text_cut(gl_window, size):
 
 
 @pytest.mark.gl
-def test_under_atlas_churn_every_drawn_string_reads_its_own_texels(gl_window, monkeypatch):
+@pytest.mark.parametrize("refill", [None, 1.0], ids=["early-restart", "only-when-full"])
+def test_under_atlas_churn_every_drawn_string_reads_its_own_texels(gl_window, monkeypatch,
+                                                                    refill):
     """A small atlas and new strings every frame: it fills and starts again many times; each
     frame, every text quad drawn (those kept from earlier frames too) must point at texels
-    holding exactly its own string."""
+    holding exactly its own string. only-when-full: the atlas fills up in mid-frame."""
     from OpenGL import GL
 
     from game.render import batch as batch_module
+    from game.render import text as text_module
     from game.render.gl import GLRenderer
     from game.render.text import Atlas
 
     monkeypatch.setattr(batch_module, "Atlas", lambda: Atlas(256))
+    if refill is not None:
+        monkeypatch.setattr(text_module, "REFILL_AT", refill)
     renderer = GLRenderer(640, 360)
     ui = renderer.ui
     assert ui.atlas.size == 256
