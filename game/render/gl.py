@@ -741,7 +741,7 @@ class GLRenderer:
         reuses last frame's quads, and
         UiBatch.flush then sees the same quads and uploads nothing.
         """
-        hud, replay = frame.hud, frame.scene == "replay"
+        hud, replay = ui.settled(frame.hud), frame.scene == "replay"
         animated = hud.message or replay or any(
             b is not None and (b.status == "on" or b.flash) for b in hud.badges)
         clock = math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ if animated else 0.0

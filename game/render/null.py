@@ -36,10 +36,12 @@ class NullRenderer:
 
     def _cuts(self, frame: Frame) -> bool:
         """Whether this frame's text would be cut; laid out again only when the text changed."""
-        key = (frame.scene, self.width, self.height, repr(frame.hud), repr(frame.menu),
+        from game.render import ui  # pygame.font: loaded on the first frame with text
+
+        hud = None if frame.hud is None else ui.settled(frame.hud)
+        key = (frame.scene, self.width, self.height, repr(hud), repr(frame.menu),
                repr(frame.overlay))
         if key != self._text_key:
-            from game.render import ui  # pygame.font: loaded on the first frame with text
 
             if self._canvas is None:
                 self._canvas = ui.Canvas()

@@ -14,7 +14,7 @@ not fit is drawn as it is and counted in `cut`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pygame
@@ -313,6 +313,24 @@ def draw_hud(ui: Canvas, hud: HudView, aim_px: tuple[float, float] | None, repla
         ui.rect(24 * s, 24 * s, 168 * s, 64 * s, PANEL)
         ui.disc(44 * s, 44 * s, 8 * s, (0.95, 0.15, 0.15, blink))
         ui.label("REPLAY", 60 * s, 30 * s, 24, bold=True, max_width=104 * s)
+
+
+BANNER_STILL = 0.5  # s: from here on the banner no longer moves
+
+
+def settled(hud: HudView) -> HudView:
+    """The HUD with its timers rounded to what can be seen: the banner still after its entrance,
+    flashes in 1/20 s steps, cooldowns in tenths (as printed), the countdown per ring light.
+    Same picture; a renderer that lays out only what changed then does so at most 20 times a
+    second instead of every frame while a timer runs."""
+    badges = tuple(None if b is None else replace(
+        b, cooldown=math.ceil(b.cooldown * 10 - 1e-6) / 10,
+        flash_age=min(FLASH_TIME, math.floor(b.flash_age * 20) / 20) if b.flash else 0.0)
+        for b in hud.badges)
+    countdown = None if hud.countdown is None else math.ceil(hud.countdown * 12 - 1e-6) / 12
+    age = float(hud.banner_age)
+    return replace(hud, badges=badges, countdown=countdown,
+                   banner_age=age if age < BANNER_STILL else BANNER_STILL)
 
 
 def _ease_out(t: float) -> float:
