@@ -30,6 +30,7 @@ FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importi
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
+WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size
 
 
 def _report(messages: list[str]) -> None:
@@ -117,6 +118,7 @@ class App:
         self.fullscreen = bool(settings["window.fullscreen"]) and not headless
         self.window = None  # game.render.window when there is a real window (run() sets it)
         self.keep_replays = True  # a screenshot's shootout must not replace the player's last
+        self._window_synced = -WINDOW_SYNC_S  # when sync_window last read the drawable
 
     # the stack ------------------------------------------------------------------------------
     @property
@@ -232,8 +234,14 @@ class App:
                 self.renderer.width, self.renderer.height):
             self.renderer.resize(int(width), int(height))
 
-    def sync_window(self) -> None:
-        """Each drawn frame in a window: follow the drawable if it changed under us."""
+    def sync_window(self, now: float | None = None) -> None:
+        """Called each frame in a window: a few times a second, follow the drawable if it
+        changed under us (a window manager finishing a resize after the event; asking GLX
+        costs about 0.25 ms under Xvfb, too much for every frame)."""
+        now = time.perf_counter() if now is None else now
+        if now - self._window_synced < WINDOW_SYNC_S:
+            return
+        self._window_synced = now
         if self.window is not None and hasattr(self.window, "drawable_size"):
             self.resize(*self.window.drawable_size())
 
@@ -568,7 +576,7 @@ def _run_window(app: App) -> int:
         for event in pygame.event.get():
             app.handle(event)
         now = time.perf_counter()
-        app.sync_window()
+        app.sync_window(now)
         app.frame(clock.advance(now - last))
         last = now
         pygame.display.flip()

@@ -97,8 +97,13 @@ def test_f11_without_a_window_manager_draws_at_the_window_real_size(tmp_path):
     app.handle(pygame.event.Event(pygame.VIDEORESIZE, size=(1920, 1080), w=1920, h=1080))
     assert (app.renderer.width, app.renderer.height) == (800, 600)
     app.window.size = (1024, 576)  # the drawable really changed (a window manager did it)
-    app.sync_window()
+    app.sync_window(now=100.0)
     assert (app.renderer.width, app.renderer.height) == (1024, 576)
+    app.window.size = (640, 480)
+    app.sync_window(now=100.1)  # read back a few times a second, not every frame
+    assert (app.renderer.width, app.renderer.height) == (1024, 576)
+    app.sync_window(now=100.3)
+    assert (app.renderer.width, app.renderer.height) == (640, 480)
 
 
 def test_the_settings_window_size_is_shown_as_soon_as_it_changes(tmp_path):
