@@ -227,12 +227,37 @@ class Canvas:
                 "Ag", px, bold)[1] > max_height + 0.5
             fits = len(lines) <= max_lines and not tall and all(
                 self.text.size(line, px, bold)[0] <= max_width for line in lines)
-            if fits or px <= MIN_TEXT_PX:
+            if fits:
+                break
+            if px <= MIN_TEXT_PX:  # smallest size: a word longer than the line is broken,
+                broken = [piece for word in words  # if that makes the text fit
+                          for piece in self._pieces(word, px, bold, max_width)]
+                if broken != words:
+                    again, _ = self.wrap(" ".join(broken), 0.0,  # 0: MIN_TEXT_PX
+                                         max_width, max_lines, bold, max_height)
+                    if len(again) <= max_lines and all(
+                            self.text.size(line, px, bold)[0] <= max_width for line in again):
+                        return again, px
                 break
             px = max(MIN_TEXT_PX, int(px * 0.92))
         if len(lines) > max_lines:  # nothing smaller is allowed: the last line takes the rest
             lines = lines[:max_lines - 1] + [" ".join(lines[max_lines - 1:])]
         return lines or [""], px
+
+    def _pieces(self, word: str, px: int, bold: bool, max_width: float) -> list[str]:
+        """`word` as it is when it fits max_width at px, else broken into hyphenated pieces
+        that do (a name of one 30-letter word in a narrow column)."""
+        if self.text.size(word, px, bold)[0] <= max_width or len(word) < 2:
+            return [word]
+        pieces, rest = [], word
+        while rest:
+            n = len(rest)
+            while n > 1 and self.text.size(rest[:n] + ("-" if n < len(rest) else ""), px,
+                                           bold)[0] > max_width:
+                n -= 1
+            pieces.append(rest[:n] + ("-" if n < len(rest) else ""))
+            rest = rest[n:]
+        return pieces
 
     def _text_quad(self, text: str, px: int, bold: bool, x0: float, y0: float, x1: float,
                    y1: float, colour, shadow_offset: float | None) -> None:
@@ -722,8 +747,11 @@ def _roster(ui: Canvas, menu: MenuView, layout: SelectLayout) -> None:
                 fit_label(ui, pick.tag, (tx0 + tx1) / 2, ry0 + (ry1 - ry0 - 18 * s) / 2, 16,
                           tx1 - tx0 - 4 * s, align="center", bold=True)
         size = min(24.0, (ry1 - ry0) / s * 0.75)
-        fit_label(ui, name, (x0 + x1) / 2, ry0 + (ry1 - ry0 - size * 1.2 * s) / 2, size,
-                  x1 - x0 - 2 * tab - 8 * s, WHITE if on else DIM, "center", bold=bool(on))
+        width = x1 - x0 - 2 * tab - 8 * s
+        lines, px = ui.wrap(name, size, width, 3, bool(on), max_height=ry1 - ry0)
+        tall = len(lines) * ui.text.size(name, px, bool(on))[1]
+        ui.paragraph(name, (x0 + x1) / 2, ry0 + max(0.0, (ry1 - ry0 - tall) / 2), size, width,
+                     3, WHITE if on else DIM, "center", bold=bool(on), max_height=ry1 - ry0)
 
 
 def _pick_panel(ui: Canvas, pick, i: int, layout: SelectLayout, flag: int | None,

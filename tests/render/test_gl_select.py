@@ -116,8 +116,8 @@ def labels_drawn(batch, monkeypatch) -> list[tuple[str, float, float, float, flo
     plain = type(batch).label
 
     def label(self, text, x, y, size, colour=(1, 1, 1, 1), align="left", bold=False,
-              shadow=True):
-        w, h = plain(self, text, x, y, size, colour, align, bold, shadow)
+              shadow=True, *fit, **fitted):
+        w, h = plain(self, text, x, y, size, colour, align, bold, shadow, *fit, **fitted)
         left = x - w / 2 if align == "center" else x - w if align == "right" else x
         drawn.append((text, left, y, left + w, y + h))
         return w, h
