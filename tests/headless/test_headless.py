@@ -18,18 +18,21 @@ def check_kicks_follow_the_rules(summary: dict) -> None:
     by_match: dict[int, list[dict]] = {}
     for kick in summary["kicks"]:
         by_match.setdefault(kick["match"], []).append(kick)
-    assert len(by_match) == len(summary["matches"])
-    for (number, kicks), match in zip(sorted(by_match.items()), summary["matches"], strict=True):
+    played = sorted(by_match.items())
+    if len(played) == len(summary["matches"]) + 1:  # the run ended during a last match (a
+        played = played[:-1]  # script's shoot taps leave the results and start another)
+    assert len(played) == len(summary["matches"])
+    for (number, kicks), match in zip(played, summary["matches"], strict=True):
         rules = Shootout()
         for kick in kicks:
             assert not rules.finished
-            assert kick["kicker_side"] == rules.kicker + 1
+            assert kick["kicker_side"] == rules.kicker
             rules.record(kick["scored"])
             assert kick["score"] == list(rules.score)
             assert kick["scored"] == (kick["outcome"] == "goal")
         assert rules.finished, f"match {number} stopped undecided"
         assert match["score"] == list(rules.score)
-        assert match["winner_side"] == rules.winner + 1
+        assert match["winner_side"] == rules.winner
         assert match["ended_early"] == rules.ended_early
 
 
@@ -54,6 +57,7 @@ def test_autoplay_plays_a_whole_match_through_every_state(autoplay):
     check_kicks_follow_the_rules(summary)
     assert summary["finite"] is True and summary["physics"] == "game.physics"
     assert summary["frames"] > 600 and summary["startup_s"] > 0
+    assert summary["hud_overflow"] == 0  # no string on any screen had to be cut
 
 
 def test_no_audio_device_means_silence_and_one_message(autoplay):
@@ -77,8 +81,11 @@ def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, he
     played = autoplay[0]
     again, result = headless("--autoplay", "--seed", "3", replays=False)
     assert result.returncode == 0, result.stderr
-    assert again["kicks"] == played["kicks"]
+    without = [{k: v for k, v in kick.items() if k != "replay_score"} for kick in again["kicks"]]
+    assert without == [{k: v for k, v in kick.items() if k != "replay_score"}
+                       for kick in played["kicks"]]
     assert "replay" not in again["states"]
+    assert all(kick["replay_score"] is None for kick in again["kicks"])  # no replay, no score
 
 
 def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
@@ -118,11 +125,15 @@ def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     summary, result = headless("--script", str(script))
     assert result.returncode == 0, result.stderr
     assert ALL_STATES <= set(summary["states"])
-    assert summary["state_entries"]["menu"] == 2  # back at the menu after the results
+    # back at the menu after each results screen (shoot leaves it after its guard time, so
+    # the script's shoot taps go on into another match)
+    entries = summary["state_entries"]
+    assert entries["menu"] >= 2 and entries["menu"] - entries["results"] in (0, 1)
     check_kicks_follow_the_rules(summary)
+    assert summary["hud_overflow"] == 0  # every string on every frame fitted its box
     match = summary["matches"][0]
-    assert match["winner_side"] == 1
-    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 2)
+    assert match["winner_side"] == 0
+    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 1)
     assert summary["frames"] == 6000 + 40
 
 
@@ -175,3 +186,16 @@ def test_a_replayed_kick_the_physics_refuses_is_bad_input_named_by_its_field(aut
     assert result.returncode == 2 and summary is None
     assert result.stderr.strip() == (f"shootout: {bad}.matches[0].kicks[0].keeper.height: 9.0 "
                                      "is outside 1.6 to 2.1")
+
+
+def test_every_kick_shows_its_banner_and_its_replay_starts_from_the_score_before(autoplay):
+    """The decisive moment, counted in drawn frames: at 60 Hz each kick's result banner is on
+    screen for at least a second (nobody skips it in autoplay), and the replay that follows
+    shows the score as it stood before that kick."""
+    summary = autoplay[0]
+    assert summary["kicks"]
+    score_before = [0, 0]
+    for kick in summary["kicks"]:
+        assert kick["banner_frames"] >= 60, kick
+        assert kick["replay_score"] == score_before, kick
+        score_before = kick["score"]

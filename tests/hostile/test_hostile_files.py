@@ -82,8 +82,8 @@ def test_the_game_starts_on_content_it_refuses(tmp_path):
     ("deep.json", ":1", "values are nested more than 24 deep"),
     ("seed_5000_digits.json", ":7", "seed: the number 777777777777... has more than 40 "
                                     "characters"),
-    ("input_count_1e9.json", ".matches[0].kicks[0].inputs[0]", "the kick passes 1236 steps"),
-    ("kick_300k_steps.json", ".matches[0].kicks[0].inputs[0]", "the kick passes 1236 steps"),
+    ("input_count_1e9.json", ".matches[0].kicks[0].inputs[0]", "the kick passes 216576 steps"),
+    ("kick_300k_steps.json", ".matches[0].kicks[0].inputs[0]", "the kick passes 216576 steps"),
     ("many_kicks.json", ".matches[0].kicks", "51 kicks (the longest shootout); a replay holds "
                                              "at most 50"),
     ("keeper_height_99.json", ".matches[0].kicks[0].keeper.height", "99.0 is outside 1.6 to 2.1"),
