@@ -30,6 +30,7 @@ FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importi
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
+WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size
 
 
 def _report(messages: list[str]) -> None:
@@ -111,12 +112,16 @@ class App:
         self.matches: list[dict] = []
         self.saved_matches: list = []
         self.finite = True
+        self.refused: list[str] = []  # bad input met during the run (exit 2 at the end)
         self.replay_identical: bool | None = None
         self.memory: dict[str, float] = {"start": round(memory_mb(), 1)}
         self.last_frame_ms = 0.0
         self.fullscreen = bool(settings["window.fullscreen"]) and not headless
         self.window = None  # game.render.window when there is a real window (run() sets it)
         self.keep_replays = True  # a screenshot's shootout must not replace the player's last
+        self.banner_frames = 0  # drawn match frames showing the current kick's result banner
+        self.focus_lost = False  # the window lost focus since the last step (pauses a match)
+        self._window_synced = -WINDOW_SYNC_S  # when sync_window last read the drawable
 
     # the stack ------------------------------------------------------------------------------
     @property
@@ -221,9 +226,27 @@ class App:
 
     # the window -------------------------------------------------------------------------------
     def resize(self, width: int, height: int) -> None:
-        """The window's drawable size changed: the renderer draws at the new size from now on."""
-        if width > 0 and height > 0:
+        """The window's size changed: the renderer draws at the new size from now on.
+
+        With a real window the size drawn at is the drawable's, read back (an event or a
+        request says what was asked for; without a window manager that is not what happened).
+        """
+        if self.window is not None and hasattr(self.window, "drawable_size"):
+            width, height = self.window.drawable_size()
+        if width > 0 and height > 0 and (width, height) != (
+                self.renderer.width, self.renderer.height):
             self.renderer.resize(int(width), int(height))
+
+    def sync_window(self, now: float | None = None) -> None:
+        """Called each frame in a window: a few times a second, follow the drawable if it
+        changed under us (a window manager finishing a resize after the event; asking GLX
+        costs about 0.25 ms under Xvfb, too much for every frame)."""
+        now = time.perf_counter() if now is None else now
+        if now - self._window_synced < WINDOW_SYNC_S:
+            return
+        self._window_synced = now
+        if self.window is not None and hasattr(self.window, "drawable_size"):
+            self.resize(*self.window.drawable_size())
 
     def toggle_fullscreen(self) -> None:
         """F11: window <-> fullscreen in the same GL context, then draw at the new size."""
@@ -242,6 +265,17 @@ class App:
         if not self.fullscreen and size != (before["window.width"], before["window.height"]):
             self.resize(*self.window.set_window_size(*size))
 
+    def preview_window(self, values: dict) -> None:
+        """The settings screen changed the window size or fullscreen: show it now, unsaved
+        (leaving the screen saves it; see apply_settings)."""
+        if self.window is None:
+            return
+        if bool(values["window.fullscreen"]) != self.fullscreen:
+            self.toggle_fullscreen()
+        if not self.fullscreen:
+            self.resize(*self.window.set_window_size(values["window.width"],
+                                                     values["window.height"]))
+
     def debug_numbers(self) -> dict[str, float]:
         stats = getattr(self.renderer, "stats", None)
         return {"frame_ms": round(self.last_frame_ms, 2), "frames": self.frames,
@@ -255,17 +289,26 @@ class App:
 
     def record_kick(self, session, result) -> None:
         kick = session.kick
-        self.finite = self.finite and bool(kick.world.finite)
+        self.finite = self.finite and bool(kick.world.finite) and not getattr(
+            kick.world, "nonfinite_frames", 0)
         side = result.setup.kicker
         self.kicks.append({
             "match": self._match_no, "kick": result.setup.index + 1,
-            "kicker": session.sides[side].name, "kicker_side": side + 1,
+            "kicker": session.sides[side].name, "kicker_side": side,
             "outcome": result.outcome, "scored": result.scored,
             "score": list(session.rules.score),
             "sudden_death": result.setup.index >= 2 * session.rules.regulation,
+            "banner_frames": self.banner_frames,
+            "replay_score": None,  # set by the kick's replay when it starts (none: no replay)
         })
+        self.banner_frames = 0
         if len(self.kicks) == 10:
             self.memory["after_10_kicks"] = round(memory_mb(), 1)
+
+    def note_replay_score(self, score) -> None:
+        """The kick replay's scoreboard as it started, into the last kick's summary entry."""
+        if self.kicks and "replay_score" in self.kicks[-1]:
+            self.kicks[-1]["replay_score"] = [int(score[0]), int(score[1])]
 
     def end_match(self, session) -> None:
         from game import replay
@@ -273,7 +316,7 @@ class App:
         rules = session.rules
         self.matches.append({
             "score": list(rules.score), "winner": session.sides[rules.winner].name,
-            "winner_side": rules.winner + 1, "kicks": rules.kicks_taken,
+            "winner_side": rules.winner, "kicks": rules.kicks_taken,
             "ended_early": rules.ended_early, "sudden_death": rules.went_to_sudden_death,
         })
         match = replay.match_from_session(session)
@@ -295,7 +338,7 @@ class App:
     def record_replayed_kick(self, match, record, outcome: str, identical: bool) -> None:
         side = record.setup.kicker
         self.kicks.append({"kick": record.setup.index + 1, "kicker": match.sides[side].name,
-                           "kicker_side": side + 1, "outcome": outcome,
+                           "kicker_side": side, "outcome": outcome,
                            "recorded_outcome": record.outcome, "identical": identical})
         self.replay_identical = identical if self.replay_identical is None else (
             self.replay_identical and identical)
@@ -324,6 +367,8 @@ class App:
             "score": last, "frames": self.frames, "steps": self.steps,
             "startup_s": None if self.startup_s is None else round(self.startup_s, 3),
             "finite": self.finite, "memory_mb": self.memory, "seed": self.seed,
+            # frames on which some text would not fit its box (the renderer lays it out)
+            "hud_overflow": int(getattr(self.renderer, "overflow_frames", 0)),
         }
         if self.replay_identical is not None:
             out["replay_identical"] = self.replay_identical
@@ -335,6 +380,8 @@ class App:
             self.resize(*getattr(event, "size", pygame.display.get_window_size()))
         elif event.type == pygame.WINDOWSIZECHANGED:
             self.resize(getattr(event, "x", 0), getattr(event, "y", 0))
+        elif event.type == pygame.WINDOWFOCUSLOST and not self.headless:
+            self.focus_lost = True  # the next step tells the top state ("focus_lost")
         self.input.handle(event)
         if self.input.messages:
             _report(self.input.messages)
@@ -349,8 +396,17 @@ class App:
             self.debug = not self.debug
         if "fullscreen" in system:  # no window (headless, screenshots): nothing to toggle
             self.toggle_fullscreen()
+        if self.focus_lost:
+            self.focus_lost = False
+            system = frozenset(system) | {"focus_lost"}
         self.top.update(controls, system)
         self.steps += 1
+        if self.stack:  # finite is the physics' word on every step, in matches and playback
+            state = self.top
+            kick = getattr(getattr(state, "session", None), "kick", None) or getattr(
+                state, "kick", None)
+            if not getattr(getattr(kick, "world", None), "finite", True):
+                self.finite = False
 
     def frame(self, steps: int) -> None:
         """One drawn frame: the given number of fixed steps, then a draw of the top state."""
@@ -359,7 +415,10 @@ class App:
             if not self.running or not self.stack:
                 return  # quit during this frame: nothing more is drawn or counted
         began = time.perf_counter()
-        self.renderer.draw(self.top.view())
+        frame = self.top.view()
+        if frame.scene == "match" and frame.hud is not None and frame.hud.banner:
+            self.banner_frames += 1
+        self.renderer.draw(frame)
         self.last_frame_ms = (time.perf_counter() - began) * 1000
         self.frames += 1
 
@@ -422,10 +481,10 @@ def screenshot_state(app: App, name: str):
     while match.session.step(idle) is None:
         pass
     replay = KickReplay(app, match.session.results[-1], sides)
-    while not replay.kick.struck and replay._advance():
+    while not replay.kick.struck and replay.show._advance():
         pass
     for _ in range(10):
-        replay._advance()
+        replay.show._advance()
     return replay
 
 
@@ -434,6 +493,9 @@ def run(args: Namespace, route: str) -> int:
     user_path = Path(args.user_settings) if getattr(args, "user_settings", None) else None
     settings, base, messages = load_all(Path(args.config) if args.config else None, user_path)
     _report(messages)
+    data = settings_module.user_data_dir()  # what killed writers left: F9 clips, the last replay
+    settings_module.sweep_partial_clips(data / "clips")
+    settings_module.sweep_temporary_files(data / "replays" / "last.json")
     width, height = args.size or (settings["window.width"], settings["window.height"])
     fullscreen = settings["window.fullscreen"] if args.fullscreen is None else args.fullscreen
     headless = route == "dummy"
@@ -499,9 +561,14 @@ def run(args: Namespace, route: str) -> int:
 def _screenshot(app: App, args: Namespace, width: int, height: int) -> int:
     from game.render.window import read_pixels, save_png
 
-    app.push(screenshot_state(app, getattr(args, "state", None) or "match"))
+    state = screenshot_state(app, getattr(args, "state", None) or "match")
+    app.push(state)
     for _ in range(args.frames):
+        if not app.stack or app.top is not state:  # it ended (a replay runs out): keep its
+            break  # last picture rather than photograph whatever came after it
         app.frame(1)
+    if not app.stack or app.top is not state:
+        app.renderer.draw(state.view())
     path = save_png(read_pixels(width, height), args.screenshot)
     print(f"shootout: wrote {path} ({width}x{height})")
     return 0
@@ -527,7 +594,7 @@ def _run_headless(app: App, script, args: Namespace) -> int:
             break
     app.audio.close()
     print(json.dumps(app.summary(mode)))
-    return 0 if app.finite else 3
+    return 3 if not app.finite else 2 if app.refused else 0
 
 
 def _run_window(app: App) -> int:
@@ -538,6 +605,7 @@ def _run_window(app: App) -> int:
         for event in pygame.event.get():
             app.handle(event)
         now = time.perf_counter()
+        app.sync_window(now)
         app.frame(clock.advance(now - last))
         last = now
         pygame.display.flip()

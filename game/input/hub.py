@@ -12,19 +12,8 @@ from collections.abc import Mapping
 import pygame
 
 from game.input.actions import Controls, PlayerInput
-from game.settings import ACTIONS, PLAYERS, key_code
+from game.settings import ACTIONS, PLAYERS, SYSTEM_KEYS, key_code
 
-# Keys that belong to nobody: they drive menus and the app, and cannot be rebound.
-SYSTEM_KEYS = {
-    "escape": "back",
-    "return": "confirm",
-    "keypad enter": "confirm",
-    "f3": "debug",
-    "f5": "reload",
-    "f9": "export",  # the replay screen: the kick just shown to an MP4 clip (game.media)
-    "f11": "fullscreen",
-    "p": "pause",
-}
 # Gamepad layout (SDL's joystick numbering on common XInput pads).
 PAD_BUTTONS = {0: "shoot", 1: "special", 2: "special", 4: "spin_left", 5: "spin_right"}
 PAD_SYSTEM_BUTTONS = {6: "back", 7: "pause"}
@@ -60,6 +49,7 @@ class InputHub:
         kind = event.type
         if kind == pygame.KEYDOWN:
             self.last_key = event.key
+            self.system.add("any_key")  # every key, bound or not (skipping an intro)
             if event.key in self.keymap:
                 index, action = self.keymap[event.key]
                 self.players[index].press(action)
@@ -124,6 +114,8 @@ class InputHub:
             self.players[index].release(action, source)
 
     def _pad_button(self, instance: int, button: int, down: bool) -> None:
+        if down:
+            self.system.add("any_key")
         if button in PAD_BUTTONS:
             self._pad_set(instance, PAD_BUTTONS[button], down)
         elif down and button in PAD_SYSTEM_BUTTONS and instance in self.pads:

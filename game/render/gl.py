@@ -30,6 +30,7 @@ from OpenGL import GL  # noqa: E402
 
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
+from game.render.batch import UiBatch  # noqa: E402
 from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
 from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
 from game.render.gpu import (  # noqa: E402
@@ -162,7 +163,8 @@ def _excitement(frame: Frame) -> float:
         return 0.0
     if mood == "cheering":
         return 1.0
-    if frame.hud is not None and "GOAL" in frame.hud.message.upper():
+    if frame.hud is not None and ("GOAL" in frame.hud.message.upper()
+                                  or frame.hud.banner_kind == "goal"):
         return 1.0
     return 0.0
 
@@ -197,6 +199,7 @@ class GLRenderer:
         self._debug_lines: list[str] = []
         self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
         self._panel_video: tuple[float, float, float, float] | None = None  # select's layout
+        self.select_layout: ui.SelectLayout | None = None  # the last select screen's boxes
         self._hud_key: tuple | None = None  # what the HUD showed last frame (see _hud)
         self._hud_quads: list[tuple] = []
         # the still-camera background (see draw); static_cache = False always draws it live
@@ -210,7 +213,11 @@ class GLRenderer:
         self.key0, self.key1 = _light_dirs()
         self._build_programs()
         self._build_scene()
-        self.ui = ui.UiBatch(self.counter)
+        self.ui = UiBatch(self.counter)
+        self.overflow_frames = 0  # frames on which some text did not fit (the goal is none)
+        self.cut_texts: list[ui.TextBox] = []  # the last such frame's cut strings
+        self._ball_trail: list[tuple[float, float]] = []  # the ball on screen, recent frames
+        self._effect_started: dict[str, float] = {}  # effect -> frame.time it appeared
 
     # -- setup ---------------------------------------------------------------------------
     def _build_programs(self) -> None:
@@ -640,7 +647,8 @@ class GLRenderer:
         batch = self.ui
         w, h = self.width, self.height
         batch.begin(w, h)
-        self._panel_video = None  # set by _preview when select shows its video beside a body
+        self._panel_video = None  # set by _select: its intro's box under the roster
+        self._effects(batch, frame)
         if frame.hud is not None and frame.scene in ("match", "replay", "results"):
             aim_px = None
             if frame.hud.aim is not None:
@@ -653,8 +661,7 @@ class GLRenderer:
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.35))
             if frame.scene == "select":
                 batch.rect(0, 0, w, h, (0.0, 0.0, 0.03, 0.45))
-                ui.draw_menu(batch, frame.menu, left=w * 0.3)
-                self._preview(frame, batch)
+                self._select(frame, batch)
             else:
                 ui.draw_menu(batch, frame.menu, below_hud=frame.hud is not None)
         view = getattr(frame, "video_view", None)  # game.frame.VideoView, from game.media
@@ -665,11 +672,67 @@ class GLRenderer:
             ui.draw_overlay(batch, frame.overlay)
         if frame.debug is not None:
             ui.draw_debug(batch, self.debug_lines(frame))
+        cut = batch.cut
+        if cut:
+            self.overflow_frames += 1
+            self.cut_texts = cut
         batch.flush()
         GL.glDisable(GL.GL_BLEND)
         GL.glEnable(GL.GL_DEPTH_TEST)
 
-    def _hud(self, batch: ui.UiBatch, frame: Frame, aim_px) -> None:
+    def _effects(self, batch: UiBatch, frame: Frame) -> None:
+        """The running effects' screen quads (game.render.ui.draw_effects), under the HUD."""
+        now = frame.time
+        started = self._effect_started
+        for name in list(started):
+            if name not in frame.effects:
+                del started[name]
+        for name in frame.effects:
+            started.setdefault(name, now)
+        w, h = batch.width, batch.height
+        vp = self._vp
+        targets = ui.EffectTargets()
+        if frame.ball is not None and frame.scene in ("match", "replay"):
+            centre = np.asarray(frame.ball.position, dtype=np.float64)
+            x, y, depth = project_with(vp, centre, w, h)
+            if depth > 0 and math.isfinite(x):
+                _, ty, _ = project_with(vp, centre + (0.0, frame.ball.radius, 0.0), w, h)
+                radius = max(2.0, abs(y - ty))
+                trail = self._ball_trail
+                if not trail or math.hypot(x - trail[-1][0], y - trail[-1][1]) > 1.0:
+                    trail.append((x, y))
+                del trail[:-8]
+                targets.ball = (x, y, radius)
+                targets.trail = tuple(trail[:-1])
+        else:
+            self._ball_trail.clear()
+        if not frame.effects:
+            return
+        if frame.keepers and frame.scene in ("match", "replay"):
+            body = frame.keepers[0]
+            caps = np.asarray(body.capsules, dtype=np.float64)
+            ends = np.concatenate([caps[:, 0:3], caps[:, 3:6]])
+            clip = np.c_[ends, np.ones(len(ends))] @ vp.T.astype(np.float64)
+            front = clip[:, 3] > 1e-6
+            if front.any():
+                ndc = clip[front, :2] / clip[front, 3:4]
+                px = (ndc[:, 0] + 1) * 0.5 * w
+                py = (1 - ndc[:, 1]) * 0.5 * h
+                targets.keeper = (float(px.min()), float(py.min()), float(px.max()),
+                                  float(py.max()))
+                hands = []
+                for i, name in enumerate(body.names):
+                    if "hand" in name or "glove" in name:
+                        mid = (caps[i, 0:3] + caps[i, 3:6]) / 2
+                        hx, hy, d = project_with(vp, mid, w, h)
+                        if d > 0:
+                            _, ry, _ = project_with(vp, mid + (0.0, caps[i, 6], 0.0), w, h)
+                            hands.append((hx, hy, max(3.0, abs(hy - ry))))
+                targets.hands = tuple(hands)
+        ages = {name: now - t for name, t in started.items()}
+        ui.draw_effects(batch, frame.effects, frame.effect_dir, now, targets, ages)
+
+    def _hud(self, batch: UiBatch, frame: Frame, aim_px) -> None:
         """The HUD's quads, laid out again only when what they show changed.
 
         Laying the HUD out is most of the renderer's Python per frame; a HUD that reads the same
@@ -678,9 +741,10 @@ class GLRenderer:
         reuses last frame's quads, and
         UiBatch.flush then sees the same quads and uploads nothing.
         """
-        hud, replay = frame.hud, frame.scene == "replay"
-        clock = (math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ
-                 if hud.message or replay else 0.0)
+        hud, replay = ui.settled(frame.hud), frame.scene == "replay"
+        animated = hud.message or replay or any(
+            b is not None and (b.status == "on" or b.flash) for b in hud.badges)
+        clock = math.floor(frame.time * HUD_PULSE_HZ) / HUD_PULSE_HZ if animated else 0.0
         key = (list(vars(hud).values()), aim_px, replay, batch.width, batch.height, clock,
                batch.text.evicted)  # a text texture deleted since: lay out (and make) again
         try:
@@ -694,7 +758,7 @@ class GLRenderer:
         ui.draw_hud(batch, hud, aim_px, replay, clock)
         self._hud_quads, self._hud_key = batch.since(mark), key
 
-    def _video(self, batch: ui.UiBatch, view) -> None:
+    def _video(self, batch: UiBatch, view) -> None:
         """A video's current picture: full screen (letterboxed) or in the select panel.
 
         One VideoTexture per VideoView.key, sized once; it uploads only when `serial` changes.
@@ -712,7 +776,7 @@ class GLRenderer:
             self._videos[view.key] = tex
         tex.show_view(view)
         if view.placement == "panel":
-            x0, y0, x1, y1 = self._panel_video or ui.preview_layout(batch, False, True)[1]
+            x0, y0, x1, y1 = self._panel_video or ui.select_layout(batch, 0).video
         else:
             x0, y0, x1, y1 = 0.0, 0.0, float(batch.width), float(batch.height)
             batch.rect(x0, y0, x1, y1, (0.0, 0.0, 0.0, 1.0))
@@ -723,39 +787,40 @@ class GLRenderer:
         batch.rect(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, ui.WHITE, tex.texture,
                    (0.0, 0.0, 1.0, 1.0))
 
-    def _preview(self, frame: Frame, batch: ui.UiBatch) -> None:
-        """Character select: the highlighted character's flag, name and posed keeper."""
+    def _select(self, frame: Frame, batch: UiBatch) -> None:
+        """Character select: the roster with both cursors, a panel per player, and each
+        player's keeper (frame.keepers, in player order) standing in his panel to one scale."""
         menu = frame.menu
-        cid = menu.preview or ""
-        flag = self.texture(f"textures/flag_{cid}.png") if cid else None
-        if cid and flag is None:
-            flag = self.texture(DEFAULT_FLAG)
-        name = menu.items[menu.selected] if 0 <= menu.selected < len(menu.items) else cid
-        rows = [body_rows(k) for k in frame.keepers]
-        video = getattr(frame, "video_view", None)
-        body_rect, self._panel_video, flag_rect = ui.preview_layout(
-            batch, bool(rows), video is not None and video.placement == "panel")
-        ui.draw_preview_panel(batch, name, flag, large_flag=not rows, flag_rect=flag_rect)
-        picks = getattr(menu, "picks", ())  # each player's current character, if the state says
-        ui.draw_picks(batch, [self.texture(f"textures/flag_{c}.png")
-                              or self.texture(DEFAULT_FLAG) for c in picks[:2]])
+        layout = ui.select_layout(batch, len(menu.items))
+        self.select_layout = layout  # where it was drawn, for tests and tools
+        flags = [self.texture(f"textures/flag_{p.character}.png") or self.texture(DEFAULT_FLAG)
+                 for p in menu.players[:2]]
+        bodies = frame.keepers[:2] if len(frame.keepers) >= len(menu.players[:2]) else []
+        ui.draw_select(batch, menu, layout, flags, bool(bodies))
+        self._panel_video = layout.video
         batch.flush()
-        if not rows:  # no body in the frame: the character's flag fills the panel instead
-            return
-        rows = np.concatenate(rows)[:MAX_CAPSULES]
-        x0, y0, x1, y1 = body_rect
+        for body, rect in zip(bodies, layout.bodies, strict=False):
+            self._body_to_scale(body, rect)
+
+    def _body_to_scale(self, body, rect) -> None:
+        """One keeper in a box at ui.body_scale's fixed pixels per metre, feet on its ground
+        line: a near-orthographic camera (a narrow field of view from far off), turned a little
+        for depth, so his height in pixels is his height in metres times the same factor for
+        every keeper."""
+        rows = body_rows(body)[:MAX_CAPSULES]
+        x0, y0, x1, y1 = rect
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
-        ends = np.concatenate([rows[:, 0:3], rows[:, 3:6]])
-        r = np.concatenate([rows[:, 6], rows[:, 6]])[:, None]
-        lo, hi = (ends - r).min(0), (ends + r).max(0)
-        centre = (lo + hi) / 2
-        half = max((hi[1] - lo[1]) / 2, (hi[0] - lo[0]) / 2 * vh / max(vw, 1), 0.5) * 1.15
-        fov = 35.0
+        if vw < 2 or vh < 2:
+            return
+        centre_x = float(np.mean(rows[:, [0, 3]]))
+        centre_z = float(np.mean(rows[:, [2, 5]]))
+        half = ui.PREVIEW_METRES / 2
+        fov = 6.0
         distance = half / np.tan(np.radians(fov / 2))
-        target = (float(centre[0]), float(centre[1]), float(centre[2]))
-        eye = (target[0] + 0.35 * distance, target[1] + 0.1 * distance,
-               target[2] + 0.94 * distance)
+        turn = np.radians(20.0)
+        target = (centre_x, ui.FLOOR + half, centre_z)
+        eye = (target[0] + np.sin(turn) * distance, target[1], target[2] + np.cos(turn) * distance)
         cam = Camera(eye=eye, target=target, fov_y_deg=fov)
         vp = view_projection(cam, vw, vh).astype(np.float32)
         GL.glEnable(GL.GL_SCISSOR_TEST)
