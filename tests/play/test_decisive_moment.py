@@ -153,8 +153,9 @@ def test_from_the_strike_on_the_kicker_hides_under_10_percent_of_the_goal_mouth(
     frame from the strike until the kick ends."""
     worst = 0.0
     outcomes = set()
-    for seed in range(8):
-        session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="easy")), seed=seed)
+    for seed in range(10):
+        levels = ("hard", "easy") if seed % 2 else ("easy", "hard")
+        session = MatchSession((Side("A", cpu=levels[0]), Side("B", cpu=levels[1])), seed=seed)
         kick = session.kick
         while kick.phase != "done":
             session.step(IDLE)
