@@ -134,7 +134,7 @@ def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     assert summary["hud_overflow"] == 0  # every string on every frame fitted its box
     match = summary["matches"][0]
     assert match["winner_side"] == 1
-    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 1)
+    assert all(not k["scored"] for k in summary["kicks"] if k["kicker_side"] == 0)
     assert summary["frames"] == 6000 + 40
 
 

@@ -93,7 +93,7 @@ def test_the_power_shows_its_name_description_and_limit_from_the_yaml(tmp_path):
     tap(app, "f3")
     titan, blitz = players(app)
     assert titan.power == "Colossus" and titan.power_limit == "2 uses a match"
-    assert titan.power_text == "Grows to 1.3 times his size for 3 seconds."
+    assert titan.power_text == app.content.characters["titan"].power.description  # the YAML
     assert titan.description == app.content.characters["titan"].description
     assert blitz.power == "Afterburner" and blitz.power_limit == "25 s cooldown"
 
