@@ -103,14 +103,19 @@ def test_the_decoder_waits_on_a_full_queue_instead_of_decoding_ahead(tmp_path, c
 
 
 def test_closing_mid_video_leaves_no_thread(numbered_clip, clock):
-    baseline = threading.active_count()
+    """Counted by the players' own threads (by name), so a thread another test left winding
+    down cannot change the count."""
+    def decoders() -> int:
+        return sum(1 for t in threading.enumerate() if t.name == f"video {numbered_clip.name}")
+
+    baseline = decoders()
     players = [VideoPlayer(numbered_clip, title="Titan", clock=clock, loop=True)
                for _ in range(3)]
-    assert threading.active_count() == baseline + 3
+    assert decoders() == baseline + 3
     for player in players:
         player.update(wait=WAIT)
         player.close()
-    assert threading.active_count() == baseline
+    assert decoders() == baseline
     assert all(player.finished for player in players)
 
 
