@@ -318,15 +318,21 @@ def draw_hud(ui: Canvas, hud: HudView, aim_px: tuple[float, float] | None, repla
         for dx0, dy0, dx1, dy1 in ((-14, -1.5, -5, 1.5), (5, -1.5, 14, 1.5),
                                    (-1.5, -14, 1.5, -5), (-1.5, 5, 1.5, 14)):
             ui.rect(ax + dx0 * s, ay + dy0 * s, ax + dx1 * s, ay + dy1 * s, ACCENT)
-    below = h * 0.17  # where the message goes: under the banner when there is one
+    below = h * 0.17  # where the message goes: under the badges, or under the banner
+    if any(badge is not None for badge in hud.badges):
+        below = max(below, top + 142 * s)
     if hud.banner:
         below = draw_banner(ui, hud.banner, hud.banner_detail, hud.banner_kind,
                             float(hud.banner_age)) + 10 * s
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
         size = 34.0 if replay or hud.banner else 72.0  # a replay's line is a hint, not a shout
-        ui.label(hud.message, cx, below, size, colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1),
-                 align="center", bold=True, max_width=0.9 * w)
+        room = 0.9 * w
+        if hud.toast and not hud.banner:  # keep clear of the toast's box on the right
+            room = min(room, w - 2 * (min(330 * s, w * 0.36) + 32 * s))
+        ui.paragraph(hud.message, cx, below, size, room, 2,
+                     colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center",
+                     bold=True)
     if hud.progress is not None:  # a clip export running in the background
         _progress_bar(ui, cx, 200 * s, below + 48 * s, hud.progress)
     if hud.toast and not hud.banner:  # under the badges; the kick's result replaces it
