@@ -23,6 +23,7 @@ from game.content.fields import Checker, Problem
 from game.content.fields import shown_path as _shown
 from game.content.safe_yaml import ContentFileError, read_document
 from game.content.schema import Character, PowerUp, check_character, check_powerup
+from game.safe_read import shown as _escaped
 
 DATA_DIR = Path(__file__).resolve().parent.parent.parent / "data"
 FOLDERS = {"characters": "character", "powerups": "powerup"}  # sub-folder -> kind of file
@@ -116,7 +117,7 @@ def check_file(path: Path, kind: str, folder: Path
     shown = _shown(path)
     ident = path.stem
     if not ID_PATTERN.match(ident):
-        return None, [Problem(shown, 1, "", f"the file name '{path.name}' must be an id: "
+        return None, [Problem(shown, 1, "", f"the file name '{_escaped(path.name)}' must be an id: "
                               "lower-case letters, digits, _ or -, at most 32, then .yaml")]
     try:
         document = read_document(path)
@@ -157,6 +158,8 @@ def check_paths(paths: Sequence[str | os.PathLike] = (),
                         if p.parent == root]
         elif root.is_dir():
             targets += [(p, k, root) for p, k in content_files(root, notes)]
+        elif os.path.lexists(root):  # a FIFO, a device, a dangling link: never opened
+            problems.append(Problem(_shown(root), 0, "", "not a regular file or a folder"))
         else:
             problems.append(Problem(_shown(root), 0, "", "no such file or folder"))
     problems += notes
