@@ -49,7 +49,8 @@ P_DIAGNOSTICS = 31  # 1.0: measure the strain of every constrained spring at the
 P_STRAIN_ROUNDS = 32  # most extra constraint-only rounds when the rounds left it over the bound
 P_STRAIN_TOLERANCE = 33  # ...which stop once no spring is over its limit by more than this share
 P_STRAIN_ROUNDS_END = 34  # most of them at the last substep of a frame
-N_PARAMS = 35
+P_NET_MU = 35  # Coulomb friction coefficient of the ball on the twine (net_ball_collide)
+N_PARAMS = 36
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -87,7 +88,8 @@ S_CONTACT_SUBSTEPS = 5  # substeps with ball-net contact
 S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the frame
 S_HELD_DEPTH = 7  # deepest mass the constraint held inside the ball before the reaction (m)
 S_BOUND_ROUNDS = 8  # extra constraint-only rounds this frame took to hold the bound (hold_bound)
-N_STATS = 9
+S_E_CONTACT = 9  # J the ball-net contact impulses dissipated this frame (net_ball_collide)
+N_STATS = 10
 
 # event kinds (rows of events: kind, time, speed)
 EV_POST = 1.0
@@ -292,8 +294,10 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
 def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt, fix_vel):
     """Provot's deformation constraint over springs [0, n_constrained), Gauss-Seidel order.
 
-    A spring longer than its limit is shortened to exactly the limit: both ends free, both move
-    toward the middle; one end fixed, only the free end moves; both fixed, untouched.
+    A spring longer than its limit is shortened to exactly the limit, the two ends moving by
+    shares of the excess proportional to their inverse masses (equal masses: half each, as
+    Provot writes it; one end fixed, only the free end moves; both fixed, untouched), so the
+    velocity correction moves no momentum out of a cloth's free masses (issue 15).
     Springs are visited in build order, which runs away from the pins (a flag's pole, the
     net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
     Returns the largest relative over-stretch seen before correcting (0 when all held).
@@ -308,9 +312,9 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
         length = math.sqrt(dx * dx + dy * dy + dz * dz)
         limit = max_len[s]
         if length > limit:
-            free_i = inv_mass[i] > 0.0
-            free_j = inv_mass[j] > 0.0
-            if not free_i and not free_j:
+            wi = inv_mass[i]
+            wj = inv_mass[j]
+            if wi == 0.0 and wj == 0.0:
                 continue
             excess = length - limit
             over = excess / rest[s]
@@ -319,15 +323,8 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
             ux = dx / length
             uy = dy / length
             uz = dz / length
-            if free_i and free_j:
-                mi = 0.5 * excess
-                mj = 0.5 * excess
-            elif free_i:
-                mi = excess
-                mj = 0.0
-            else:
-                mi = 0.0
-                mj = excess
+            mi = excess * (wi / (wi + wj))
+            mj = excess * (wj / (wi + wj))
             pos[i, 0] += mi * ux
             pos[i, 1] += mi * uy
             pos[i, 2] += mi * uz
@@ -720,24 +717,33 @@ def ball_held(ball, caps1, alpha, caps0):
 
 
 @njit(cache=True)
-def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
-    """The seed's projection: net masses inside the ball go to distance r + delta from its centre.
+def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
+    """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
+    ball, along the normal n from the ball's centre to the mass,
 
-    A mass exactly at the centre is pushed along the ball's motion (no division by zero). Each
-    pushed mass takes the ball's normal speed, and the ball loses that momentum, clamped so its
-    normal speed only shrinks and never reverses: the reaction can only take energy from the ball.
-    Only masses with index in [lo, hi) are looked at. Returns how many masses were inside the
-    ball, tied ones included (those stay put and leave the work to the reaction).
+        overlap  p = r + delta - d, split by inverse mass: the mass moves w / (w + W) p along n,
+                 the ball W / (w + W) p against it (W = 1 / M; positions only, no momentum);
+        impulse  j = max(0, (v_ball - v_i) . n) / (w + W): v_i += w j n, v_ball -= W j n,
+
+    a perfectly inelastic normal impulse, then Coulomb friction: a tangential impulse
+    jt = min(|v_t| / (w + W), mu j) against the sliding velocity v_t (P_NET_MU). Total
+    momentum is unchanged to rounding and the kinetic energy drops by exactly
+    j vn / 2 + jt |v_t| - jt^2 (w + W) / 2 >= 0 (summed into stats[S_E_CONTACT]). The net then
+    slows the ball through its own springs, mass and damping; nothing is taken from the ball
+    that a mass does not receive. A mass exactly at the centre goes along the ball's motion.
+    Tied masses (inv_mass 0) are counted but left to the reaction (the frame holds them).
+    Only masses with index in [lo, hi) are looked at. Returns how many masses were inside.
     """
     r = prm[P_RADIUS]
     gap = r + prm[P_DELTA]
-    ball_mass = prm[P_MASS]
-    cx = ball[B_POS]
-    cy = ball[B_POS + 1]
-    cz = ball[B_POS + 2]
+    w_ball = 1.0 / prm[P_MASS]
     r2 = r * r
     pushed = 0
+    lost = 0.0
     for i in range(lo, hi):
+        cx = ball[B_POS]
+        cy = ball[B_POS + 1]
+        cz = ball[B_POS + 2]
         dx = pos[i, 0] - cx
         dy = pos[i, 1] - cy
         dz = pos[i, 2] - cz
@@ -745,7 +751,8 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
         if not d2 < r2:
             continue
         pushed += 1
-        if inv_mass[i] == 0.0:
+        w = inv_mass[i]
+        if w == 0.0:
             continue  # a tied mass does not move: the reaction will push the ball instead
         d = math.sqrt(d2)
         if d > 1e-9:
@@ -754,32 +761,52 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi):
             nz = dz / d
         else:
             nx, ny, nz = unit_or(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], 0.0, 0.0, -1.0)
-        pos[i, 0] = cx + gap * nx
-        pos[i, 1] = cy + gap * ny
-        pos[i, 2] = cz + gap * nz
-        vn_ball = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
-        vn_node = vel[i, 0] * nx + vel[i, 1] * ny + vel[i, 2] * nz
-        if vn_node < vn_ball:
-            dv = vn_ball - vn_node
-            vel[i, 0] += dv * nx
-            vel[i, 1] += dv * ny
-            vel[i, 2] += dv * nz
-            if vn_ball > 0.0:
-                slow = min(mass[i] * dv / ball_mass, vn_ball)
-                ball[B_VEL] -= slow * nx
-                ball[B_VEL + 1] -= slow * ny
-                ball[B_VEL + 2] -= slow * nz
+        share = (gap - d) / (w + w_ball)
+        pos[i, 0] += w * share * nx
+        pos[i, 1] += w * share * ny
+        pos[i, 2] += w * share * nz
+        ball[B_POS] -= w_ball * share * nx
+        ball[B_POS + 1] -= w_ball * share * ny
+        ball[B_POS + 2] -= w_ball * share * nz
+        vn = ((ball[B_VEL] - vel[i, 0]) * nx + (ball[B_VEL + 1] - vel[i, 1]) * ny
+              + (ball[B_VEL + 2] - vel[i, 2]) * nz)
+        if vn > 0.0:
+            j = vn / (w + w_ball)
+            vel[i, 0] += w * j * nx
+            vel[i, 1] += w * j * ny
+            vel[i, 2] += w * j * nz
+            ball[B_VEL] -= w_ball * j * nx
+            ball[B_VEL + 1] -= w_ball * j * ny
+            ball[B_VEL + 2] -= w_ball * j * nz
+            lost += 0.5 * j * vn
+            # Coulomb friction of the twine: a tangential impulse toward sticking, at most
+            # mu j; it too is shared by the masses, and it only takes kinetic energy
+            tx = ball[B_VEL] - vel[i, 0]
+            ty = ball[B_VEL + 1] - vel[i, 1]
+            tz = ball[B_VEL + 2] - vel[i, 2]
+            vt = math.sqrt(tx * tx + ty * ty + tz * tz)
+            if vt > 1e-12:
+                jt = min(vt / (w + w_ball), prm[P_NET_MU] * j)
+                k = jt / vt
+                vel[i, 0] += w * k * tx
+                vel[i, 1] += w * k * ty
+                vel[i, 2] += w * k * tz
+                ball[B_VEL] -= w_ball * k * tx
+                ball[B_VEL + 1] -= w_ball * k * ty
+                ball[B_VEL + 2] -= w_ball * k * tz
+                lost += jt * vt - 0.5 * jt * jt * (w + w_ball)
+    stats[S_E_CONTACT] += lost
     return pushed
 
 
 @njit(cache=True)
 def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
     """The seed's reaction counting only masses inside the ball (XPBD's contact calls this)."""
-    return net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, prm[P_RADIUS])
+    return net_ball_reaction_within(pos, pos[:0], ball, prm, dt, lo, hi, stats, prm[P_RADIUS])
 
 
 @njit(cache=True)
-def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
+def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
     The push is along the depth-weighted mean direction from the masses within `shell` of the
@@ -792,11 +819,18 @@ def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
     though it is no longer inside it; counting only masses inside r, a resting ball lost its
     speed into the net only on the substeps one happened to end inside, and fell and was pushed
     back up in between (docs/PHYSICS.md).
+    With the masses' velocities given (`vel` not empty: the springs' momentum-exchanging
+    contact, issue 15), the ball loses only its normal speed relative to the held masses'
+    mean: net_ball_collide's impulses gave them the ball's speed, and what they kept after
+    the constraint is what the taut net lets through; the rest is the constraint's (the
+    frame's, through the pins) and is the one place the springs' contact still takes
+    momentum from the ball without handing it to a mass (docs/PHYSICS.md).
     Returns the largest depth of a mass still inside the ball afterwards (the residual).
     """
     r = prm[P_RADIUS]
     r2 = r * r
     shell2 = shell * shell
+    relative = vel.shape[0] > 0
     for _round in range(2):
         cx = ball[B_POS]
         cy = ball[B_POS + 1]
@@ -804,6 +838,10 @@ def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
         sx = 0.0
         sy = 0.0
         sz = 0.0
+        ux = 0.0
+        uy = 0.0
+        uz = 0.0
+        held = 0
         found = False
         deepest = 0.0
         for i in range(lo, hi):
@@ -814,6 +852,11 @@ def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
             if not d2 < shell2:
                 continue
             found = True
+            if relative:
+                held += 1
+                ux += vel[i, 0]
+                uy += vel[i, 1]
+                uz += vel[i, 2]
             d = math.sqrt(d2)
             deepest = max(deepest, r - d)
             if d > 1e-9:
@@ -851,6 +894,8 @@ def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
         # would lift the ball, i.e. add energy, and make a ball at rest in the net hop about
         vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         push = min(push, prm[P_PUSH_LIMIT] + max(vn, 0.0) * dt)
+        if held > 0:  # what the held masses move at along n, the ball keeps
+            vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
         ball[B_POS] -= push * nx
         ball[B_POS + 1] -= push * ny
         ball[B_POS + 2] -= push * nz
@@ -859,6 +904,8 @@ def net_ball_reaction_within(pos, ball, prm, dt, lo, hi, stats, shell):
             ball[B_VEL + 1] -= vn * ny
             ball[B_VEL + 2] -= vn * nz
             vn = 0.0
+            if held > 0:
+                vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         # friction of the twine: the sliding part of the velocity shrinks (never grows)
         keep = 1.0 - prm[P_NET_FRICTION]
         for c in range(3):
@@ -922,6 +969,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
     stats[S_HELD_DEPTH] = 0.0
     stats[S_CONTACT_SUBSTEPS] = 0.0
     stats[S_BOUND_ROUNDS] = 0.0
+    stats[S_E_CONTACT] = 0.0
     residual = 0.0
     # the net's bounds at the start of the frame decide whether contact can happen at all
     lo_x = 1e30
@@ -967,7 +1015,8 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
         for _it in range(iterations):
             pushed = 0
             if near_net:
-                pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes)
+                pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes,
+                                          stats)
                 if pushed > 0:
                     touching = True
             ground_pass(pos, vel, inv_mass)
@@ -980,8 +1029,9 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
                               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
                               stats, sub == n_sub - 1)
         if near_net and touching:
-            depth = net_ball_reaction_within(pos, ball, prm, ball_dt, 0, n_nodes, stats,
-                                             r + 0.5 * prm[P_DELTA])
+            # only masses inside the ball (not the seed's r + delta / 2 shell): the shell
+            # stopped the ball on masses the impulses had already given its speed
+            depth = net_ball_reaction_within(pos, vel, ball, prm, ball_dt, 0, n_nodes, stats, r)
             if ball[B_POS + 1] < r:
                 ball[B_POS + 1] = r
             stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)

@@ -47,6 +47,9 @@ class PhysicsPreset:
     net_damping: float = 1.0  # 1/s: C_dis = damping * node mass
     net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
     net_contact_gap: float = 0.004  # the seed's delta: masses are put at r + delta
+    # Coulomb coefficient of the ball on the twine in the momentum-exchanging contact (issue 15):
+    # chosen, not measured (rubber/PU on polyethylene cord is usually quoted at 0.3-0.6)
+    net_twine_friction: float = 0.5
     net_friction: float = 0.05  # share of the ball's sliding speed lost per taut-net contact
     net_push_slack: float = 0.001  # m the reaction may move the ball beyond undoing its motion
     # flags (polyester, 110-155 g/m^2)

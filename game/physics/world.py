@@ -394,6 +394,7 @@ class MatchWorld:
         prm[K.P_HEIGHT] = GOAL_HEIGHT
         prm[K.P_FRAME_DT] = FRAME_DT
         prm[K.P_NET_FRICTION] = pr.net_friction
+        prm[K.P_NET_MU] = pr.net_twine_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
         prm[K.P_TOLERANCE] = pr.constraint_tolerance
         prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds

@@ -152,11 +152,15 @@ def test_the_kernels_fallback_direction_for_a_mass_at_the_centre():
     prm[K.P_RADIUS] = BALL_RADIUS
     prm[K.P_DELTA] = 0.004
     prm[K.P_MASS] = 0.43
-    pushed = K.net_ball_collide(pos, vel, np.ones(1), np.full(1, 0.002), ball, prm, 0, 1)
+    pushed = K.net_ball_collide(pos, vel, np.full(1, 500.0), np.full(1, 0.002), ball, prm, 0, 1,
+                                np.zeros(K.N_STATS))
     assert pushed == 1
-    assert pos[0] == pytest.approx([0.0, 1.0, -(BALL_RADIUS + 0.004)])  # along the motion
-    assert vel[0, 2] == pytest.approx(-5.0)  # the mass takes the ball's normal speed
-    assert ball[K.B_VEL + 2] == pytest.approx(-5.0 + 0.002 * 5.0 / 0.43)  # and slows it
+    share = 500.0 / (500.0 + 1.0 / 0.43)  # the mass's share of the overlap, by inverse mass
+    assert pos[0] == pytest.approx([0.0, 1.0, -share * (BALL_RADIUS + 0.004)])  # along the motion
+    # the inelastic impulse: both end at the common speed, momentum kept
+    common = 0.43 * -5.0 / (0.43 + 0.002)
+    assert vel[0, 2] == pytest.approx(common)
+    assert ball[K.B_VEL + 2] == pytest.approx(common)
 
 
 def test_a_collapsed_cell_gets_no_wind_force_and_stays_finite():
@@ -244,12 +248,14 @@ def test_a_50_ms_frame_hiccup_takes_more_substeps_and_loses_nothing(world):
     assert world.nonfinite_frames == 0
 
 
-@pytest.mark.parametrize(("rounds", "top_speed", "top_range"), [(8, 0.035, 0.005),
-                                                               (2, 0.005, 0.002)],
+@pytest.mark.parametrize(("rounds", "top_speed", "top_range"), [(8, 0.2, 0.005),
+                                                               (2, 0.2, 0.005)],
                          ids=["8 rounds (medium)", "2 rounds"])
 def test_a_ball_dropped_on_the_roof_comes_to_rest_on_it(world, rounds, top_speed, top_range):
-    """Measured over the last second: 8 rounds 0.027 m/s and 4.2 mm, 2 rounds 0.002 m/s and
-    1.2 mm (before the reaction's contact shell: 0.13 m/s and 10 mm, 0.11 m/s and 2.4 mm)."""
+    """Measured over the last second, with issue 15's momentum-exchanging contact: 8 rounds
+    0.131 m/s, 2 rounds 0.120 m/s top speed (the seed's reaction, which took all of the ball's
+    normal speed into the net, had 0.027 and 0.002 m/s): the roof now gives and rocks the ball
+    gently instead of holding it dead; it still holds it (height, range, no creeping)."""
     if rounds != world.preset.iterations:
         world = MatchWorld(get_preset(world.preset, iterations=rounds), flags=0,
                            goalkeeper=False)

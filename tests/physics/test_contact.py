@@ -1,0 +1,166 @@
+"""Issue 15 part 1: the ball and the net exchange momentum (kernels.net_ball_collide).
+
+One contact pass (net_ball_collide) keeps the total momentum of ball and masses to rounding and
+books exactly the energy it takes; an isolated contact (no gravity, no pins, no air, no
+damping) never gains energy, but over whole frames does NOT yet keep momentum to 1e-9 (the
+taut-net reaction: an xfail that turns into a failure once it does); a 30 m/s shot into the
+middle of the back net is taken by the net: it bulges and the ball stays in the goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from game.physics import FRAME_DT, MatchWorld, Shot, get_preset
+from game.physics import kernels as K
+from game.physics.cloth import grid_cloth
+from game.physics.constants import BALL_RADIUS, GOAL_HALF_WIDTH
+from game.physics.goal import net_material
+
+BALL_MASS = 0.43
+
+
+def momentum(ball: np.ndarray, mass: np.ndarray, vel: np.ndarray) -> np.ndarray:
+    return BALL_MASS * ball[K.B_VEL:K.B_VEL + 3] + (mass[:, None] * vel).sum(axis=0)
+
+
+def kinetic(ball: np.ndarray, mass: np.ndarray, vel: np.ndarray) -> float:
+    v = ball[K.B_VEL:K.B_VEL + 3]
+    return 0.5 * BALL_MASS * float(v @ v) + 0.5 * float((mass * (vel * vel).sum(axis=1)).sum())
+
+
+def contact_params() -> np.ndarray:
+    prm = np.zeros(K.N_PARAMS)
+    prm[K.P_RADIUS] = BALL_RADIUS
+    prm[K.P_DELTA] = 0.004
+    prm[K.P_MASS] = BALL_MASS
+    prm[K.P_NET_MU] = 0.5
+    return prm
+
+
+def test_one_contact_pass_keeps_momentum_and_books_the_energy_it_takes():
+    """Masses inside the ball with velocities of their own, some sliding: the impulses keep
+    the momentum to rounding, and the kinetic energy drops by exactly what stats books."""
+    rng = np.random.default_rng(3)
+    n = 12
+    ball = np.zeros(K.N_BALL)
+    ball[K.B_VEL:K.B_VEL + 3] = (1.5, -2.0, -28.0)
+    directions = rng.normal(size=(n, 3))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    pos = directions * rng.uniform(0.2, 0.95, size=(n, 1)) * BALL_RADIUS
+    vel = rng.normal(scale=3.0, size=(n, 3))
+    mass = rng.uniform(0.001, 0.004, size=n)
+    inv_mass = 1.0 / mass
+    stats = np.zeros(K.N_STATS)
+    p0 = momentum(ball, mass, vel)
+    e0 = kinetic(ball, mass, vel)
+    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n, stats)
+    assert pushed == n
+    p1 = momentum(ball, mass, vel)
+    e1 = kinetic(ball, mass, vel)
+    assert np.linalg.norm(p1 - p0) <= 1e-12 * np.linalg.norm(p0)
+    assert stats[K.S_E_CONTACT] > 0.0
+    assert e0 - e1 == pytest.approx(stats[K.S_E_CONTACT], rel=1e-9)
+    # the ball gave momentum to the masses it hit: it slowed, they sped up along its way
+    assert ball[K.B_VEL + 2] > -28.0
+    # every mass left the ball (most of each overlap goes to the light mass)
+    centre = ball[K.B_POS:K.B_POS + 3]
+    assert (np.linalg.norm(pos - centre, axis=1) > BALL_RADIUS).all()
+
+
+def free_patch_world(speed: float):
+    """A free 1 m x 1 m patch of net in mid-air far from the goal and a ball flying at its
+    middle, with gravity, air, drag and damping all off: nothing outside the two."""
+    world = MatchWorld(flags=0, goalkeeper=False)
+    world.place_ball((0.0, 5.0, 5.6))  # sets the ball's parameters (mass, radius...)
+    prm = world._prm.copy()
+    prm[K.P_GRAVITY] = 0.0
+    prm[K.P_DRAG_K] = 0.0
+    prm[K.P_LIFT_K] = 0.0
+    prm[K.P_WIND:K.P_WIND + 3] = 0.0
+    prm[K.P_BALL_ACTIVE] = 1.0
+    prm[K.P_BALL_TIME] = 1.0
+    patch = grid_cloth("patch", (-0.5, 5.5, 5.0), (1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (8, 8),
+                       0.2, replace(net_material(get_preset()), slack=0.0), pinned_columns=())
+    patch.damping[:] = 0.0
+    patch.wind_coefficient[:] = 0.0
+    patch.skin_coefficient[:] = 0.0
+    ball = np.zeros(K.N_BALL)
+    ball[K.B_POS:K.B_POS + 3] = (0.03, 5.02, 5.6)
+    ball[K.B_VEL:K.B_VEL + 3] = (0.0, 0.0, -speed)
+    ball[K.B_CAUGHT] = -1.0
+    ball[K.B_IN_NET] = -1e9
+    return world, prm, patch, ball
+
+
+def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
+    a = MatchWorld._cloth_arrays(patch)
+    track = np.full(K.N_TRACK, -1.0)
+    caps = world.keeper_capsules
+    stats = np.zeros(K.N_STATS)
+    events = K.empty_events()
+    p0 = momentum(ball, patch.masses, patch.velocities)
+    energies = []
+    booked = 0.0
+    for f in range(frames):
+        stats[K.S_EVENTS] = 0.0
+        K.match_frame(n_sub, FRAME_DT / n_sub, f * FRAME_DT, prm, a["pos"], a["vel"],
+                      a["inv_mass"], a["mass"], a["springs"], a["spring_runs"], a["stiffness"],
+                      a["rest"], a["max_len"], a["n_con"], a["tether_start"], a["anchor"],
+                      a["tether"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
+                      a["c_wind"], a["c_skin"], a["c_damp"], a["force"], a["normals"], ball,
+                      track, world._segs, caps, caps, world._catchable, events, stats)
+        booked += stats[K.S_E_CONTACT]
+        v = ball[K.B_VEL:K.B_VEL + 3]
+        energies.append(0.5 * BALL_MASS * float(v @ v) + patch.energy(gravity=0.0))
+    drift = np.linalg.norm(momentum(ball, patch.masses, patch.velocities) - p0)
+    return drift / np.linalg.norm(p0), energies, booked
+
+
+@pytest.mark.parametrize("speed", [8.0, 30.0])
+def test_an_isolated_contact_never_gains_energy(speed):
+    world, prm, patch, ball = free_patch_world(speed)
+    e0 = 0.5 * BALL_MASS * speed**2 + patch.energy(gravity=0.0)
+    _, energies, booked = run_patch(world, prm, patch, ball, 40, 16)
+    assert max(energies) <= e0 * (1.0 + 1e-12)
+    assert booked > 0.0  # the ball did hit the patch (the impulses booked their loss)
+
+
+@pytest.mark.xfail(strict=True, reason="issue 15 part 1 not met: the reaction on masses the "
+                   "constraint holds inside the ball still takes the ball's normal speed "
+                   "relative to them without handing it to a mass (46% of the momentum at "
+                   "8 m/s, docs/PHYSICS.md)")
+@pytest.mark.parametrize("speed", [8.0, 30.0])
+def test_an_isolated_contact_keeps_momentum_to_1e_9(speed):
+    world, prm, patch, ball = free_patch_world(speed)
+    drift, _, _ = run_patch(world, prm, patch, ball, 40, 16)
+    assert drift < 1e-9
+
+
+@pytest.fixture(scope="module")
+def shot_30():
+    world = MatchWorld(flags=0, goalkeeper=False)
+    world.kick(Shot(30.0, 0.0, 1.2))
+    bulge = 0.0
+    for _ in range(int(round(2.5 / FRAME_DT))):
+        world.step()
+        moved = world.net.positions - world.net.rest_positions
+        bulge = max(bulge, float(np.sqrt((moved * moved).sum(axis=1)).max()))
+    return world, bulge
+
+
+def test_a_30_mps_shot_into_the_back_net_bulges_it_half_a_metre(shot_30):
+    world, bulge = shot_30
+    assert world.outcome.kind == "goal"
+    assert bulge >= 0.5
+
+
+def test_a_30_mps_shot_into_the_back_net_stays_in_the_goal(shot_30):
+    world, _ = shot_30
+    x, _, z = world.ball_position
+    assert z <= -0.5  # at least half a metre behind the line after 2.5 s
+    assert abs(x) < GOAL_HALF_WIDTH
+    assert world.max_penetration < 0.02
