@@ -814,11 +814,8 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
     the ball's own motion into them this substep; the ball loses its speed into the net along
     that direction and a share of its sliding speed to friction: a taut net stops the ball like
     a wall with no bounce, never speeding it up.
-    The springs' contact passes shell = r + delta / 2: a mass the projection put at r + delta
-    and the taut net pulled back past half the gap holds the ball (a ball at rest in the net)
-    though it is no longer inside it; counting only masses inside r, a resting ball lost its
-    speed into the net only on the substeps one happened to end inside, and fell and was pushed
-    back up in between (docs/PHYSICS.md).
+    XPBD passes shell = r; so does the springs' contact since issue 15 (its old r + delta / 2
+    shell stopped the ball on masses the impulses had already given its speed).
     With the masses' velocities given (`vel` not empty: the springs' momentum-exchanging
     contact, issue 15), the ball loses only its normal speed relative to the held masses'
     mean: net_ball_collide's impulses gave them the ball's speed, and what they kept after
@@ -953,7 +950,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
     """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
 
     Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
-    up to `iterations` rounds of (ball-net projection, net-ground, Provot constraint), stopping
+    up to `iterations` rounds of (ball-net contact impulses, net-ground, Provot), stopping
     once both hold; then the reaction that pushes the ball out of masses the taut net still
     holds inside it. Net arrays may be empty (a world without a net).
     """
