@@ -128,6 +128,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     display_env.choose(route)
     display_env.quiet_audio_if_headless(route)
+    display_env.import_pygame()  # before anything else imports it: see there
 
     if args.export:
         from game.media.replay_export import export_command

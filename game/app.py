@@ -105,6 +105,9 @@ class App:
         self.data_dirs: list[str] = []
         self.roster_problems: list[str] = []
         self.startup_s: float | None = None
+        # seconds each part of the start took, in the order they happened (mark_startup)
+        self.startup_split: dict[str, float] = {}
+        self._startup_mark = self.started
         self.matches_started = 0
         self.visited: list[str] = []
         self.entries: dict[str, int] = {}
@@ -200,7 +203,17 @@ class App:
 
     def mark_menu_reached(self) -> None:
         if self.startup_s is None:
+            self.mark_startup("to_menu")
             self.startup_s = time.perf_counter() - self.started
+
+    def mark_startup(self, part: str) -> None:
+        """Until the menu is reached: the time since the last mark was spent on `part`."""
+        if self.startup_s is not None:
+            return
+        now = time.perf_counter()
+        self.startup_split[part] = round(self.startup_split.get(part, 0.0)
+                                         + now - self._startup_mark, 3)
+        self._startup_mark = now
 
     def next_match_seed(self, peek: bool = False) -> int:
         index = self.matches_started
@@ -366,6 +379,7 @@ class App:
             "state_entries": self.entries, "kicks": self.kicks, "matches": self.matches,
             "score": last, "frames": self.frames, "steps": self.steps,
             "startup_s": None if self.startup_s is None else round(self.startup_s, 3),
+            "startup_split": dict(self.startup_split),
             "finite": self.finite, "memory_mb": self.memory, "seed": self.seed,
             # frames on which some text would not fit its box (the renderer lays it out)
             "hud_overflow": int(getattr(self.renderer, "overflow_frames", 0)),
@@ -490,6 +504,7 @@ def screenshot_state(app: App, name: str):
 
 def run(args: Namespace, route: str) -> int:
     started = getattr(args, "started", None)
+    entered = time.perf_counter()  # everything before this was imports
     user_path = Path(args.user_settings) if getattr(args, "user_settings", None) else None
     settings, base, messages = load_all(Path(args.config) if args.config else None, user_path)
     _report(messages)
@@ -541,6 +556,9 @@ def run(args: Namespace, route: str) -> int:
                   save_replay=Path(args.save_replay) if getattr(args, "save_replay", None)
                   else None, replay_file=replay_file, started=started)
         app.data_dirs = list(getattr(args, "data", None) or [])
+        app.startup_split["imports"] = round(entered - app.started, 3)
+        app._startup_mark = entered
+        app.mark_startup("window")  # settings, the window, its GL context and the renderer
         if route == "window":
             from game.render import window
 
@@ -589,6 +607,8 @@ def _run_headless(app: App, script, args: Namespace) -> int:
         for event in pygame.event.get():
             app.handle(event)
         app.frame(clock.advance(FRAME_DT))
+        if app.frames == 1:
+            app.mark_startup("first_frame")
         if app.frames >= HEADLESS_FRAME_LIMIT:
             _report([f"stopped after {app.frames} frames: the run did not end by itself"])
             break
@@ -609,6 +629,8 @@ def _run_window(app: App) -> int:
         app.frame(clock.advance(now - last))
         last = now
         pygame.display.flip()
+        if app.frames == 1:
+            app.mark_startup("first_frame")
         if app.settings["window.frame_cap"]:
             cap.tick(app.settings["window.frame_cap"])
     app.audio.close()

@@ -55,3 +55,23 @@ def quiet_audio_if_headless(route: str) -> None:
     """Headless runs have no sound card: SDL's dummy audio keeps the mixer from failing loudly."""
     if route != "window":
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+
+
+def import_pygame():
+    """Import pygame without the 0.2-0.4 s its resource helper spends importing pkg_resources.
+
+    pygame.pkgdata tries `pkg_resources` first and falls back on plain file paths when the
+    import fails, which is all this game needs (pygame's bundled font is a file beside it). The
+    block lasts only for pygame's own import: anything imported later sees pkg_resources.
+    """
+    if "pygame" in sys.modules:
+        return sys.modules["pygame"]
+    blocked = "pkg_resources" not in sys.modules
+    if blocked:
+        sys.modules["pkg_resources"] = None  # makes `import pkg_resources` raise ImportError
+    try:
+        import pygame
+    finally:
+        if blocked and sys.modules.get("pkg_resources", False) is None:
+            del sys.modules["pkg_resources"]
+    return pygame

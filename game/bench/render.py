@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import os
 import statistics
 import sys
 import time
@@ -33,6 +34,7 @@ from game.cli_args import MAX_SIZE, count, sized
 from game.settings import PRESETS
 
 TARGETS = {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
+WINDOW_TARGETS = {"fps": 60.0, "frame_ms_p95": 20.0}  # issue 19: what the player gets
 SHOTS = ((28.0, 2.4, 1.6), (24.0, -2.8, 0.6), (30.0, 0.8, 2.1), (26.0, -1.5, 1.9))
 
 
@@ -99,6 +101,110 @@ def _physics_simulation(frame, preset: str):
     return step, f"match scene world, game.physics ({preset})"
 
 
+NO_DISPLAY = ("--window needs a display (DISPLAY or WAYLAND_DISPLAY is unset). Under a virtual X "
+              "server:\n  xvfb-run -a -s \"-screen 0 1280x720x24\" python -m game.bench render "
+              "--window")
+
+
+def _window_bench(args, renderer, frame, step, simulation: str) -> dict:
+    """Frames as the game's window loop makes them (game.app._run_window): events, a step,
+    the draw, the swap, the frame cap; each part timed, the rasteriser's share fenced out."""
+    import pygame
+    from OpenGL import GL
+
+    from game.settings import defaults
+
+    cap_fps = defaults()["window.frame_cap"] if args.frame_cap is None else args.frame_cap
+    clock = pygame.time.Clock()
+    parts = {k: [] for k in ("events", "sim", "cpu", "submit", "wait", "present", "cap")}
+    presented: list[float] = []
+    calls: list[int] = []
+    quit_asked = False
+
+    def one(record: bool) -> None:
+        nonlocal quit_asked
+        t0 = time.perf_counter()
+        for event in pygame.event.get():
+            quit_asked = quit_asked or event.type == pygame.QUIT
+        t1 = time.perf_counter()
+        c1 = time.thread_time()
+        step()
+        c2 = time.thread_time()
+        t2 = time.perf_counter()
+        renderer.draw(frame)
+        c3 = time.thread_time()
+        t3 = time.perf_counter()
+        # what the swap would wait for: every pixel of this frame rasterised
+        fence = GL.glFenceSync(GL.GL_SYNC_GPU_COMMANDS_COMPLETE, 0)
+        GL.glClientWaitSync(fence, GL.GL_SYNC_FLUSH_COMMANDS_BIT, 10_000_000_000)
+        GL.glDeleteSync(fence)
+        t4 = time.perf_counter()
+        pygame.display.flip()
+        t5 = time.perf_counter()
+        if cap_fps:
+            clock.tick(cap_fps)
+        t6 = time.perf_counter()
+        if record:
+            for key, value in (("events", t1 - t0), ("sim", c2 - c1), ("cpu", c3 - c1),
+                               ("submit", t3 - t2), ("wait", t4 - t3), ("present", t5 - t4),
+                               ("cap", t6 - t5)):
+                parts[key].append(value * 1000.0)
+            presented.append(t5)
+            calls.append(renderer.stats.draw_calls)
+
+    for _ in range(30):  # warm up: first-sight buffers, text textures, numba caches
+        one(False)
+    start = time.perf_counter()
+    for _ in range(args.frames):
+        one(True)
+        if quit_asked:
+            break
+    frame_ms = [(b - a) * 1000.0 for a, b in zip([start] + presented[:-1], presented,
+                                                  strict=True)]
+    mean = statistics.mean
+    n = len(frame_ms)
+    w, h = args.size
+    result = {
+        "scene": "match", "size": f"{w}x{h}", "frames": n, "simulation": simulation,
+        "fps": round(n / (presented[-1] - start), 1),
+        "cpu_ms": round(mean(parts["cpu"]), 3),
+        "cpu_ms_median": round(statistics.median(parts["cpu"]), 3),
+        "cpu_ms_p95": round(_percentile(parts["cpu"], 0.95), 3),
+        "cpu_ms_moving_camera": None, "fps_moving_camera": None,
+        "sim_ms": round(mean(parts["sim"]), 3),
+        "render_cpu_ms": round(mean(parts["cpu"]) - mean(parts["sim"]), 3),
+        "render_wall_ms": round(mean(parts["submit"]), 3),
+        "events_ms": round(mean(parts["events"]), 3),
+        "submit_ms": round(mean(parts["submit"]), 3),
+        "wait_ms": round(mean(parts["wait"]), 3),
+        "present_ms": round(mean(parts["present"]), 3),
+        "cap_ms": round(mean(parts["cap"]), 3),
+        "frame_ms": round(mean(frame_ms), 3),
+        "frame_ms_p50": round(_percentile(frame_ms, 0.5), 3),
+        "frame_ms_p95": round(_percentile(frame_ms, 0.95), 3),
+        "frame_ms_p99": round(_percentile(frame_ms, 0.99), 3),
+        "draw_calls": max(calls),
+        "draw_calls_moving_camera": None,
+        "stadium_cached": not args.no_cache,
+        "spectators": renderer.spectators,
+        "spectators_in_view": None, "crowd_draws_moving_camera": None,
+        "route": f"window ({os.environ.get('SDL_VIDEODRIVER', '')}, "
+                 f"{os.environ.get('PYOPENGL_PLATFORM') or 'glx'})",
+        "frame_cap": cap_fps,
+        "lp_num_threads": os.environ.get("LP_NUM_THREADS"),
+        "load_average": _load_average(),
+        "targets": WINDOW_TARGETS,
+    }
+    result["meets_targets"] = bool(result["fps"] >= WINDOW_TARGETS["fps"]
+                                   and result["frame_ms_p95"] <= WINDOW_TARGETS["frame_ms_p95"])
+    return result
+
+
+def _percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[int(q * (len(ordered) - 1))] if ordered else 0.0
+
+
 def main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="python -m game.bench render", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -113,13 +219,22 @@ def main(argv: list[str]) -> int:
     p.add_argument("--no-physics", action="store_true", help="render only: sample flags")
     p.add_argument("--no-cache", action="store_true",
                    help="draw the stadium live every frame (as a moving camera does)")
+    p.add_argument("--window", action="store_true",
+                   help="a real window on this display, paced as the game paces it")
+    p.add_argument("--frame-cap", type=count(0, 1000), default=None, metavar="FPS",
+                   help="with --window: the most frames a second (default: the game's "
+                   "window.frame_cap setting; 0: none)")
     args = p.parse_args(argv)
     w, h = args.size
 
     from game import display_env
 
-    display_env.choose("offscreen")
-    display_env.quiet_audio_if_headless("offscreen")
+    route = "window" if args.window else "offscreen"
+    if args.window and not display_env.has_display():
+        print(NO_DISPLAY, file=sys.stderr)
+        return 2
+    display_env.choose(route)
+    display_env.quiet_audio_if_headless(route)
     import pygame
 
     from game.render import samples
@@ -137,6 +252,10 @@ def main(argv: list[str]) -> int:
         step, simulation = _physics_simulation(frame, args.preset)
     except ImportError:
         step, simulation = _sample_simulation(frame)
+    if args.window:
+        result = _window_bench(args, renderer, frame, step, simulation)
+        pygame.quit()
+        return _print(result, args.json)
     fence = FrameFence(in_flight=1)
     for _ in range(30):  # warm up: first-sight buffers, text textures, numba caches
         step()
@@ -158,14 +277,21 @@ def main(argv: list[str]) -> int:
             sim.append((c1 - c0) * 1000.0)
             cpu.append((c2 - c0) * 1000.0)
             calls.append(renderer.stats.draw_calls)
+            p0 = time.perf_counter()
             pygame.display.flip()
             fence.presented()
+            present.append((time.perf_counter() - p0) * 1000.0)
+            ends.append(time.perf_counter())
         fence.drain()
         return sim, cpu, wall_draw, calls
 
+    present: list[float] = []
+    ends: list[float] = []
     t0 = time.perf_counter()
     sim, cpu, wall_draw, calls = run(args.frames)
     wall = time.perf_counter() - t0
+    frame_ms = [(b - a) * 1000.0 for a, b in zip([t0] + ends[:-1], ends, strict=True)]
+    present = present[:args.frames]
     renderer.static_cache = False  # as a moving camera draws: everything live
     renderer.draw(frame)
     live = copy.copy(renderer.stats)  # draw updates stats in place
@@ -180,29 +306,46 @@ def main(argv: list[str]) -> int:
         "fps": round(args.frames / wall, 1),
         "cpu_ms": round(mean(cpu), 3),
         "cpu_ms_median": round(statistics.median(cpu), 3),
-        "cpu_ms_p95": round(sorted(cpu)[int(0.95 * (len(cpu) - 1))], 3),
+        "cpu_ms_p95": round(_percentile(cpu, 0.95), 3),
         "cpu_ms_moving_camera": round(mean(moving_cpu), 3) if moving_cpu else None,
         "fps_moving_camera": round(len(moving_cpu) / moving_wall, 1) if moving_cpu else None,
         "sim_ms": round(mean(sim), 3),
         "render_cpu_ms": round(mean(cpu) - mean(sim), 3),
         "render_wall_ms": round(mean(wall_draw), 3),
+        "present_ms": round(mean(present), 3),
+        "frame_ms_p50": round(_percentile(frame_ms, 0.5), 3),
+        "frame_ms_p95": round(_percentile(frame_ms, 0.95), 3),
+        "frame_ms_p99": round(_percentile(frame_ms, 0.99), 3),
         "draw_calls": max(calls),
         "draw_calls_moving_camera": live.draw_calls,
         "stadium_cached": not args.no_cache,
         "spectators": renderer.spectators,
         "spectators_in_view": live.instances.get("crowd", 0) * 8,
         "crowd_draws_moving_camera": live.by_pass.get("crowd", 0),
+        "route": "offscreen EGL (a swap presents nothing; frames fenced)",
+        "load_average": _load_average(),
         "targets": TARGETS,
     }
     result["meets_targets"] = bool(result["fps"] >= TARGETS["fps"]
                                    and result["cpu_ms"] <= TARGETS["cpu_ms"]
                                    and result["draw_calls"] <= TARGETS["draw_calls"])
-    if args.json:
+    return _print(result, args.json)
+
+
+def _print(result: dict, as_json: bool) -> int:
+    if as_json:
         print(json.dumps(result))
     else:
         for k, v in result.items():
             print(f"{k:16} {v}")
     return 0
+
+
+def _load_average() -> list[float] | None:
+    try:
+        return [round(x, 2) for x in os.getloadavg()]
+    except OSError:
+        return None
 
 
 if __name__ == "__main__":

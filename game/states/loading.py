@@ -1,13 +1,46 @@
 """The first screen: a progress bar while numba compiles (or loads from its cache) the kernels.
 
-One task per fixed step, so the bar moves between tasks. The time from start to the menu is
-measured (`App.startup_s`), reported in the headless summary, not asserted anywhere.
+Headless runs do one task per fixed step, so they stay deterministic frame for frame. A window
+compiles the kernels on a worker thread while the main thread keeps drawing this screen: the
+bar then moves with each kernel numba has compiled or loaded (`kernel_progress`), not only
+between tasks. The time from start to the menu is measured (`App.startup_s`, split by part in
+`App.startup_split`), reported in the headless summary, not asserted anywhere.
 """
 
 from __future__ import annotations
 
+import sys
+import threading
+
 from game.frame import Frame, MenuView
 from game.states.base import State
+
+PHYSICS_PACKAGE = "game.physics"
+
+
+def kernel_progress() -> tuple[int, int]:
+    """(compiled, total) numba kernels of game.physics imported so far.
+
+    A kernel counts once it has a compiled signature (compiled now or loaded from the cache);
+    kernels inlined into their callers are never compiled on their own and are not counted.
+    Read by duck type (a dispatcher has `signatures` and `py_func`) so no numba import is
+    needed here.
+    """
+    compiled = total = 0
+    for name, module in list(sys.modules.items()):
+        if module is None or not (name == PHYSICS_PACKAGE
+                                  or name.startswith(PHYSICS_PACKAGE + ".")):
+            continue
+        for value in list(vars(module).values()):
+            if not (hasattr(value, "signatures") and hasattr(value, "py_func")):
+                continue
+            if value.py_func.__module__ != name:
+                continue  # imported from another module: counted there
+            if getattr(value, "targetoptions", {}).get("inline") == "always":
+                continue
+            total += 1
+            compiled += bool(value.signatures)
+    return compiled, total
 
 
 class LoadingState(State):
@@ -16,11 +49,14 @@ class LoadingState(State):
     def __init__(self, app):
         super().__init__(app)
         self.tasks = [
-            ("physics kernels", self._warm_physics),
-            ("characters", self.app.load_roster),
-            ("sounds", self.app.audio.load),
+            ("physics kernels", self._warm_physics, "kernels"),
+            ("characters", self.app.load_roster, "content"),
+            ("sounds", self.app.audio.load, "sounds"),
         ]
         self.done = 0
+        self._worker: threading.Thread | None = None
+        self._worker_error: BaseException | None = None
+        self._partial = 0.0  # how far the task under way is (0..1), for the bar
 
     def _warm_physics(self) -> None:
         """Build a world and kick once: every kernel compiles (or loads) now, not mid-kick."""
@@ -38,11 +74,38 @@ class LoadingState(State):
             world.step()
         self.app.physics_source = api.source
 
+    def _run_in_worker(self) -> None:
+        try:
+            self._warm_physics()
+        except BaseException as exc:  # handed to the main thread, raised there
+            self._worker_error = exc
+
+    def _step_worker(self) -> bool:
+        """A window's kernels: start the worker, then report whether it has finished."""
+        if self._worker is None:
+            self._worker = threading.Thread(target=self._run_in_worker, name="shootout-kernels",
+                                            daemon=True)
+            self._worker.start()
+        if self._worker.is_alive():
+            compiled, total = kernel_progress()
+            self._partial = min(compiled / total, 0.99) if total else 0.0
+            return False
+        self._worker.join()
+        self._partial = 0.0
+        if self._worker_error is not None:
+            raise self._worker_error
+        return True
+
     def update(self, controls, system) -> None:
         super().update(controls, system)
         if self.done < len(self.tasks):
-            _, task = self.tasks[self.done]
-            task()
+            _, task, part = self.tasks[self.done]
+            if part == "kernels" and not self.app.headless:
+                if not self._step_worker():
+                    return
+            else:
+                task()
+            self.app.mark_startup(part)
             self.done += 1
             return
         self.app.after_loading()
@@ -51,4 +114,4 @@ class LoadingState(State):
         label = self.tasks[self.done][0] if self.done < len(self.tasks) else "ready"
         return Frame(scene="loading", menu=MenuView(
             title="Shootout", subtitle=f"Loading {label}...",
-            progress=self.done / len(self.tasks)))
+            progress=(self.done + self._partial) / len(self.tasks)))

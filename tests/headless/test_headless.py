@@ -60,6 +60,17 @@ def test_autoplay_plays_a_whole_match_through_every_state(autoplay):
     assert summary["hud_overflow"] == 0  # no string on any screen had to be cut
 
 
+def test_the_summary_splits_the_start_into_its_parts_in_the_order_they_happened(autoplay):
+    summary = autoplay[0]
+    split = summary["startup_split"]
+    # headless: the first step loads the kernels, then the first frame is drawn
+    assert list(split) == ["imports", "window", "kernels", "first_frame", "content", "sounds",
+                           "to_menu"]
+    assert all(v >= 0 for v in split.values())
+    # every part lies between the process start and the menu, none counted twice
+    assert sum(split.values()) == pytest.approx(summary["startup_s"], abs=0.01)
+
+
 def test_no_audio_device_means_silence_and_one_message(autoplay):
     summary, result, _, _ = autoplay
     lines = [line for line in result.stderr.splitlines() if "audio" in line]
