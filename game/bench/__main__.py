@@ -7,7 +7,8 @@ import sys
 
 BENCHMARKS = {
     "physics": "physics milliseconds per 60 Hz frame per preset and scene; numba vs numpy",
-    "render": "match scene at 1280x720 on offscreen Mesa: fps, CPU ms, draw calls",
+    "render": "match scene at 1280x720 on offscreen Mesa (--window: a real window, paced as the "
+              "game paces it): fps, frame ms p50/p95/p99, CPU ms, present ms, draw calls",
     "video": "decode + upload ms per 720p frame; export frames per second",
     "scenes": "physics ms per frame of each scene (data/scenes/); match sleeping on vs off",
     "accuracy": "work-precision sweep: error against time for each accuracy knob",

@@ -1,4 +1,10 @@
-"""`python -m game.bench render [--json]`: the match scene at 1280x720 on the offscreen Mesa route.
+"""`python -m game.bench render [--json] [--window]`: the match scene at 1280x720.
+
+Without --window, on the offscreen Mesa route (below). With --window, in a real window on this
+display, frames made as the game's window loop makes them (events, a step, the draw, the swap,
+the frame cap), each part timed: events_ms, sim_ms / cpu_ms, submit_ms, wait_ms (llvmpipe
+rasterising, fenced before the swap), present_ms (the swap), cap_ms, and frame_ms_p50 / p95 /
+p99 swap to swap; targets: 60 fps and p95 at most 20 ms. Offscreen:
 
 Each frame: one simulation step, the Frame updated from it, `GLRenderer.draw`, a buffer swap.
 Reports
