@@ -116,8 +116,8 @@ def _window_bench(args, renderer, frame, step, simulation: str) -> dict:
     """Frames as the game's window loop makes them (game.app._run_window): events, a step,
     the draw, the swap, the frame cap; each part timed, the rasteriser's share fenced out."""
     import pygame
-    from OpenGL import GL
 
+    from game.render.window import wait_until_drawn
     from game.settings import defaults
 
     cap_fps = defaults()["window.frame_cap"] if args.frame_cap is None else args.frame_cap
@@ -141,9 +141,7 @@ def _window_bench(args, renderer, frame, step, simulation: str) -> dict:
         c3 = time.thread_time()
         t3 = time.perf_counter()
         # what the swap would wait for: every pixel of this frame rasterised
-        fence = GL.glFenceSync(GL.GL_SYNC_GPU_COMMANDS_COMPLETE, 0)
-        GL.glClientWaitSync(fence, GL.GL_SYNC_FLUSH_COMMANDS_BIT, 10_000_000_000)
-        GL.glDeleteSync(fence)
+        wait_until_drawn()
         t4 = time.perf_counter()
         pygame.display.flip()
         t5 = time.perf_counter()

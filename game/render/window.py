@@ -135,6 +135,18 @@ def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
     return path
 
 
+def wait_until_drawn() -> None:
+    """Flush and wait until every command so far is drawn (what a swap waits for under GLX):
+    lets a benchmark tell the rasteriser's time from the swap's own."""
+    FrameFence._wait(_fence())
+
+
+def _fence():
+    from OpenGL import GL
+
+    return GL.glFenceSync(GL.GL_SYNC_GPU_COMMANDS_COMPLETE, 0)
+
+
 class FrameFence:
     """Lets at most `in_flight` presented frames wait for the driver, as a swap chain does.
 
@@ -150,9 +162,7 @@ class FrameFence:
         self._fences: list = []
 
     def presented(self) -> None:
-        from OpenGL import GL
-
-        self._fences.append(GL.glFenceSync(GL.GL_SYNC_GPU_COMMANDS_COMPLETE, 0))
+        self._fences.append(_fence())
         while len(self._fences) > self.in_flight:
             self._wait(self._fences.pop(0))
 
