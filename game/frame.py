@@ -31,6 +31,26 @@ class BallView:
     radius: float = 0.11
 
 
+@dataclass(frozen=True)
+class BodyLook:
+    """How a character looks, from his YAML (game.states.scene.body_look): build and kit.
+
+    Colours are (r, g, b) in 0..1. bulk widens the drawn body (1.0 hugs the physics capsules,
+    never narrower: the ball must not pass through what you see). hair: short | long | bald |
+    mohawk; headgear: none | cap | headband | beanie.
+    """
+
+    shirt: tuple[float, float, float] = (0.85, 0.15, 0.15)
+    shorts: tuple[float, float, float] = (0.1, 0.1, 0.1)
+    socks: tuple[float, float, float] = (0.85, 0.15, 0.15)
+    gloves: tuple[float, float, float] = (0.1, 0.1, 0.1)
+    skin: tuple[float, float, float] = (0.86, 0.66, 0.52)
+    hair_colour: tuple[float, float, float] = (0.16, 0.1, 0.06)
+    hair: str = "short"
+    headgear: str = "none"
+    bulk: float = 1.0
+
+
 @dataclass
 class BodyView:
     """A posed body as the physics collides with it: capsules and spheres in world space.
@@ -45,6 +65,7 @@ class BodyView:
     secondary: tuple[float, float, float]  # gloves, shorts
     state: str = "stand"  # stand, step_left, step_right, dive_left, dive_right, jump
     label: str = ""
+    look: BodyLook | None = None  # None: the kit from primary / secondary
 
 
 @dataclass
@@ -55,6 +76,7 @@ class KickerView:
     primary: tuple[float, float, float] = (0.8, 0.1, 0.1)
     # once the kick is decided: "celebrate" (arms up) or "slump" (head down); "" before
     mood: str = ""
+    look: BodyLook | None = None  # the kicker's build and kit (None: primary, white shorts)
 
 
 @dataclass

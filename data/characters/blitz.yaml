@@ -6,6 +6,11 @@ colours:
   shirt: "#f39c12"
   shorts: "#2c3e50"
   gloves: "#ecf0f1"
+  socks: "#f39c12"
+  hair: "#1a1a1a"
+look:
+  hair: mohawk
+  bulk: 1.0
 body:
   height: 1.72
   reach: 0.72

@@ -6,6 +6,12 @@ colours:
   shirt: "#5dade2"
   shorts: "#ffffff"
   gloves: "#1b4f72"
+  socks: "#ffffff"
+  skin: "#f1d4c0"
+look:
+  hair: short
+  headgear: beanie
+  bulk: 1.2
 body:
   height: 1.86
   reach: 0.82

@@ -6,6 +6,12 @@ colours:
   shirt: "#48c9b0"
   shorts: "#0e6251"
   gloves: "#f7dc6f"
+  socks: "#0e6251"
+  hair: "#c9a227"
+look:
+  hair: long
+  headgear: headband
+  bulk: 1.0
 body:
   height: 1.80
   reach: 0.78

@@ -6,6 +6,11 @@ colours:
   shirt: "#8e2b2b"
   shorts: "#1c1c1c"
   gloves: "#f1c40f"
+  socks: "#8e2b2b"
+  skin: "#8d5a3b"
+look:
+  hair: bald
+  bulk: 1.5
 body:
   height: 2.04
   reach: 0.95

@@ -6,6 +6,12 @@ colours:
   shirt: "#7d3c98"
   shorts: "#17202a"
   gloves: "#58d68d"
+  socks: "#17202a"
+  skin: "#c68e68"
+look:
+  hair: short
+  headgear: cap
+  bulk: 1.25
 body:
   height: 1.90
   reach: 0.86

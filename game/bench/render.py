@@ -11,6 +11,8 @@ Reports
   and render_cpu_ms; render_wall_ms is the draw call's wall time (it includes waits on llvmpipe);
 - cpu_ms_median and cpu_ms_p95 of the same per-frame numbers (a mean can hide slow frames);
 - draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live);
+- skinned_vertices and bones: the skinned bodies' vertices and bone matrices in a frame (the
+  keeper and the kicker, one draw: game.render.skinning);
 - cpu_ms_moving_camera and fps_moving_camera: a further --moving-frames frames drawn as a
   moving camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
@@ -192,6 +194,9 @@ def main(argv: list[str]) -> int:
         "spectators": renderer.spectators,
         "spectators_in_view": live.instances.get("crowd", 0) * 8,
         "crowd_draws_moving_camera": live.by_pass.get("crowd", 0),
+        # the keeper and the kicker as skinned meshes (game.render.skinning), one draw
+        "skinned_vertices": live.skinned_vertices,
+        "bones": live.bones,
         "targets": TARGETS,
     }
     result["meets_targets"] = bool(result["fps"] >= TARGETS["fps"]

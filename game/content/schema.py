@@ -16,6 +16,10 @@ from typing import Any
 from game.content.effects import EFFECT_TYPES, Effect, Power
 from game.content.fields import Checker, Field, object_schema
 
+# the drawn body's styles (game.render.skinning draws each; kept here, where content reads them)
+HAIR_STYLES = ("short", "long", "bald", "mohawk")
+HEADGEAR = ("none", "cap", "headband", "beanie")
+
 FORMAT_VERSION = 1
 Colour = tuple[float, float, float]  # r, g, b in 0..1
 
@@ -35,7 +39,21 @@ CHARACTER_FIELDS: tuple[Field, ...] = (
         Field("shirt", "colour", "Shirt colour", example="#c0392b"),
         Field("shorts", "colour", "Shorts colour", example="#1b1b1b"),
         Field("gloves", "colour", "Glove colour", example="#f1c40f"),
+        Field("socks", "colour", "Sock colour (the shirt's if not given)", required=False,
+              example="#c0392b"),
+        Field("skin", "colour", "Skin colour", required=False, example="#dba883"),
+        Field("hair", "colour", "Hair colour", required=False, example="#2a1a0f"),
     )),
+    Field("look", "object", "How the drawn body looks beyond its kit (optional)",
+          required=False, fields=(
+              Field("hair", "choice", "Hair style", required=False, choices=HAIR_STYLES,
+                    example="short"),
+              Field("headgear", "choice", "What he wears on his head", required=False,
+                    choices=HEADGEAR, example="none"),
+              Field("bulk", "number", "How broad the drawn body is (1 hugs the collision "
+                    "capsules; the ball hits the capsules, never less than you see)",
+                    required=False, minimum=1.0, maximum=1.6, example=1.2),
+          )),
     Field("body", "object", "Body size: sets the keeper's collision capsules", fields=(
         Field("height", "number", "Standing height", minimum=1.60, maximum=2.10, unit="m",
               example=1.90),
@@ -100,6 +118,7 @@ class Character:
     flag: Path | None
     source: Path
     missing_files: tuple[str, ...] = field(default=())  # named but absent (warned in the game)
+    look: dict[str, Any] = field(default_factory=dict)  # hair, headgear, bulk (when given)
 
     def keeper_numbers(self) -> dict[str, float]:
         """Keyword arguments for `game.physics.KeeperSpec`."""
@@ -140,7 +159,8 @@ def check_character(checker: Checker, ident: str, source: Path) -> Character | N
         colours=dict(data["colours"]), **data["body"], **data["stats"],
         power=Power(power["name"], power.get("description", ""), _effects(power["effects"]),
                     uses=limit.get("uses"), cooldown=limit.get("cooldown", 0.0)),
-        video=data.get("video"), flag=data.get("flag"), source=source, missing_files=missing)
+        video=data.get("video"), flag=data.get("flag"), source=source, missing_files=missing,
+        look=dict(data.get("look", {})))
 
 
 def check_powerup(checker: Checker, ident: str, source: Path) -> PowerUp | None:

@@ -78,7 +78,7 @@ def _leg(hip: np.ndarray, thigh: float, knee: float, fwd: np.ndarray, up: np.nda
     k = hip + lengths[0] * (-up * math.cos(thigh) + fwd * math.sin(thigh))
     shin = thigh - knee
     a = k + lengths[1] * (-up * math.cos(shin) + fwd * math.sin(shin))
-    return k, a, a + fwd * 0.2 * math.cos(shin * 0.3) - up * 0.02
+    return k, a, a + 0.2 * _unit(fwd * math.cos(shin * 0.3) - up * 0.1)
 
 
 KICK_START = 0.82  # run_up at which the last stride becomes the kick
@@ -91,14 +91,28 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
     state keeps counting) is the follow-through. At run_up = 1 the right boot is 0.35 m in front
     of `position` and just off the ground: where the state puts the ball.
     """
+    return kicker_parts(kicker)[0]
+
+
+def kicker_parts(kicker: KickerView) -> tuple[np.ndarray, tuple[str, ...]]:
+    """kicker_pose's rows and a part name for each (KICKER_PARTS: the skinned body's bones)."""
     return _kicker_rows(_rgb(kicker.position), float(kicker.facing), float(kicker.run_up),
-                        _rgb(kicker.primary), str(getattr(kicker, "mood", "")))
+                        _rgb(kicker.primary), str(getattr(kicker, "mood", ""))), KICKER_PARTS
+
+
+KICKER_PARTS = ("torso", "head", "hair", "pelvis", "thigh_r", "shin_r", "foot_r", "thigh_l",
+                "shin_l", "foot_l", "upper_arm_r", "forearm_r", "upper_arm_l", "forearm_l")
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / max(float(np.linalg.norm(v)), 1e-9)
 
 
 @lru_cache(maxsize=8)
 def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.ndarray:
     """kicker_pose's rows for one pose (a kicker standing at the mark asks for the same one
-    every frame until the run-up starts)."""
+    every frame until the run-up starts). Every part keeps its length from pose to pose, so
+    the skinned mesh (game.render.skinning) is made once."""
     # facing 0 runs toward -z (the goal); a positive facing turns toward +x, the kicker's right
     fwd = np.array([math.sin(yaw), 0.0, -math.cos(yaw)])
     right = np.array([math.cos(yaw), 0.0, math.sin(yaw)])
@@ -158,15 +172,15 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.
     for side, swing in ((1.0, arm_r), (-1.0, arm_l)):
         shoulder = chest + right * 0.22 * side - up * 0.04
         out = right * side * math.sin(spread * 0.8)
-        elbow = shoulder + 0.3 * (-up * math.cos(swing) * math.cos(spread * 0.8)
-                                  + fwd * math.sin(swing) + out)
-        hand = elbow + 0.28 * (-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
+        elbow = shoulder + 0.3 * _unit(-up * math.cos(swing) * math.cos(spread * 0.8)
+                                       + fwd * math.sin(swing) + out)
+        hand = elbow + 0.28 * _unit(-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
         if mood == "celebrate":  # both arms thrown up in a V
-            elbow = shoulder + 0.3 * (up * 0.85 + right * side * 0.5)
-            hand = elbow + 0.28 * (up * 0.9 + right * side * 0.35)
+            elbow = shoulder + 0.3 * _unit(up * 0.85 + right * side * 0.5)
+            hand = elbow + 0.28 * _unit(up * 0.9 + right * side * 0.35)
         elif mood == "slump":  # arms hanging
-            elbow = shoulder + 0.3 * (-up + fwd * 0.25)
-            hand = elbow + 0.28 * (-up + fwd * 0.2)
+            elbow = shoulder + 0.3 * _unit(-up + fwd * 0.25)
+            hand = elbow + 0.28 * _unit(-up + fwd * 0.2)
         cap(shoulder, elbow, 0.06, shirt)
         cap(elbow, hand, 0.05, SKIN)
     out = np.array(rows, dtype=np.float32)

@@ -31,7 +31,7 @@ from OpenGL import GL  # noqa: E402
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
 from game.render.batch import UiBatch  # noqa: E402
-from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_pose  # noqa: E402
+from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_parts  # noqa: E402
 from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
 from game.render.gpu import (  # noqa: E402
     Attribute,
@@ -50,6 +50,12 @@ from game.render.meshes import (  # noqa: E402
     uv_sphere,
 )
 from game.render.shaders import program  # noqa: E402
+from game.render.skinning import (  # noqa: E402
+    MAX_BONES,
+    figures_of,
+    joined_mesh,
+    untraced_rows,
+)
 from game.render.stadium import SHADOW_LIGHTS, build_stadium, crowd_centres  # noqa: E402
 from game.render.stats import RenderStats  # noqa: E402
 
@@ -218,6 +224,8 @@ class GLRenderer:
         self.cut_texts: list[ui.TextBox] = []  # the last such frame's cut strings
         self._ball_trail: list[tuple[float, float]] = []  # the ball on screen, recent frames
         self._effect_started: dict[str, float] = {}  # effect -> frame.time it appeared
+        # the skinned bodies' meshes on the GPU, by the meshes they join (a few at a time)
+        self._skinned: dict[tuple, tuple[int, list[int], int, int]] = {}
 
     # -- setup ---------------------------------------------------------------------------
     def _build_programs(self) -> None:
@@ -226,6 +234,8 @@ class GLRenderer:
                                  ("u_vp", *keys))
         self.p_capsule = _Program(programs.CAPSULE_VERT, programs.CAPSULE_FRAG, "capsule",
                                   ("u_vp", "u_eye", *keys))
+        self.p_skin = _Program(programs.SKIN_VERT, programs.COLOUR_FRAG, "skin",
+                               ("u_vp", "u_bones", *keys))
         self.p_shadow = _Program(programs.SHADOW_VERT, programs.SHADOW_FRAG, "shadow",
                                  ("u_vp", "u_lamp", "u_shadow_alpha"))
         self.p_ball = _Program(programs.BALL_VERT, programs.BALL_FRAG, "ball",
@@ -244,7 +254,7 @@ class GLRenderer:
         GL.glUseProgram(self.p_crowd.id)
         GL.glUniform3fv(self.p_crowd.u["u_shirts"], len(CROWD_SHIRTS),
                         np.array(CROWD_SHIRTS, dtype=np.float32))
-        for p in (self.p_static, self.p_capsule, self.p_ball, self.p_cloth):
+        for p in (self.p_static, self.p_capsule, self.p_skin, self.p_ball, self.p_cloth):
             GL.glUseProgram(p.id)
             GL.glUniform3f(p.u["u_key0"], *self.key0)
             GL.glUniform3f(p.u["u_key1"], *self.key1)
@@ -371,9 +381,12 @@ class GLRenderer:
             self._frame_state(w, h)
             self._scenery(vp, cam, frame, excite)
         in_world = frame.scene != "select"
-        rows = self._capsule_rows(frame, in_world)
+        rows, traced = self._capsule_rows(frame, in_world)
         self._shadows(vp, rows, frame)
-        self._capsules(vp, rows, cam.eye)
+        self._capsules(vp, rows[:traced], cam.eye)
+        self.stats.skinned_vertices = self.stats.bones = 0
+        if in_world:
+            self._skinned_bodies(vp, figures_of(frame.keepers, frame.kicker))
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
         self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
@@ -494,21 +507,26 @@ class GLRenderer:
         self.counter.elements_instanced("crowd", GL.GL_TRIANGLES, self.spectator_indices,
                                         self.crowd_visible)
 
-    def _capsule_rows(self, frame: Frame, in_world: bool) -> np.ndarray:
-        parts = []
+    def _capsule_rows(self, frame: Frame, in_world: bool) -> tuple[np.ndarray, int]:
+        """Every capsule that casts a shadow, and how many of them (the first) are traced:
+        the flags' poles and any body part the skinned mesh has no shape for."""
+        parts, bodies = [], []
         if in_world:  # select's keeper stands in its preview panel, not on the pitch
-            parts += [body_rows(k) for k in frame.keepers]
+            bodies += [body_rows(k) for k in frame.keepers]
             if frame.kicker is not None:
-                parts.append(kicker_pose(frame.kicker))
+                bodies.append(kicker_parts(frame.kicker)[0])
+            parts += [r for k in frame.keepers if len(r := untraced_rows(k))]
         for cloth in frame.cloths:
             if _is_flag(cloth):
                 slot = self._slot(cloth)
                 x, z, top = slot.pole(np.asarray(cloth.positions))
                 parts.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
                                       dtype=np.float32))
+        traced = sum(len(p) for p in parts)
+        parts += bodies
         if not parts:
-            return np.zeros((0, CAPSULE_FLOATS), dtype=np.float32)
-        return np.concatenate(parts)[:MAX_CAPSULES]
+            return np.zeros((0, CAPSULE_FLOATS), dtype=np.float32), 0
+        return np.concatenate(parts)[:MAX_CAPSULES], min(traced, MAX_CAPSULES)
 
     def _upload_capsules(self, rows: np.ndarray) -> None:
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
@@ -560,6 +578,39 @@ class GLRenderer:
         GL.glCullFace(GL.GL_FRONT)
         self.counter.elements_instanced("bodies", GL.GL_TRIANGLES, self.capsule_index_count, n)
         GL.glDisable(GL.GL_CULL_FACE)
+
+    def _skinned_bodies(self, vp: np.ndarray, figures) -> None:
+        """Every skinned body of the frame in one draw: their meshes joined in one buffer
+        (made once for the bodies on screen), their bones in one uniform array."""
+        if not figures:
+            return
+        key = tuple(f.key for f in figures)
+        slot = self._skinned.get(key)
+        if slot is None:
+            mesh = joined_mesh(figures)
+            vao, vbo, ebo = vertex_array(
+                mesh.vertices, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
+                                Attribute(3, 2, 9), Attribute(4, 1, 11)],
+                indices=mesh.triangles.ravel())
+            slot = (vao, [vbo, ebo], mesh.triangles.size, len(mesh.vertices))
+            if len(self._skinned) >= 8:  # a few looks at once (select, a match)
+                old_key = next(iter(self._skinned))
+                old = self._skinned.pop(old_key)
+                GL.glDeleteVertexArrays(1, [old[0]])
+                GL.glDeleteBuffers(len(old[1]), old[1])
+            self._skinned[key] = slot
+        bones = np.concatenate([f.bones for f in figures])[:MAX_BONES].astype(np.float32)
+        prog = self.p_skin
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniformMatrix4fv(prog.u["u_bones"], len(bones), GL.GL_TRUE, bones)
+        GL.glBindVertexArray(slot[0])
+        GL.glEnable(GL.GL_CULL_FACE)  # closed parts wound outward: their far sides never show
+        GL.glCullFace(GL.GL_BACK)
+        self.counter.elements("bodies", GL.GL_TRIANGLES, slot[2])
+        GL.glDisable(GL.GL_CULL_FACE)
+        self.stats.skinned_vertices += slot[3]
+        self.stats.bones += len(bones)
 
     def _ball(self, vp: np.ndarray, frame: Frame) -> None:
         ball = frame.ball
@@ -808,6 +859,7 @@ class GLRenderer:
         for depth, so his height in pixels is his height in metres times the same factor for
         every keeper."""
         rows = body_rows(body)[:MAX_CAPSULES]
+        traced = untraced_rows(body)
         x0, y0, x1, y1 = rect
         vx, vy = int(x0), int(self.height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
@@ -829,8 +881,10 @@ class GLRenderer:
         GL.glClear(GL.GL_DEPTH_BUFFER_BIT)
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDisable(GL.GL_BLEND)
-        self._upload_capsules(rows)
-        self._capsules(vp, rows, eye)
+        if len(traced):
+            self._upload_capsules(traced)
+            self._capsules(vp, traced, eye)
+        self._skinned_bodies(vp, figures_of([body], None))
         GL.glDisable(GL.GL_DEPTH_TEST)
         GL.glEnable(GL.GL_BLEND)
         GL.glDisable(GL.GL_SCISSOR_TEST)

@@ -8,6 +8,7 @@ pixel against each capsule (SHADOW_VERT).
 """
 
 from game.render import meshes
+from game.render.skinning import MAX_BONES
 
 LIGHTING = """
 uniform vec3 u_key0;  // unit vectors toward the two floodlight towers that cast shadows
@@ -80,6 +81,28 @@ void main() {
     v_radius = i_radius;
     v_colour = i_colour;
     gl_Position = u_vp * vec4(v_world, 1.0);
+}
+"""
+
+# Skinned bodies (game.render.skinning): a low-poly mesh a person, every vertex carried by up
+# to two bones whose matrices (bone -> world) come from the posed capsules each frame; all the
+# bodies of a frame share one uniform array and one draw. Lit per vertex, like the stadium.
+SKIN_VERT = """
+#version 330 core
+layout(location = 0) in vec3 a_position;  // in its bone's units
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+layout(location = 3) in vec2 a_joints;
+layout(location = 4) in float a_weight;   // of the first joint; the second takes the rest
+uniform mat4 u_vp;
+uniform mat4 u_bones[""" + str(MAX_BONES) + """];
+out vec3 v_colour;
+""" + LIGHTING + """
+void main() {
+    mat4 m = u_bones[int(a_joints.x)] * a_weight + u_bones[int(a_joints.y)] * (1.0 - a_weight);
+    vec3 n = normalize(mat3(m) * a_normal);  // bones scale uniformly: no inverse needed
+    v_colour = floodlit(n, a_colour) + 0.08 * pow(max(n.y, 0.0), 4.0);
+    gl_Position = u_vp * (m * vec4(a_position, 1.0));
 }
 """
 

@@ -19,3 +19,5 @@ class RenderStats:
     instances: dict[str, int] = field(default_factory=dict)
     fps: float = 0.0
     frame_ms: float = 0.0
+    skinned_vertices: int = 0  # vertices of the skinned bodies drawn (game.render.skinning)
+    bones: int = 0  # bone matrices those bodies were posed by

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from game.frame import BallView, BodyView, Camera, ClothView, Frame, KickerView
+from game.frame import BallView, BodyLook, BodyView, Camera, ClothView, Frame, KickerView
 from game.match.kick import Kick
 from game.match.session import Side
 
@@ -59,13 +59,36 @@ def flag_textures(content, character_ids) -> tuple[str, str]:
     return flag_texture(content, ids[0]), flag_texture(content, ids[1])
 
 
+def body_look(character, primary, secondary) -> BodyLook:
+    """How a character's body is drawn, from his YAML (`colours`, `look`): `primary` and
+    `secondary` (a Side's or a Pick's shirt and gloves) dress a body without a character."""
+    colours = dict(getattr(character, "colours", None) or {})
+    look = dict(getattr(character, "look", None) or {})
+    shirt = tuple(colours.get("shirt", primary))
+    gloves = tuple(colours.get("gloves", secondary))
+    default = BodyLook()
+    return BodyLook(shirt=shirt, shorts=tuple(colours.get("shorts", secondary)),
+                    socks=tuple(colours.get("socks", shirt)), gloves=gloves,
+                    skin=tuple(colours.get("skin", default.skin)),
+                    hair_colour=tuple(colours.get("hair", default.hair_colour)),
+                    hair=look.get("hair", default.hair),
+                    headgear=look.get("headgear", default.headgear),
+                    bulk=float(look.get("bulk", default.bulk)))
+
+
+def side_look(content, side: Side) -> BodyLook:
+    """A side's keeper (or kicker) as his character looks, or in the side's colours."""
+    characters = getattr(content, "characters", None) or {}
+    return body_look(characters.get(side.character), side.primary, side.secondary)
+
+
 FOLLOW_THROUGH = 0.45  # s after the strike the kicking leg swings on (run_up 1 -> 1.4)
 WALK_AWAY = np.array([-0.89, 0.0, 0.45])  # then he jogs off toward the left touchline ...
 WALK_SPEED, WALK_DISTANCE = 3.0, 3.2  # m/s, m: ... out of the camera's line to the goal
 WALK_FACING = math.atan2(WALK_AWAY[0], -WALK_AWAY[2])
 
 
-def kicker_view(kick: Kick, side: Side) -> KickerView:
+def kicker_view(kick: Kick, side: Side, look: BodyLook | None = None) -> KickerView:
     """The kicker's run-up, strike and follow-through, and then his jog out of the camera's line
     to the goal, celebrating or slumped once the kick is decided."""
     since = kick.since_strike
@@ -77,13 +100,13 @@ def kicker_view(kick: Kick, side: Side) -> KickerView:
         t = kick.runup if since is None else 1.0 + 0.4 * since / FOLLOW_THROUGH
         pos = RUNUP_START + (RUNUP_END - RUNUP_START) * min(t, 1.0)
         return KickerView(position=tuple(float(v) for v in pos), facing=RUNUP_FACING, run_up=t,
-                          primary=side.primary, mood=mood)
+                          primary=side.primary, mood=mood, look=look)
     walked = min(WALK_DISTANCE, WALK_SPEED * (since - FOLLOW_THROUGH))
     pos = RUNUP_END + WALK_AWAY * walked
     # strides while he moves (run_up below bodies.KICK_START runs), standing once he is there
     stride = 0.0 if walked >= WALK_DISTANCE else (walked / 1.6) % 0.82
     return KickerView(position=tuple(float(v) for v in pos), facing=WALK_FACING, run_up=stride,
-                      primary=side.primary, mood=mood)
+                      primary=side.primary, mood=mood, look=look)
 
 
 PUSH_IN = 0.9  # s the camera takes to close in on the decision
@@ -151,12 +174,14 @@ def pitch_frame(scene: str, kick: Kick, sides: tuple[Side, Side], camera: Camera
     capsules = np.asarray(world.keeper_capsules)
     keeper = BodyView(capsules=capsules, names=names or tuple(f"part{i}" for i in range(
         len(capsules))), primary=keeper_side.primary, secondary=keeper_side.secondary,
-        state=str(getattr(world, "keeper_state", "stand")), label=keeper_side.name)
+        state=str(getattr(world, "keeper_state", "stand")), label=keeper_side.name,
+        look=side_look(content, keeper_side))
     return Frame(
         scene=scene, camera=camera,
         ball=BallView(position=np.asarray(world.ball_position),
                       orientation=np.asarray(world.ball_orientation)),
-        keepers=[keeper], kicker=kicker_view(kick, sides[kick.kicker]),
+        keepers=[keeper],
+        kicker=kicker_view(kick, sides[kick.kicker], side_look(content, sides[kick.kicker])),
         cloths=cloth_views(world, flag_textures(content, (s.character for s in sides))),
         wind=tuple(float(w) for w in kick.setup.wind),
         crowd=getattr(getattr(world, "scene", None), "crowd", "idle"),

@@ -17,7 +17,7 @@ from game.settings import PLAYERS
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.hints import select_hint, select_hints
-from game.states.scene import flag_textures
+from game.states.scene import body_look, flag_textures
 
 AUTOPLAY_WAIT = 20
 
@@ -163,7 +163,8 @@ class CharacterSelect(State):
             except (TypeError, ValueError):  # numbers the physics refuses: no figure, no crash
                 return None
             body = BodyView(capsules=capsules, names=PART_NAMES, primary=pick.primary,
-                            secondary=pick.secondary, state="stand", label=pick.name)
+                            secondary=pick.secondary, state="stand", label=pick.name,
+                            look=body_look(pick.character, pick.primary, pick.secondary))
             self._bodies[pick.id] = body
         return body
 

@@ -128,7 +128,8 @@ def test_a_traced_capsule_covers_its_radius_and_no_more_in_its_own_colour(render
     frame.kicker, frame.ball = None, None
     a, b, r = np.array([-2.0, 1.0, 6.0]), np.array([2.0, 1.0, 6.0]), 0.3  # lying across
     red = (0.9, 0.05, 0.05)
-    frame.keepers = [BodyView(capsules=np.array([[*a, *b, r]]), names=("torso",),
+    # a part the skinned mesh has no shape for ("bar") is drawn as its traced capsule
+    frame.keepers = [BodyView(capsules=np.array([[*a, *b, r]]), names=("bar",),
                               primary=red, secondary=red)]
     pixels = render(renderer, frame)
     up = np.array([0.0, 1.0, 0.0])
@@ -155,7 +156,7 @@ def test_a_capsule_whose_box_holds_the_eye_is_still_drawn(renderer):
     # axis (outside the capsule) but inside the box round it; straight ahead meets it at 0.2 m
     red = (0.9, 0.05, 0.05)
     frame.keepers = [BodyView(capsules=np.array([[-2.0, 1.9, 19.2, 2.0, 1.9, 19.2, 1.0]]),
-                              names=("torso",), primary=red, secondary=red)]
+                              names=("bar",), primary=red, secondary=red)]
     centre = render(renderer, frame)[H // 2, W // 2]
     assert centre[0] > 2 * centre[1] and centre[0] > 2 * centre[2], centre
 
