@@ -11,7 +11,7 @@ colours:
 look:
   hair: short
   headgear: beanie
-  bulk: 1.2
+  bulk: 1.0
 body:
   height: 1.86
   reach: 0.82

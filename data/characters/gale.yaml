@@ -11,7 +11,7 @@ colours:
 look:
   hair: long
   headgear: headband
-  bulk: 1.0
+  bulk: 1.45
 body:
   height: 1.80
   reach: 0.78

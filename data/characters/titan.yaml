@@ -10,7 +10,7 @@ colours:
   skin: "#8d5a3b"
 look:
   hair: bald
-  bulk: 1.5
+  bulk: 1.55
 body:
   height: 2.04
   reach: 0.95

@@ -11,7 +11,7 @@ colours:
 look:
   hair: short
   headgear: cap
-  bulk: 1.25
+  bulk: 1.8
 body:
   height: 1.90
   reach: 0.86

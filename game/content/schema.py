@@ -52,7 +52,7 @@ CHARACTER_FIELDS: tuple[Field, ...] = (
                     choices=HEADGEAR, example="none"),
               Field("bulk", "number", "How broad the drawn body is (1 hugs the collision "
                     "capsules; the ball hits the capsules, never less than you see)",
-                    required=False, minimum=1.0, maximum=1.6, example=1.2),
+                    required=False, minimum=1.0, maximum=1.8, example=1.2),
           )),
     Field("body", "object", "Body size: sets the keeper's collision capsules", fields=(
         Field("height", "number", "Standing height", minimum=1.60, maximum=2.10, unit="m",

@@ -284,7 +284,7 @@ def _hair_paint(look: BodyLook, radius: float) -> Paint:
 def _head(b: _Builder, bone: int, r: float, look: BodyLook) -> None:
     """A head of capsule radius r (the bone's origin at its centre, y along the trunk)."""
     paint = _hair_paint(look, r)
-    b.limb(bone, [(-0.05 * r, 0.1 * r, 1.0 * r, 1.05 * r, 0.0, paint)], (1.05 * r, 1.12 * r))
+    b.limb(bone, [(-0.05 * r, 0.1 * r, 1.08 * r, 1.1 * r, 0.0, paint)], (1.1 * r, 1.15 * r))
     b.ellipsoid(bone, (-0.85 * r, -0.05 * r), 0.42 * r, 0.45 * r, 0.45 * r, look.skin)  # neck
     if look.hair == "long" and look.headgear != "cap":
         b.limb(bone, [(-0.9 * r, 0.2 * r, 0.95 * r, 0.5 * r, -0.6 * r, look.hair_colour)],
@@ -306,8 +306,9 @@ def _part(b: _Builder, bone: int, kind: str, length: float, r: float, look: Body
     if kind == "head":
         _head(b, bone, r, look)
     elif kind == "torso":
-        b.limb(bone, [(-0.55 * r, 0.12 * r, 1.15 * k * r, 1.0 * r, 0.0, shorts),
-                      (0.12 * r, 0.45 * L, 1.05 * k * r, 1.0 * r, 0.0, shirt),
+        w = 1.0 + 1.3 * (k - 1.0)  # a broad keeper is broad round the middle too
+        b.limb(bone, [(-0.55 * r, 0.12 * r, 1.15 * w * r, 1.0 * r, 0.0, shorts),
+                      (0.12 * r, 0.45 * L, 1.05 * w * r, 1.0 * k * r, 0.0, shirt),
                       (0.45 * L, L, 1.45 * k * r, 1.08 * r, 0.0, shirt)], (1.0 * r, 1.0 * r))
     elif kind == "pelvis":
         b.limb(bone, [(0.0, L, 1.05 * r, 1.05 * r, 0.0, shorts)], (1.0 * r, 1.0 * r))

@@ -356,3 +356,15 @@ def test_no_bad_value_anywhere_makes_the_checker_raise(content_folder, name):
                 assert value == "text" and key.strip() in ("name", "description"), (key, value)
                 continue
             assert all(p.line >= 1 for p in problems), (key, value, problems)
+
+
+def test_a_hair_style_the_game_cannot_draw_names_its_line(content_folder, capsys):
+    where = shown(titan(content_folder))
+    line = edit(titan(content_folder), "  hair: bald", "  hair: afro")
+    bulk = edit(titan(content_folder), "  bulk: 1.55", "  bulk: 0.7")  # narrower than he is
+    code, lines = check_lines(titan(content_folder), capsys)
+    assert code == 1
+    assert lines == [f"{where}:{line}: look.hair: 'afro' is not allowed; expected one of: "
+                     "short, long, bald, mohawk",
+                     f"{where}:{bulk}: look.bulk: 0.7 is not allowed; expected a number from "
+                     "1 to 1.8"]

@@ -1,0 +1,132 @@
+"""Skinned bodies on real Mesa GL: the YAML's kit where it belongs, and keepers that differ at a
+glance in character select (their silhouettes, not only their colours)."""
+
+from dataclasses import replace
+from itertools import combinations
+
+import numpy as np
+import pytest
+
+from game.render import samples
+
+pytestmark = pytest.mark.gl
+
+W, H = 640, 360
+GREEN, MAGENTA = (0.1, 0.9, 0.1), (0.95, 0.1, 0.85)
+
+
+@pytest.fixture(scope="module")
+def renderer(gl_window):
+    from game.render.gl import GLRenderer
+
+    return GLRenderer(W, H)
+
+
+def render(renderer, frame) -> np.ndarray:
+    from game.render.window import read_pixels
+
+    renderer.draw(frame)
+    return read_pixels(W, H).astype(int)
+
+
+def magenta(rgb) -> bool:
+    return rgb[0] > rgb[1] + 60 and rgb[2] > rgb[1] + 60
+
+
+def green(px) -> np.ndarray:
+    return (px[..., 1] > px[..., 0] + 50) & (px[..., 1] > px[..., 2] + 50)
+
+
+def kit(shorts=MAGENTA):
+    from game.frame import BodyLook
+
+    return BodyLook(shirt=GREEN, shorts=shorts, socks=GREEN, gloves=GREEN, skin=GREEN,
+                    hair_colour=GREEN, hair="bald")
+
+
+def test_the_shorts_colour_is_on_screen_where_the_keepers_shorts_are(renderer):
+    from game.frame import BodyView
+    from game.physics import KeeperSpec
+    from game.physics.keeper import PART_NAMES, KeeperBody
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    frame.kicker, frame.ball, frame.hud = None, None, None
+    caps = KeeperBody(KeeperSpec(height=2.0)).capsules.copy()
+    for shorts, expected in ((MAGENTA, True), (GREEN, False)):  # the same spot, other shorts
+        frame.keepers = [BodyView(caps, PART_NAMES, GREEN, GREEN, look=kit(shorts))]
+        pixels = render(renderer, frame)
+        for side in ("leg_l", "leg_r"):
+            hip, ankle = caps[PART_NAMES.index(side), 0:3], caps[PART_NAMES.index(side), 3:6]
+            spot = hip + 0.15 * (ankle - hip) + (0.0, 0.0, 0.1)  # the thigh's front
+            x, y, _ = project(frame.camera, spot, W, H)
+            assert magenta(pixels[int(round(y)), int(round(x))]) == expected, side
+        torso = caps[PART_NAMES.index("torso")]
+        x, y, _ = project(frame.camera, 0.5 * (torso[0:3] + torso[3:6]), W, H)
+        assert green(pixels[int(round(y)), int(round(x))])  # the shirt above them
+
+
+def test_the_kicker_wears_his_characters_shorts(renderer):
+    from game.frame import KickerView
+    from game.render.camera import project
+
+    frame = samples.sample_frame("match", 1.0)
+    frame.keepers, frame.ball, frame.hud = [], None, None
+    position = (0.0, 0.0, 13.0)
+    frame.kicker = KickerView(position, 0.0, 0.0, primary=GREEN, mood="celebrate", look=kit())
+    pixels = render(renderer, frame)
+    x, y, _ = project(frame.camera, (0.0, 0.88, 13.15), W, H)  # his seat, seen from behind
+    assert magenta(pixels[int(round(y)), int(round(x))])
+
+
+SELECT_SIZE = (1280, 720)  # the game's default window: the body boxes ~230 px tall
+
+
+def silhouettes(ids) -> dict[str, np.ndarray]:
+    """Each character's keeper standing in character select's body box, all in one colour, at
+    the default window size (an offscreen framebuffer of that size)."""
+    from OpenGL import GL
+
+    from game.content import load_content
+    from game.frame import BodyView
+    from game.physics import KeeperSpec
+    from game.physics.keeper import PART_NAMES, KeeperBody
+    from game.render.gl import GLRenderer
+    from game.states.scene import body_look
+    from tests.render.test_text_fit import _framebuffer
+
+    w, h = SELECT_SIZE
+    fbo, buffers = _framebuffer(w, h)
+    content = load_content()
+    masks = {}
+    try:
+        renderer = GLRenderer(w, h)
+        for cid in ids:
+            ch = content.characters[cid]
+            look = replace(body_look(ch, GREEN, GREEN), shirt=GREEN, shorts=GREEN, socks=GREEN,
+                           gloves=GREEN, skin=GREEN, hair_colour=GREEN)
+            caps = KeeperBody(KeeperSpec(**ch.keeper_numbers())).capsules.copy()
+            frame = samples.sample_frame("select", 1.0)
+            body = BodyView(caps, PART_NAMES, GREEN, GREEN, look=look)
+            frame.keepers = [body, body]
+            renderer.draw(frame)
+            x0, y0, x1, y1 = (int(v) for v in renderer.select_layout.bodies[0])
+            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+            data = GL.glReadPixels(x0, h - y1, x1 - x0, y1 - y0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
+            patch = np.frombuffer(data, np.uint8).reshape(y1 - y0, x1 - x0, 3).astype(int)
+            masks[cid] = green(patch[::-1])
+    finally:
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+        GL.glDeleteRenderbuffers(2, buffers)
+        GL.glDeleteFramebuffers(1, [fbo])
+    return masks
+
+
+def test_any_two_shipped_keepers_differ_in_silhouette_in_character_select(gl_window):
+    ids = ("blitz", "frost", "gale", "titan", "velcro")
+    masks = silhouettes(ids)
+    for cid in ids:
+        assert masks[cid].sum() > 2000, cid  # a body stands there
+    for a, b in combinations(ids, 2):
+        iou = (masks[a] & masks[b]).sum() / (masks[a] | masks[b]).sum()
+        assert iou < 0.8, (a, b, round(float(iou), 3))
