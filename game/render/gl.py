@@ -580,10 +580,19 @@ class GLRenderer:
         GL.glDisable(GL.GL_CULL_FACE)
 
     def _skinned_bodies(self, vp: np.ndarray, figures) -> None:
-        """Every skinned body of the frame in one draw: their meshes joined in one buffer
-        (made once for the bodies on screen), their bones in one uniform array."""
-        if not figures:
-            return
+        """Every skinned body of the frame in as few draws as their bones allow (one for a
+        match's keeper and kicker): their meshes joined in one buffer, made once for the bodies
+        on screen, and their bones in one uniform array of at most MAX_BONES."""
+        batch: list = []
+        for f in figures:
+            if batch and sum(len(b.bones) for b in batch) + len(f.bones) > MAX_BONES:
+                self._skinned_draw(vp, batch)
+                batch = []
+            batch.append(f)
+        if batch:
+            self._skinned_draw(vp, batch)
+
+    def _skinned_draw(self, vp: np.ndarray, figures) -> None:
         key = tuple(f.key for f in figures)
         slot = self._skinned.get(key)
         if slot is None:
@@ -594,12 +603,11 @@ class GLRenderer:
                 indices=mesh.triangles.ravel())
             slot = (vao, [vbo, ebo], mesh.triangles.size, len(mesh.vertices))
             if len(self._skinned) >= 8:  # a few looks at once (select, a match)
-                old_key = next(iter(self._skinned))
-                old = self._skinned.pop(old_key)
+                old = self._skinned.pop(next(iter(self._skinned)))
                 GL.glDeleteVertexArrays(1, [old[0]])
                 GL.glDeleteBuffers(len(old[1]), old[1])
             self._skinned[key] = slot
-        bones = np.concatenate([f.bones for f in figures])[:MAX_BONES].astype(np.float32)
+        bones = np.concatenate([f.bones for f in figures]).astype(np.float32)
         prog = self.p_skin
         GL.glUseProgram(prog.id)
         GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)

@@ -210,13 +210,15 @@ class _Builder:
         for (p0, _, _), (p1, _, _), o0, o1 in zip(verts, verts[1:], offsets, offsets[1:],
                                                     strict=False):
             k = np.arange(n)
+            # wound counter-clockwise seen from outside (the corners go +x toward +z, the
+            # rings up the bone), so back-face culling drops the far side
             if len(p0) == 1:  # apex below: a fan up to the ring
-                tris.append(np.stack([np.full(n, o0), o1 + (k + 1) % n, o1 + k], 1))
+                tris.append(np.stack([np.full(n, o0), o1 + k, o1 + (k + 1) % n], 1))
             elif len(p1) == 1:
-                tris.append(np.stack([o0 + k, o0 + (k + 1) % n, np.full(n, o1)], 1))
+                tris.append(np.stack([o0 + k, np.full(n, o1), o0 + (k + 1) % n], 1))
             else:
-                tris.append(np.stack([o0 + k, o0 + (k + 1) % n, o1 + (k + 1) % n], 1))
-                tris.append(np.stack([o0 + k, o1 + (k + 1) % n, o1 + k], 1))
+                tris.append(np.stack([o0 + k, o1 + (k + 1) % n, o0 + (k + 1) % n], 1))
+                tris.append(np.stack([o0 + k, o1 + k, o1 + (k + 1) % n], 1))
         self.triangles.extend(tris)
 
     def limb(self, bone: int, bands: list[tuple[float, float, float, float, float, Paint]],

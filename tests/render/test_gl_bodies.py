@@ -79,54 +79,35 @@ def test_the_kicker_wears_his_characters_shorts(renderer):
     assert magenta(pixels[int(round(y)), int(round(x))])
 
 
-SELECT_SIZE = (1280, 720)  # the game's default window: the body boxes ~230 px tall
-
-
-def silhouettes(ids) -> dict[str, np.ndarray]:
-    """Each character's keeper standing in character select's body box, all in one colour, at
-    the default window size (an offscreen framebuffer of that size)."""
-    from OpenGL import GL
-
+def silhouettes(renderer, ids) -> dict[str, np.ndarray]:
+    """Each character's keeper standing in character select's body box, all in one colour."""
     from game.content import load_content
     from game.frame import BodyView
     from game.physics import KeeperSpec
     from game.physics.keeper import PART_NAMES, KeeperBody
-    from game.render.gl import GLRenderer
     from game.states.scene import body_look
-    from tests.render.test_text_fit import _framebuffer
 
-    w, h = SELECT_SIZE
-    fbo, buffers = _framebuffer(w, h)
     content = load_content()
     masks = {}
-    try:
-        renderer = GLRenderer(w, h)
-        for cid in ids:
-            ch = content.characters[cid]
-            look = replace(body_look(ch, GREEN, GREEN), shirt=GREEN, shorts=GREEN, socks=GREEN,
-                           gloves=GREEN, skin=GREEN, hair_colour=GREEN)
-            caps = KeeperBody(KeeperSpec(**ch.keeper_numbers())).capsules.copy()
-            frame = samples.sample_frame("select", 1.0)
-            body = BodyView(caps, PART_NAMES, GREEN, GREEN, look=look)
-            frame.keepers = [body, body]
-            renderer.draw(frame)
-            x0, y0, x1, y1 = (int(v) for v in renderer.select_layout.bodies[0])
-            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-            data = GL.glReadPixels(x0, h - y1, x1 - x0, y1 - y0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
-            patch = np.frombuffer(data, np.uint8).reshape(y1 - y0, x1 - x0, 3).astype(int)
-            masks[cid] = green(patch[::-1])
-    finally:
-        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
-        GL.glDeleteRenderbuffers(2, buffers)
-        GL.glDeleteFramebuffers(1, [fbo])
+    for cid in ids:
+        ch = content.characters[cid]
+        look = replace(body_look(ch, GREEN, GREEN), shirt=GREEN, shorts=GREEN, socks=GREEN,
+                       gloves=GREEN, skin=GREEN, hair_colour=GREEN)
+        caps = KeeperBody(KeeperSpec(**ch.keeper_numbers())).capsules.copy()
+        frame = samples.sample_frame("select", 1.0)
+        body = BodyView(caps, PART_NAMES, GREEN, GREEN, look=look)
+        frame.keepers = [body, body]
+        pixels = render(renderer, frame)
+        x0, y0, x1, y1 = (int(v) for v in renderer.select_layout.bodies[0])
+        masks[cid] = green(pixels[y0:y1, x0:x1])
     return masks
 
 
-def test_any_two_shipped_keepers_differ_in_silhouette_in_character_select(gl_window):
+def test_any_two_shipped_keepers_differ_in_silhouette_in_character_select(renderer):
     ids = ("blitz", "frost", "gale", "titan", "velcro")
-    masks = silhouettes(ids)
+    masks = silhouettes(renderer, ids)
     for cid in ids:
-        assert masks[cid].sum() > 2000, cid  # a body stands there
+        assert masks[cid].sum() > 300, cid  # a body stands there
     for a, b in combinations(ids, 2):
         iou = (masks[a] & masks[b]).sum() / (masks[a] | masks[b]).sum()
         assert iou < 0.8, (a, b, round(float(iou), 3))

@@ -34,6 +34,9 @@ def test_the_render_bench_prints_fps_cpu_ms_and_draw_calls_for_the_match_scene()
     # a still camera draws the stadium from its picture: fewer draws than a moving one
     assert 0 < result["draw_calls"] < result["draw_calls_moving_camera"] <= 50
     assert result["crowd_draws_moving_camera"] == 1
+    # the keeper (8 parts) and the kicker (13 drawn parts, and his hair) skinned: two bones a part
+    assert result["bones"] == 2 * (8 + 14)
+    assert 500 < result["skinned_vertices"] < 3000
     assert result["spectators"] >= 2000
     assert result["targets"] == {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
     assert isinstance(result["meets_targets"], bool)

@@ -126,3 +126,18 @@ def test_every_vertex_of_the_shorts_wears_the_shorts_colour_and_sits_at_the_hips
     hips = caps[PART_NAMES.index("leg_l"), 1]
     heights = world[wearing, 1]
     assert heights.max() < hips + 0.25 and heights.min() > hips - 0.45
+
+
+def test_every_part_is_wound_outward_so_culling_drops_its_far_side():
+    """Back-face culling keeps triangles wound counter-clockwise on screen: a part wound
+    inward would show its inside (the back of a head seen from the front)."""
+    caps = KeeperBody(KeeperSpec()).capsules.copy()
+    look = BodyLook(hair="long", headgear="cap")
+    shape = figure(caps, PART_NAMES, look, KEEPER_FORWARD)
+    world = skin(shape.mesh, shape.bones)
+    tri = shape.mesh.triangles.astype(int)
+    a, b, c = world[tri[:, 0]], world[tri[:, 1]], world[tri[:, 2]]
+    volume = np.einsum("ij,ij->i", a, np.cross(b, c)) / 6.0  # signed, per triangle
+    part = shape.mesh.bone_of_vertex[tri[:, 0]]
+    for i, name in enumerate(PART_NAMES):
+        assert volume[part == i].sum() > 0, name
