@@ -1,8 +1,9 @@
 """People as capsules (no GL): keeper part colours, the kicker's run-up and kick, sample keepers.
 
-Every body is drawn by one instanced draw of traced capsules: a row is a, b (the capsule's
-ends), radius and colour. Keepers arrive already posed by physics (game.frame.BodyView); the
-kicker is posed here from KickerView.run_up, because no physics moves him.
+A row is a, b (the capsule's ends), radius and colour: what casts the bodies' shadows, and what
+the skinned meshes (game.render.skinning) are posed from. Keepers arrive already posed by
+physics (game.frame.BodyView); the kicker is posed here from KickerView.run_up, because no
+physics moves him.
 """
 
 from __future__ import annotations

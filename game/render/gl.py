@@ -2,9 +2,10 @@
 
 One frame, in order: the crowd (one instanced draw), the static stadium (one buffer, one
 draw), sky and lamp glows, or, for a camera that holds still, a copy of that picture; shadows of
-keepers, kicker and ball from two towers; bodies (one instanced draw of traced capsules); the
+keepers, kicker and ball from two towers; the flags' poles (an instanced draw of traced
+capsules); the keeper and the kicker (one draw of skinned meshes, game.render.skinning); the
 ball; flags and the net from their cloth arrays (each one buffer updated in place); then the 2D
-layers. About 9-12 draw calls a match frame. Why passes are drawn per pixel rather than as
+layers. About 10-13 draw calls a match frame. Why passes are drawn per pixel rather than as
 meshes: see docs/ARCHITECTURE.md (llvmpipe sets up every primitive on this thread).
 """
 
