@@ -66,6 +66,10 @@ class BodyView:
     state: str = "stand"  # stand, step_left, step_right, dive_left, dive_right, jump
     label: str = ""
     look: BodyLook | None = None  # None: the kit from primary / secondary
+    # once the kick is decided: "celebrate" (a save or a miss) or "slump" (a goal); "" before,
+    # when the pose is physics' alone; mood_age: s since the decision
+    mood: str = ""
+    mood_age: float = 0.0
 
 
 @dataclass

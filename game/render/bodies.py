@@ -9,6 +9,7 @@ physics moves him.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
@@ -187,6 +188,50 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.
     out = np.array(rows, dtype=np.float32)
     out.flags.writeable = False  # cached: callers copy (np.concatenate) and never write
     return out
+
+
+MOOD_TIME = 0.5  # s a keeper takes to throw his arms up, or let them drop, after the decision
+
+
+def mood_posed(body: BodyView) -> BodyView:
+    """A keeper as he is drawn once the kick is decided (BodyView.mood): arms thrown up in a V
+    ("celebrate": a save or a miss), or hanging and his head dropped ("slump": a goal), blended
+    in over MOOD_TIME from the pose physics left him in, standing or lying. Physics decides
+    nothing by then; before the decision (mood "") the body is returned as physics posed it."""
+    mood = getattr(body, "mood", "")
+    names = tuple(body.names)
+    index = {n: k for k, n in enumerate(names)}
+    if mood not in ("celebrate", "slump") or not all(
+            n in index for n in ("torso", "head", "arm_l", "arm_r", "hand_l", "hand_r")):
+        return body
+    caps = np.array(body.capsules, dtype=np.float64).reshape(-1, 7)
+    w = _smooth(float(getattr(body, "mood_age", 0.0)) / MOOD_TIME)
+    if len(caps) != len(names) or w <= 0.0:
+        return body
+    torso = caps[index["torso"]]
+    up = _unit(torso[3:6] - torso[0:3])
+    fwd = _unit(np.array([0.0, 0.0, 1.0]) - up[2] * up)  # keepers face the kicker (+z)
+    left = np.cross(up, fwd)  # his left: +x as he stands
+    for arm, hand, side in (("arm_l", "hand_l", 1.0), ("arm_r", "hand_r", -1.0)):
+        a, b = caps[index[arm], 0:3], caps[index[arm], 3:6]
+        length = float(np.linalg.norm(b - a))
+        if mood == "celebrate":
+            want = 0.88 * up + 0.47 * side * left
+        else:
+            want = -0.95 * up + 0.3 * fwd + 0.08 * side * left
+        now = (b - a) / max(length, 1e-9)
+        blend = (1.0 - w) * now + w * want
+        d = _unit(blend) if np.linalg.norm(blend) > 1e-6 else _unit(want)
+        end = a + d * length
+        caps[index[arm], 3:6] = end
+        caps[index[hand], 0:3] = caps[index[hand], 3:6] = end
+    if mood == "slump":  # his chin on his chest
+        head = caps[index["head"]]
+        head[0:3] += w * (0.55 * fwd - 0.45 * up) * head[6]
+        head[3:6] = head[0:3]
+    np.maximum(caps[:, 1], caps[:, 6], out=caps[:, 1])  # nothing into the grass, as physics
+    np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
+    return replace(body, capsules=caps)
 
 
 KEEPER_PARTS = ("head", "torso", "pelvis", "upper_arm_l", "forearm_l", "hand_l", "upper_arm_r",

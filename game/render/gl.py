@@ -32,7 +32,12 @@ from OpenGL import GL  # noqa: E402
 from game.frame import Camera, ClothView, Frame  # noqa: E402
 from game.render import programs, ui  # noqa: E402
 from game.render.batch import UiBatch  # noqa: E402
-from game.render.bodies import CAPSULE_FLOATS, body_rows, kicker_parts  # noqa: E402
+from game.render.bodies import (  # noqa: E402
+    CAPSULE_FLOATS,
+    body_rows,
+    kicker_parts,
+    mood_posed,
+)
 from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
 from game.render.gpu import (  # noqa: E402
     Attribute,
@@ -382,12 +387,13 @@ class GLRenderer:
             self._frame_state(w, h)
             self._scenery(vp, cam, frame, excite)
         in_world = frame.scene != "select"
-        rows, traced = self._capsule_rows(frame, in_world)
+        keepers = [mood_posed(k) for k in frame.keepers] if in_world else []
+        rows, traced = self._capsule_rows(frame, keepers)
         self._shadows(vp, rows, frame)
         self._capsules(vp, rows[:traced], cam.eye)
         self.stats.skinned_vertices = self.stats.bones = 0
         if in_world:
-            self._skinned_bodies(vp, figures_of(frame.keepers, frame.kicker))
+            self._skinned_bodies(vp, figures_of(keepers, frame.kicker))
         if frame.ball is not None and in_world:
             self._ball(vp, frame)
         self._cloth_slots(frame, draw_vp=vp)  # select too: its backdrop's flags fly behind
@@ -508,15 +514,16 @@ class GLRenderer:
         self.counter.elements_instanced("crowd", GL.GL_TRIANGLES, self.spectator_indices,
                                         self.crowd_visible)
 
-    def _capsule_rows(self, frame: Frame, in_world: bool) -> tuple[np.ndarray, int]:
+    def _capsule_rows(self, frame: Frame, keepers: list) -> tuple[np.ndarray, int]:
         """Every capsule that casts a shadow, and how many of them (the first) are traced:
-        the flags' poles and any body part the skinned mesh has no shape for."""
+        the flags' poles and any body part the skinned mesh has no shape for. `keepers`: the
+        frame's keepers as drawn (none in select: they stand in its panels, not on the pitch)."""
         parts, bodies = [], []
-        if in_world:  # select's keeper stands in its preview panel, not on the pitch
-            bodies += [body_rows(k) for k in frame.keepers]
+        if frame.scene != "select":
+            bodies += [body_rows(k) for k in keepers]
             if frame.kicker is not None:
                 bodies.append(kicker_parts(frame.kicker)[0])
-            parts += [r for k in frame.keepers if len(r := untraced_rows(k))]
+            parts += [r for k in keepers if len(r := untraced_rows(k))]
         for cloth in frame.cloths:
             if _is_flag(cloth):
                 slot = self._slot(cloth)

@@ -172,10 +172,14 @@ def pitch_frame(scene: str, kick: Kick, sides: tuple[Side, Side], camera: Camera
     keeper_side = sides[kick.keeper]
     names = tuple(getattr(world, "keeper_part_names", ()))
     capsules = np.asarray(world.keeper_capsules)
+    mood, mood_age = "", 0.0
+    if kick.decided and kick.outcome is not None:  # the keeper's reaction (game.render.bodies)
+        mood = "slump" if kick.outcome.kind == "goal" else "celebrate"
+        mood_age = float(kick.result_age)
     keeper = BodyView(capsules=capsules, names=names or tuple(f"part{i}" for i in range(
         len(capsules))), primary=keeper_side.primary, secondary=keeper_side.secondary,
         state=str(getattr(world, "keeper_state", "stand")), label=keeper_side.name,
-        look=side_look(content, keeper_side))
+        look=side_look(content, keeper_side), mood=mood, mood_age=mood_age)
     return Frame(
         scene=scene, camera=camera,
         ball=BallView(position=np.asarray(world.ball_position),

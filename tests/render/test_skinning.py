@@ -141,3 +141,28 @@ def test_every_part_is_wound_outward_so_culling_drops_its_far_side():
     part = shape.mesh.bone_of_vertex[tri[:, 0]]
     for i, name in enumerate(PART_NAMES):
         assert volume[part == i].sum() > 0, name
+
+
+def test_a_keeper_throws_his_arms_up_after_a_save_and_drops_them_after_a_goal():
+    from dataclasses import replace as with_
+
+    from game.render.bodies import MOOD_TIME, mood_posed
+
+    caps = KeeperBody(KeeperSpec()).capsules.copy()
+    body = BodyView(caps, PART_NAMES, (0, 0, 0), (0, 0, 0))
+    assert mood_posed(body) is body  # before the decision: physics' pose, untouched
+    assert mood_posed(with_(body, mood="celebrate", mood_age=0.0)).capsules is caps
+    head = caps[PART_NAMES.index("head"), 1]
+    shoulders = caps[PART_NAMES.index("torso"), 4]
+    hands = [PART_NAMES.index("hand_l"), PART_NAMES.index("hand_r")]
+    assert np.all(caps[hands, 1] < shoulders)  # the ready stance: hands low
+    up = mood_posed(with_(body, mood="celebrate", mood_age=MOOD_TIME)).capsules
+    assert np.all(up[hands, 1] > head) and np.all(up[hands, 4] > head)
+    assert up[hands[0], 0] > up[hands[1], 0]  # a V: his left hand on his left (+x)
+    halfway = mood_posed(with_(body, mood="celebrate", mood_age=MOOD_TIME / 2)).capsules
+    assert np.all(caps[hands, 1] < halfway[hands, 1]) and np.all(halfway[hands, 1] < up[hands, 1])
+    down = mood_posed(with_(body, mood="slump", mood_age=2 * MOOD_TIME)).capsules
+    assert np.all(down[hands, 1] < caps[hands, 1])  # hanging lower than in his stance
+    assert down[PART_NAMES.index("head"), 1] < head
+    look = BodyLook(bulk=1.0)
+    assert outside_parts(up, look) == [] and outside_parts(down, look) == []
