@@ -80,14 +80,21 @@ def badge(power, kick: Kick, side: int) -> PowerBadge | None:
                       flash=flash, flash_age=age if flash else 0.0, reason=reason)
 
 
+def powerup_line(kick: Kick, sides) -> str:
+    """The kick's power-up in words: "Power-up Big Gloves for Frost (keeper)", ": on" while
+    its effects run ("" without one)."""
+    text = toast(kick, sides)
+    return f"Power-up {text}" if text else ""
+
+
 def toast(kick: Kick, sides) -> str:
-    """The kick's power-up announcement: "Power-up Big Gloves for Frost (keeper)", ": on" while
-    its effects run."""
+    """The power-up toast's text (its box says POWER-UP above it): "Big Gloves for Frost
+    (keeper)", ": on" while its effects run."""
     if kick.powerup is None:
         return ""
     side = kick.powerup_for
     role = "keeper" if side == kick.keeper else "kicker"
-    text = f"Power-up {kick.powerup.name} for {sides[side].name} ({role})"
+    text = f"{kick.powerup.name} for {sides[side].name} ({role})"
     return text + (": on" if kick.powerup_on else "")
 
 

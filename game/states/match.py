@@ -121,7 +121,7 @@ class MatchState(State):
                        aim=kick.public_aim, message=message,
                        names=(self.sides[0].name, self.sides[1].name),
                        specials=tuple(self.special_text(side) for side in (0, 1)),
-                       powerup=hud.toast(kick, self.sides),
+                       powerup=hud.powerup_line(kick, self.sides),
                        banner=word, banner_detail=detail, banner_kind=kind,
                        banner_age=kick.result_age,
                        badges=tuple(hud.badge(self.session.powers[side], kick, side)
@@ -131,7 +131,7 @@ class MatchState(State):
     def powerup_text(self) -> str:
         """"Power-up Big Gloves for B (keeper)" while one is in the kick, ": on" while its
         effects run. Reads the kick without changing it."""
-        return hud.toast(self.session.kick, self.sides)
+        return hud.powerup_line(self.session.kick, self.sides)
 
     def special_text(self, side: int) -> str:
         """"Colossus: 2 left" for the HUD. Reads the power's state without advancing it: a view

@@ -60,9 +60,9 @@ def flag_textures(content, character_ids) -> tuple[str, str]:
 
 
 FOLLOW_THROUGH = 0.45  # s after the strike the kicking leg swings on (run_up 1 -> 1.4)
-WALK_AWAY = np.array([-0.89, 0.0, 0.45])  # then he jogs off toward the left touchline ...
+WALK_AWAY = np.array([-0.89, 0.0, 0.45])  # then he jogs off toward a touchline ...
 WALK_SPEED, WALK_DISTANCE = 3.0, 3.2  # m/s, m: ... out of the camera's line to the goal
-WALK_FACING = math.atan2(WALK_AWAY[0], -WALK_AWAY[2])
+CELEBRATE_AFTER = 1.6  # m walked before he throws his arms up (or hangs his head)
 
 
 def kicker_view(kick: Kick, side: Side) -> KickerView:
@@ -79,10 +79,17 @@ def kicker_view(kick: Kick, side: Side) -> KickerView:
         return KickerView(position=tuple(float(v) for v in pos), facing=RUNUP_FACING, run_up=t,
                           primary=side.primary, mood=mood)
     walked = min(WALK_DISTANCE, WALK_SPEED * (since - FOLLOW_THROUGH))
-    pos = RUNUP_END + WALK_AWAY * walked
+    if walked < CELEBRATE_AFTER:
+        mood = ""  # arms up only once he is off the line to the goal
+    # away from the side he shot at: the result camera closes in on that side of the goal
+    way = WALK_AWAY.copy()  # toward -x for a shot to the right or the middle ...
+    if kick.shot is not None and kick.shot.aim_x < 0.0:
+        way[0] = -way[0]  # ... toward +x for one to the left
+    pos = RUNUP_END + way * walked
     # strides while he moves (run_up below bodies.KICK_START runs), standing once he is there
     stride = 0.0 if walked >= WALK_DISTANCE else (walked / 1.6) % 0.82
-    return KickerView(position=tuple(float(v) for v in pos), facing=WALK_FACING, run_up=stride,
+    facing = math.atan2(way[0], -way[2])
+    return KickerView(position=tuple(float(v) for v in pos), facing=facing, run_up=stride,
                       primary=side.primary, mood=mood)
 
 

@@ -152,8 +152,8 @@ def test_from_the_strike_on_the_kicker_hides_under_10_percent_of_the_goal_mouth(
     kicker's body covers under 10% of the goal mouth's pixels in the match camera, frame by
     frame from the strike until the kick ends."""
     worst = 0.0
-    outcomes = set()
-    for seed in range(10):
+    outcomes, sides = set(), set()
+    for seed in range(14):
         levels = ("hard", "easy") if seed % 2 else ("easy", "hard")
         session = MatchSession((Side("A", cpu=levels[0]), Side("B", cpu=levels[1])), seed=seed)
         kick = session.kick
@@ -165,7 +165,8 @@ def test_from_the_strike_on_the_kicker_hides_under_10_percent_of_the_goal_mouth(
                 share = hidden_share(camera, kicker_pose(view), step=8)
                 worst = max(worst, share)
         outcomes.add(kick.outcome.kind)
-    assert len(outcomes) >= 2  # goals and misses alike
+        sides.add(kick.shot.aim_x < 0)
+    assert len(outcomes) >= 2 and sides == {True, False}  # goals and misses, left and right
     assert worst < 0.10, worst
 
 

@@ -21,7 +21,7 @@ def test_the_hud_names_the_power_up_and_shows_it_on_after_the_strike(tmp_path):
     hud = app.renderer.last.hud
     side = match.sides[kick.powerup_for].name
     assert hud.powerup.startswith(f"Power-up {kick.powerup.name} for {side}")
-    assert hud.toast == hud.powerup  # announced in its own toast while the kicker aims ...
+    assert hud.toast and hud.powerup.endswith(hud.toast)  # in its own toast while he aims ...
     assert hud.powerup not in hud.message  # ... not glued to the hint line
     assert not hud.powerup.endswith(": on")
     for _ in range(600):
