@@ -27,6 +27,8 @@ from game.physics.constants import (
     BALL_MASS,
     BALL_RADIUS,
     FRAME_DT,
+    GOAL_AREA_DEPTH,
+    GOAL_AREA_HALF_WIDTH,
     GOAL_HALF_WIDTH,
     GOAL_HEIGHT,
     GOAL_LINE_BACK,
@@ -39,6 +41,7 @@ from game.physics.presets import PhysicsPreset, get_preset
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
 SOLVERS = ("springs", "xpbd")
+STOP_SPEED = 0.02  # m/s: a ball slower than this at two frame ends in a row has stopped
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
 
@@ -81,6 +84,9 @@ def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
     prm[K.P_ITERATIONS] = iterations
     prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
     prm[K.P_TOLERANCE] = preset.constraint_tolerance
+    prm[K.P_STRAIN_ROUNDS] = preset.strain_rounds
+    prm[K.P_STRAIN_TOLERANCE] = preset.strain_tolerance
+    prm[K.P_STRAIN_ROUNDS_END] = preset.strain_rounds_end
     return prm
 
 
@@ -145,10 +151,13 @@ def substeps_for(cloth: Cloth | None, preset: PhysicsPreset, dt: float) -> int:
 def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.ndarray) -> None:
     """All substeps of one frame for a lone cloth (one kernel call)."""
     a, b, _ = cloth.family_counts
+    start, anchor, tether = cloth.tethers
     K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
                   cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
-                  cloth.rest_length, cloth.max_length, cloth.n_constrained, a, b,
-                  cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient, cloth.damping,
+                  cloth.rest_length, cloth.max_length, cloth.n_constrained, start, anchor,
+                  tether, a, b,
+                  cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient,
+                  cloth.skin_coefficient, cloth.damping,
                   cloth.force, cloth.normals, stats)
     cloth.substeps += n_sub
 
@@ -170,7 +179,10 @@ def _empty_cloth_arrays() -> dict[str, np.ndarray]:
                 spring_runs=np.zeros((0, 2), dtype=np.int32),
                 tri_runs=np.zeros((0, 2), dtype=np.int32), stiffness=np.zeros(0),
                 rest=np.zeros(0), max_len=np.zeros(0), tri=np.zeros((0, 3), dtype=np.int32),
-                c_wind=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(), normals=z3.copy())
+                c_wind=np.zeros(0), c_skin=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(),
+                normals=z3.copy(),
+                tether_start=np.zeros(1, dtype=np.int32), anchor=np.zeros(0, dtype=np.int32),
+                tether=np.zeros(0))
 
 
 class MatchWorld:
@@ -243,11 +255,14 @@ class MatchWorld:
         if cloth is None:
             return dict(_empty_cloth_arrays(), n_con=0, n_struct=0, n_shear=0)
         a, b, _ = cloth.family_counts
-        return dict(pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
+        start, anchor, tether = cloth.tethers
+        return dict(tether_start=start, anchor=anchor, tether=tether,
+                    pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
                     mass=cloth.masses, springs=cloth.springs, spring_runs=cloth.spring_runs,
                     tri_runs=cloth.triangle_runs, stiffness=cloth.stiffness,
                     rest=cloth.rest_length, max_len=cloth.max_length, tri=cloth.triangles,
-                    c_wind=cloth.wind_coefficient, c_damp=cloth.damping, force=cloth.force,
+                    c_wind=cloth.wind_coefficient, c_skin=cloth.skin_coefficient,
+                    c_damp=cloth.damping, force=cloth.force,
                     normals=cloth.normals, n_con=cloth.n_constrained, n_struct=a, n_shear=b)
 
     def reset(self) -> None:
@@ -269,12 +284,15 @@ class MatchWorld:
         self._turns = 0
         self.max_strain_structural = 1.0
         self.max_strain_shear = 1.0
+        self.max_strain_flags = 1.0  # largest structural or shear l / l0 on either flag
         self.max_penetration = 0.0
         self.max_held_depth = 0.0
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
-        self._slow_since: float | None = None
+        self._was_slow = False  # the ball was under STOP_SPEED at the last frame's end
+        self._in_area = False  # the ball has been inside the goal area this kick
+        self._decided_at: float | None = None  # world time the outcome was set
         for cloth in self.cloths:
             cloth.reset()
         if self.schedule is not None:
@@ -378,6 +396,9 @@ class MatchWorld:
         prm[K.P_NET_FRICTION] = pr.net_friction
         prm[K.P_PUSH_LIMIT] = pr.net_push_slack
         prm[K.P_TOLERANCE] = pr.constraint_tolerance
+        prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds
+        prm[K.P_STRAIN_TOLERANCE] = pr.strain_tolerance
+        prm[K.P_STRAIN_ROUNDS_END] = pr.strain_rounds_end
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -437,8 +458,10 @@ class MatchWorld:
         elif n_sub > 0:
             K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
                           a["inv_mass"], a["mass"], a["springs"], a["spring_runs"],
-                          a["stiffness"], a["rest"], a["max_len"], a["n_con"], a["n_struct"],
-                          a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_damp"],
+                          a["stiffness"], a["rest"], a["max_len"], a["n_con"],
+                          a["tether_start"], a["anchor"], a["tether"], a["n_struct"],
+                          a["n_shear"], a["tri"],
+                          a["tri_runs"], a["c_wind"], a["c_skin"], a["c_damp"],
                           a["force"], a["normals"], self._ball,
                           self._track, self._segs, caps0, caps1, self._catchable,
                           self._events_buf, st)
@@ -478,6 +501,9 @@ class MatchWorld:
             if fs[K.S_FINITE] < 0.5:
                 finite = False
                 self._recover(flag)
+            elif self.diagnostics:
+                self.max_strain_flags = max(self.max_strain_flags, float(fs[K.S_STRAIN_STRUCT]),
+                                            float(fs[K.S_STRAIN_SHEAR]))
         if not np.isfinite(self._ball).all():
             finite = False
             self._ball[:] = ball_before
@@ -510,9 +536,10 @@ class MatchWorld:
         xpbd.match_frame(n_sub, dt / n_sub, self.preset.iterations, self.time, self._prm,
                          a["pos"], a["vel"], prev, a["inv_mass"], a["mass"], a["springs"],
                          a["rest"], compliance, lam, a["max_len"], a["n_con"], a["n_struct"],
-                         a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_damp"],
-                         a["normals"], a["force"], self._ball, self._track, self._segs, caps0,
-                         caps1, self._catchable, self._events_buf, self._stats)
+                         a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_skin"],
+                         a["c_damp"], a["normals"], a["force"], self._ball, self._track,
+                         self._segs, caps0, caps1, self._catchable, self._events_buf,
+                         self._stats)
 
     def wake(self, cloth: str | None = None) -> None:
         """A power touches a cloth (or all of them): it steps again from the next frame."""
@@ -547,37 +574,49 @@ class MatchWorld:
     # --- outcome ----------------------------------------------------------------------------
 
     def _decide(self) -> None:
+        """Set the outcome once, at the frame the kick is decided; it never changes after.
+
+        A goal at once when the whole ball is over the line between the posts and under the
+        bar; a catch at the catch; a ball that crossed the goal plane outside the mouth at the
+        crossing. Anything else waits for the ball: it has stopped (under STOP_SPEED at two
+        frame ends in a row: in flight the speed changes by g dt per frame, so an apex never
+        counts), it was in the goal area and has left it, it is far out of play, or the
+        kick's time ran out while it is still outside the goal.
+        """
         if self._outcome is not None or self.kick_time is None:
             return
+        outcome = self._decision()
+        if outcome is not None:
+            self._outcome = outcome
+            self._decided_at = self.time
+
+    def _decision(self) -> Outcome | None:
         tr = self._track
-        keeper_t = tr[K.T_KEEPER_TIME]
-        post_t = tr[K.T_POST_TIME]
         if tr[K.T_GOAL_TIME] >= 0:
-            detail = "in off the post" if post_t >= 0 else (
-                "through the keeper" if keeper_t >= 0 else "")
-            self._outcome = Outcome("goal", float(tr[K.T_GOAL_TIME]), detail)
-            return
+            detail = "in off the post" if tr[K.T_POST_TIME] >= 0 else (
+                "through the keeper" if tr[K.T_KEEPER_TIME] >= 0 else "")
+            return Outcome("goal", float(tr[K.T_GOAL_TIME]), detail)
         if tr[K.T_CATCH_TIME] >= 0:
-            self._outcome = Outcome("saved", float(tr[K.T_CATCH_TIME]), "caught")
-            return
+            return Outcome("saved", float(tr[K.T_CATCH_TIME]), "caught")
         if tr[K.T_CROSSED] > 0.5 and tr[K.T_IN_MOUTH] < 0.5:
-            self._outcome = self._miss_outcome(float(tr[K.T_CROSS_TIME]))
-            return
+            return self._miss_outcome(float(tr[K.T_CROSS_TIME]))
         pos = self._ball[K.B_POS:K.B_POS + 3]
-        vel = self._ball[K.B_VEL:K.B_VEL + 3]
-        speed = float(np.linalg.norm(vel))
-        if speed < 0.3:
-            self._slow_since = self.time if self._slow_since is None else self._slow_since
-        else:
-            self._slow_since = None
-        stopped = self._slow_since is not None and self.time - self._slow_since >= 0.3
-        going_away = pos[2] > 1.0 and vel[2] > 0.0 and (keeper_t >= 0 or post_t >= 0)
+        slow = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3])) < STOP_SPEED
+        stopped = slow and self._was_slow
+        self._was_slow = slow
+        inside = abs(pos[0]) < GOAL_AREA_HALF_WIDTH and -self.preset.net_depth - 1.0 < pos[2] \
+            < GOAL_AREA_DEPTH
+        left = self._in_area and not inside
+        self._in_area = self._in_area or inside
         out = abs(pos[0]) > 20 or pos[2] > 30 or pos[2] < -10
         timed_out = self.time - self.kick_time >= self.preset.kick_timeout
-        if stopped or going_away or out or timed_out:
-            self._outcome = self._miss_outcome(self.time)
+        if stopped or left or out or timed_out:
+            return self._miss_outcome(self.time, gone=left or out)
+        return None
 
-    def _miss_outcome(self, time: float) -> Outcome:
+    def _miss_outcome(self, time: float, gone: bool = False) -> Outcome:
+        """A kick that is no goal: by the keeper, the woodwork, where it crossed, or (`gone`:
+        it left the goal area untouched without crossing the line) wide."""
         tr = self._track
         if tr[K.T_KEEPER_TIME] >= 0:
             return Outcome("saved", float(tr[K.T_KEEPER_TIME]), "parried")
@@ -589,6 +628,9 @@ class MatchWorld:
                 return Outcome("wide", time, "wide right" if x > 0 else "wide left")
             if y >= GOAL_HEIGHT:
                 return Outcome("over", time, "over the bar")
+        if gone and tr[K.T_CROSSED] < 0.5:
+            side = self._ball[K.B_POS]
+            return Outcome("wide", time, "wide right" if side > 0 else "wide left")
         return Outcome("saved", time, "stopped short")
 
     @property
@@ -597,13 +639,14 @@ class MatchWorld:
 
     @property
     def settled(self) -> bool:
-        """The kick is over: decided a while ago, the ball at rest or gone, or timed out."""
+        """The kick is over: decided `settle_after` s ago (the banner has been shown), or the
+        kick's time and that are both spent."""
         if self.kick_time is None:
             return False
         if self.time - self.kick_time >= self.preset.kick_timeout + self.preset.settle_after:
             return True
-        return self._outcome is not None and (
-            self.time - self._outcome.time >= self.preset.settle_after)
+        return self._decided_at is not None and (
+            self.time - self._decided_at >= self.preset.settle_after)
 
     # --- state for the frame description and tools -----------------------------------------
 
@@ -654,6 +697,7 @@ class MatchWorld:
                 "constraint_residual": float(st[K.S_CONSTRAINT_RES]),
                 "contact_substeps": float(st[K.S_CONTACT_SUBSTEPS]),
                 "held_depth": float(st[K.S_HELD_DEPTH]),
+                "bound_rounds": float(st[K.S_BOUND_ROUNDS]),
                 "substeps": float(self.last_substeps)}
 
     def debug_stats(self) -> dict[str, float | int | str]:
