@@ -83,7 +83,7 @@ def side_look(content, side: Side) -> BodyLook:
 
 
 FOLLOW_THROUGH = 0.45  # s after the strike the kicking leg swings on (run_up 1 -> 1.4)
-WALK_AWAY = np.array([-0.89, 0.0, 0.45])  # then he jogs off toward a touchline ...
+WALK_AWAY = np.array([-0.98, 0.0, 0.2])  # then he jogs off toward a touchline ...
 WALK_SPEED, WALK_DISTANCE = 3.0, 3.2  # m/s, m: ... out of the camera's line to the goal
 CELEBRATE_AFTER = 1.6  # m walked before he throws his arms up (or hangs his head)
 
