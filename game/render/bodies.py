@@ -1,13 +1,15 @@
 """People as capsules (no GL): keeper part colours, the kicker's run-up and kick, sample keepers.
 
-Every body is drawn by one instanced draw of traced capsules: a row is a, b (the capsule's
-ends), radius and colour. Keepers arrive already posed by physics (game.frame.BodyView); the
-kicker is posed here from KickerView.run_up, because no physics moves him.
+A row is a, b (the capsule's ends), radius and colour: what casts the bodies' shadows, and what
+the skinned meshes (game.render.skinning) are posed from. Keepers arrive already posed by
+physics (game.frame.BodyView); the kicker is posed here from KickerView.run_up, because no
+physics moves him.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
@@ -78,7 +80,7 @@ def _leg(hip: np.ndarray, thigh: float, knee: float, fwd: np.ndarray, up: np.nda
     k = hip + lengths[0] * (-up * math.cos(thigh) + fwd * math.sin(thigh))
     shin = thigh - knee
     a = k + lengths[1] * (-up * math.cos(shin) + fwd * math.sin(shin))
-    return k, a, a + fwd * 0.2 * math.cos(shin * 0.3) - up * 0.02
+    return k, a, a + 0.2 * _unit(fwd * math.cos(shin * 0.3) - up * 0.1)
 
 
 KICK_START = 0.82  # run_up at which the last stride becomes the kick
@@ -91,14 +93,28 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
     state keeps counting) is the follow-through. At run_up = 1 the right boot is 0.35 m in front
     of `position` and just off the ground: where the state puts the ball.
     """
+    return kicker_parts(kicker)[0]
+
+
+def kicker_parts(kicker: KickerView) -> tuple[np.ndarray, tuple[str, ...]]:
+    """kicker_pose's rows and a part name for each (KICKER_PARTS: the skinned body's bones)."""
     return _kicker_rows(_rgb(kicker.position), float(kicker.facing), float(kicker.run_up),
-                        _rgb(kicker.primary), str(getattr(kicker, "mood", "")))
+                        _rgb(kicker.primary), str(getattr(kicker, "mood", ""))), KICKER_PARTS
+
+
+KICKER_PARTS = ("torso", "head", "hair", "pelvis", "thigh_r", "shin_r", "foot_r", "thigh_l",
+                "shin_l", "foot_l", "upper_arm_r", "forearm_r", "upper_arm_l", "forearm_l")
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / max(float(np.linalg.norm(v)), 1e-9)
 
 
 @lru_cache(maxsize=8)
 def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.ndarray:
     """kicker_pose's rows for one pose (a kicker standing at the mark asks for the same one
-    every frame until the run-up starts)."""
+    every frame until the run-up starts). Every part keeps its length from pose to pose, so
+    the skinned mesh (game.render.skinning) is made once."""
     # facing 0 runs toward -z (the goal); a positive facing turns toward +x, the kicker's right
     fwd = np.array([math.sin(yaw), 0.0, -math.cos(yaw)])
     right = np.array([math.cos(yaw), 0.0, math.sin(yaw)])
@@ -158,20 +174,64 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.
     for side, swing in ((1.0, arm_r), (-1.0, arm_l)):
         shoulder = chest + right * 0.22 * side - up * 0.04
         out = right * side * math.sin(spread * 0.8)
-        elbow = shoulder + 0.3 * (-up * math.cos(swing) * math.cos(spread * 0.8)
-                                  + fwd * math.sin(swing) + out)
-        hand = elbow + 0.28 * (-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
+        elbow = shoulder + 0.3 * _unit(-up * math.cos(swing) * math.cos(spread * 0.8)
+                                       + fwd * math.sin(swing) + out)
+        hand = elbow + 0.28 * _unit(-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
         if mood == "celebrate":  # both arms thrown up in a V
-            elbow = shoulder + 0.3 * (up * 0.85 + right * side * 0.5)
-            hand = elbow + 0.28 * (up * 0.9 + right * side * 0.35)
+            elbow = shoulder + 0.3 * _unit(up * 0.85 + right * side * 0.5)
+            hand = elbow + 0.28 * _unit(up * 0.9 + right * side * 0.35)
         elif mood == "slump":  # arms hanging
-            elbow = shoulder + 0.3 * (-up + fwd * 0.25)
-            hand = elbow + 0.28 * (-up + fwd * 0.2)
+            elbow = shoulder + 0.3 * _unit(-up + fwd * 0.25)
+            hand = elbow + 0.28 * _unit(-up + fwd * 0.2)
         cap(shoulder, elbow, 0.06, shirt)
         cap(elbow, hand, 0.05, SKIN)
     out = np.array(rows, dtype=np.float32)
     out.flags.writeable = False  # cached: callers copy (np.concatenate) and never write
     return out
+
+
+MOOD_TIME = 0.5  # s a keeper takes to throw his arms up, or let them drop, after the decision
+
+
+def mood_posed(body: BodyView) -> BodyView:
+    """A keeper as he is drawn once the kick is decided (BodyView.mood): arms thrown up in a V
+    ("celebrate": a save or a miss), or hanging and his head dropped ("slump": a goal), blended
+    in over MOOD_TIME from the pose physics left him in, standing or lying. Physics decides
+    nothing by then; before the decision (mood "") the body is returned as physics posed it."""
+    mood = getattr(body, "mood", "")
+    names = tuple(body.names)
+    index = {n: k for k, n in enumerate(names)}
+    if mood not in ("celebrate", "slump") or not all(
+            n in index for n in ("torso", "head", "arm_l", "arm_r", "hand_l", "hand_r")):
+        return body
+    caps = np.array(body.capsules, dtype=np.float64).reshape(-1, 7)
+    w = _smooth(float(getattr(body, "mood_age", 0.0)) / MOOD_TIME)
+    if len(caps) != len(names) or w <= 0.0:
+        return body
+    torso = caps[index["torso"]]
+    up = _unit(torso[3:6] - torso[0:3])
+    fwd = _unit(np.array([0.0, 0.0, 1.0]) - up[2] * up)  # keepers face the kicker (+z)
+    left = np.cross(up, fwd)  # his left: +x as he stands
+    for arm, hand, side in (("arm_l", "hand_l", 1.0), ("arm_r", "hand_r", -1.0)):
+        a, b = caps[index[arm], 0:3], caps[index[arm], 3:6]
+        length = float(np.linalg.norm(b - a))
+        if mood == "celebrate":
+            want = 0.88 * up + 0.47 * side * left
+        else:
+            want = -0.95 * up + 0.3 * fwd + 0.08 * side * left
+        now = (b - a) / max(length, 1e-9)
+        blend = (1.0 - w) * now + w * want
+        d = _unit(blend) if np.linalg.norm(blend) > 1e-6 else _unit(want)
+        end = a + d * length
+        caps[index[arm], 3:6] = end
+        caps[index[hand], 0:3] = caps[index[hand], 3:6] = end
+    if mood == "slump":  # his chin on his chest
+        head = caps[index["head"]]
+        head[0:3] += w * (0.55 * fwd - 0.45 * up) * head[6]
+        head[3:6] = head[0:3]
+    np.maximum(caps[:, 1], caps[:, 6], out=caps[:, 1])  # nothing into the grass, as physics
+    np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
+    return replace(body, capsules=caps)
 
 
 KEEPER_PARTS = ("head", "torso", "pelvis", "upper_arm_l", "forearm_l", "hand_l", "upper_arm_r",
