@@ -7,23 +7,11 @@ import pytest
 
 from game.render import samples
 
+from .gl_frames import H, W, render
+
 pytestmark = pytest.mark.gl
 
-W, H = 640, 360
 
-
-@pytest.fixture(scope="module")
-def renderer(gl_window):
-    from game.render.gl import GLRenderer
-
-    return GLRenderer(W, H)
-
-
-def render(renderer, frame) -> np.ndarray:
-    from game.render.window import read_pixels
-
-    renderer.draw(frame)
-    return read_pixels(W, H).astype(int)
 
 
 def changed(a, b) -> int:

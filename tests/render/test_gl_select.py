@@ -9,24 +9,12 @@ import pytest
 
 from game.render import samples
 
+from .gl_frames import H, W, render
+
 pytestmark = pytest.mark.gl
 
-W, H = 640, 360
 GREEN, MAGENTA = (0.1, 0.9, 0.1), (250, 20, 200)
 
-
-@pytest.fixture(scope="module")
-def renderer(gl_window):
-    from game.render.gl import GLRenderer
-
-    return GLRenderer(W, H)
-
-
-def render(renderer, frame) -> np.ndarray:
-    from game.render.window import read_pixels
-
-    renderer.draw(frame)
-    return read_pixels(W, H).astype(int)
 
 
 def region(pixels, rect) -> np.ndarray:
