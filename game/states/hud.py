@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from game.frame import FLASH_TIME, PowerBadge
 from game.match.kick import COUNTDOWN, Kick
+from game.match.world import physics
 
 # the banner's word per outcome kind; a crossbar is a "post" outcome whose detail says so
 BANNERS = {"goal": "GOAL!", "saved": "SAVED!", "post": "POST!", "wide": "WIDE!", "over": "OVER!"}
@@ -57,7 +58,7 @@ def badge(power, kick: Kick, side: int) -> PowerBadge | None:
     if power is None:
         return None
     world = kick.world
-    now = float(world.time)
+    wait = power.cooldown_left(float(world.time))
     left = power.uses_left
     if power.is_active(world):
         status = "on"
@@ -66,25 +67,24 @@ def badge(power, kick: Kick, side: int) -> PowerBadge | None:
     elif side != kick.keeper:
         status = "idle"
     else:
-        status = "cooling" if power.cooldown_left(now) > 1e-6 else "ready"
+        status = "cooling" if wait > 1e-6 else "ready"
     flash, age, reason = "", 0.0, ""
     for step, who, started, why in reversed(kick.presses):
         if who != side:
             continue
-        age = (kick.steps - step) * (1.0 / 60.0)
+        age = (kick.steps - step) * physics().FRAME_DT
         if age < FLASH_TIME:
             flash, reason = ("used", "") if started else ("refused", why)
         break
     return PowerBadge(name=power.power.name, uses_left=left, status=status,
-                      cooldown=round(power.cooldown_left(now), 1) if status == "cooling" else 0.0,
+                      cooldown=round(wait, 1) if status == "cooling" else 0.0,
                       flash=flash, flash_age=age if flash else 0.0, reason=reason)
 
 
-def powerup_line(kick: Kick, sides) -> str:
-    """The kick's power-up in words: "Power-up Big Gloves for Frost (keeper)", ": on" while
-    its effects run ("" without one)."""
-    text = toast(kick, sides)
-    return f"Power-up {text}" if text else ""
+def powerup_line(toast_text: str) -> str:
+    """The kick's power-up in words, from its toast: "Power-up Big Gloves for Frost (keeper)",
+    ": on" while its effects run ("" without one)."""
+    return f"Power-up {toast_text}" if toast_text else ""
 
 
 def toast(kick: Kick, sides) -> str:

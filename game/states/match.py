@@ -116,22 +116,23 @@ class MatchState(State):
         power = kick.power if kick.phase == "power" else (
             kick.locked_power if kick.phase == "runup" else None)
         countdown = hud.countdown(kick) if self.sides[kick.kicker].cpu is None else None
+        toast = hud.toast(kick, self.sides)
         return HudView(score=score, kicks=dots, turn=turn,
                        power=power, spin=kick.spin if kick.struck else 0.0,
                        aim=kick.public_aim, message=message,
                        names=(self.sides[0].name, self.sides[1].name),
                        specials=tuple(self.special_text(side) for side in (0, 1)),
-                       powerup=hud.powerup_line(kick, self.sides),
+                       powerup=hud.powerup_line(toast),
                        banner=word, banner_detail=detail, banner_kind=kind,
                        banner_age=kick.result_age,
                        badges=tuple(hud.badge(self.session.powers[side], kick, side)
                                     for side in (0, 1)),
-                       toast=hud.toast(kick, self.sides), countdown=countdown)
+                       toast=toast, countdown=countdown)
 
     def powerup_text(self) -> str:
         """"Power-up Big Gloves for B (keeper)" while one is in the kick, ": on" while its
         effects run. Reads the kick without changing it."""
-        return hud.powerup_line(self.session.kick, self.sides)
+        return hud.powerup_line(hud.toast(self.session.kick, self.sides))
 
     def special_text(self, side: int) -> str:
         """"Colossus: 2 left" for the HUD. Reads the power's state without advancing it: a view
