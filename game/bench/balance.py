@@ -49,6 +49,7 @@ READ_WEIGHTS = {"side": {"right": 0.45, "wrong": 0.4, "none": 0.15},
                 "centre": {"right": 0.1, "wrong": 0.75, "none": 0.15}}
 README_HOLD = RUNUP_TIME  # s: the README's way, direction pressed as the meter is locked
 CPU_LEVEL = "normal"
+ROBIN_SEED = 7  # the round robin's match seeds come from it (--robin-seed)
 MAX_FLIGHT = 3.0  # s after the strike before a kick that is still undecided counts as a goal
 
 
@@ -58,13 +59,14 @@ class Plan:
     leads: tuple[float, ...]  # s before the strike that a guessing keeper's dive starts
     reps: int  # seeds per cell
     on_target_kicks: int  # keeper-less kicks per zone and power (power <= OVERHIT)
-    round_robin_matches: int  # per pair of keepers (each side kicks first in half of them)
+    round_robin_matches: int  # per pair of keepers (even: mirrored twos, each side first once)
+    cpu_level_kicks: int = 0  # seeded kicks per pair of CPU levels compared
 
 
 QUICK = Plan(powers=(0.6, 0.8, 0.95), leads=(0.4, 0.25, 0.1), reps=2, on_target_kicks=40,
-             round_robin_matches=4)
+             round_robin_matches=4, cpu_level_kicks=80)
 FULL = Plan(powers=(0.5, 0.65, 0.8, 0.9, 0.97), leads=(0.5, 0.4, 0.3, 0.2, 0.1, 0.0), reps=4,
-            on_target_kicks=120, round_robin_matches=10)
+            on_target_kicks=120, round_robin_matches=10, cpu_level_kicks=240)
 
 
 def kick_seed(*parts: int) -> int:
@@ -221,41 +223,99 @@ def on_target(plan: Plan) -> tuple[list[list[float]], dict[str, list[list[float]
     return readme, by_hold
 
 
-def round_robin(keepers: list[str], plan: Plan, content) -> dict[str, float]:
-    """Win share per keeper in CPU-versus-CPU matches (normal level), every pair, each side
-    kicking first in half of the matches; the characters' own powers, no power-ups."""
-    from game.match.session import MatchSession, Side
+def quick_world(setup):
+    """A match kick's world, cheap: low preset, no net, no flags (a kick is decided at the
+    line, so the net changes nothing counted here)."""
     from game.physics import KeeperSpec, MatchWorld
 
-    def quick_world(setup):
-        return MatchWorld(preset="low", keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
-                          seed=setup.seed, net=False, flags=0, diagnostics=False)
+    return MatchWorld(preset="low", keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
+                      seed=setup.seed, net=False, flags=0, diagnostics=False)
+
+
+def round_robin(keepers: list[str], plan: Plan, content, seed: int = ROBIN_SEED
+                ) -> tuple[dict[str, float], dict[str, float]]:
+    """Win share and share of kicks conceded per keeper in CPU-versus-CPU matches (normal
+    level), every pair; the characters' own powers, no power-ups. The matches come in mirrored
+    twos: the same match seed with each side kicking first, so both keepers face the same kicks
+    (the CPU's choices are seeded per kick) and only the keepers differ."""
+    from game.input.actions import Controls
+    from game.match.session import MatchSession, Side
 
     wins = dict.fromkeys(keepers, 0.0)
     played = dict.fromkeys(keepers, 0)
-    idle = [None, None]
+    faced = dict.fromkeys(keepers, 0)
+    conceded = dict.fromkeys(keepers, 0)
+    idle = [Controls(), Controls()]
     for i, a in enumerate(keepers):
         for b in keepers[i + 1:]:
             for m in range(plan.round_robin_matches):
                 sides = tuple(Side(name, name, keeper=content.characters[name].keeper_numbers(),
                                    cpu=CPU_LEVEL) for name in (a, b))
-                session = MatchSession(sides, seed=kick_seed(7, i, keepers.index(b), m),
+                session = MatchSession(sides, seed=kick_seed(seed, i, keepers.index(b), m // 2),
                                        preset="low", world_factory=quick_world, first=m % 2,
                                        power_of=content.power_of)
-                from game.input.actions import Controls
-
-                idle = [Controls(), Controls()]
                 while not session.finished:
-                    if session.step(idle) is not None:
+                    if (result := session.step(idle)) is not None:
+                        keeper = (a, b)[1 - result.setup.kicker]
+                        faced[keeper] += 1
+                        conceded[keeper] += result.scored
                         session.next_kick()
                 winner = session.rules.winner
                 for side, name in enumerate((a, b)):
                     played[name] += 1
                     wins[name] += 1.0 if winner == side else 0.0
-    return {name: round(wins[name] / played[name], 3) for name in keepers if played[name]}
+    shares = {name: round(wins[name] / played[name], 3) for name in keepers if played[name]}
+    against = {name: round(conceded[name] / faced[name], 3) for name in keepers if faced[name]}
+    return shares, against
 
 
-def run(plan: Plan) -> dict:
+def cpu_kicks(kicker: str, keeper: str, kicks: int, seed: int = 0) -> dict[str, int]:
+    """Outcomes of `kicks` seeded kicks of a `kicker`-level CPU kicker against a `keeper`-level
+    CPU keeper, each kick on its own fresh world (low preset, no net, the match's seeded
+    crosswind), the default keeper's body and no power: only the levels' choices differ. The
+    same seeds for every pair of levels, so levels are compared on the same kicks."""
+    from game.match.cpu import CpuKeeper, CpuKicker
+    from game.match.kick import KickSetup
+    from game.match.session import DEFAULT_KEEPER, start_kick
+    from game.match.session import kick_seed as match_kick_seed
+    from game.physics import Shot
+
+    counts = dict.fromkeys(("goal", "saved", "post", "wide", "over"), 0)
+    for index in range(kicks):
+        kick_seed_ = match_kick_seed(seed, index)
+        setup = KickSetup(index=index, kicker=0, seed=kick_seed_, keeper=dict(DEFAULT_KEEPER),
+                          wind=wind_for(kick_seed_), preset="low")
+        kick = start_kick(setup, quick_world)
+        cpu_kicker, cpu_keeper = CpuKicker(kicker, kick_seed_), CpuKeeper(keeper, kick_seed_)
+        world = kick.world
+        while kick.phase != "done" and not kick.decided:
+            kick.step((cpu_kicker.controls(kick),
+                       cpu_keeper.controls(kick, world.ball_position, world.ball_velocity)),
+                      Shot)
+        kind = world.outcome.kind if world.outcome is not None else "wide"
+        counts[kind] = counts.get(kind, 0) + 1
+    return counts
+
+
+def cpu_levels(kicks: int, seed: int = 0) -> dict:
+    """What each CPU level does against the normal level: the keeper's save rate (against a
+    normal kicker) and the kicker's goal and on-target rates (against a normal keeper); on
+    target: the ball reached the goal mouth (a goal or a save)."""
+    from game.match.cpu import LEVELS
+
+    keeper = {}
+    kicker = {}
+    for level in LEVELS:
+        faced = cpu_kicks(CPU_LEVEL, level, kicks, seed)
+        keeper[level] = round(faced["saved"] / kicks, 3)
+        taken = faced if level == CPU_LEVEL else cpu_kicks(level, CPU_LEVEL, kicks, seed)
+        kicker[level] = {"goal_rate": round(taken["goal"] / kicks, 3),
+                         "on_target_rate": round((taken["goal"] + taken["saved"]) / kicks, 3)}
+    return {"keeper_save_rate": keeper, "kicker": kicker, "kicks": kicks, "seed": seed,
+            "against": CPU_LEVEL}
+
+
+def run(plan: Plan, robin_seed: int = ROBIN_SEED) -> dict:
     from game.content import load_content
     from game.physics import KeeperSpec, MatchWorld
 
@@ -284,13 +344,16 @@ def run(plan: Plan) -> dict:
                       "kept_out_with": round(with_power[top], 3)}
         situations[name] = {s: round(v, 3) for s, v in situation_rates(plain, plan, saved).items()}
     on_target_rate, by_hold = on_target(plan)
-    robin = round_robin(keepers, plan, content)
+    robin, robin_against = round_robin(keepers, plan, content, robin_seed)
+    levels = cpu_levels(plan.cpu_level_kicks) if plan.cpu_level_kicks else {}
     return {
         "goal_rate": round(float(np.mean(goals)), 3),
         "zone_save_rate": zone_save,
         "on_target_rate": on_target_rate,
         "power_gain": power_gain,
         "round_robin": robin,
+        "cpu_levels": levels,
+        "round_robin_goal_rate": robin_against,
         "goal_rate_per_keeper": {k: round(g, 3) for k, g in zip(keepers, goals, strict=True)},
         "zone_save_rate_with_power": zone_save_power,
         "power_best_situation": best,
@@ -298,7 +361,8 @@ def run(plan: Plan) -> dict:
         "on_target_rate_by_hold": by_hold,
         "plan": {"powers": plan.powers, "leads": plan.leads, "reps": plan.reps,
                  "on_target_kicks": plan.on_target_kicks,
-                 "round_robin_matches": plan.round_robin_matches,
+                 "round_robin_matches": plan.round_robin_matches, "robin_seed": robin_seed,
+                 "cpu_level_kicks": plan.cpu_level_kicks,
                  "read_weights": READ_WEIGHTS, "readme_hold_s": README_HOLD,
                  "preset": "low", "cpu_level": CPU_LEVEL},
         "seconds": round(time.perf_counter() - started, 1),
@@ -326,7 +390,15 @@ def report_lines(result: dict) -> list[str]:
         lines.append(f"  {name:<8}{gain:+5.1f}  ({b['situation']}: {b['kept_out_without']:.0%}"
                      f" -> {b['kept_out_with']:.0%})")
     lines += ["", f"round robin, CPU {CPU_LEVEL} v {CPU_LEVEL} (win share)"]
-    lines += [f"  {name:<8}{share:.0%}" for name, share in result["round_robin"].items()]
+    lines += [f"  {name:<8}{share:.0%}  (goals against {result['round_robin_goal_rate'][name]:.0%})"
+              for name, share in result["round_robin"].items()]
+    if levels := result["cpu_levels"]:
+        lines += ["", f"CPU levels against {levels['against']} "
+                  f"({levels['kicks']} seeded kicks each)"]
+        for level, save in levels["keeper_save_rate"].items():
+            kicker = levels["kicker"][level]
+            lines.append(f"  {level:<8}keeper saves {save:.0%}   kicker scores "
+                         f"{kicker['goal_rate']:.0%}, on target {kicker['on_target_rate']:.0%}")
     lines.append(f"\n{result['seconds']} s")
     return lines
 
@@ -370,8 +442,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--quick", action="store_true", help="fewer seeds and timings")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--plot", metavar="PNG", help="also draw the save-rate tables")
+    parser.add_argument("--robin-seed", type=int, default=ROBIN_SEED,
+                        help="seed of the round robin's matches (its spread over seeds)")
     args = parser.parse_args(argv)
-    result = run(QUICK if args.quick else FULL)
+    result = run(QUICK if args.quick else FULL, args.robin_seed)
     if args.plot and (skipped := plot(result, args.plot)):
         print(skipped, file=sys.stderr)
     if args.json:

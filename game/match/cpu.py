@@ -38,22 +38,24 @@ class Level:
 # A dive takes about 0.5 s to carry the hands to the post (docs/PHYSICS.md) and a firm shot
 # 0.4 s to reach the line, so a keeper who waits to read the ball only saves what comes near
 # him; real keepers guess a side and time the dive to the strike. The run-up is public (the
-# strike comes RUNUP_TIME after it starts): a guess that leaves the ground 0.2-0.4 s before the
-# strike saves most shots to its side, 0.1 s about a quarter, at the strike none
-# (docs/BALANCE.md). Easy keepers guess late, normal ones 0.18-0.45 s early, hard ones
-# 0.22-0.35 s and stay up the middle more. Easy kickers aim nearer the middle of the goal and of
-# each zone and softer; hard ones at the corners, held toward the frame, harder. The kicker's
-# aim is never read: the keeper sees the run-up, then the ball in flight.
+# strike comes RUNUP_TIME after it starts), and a guess that leaves the ground 0.4 s before the
+# strike saves most shots to its side, 0.1 s about half, at the strike a third
+# (docs/BALANCE.md). No level may read the aim, so a keeper's level is his timing and his
+# reading of the ball: easy keepers guess as the ball is struck (0-0.1 s before), rarely high,
+# and read the ball late and badly; normal ones leave 0.1-0.3 s before the strike; hard ones
+# 0.4-0.5 s before it, take the high dive more often (the top corners are where a low dive
+# cannot reach) and almost always guess. Easy kickers aim nearer the middle of each zone, low
+# and soft; hard ones at the corners, high, held toward the frame, hard (but under 90%).
 LEVEL = {
-    "easy": Level(side=0.45, rows=(0.3, 0.55, 0.15), hold=0.2, power=0.55, power_noise=0.12,
-                  think=1.2, keeper_guesses=0.9, guess_at=(0.3, 0.55), guess_high=0.3,
-                  guess_stay=0.05, keeper_delay=0.25, keeper_error=1.0),
+    "easy": Level(side=0.7, rows=(0.4, 0.5, 0.1), hold=0.2, power=0.5, power_noise=0.1,
+                  think=1.2, keeper_guesses=0.8, guess_at=(0.5, 0.6), guess_high=0.1,
+                  guess_stay=0.05, keeper_delay=0.35, keeper_error=1.5),
     "normal": Level(side=0.75, rows=(0.45, 0.3, 0.25), hold=0.6, power=0.75, power_noise=0.08,
-                    think=0.8, keeper_guesses=0.8, guess_at=(0.15, 0.4), guess_high=0.3,
-                    guess_stay=0.1, keeper_delay=0.1, keeper_error=0.6),
-    "hard": Level(side=0.85, rows=(0.4, 0.2, 0.4), hold=0.9, power=0.84, power_noise=0.05,
-                  think=0.5, keeper_guesses=0.8, guess_at=(0.25, 0.35), guess_high=0.3,
-                  guess_stay=0.15, keeper_delay=0.04, keeper_error=0.25),
+                    think=0.8, keeper_guesses=0.8, guess_at=(0.3, 0.5), guess_high=0.3,
+                    guess_stay=0.1, keeper_delay=0.12, keeper_error=0.7),
+    "hard": Level(side=0.9, rows=(0.35, 0.15, 0.5), hold=0.75, power=0.86, power_noise=0.03,
+                  think=0.5, keeper_guesses=0.95, guess_at=(0.1, 0.2), guess_high=0.45,
+                  guess_stay=0.05, keeper_delay=0.04, keeper_error=0.25),
 }
 
 

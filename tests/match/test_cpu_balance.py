@@ -3,16 +3,14 @@ a kick's outcome is decided at the line, so the net changes nothing counted here
 
 from collections import Counter
 
+import pytest
+
+from game.bench import balance as B
 from game.input.actions import Controls
+from game.match.cpu import LEVELS
 from game.match.session import MatchSession, Side
-from game.physics import KeeperSpec, MatchWorld
 
 IDLE = [Controls(), Controls()]
-
-
-def quick_world(setup):
-    return MatchWorld(preset="low", keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
-                      seed=setup.seed, net=False, flags=0, diagnostics=False)
 
 
 def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
@@ -21,7 +19,7 @@ def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
     match = 0
     while sum(counts.values()) < kicks:
         session = MatchSession((Side("A", cpu=kicker), Side("B", cpu=keeper)),
-                               seed=seed * 1000 + match, world_factory=quick_world,
+                               seed=seed * 1000 + match, world_factory=B.quick_world,
                                preset="low")
         match += 1
         while not session.finished and sum(counts.values()) < kicks:
@@ -40,7 +38,31 @@ def test_normal_against_normal_scores_like_a_real_shootout():
     assert counts["saved"] / 100 >= 0.12
 
 
-def test_harder_keepers_save_more():
-    saves = {level: outcomes("normal", level, 80, seed=1)["saved"] / 80
-             for level in ("easy", "hard")}
-    assert saves["hard"] > saves["easy"] + 0.05
+LEVEL_KICKS = 120  # seeded kicks per pair of levels: the same kicks for every level
+GAP = 0.05  # the least difference between neighbouring levels asserted (the bench shows more)
+
+
+@pytest.fixture(scope="module")
+def levels():
+    return B.cpu_levels(LEVEL_KICKS)
+
+
+def test_harder_cpu_keepers_save_clearly_more(levels):
+    save = levels["keeper_save_rate"]
+    assert save["easy"] + GAP <= save["normal"]
+    assert save["normal"] + GAP <= save["hard"]
+    assert save["easy"] > 0.0  # even an easy keeper saves some
+
+
+def test_harder_cpu_kickers_score_clearly_more(levels):
+    goals = {level: levels["kicker"][level]["goal_rate"] for level in LEVELS}
+    assert goals["easy"] + GAP <= goals["normal"]
+    assert goals["normal"] + GAP <= goals["hard"]
+    assert goals["hard"] < 1.0  # a normal keeper still saves some of the hard kicker's shots
+    assert all(levels["kicker"][level]["on_target_rate"] >= 0.9 for level in LEVELS)
+
+
+def test_a_cpu_level_batch_is_the_same_on_every_run():
+    first = B.cpu_kicks("hard", "easy", 6, seed=3)
+    assert first == B.cpu_kicks("hard", "easy", 6, seed=3)
+    assert sum(first.values()) == 6
