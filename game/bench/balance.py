@@ -232,40 +232,53 @@ def quick_world(setup):
                       seed=setup.seed, net=False, flags=0, diagnostics=False)
 
 
-def round_robin(keepers: list[str], plan: Plan, content, seed: int = ROBIN_SEED
-                ) -> tuple[dict[str, float], dict[str, float]]:
-    """Win share and share of kicks conceded per keeper in CPU-versus-CPU matches (normal
-    level), every pair; the characters' own powers, no power-ups. The matches come in mirrored
-    twos: the same match seed with each side kicking first, so both keepers face the same kicks
-    (the CPU's choices are seeded per kick) and only the keepers differ."""
+def robin_match(a: str, b: str, match_seed: int, first: int) -> tuple[int | None, list]:
+    """One CPU-versus-CPU match (normal level) of keepers `a` and `b` (side 0 and 1), their own
+    powers, no power-ups: (winning side, [(keeping side, scored) per kick])."""
     from game.input.actions import Controls
     from game.match.session import MatchSession, Side
 
-    wins = dict.fromkeys(keepers, 0.0)
-    played = dict.fromkeys(keepers, 0)
-    faced = dict.fromkeys(keepers, 0)
-    conceded = dict.fromkeys(keepers, 0)
+    content = shipped_content()
+    sides = tuple(Side(name, name, keeper=content.characters[name].keeper_numbers(),
+                       cpu=CPU_LEVEL) for name in (a, b))
+    session = MatchSession(sides, seed=match_seed, preset="low", world_factory=quick_world,
+                           first=first, power_of=content.power_of)
     idle = [Controls(), Controls()]
-    for i, a in enumerate(keepers):
-        for b in keepers[i + 1:]:
-            for m in range(plan.round_robin_matches):
-                sides = tuple(Side(name, name, keeper=content.characters[name].keeper_numbers(),
-                                   cpu=CPU_LEVEL) for name in (a, b))
-                session = MatchSession(sides, seed=kick_seed(seed, i, keepers.index(b), m // 2),
-                                       preset="low", world_factory=quick_world, first=m % 2,
-                                       power_of=content.power_of)
-                while not session.finished:
-                    if (result := session.step(idle)) is not None:
-                        keeper = (a, b)[1 - result.setup.kicker]
-                        faced[keeper] += 1
-                        conceded[keeper] += result.scored
-                        session.next_kick()
-                winner = session.rules.winner
-                for side, name in enumerate((a, b)):
-                    played[name] += 1
-                    wins[name] += 1.0 if winner == side else 0.0
-    shares = {name: round(wins[name] / played[name], 3) for name in keepers if played[name]}
-    against = {name: round(conceded[name] / faced[name], 3) for name in keepers if faced[name]}
+    kicks = []
+    while not session.finished:
+        if (result := session.step(idle)) is not None:
+            kicks.append((1 - result.setup.kicker, bool(result.scored)))
+            session.next_kick()
+    return session.rules.winner, kicks
+
+
+def robin_matches(keepers: list[str], plan: Plan, seed: int = ROBIN_SEED) -> list[tuple]:
+    """(a, b, match seed, first) of every round-robin match: every pair, in mirrored twos (the
+    same match seed with each side kicking first, so both keepers face the same kicks: the
+    CPU's choices are seeded per kick, and only the keepers differ)."""
+    return [(a, b, kick_seed(seed, i, keepers.index(b), m // 2), m % 2)
+            for i, a in enumerate(keepers) for b in keepers[i + 1:]
+            for m in range(plan.round_robin_matches)]
+
+
+def round_robin(matches: list[tuple], results: list[tuple]
+                ) -> tuple[dict[str, float], dict[str, float]]:
+    """Win share and share of kicks conceded per keeper, from robin_matches' matches and
+    robin_match's results."""
+    wins: dict[str, float] = {}
+    played: dict[str, int] = {}
+    faced: dict[str, int] = {}
+    conceded: dict[str, int] = {}
+    for (a, b, _, _), (winner, kicks) in zip(matches, results, strict=True):
+        for side, name in enumerate((a, b)):
+            played[name] = played.get(name, 0) + 1
+            wins[name] = wins.get(name, 0.0) + (1.0 if winner == side else 0.0)
+        for keeping, scored in kicks:
+            name = (a, b)[keeping]
+            faced[name] = faced.get(name, 0) + 1
+            conceded[name] = conceded.get(name, 0) + scored
+    shares = {name: round(wins[name] / played[name], 3) for name in sorted(played)}
+    against = {name: round(conceded[name] / faced[name], 3) for name in sorted(faced)}
     return shares, against
 
 
@@ -297,41 +310,89 @@ def cpu_kicks(kicker: str, keeper: str, kicks: int, seed: int = 0) -> dict[str, 
     return counts
 
 
-def cpu_levels(kicks: int, seed: int = 0) -> dict:
-    """What each CPU level does against the normal level: the keeper's save rate (against a
-    normal kicker) and the kicker's goal and on-target rates (against a normal keeper); on
-    target: the ball reached the goal mouth (a goal or a save)."""
+def level_pairs() -> list[tuple[str, str]]:
+    """(kicker level, keeper level) of every batch cpu_levels needs: each level against the
+    normal one, both ways (normal against normal once)."""
     from game.match.cpu import LEVELS
 
-    keeper = {}
+    pairs = [(CPU_LEVEL, level) for level in LEVELS]
+    return pairs + [(level, CPU_LEVEL) for level in LEVELS if level != CPU_LEVEL]
+
+
+def cpu_levels(kicks: int, seed: int = 0, batches: dict | None = None) -> dict:
+    """What each CPU level does against the normal level: the keeper's save rate (against a
+    normal kicker) and the kicker's goal and on-target rates (against a normal keeper); on
+    target: the ball reached the goal mouth (a goal or a save). `batches` ((kicker, keeper) ->
+    cpu_kicks' counts) when they were played already, else they are played here."""
+    from game.match.cpu import LEVELS
+
+    if batches is None:
+        batches = {pair: cpu_kicks(*pair, kicks, seed) for pair in level_pairs()}
+    keeper = {level: round(batches[CPU_LEVEL, level]["saved"] / kicks, 3) for level in LEVELS}
     kicker = {}
     for level in LEVELS:
-        faced = cpu_kicks(CPU_LEVEL, level, kicks, seed)
-        keeper[level] = round(faced["saved"] / kicks, 3)
-        taken = faced if level == CPU_LEVEL else cpu_kicks(level, CPU_LEVEL, kicks, seed)
+        taken = batches[level, CPU_LEVEL]
         kicker[level] = {"goal_rate": round(taken["goal"] / kicks, 3),
                          "on_target_rate": round((taken["goal"] + taken["saved"]) / kicks, 3)}
     return {"keeper_save_rate": keeper, "kicker": kicker, "kicks": kicks, "seed": seed,
             "against": CPU_LEVEL}
 
 
-def run(plan: Plan, robin_seed: int = ROBIN_SEED) -> dict:
-    from game.content import load_content
+def shipped_content():
+    """The game's own content, loaded once per process."""
+    global _CONTENT
+    if _CONTENT is None:
+        from game.content import load_content
+
+        _CONTENT = load_content()
+    return _CONTENT
+
+
+_CONTENT = None
+
+
+def table_job(name: str, powered: bool, plan: Plan) -> dict:
+    """keeper_table for one shipped keeper, without or with his power (a worker's job)."""
     from game.physics import KeeperSpec, MatchWorld
 
+    character = shipped_content().characters[name]
+    world = MatchWorld(preset="low", keeper=KeeperSpec(**character.keeper_numbers()),
+                       net=False, flags=0, diagnostics=False)
+    return keeper_table(world, plan, character.power if powered else None)
+
+
+def jobs_run(calls: list[tuple], jobs: int) -> list:
+    """Each (function, *args) called, in `jobs` processes (1: here, one after another); the
+    results in order. The results do not depend on `jobs`: every kick is seeded."""
+    if jobs <= 1:
+        return [fn(*args) for fn, *args in calls]
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = [pool.submit(fn, *args) for fn, *args in calls]
+        return [f.result() for f in futures]
+
+
+def run(plan: Plan, robin_seed: int = ROBIN_SEED, jobs: int = 1) -> dict:
     started = time.perf_counter()
-    content = load_content()
+    content = shipped_content()
     keepers = sorted(content.characters)
     saved, kept_out = ("saved",), ("saved", "post", "wide", "over")
     zone_save, zone_save_power, power_gain, best = {}, {}, {}, {}
     situations = {}
     goals = []
-    for name in keepers:
-        character = content.characters[name]
-        world = MatchWorld(preset="low", keeper=KeeperSpec(**character.keeper_numbers()),
-                           net=False, flags=0, diagnostics=False)
-        plain = keeper_table(world, plan, None)
-        powered = keeper_table(world, plan, character.power)
+    matches = robin_matches(keepers, plan, robin_seed)
+    pairs = level_pairs() if plan.cpu_level_kicks else []
+    calls = [(robin_match, *match) for match in matches]  # the longest jobs first
+    calls += [(table_job, name, powered, plan) for name in keepers for powered in (False, True)]
+    calls += [(cpu_kicks, *pair, plan.cpu_level_kicks) for pair in pairs]
+    calls.append((on_target, plan))
+    done = jobs_run(calls, jobs)
+    robin_results, done = done[:len(matches)], done[len(matches):]
+    tables, done = done[:2 * len(keepers)], done[2 * len(keepers):]
+    batches, (on_target_rate, by_hold) = dict(zip(pairs, done[:-1], strict=True)), done[-1]
+    for k, name in enumerate(keepers):
+        plain, powered = tables[2 * k], tables[2 * k + 1]
         zone_save[name] = grid([mixed_rate(plain, plan, saved, z) for z in range(9)])
         zone_save_power[name] = grid([mixed_rate(powered, plan, saved, z) for z in range(9)])
         goals.append(mixed_rate(plain, plan, ("goal",)))
@@ -343,9 +404,8 @@ def run(plan: Plan, robin_seed: int = ROBIN_SEED) -> dict:
         best[name] = {"situation": top, "kept_out_without": round(without[top], 3),
                       "kept_out_with": round(with_power[top], 3)}
         situations[name] = {s: round(v, 3) for s, v in situation_rates(plain, plan, saved).items()}
-    on_target_rate, by_hold = on_target(plan)
-    robin, robin_against = round_robin(keepers, plan, content, robin_seed)
-    levels = cpu_levels(plan.cpu_level_kicks) if plan.cpu_level_kicks else {}
+    robin, robin_against = round_robin(matches, robin_results)
+    levels = cpu_levels(plan.cpu_level_kicks, batches=batches) if pairs else {}
     return {
         "goal_rate": round(float(np.mean(goals)), 3),
         "zone_save_rate": zone_save,
@@ -444,8 +504,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--plot", metavar="PNG", help="also draw the save-rate tables")
     parser.add_argument("--robin-seed", type=int, default=ROBIN_SEED,
                         help="seed of the round robin's matches (its spread over seeds)")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="processes to play the kicks in (the same numbers for any count)")
     args = parser.parse_args(argv)
-    result = run(QUICK if args.quick else FULL, args.robin_seed)
+    result = run(QUICK if args.quick else FULL, args.robin_seed, args.jobs)
     if args.plot and (skipped := plot(result, args.plot)):
         print(skipped, file=sys.stderr)
     if args.json:
