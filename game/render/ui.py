@@ -14,6 +14,7 @@ not fit is drawn as it is and counted in `cut`.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -215,7 +216,7 @@ class Canvas:
              bold: bool = False, max_height: float | None = None) -> tuple[list[str], int]:
         """The lines (at most max_lines) text breaks into at the largest px that fits."""
         px = self.text_px(size)
-        words = text.split()
+        words = [w for w in re.split(r"[ \t\r\n]+", text) if w]  # not at no-break spaces
         while True:
             lines: list[str] = []
             for word in words:
@@ -326,10 +327,15 @@ def draw_hud(ui: Canvas, hud: HudView, aim_px: tuple[float, float] | None, repla
                             float(hud.banner_age)) + 10 * s
     if hud.message:
         glow = 0.85 + 0.15 * math.sin(time * 6.0)  # pulse the colour, not the size: one texture
-        size = 34.0 if replay or hud.banner else 72.0  # a replay's line is a hint, not a shout
+        size = 34.0 if replay or hud.banner else 48.0  # a replay's line is a hint, not a shout
         room = 0.9 * w
         if hud.toast and not hud.banner:  # keep clear of the toast's box on the right
             room = min(room, w - 2 * (min(330 * s, w * 0.36) + 32 * s))
+        lines, px = ui.wrap(hud.message, size, room, 2, bold=True)
+        wide = max(ui.text.size(line, px, True)[0] for line in lines)
+        tall = len(lines) * ui.text.size("Ag", px, True)[1]
+        ui.rect(cx - wide / 2 - 16 * s, below - 4 * s, cx + wide / 2 + 16 * s,
+                below + tall + 4 * s, PANEL)  # a backing: the crowd behind is busy
         ui.paragraph(hud.message, cx, below, size, room, 2,
                      colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center",
                      bold=True)

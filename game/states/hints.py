@@ -24,6 +24,7 @@ ACTION_WORDS = {
 }
 
 SEPARATOR = "   "  # between the parts of a hint line
+NBSP = "\u00a0"  # joins a keycap's words: Canvas.wrap breaks lines only at plain spaces
 
 
 def key_label(name: str) -> str:
@@ -106,3 +107,32 @@ def select_hints() -> str:
     """Character select's shared keys: back and the F5 reload."""
     return SEPARATOR.join((f"{system_key('back')}: back",
                            f"{system_key('reload')}: reload characters"))
+
+
+def directions(keys: Mapping[str, str]) -> str:
+    """A player's four direction keys in one word: 'W/A/S/D', or 'arrows' for the arrow keys."""
+    four = [keys[a].strip().lower() for a in ("up", "left", "down", "right")]
+    if four == ["up", "left", "down", "right"]:
+        return "arrows"
+    return "/".join(key_label(k) for k in four)
+
+
+def kick_hint(settings, player: str, phase: str) -> str:
+    """What the acting player presses now, with their own keys: 'aim W/A/S/D · spin Q/E · Left
+    Shift: power' while aiming, 'Left Shift again: set the power' on the meter, 'dive: direction
+    + Right Shift' for the keeper in the run-up. Empty for phases in which nobody acts. A keycap's
+    words are joined by no-break spaces, so a wrapped line never splits 'Left | Shift'."""
+    keys = settings.bindings(player)
+
+    def cap(label: str) -> str:
+        return label.replace(" ", NBSP)
+
+    shoot = cap(key_label(keys["shoot"]))
+    if phase == "aim":
+        return (f"aim {cap(directions(keys))} · spin "
+                f"{cap(_pair(keys, 'spin_left', 'spin_right'))} · {shoot}: power")
+    if phase == "power":
+        return f"{shoot} again: set the power"
+    if phase == "runup":
+        return f"dive: direction + {shoot}"
+    return ""

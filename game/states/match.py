@@ -12,9 +12,11 @@ from __future__ import annotations
 
 from game.frame import Frame, HudView
 from game.match.session import KickResult, MatchSession, Side
+from game.settings import PLAYERS
 from game.states import hud
 from game.states.backdrop import watch
 from game.states.base import State
+from game.states.hints import kick_hint
 from game.states.scene import BEHIND_KICKER, debug_overlay, pitch_frame, result_camera
 
 EVENT_SOUNDS = {"kick": "kick", "post": "post", "net": "net", "keeper": "kick", "catch": "kick"}
@@ -22,13 +24,9 @@ EVENT_SOUNDS = {"kick": "kick", "post": "post", "net": "net", "keeper": "kick", 
 # own events, at the moment the ball meets them)
 DECISION_SOUNDS = {"goal": "crowd_cheer", "saved": "crowd_groan", "post": "crowd_groan",
                    "wide": "crowd_groan", "over": "crowd_groan"}
-PHASE_HINTS = {
-    "aim": "{kicker}: aim (direction keys, spin keys), shoot to start the meter",
-    "power": "{kicker}: shoot again to set the power",
-    "runup": "{keeper}: dive now (direction + shoot)",
-    "flight": "",
-    "done": "",
-}
+# who acts in each phase (the kicker aims and sets the power, the keeper dives in the run-up);
+# the hint names that player's own keys (game.states.hints.kick_hint)
+PHASE_ACTOR = {"aim": "kicker", "power": "kicker", "runup": "keeper"}
 
 
 class MatchState(State):
@@ -106,10 +104,10 @@ class MatchState(State):
 
     def hud(self) -> HudView:
         rules, kick = self.session.rules, self.session.kick
-        kicker, keeper = self.sides[kick.kicker].name, self.sides[kick.keeper].name
+        kicker = self.sides[kick.kicker].name
         score, dots = hud.scoreboard(rules, kick.setup.index, kick)
         word, detail, kind = hud.banner(kick, self.sides)
-        message = "" if word else PHASE_HINTS[kick.phase].format(kicker=kicker, keeper=keeper)
+        message = "" if word else self.phase_hint(kick)
         turn = f"{kicker} to kick"
         if rules.sudden_death and not rules.finished:
             turn = f"Sudden death: {turn}"
@@ -128,6 +126,18 @@ class MatchState(State):
                        badges=tuple(hud.badge(self.session.powers[side], kick, side)
                                     for side in (0, 1)),
                        toast=toast, countdown=countdown)
+
+    def phase_hint(self, kick) -> str:
+        """'Player 2: Frost: aim with arrows   spin [/]   Right Shift: start the power': who acts
+        now and with which keys. A CPU side acts for itself and gets no hint."""
+        actor = PHASE_ACTOR.get(kick.phase)
+        if actor is None:
+            return ""
+        side = kick.kicker if actor == "kicker" else kick.keeper
+        if self.sides[side].cpu is not None:
+            return ""
+        keys = kick_hint(self.app.settings, PLAYERS[side], kick.phase)
+        return f"{self.sides[side].name}: {keys}"
 
     def powerup_text(self) -> str:
         """"Power-up Big Gloves for B (keeper)" while one is in the kick, ": on" while its
