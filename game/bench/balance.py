@@ -191,36 +191,51 @@ def situation_rates(table: dict, plan: Plan, kinds: tuple[str, ...]) -> dict[str
     return {name: float(np.mean(hits)) for name, hits in out.items()}
 
 
-def on_target(plan: Plan) -> tuple[list[list[float]], dict[str, list[list[float]]]]:
-    """Share of keeper-less kicks (power <= OVERHIT) that cross inside the aimed zone, for the
-    README's hold; and per hold time (0, the README's, EDGE_TIME), every power."""
-    from game.match.kick import EDGE_TIME
+def on_target_rate(zone: tuple[int, int], hold: float, powers: tuple[float, ...], kicks: int
+                   ) -> float:
+    """Share of `kicks` keeper-less kicks per power, held `hold` s, that cross inside the
+    aimed zone (a worker's job: one zone and hold)."""
     from game.physics import MatchWorld, Shot
 
     world = MatchWorld(preset="low", net=False, flags=0, goalkeeper=False, diagnostics=False)
+    inside = 0
+    for p, power in enumerate(powers):
+        for rep in range(kicks):
+            seed = kick_seed(99, ZONES.index(zone), p, rep, round(hold * 100))
+            world.reset()
+            world.set_wind(wind_for(seed))
+            aim = shot_aim(zone, (hold, hold), power, 0.0, seed)
+            world.kick(Shot(aim.speed, aim.launch[0], aim.launch[1]))
+            while world.crossing is None and world.time < MAX_FLIGHT:
+                world.step()
+            cross = world.crossing
+            inside += cross is not None and zone_of(*cross) == zone
+    return inside / (len(powers) * kicks)
 
-    def rate(zone, hold: float, powers) -> float:
-        inside = 0
-        count = 0
-        for p, power in enumerate(powers):
-            for rep in range(plan.on_target_kicks):
-                seed = kick_seed(99, ZONES.index(zone), p, rep, round(hold * 100))
-                world.reset()
-                world.set_wind(wind_for(seed))
-                aim = shot_aim(zone, (hold, hold), power, 0.0, seed)
-                world.kick(Shot(aim.speed, aim.launch[0], aim.launch[1]))
-                while world.crossing is None and world.time < MAX_FLIGHT:
-                    world.step()
-                cross = world.crossing
-                inside += cross is not None and zone_of(*cross) == zone
-                count += 1
-        return inside / count
 
-    fair = [power for power in plan.powers if power <= OVERHIT]
-    readme = grid([rate(z, README_HOLD, fair) for z in ZONES])
-    by_hold = {f"{hold:.1f} s": grid([rate(z, hold, plan.powers) for z in ZONES])
-               for hold in (0.0, README_HOLD, EDGE_TIME)}
-    return readme, by_hold
+def on_target_calls(plan: Plan) -> list[tuple]:
+    """The on-target jobs: every zone for the README's hold at powers <= OVERHIT, then every
+    zone for each hold time (0, the README's, EDGE_TIME) at every power."""
+    from game.match.kick import EDGE_TIME
+
+    fair = tuple(power for power in plan.powers if power <= OVERHIT)
+    calls = [(on_target_rate, z, README_HOLD, fair, plan.on_target_kicks) for z in ZONES]
+    return calls + [(on_target_rate, z, hold, plan.powers, plan.on_target_kicks)
+                    for hold in (0.0, README_HOLD, EDGE_TIME) for z in ZONES]
+
+
+def on_target(plan: Plan, rates: list[float] | None = None
+              ) -> tuple[list[list[float]], dict[str, list[list[float]]]]:
+    """The README's hold's on-target table (power <= OVERHIT) and one per hold time (every
+    power), from on_target_calls' rates (played here when not given)."""
+    from game.match.kick import EDGE_TIME
+
+    if rates is None:
+        rates = [fn(*args) for fn, *args in on_target_calls(plan)]
+    n = len(ZONES)
+    by_hold = {f"{hold:.1f} s": grid(rates[n * (k + 1):n * (k + 2)])
+               for k, hold in enumerate((0.0, README_HOLD, EDGE_TIME))}
+    return grid(rates[:n]), by_hold
 
 
 def quick_world(setup):
@@ -383,14 +398,16 @@ def run(plan: Plan, robin_seed: int = ROBIN_SEED, jobs: int = 1) -> dict:
     goals = []
     matches = robin_matches(keepers, plan, robin_seed)
     pairs = level_pairs() if plan.cpu_level_kicks else []
-    calls = [(robin_match, *match) for match in matches]  # the longest jobs first
-    calls += [(table_job, name, powered, plan) for name in keepers for powered in (False, True)]
+    # the longest jobs first, so that no long one is left running alone at the end
+    calls = [(table_job, name, powered, plan) for name in keepers for powered in (False, True)]
     calls += [(cpu_kicks, *pair, plan.cpu_level_kicks) for pair in pairs]
-    calls.append((on_target, plan))
+    calls += [(robin_match, *match) for match in matches]
+    calls += on_target_calls(plan)
     done = jobs_run(calls, jobs)
-    robin_results, done = done[:len(matches)], done[len(matches):]
     tables, done = done[:2 * len(keepers)], done[2 * len(keepers):]
-    batches, (on_target_rate, by_hold) = dict(zip(pairs, done[:-1], strict=True)), done[-1]
+    batches, done = dict(zip(pairs, done[:len(pairs)], strict=True)), done[len(pairs):]
+    robin_results, done = done[:len(matches)], done[len(matches):]
+    on_target_table, by_hold = on_target(plan, done)
     for k, name in enumerate(keepers):
         plain, powered = tables[2 * k], tables[2 * k + 1]
         zone_save[name] = grid([mixed_rate(plain, plan, saved, z) for z in range(9)])
@@ -409,7 +426,7 @@ def run(plan: Plan, robin_seed: int = ROBIN_SEED, jobs: int = 1) -> dict:
     return {
         "goal_rate": round(float(np.mean(goals)), 3),
         "zone_save_rate": zone_save,
-        "on_target_rate": on_target_rate,
+        "on_target_rate": on_target_table,
         "power_gain": power_gain,
         "round_robin": robin,
         "cpu_levels": levels,
