@@ -18,6 +18,10 @@ the model and quotes these numbers.
   strike too), holding the way back across the goal (against his dive: a `held` gust then
   blows a shot he read back into his dive, and one he misread on wide). Its gain counts every
   kick kept out (saved, off the frame, wide or over: a gust that blows a shot wide stopped it).
+- The round robin: CPU normal against normal, every pair of keepers, in mirrored twos (one match
+  seed, each side kicking first once), so both keepers face the same seeded CPU kicks.
+- The CPU levels (`cpu_levels`): each level against the normal one on the same seeded kicks, the
+  keeper's save rate and the kicker's goal and on-target rates.
 - The mixed-read population weighs the reads READ_WEIGHTS (real keepers dive about 94% of the
   time and pick the side of a side shot a bit under half of the time), all timings and powers
   alike, every zone alike.
