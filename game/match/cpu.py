@@ -42,7 +42,7 @@ class Level:
 # strike saves most shots to its side, 0.1 s about half, at the strike a third
 # (docs/BALANCE.md). No level may read the aim, so a keeper's level is his timing and his
 # reading of the ball: easy keepers guess as the ball is struck (0-0.1 s before), rarely high,
-# and read the ball late and badly; normal ones leave 0.1-0.3 s before the strike; hard ones
+# and read the ball late and badly; normal ones leave 0.13-0.33 s before the strike; hard ones
 # 0.4-0.5 s before it, take the high dive more often (the top corners are where a low dive
 # cannot reach) and almost always guess. Easy kickers aim nearer the middle of each zone, low
 # and soft; hard ones at the corners, high, held toward the frame, hard (but under 90%).
@@ -51,10 +51,10 @@ LEVEL = {
                   think=1.2, keeper_guesses=0.8, guess_at=(0.5, 0.6), guess_high=0.1,
                   guess_stay=0.05, keeper_delay=0.35, keeper_error=1.5),
     "normal": Level(side=0.75, rows=(0.45, 0.3, 0.25), hold=0.6, power=0.75, power_noise=0.08,
-                    think=0.8, keeper_guesses=0.8, guess_at=(0.3, 0.5), guess_high=0.3,
+                    think=0.8, keeper_guesses=0.8, guess_at=(0.27, 0.47), guess_high=0.3,
                     guess_stay=0.1, keeper_delay=0.12, keeper_error=0.7),
     "hard": Level(side=0.9, rows=(0.35, 0.15, 0.5), hold=0.75, power=0.86, power_noise=0.03,
-                  think=0.5, keeper_guesses=0.95, guess_at=(0.1, 0.2), guess_high=0.45,
+                  think=0.5, keeper_guesses=0.95, guess_at=(0.1, 0.2), guess_high=0.55,
                   guess_stay=0.05, keeper_delay=0.04, keeper_error=0.25),
 }
 
