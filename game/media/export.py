@@ -81,12 +81,14 @@ class ClipWriter:
     """Encode RGB frames (height, width, 3 uint8, top row first) at a fixed rate to H.264 MP4.
 
     `total_frames` is only for progress (the bar's 100%); the clip holds exactly the frames
-    written. H.264 in yuv420p needs an even width and height.
+    written. H.264 in yuv420p needs an even width and height. `options` go to the encoder
+    as well (e.g. {"threads": "1"}: one thread, for clips that must be the same bytes on every
+    build, as tools/make_intros.py makes them).
     """
 
     def __init__(self, path: str | os.PathLike, size: tuple[int, int], fps: int = 60, *,
                  total_frames: int = 0, progress: Progress | None = None, crf: int = 20,
-                 preset: str = "veryfast") -> None:
+                 preset: str = "veryfast", options: dict[str, str] | None = None) -> None:
         width, height = size
         if width < 2 or height < 2 or width % 2 or height % 2:
             raise ValueError(f"clip size must be even in both directions, not {width}x{height}")
@@ -114,7 +116,9 @@ class ClipWriter:
             self._stream.width, self._stream.height = width, height
             self._stream.pix_fmt = "yuv420p"
             self._stream.time_base = Fraction(1, self.fps)
-            self._stream.options = {"crf": str(crf), "preset": preset}
+            self._stream.options = {"crf": str(crf), "preset": preset, **(options or {})}
+            if options and "threads" in options:
+                self._stream.codec_context.thread_count = int(options["threads"])
         except BaseException:
             self.temp_path.unlink(missing_ok=True)
             raise
