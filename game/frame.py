@@ -70,6 +70,10 @@ class BodyView:
     # when the pose is physics' alone; mood_age: s since the decision
     mood: str = ""
     mood_age: float = 0.0
+    # radians about y the body has been turned by (0: facing +z, the kicker, as physics poses a
+    # keeper; character select turns its preview). The capsules are already turned; this tells
+    # the mesh which way is his front.
+    facing: float = 0.0
 
 
 @dataclass

@@ -46,11 +46,13 @@ def body_rows(body: BodyView) -> np.ndarray:
     names = tuple(body.names) if len(body.names) == len(caps) else ("torso",) * len(caps)
     colours, heads = _dress(names, _rgb(body.primary), _rgb(body.secondary))
     rows[:, 7:] = colours
-    if heads:  # hair on the back and top of the head (keepers face the kicker, +z)
+    if heads:  # hair on the back and top of the head (his front: +z turned by his facing)
         hair = rows[heads].copy()
         r = hair[:, 6:7]
+        yaw = float(getattr(body, "facing", 0.0))
         hair[:, [1, 4]] += 0.22 * r
-        hair[:, [2, 5]] -= 0.2 * r
+        hair[:, [0, 3]] -= 0.2 * r * math.sin(yaw)
+        hair[:, [2, 5]] -= 0.2 * r * math.cos(yaw)
         hair[:, 6:7] = 0.97 * r
         hair[:, 7:] = HAIR
         rows = np.concatenate([rows, hair])

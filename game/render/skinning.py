@@ -429,7 +429,9 @@ def figures_of(keepers, kicker) -> list[Figure]:
         if len(names) != len(caps) or not len(caps):
             continue
         look = body.look or default_look(body.primary, body.secondary)
-        shape = figure(caps, names, look, KEEPER_FORWARD)
+        yaw = float(getattr(body, "facing", 0.0))
+        forward = KEEPER_FORWARD if yaw == 0.0 else (math.sin(yaw), 0.0, math.cos(yaw))
+        shape = figure(caps, names, look, forward)
         if len(shape.mesh.vertices):  # else every part is drawn as its capsule
             out.append(shape)
     if kicker is not None:

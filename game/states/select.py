@@ -3,11 +3,15 @@ his shoot and unlocks with his special; both cursors are on screen at once.
 
 CPU sides pick at random (seeded) at once, and their pick is shown like a player's. Each side's
 panel shows its keeper's numbers as bars (scaled to game.physics.keeper.RANGES) with the numbers
-themselves, his power from the YAML, and his body to one fixed scale, so heights compare. F5
+themselves, his power from the YAML, and his body to one fixed scale, so heights compare: both
+keepers stand side by side in their panels in the ready stance physics gives a standing keeper,
+turning slowly about the vertical (TURN_RATE, the same angle for both). F5
 reloads the characters from their YAML files, so a modder sees an edit without restarting.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -17,9 +21,28 @@ from game.settings import PLAYERS
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.hints import select_hint, select_hints
+from game.states.intro import STEP_SECONDS
 from game.states.scene import body_look, flag_textures
 
+
+def turned(body: BodyView, yaw: float) -> BodyView:
+    """`body` turned by `yaw` radians about the vertical through his pelvis (between his hips):
+    the capsules are rotated, so what is drawn is still what physics would collide with, and
+    `facing` tells the mesh where his front went."""
+    caps = np.array(body.capsules, dtype=np.float64)
+    names = tuple(body.names)
+    hips = [i for i, n in enumerate(names) if n.startswith(("leg", "hip", "thigh"))]
+    centre = caps[hips, 0:3].mean(axis=0) if hips else caps[:, 0:3].mean(axis=0)
+    c, s = np.cos(yaw), np.sin(yaw)
+    for end in (0, 3):  # x' = x cos + z sin, z' = z cos - x sin: +z turns toward +x
+        x = caps[:, end] - centre[0]
+        z = caps[:, end + 2] - centre[2]
+        caps[:, end] = centre[0] + x * c + z * s
+        caps[:, end + 2] = centre[2] + z * c - x * s
+    return replace(body, capsules=caps, facing=float(body.facing) + float(yaw))
+
 AUTOPLAY_WAIT = 20
+TURN_RATE = 0.5  # rad/s the preview keepers turn at: a full turn in about 12.6 s
 
 # the bars in each panel: keeper number, label, unit, decimals
 STATS = (("height", "Height", "m", 2), ("reach", "Reach", "m", 2), ("speed", "Speed", "m/s", 1),
@@ -189,6 +212,8 @@ class CharacterSelect(State):
         shown = roster[self.choice[self.focus]]
         picks = tuple(roster[c].id for c in self.choice)
         bodies = [self.preview_body(roster[c]) for c in self.choice]  # per player, or none
+        yaw = TURN_RATE * self.steps * STEP_SECONDS
+        bodies = [turned(b, yaw) if b is not None else None for b in bodies]
         menu = MenuView(
             title="Choose your keeper", items=tuple(p.name for p in roster),
             selected=self.choice[self.focus], footer=self.message, preview=shown.id,

@@ -11,7 +11,7 @@ from game.states.menu import TitleMenu
 from game.states.select import CharacterSelect
 from game.states.settings_menu import SettingsMenu
 
-from .helpers import make_app, tap
+from .helpers import make_app, run_frames, tap
 
 
 def select_on(app, cpu=(None, None)) -> CharacterSelect:
@@ -182,3 +182,32 @@ def test_the_pause_layer_says_esc_resumes(tmp_path):
     tap(app, "escape")
     assert app.renderer.last.overlay.hints == (
         "W/S or Up/Down: choose   Shift or Enter: select   Esc: resume")
+
+
+def test_the_keepers_turn_slowly_in_their_ready_stance_and_keep_their_heights(tmp_path):
+    """Both previews turn about the vertical through the pelvis at TURN_RATE (the same angle
+    for both), their capsules turned with them; a turn changes nobody's height."""
+    import numpy as np
+
+    from game.states.select import TURN_RATE
+
+    app = make_app(tmp_path)
+    select_on(app)
+    run_frames(app, 1)
+    before = [np.array(b.capsules) for b in app.renderer.last.keepers]
+    yaw0 = app.renderer.last.keepers[0].facing
+    run_frames(app, 60)  # one second of fixed steps
+    after = app.renderer.last.keepers
+    assert [b.state for b in after] == ["stand", "stand"]  # physics' ready stance
+    turned_by = after[0].facing - yaw0
+    assert turned_by == pytest.approx(TURN_RATE * 1.0)
+    assert after[1].facing == after[0].facing
+    for old, body in zip(before, after, strict=True):
+        new = np.asarray(body.capsules)
+        assert new[:, [1, 4]].max() == pytest.approx(old[:, [1, 4]].max())  # same height
+        assert np.abs(new[:, [0, 2]] - old[:, [0, 2]]).max() > 0.05  # the hands moved round
+        hips = [i for i, n in enumerate(body.names) if n.startswith("leg")]
+        assert np.allclose(new[hips, 0:3].mean(axis=0), old[hips, 0:3].mean(axis=0))
+        radius = np.hypot(*(old[:, [0, 2]] - old[hips, 0:3].mean(axis=0)[[0, 2]]).T)
+        assert np.allclose(np.hypot(*(new[:, [0, 2]] - new[hips, 0:3].mean(axis=0)[[0, 2]]).T),
+                           radius)  # turned, not moved

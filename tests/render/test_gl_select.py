@@ -188,3 +188,33 @@ def test_settings_rows_and_the_hint_bar_stay_on_screen(renderer, monkeypatch, si
         assert inside(box, (0, 0, w, h)), f"{text!r} leaves the {w}x{h} screen"
         assert inside(box, bar) == (text == hints), f"{text!r} and the hint bar at {w}x{h}"
         assert not crosses(box, bar), f"{text!r} runs into the hint bar at {w}x{h}"
+
+
+def test_the_preview_keeper_turns_and_stays_to_scale(renderer):
+    """A second of character select's turn (TURN_RATE): the keeper's silhouette in his panel
+    changes (his arms swing round toward and away from the camera) while his height in pixels
+    stays his height at the panel's scale."""
+    from game.frame import BodyLook
+    from game.render import ui
+    from game.states.select import TURN_RATE, turned
+
+    look = BodyLook(shirt=GREEN, shorts=GREEN, socks=GREEN, gloves=GREEN, skin=GREEN,
+                    hair_colour=GREEN, hair="bald")
+    body = replace(standing(2.04), look=look)
+    frame = samples.sample_frame("select", 1.0)
+    frame.video_view = None
+    masks, tops = [], []
+    for seconds in (0.0, 1.0):
+        keeper = turned(body, TURN_RATE * seconds)
+        frame.keepers = [keeper, keeper]
+        pixels = render(renderer, frame)
+        x0, y0, x1, y1 = (int(v) for v in renderer.select_layout.bodies[0])
+        mask = green(pixels[y0:y1, x0:x1].reshape(-1, 3)).reshape(y1 - y0, x1 - x0)
+        assert mask.sum() > 300
+        masks.append(mask)
+        tops.append(y0 + np.nonzero(mask.any(axis=1))[0][0])
+    iou = (masks[0] & masks[1]).sum() / (masks[0] | masks[1]).sum()
+    assert iou < 0.9, round(float(iou), 3)
+    ground, per_m = ui.body_scale(renderer.select_layout.bodies[0])
+    assert abs(tops[0] - tops[1]) <= 2
+    assert (ground - tops[1]) / per_m == pytest.approx(2.04, abs=2.5 / per_m)
