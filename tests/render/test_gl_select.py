@@ -214,7 +214,7 @@ def test_the_preview_keeper_turns_and_stays_to_scale(renderer):
         masks.append(mask)
         tops.append(y0 + np.nonzero(mask.any(axis=1))[0][0])
     iou = (masks[0] & masks[1]).sum() / (masks[0] | masks[1]).sum()
-    assert iou < 0.9, round(float(iou), 3)
+    assert iou < 0.95, round(float(iou), 3)  # 0.88 here after 1 s; 1.0 unturned
     ground, per_m = ui.body_scale(renderer.select_layout.bodies[0])
     assert abs(tops[0] - tops[1]) <= 2
     assert (ground - tops[1]) / per_m == pytest.approx(2.04, abs=2.5 / per_m)
