@@ -37,7 +37,9 @@ class BodyLook:
 
     Colours are (r, g, b) in 0..1. bulk widens the drawn body (1.0 hugs the physics capsules,
     never narrower: the ball must not pass through what you see). hair: short | long | bald |
-    mohawk; headgear: none | cap | headband | beanie.
+    mohawk; headgear: none | cap | headband | beanie. model: the character's glTF body
+    (game.content.models.Model: plain numpy arrays, hashed by identity), drawn instead of the
+    generated one on the parts it has joints for; None: the generated body.
     """
 
     shirt: tuple[float, float, float] = (0.85, 0.15, 0.15)
@@ -49,6 +51,7 @@ class BodyLook:
     hair: str = "short"
     headgear: str = "none"
     bulk: float = 1.0
+    model: object | None = None
 
 
 @dataclass

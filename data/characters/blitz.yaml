@@ -29,3 +29,4 @@ power:
     cooldown: 25.0
 video: videos/blitz.mp4
 flag: textures/flag_blitz.png
+model: models/blitz.glb

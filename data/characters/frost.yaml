@@ -30,3 +30,4 @@ power:
     uses: 2
 video: videos/frost.mp4
 flag: textures/flag_frost.png
+model: models/frost.glb

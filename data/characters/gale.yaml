@@ -33,3 +33,4 @@ power:
     cooldown: 10.0
 video: videos/gale.mp4
 flag: textures/flag_gale.png
+model: models/gale.glb

@@ -29,3 +29,4 @@ power:
     uses: 2
 video: videos/titan.mp4
 flag: textures/flag_titan.png
+model: models/titan.glb

@@ -30,3 +30,4 @@ power:
     cooldown: 30.0
 video: videos/velcro.mp4
 flag: textures/flag_velcro.png
+model: models/velcro.glb

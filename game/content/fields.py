@@ -108,8 +108,9 @@ def _num(value: float | None) -> str:
 
 @dataclass(frozen=True)
 class Problem:
-    """One thing wrong with a content file. `missing_file` problems are errors for `check` but
-    only warnings in the game (the content still loads; a stand-in is shown)."""
+    """One thing wrong with a content file. `missing_file` problems (a named file that is
+    missing, or a model the game cannot draw) are errors for `check` but only warnings in the
+    game (the content still loads; a stand-in is shown)."""
 
     file: str
     line: int

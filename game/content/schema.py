@@ -9,12 +9,13 @@ ranges of `game.physics.KeeperSpec` (docs/ARCHITECTURE.md), so
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 from game.content.effects import EFFECT_TYPES, Effect, Power
 from game.content.fields import Checker, Field, object_schema
+from game.content.models import Model, ModelError, read_model
 
 # the drawn body's styles (game.render.skinning draws each; kept here, where content reads them)
 HAIR_STYLES = ("short", "long", "bald", "mohawk")
@@ -85,6 +86,9 @@ CHARACTER_FIELDS: tuple[Field, ...] = (
           required=False, suffixes=(".mp4", ".webm", ".mkv"), example="videos/titan.mp4"),
     Field("flag", "path", "Flag texture flown by the goal", required=False, suffixes=(".png",),
           example="textures/flag_titan.png"),
+    Field("model", "path", "Skinned glTF 2.0 body (.glb) on the keeper's skeleton; the "
+          "generated body stands in without it or when it is wrong (docs/MODDING.md, Models)",
+          required=False, suffixes=(".glb",), example="models/titan.glb"),
 )
 
 POWERUP_FIELDS: tuple[Field, ...] = (
@@ -119,6 +123,8 @@ class Character:
     source: Path
     missing_files: tuple[str, ...] = field(default=())  # named but absent (warned in the game)
     look: dict[str, Any] = field(default_factory=dict)  # hair, headgear, bulk (when given)
+    model: Path | None = None  # the .glb named (None: not named)
+    body_model: Model | None = None  # it, read and checked (None: the generated body)
 
     def keeper_numbers(self) -> dict[str, float]:
         """Keyword arguments for `game.physics.KeeperSpec`."""
@@ -150,6 +156,7 @@ def _effects(checked: list) -> tuple[Effect, ...]:
 def check_character(checker: Checker, ident: str, source: Path) -> Character | None:
     """Validate a character document; None (problems in `checker`) when it is broken."""
     data = checker.check_object(CHARACTER_FIELDS, checker.document.data, ())
+    body_model = _body_model(checker, data.get("model"))
     if checker.broken:
         return None
     power, limit = data["power"], data["power"]["limit"]
@@ -160,7 +167,22 @@ def check_character(checker: Checker, ident: str, source: Path) -> Character | N
         power=Power(power["name"], power.get("description", ""), _effects(power["effects"]),
                     uses=limit.get("uses"), cooldown=limit.get("cooldown", 0.0)),
         video=data.get("video"), flag=data.get("flag"), source=source, missing_files=missing,
-        look=dict(data.get("look", {})))
+        look=dict(data.get("look", {})), model=data.get("model"), body_model=body_model)
+
+
+def _body_model(checker: Checker, path: Path | None) -> Model | None:
+    """The character's model, read and checked; a wrong one is reported on its `model` line
+    and, like a missing file, only warned about in the game, which draws the generated body."""
+    # a model named wrong (outside the folder, not .glb) skips nothing either
+    checker.problems = [replace(p, missing_file=True) if p.field == "model" else p
+                        for p in checker.problems]
+    if path is None or not path.is_file():  # not named, or missing (reported already)
+        return None
+    try:
+        return read_model(path, checker.folder)
+    except ModelError as exc:
+        checker.fail(("model",), str(exc), missing_file=True)
+        return None
 
 
 def check_powerup(checker: Checker, ident: str, source: Path) -> PowerUp | None:

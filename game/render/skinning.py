@@ -401,12 +401,27 @@ def figure(capsules: np.ndarray, names: tuple[str, ...], look: BodyLook, forward
     last = _LAST_POSE.get(key)
     if last is not None and last[0] == pose:  # standing still: the same bones as last frame
         return last[1]
-    shape = Figure(key, body_mesh(look, names, rest[0]),
-                   bone_matrices(caps, names, forward, rest[1]))
+    mesh, lengths = look_mesh(look, names, rest[0], rest[1])
+    shape = Figure(key, mesh, bone_matrices(caps, names, forward, lengths))
     if len(_LAST_POSE) > 16:
         _LAST_POSE.clear()
     _LAST_POSE[key] = (pose, shape)
     return shape
+
+
+def look_mesh(look: BodyLook, names: tuple[str, ...], sizes: tuple,
+              lengths: np.ndarray) -> tuple[Mesh, np.ndarray]:
+    """The mesh a body wears and the part lengths it was made for (bone_matrices' rest
+    lengths): the look's glTF model (game.render.skinned_model) when it has joints for every
+    part, else the generated body for `sizes` (the kicker's legs are not a keeper's)."""
+    if getattr(look, "model", None) is not None:
+        from game.render.skinned_model import NoSkeleton, mesh_from_model
+
+        try:
+            return mesh_from_model(look.model, names, sizes)
+        except NoSkeleton:
+            pass
+    return body_mesh(look, names, sizes), lengths
 
 
 def kicker_look(kicker) -> BodyLook:

@@ -73,7 +73,8 @@ def body_look(character, primary, secondary) -> BodyLook:
                     hair_colour=tuple(colours.get("hair", default.hair_colour)),
                     hair=look.get("hair", default.hair),
                     headgear=look.get("headgear", default.headgear),
-                    bulk=float(look.get("bulk", default.bulk)))
+                    bulk=float(look.get("bulk", default.bulk)),
+                    model=getattr(character, "body_model", None))
 
 
 def side_look(content, side: Side) -> BodyLook:

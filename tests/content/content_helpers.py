@@ -44,7 +44,8 @@ class FakeWorld:
 
 def make_content_folder(root: Path, characters=("titan", "blitz", "frost", "gale", "velcro"),
                         powerups=("big_gloves",), media: bool = True) -> Path:
-    """A content folder with copies of shipped files and stand-in media files they name."""
+    """A content folder with copies of shipped files, stand-in media files they name and the
+    real models (a stand-in .glb would be a bad model)."""
     for sub, names in (("characters", characters), ("powerups", powerups)):
         (root / sub).mkdir(parents=True, exist_ok=True)
         for name in names:
@@ -55,6 +56,9 @@ def make_content_folder(root: Path, characters=("titan", "blitz", "frost", "gale
         for name in characters:
             (root / "videos" / f"{name}.mp4").write_bytes(b"stand-in")
             (root / "textures" / f"flag_{name}.png").write_bytes(b"stand-in")
+        (root / "models").mkdir(exist_ok=True)
+        for name in characters:
+            shutil.copy(DATA_DIR / "models" / f"{name}.glb", root / "models" / f"{name}.glb")
     return root
 
 

@@ -166,3 +166,16 @@ def test_a_keeper_throws_his_arms_up_after_a_save_and_drops_them_after_a_goal():
     assert down[PART_NAMES.index("head"), 1] < head
     look = BodyLook(bulk=1.0)
     assert outside_parts(up, look) == [] and outside_parts(down, look) == []
+
+
+@pytest.mark.parametrize("dive", ["none", "left", "up"])
+def test_every_capsule_lies_inside_its_loaded_glb_part_pose_by_pose(dive):
+    """The shipped keepers are drawn from their .glb files (data/models/): the same bones hold
+    those meshes round the capsules too, growing included."""
+    content = load_content()
+    for character in content.characters.values():
+        look = body_look(character, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
+        assert look.model is not None, character.id
+        for scale in (1.0, 1.3):
+            for _, caps in poses(KeeperSpec(**character.keeper_numbers()), dive, scale):
+                assert outside_parts(caps, look) == [], (character.id, scale)

@@ -1,0 +1,184 @@
+"""Character models (game.content.models, game.render.skinned_model): the shipped .glb files,
+a round trip through the file format, and the bad-model corpus (tests/content/models/)."""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from content_helpers import edit, make_content_folder
+
+from game.content import load_content
+from game.content.__main__ import main as content_main
+from game.content.fields import shown_path
+from game.content.loader import DATA_DIR
+from game.content.models import SKELETON_PARTS, parse_glb, read_model, skeleton_joints, write_glb
+from game.physics import KeeperSpec
+from game.physics.keeper import PART_NAMES, KeeperBody
+from game.render.skinned_model import mesh_from_model, model_of_mesh
+from game.render.skinning import KEEPER_FORWARD, body_mesh, figure, part_sizes
+from game.states.scene import body_look
+
+ROOT = Path(__file__).resolve().parents[2]
+CORPUS = Path(__file__).resolve().parent / "models"
+sys.path.insert(0, str(ROOT / "tools"))
+import make_characters  # noqa: E402
+
+
+def test_the_model_skeleton_is_the_physics_keepers():
+    assert SKELETON_PARTS == PART_NAMES
+    assert skeleton_joints()[:4] == ("head", "head_tip", "torso", "torso_tip")
+
+
+def test_a_generated_mesh_comes_back_from_a_glb_as_it_went_in():
+    caps = KeeperBody(KeeperSpec(height=1.95, reach=0.9)).capsules.copy()
+    sizes = part_sizes(caps, PART_NAMES)
+    mesh = body_mesh(body_look(load_content().characters["gale"], (1, 0, 0), (0, 1, 0)),
+                     PART_NAMES, sizes)
+    model, nodes = model_of_mesh(mesh, caps, PART_NAMES, skeleton_joints(),
+                                 [s[0] for s in sizes])
+    loaded = parse_glb(write_glb(model, nodes, "test"))
+    assert loaded.joint_names == skeleton_joints()
+    assert np.array_equal(loaded.inverse_binds, model.inverse_binds)
+    assert np.array_equal(loaded.joints, model.joints)
+    assert np.array_equal(loaded.weights, model.weights)
+    assert np.array_equal(loaded.positions, model.positions)
+    back, lengths = mesh_from_model(loaded, PART_NAMES, sizes)
+    assert np.array_equal(back.triangles, mesh.triangles)
+    v, w = back.vertices, mesh.vertices
+    assert np.array_equal(v[:, 9:11], w[:, 9:11])  # joints
+    assert np.allclose(v[:, 11], w[:, 11], atol=1e-6)  # weights
+    assert np.allclose(v[:, 0:3], w[:, 0:3], atol=2e-5)  # positions, torso radii
+    assert np.allclose(v[:, 3:9], w[:, 3:9], atol=1e-5)  # normals, colours
+    assert np.allclose(lengths, [s[0] for s in sizes], atol=1e-5)
+
+
+def test_the_shipped_models_rebuild_byte_for_byte(tmp_path):
+    written = make_characters.build(tmp_path)
+    shipped = sorted((DATA_DIR / "models").glob("*.glb"))
+    assert [p.name for p in written] == [p.name for p in shipped]
+    assert [p.name for p in written] == [f"{i}.glb" for i in sorted(load_content().characters)]
+    for new, old in zip(written, shipped, strict=True):
+        assert new.read_bytes() == old.read_bytes(), old.name
+
+
+def test_every_shipped_keeper_is_drawn_from_his_glb():
+    content = load_content()
+    assert not content.problems
+    for ident, character in content.characters.items():
+        assert character.model == DATA_DIR / "models" / f"{ident}.glb"
+        look = body_look(character, (1, 0, 0), (0, 1, 0))
+        assert look.model is character.body_model is not None
+        caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).capsules.copy()
+        drawn = figure(caps, PART_NAMES, look, KEEPER_FORWARD).mesh
+        loaded, _ = mesh_from_model(look.model, PART_NAMES, part_sizes(caps, PART_NAMES))
+        assert drawn is loaded
+
+
+# -- the bad-model corpus --------------------------------------------------------------------
+
+def mod_with_model(tmp_path: Path, model: str, source: str | None) -> tuple[Path, int]:
+    """A content folder whose titan names `model` (a copy of corpus file `source` put there);
+    the folder and the line of `model:` in titan.yaml."""
+    folder = make_content_folder(tmp_path / "mod", characters=("titan",), powerups=())
+    if source is not None:
+        shutil.copy(CORPUS / source, folder / model)
+    line = edit(folder / "characters" / "titan.yaml", "model: models/titan.glb",
+                f"model: {model}")
+    return folder, line
+
+
+def check_output(folder: Path, capsys) -> tuple[int, list[str]]:
+    code = content_main(["check", str(folder)])
+    return code, capsys.readouterr().out.splitlines()
+
+
+def assert_bad_model(tmp_path, capsys, model, source, message):
+    """`check` prints `file:line: model: message` and exits 1; the game still loads the
+    keeper, warns once, and draws the generated body."""
+    folder, line = mod_with_model(tmp_path, model, source)
+    code, lines = check_output(folder, capsys)
+    yaml_file = folder / "characters" / "titan.yaml"
+    assert code == 1
+    assert len(lines) == 1
+    assert lines[0].startswith(f"{shown_path(yaml_file)}:{line}: model: "), lines[0]
+    assert message in lines[0]
+    content = load_content(base_dir=folder)
+    titan = content.characters["titan"]
+    assert titan.body_model is None
+    assert len(content.warnings) == 1 and "model: " in content.warnings[0]
+    look = body_look(titan, (1, 0, 0), (0, 1, 0))
+    caps = KeeperBody(KeeperSpec(**titan.keeper_numbers())).capsules.copy()
+    drawn = figure(caps, PART_NAMES, look, KEEPER_FORWARD).mesh
+    assert drawn is body_mesh(look, PART_NAMES, part_sizes(caps, PART_NAMES))
+
+
+def test_a_good_corpus_model_checks_clean(tmp_path, capsys):
+    folder, _ = mod_with_model(tmp_path, "models/good.glb", "good.glb")
+    assert check_output(folder, capsys) == (0, ["ok: 1 file(s) checked"])
+    assert load_content(base_dir=folder).characters["titan"].body_model is not None
+
+
+def test_a_model_missing_joints(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/bad.glb", "missing_joints.glb",
+                     "missing joints leg_l, leg_l_tip (the skeleton's joint names are in "
+                     "docs/MODDING.md)")
+
+
+def test_a_model_with_too_many_vertices(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/bad.glb", "too_many_vertices.glb",
+                     "at least 5000 vertices; a model may have at most 4000")
+
+
+def test_a_model_that_is_not_gltf(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/bad.glb", "not_gltf.glb",
+                     "not a glTF binary file (.glb): it does not start with 'glTF'")
+
+
+def test_a_truncated_model(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/bad.glb", "truncated.glb",
+                     "the file is 300 bytes but its header says")
+
+
+def test_a_model_whose_data_runs_past_the_file(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/bad.glb", "past_the_end.glb",
+                     "POSITION runs past the end of its data")
+
+
+def test_a_model_whose_torso_has_no_length(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/bad.glb", "flat_torso.glb",
+                     "the joints torso and torso_tip are less than 0.05 m apart")
+
+
+def test_a_model_outside_the_content_folder(tmp_path, capsys):
+    shutil.copy(CORPUS / "good.glb", tmp_path / "outside.glb")
+    assert_bad_model(tmp_path, capsys, "../outside.glb", None,
+                     "'../outside.glb' points outside its content folder")
+
+
+def test_a_model_linked_from_outside_the_content_folder(tmp_path, capsys):
+    shutil.copy(CORPUS / "good.glb", tmp_path / "outside.glb")
+    folder = make_content_folder(tmp_path / "mod", characters=("titan",), powerups=())
+    (folder / "models" / "linked.glb").symlink_to(tmp_path / "outside.glb")
+    assert_bad_model(tmp_path, capsys, "models/linked.glb", None,
+                     "'models/linked.glb' points outside its content folder")
+
+
+def test_a_missing_model(tmp_path, capsys):
+    assert_bad_model(tmp_path, capsys, "models/nobody.glb", None,
+                     "'models/nobody.glb' does not exist")
+
+
+@pytest.mark.parametrize("name", ["missing_joints.glb", "not_gltf.glb", "truncated.glb",
+                                  "too_many_vertices.glb", "past_the_end.glb", "flat_torso.glb"])
+def test_the_corpus_files_are_what_their_script_writes(name):
+    sys.path.insert(0, str(CORPUS))
+    import make_corpus
+
+    assert (CORPUS / name).read_bytes() == make_corpus.corpus()[name]
+    with pytest.raises(Exception) as caught:
+        read_model(CORPUS / name)
+    assert type(caught.value).__name__ == "ModelError"
