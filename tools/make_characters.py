@@ -34,6 +34,9 @@ def character_glb(character) -> bytes:
     from game.states.scene import body_look
 
     caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).capsules.copy()
+    torso = PART_NAMES.index("torso")
+    for axis in (0, 2):  # stood at the origin, feet on the ground (y = 0)
+        caps[:, [axis, axis + 3]] -= caps[torso, axis]
     colours = character.colours
     look = replace(body_look(character, colours["shirt"], colours["gloves"]), model=None)
     sizes = part_sizes(caps, PART_NAMES)

@@ -20,6 +20,7 @@ import os
 import struct
 import warnings
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pygltflib
@@ -83,8 +84,11 @@ def read_model(path: str | os.PathLike, folder: str | os.PathLike | None = None)
     return parse_glb(data)
 
 
+@lru_cache(maxsize=32)
 def parse_glb(data: bytes) -> Model:
-    """A .glb file's bytes as a checked Model (ModelError otherwise)."""
+    """A .glb file's bytes as a checked Model (ModelError otherwise). Kept by its bytes:
+    pygltflib takes ~0.1 s to decode a body's JSON, and the content is read again on F5 and by
+    every test that loads it; a Model is never written to, so one may be shared."""
     if len(data) < 12 or data[:4] != GLB_MAGIC:
         raise ModelError("not a glTF binary file (.glb): it does not start with 'glTF'")
     version, length = struct.unpack("<II", data[4:12])
@@ -269,10 +273,31 @@ def _colour(gltf: pygltflib.GLTF2, blob: bytes, primitive, vertices: int) -> np.
 
 # -- writing ---------------------------------------------------------------------------------
 
+def _quaternion(r: np.ndarray) -> list[float]:
+    """glTF's [x, y, z, w] of a rotation matrix (Shepperd's method: the largest of the four
+    first, so no division by a small number)."""
+    m = np.asarray(r, dtype=np.float64)
+    trace = m[0, 0] + m[1, 1] + m[2, 2]
+    if trace > max(m[0, 0], m[1, 1], m[2, 2]):
+        w = 0.5 * np.sqrt(1.0 + trace)
+        q = ((m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w),
+             (m[1, 0] - m[0, 1]) / (4 * w), w)
+    else:
+        i = int(np.argmax([m[0, 0], m[1, 1], m[2, 2]]))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        v = 0.5 * np.sqrt(max(1.0 + m[i, i] - m[j, j] - m[k, k], 0.0))
+        out = [0.0, 0.0, 0.0]
+        out[i], out[j], out[k] = v, (m[j, i] + m[i, j]) / (4 * v), (m[k, i] + m[i, k]) / (4 * v)
+        q = (*out, (m[k, j] - m[j, k]) / (4 * v))
+    q = np.asarray(q) / np.linalg.norm(q)
+    return [float(c) for c in np.float32(q)]
+
+
 def write_glb(model: Model, bind_nodes: np.ndarray, generator: str) -> bytes:
     """`model` as .glb bytes: one joint node a skeleton joint at `bind_nodes` ((J, 4, 4)
-    bind-pose joint matrices, row-major), the skinned mesh node after them. Deterministic:
-    arrays, names and numbers alone decide the bytes."""
+    rigid bind-pose joint matrices, row-major; written as translation and rotation), the
+    skinned mesh node after them. Deterministic: arrays, names and numbers alone decide the
+    bytes."""
     chunks: list[bytes] = []
     views: list[pygltflib.BufferView] = []
     accessors: list[pygltflib.Accessor] = []
@@ -307,8 +332,8 @@ def write_glb(model: Model, bind_nodes: np.ndarray, generator: str) -> bytes:
     indices = add(model.triangles.reshape(-1, 1), "SCALAR", 5125, index)
     binds = add(np.asarray(model.inverse_binds).transpose(0, 2, 1).reshape(-1, 16), "MAT4", 5126)
     joints = len(model.joint_names)
-    nodes = [pygltflib.Node(name=name, matrix=[float(v) for v in
-                                               np.asarray(m, dtype=np.float32).T.reshape(-1)])
+    nodes = [pygltflib.Node(name=name, translation=[float(v) for v in np.float32(m[:3, 3])],
+                            rotation=_quaternion(m[:3, :3]))
              for name, m in zip(model.joint_names, bind_nodes, strict=True)]
     nodes.append(pygltflib.Node(name="body", mesh=0, skin=0))
     blob = b"".join(chunks)

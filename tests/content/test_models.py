@@ -182,3 +182,32 @@ def test_the_corpus_files_are_what_their_script_writes(name):
     with pytest.raises(Exception) as caught:
         read_model(CORPUS / name)
     assert type(caught.value).__name__ == "ModelError"
+
+
+def test_a_joint_nodes_rotation_is_its_bind_matrixs():
+    """write_glb writes each joint node as translation and rotation: the quaternion read back
+    is the bind frame's rotation."""
+    import pygltflib
+
+    gltf = pygltflib.GLTF2.load_from_bytes((DATA_DIR / "models" / "gale.glb").read_bytes())
+    model = read_model(DATA_DIR / "models" / "gale.glb")
+    binds = np.linalg.inv(model.inverse_binds.astype(np.float64))
+    for node, bind in zip(gltf.nodes, binds, strict=False):
+        x, y, z, w = node.rotation
+        r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+        assert np.allclose(r, bind[:3, :3], atol=1e-5), node.name
+        assert np.allclose(node.translation, bind[:3, 3], atol=1e-5), node.name
+    assert [n.name for n in gltf.nodes[:-1]] == list(skeleton_joints())
+
+
+@pytest.mark.parametrize("diagonal", [(1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1)])
+def test_half_turns_make_unit_quaternions_of_their_axis(diagonal):
+    from game.content.models import _quaternion
+
+    q = np.array(_quaternion(np.diag(np.array(diagonal, dtype=float))))
+    axis = [i for i, d in enumerate(diagonal) if d == 1]
+    expected = np.zeros(4)
+    expected[axis[0] if len(axis) == 1 else 3] = 1.0  # a half turn about the kept axis
+    assert np.allclose(np.abs(q), expected)

@@ -79,8 +79,10 @@ def silhouettes(renderer, ids) -> dict[str, np.ndarray]:
     masks = {}
     for cid in ids:
         ch = content.characters[cid]
+        # the generated body, to be painted one colour: the shipped .glb bodies are the same
+        # meshes (tests/content/test_models.py) with the kit baked in
         look = replace(body_look(ch, GREEN, GREEN), shirt=GREEN, shorts=GREEN, socks=GREEN,
-                       gloves=GREEN, skin=GREEN, hair_colour=GREEN)
+                       gloves=GREEN, skin=GREEN, hair_colour=GREEN, model=None)
         caps = KeeperBody(KeeperSpec(**ch.keeper_numbers())).capsules.copy()
         frame = samples.sample_frame("select", 1.0)
         body = BodyView(caps, PART_NAMES, GREEN, GREEN, look=look)
