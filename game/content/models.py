@@ -56,9 +56,9 @@ class Model:
     """A skinned mesh in its bind pose, in skeleton order.
 
     positions, normals, colours: (V, 3) float32, metres and 0..1; joints: (V, 4) indices into
-    `joint_names` (skeleton_joints() order); weights: (V, 4) float32; triangles: (T, 3) uint32;
-    inverse_binds: (J, 4, 4) float32, one a joint of `joint_names` (row-major here; glTF stores
-    them column-major).
+    `joint_names` (skeleton_joints() order: pairs of NAME, NAME_tip); weights: (V, 4) float32;
+    triangles: (T, 3) uint32; inverse_binds: (J, 4, 4) float32, one a joint of `joint_names`
+    (row-major here; glTF stores them column-major).
     """
 
     positions: np.ndarray

@@ -19,7 +19,6 @@ import numpy as np
 
 from game.render.skinning import VERTEX_FLOATS, Mesh, _layout, bone_matrices, skin
 
-TIP = "_tip"  # game.content.models.TIP: the renderer reads the model's arrays, not content
 FRONT = (0.0, 0.0, 1.0)  # a model faces +z (glTF's front, and the keeper's)
 
 
@@ -28,10 +27,11 @@ class NoSkeleton(ValueError):
 
 
 def _joint_slots(joint_names: tuple[str, ...], names: tuple[str, ...]) -> np.ndarray:
-    """(K, 2): each part's joint and tip joint in `joint_names`."""
-    index = {n: i for i, n in enumerate(joint_names)}
+    """(K, 2): each part's joint and its tip joint in `joint_names`, which come in pairs
+    (game.content.models.skeleton_joints: NAME, NAME_tip, part by part)."""
+    index = {n: 2 * i for i, n in enumerate(joint_names[0::2])}
     try:
-        return np.array([(index[n], index[n + TIP]) for n in names], dtype=np.int64)
+        return np.array([(index[n], index[n] + 1) for n in names], dtype=np.int64)
     except KeyError as exc:
         raise NoSkeleton(f"the model has no joint {exc.args[0]}") from None
 
