@@ -3,10 +3,12 @@
 It draws the plain frame description that states hand it (`game.frame.Frame`); it never reaches
 into physics or rules. `null.NullRenderer` stands in for it under SDL's dummy driver.
 
-May import: OpenGL, pygame (window, fonts, images), numpy, game.frame. The one exception is
-`samples` (development frames for the tests and the render benchmark), which reads a real
-`game.physics.MatchWorld` when there is one. Modules: `gl` (GLRenderer and its passes),
-`stadium` / `meshes` / `bodies` (geometry as numpy, no GL), `camera` (the projection maths
-tests share), `programs` / `shaders` (GLSL), `gpu` (buffers, textures, counted draws), `text`
-and `ui` (cached font textures, HUD, menus), `window` (the context, F11, resizing, pixels, PNGs).
+May import: OpenGL, pygame (window, fonts, images), numpy, game.frame. Two exceptions:
+`samples` (development frames for the tests and the render benchmark) reads a real
+`game.physics.MatchWorld` when there is one, and `skinned_model.model_of_mesh` (the tool side
+of a character's glTF body) builds a `game.content.models.Model`. Modules: `gl` (GLRenderer and
+its passes), `stadium` / `meshes` / `bodies` / `skinning` / `skinned_model` (geometry as numpy,
+no GL), `camera` (the projection maths tests share), `programs` / `shaders` (GLSL), `gpu`
+(buffers, textures, counted draws), `text` and `ui` (cached font textures, HUD, menus),
+`window` (the context, F11, resizing, pixels, PNGs).
 """
