@@ -98,6 +98,17 @@ def mesh_from_model(model, names: tuple[str, ...], sizes: tuple) -> tuple[Mesh, 
     return Mesh(verts, tris, names), lengths
 
 
+def _rigid_inverse(m: np.ndarray) -> np.ndarray:
+    """Inverses of rotation-and-translation matrices, by transposing (no LAPACK, whose last
+    bits may differ from machine to machine: the shipped files are compared byte for byte)."""
+    out = np.zeros_like(m)
+    rt = m[:, :3, :3].transpose(0, 2, 1)
+    out[:, :3, :3] = rt
+    out[:, :3, 3] = -np.einsum("kij,kj->ki", rt, m[:, :3, 3])
+    out[:, 3, 3] = 1.0
+    return out
+
+
 def model_of_mesh(mesh: Mesh, capsules: np.ndarray, names: tuple[str, ...],
                   joint_names: tuple[str, ...], rest_lengths: np.ndarray):
     """`mesh` (made for `rest_lengths`, torso radii) posed on `capsules` as a bind-pose model
@@ -134,5 +145,5 @@ def model_of_mesh(mesh: Mesh, capsules: np.ndarray, names: tuple[str, ...],
                   colours=mesh.vertices[:, 6:9].astype(np.float32), joints=joints,
                   weights=weights, triangles=np.asarray(mesh.triangles, dtype=np.uint32),
                   joint_names=tuple(joint_names),
-                  inverse_binds=np.linalg.inv(nodes).astype(np.float32))
+                  inverse_binds=_rigid_inverse(nodes).astype(np.float32))
     return model, nodes
