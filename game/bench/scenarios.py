@@ -151,10 +151,10 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
 def went_through(world: MatchWorld) -> bool:
     """The ball crossed the line inside the mouth and its centre ended outside the net.
 
-    Outside means beyond the nearest net node along that node's outward normal in the rest
-    shape (the normal pointing away from the middle of the goal), with no net further out
-    along that line: a ball the net holds in a deep bulge or a fold is still inside; one that
-    slipped between nodes is not.
+    Outside means outside the box of the rest shape and beyond the nearest net node along
+    that node's outward normal in the rest shape (the normal pointing away from the middle of
+    the goal), with no net further out along that line: a ball the net holds in a deep bulge
+    or a fold is still inside; one that slipped between nodes is not.
     """
     if not world.finite:
         return True
@@ -176,6 +176,10 @@ def went_through(world: MatchWorld) -> bool:
     for corner in range(3):
         np.add.at(normals, tri[:, corner], faces)
     p = world.ball_position
+    # a centre inside the box of the rest shape has not gone through: the net's nodes swing
+    # past a ball falling inside the goal (the nearest one's normal then says "beyond")
+    if bool(((p > rest.min(axis=0)) & (p < rest.max(axis=0))).all()):
+        return False
     nearest = int(np.argmin(((net.positions - p) ** 2).sum(axis=1)))
     n = normals[nearest] / max(float(np.linalg.norm(normals[nearest])), 1e-12)
     if float((p - net.positions[nearest]) @ n) <= 0.0:

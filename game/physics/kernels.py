@@ -716,6 +716,44 @@ def ball_held(ball, caps1, alpha, caps0):
         ball[B_POS + c] = a + t * (b - a) + ball[B_HOLD + c]
 
 
+@njit(cache=True, inline="always")
+def contact_impulse(bx, by, bz, vx, vy, vz, nx, ny, nz, w, w_ball, mu):
+    """The impulses of one ball-mass contact along n (ball toward mass), on the ball's velocity
+    b and the mass's v (inverse masses w_ball, w): a perfectly inelastic normal impulse
+    j = max(0, (b - v) . n) / (w + W), then Coulomb friction jt = min(|v_t| / (w + W), mu j)
+    against the sliding velocity. Returns the new b, the new v and the kinetic energy taken,
+    j vn / 2 + jt |v_t| - jt^2 (w + W) / 2 >= 0. Momentum is kept to rounding. The springs
+    (net_ball_collide) and XPBD (xpbd.net_ball_collide_positions) both use it."""
+    lost = 0.0
+    vn = (bx - vx) * nx + (by - vy) * ny + (bz - vz) * nz
+    if vn > 0.0:
+        j = vn / (w + w_ball)
+        vx += w * j * nx
+        vy += w * j * ny
+        vz += w * j * nz
+        bx -= w_ball * j * nx
+        by -= w_ball * j * ny
+        bz -= w_ball * j * nz
+        lost += 0.5 * j * vn
+        # Coulomb friction of the twine: a tangential impulse toward sticking, at most
+        # mu j; it too is shared by the masses, and it only takes kinetic energy
+        tx = bx - vx
+        ty = by - vy
+        tz = bz - vz
+        vt = math.sqrt(tx * tx + ty * ty + tz * tz)
+        if vt > 1e-12:
+            jt = min(vt / (w + w_ball), mu * j)
+            k = jt / vt
+            vx += w * k * tx
+            vy += w * k * ty
+            vz += w * k * tz
+            bx -= w_ball * k * tx
+            by -= w_ball * k * ty
+            bz -= w_ball * k * tz
+            lost += jt * vt - 0.5 * jt * jt * (w + w_ball)
+    return bx, by, bz, vx, vy, vz, lost
+
+
 @njit(cache=True)
 def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
     """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
@@ -768,66 +806,72 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
         ball[B_POS] -= w_ball * share * nx
         ball[B_POS + 1] -= w_ball * share * ny
         ball[B_POS + 2] -= w_ball * share * nz
-        vn = ((ball[B_VEL] - vel[i, 0]) * nx + (ball[B_VEL + 1] - vel[i, 1]) * ny
-              + (ball[B_VEL + 2] - vel[i, 2]) * nz)
-        if vn > 0.0:
-            j = vn / (w + w_ball)
-            vel[i, 0] += w * j * nx
-            vel[i, 1] += w * j * ny
-            vel[i, 2] += w * j * nz
-            ball[B_VEL] -= w_ball * j * nx
-            ball[B_VEL + 1] -= w_ball * j * ny
-            ball[B_VEL + 2] -= w_ball * j * nz
-            lost += 0.5 * j * vn
-            # Coulomb friction of the twine: a tangential impulse toward sticking, at most
-            # mu j; it too is shared by the masses, and it only takes kinetic energy
-            tx = ball[B_VEL] - vel[i, 0]
-            ty = ball[B_VEL + 1] - vel[i, 1]
-            tz = ball[B_VEL + 2] - vel[i, 2]
-            vt = math.sqrt(tx * tx + ty * ty + tz * tz)
-            if vt > 1e-12:
-                jt = min(vt / (w + w_ball), prm[P_NET_MU] * j)
-                k = jt / vt
-                vel[i, 0] += w * k * tx
-                vel[i, 1] += w * k * ty
-                vel[i, 2] += w * k * tz
-                ball[B_VEL] -= w_ball * k * tx
-                ball[B_VEL + 1] -= w_ball * k * ty
-                ball[B_VEL + 2] -= w_ball * k * tz
-                lost += jt * vt - 0.5 * jt * jt * (w + w_ball)
+        (ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0], vel[i, 1], vel[i, 2],
+         took) = contact_impulse(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0],
+                                 vel[i, 1], vel[i, 2], nx, ny, nz, w, w_ball, prm[P_NET_MU])
+        lost += took
     stats[S_E_CONTACT] += lost
     return pushed
 
 
 @njit(cache=True)
-def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
-    """The seed's reaction counting only masses inside the ball (XPBD's contact calls this)."""
-    return net_ball_reaction_within(pos, pos[:0], ball, prm, dt, lo, hi, stats, prm[P_RADIUS])
+def free_net_inverse_mass(inv_mass, mass):
+    """1 / (total mass) of a net with no tied mass, 0 when anything ties it to the frame.
+
+    What takes the momentum the taut-net reaction removes from the ball (issue 15): a net tied
+    to the goal frame hands it on to the frame (the Earth: infinite mass); a free net, nothing
+    outside it, takes it as a whole (net_ball_reaction_within)."""
+    total = 0.0
+    for i in range(inv_mass.shape[0]):
+        if inv_mass[i] == 0.0:
+            return 0.0
+        total += mass[i]
+    return 1.0 / total if total > 0.0 else 0.0
 
 
 @njit(cache=True)
-def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
+def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats, shell):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
-    The push is along the depth-weighted mean direction from the masses within `shell` of the
-    centre (r or more) to the centre, by the depth needed to clear those inside r but at most
-    the ball's own motion into them this substep; the ball loses its speed into the net along
-    that direction and a share of its sliding speed to friction: a taut net stops the ball like
-    a wall with no bounce, never speeding it up.
-    XPBD passes shell = r; so does the springs' contact since issue 15 (its old r + delta / 2
-    shell stopped the ball on masses the impulses had already given its speed).
-    With the masses' velocities given (`vel` not empty: the springs' momentum-exchanging
-    contact, issue 15), the ball loses only its normal speed relative to the held masses'
-    mean: net_ball_collide's impulses gave them the ball's speed, and what they kept after
-    the constraint is what the taut net lets through; the rest is the constraint's (the
-    frame's, through the pins) and is the one place the springs' contact still takes
-    momentum from the ball without handing it to a mass (docs/PHYSICS.md).
+    The push is along the depth-weighted mean direction n from the masses within `shell` of
+    the centre (r or more) to the centre, by the depth needed to clear those inside r but at
+    most the ball's own motion into them this substep (positions only: no momentum).
+    Then an impulse along n takes the ball's normal speed relative to what holds those masses,
+    and a share P_NET_FRICTION of its sliding speed (friction of the twine): a taut net stops
+    the ball like a wall with no bounce, never speeding it up. Who takes that momentum
+    (issue 15: nothing is taken that nobody receives):
+      * a net tied to the frame (w_net = 0, free_net_inverse_mass): the frame, through the
+        pins, as the taut springs would carry it; the ball keeps the held masses' mean normal
+        speed (what the taut net lets through), and its sliding speed is measured against the
+        frame, at rest;
+      * a free net (w_net = 1 / its mass): the whole net, as one body of its mass: the normal
+        impulse j = x / (W + w_net), x the smaller of the ball's normal speed relative to the
+        held masses' mean and relative to the net's centre of mass V, and a tangential one of
+        P_NET_FRICTION x the sliding speed relative to V over (W + w_net); every free mass gets
+        the same velocity change. Momentum is kept to rounding, the kinetic energy drops.
+    The kinetic energy the impulses take is added to stats[S_E_CONTACT].
     Returns the largest depth of a mass still inside the ball afterwards (the residual).
     """
     r = prm[P_RADIUS]
     r2 = r * r
     shell2 = shell * shell
-    relative = vel.shape[0] > 0
+    w_ball = 1.0 / prm[P_MASS]
+    m_ball = prm[P_MASS]
+    free = w_net > 0.0
+    n_all = pos.shape[0]
+    # the free net's momentum, and the velocity change every one of its masses gets
+    px = 0.0
+    py = 0.0
+    pz = 0.0
+    if free:
+        for i in range(n_all):
+            px += mass[i] * vel[i, 0]
+            py += mass[i] * vel[i, 1]
+            pz += mass[i] * vel[i, 2]
+    gx = 0.0
+    gy = 0.0
+    gz = 0.0
+    ke0 = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
     for _round in range(2):
         cx = ball[B_POS]
         cy = ball[B_POS + 1]
@@ -849,11 +893,10 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
             if not d2 < shell2:
                 continue
             found = True
-            if relative:
-                held += 1
-                ux += vel[i, 0]
-                uy += vel[i, 1]
-                uz += vel[i, 2]
+            held += 1
+            ux += vel[i, 0] + gx
+            uy += vel[i, 1] + gy
+            uz += vel[i, 2] + gz
             d = math.sqrt(d2)
             deepest = max(deepest, r - d)
             if d > 1e-9:
@@ -868,7 +911,7 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
                 sy += r * fy
                 sz += r * fz
         if not found:
-            return 0.0
+            break
         nx, ny, nz = unit_or(sx, sy, sz, 0.0, 0.0, -1.0)  # from the ball toward the masses
         if _round == 0:
             stats[S_HELD_DEPTH] = max(stats[S_HELD_DEPTH], deepest)
@@ -891,23 +934,56 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
         # would lift the ball, i.e. add energy, and make a ball at rest in the net hop about
         vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         push = min(push, prm[P_PUSH_LIMIT] + max(vn, 0.0) * dt)
-        if held > 0:  # what the held masses move at along n, the ball keeps
-            vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
         ball[B_POS] -= push * nx
         ball[B_POS + 1] -= push * ny
         ball[B_POS + 2] -= push * nz
-        if vn > 0.0:
-            ball[B_VEL] -= vn * nx
-            ball[B_VEL + 1] -= vn * ny
-            ball[B_VEL + 2] -= vn * nz
-            vn = 0.0
-            if held > 0:
-                vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
-        # friction of the twine: the sliding part of the velocity shrinks (never grows)
-        keep = 1.0 - prm[P_NET_FRICTION]
+        if not free:
+            vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
+            if vn > 0.0:
+                ball[B_VEL] -= vn * nx
+                ball[B_VEL + 1] -= vn * ny
+                ball[B_VEL + 2] -= vn * nz
+            vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+            # friction of the twine: the sliding part of the velocity shrinks (never grows)
+            keep = 1.0 - prm[P_NET_FRICTION]
+            for c in range(3):
+                normal = vn * (nx, ny, nz)[c]
+                ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
+            continue
+        # a free net: impulses between the ball and the net as one body (mass 1 / w_net)
+        vx_net = px * w_net + gx
+        vy_net = py * w_net + gy
+        vz_net = pz * w_net + gz
+        rx = ball[B_VEL] - vx_net
+        ry = ball[B_VEL + 1] - vy_net
+        rz = ball[B_VEL + 2] - vz_net
+        x = min(vn - (ux * nx + uy * ny + uz * nz) / held, rx * nx + ry * ny + rz * nz)
+        k = max(0.0, x) / (w_ball + w_net)
+        rn = rx * nx + ry * ny + rz * nz
+        f = prm[P_NET_FRICTION] / (w_ball + w_net)
         for c in range(3):
-            normal = vn * (nx, ny, nz)[c]
-            ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
+            nc = (nx, ny, nz)[c]
+            slide = (rx, ry, rz)[c] - rn * nc
+            j = k * nc + f * slide  # the impulse the ball gives the net
+            ball[B_VEL + c] -= w_ball * j
+            if c == 0:
+                gx += w_net * j
+            elif c == 1:
+                gy += w_net * j
+            else:
+                gz += w_net * j
+    ke_ball = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+    if free and (gx != 0.0 or gy != 0.0 or gz != 0.0):
+        # what the net's kinetic energy gained: P . g + M |g|^2 / 2
+        gained = px * gx + py * gy + pz * gz + 0.5 * (gx * gx + gy * gy + gz * gz) / w_net
+        stats[S_E_CONTACT] += ke0 - ke_ball - gained
+        for i in range(n_all):
+            if mass[i] > 0.0:
+                vel[i, 0] += gx
+                vel[i, 1] += gy
+                vel[i, 2] += gz
+    elif not free:
+        stats[S_E_CONTACT] += ke0 - ke_ball
     depth = 0.0
     cx = ball[B_POS]
     cy = ball[B_POS + 1]
@@ -988,6 +1064,7 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
                 and lo_x - margin < ball[B_POS] < hi_x + margin
                 and lo_y - margin < ball[B_POS + 1] < hi_y + margin
                 and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
+    w_net = free_net_inverse_mass(inv_mass, mass) if near_net else 0.0
     vertex_normals(pos, tri, tri_runs, normals, force)
     for sub in range(n_sub):
         time = time0 + (sub + 1) * dt
@@ -1028,7 +1105,8 @@ def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring
         if near_net and touching:
             # only masses inside the ball (not the seed's r + delta / 2 shell): the shell
             # stopped the ball on masses the impulses had already given its speed
-            depth = net_ball_reaction_within(pos, vel, ball, prm, ball_dt, 0, n_nodes, stats, r)
+            depth = net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
+                                             n_nodes, stats, r)
             if ball[B_POS + 1] < r:
                 ball[B_POS + 1] = r
             stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)

@@ -13,11 +13,12 @@ early once they hold: a pass moved no mass by more than `STILL_SHARE` of the pre
 `constraint_tolerance` times the shortest rest length (12 um on the net), and no net mass was
 in the ball.
 Provot's critical rate stays, as a hard (zero-compliance) limit on structural and shear
-lengths inside the same pass. The ball is one more constrained body: a net mass inside it is
-pushed to r + delta and the ball takes its mass-weighted share of the correction; masses the
-taut net still holds inside the ball, and tied masses (rear bar, pegs) it reaches, then push
-it back by the seed's reaction rule (a node weighs 1/200 of the ball, too little for a few
-Gauss-Seidel passes to stop it alone).
+lengths inside the same pass. The ball meets the net through the springs' contact, the same
+model and numbers (issue 15): kernels.contact_impulse's inelastic impulse and twine friction
+between the ball and each mass inside it, the overlap split by inverse mass as positions only
+(net_ball_collide_positions: a mass's velocity is (x - x_prev) / dt, so x_prev is moved to
+carry it), then kernels.net_ball_reaction_within on masses the taut net still holds inside the
+ball, with their velocities.
 Pinned masses have zero inverse mass and never move. Unlike the springs, this has no stability
 bound on dt (`Small Steps in Physics Simulation`, Macklin et al. 2019: it trades that for
 stiffness lost when iterations or substeps are few).
@@ -198,21 +199,22 @@ def update_velocities(pos, vel, prev, inv_mass, inv_dt):
 
 
 @njit(cache=True)
-def ball_contacts(pos, inv_mass, ball, prm, shift):
-    """Net masses inside the ball go to r + delta; the ball takes its mass-weighted share.
+def net_ball_collide_positions(pos, prev, inv_mass, ball, prm, dt, stats):
+    """kernels.net_ball_collide for a solver on positions: the same contact, the same numbers.
 
-    A contact constraint C = |x - c| - (r + delta) >= 0 with zero compliance between a mass
-    (inverse mass w) and the ball (1 / M). A mass exactly at the centre goes along the ball's
-    motion (no division by zero). The ball's position moves at once (Gauss-Seidel) and its
-    displacement is summed into `shift` for the velocity update. Returns how many masses were
-    inside the ball, tied ones included: those stay put and leave the ball to the reaction
-    (counting only free ones let a ball through the pinned rear bar untouched).
+    A mass's velocity is (x - x_prev) / dt. The overlap r + delta - d is split by inverse
+    mass between the mass and the ball as positions only (x_prev moves with x: no velocity,
+    no momentum), then kernels.contact_impulse exchanges the inelastic normal impulse and the
+    twine's friction between the ball's velocity and the mass's, which x_prev is moved to
+    carry. Tied masses are counted and left to the reaction. Returns how many were inside.
     """
     r = prm[K.P_RADIUS]
     gap = r + prm[K.P_DELTA]
     w_ball = 1.0 / prm[K.P_MASS]
+    inv_dt = 1.0 / dt
     r2 = r * r
     pushed = 0
+    lost = 0.0
     for i in range(pos.shape[0]):
         dx = pos[i, 0] - ball[K.B_POS]
         dy = pos[i, 1] - ball[K.B_POS + 1]
@@ -232,19 +234,23 @@ def ball_contacts(pos, inv_mass, ball, prm, shift):
         else:
             nx, ny, nz = K.unit_or(ball[K.B_VEL], ball[K.B_VEL + 1], ball[K.B_VEL + 2],
                                    0.0, 0.0, -1.0)
-        dl = (gap - d) / (w + w_ball)
-        pos[i, 0] += w * dl * nx
-        pos[i, 1] += w * dl * ny
-        pos[i, 2] += w * dl * nz
-        bx = w_ball * dl * nx
-        by = w_ball * dl * ny
-        bz = w_ball * dl * nz
-        ball[K.B_POS] -= bx
-        ball[K.B_POS + 1] -= by
-        ball[K.B_POS + 2] -= bz
-        shift[0] -= bx
-        shift[1] -= by
-        shift[2] -= bz
+        share = (gap - d) / (w + w_ball)
+        for c in range(3):
+            move = w * share * (nx, ny, nz)[c]
+            pos[i, c] += move
+            prev[i, c] += move
+            ball[K.B_POS + c] -= w_ball * share * (nx, ny, nz)[c]
+        (ball[K.B_VEL], ball[K.B_VEL + 1], ball[K.B_VEL + 2], vx, vy, vz,
+         took) = K.contact_impulse(ball[K.B_VEL], ball[K.B_VEL + 1], ball[K.B_VEL + 2],
+                                   (pos[i, 0] - prev[i, 0]) * inv_dt,
+                                   (pos[i, 1] - prev[i, 1]) * inv_dt,
+                                   (pos[i, 2] - prev[i, 2]) * inv_dt,
+                                   nx, ny, nz, w, w_ball, prm[K.P_NET_MU])
+        prev[i, 0] = pos[i, 0] - vx * dt
+        prev[i, 1] = pos[i, 1] - vy * dt
+        prev[i, 2] = pos[i, 2] - vz * dt
+        lost += took
+    stats[K.S_E_CONTACT] += lost
     return pushed
 
 
@@ -285,15 +291,13 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
                 rest, compliance, lam, max_len, n_constrained, n_structural, n_shear, tri,
                 tri_runs, c_wind, c_skin, c_damp, normals, work, ball, track, segs, caps0, caps1,
                 catchable, events, stats):
-    """One match frame with the net under XPBD: the same ball, posts, keeper and bookkeeping
-    as kernels.match_frame, the net solved on positions with the ball as a constrained body.
+    """One match frame with the net under XPBD: the same ball, posts, keeper, contact and
+    bookkeeping as kernels.match_frame, the net solved on positions.
 
     Per substep: predict the net; fly the ball and bounce it off ground, posts and keeper; then
-    up to `iterations` passes of (distance constraints, ball contacts, ground), stopping once
-    both hold; while touching, a
-    last distance pass and the seed's reaction (kernels.net_ball_reaction); velocities from
-    the position change. The ball's share of the contact corrections goes into its velocity
-    only where it slows the ball (never a bounce back out, never faster).
+    up to `iterations` passes of (distance constraints, ball-net contact, ground), stopping
+    once both hold; while touching, a last distance pass; velocities from the position change;
+    then the taut net's reaction (kernels.net_ball_reaction_within, the springs' own).
     """
     gravity = prm[K.P_GRAVITY]
     inv_dt = 1.0 / dt
@@ -307,8 +311,8 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     stats[K.S_PENETRATION] = 0.0
     stats[K.S_CONTACT_SUBSTEPS] = 0.0
     stats[K.S_HELD_DEPTH] = 0.0
+    stats[K.S_E_CONTACT] = 0.0
     residual = 0.0
-    shift = np.zeros(3)
     lo = np.full(3, 1e30)
     hi = np.full(3, -1e30)
     for i in range(n_nodes):
@@ -320,6 +324,7 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
     near_net = n_nodes > 0 and active
     for c in range(3):
         near_net = near_net and lo[c] - margin < ball[K.B_POS + c] < hi[c] + margin
+    w_net = K.free_net_inverse_mass(inv_mass, mass) if near_net else 0.0
     if n_nodes > 0:
         K.vertex_normals(pos, tri, tri_runs, normals, work)
     for sub in range(n_sub):
@@ -340,7 +345,6 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
                               stats)
                 K.track_line(ball, prev_z, prm, time, track)
         lam[:] = 0.0
-        shift[:] = 0.0
         touching = False
         entry_speed = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2
                               + ball[K.B_VEL + 2] ** 2)
@@ -350,38 +354,31 @@ def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mas
                                        n_constrained, inv_dt2)
             pushed = 0
             if near_net and ball[K.B_CAUGHT] < 0.0:
-                pushed = ball_contacts(pos, inv_mass, ball, prm, shift)
+                pushed = net_ball_collide_positions(pos, prev, inv_mass, ball, prm, dt, stats)
                 if pushed > 0:
                     touching = True
             ground_project(pos, inv_mass)
             if moved_since(pos, before) < still and pushed == 0:
                 break  # as the springs' rounds: stop once constraints and contacts hold
         if touching:
-            # the taut net's hold: one more distance pass, then the seed's reaction pushes the
-            # ball out of masses the limits keep inside it (GS alone cannot: at 200:1 the
-            # ball's share of each contact is 0.6%, and a 30 m/s ball went through the net)
+            # the constraint goes last, as in the springs' rounds
             residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
                                        n_constrained, inv_dt2)
-            depth = K.net_ball_reaction(pos, ball, prm, ball_dt, 0, n_nodes, stats)
+        if n_nodes > 0:
+            update_velocities(pos, vel, prev, inv_mass, inv_dt)
+        if touching:
+            # the springs' reaction on the masses the limits keep inside the ball (GS alone
+            # cannot stop it: at 200:1 the ball's share of each contact is 0.6%)
+            depth = K.net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
+                                               n_nodes, stats, r)
             if ball[K.B_POS + 1] < r:
                 ball[K.B_POS + 1] = r
-            # the ball's share of the contacts as velocity (PBD: v = dx / dt), kept only where
-            # it slows the ball: a net may stop it, never throw it back out or speed it up
-            v2 = ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2 + ball[K.B_VEL + 2] ** 2
-            if v2 > 1e-12:
-                along = (shift[0] * ball[K.B_VEL] + shift[1] * ball[K.B_VEL + 1]
-                         + shift[2] * ball[K.B_VEL + 2]) * inv_dt / v2
-                if along < 0.0:
-                    keep = max(0.0, 1.0 + along)
-                    for c in range(3):
-                        ball[K.B_VEL + c] *= keep
             stats[K.S_PENETRATION] = max(stats[K.S_PENETRATION], depth)
             stats[K.S_CONTACT_SUBSTEPS] += 1.0
             if time - ball[K.B_IN_NET] > 0.15 and entry_speed > 1.0:
                 K.add_event(events, stats, K.EV_NET, time, entry_speed)
             ball[K.B_IN_NET] = time
         if n_nodes > 0:
-            update_velocities(pos, vel, prev, inv_mass, inv_dt)
             K.ground_pass(pos, vel, inv_mass)
     K.frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats)
 

@@ -137,9 +137,9 @@ def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, 
 
 
 def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net_is_not():
-    # XPBD at 40 substeps rolls the corner shot down onto the ground behind the back net's
+    # the springs at 80 substeps drop the corner shot onto the ground behind the back net's
     # rest plane, the net wrapped behind it: the nearest node's normal there points down
-    held = S.run("top_corner_40", A.setting("substeps", 40, "xpbd"), 1.0)
+    held = S.run("top_corner_40", A.setting("substeps", 80, "springs"), 1.0)
     assert held.ball_position[2] < -A.BASE.net_depth  # deeper than the rest shape's back
     assert not held.tunnelled
     through = S.run("top_corner_40", A.setting("mesh", 0.24, "springs"), 1.0)

@@ -2,8 +2,8 @@
 
 One contact pass (net_ball_collide) keeps the total momentum of ball and masses to rounding and
 books exactly the energy it takes; an isolated contact (no gravity, no pins, no air, no
-damping) never gains energy, but over whole frames does NOT yet keep momentum to 1e-9 (the
-taut-net reaction: an xfail that turns into a failure once it does); a 30 m/s shot into the
+damping) never gains energy and keeps the total momentum to 1e-9 over whole frames (the
+taut-net reaction hands what it takes to the free net as a whole); a 30 m/s shot into the
 middle of the back net is taken by the net: it bulges and the ball stays in the goal.
 """
 
@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from game.physics import FRAME_DT, MatchWorld, Shot, get_preset
+from game.physics import FRAME_DT, MatchWorld, Shot, get_preset, xpbd
 from game.physics import kernels as K
 from game.physics.cloth import grid_cloth
 from game.physics.constants import BALL_RADIUS, GOAL_HALF_WIDTH
@@ -96,8 +96,9 @@ def free_patch_world(speed: float):
     return world, prm, patch, ball
 
 
-def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
+def run_patch(world, prm, patch, ball, frames: int, n_sub: int, solver: str = "springs"):
     a = MatchWorld._cloth_arrays(patch)
+    x = xpbd.prepare(patch)
     track = np.full(K.N_TRACK, -1.0)
     caps = world.keeper_capsules
     stats = np.zeros(K.N_STATS)
@@ -107,12 +108,21 @@ def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
     booked = 0.0
     for f in range(frames):
         stats[K.S_EVENTS] = 0.0
-        K.match_frame(n_sub, FRAME_DT / n_sub, f * FRAME_DT, prm, a["pos"], a["vel"],
-                      a["inv_mass"], a["mass"], a["springs"], a["spring_runs"], a["stiffness"],
-                      a["rest"], a["max_len"], a["n_con"], a["tether_start"], a["anchor"],
-                      a["tether"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
-                      a["c_wind"], a["c_skin"], a["c_damp"], a["force"], a["normals"], ball,
-                      track, world._segs, caps, caps, world._catchable, events, stats)
+        if solver == "xpbd":
+            xpbd.match_frame(n_sub, FRAME_DT / n_sub, int(prm[K.P_ITERATIONS]), f * FRAME_DT,
+                             prm, a["pos"], a["vel"], x.prev, a["inv_mass"], a["mass"],
+                             a["springs"], a["rest"], x.compliance, x.lam, a["max_len"],
+                             a["n_con"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
+                             a["c_wind"], a["c_skin"], a["c_damp"], a["normals"], a["force"],
+                             ball, track, world._segs, caps, caps, world._catchable, events,
+                             stats)
+        else:
+            K.match_frame(n_sub, FRAME_DT / n_sub, f * FRAME_DT, prm, a["pos"], a["vel"],
+                          a["inv_mass"], a["mass"], a["springs"], a["spring_runs"], a["stiffness"],
+                          a["rest"], a["max_len"], a["n_con"], a["tether_start"], a["anchor"],
+                          a["tether"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
+                          a["c_wind"], a["c_skin"], a["c_damp"], a["force"], a["normals"], ball,
+                          track, world._segs, caps, caps, world._catchable, events, stats)
         booked += stats[K.S_E_CONTACT]
         v = ball[K.B_VEL:K.B_VEL + 3]
         energies.append(0.5 * BALL_MASS * float(v @ v) + patch.energy(gravity=0.0))
@@ -120,29 +130,34 @@ def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
     return drift / np.linalg.norm(p0), energies, booked
 
 
+SOLVERS = ("springs", "xpbd")
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize("speed", [8.0, 30.0])
-def test_an_isolated_contact_never_gains_energy(speed):
+def test_an_isolated_contact_never_gains_energy(speed, solver):
     world, prm, patch, ball = free_patch_world(speed)
     e0 = 0.5 * BALL_MASS * speed**2 + patch.energy(gravity=0.0)
-    _, energies, booked = run_patch(world, prm, patch, ball, 40, 16)
+    _, energies, booked = run_patch(world, prm, patch, ball, 40, 16, solver)
     assert max(energies) <= e0 * (1.0 + 1e-12)
     assert booked > 0.0  # the ball did hit the patch (the impulses booked their loss)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 15 part 1 not met: the reaction on masses the "
-                   "constraint holds inside the ball still takes the ball's normal speed "
-                   "relative to them without handing it to a mass (46% of the momentum at "
-                   "8 m/s, docs/PHYSICS.md)")
+@pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize("speed", [8.0, 30.0])
-def test_an_isolated_contact_keeps_momentum_to_1e_9(speed):
+def test_an_isolated_contact_keeps_momentum_to_1e_9(speed, solver):
     world, prm, patch, ball = free_patch_world(speed)
-    drift, _, _ = run_patch(world, prm, patch, ball, 40, 16)
+    drift, _, _ = run_patch(world, prm, patch, ball, 40, 16, solver)
     assert drift < 1e-9
+    # and the momentum did change hands: the patch carries a good share of it away
+    carried = (patch.masses[:, None] * patch.velocities).sum(axis=0)[2]
+    assert carried < -0.2 * BALL_MASS * speed
 
 
-@pytest.fixture(scope="module")
-def shot_30():
-    world = MatchWorld(flags=0, goalkeeper=False)
+@pytest.fixture(scope="module", params=SOLVERS)
+def shot_30(request):
+    world = MatchWorld(preset=get_preset("medium", solver=request.param), flags=0,
+                       goalkeeper=False)
     world.kick(Shot(30.0, 0.0, 1.2))
     bulge = 0.0
     for _ in range(int(round(2.5 / FRAME_DT))):
