@@ -1,7 +1,8 @@
 """numba kernels: flat loops over contiguous float64 arrays, compiled once with cache=True.
 
 Two entry points are called per frame: `cloth_frame` (a cloth on its own: the flags) and
-`match_frame` (ball, net, posts, keeper together, because they touch). Both run all substeps of
+game.physics.driver.match_frame (ball, net, posts, keeper together, because they touch),
+which both solvers share and which is made of the pieces here. Both run all substeps of
 a frame inside one call, so the Python around them never loops over particles or substeps.
 No fastmath: it would delete the NaN checks and change results between machines.
 
@@ -89,7 +90,20 @@ S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the fra
 S_HELD_DEPTH = 7  # deepest mass the constraint held inside the ball before the reaction (m)
 S_BOUND_ROUNDS = 8  # extra constraint-only rounds this frame took to hold the bound (hold_bound)
 S_E_CONTACT = 9  # J the ball-net contact impulses dissipated this frame (net_ball_collide)
-N_STATS = 10
+# the energy ledger (driver.match_frame, with P_DIAGNOSTICS on and the ball near the net): J of
+# mechanical energy (ball and net kinetic, net elastic, both gravitational) each stage removed
+S_LEDGER_DAMPING = 10  # the net's forces: viscous damping and air (cloth_forces / predict)
+S_LEDGER_CONSTRAINT = 11  # Provot / tethers (springs), the position solve (XPBD)
+S_LEDGER_CONTACT = 12  # ball-net impulses, and the taut net's reaction
+S_LEDGER_OTHER = 13  # the ball's air, ground, posts and keeper; the net on the ground
+S_LEDGER_ON = 14  # 1.0 when this frame kept the ledger
+S_LEDGER_BALL0 = 15  # the ball's kinetic energy at the frame's start (J)
+S_LEDGER_BALL1 = 16  # ... at its end
+S_LEDGER_NET0 = 17  # the net's kinetic + elastic energy at the frame's start (J)
+S_LEDGER_NET1 = 18  # ... at its end
+S_LEDGER_PE0 = 19  # ball + net gravitational energy at the frame's start (J)
+S_LEDGER_PE1 = 20  # ... at its end
+N_STATS = 21
 
 # event kinds (rows of events: kind, time, speed)
 EV_POST = 1.0
@@ -1017,105 +1031,151 @@ def track_line(ball, prev_z, prm, time, track):
         track[T_GOAL_TIME] = time
 
 
-@njit(cache=True)
-def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring_runs,
-                stiffness, rest, max_len, n_constrained, tether_start, anchor, tether,
-                n_structural, n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals,
-                ball,
-                track, segs, caps0, caps1, catchable, events, stats):
-    """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
+# --- the pieces of a match frame both solvers share (game.physics.driver.match_frame) --------
 
-    Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
-    up to `iterations` rounds of (ball-net contact impulses, net-ground, Provot), stopping
-    once both hold; then the reaction that pushes the ball out of masses the taut net still
-    holds inside it. Net arrays may be empty (a world without a net).
-    """
-    gravity = prm[P_GRAVITY]
-    iterations = int(prm[P_ITERATIONS])
-    fix_vel = prm[P_PROVOT_VEL] > 0.5
-    inv_dt = 1.0 / dt
-    active = prm[P_BALL_ACTIVE] > 0.5
-    ball_dt = dt * prm[P_BALL_TIME]
-    r = prm[P_RADIUS]
-    n_nodes = pos.shape[0]
+@njit(cache=True)
+def frame_begin(stats):
+    """Zero the per-frame statistics a match frame accumulates."""
     stats[S_PENETRATION] = 0.0
     stats[S_HELD_DEPTH] = 0.0
     stats[S_CONTACT_SUBSTEPS] = 0.0
     stats[S_BOUND_ROUNDS] = 0.0
     stats[S_E_CONTACT] = 0.0
-    residual = 0.0
-    # the net's bounds at the start of the frame decide whether contact can happen at all
-    lo_x = 1e30
-    hi_x = -1e30
-    lo_y = 1e30
-    hi_y = -1e30
-    lo_z = 1e30
-    hi_z = -1e30
-    for i in range(n_nodes):
-        lo_x = min(lo_x, pos[i, 0])
-        hi_x = max(hi_x, pos[i, 0])
-        lo_y = min(lo_y, pos[i, 1])
-        hi_y = max(hi_y, pos[i, 1])
-        lo_z = min(lo_z, pos[i, 2])
-        hi_z = max(hi_z, pos[i, 2])
+    for k in range(S_LEDGER_DAMPING, N_STATS):
+        stats[k] = 0.0
+
+
+@njit(cache=True)
+def mechanical_energy(pos, vel, mass, springs, stiffness, rest, ball, prm):
+    """The ledger's energies: the ball's kinetic, the net's kinetic + elastic (k (l - l0)^2 / 2
+    per spring), and the gravitational energy of both (J)."""
+    g = prm[P_GRAVITY]
+    m_ball = prm[P_MASS]
+    ball_ke = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+    pe = m_ball * g * ball[B_POS + 1]
+    net = 0.0
+    for i in range(pos.shape[0]):
+        net += 0.5 * mass[i] * (vel[i, 0] ** 2 + vel[i, 1] ** 2 + vel[i, 2] ** 2)
+        pe += mass[i] * g * pos[i, 1]
+    for s in range(springs.shape[0]):
+        i = springs[s, 0]
+        j = springs[s, 1]
+        dx = pos[j, 0] - pos[i, 0]
+        dy = pos[j, 1] - pos[i, 1]
+        dz = pos[j, 2] - pos[i, 2]
+        stretch = math.sqrt(dx * dx + dy * dy + dz * dz) - rest[s]
+        net += 0.5 * stiffness[s] * stretch * stretch
+    return ball_ke, net, pe
+
+
+@njit(cache=True)
+def book(stats, slot, before, pos, vel, mass, springs, stiffness, rest, ball, prm):
+    """Ledger: what the stage just run removed (`before` - now) goes to stats[slot]; returns
+    the energy now."""
+    b, n, p = mechanical_energy(pos, vel, mass, springs, stiffness, rest, ball, prm)
+    now = b + n + p
+    stats[slot] += before - now
+    return now
+
+
+@njit(cache=True)
+def near_net(pos, ball, prm):
+    """Whether the kicked ball can reach the net this frame: inside the net's bounds at the
+    frame's start, widened by r + 0.5 m and the ball's travel in one frame."""
+    n = pos.shape[0]
+    if n == 0 or prm[P_BALL_ACTIVE] <= 0.5:
+        return False
     speed0 = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
-    margin = r + 0.5 + speed0 * prm[P_FRAME_DT] * prm[P_BALL_TIME]
-    near_net = (n_nodes > 0 and active
-                and lo_x - margin < ball[B_POS] < hi_x + margin
-                and lo_y - margin < ball[B_POS + 1] < hi_y + margin
-                and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
-    w_net = free_net_inverse_mass(inv_mass, mass) if near_net else 0.0
-    vertex_normals(pos, tri, tri_runs, normals, force)
-    for sub in range(n_sub):
-        time = time0 + (sub + 1) * dt
-        alpha = (sub + 1) / n_sub
-        if n_nodes > 0:
-            cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
-                                   rest, c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1],
-                                   prm[P_WIND + 2], gravity, dt, force, normals)
-        if active:
-            if ball[B_CAUGHT] >= 0.0:
-                ball_held(ball, caps1, alpha, caps0)
-            else:
-                prev_z = ball[B_POS + 2]
-                ball_flight(ball, prm, ball_dt)
-                ball_ground(ball, prm, ball_dt, time, events, stats)
-                ball_posts(ball, prm, segs, time, track, events, stats)
-                ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events,
-                            stats)
-                track_line(ball, prev_z, prm, time, track)
-        touching = False
-        entry_speed = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
-        for _it in range(iterations):
-            pushed = 0
-            if near_net:
-                pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes,
-                                          stats)
-                if pushed > 0:
-                    touching = True
-            ground_pass(pos, vel, inv_mass)
-            # the constraint goes last, so the strain bound holds when the substep ends
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
-            if residual <= prm[P_TOLERANCE] and pushed == 0:
-                break
-        residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                              tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
-                              stats, sub == n_sub - 1)
-        if near_net and touching:
-            # only masses inside the ball (not the seed's r + delta / 2 shell): the shell
-            # stopped the ball on masses the impulses had already given its speed
-            depth = net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
-                                             n_nodes, stats, r)
-            if ball[B_POS + 1] < r:
-                ball[B_POS + 1] = r
-            stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
-            stats[S_CONTACT_SUBSTEPS] += 1.0
-            # one "net" event per impact: not while it keeps touching, not for a ball at rest
-            if time - ball[B_IN_NET] > 0.15 and entry_speed > 1.0:
-                add_event(events, stats, EV_NET, time, entry_speed)
-            ball[B_IN_NET] = time
-    frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats)
+    margin = prm[P_RADIUS] + 0.5 + speed0 * prm[P_FRAME_DT] * prm[P_BALL_TIME]
+    for c in range(3):
+        lo = 1e30
+        hi = -1e30
+        for i in range(n):
+            lo = min(lo, pos[i, c])
+            hi = max(hi, pos[i, c])
+        if not lo - margin < ball[B_POS + c] < hi + margin:
+            return False
+    return True
+
+
+@njit(cache=True)
+def ball_substep(ball, prm, ball_dt, segs, caps0, caps1, alpha, catchable, time, track, events,
+                 stats):
+    """One substep of the kicked ball: carried by the keeper's hand, or flight, ground,
+    posts, keeper and the goal line."""
+    if prm[P_BALL_ACTIVE] <= 0.5:
+        return
+    if ball[B_CAUGHT] >= 0.0:
+        ball_held(ball, caps1, alpha, caps0)
+        return
+    prev_z = ball[B_POS + 2]
+    ball_flight(ball, prm, ball_dt)
+    ball_ground(ball, prm, ball_dt, time, events, stats)
+    ball_posts(ball, prm, segs, time, track, events, stats)
+    ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events, stats)
+    track_line(ball, prev_z, prm, time, track)
+
+
+@njit(cache=True)
+def spring_rounds(pos, vel, inv_mass, mass, springs, stiffness, rest, max_len, n_constrained,
+                  tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near, frame_end,
+                  stats, ledger, energy):
+    """The springs' rounds of one substep: up to P_ITERATIONS of (ball-net contact impulses,
+    net-ground, Provot), stopping once both hold, then hold_bound's extra rounds. With
+    `ledger`, each stage books what it removed from `energy` (book). Returns whether the ball
+    touched the net, the constraint's residual, and the energy after."""
+    touching = False
+    residual = 0.0
+    n = pos.shape[0]
+    e = energy
+    for _it in range(int(prm[P_ITERATIONS])):
+        pushed = 0
+        if near:
+            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats)
+            if pushed > 0:
+                touching = True
+            if ledger:
+                e = book(stats, S_LEDGER_CONTACT, e, pos, vel, mass, springs, stiffness, rest,
+                         ball, prm)
+        ground_pass(pos, vel, inv_mass)
+        if ledger:
+            e = book(stats, S_LEDGER_OTHER, e, pos, vel, mass, springs, stiffness, rest, ball,
+                     prm)
+        # the constraint goes last, so the strain bound holds when the substep ends
+        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                               inv_dt, fix_vel)
+        if ledger:
+            e = book(stats, S_LEDGER_CONSTRAINT, e, pos, vel, mass, springs, stiffness, rest,
+                     ball, prm)
+        if residual <= prm[P_TOLERANCE] and pushed == 0:
+            break
+    residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                          tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats,
+                          frame_end)
+    if ledger:
+        e = book(stats, S_LEDGER_CONSTRAINT, e, pos, vel, mass, springs, stiffness, rest, ball,
+                 prm)
+    return touching, residual, e
+
+
+@njit(cache=True)
+def net_reaction_substep(pos, vel, mass, w_net, ball, prm, ball_dt, time, entry_speed,
+                         events, stats):
+    """The end of a substep in which the ball touched the net (both solvers): the taut net's
+    reaction on the masses still inside the ball (only those inside r: the seed's r + delta/2
+    shell stopped the ball on masses the impulses had already given its speed), the ball
+    kept above the ground, the statistics, and one "net" event per impact (not while it
+    keeps touching, not for a ball at rest)."""
+    r = prm[P_RADIUS]
+    depth = net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
+                                     pos.shape[0], stats, r)
+    if ball[B_POS + 1] < r:
+        ball[B_POS + 1] = r
+    stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
+    stats[S_CONTACT_SUBSTEPS] += 1.0
+    if time - ball[B_IN_NET] > 0.15 and entry_speed > 1.0:
+        add_event(events, stats, EV_NET, time, entry_speed)
+    ball[B_IN_NET] = time
 
 
 @njit(cache=True)

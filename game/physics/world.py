@@ -17,8 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from game.physics import driver, xpbd
 from game.physics import kernels as K
-from game.physics import xpbd
 from game.physics.cloth import Cloth
 from game.physics.constants import (
     AIR_DENSITY,
@@ -172,17 +172,48 @@ def step_cloth(cloth: Cloth, arrays: xpbd.XpbdCloth | None, prm: np.ndarray, n_s
         run_cloth(cloth, prm, n_sub, dt, stats)
 
 
-def _empty_cloth_arrays() -> dict[str, np.ndarray]:
-    z3 = np.zeros((0, 3))
-    return dict(pos=z3, vel=z3.copy(), inv_mass=np.zeros(0), mass=np.zeros(0),
-                springs=np.zeros((0, 2), dtype=np.int32),
-                spring_runs=np.zeros((0, 2), dtype=np.int32),
-                tri_runs=np.zeros((0, 2), dtype=np.int32), stiffness=np.zeros(0),
-                rest=np.zeros(0), max_len=np.zeros(0), tri=np.zeros((0, 3), dtype=np.int32),
-                c_wind=np.zeros(0), c_skin=np.zeros(0), c_damp=np.zeros(0), force=z3.copy(),
-                normals=z3.copy(),
-                tether_start=np.zeros(1, dtype=np.int32), anchor=np.zeros(0, dtype=np.int32),
-                tether=np.zeros(0))
+LEDGER_KEYS = {"damping": K.S_LEDGER_DAMPING, "constraint": K.S_LEDGER_CONSTRAINT,
+               "contact": K.S_LEDGER_CONTACT, "other": K.S_LEDGER_OTHER,
+               "ball0": K.S_LEDGER_BALL0, "ball1": K.S_LEDGER_BALL1, "net0": K.S_LEDGER_NET0,
+               "net1": K.S_LEDGER_NET1, "gravity0": K.S_LEDGER_PE0, "gravity1": K.S_LEDGER_PE1,
+               "touching": K.S_CONTACT_SUBSTEPS}
+
+
+def ledger_of(stats: np.ndarray) -> dict[str, float]:
+    """One frame's energy ledger (J): what each stage removed (damping, constraint, contact,
+    other) and the ball's kinetic, the net's kinetic + elastic and the gravitational energy
+    at the frame's start (0) and end (1)."""
+    return {key: float(stats[slot]) for key, slot in LEDGER_KEYS.items()}
+
+
+def energy_report(ledgers: list[dict[str, float] | None], frame_dt: float = FRAME_DT
+                  ) -> dict[str, float] | None:
+    """Where the ball's energy went when it hit the net (issue 15): from the start of the
+    first frame the ball touched the net to the end of the frame, within the unbroken run of
+    ledger frames after it, where the net's kinetic + elastic energy peaked. The parts add up
+    to the ball's kinetic loss: net gain + gravitational gain + what each stage removed
+    (`unaccounted` is the remainder, rounding when every stage books). None: no contact."""
+    first = next((f for f, led in enumerate(ledgers) if led and led["touching"] > 0), None)
+    if first is None:
+        return None
+    last = first
+    while last + 1 < len(ledgers) and ledgers[last + 1] is not None:
+        last += 1
+    window = ledgers[first:last + 1]
+    peak = max(range(len(window)), key=lambda k: window[k]["net1"])
+    start, end = window[0], window[peak]
+    part = {key: sum(led[key] for led in window[:peak + 1])
+            for key in ("damping", "constraint", "contact", "other")}
+    lost = start["ball0"] - end["ball1"]
+    net = end["net1"] - start["net0"]
+    gravity = end["gravity1"] - start["gravity0"]
+    return {"ball_kinetic_lost": lost, "net_kinetic_elastic_peak": net,
+            "dissipated_damping": part["damping"],
+            "dissipated_constraint": part["constraint"],
+            "dissipated_contact": part["contact"], "other": part["other"],
+            "gravitational_gained": gravity,
+            "unaccounted": lost - net - gravity - sum(part.values()),
+            "from_time": first * frame_dt, "peak_time": (first + peak + 1) * frame_dt}
 
 
 class MatchWorld:
@@ -226,12 +257,15 @@ class MatchWorld:
         self._stats = np.zeros(K.N_STATS)
         self._flag_stats = np.zeros(K.N_STATS)
         self._events_buf = K.empty_events()
-        self._net_arrays = self._cloth_arrays(self.net)
-        self._no_net_arrays = self._cloth_arrays(None)
         # XPBD's own arrays per cloth (compliance, multipliers, previous positions)
         self._xpbd: dict[str, xpbd.XpbdCloth] = {}
         if self.preset.solver == "xpbd":
             self._xpbd = {c.name: xpbd.prepare(c, self.preset.compliance) for c in self.cloths}
+        # the match frame's view of the net (game.physics.driver), and of no net
+        self._solver = driver.XPBD if self._xpbd else driver.SPRINGS
+        self._net_arrays = driver.net_arrays(
+            self.net, self._xpbd.get(self.net.name) if self.net is not None else None)
+        self._no_net_arrays = driver.net_arrays(None)
         self.last_step_ms = 0.0
         self.mean_step_ms = 0.0
         self._timed_steps = 0
@@ -249,21 +283,6 @@ class MatchWorld:
         self.reset()
 
     # --- setup ----------------------------------------------------------------------------
-
-    @staticmethod
-    def _cloth_arrays(cloth: Cloth | None) -> dict[str, object]:
-        if cloth is None:
-            return dict(_empty_cloth_arrays(), n_con=0, n_struct=0, n_shear=0)
-        a, b, _ = cloth.family_counts
-        start, anchor, tether = cloth.tethers
-        return dict(tether_start=start, anchor=anchor, tether=tether,
-                    pos=cloth.positions, vel=cloth.velocities, inv_mass=cloth.inv_mass,
-                    mass=cloth.masses, springs=cloth.springs, spring_runs=cloth.spring_runs,
-                    tri_runs=cloth.triangle_runs, stiffness=cloth.stiffness,
-                    rest=cloth.rest_length, max_len=cloth.max_length, tri=cloth.triangles,
-                    c_wind=cloth.wind_coefficient, c_skin=cloth.skin_coefficient,
-                    c_damp=cloth.damping, force=cloth.force,
-                    normals=cloth.normals, n_con=cloth.n_constrained, n_struct=a, n_shear=b)
 
     def reset(self) -> None:
         """Ball on the penalty mark, keeper standing at x = 0, nets at rest, clock at zero."""
@@ -290,6 +309,7 @@ class MatchWorld:
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
+        self.last_ledger: dict[str, float] | None = None
         self._was_slow = False  # the ball was under STOP_SPEED at the last frame's end
         self._in_area = False  # the ball has been inside the goal area this kick
         self._decided_at: float | None = None  # world time the outcome was set
@@ -454,19 +474,13 @@ class MatchWorld:
         st = self._stats
         st[K.S_EVENTS] = 0.0
         st[K.S_FINITE] = 1.0
-        if n_sub > 0 and self._xpbd:
-            self._xpbd_match_frame(a, net_on, n_sub, dt, caps0, caps1)
-        elif n_sub > 0:
-            K.match_frame(n_sub, dt / n_sub, self.time, self._prm, a["pos"], a["vel"],
-                          a["inv_mass"], a["mass"], a["springs"], a["spring_runs"],
-                          a["stiffness"], a["rest"], a["max_len"], a["n_con"],
-                          a["tether_start"], a["anchor"], a["tether"], a["n_struct"],
-                          a["n_shear"], a["tri"],
-                          a["tri_runs"], a["c_wind"], a["c_skin"], a["c_damp"],
-                          a["force"], a["normals"], self._ball,
-                          self._track, self._segs, caps0, caps1, self._catchable,
-                          self._events_buf, st)
+        if n_sub > 0:
+            driver.match_frame(self._solver, n_sub, dt / n_sub, self.time, self._prm, a,
+                               self._ball, self._track, self._segs, caps0, caps1,
+                               self._catchable, self._events_buf, st)
         self._caps_prev = caps1.copy()
+        # the frame's energy ledger (kernels.S_LEDGER_*): kept with diagnostics near the net
+        self.last_ledger = (ledger_of(st) if n_sub > 0 and st[K.S_LEDGER_ON] > 0.5 else None)
         self._count("ball", n_sub if self.kick_time is not None else 0)
         if self.has_keeper:
             self._count("keeper", 1)
@@ -524,23 +538,6 @@ class MatchWorld:
             self.mean_step_ms = self.last_step_ms
         elif self._timed_steps > 2:
             self.mean_step_ms += 0.05 * (self.last_step_ms - self.mean_step_ms)
-
-    def _xpbd_match_frame(self, a: dict, net_on: bool, n_sub: int, dt: float,
-                          caps0: np.ndarray, caps1: np.ndarray) -> None:
-        """The match kernel with the net under XPBD (game.physics.xpbd); `a` is the net's
-        arrays, or no net's while the net sleeps."""
-        if net_on:
-            x = self._xpbd[self.net.name]
-            prev, compliance, lam = x.prev, x.compliance, x.lam
-        else:
-            prev, compliance, lam = a["force"], a["rest"], a["rest"]
-        xpbd.match_frame(n_sub, dt / n_sub, self.preset.iterations, self.time, self._prm,
-                         a["pos"], a["vel"], prev, a["inv_mass"], a["mass"], a["springs"],
-                         a["rest"], compliance, lam, a["max_len"], a["n_con"], a["n_struct"],
-                         a["n_shear"], a["tri"], a["tri_runs"], a["c_wind"], a["c_skin"],
-                         a["c_damp"], a["normals"], a["force"], self._ball, self._track,
-                         self._segs, caps0, caps1, self._catchable, self._events_buf,
-                         self._stats)
 
     def wake(self, cloth: str | None = None) -> None:
         """A power touches a cloth (or all of them): it steps again from the next frame."""

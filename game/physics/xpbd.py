@@ -287,100 +287,35 @@ def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, spri
 
 
 @njit(cache=True)
-def match_frame(n_sub, dt, iterations, time0, prm, pos, vel, prev, inv_mass, mass, springs,
-                rest, compliance, lam, max_len, n_constrained, n_structural, n_shear, tri,
-                tri_runs, c_wind, c_skin, c_damp, normals, work, ball, track, segs, caps0, caps1,
-                catchable, events, stats):
-    """One match frame with the net under XPBD: the same ball, posts, keeper, contact and
-    bookkeeping as kernels.match_frame, the net solved on positions.
-
-    Per substep: predict the net; fly the ball and bounce it off ground, posts and keeper; then
-    up to `iterations` passes of (distance constraints, ball-net contact, ground), stopping
-    once both hold; while touching, a last distance pass; velocities from the position change;
-    then the taut net's reaction (kernels.net_ball_reaction_within, the springs' own).
-    """
-    gravity = prm[K.P_GRAVITY]
+def xpbd_rounds(pos, vel, prev, inv_mass, springs, rest, compliance, lam, max_len,
+                n_constrained, ball, prm, dt, near, still, before, stats):
+    """XPBD's passes of one match substep after the prediction: up to P_ITERATIONS of
+    (distance constraints, ball-net contact, ground), stopping once both hold; while the ball
+    touches, a last distance pass (the constraint goes last, as in the springs' rounds); then
+    the velocities from the position change. Returns whether the ball touched the net, and
+    the limits' residual."""
     inv_dt = 1.0 / dt
     inv_dt2 = inv_dt * inv_dt
-    active = prm[K.P_BALL_ACTIVE] > 0.5
-    ball_dt = dt * prm[K.P_BALL_TIME]
-    r = prm[K.P_RADIUS]
-    n_nodes = pos.shape[0]
-    still = settle_length(rest, prm[K.P_TOLERANCE])
-    before = np.empty_like(pos)
-    stats[K.S_PENETRATION] = 0.0
-    stats[K.S_CONTACT_SUBSTEPS] = 0.0
-    stats[K.S_HELD_DEPTH] = 0.0
-    stats[K.S_E_CONTACT] = 0.0
+    lam[:] = 0.0
+    touching = False
     residual = 0.0
-    lo = np.full(3, 1e30)
-    hi = np.full(3, -1e30)
-    for i in range(n_nodes):
-        for c in range(3):
-            lo[c] = min(lo[c], pos[i, c])
-            hi[c] = max(hi[c], pos[i, c])
-    speed0 = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2 + ball[K.B_VEL + 2] ** 2)
-    margin = r + 0.5 + speed0 * prm[K.P_FRAME_DT] * prm[K.P_BALL_TIME]
-    near_net = n_nodes > 0 and active
-    for c in range(3):
-        near_net = near_net and lo[c] - margin < ball[K.B_POS + c] < hi[c] + margin
-    w_net = K.free_net_inverse_mass(inv_mass, mass) if near_net else 0.0
-    if n_nodes > 0:
-        K.vertex_normals(pos, tri, tri_runs, normals, work)
-    for sub in range(n_sub):
-        time = time0 + (sub + 1) * dt
-        alpha = (sub + 1) / n_sub
-        if n_nodes > 0:
-            predict(pos, vel, prev, inv_mass, mass, c_wind, c_skin, c_damp, normals, prm[K.P_WIND],
-                    prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
-        if active:
-            if ball[K.B_CAUGHT] >= 0.0:
-                K.ball_held(ball, caps1, alpha, caps0)
-            else:
-                prev_z = ball[K.B_POS + 2]
-                K.ball_flight(ball, prm, ball_dt)
-                K.ball_ground(ball, prm, ball_dt, time, events, stats)
-                K.ball_posts(ball, prm, segs, time, track, events, stats)
-                K.ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events,
-                              stats)
-                K.track_line(ball, prev_z, prm, time, track)
-        lam[:] = 0.0
-        touching = False
-        entry_speed = np.sqrt(ball[K.B_VEL] ** 2 + ball[K.B_VEL + 1] ** 2
-                              + ball[K.B_VEL + 2] ** 2)
-        before[:] = pos
-        for _it in range(iterations):
-            residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
-                                       n_constrained, inv_dt2)
-            pushed = 0
-            if near_net and ball[K.B_CAUGHT] < 0.0:
-                pushed = net_ball_collide_positions(pos, prev, inv_mass, ball, prm, dt, stats)
-                if pushed > 0:
-                    touching = True
-            ground_project(pos, inv_mass)
-            if moved_since(pos, before) < still and pushed == 0:
-                break  # as the springs' rounds: stop once constraints and contacts hold
-        if touching:
-            # the constraint goes last, as in the springs' rounds
-            residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
-                                       n_constrained, inv_dt2)
-        if n_nodes > 0:
-            update_velocities(pos, vel, prev, inv_mass, inv_dt)
-        if touching:
-            # the springs' reaction on the masses the limits keep inside the ball (GS alone
-            # cannot stop it: at 200:1 the ball's share of each contact is 0.6%)
-            depth = K.net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
-                                               n_nodes, stats, r)
-            if ball[K.B_POS + 1] < r:
-                ball[K.B_POS + 1] = r
-            stats[K.S_PENETRATION] = max(stats[K.S_PENETRATION], depth)
-            stats[K.S_CONTACT_SUBSTEPS] += 1.0
-            if time - ball[K.B_IN_NET] > 0.15 and entry_speed > 1.0:
-                K.add_event(events, stats, K.EV_NET, time, entry_speed)
-            ball[K.B_IN_NET] = time
-        if n_nodes > 0:
-            K.ground_pass(pos, vel, inv_mass)
-    K.frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats)
+    before[:] = pos
+    for _it in range(int(prm[K.P_ITERATIONS])):
+        residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
+                                   n_constrained, inv_dt2)
+        pushed = 0
+        if near and ball[K.B_CAUGHT] < 0.0:
+            pushed = net_ball_collide_positions(pos, prev, inv_mass, ball, prm, dt, stats)
+            if pushed > 0:
+                touching = True
+        ground_project(pos, inv_mass)
+        if moved_since(pos, before) < still and pushed == 0:
+            break  # as the springs' rounds: stop once constraints and contacts hold
+    if touching:
+        residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
+                                   n_constrained, inv_dt2)
+    update_velocities(pos, vel, prev, inv_mass, inv_dt)
+    return touching, residual
 
 
 def run_cloth(cloth: Cloth, arrays: XpbdCloth, prm: np.ndarray, n_sub: int, dt: float,

@@ -17,6 +17,7 @@ from game.cli_args import number
 from game.physics import FRAME_DT, PRESETS, KeeperSpec, MatchWorld, PhysicsPreset, Shot
 from game.physics.constants import BALL_RADIUS, GOAL_LINE_BACK
 from game.physics.keeper import DIVES
+from game.physics.world import energy_report
 
 MAX_AIM = 20.0  # m: well past the posts and the bar, still a shot at the goal
 MAX_SPIN = 200.0  # rad/s: about 32 turns a second, far past any real kick's
@@ -107,6 +108,7 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
     spent = 0.0
     bulge = 0.0  # largest net node displacement from rest (m)
     depth = 0.0  # deepest ball centre behind the goal plane z = 0 (m)
+    ledgers = []  # each frame's energy ledger (None where it was not kept)
     while frames * FRAME_DT < limit - 1e-9:
         t0 = time.perf_counter()
         world.step()
@@ -115,6 +117,7 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
         substeps.append(world.last_substeps)
         events += [e._asdict() for e in world.events]
         escaped = escaped or went_through_net(world)
+        ledgers.append(world.last_ledger)
         if world.net is not None:
             moved = world.net.positions - world.net.rest_positions
             bulge = max(bulge, float(np.sqrt((moved * moved).sum(axis=1)).max()))
@@ -137,6 +140,7 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
         "max_penetration": world.max_penetration,
         "net_bulge": bulge,
         "ball_depth": depth,
+        "energy": energy_report(ledgers),
         "ball_final_position": [float(v) for v in pos],
         "crossing": list(crossing) if crossing else None,
         "frames": frames,

@@ -14,11 +14,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from game.physics import FRAME_DT, MatchWorld, Shot, get_preset, xpbd
+from game.physics import FRAME_DT, MatchWorld, Shot, driver, get_preset, xpbd
 from game.physics import kernels as K
 from game.physics.cloth import grid_cloth
 from game.physics.constants import BALL_RADIUS, GOAL_HALF_WIDTH
 from game.physics.goal import net_material
+from game.physics.world import energy_report
 
 BALL_MASS = 0.43
 
@@ -97,8 +98,8 @@ def free_patch_world(speed: float):
 
 
 def run_patch(world, prm, patch, ball, frames: int, n_sub: int, solver: str = "springs"):
-    a = MatchWorld._cloth_arrays(patch)
-    x = xpbd.prepare(patch)
+    xp = solver == "xpbd"
+    net = driver.net_arrays(patch, xpbd.prepare(patch) if xp else None)
     track = np.full(K.N_TRACK, -1.0)
     caps = world.keeper_capsules
     stats = np.zeros(K.N_STATS)
@@ -108,21 +109,9 @@ def run_patch(world, prm, patch, ball, frames: int, n_sub: int, solver: str = "s
     booked = 0.0
     for f in range(frames):
         stats[K.S_EVENTS] = 0.0
-        if solver == "xpbd":
-            xpbd.match_frame(n_sub, FRAME_DT / n_sub, int(prm[K.P_ITERATIONS]), f * FRAME_DT,
-                             prm, a["pos"], a["vel"], x.prev, a["inv_mass"], a["mass"],
-                             a["springs"], a["rest"], x.compliance, x.lam, a["max_len"],
-                             a["n_con"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
-                             a["c_wind"], a["c_skin"], a["c_damp"], a["normals"], a["force"],
-                             ball, track, world._segs, caps, caps, world._catchable, events,
-                             stats)
-        else:
-            K.match_frame(n_sub, FRAME_DT / n_sub, f * FRAME_DT, prm, a["pos"], a["vel"],
-                          a["inv_mass"], a["mass"], a["springs"], a["spring_runs"], a["stiffness"],
-                          a["rest"], a["max_len"], a["n_con"], a["tether_start"], a["anchor"],
-                          a["tether"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
-                          a["c_wind"], a["c_skin"], a["c_damp"], a["force"], a["normals"], ball,
-                          track, world._segs, caps, caps, world._catchable, events, stats)
+        driver.match_frame(driver.XPBD if xp else driver.SPRINGS, n_sub, FRAME_DT / n_sub,
+                           f * FRAME_DT, prm, net, ball, track, world._segs, caps, caps,
+                           world._catchable, events, stats)
         booked += stats[K.S_E_CONTACT]
         v = ball[K.B_VEL:K.B_VEL + 3]
         energies.append(0.5 * BALL_MASS * float(v @ v) + patch.energy(gravity=0.0))
@@ -160,22 +149,41 @@ def shot_30(request):
                        goalkeeper=False)
     world.kick(Shot(30.0, 0.0, 1.2))
     bulge = 0.0
+    ledgers = []
     for _ in range(int(round(2.5 / FRAME_DT))):
         world.step()
+        ledgers.append(world.last_ledger)
         moved = world.net.positions - world.net.rest_positions
         bulge = max(bulge, float(np.sqrt((moved * moved).sum(axis=1)).max()))
-    return world, bulge
+    return world, bulge, energy_report(ledgers)
 
 
 def test_a_30_mps_shot_into_the_back_net_bulges_it_half_a_metre(shot_30):
-    world, bulge = shot_30
+    world, bulge, _ = shot_30
     assert world.outcome.kind == "goal"
     assert bulge >= 0.5
 
 
 def test_a_30_mps_shot_into_the_back_net_stays_in_the_goal(shot_30):
-    world, _ = shot_30
+    world, _, _ = shot_30
     x, _, z = world.ball_position
     assert z <= -0.5  # at least half a metre behind the line after 2.5 s
     assert abs(x) < GOAL_HALF_WIDTH
     assert world.max_penetration < 0.02
+
+
+def test_the_energy_ledger_of_the_30_mps_shot_adds_up_to_the_balls_loss(shot_30):
+    """Every stage of the frame books what it removed; the parts add up to the ball's kinetic
+    loss from its first touch to the net's energy peak (within 2%), and each is what it says:
+    the contact took energy, the net gained some, the constraint took some."""
+    _, _, energy = shot_30
+    lost = energy["ball_kinetic_lost"]
+    assert lost > 50.0  # the ball arrives at about 25 m/s (134 J) and is stopped
+    parts = (energy["net_kinetic_elastic_peak"] + energy["gravitational_gained"]
+             + energy["dissipated_damping"] + energy["dissipated_constraint"]
+             + energy["dissipated_contact"] + energy["other"])
+    assert abs(lost - parts) <= 0.02 * lost
+    assert energy["dissipated_contact"] > 0.0
+    assert energy["dissipated_constraint"] > 0.0
+    assert energy["net_kinetic_elastic_peak"] > 0.0
+    assert energy["from_time"] < energy["peak_time"]

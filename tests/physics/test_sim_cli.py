@@ -34,6 +34,13 @@ def test_a_top_corner_shot_reports_a_goal_that_stayed_in(capsys):
     assert 1.0 < result["max_strain_flags"] <= 1.105
     # the net was pushed back and the ball went in behind the line (numbers: docs/PHYSICS.md)
     assert result["net_bulge"] > 0.05 and result["ball_depth"] > 0.2
+    # where the ball's energy went (issue 15): the parts add up to its kinetic loss
+    energy = result["energy"]
+    assert energy["ball_kinetic_lost"] > 50.0
+    parts = (energy["net_kinetic_elastic_peak"] + energy["gravitational_gained"]
+             + energy["dissipated_damping"] + energy["dissipated_constraint"]
+             + energy["dissipated_contact"] + energy["other"])
+    assert parts == pytest.approx(energy["ball_kinetic_lost"], rel=0.02)
     assert result["substeps_per_frame"] > get_preset().substeps  # more near the goal
     assert len(result["ball_final_position"]) == 3
     assert result["events"][0]["kind"] == "kick"
