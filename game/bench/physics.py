@@ -2,8 +2,10 @@
 
 Prints, per preset, milliseconds of physics per 60 Hz frame for the match (net, two flags, ball,
 keeper) over a scripted set of kicks; the cloth substep of a 64x64 cloth with the three spring
-families in numba and in well-vectorised numpy (slices), with the ratio; how far the numba
-substep is from this machine's floor (its flops and bytes against dot-product and saxpy rates
+families (normals, forces, integration and one Provot pass) in this tree's kernels and, back to
+back from the same state, in the frozen kernels from before issue 19 (game.bench.reference_cloth),
+and in well-vectorised numpy (slices); how far the substep is from this machine's floor (its
+flops, square roots, divisions and bytes against dot-product, sqrt, division and saxpy rates
 measured here); and the first-start compile time of the kernels (cold cache vs. warm cache).
 Numbers are printed, never asserted. The machine is shared, so each figure is the fastest of
 several tries of the same work (a frame from the same state, a short batch of substeps); the
@@ -15,6 +17,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -138,36 +141,118 @@ def _saxpy(alpha, x, y):
         y[i] += alpha * x[i]
 
 
+@njit(cache=True, error_model="numpy")
+def _sqrt_all(x, y):
+    """Rate probe: square roots one after another, vectorised as the kernels' are."""
+    for i in range(x.shape[0]):
+        y[i] = math.sqrt(x[i])
+
+
+@njit(cache=True, error_model="numpy")
+def _div_all(x, y):
+    """Rate probe: divisions, vectorised as the kernels' are."""
+    for i in range(x.shape[0]):
+        y[i] = 1.0 / x[i]
+
+
 def machine_rates(working_set_bytes: int, batches: int) -> dict:
-    """Flop rate (dot product) and bandwidth (saxpy) on arrays the size of the cloth's data."""
+    """Flop rate (dot product), bandwidth (saxpy), and square root and division throughput
+    (vectorised loops of nothing else) on arrays the size of the cloth's data."""
     n = max(1024, working_set_bytes // 16)  # two float64 arrays
-    a = np.random.default_rng(1).random(n)
+    a = np.random.default_rng(1).random(n) + 0.5
     b = np.random.default_rng(2).random(n)
     dot_s, _ = best_and_median(time_batches(lambda: _dot(a, b), 5, 60 * batches))
     saxpy_s, _ = best_and_median(time_batches(lambda: _saxpy(1.0001, a, b), 5, 60 * batches))
-    return {"flops_per_s": 2 * n / dot_s, "bytes_per_s": 24 * n / saxpy_s, "elements": n}
+    m = 4096  # one value per cloth mass: stays in L1, so the divider is all that is timed
+    x, y = a[:m].copy(), np.zeros(m)
+    sqrt_s, _ = best_and_median(time_batches(lambda: _sqrt_all(x, y), 5, 60 * batches))
+    div_s, _ = best_and_median(time_batches(lambda: _div_all(x, y), 5, 60 * batches))
+    return {"flops_per_s": 2 * n / dot_s, "bytes_per_s": 24 * n / saxpy_s, "elements": n,
+            "sqrt_per_s": m / sqrt_s, "div_per_s": m / div_s}
+
+
+def substep_kernels(reference: bool):
+    """(normals, forces + integration, constraint pass) of this tree, or the frozen ones from
+    before issue 19 (game.bench.reference_cloth) with reference=True."""
+    if reference:
+        from game.bench import reference_cloth as R
+
+        return R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass
+    return K.vertex_normals, K.cloth_forces_integrate, K.provot_pass
+
+
+WARM_SUBSTEPS = 200  # full substeps before timing: the cloth swings, some springs over limit
 
 
 def cloth_costs(batches: int) -> dict:
+    """The 64x64 bench cloth's substep (normals + forces + symplectic Euler + one Provot pass),
+    this tree's kernels and the frozen ones from before issue 19 back to back on the same state.
+
+    The cloth first takes WARM_SUBSTEPS full substeps; that state is the snapshot every timed
+    batch starts from (restored outside the timing), so both sets of kernels do the same work
+    with the same springs over their limit. Each part is also timed alone from the snapshot.
+    """
     cloth, ref = bench_cloth()
     wind = np.array([3.0, 0.0, 1.0])
     dt = 0.5 * cloth.stable_dt()
 
-    def numba_substep() -> None:
-        K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals,
-                         cloth.force)
-        numba_forces()
+    def calls(reference: bool):
+        normals_k, forces_k, provot_k = substep_kernels(reference)
 
-    def numba_forces() -> None:
-        K.cloth_forces_integrate(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
-                                 cloth.springs, cloth.spring_runs, cloth.stiffness,
-                                 cloth.rest_length, cloth.wind_coefficient, cloth.skin_coefficient,
-                                 cloth.damping,
-                                 wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force, cloth.normals)
+        def normals() -> None:
+            normals_k(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals,
+                      cloth.force)
 
-    def numba_constraint() -> None:
-        K.provot_pass(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
-                      cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+        def forces() -> None:
+            forces_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
+                     cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
+                     cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping,
+                     wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force, cloth.normals)
+
+        def constraint() -> None:
+            provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
+                     cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+
+        def substep() -> None:
+            normals()
+            forces()
+            constraint()
+
+        return {"substep": substep, "normals": normals, "forces": forces,
+                "constraint": constraint}
+
+    new, old = calls(False), calls(True)
+    for _ in range(WARM_SUBSTEPS):
+        new["substep"]()
+    snapshot = (cloth.positions.copy(), cloth.velocities.copy(), cloth.normals.copy())
+    new["normals"]()
+    new["forces"]()  # the springs the constraint pass finds over their limit
+    d = np.linalg.norm(cloth.positions[cloth.springs[:cloth.n_constrained, 0]]
+                       - cloth.positions[cloth.springs[:cloth.n_constrained, 1]], axis=1)
+    over = int((d > cloth.max_length[:cloth.n_constrained]).sum())
+
+    def from_snapshot(fn, inner: int = 3) -> list[float]:
+        out = []
+        for _ in range(60 * batches):
+            cloth.positions[:], cloth.velocities[:], cloth.normals[:] = snapshot
+            t0 = time.perf_counter()
+            for _ in range(inner):
+                fn()
+            out.append((time.perf_counter() - t0) / inner)
+        return out
+
+    timed = {}
+    for rnd in range(2):  # old, new, old, new: each figure the best of its two rounds
+        for label, kernels in (("old", old), ("new", new)):
+            for part, fn in kernels.items():
+                samples = from_snapshot(fn)
+                key = f"{label}_{part}"
+                if rnd == 0:
+                    fn()  # compiled before the first timing
+                    samples = from_snapshot(fn)
+                timed[key] = min(timed.get(key, float("inf")), min(samples))
+                timed[key + "_median"] = statistics.median(samples)
+    cloth.positions[:], cloth.velocities[:], cloth.normals[:] = snapshot
 
     def numpy_substep() -> None:
         ref.update_normals()
@@ -176,43 +261,67 @@ def cloth_costs(batches: int) -> dict:
     def numpy_forces() -> None:
         ref.substep(wind, GRAVITY, dt)
 
-    nb, nb_med = best_and_median(time_batches(numba_substep, 3, 60 * batches))
-    nf, _ = best_and_median(time_batches(numba_forces, 3, 60 * batches))
-    nc, _ = best_and_median(time_batches(numba_constraint, 3, 60 * batches))
     npy, npy_med = best_and_median(time_batches(numpy_substep, 1, 20 * batches))
     npf, _ = best_and_median(time_batches(numpy_forces, 1, 20 * batches))
     nodes = len(cloth.positions)
     springs = len(cloth.springs)
     tris = len(cloth.triangles)
-    # work of forces + integration, per the kernel's source: per spring 3 sub, 3 mul + 2 add,
-    # sqrt, div, sub, mul, 3 mul, 6 add (20 + sqrt + div); per node wind/damping/gravity 21,
-    # integration 9; per triangle normal 6 sub + 9 cross + 9 add, per node normalise 9
-    flops = 22 * springs + 30 * nodes + 24 * tris + 9 * nodes
+    constrained = cloth.n_constrained
+    # work of the substep, per the kernels' source. Flops (add, sub, mul) only: per spring 3
+    # sub, 3 mul + 2 add, sub, mul, 3 mul, 6 add (19); per node wind/damping/gravity 21,
+    # integration 9; per triangle normal 6 sub + 9 cross + 9 add, per node normalise 9; per
+    # constrained spring the squared-length check 8, per one over its limit the correction 30.
+    flops = (19 * springs + 30 * nodes + 24 * tris + 9 * nodes + 8 * constrained + 30 * over)
+    # square roots: one per spring, per node (normal length, skin friction), per spring over
+    # its limit; divisions: one per spring, per node (normal), four per spring over its limit
+    sqrts = springs + 2 * nodes + over
+    divs = springs + nodes + 4 * over
     # every array the substep touches, once: positions, velocities, forces, normals (24 B per
-    # node each), masses, inverse masses, wind and damping coefficients (8 B per node each),
-    # springs (2 int32 + stiffness + rest length = 24 B each), triangles (12 B each)
-    data = 4 * 24 * nodes + 4 * 8 * nodes + 24 * springs + 12 * tris
+    # node each), masses, inverse masses, wind, skin and damping coefficients (8 B per node
+    # each), springs (2 int32 + stiffness + rest + max length = 32 B each), triangles (12 B)
+    data = 4 * 24 * nodes + 5 * 8 * nodes + 32 * springs + 12 * tris
     rates = machine_rates(data, batches)
-    floor = max(flops / rates["flops_per_s"], data / rates["bytes_per_s"])
+    # the divider (square roots and divisions) works beside the adders and multipliers, so
+    # the floor is the slowest of the three resources, not their sum
+    divider = sqrts / rates["sqrt_per_s"] + divs / rates["div_per_s"]
+    floor = max(flops / rates["flops_per_s"], divider, data / rates["bytes_per_s"])
+    us = {key: 1e6 * value for key, value in timed.items()}
     return {
         "nodes": nodes,
         "springs": springs,
-        "numba_substep_us": 1e6 * nb,
-        "numba_substep_us_median": 1e6 * nb_med,
-        "numba_forces_integrate_us": 1e6 * nf,
-        "numba_normals_us": 1e6 * (nb - nf),
-        "numba_constraint_pass_us": 1e6 * nc,
+        "constrained_springs": constrained,
+        "springs_over_limit": over,
+        "substep_us": us["new_substep"],
+        "substep_us_median": us["new_substep_median"],
+        "reference_substep_us": us["old_substep"],
+        "reference_substep_us_median": us["old_substep_median"],
+        "speedup_vs_reference": us["old_substep"] / us["new_substep"],
+        "parts_us": {part: us[f"new_{part}"] for part in ("normals", "forces", "constraint")},
+        "reference_parts_us": {part: us[f"old_{part}"]
+                               for part in ("normals", "forces", "constraint")},
+        # the old keys: normals + forces + integration (no constraint pass)
+        "numba_substep_us": us["new_normals"] + us["new_forces"],
+        "numba_forces_integrate_us": us["new_forces"],
+        "numba_normals_us": us["new_normals"],
+        "numba_constraint_pass_us": us["new_constraint"],
         "numpy_substep_us": 1e6 * npy,
         "numpy_substep_us_median": 1e6 * npy_med,
         "numpy_forces_integrate_us": 1e6 * npf,
-        "numba_speedup": npy / nb,
-        "numba_speedup_forces_integrate": npf / nf,
+        "numba_speedup": npy / (timed["new_normals"] + timed["new_forces"]),
+        "numba_speedup_forces_integrate": npf / timed["new_forces"],
         "flops_per_substep": flops,
+        "sqrts_per_substep": sqrts,
+        "divs_per_substep": divs,
         "bytes_per_substep": data,
         "measured_gflops": rates["flops_per_s"] / 1e9,
         "measured_gbytes_per_s": rates["bytes_per_s"] / 1e9,
+        "measured_msqrt_per_s": rates["sqrt_per_s"] / 1e6,
+        "measured_mdiv_per_s": rates["div_per_s"] / 1e6,
+        "floor_sqrt_div_us": 1e6 * divider,
+        "floor_flops_us": 1e6 * flops / rates["flops_per_s"],
+        "floor_bytes_us": 1e6 * data / rates["bytes_per_s"],
         "floor_us": 1e6 * floor,
-        "substep_over_floor": nb / floor,
+        "substep_over_floor": timed["new_substep"] / floor,
     }
 
 
@@ -313,21 +422,30 @@ def report(result: dict) -> str:
             f"{p['substeps_per_frame']:.1f} substeps/frame, net {p['net_nodes']} nodes / "
             f"{p['net_springs']} springs, {p['frames']} frames")
     c = result["cloth_64x64"]
-    lines += ["", f"cloth substep, 64x64 = {c['nodes']} nodes, {c['springs']} springs "
-                  "(normals + forces + symplectic Euler):",
-              f"  numba  {c['numba_substep_us']:8.1f} us "
-              f"(median {c['numba_substep_us_median']:.1f}; normals {c['numba_normals_us']:.1f}, "
-              "forces+integrate "
-              f"{c['numba_forces_integrate_us']:.1f}; one constraint pass "
-              f"{c['numba_constraint_pass_us']:.1f})",
-              f"  numpy  {c['numpy_substep_us']:8.1f} us "
-              f"(median {c['numpy_substep_us_median']:.1f})",
-              f"  numba is {c['numba_speedup']:.1f}x faster (forces + integration alone: "
+    cp, rp = c["parts_us"], c["reference_parts_us"]
+    lines += ["", f"cloth substep, 64x64 = {c['nodes']} nodes, {c['springs']} springs, "
+                  f"{c['constrained_springs']} constrained ({c['springs_over_limit']} over their"
+                  " limit): normals + forces + symplectic Euler + one Provot pass, from one "
+                  "state, back to back:",
+              f"  this tree  {c['substep_us']:7.1f} us (median {c['substep_us_median']:.1f}; "
+              f"normals {cp['normals']:.1f}, forces+integrate {cp['forces']:.1f}, constraint "
+              f"{cp['constraint']:.1f})",
+              f"  before 19  {c['reference_substep_us']:7.1f} us (median "
+              f"{c['reference_substep_us_median']:.1f}; normals {rp['normals']:.1f}, "
+              f"forces+integrate {rp['forces']:.1f}, constraint {rp['constraint']:.1f}): "
+              f"{c['speedup_vs_reference']:.2f}x",
+              f"  numpy (normals + forces + integrate) {c['numpy_substep_us']:8.1f} us: numba "
+              f"is {c['numba_speedup']:.1f}x faster (forces + integration alone: "
               f"{c['numba_speedup_forces_integrate']:.1f}x)",
-              f"  floor: {c['flops_per_substep'] / 1e6:.2f} Mflop and "
+              f"  floor: {c['flops_per_substep'] / 1e6:.2f} Mflop, "
+              f"{c['sqrts_per_substep']} sqrt, {c['divs_per_substep']} div and "
               f"{c['bytes_per_substep'] / 1e6:.2f} MB per substep at "
-              f"{c['measured_gflops']:.2f} GFLOP/s (dot) and {c['measured_gbytes_per_s']:.1f} GB/s "
-              f"(saxpy) = {c['floor_us']:.1f} us; the substep is {c['substep_over_floor']:.1f}x it"]
+              f"{c['measured_gflops']:.2f} GFLOP/s (dot), {c['measured_msqrt_per_s']:.0f} M "
+              f"sqrt/s, {c['measured_mdiv_per_s']:.0f} M div/s (vectorised loops) and "
+              f"{c['measured_gbytes_per_s']:.1f} GB/s (saxpy) = {c['floor_us']:.1f} us "
+              f"(the slowest of flops {c['floor_flops_us']:.1f}, sqrt+div "
+              f"{c['floor_sqrt_div_us']:.1f}, bytes {c['floor_bytes_us']:.1f}); the substep is "
+              f"{c['substep_over_floor']:.1f}x it"]
     lines += ["", "Provot's 10% bound (medium, no ball, straight runs from rest): wind m/s, "
                   "ms/frame and largest l/l0 held vs. without the hold"]
     b = result["bound"]

@@ -102,6 +102,22 @@ EV_GROUND = 5.0
 RUN_CHUNK = 256  # items per vectorised batch of a run: the batch's scratch stays in L1
 
 
+@njit(cache=True, inline="always")
+def add_range(total, start, part, m):
+    """total[start:start + m] += part[:m]. One array written, one read, one loop: LLVM needs a
+    single overlap check to vectorise it (the three components in one loop needed more checks
+    than it makes, and stayed scalar: issue 19)."""
+    for t in range(m):
+        total[uintp(start + t)] += part[t]
+
+
+@njit(cache=True, inline="always")
+def sub_range(total, start, part, m):
+    """total[start:start + m] -= part[:m] (see add_range)."""
+    for t in range(m):
+        total[uintp(start + t)] -= part[t]
+
+
 @njit(cache=True, error_model="numpy")
 def vertex_normals(pos, tri, tri_runs, normals, work):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
@@ -111,10 +127,15 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
     over contiguous stretches that LLVM vectorises (the per-triangle scatter did not).
     error_model="numpy": a division never raises, so the loops have no exception branches.
     `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
+    Positions and normals are read and written through flat views (element 3 i + c): the
+    stride is then a constant and the copy loops vectorise (an (N, 3) row stride is a
+    run-time number to LLVM, so `pos[i, 0]` loops stayed scalar; issue 19).
     """
     n = pos.shape[0]
     if n == 0:
         return
+    p = pos.reshape(-1)
+    out = normals.reshape(-1)
     x = work[0]
     y = work[1]
     z = work[2]
@@ -122,9 +143,10 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
     sy = work[4]
     sz = work[5]
     for i in range(n):
-        x[i] = pos[i, 0]
-        y[i] = pos[i, 1]
-        z[i] = pos[i, 2]
+        k = uintp(3 * i)
+        x[i] = p[k]
+        y[i] = p[k + 1]
+        z[i] = p[k + 2]
         sx[i] = 0.0
         sy[i] = 0.0
         sz[i] = 0.0
@@ -157,13 +179,10 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
                 tx[t] = e1y * e2z - e1z * e2y
                 ty[t] = e1z * e2x - e1x * e2z
                 tz[t] = e1x * e2y - e1y * e2x
-            for corner in range(3):
-                start = ia if corner == 0 else (ib if corner == 1 else ic)
-                for t in range(m):
-                    a = uintp(start + t)
-                    sx[a] += tx[t]
-                    sy[a] += ty[t]
-                    sz[a] += tz[t]
+            for start in (ia, ib, ic):
+                add_range(sx, start, tx, m)
+                add_range(sy, start, ty, m)
+                add_range(sz, start, tz, m)
             done += m
     for i in range(n):
         nx = sx[i]
@@ -176,10 +195,11 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
         sx[i] = nx * inv if ok else 0.0
         sy[i] = ny * inv if ok else 0.0
         sz[i] = nz * inv if ok else 0.0
-    for i in range(n):
-        normals[i, 0] = sx[i]
-        normals[i, 1] = sy[i]
-        normals[i, 2] = sz[i]
+    for i in range(n):  # a loop of its own: with the selects above it stayed scalar
+        k = uintp(3 * i)
+        out[k] = sx[i]
+        out[k + 1] = sy[i]
+        out[k + 2] = sz[i]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -213,10 +233,16 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
     ends' range and taken from the second ends'. No scatter, no exception branches
     (error_model="numpy"), so LLVM vectorises sqrt and division; a force sum only sees its
     terms in another order than a spring-by-spring loop (rounding-level differences).
+    The per-mass loops read and write positions, velocities and normals through flat views
+    (element 3 i + c, a constant stride), so they vectorise too (issue 19: they were scalar
+    and cost a third of the step).
     """
     n = pos.shape[0]
     if n == 0:
         return
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
+    nr = normals.reshape(-1)
     x = work[0]
     y = work[1]
     z = work[2]
@@ -224,16 +250,15 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
     fy = work[4]
     fz = work[5]
     for i in range(n):
-        x[i] = pos[i, 0]
-        y[i] = pos[i, 1]
-        z[i] = pos[i, 2]
-        vx = vel[i, 0]
-        vy = vel[i, 1]
-        vz = vel[i, 2]
-        nx = normals[i, 0]
-        ny = normals[i, 1]
-        nz = normals[i, 2]
-        ax, ay, az = air_force(c_wind[i], c_skin[i], nx, ny, nz, wx - vx, wy - vy, wz - vz)
+        k = uintp(3 * i)
+        x[i] = p[k]
+        y[i] = p[k + 1]
+        z[i] = p[k + 2]
+        vx = v[k]
+        vy = v[k + 1]
+        vz = v[k + 2]
+        ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
+                               wx - vx, wy - vy, wz - vz)
         cd = c_damp[i]
         fx[i] = ax - cd * vx
         fy[i] = ay - cd * vy - mass[i] * gravity
@@ -266,31 +291,31 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
                 tx[t] = c * dx if ok else 0.0
                 ty[t] = c * dy if ok else 0.0
                 tz[t] = c * dz if ok else 0.0
-            for t in range(m):
-                i = uintp(i0 + t)
-                fx[i] += tx[t]
-                fy[i] += ty[t]
-                fz[i] += tz[t]
-            for t in range(m):
-                j = uintp(j0 + t)
-                fx[j] -= tx[t]
-                fy[j] -= ty[t]
-                fz[j] -= tz[t]
+            add_range(fx, i0, tx, m)
+            sub_range(fx, j0, tx, m)
+            add_range(fy, i0, ty, m)
+            sub_range(fy, j0, ty, m)
+            add_range(fz, i0, tz, m)
+            sub_range(fz, j0, tz, m)
             done += m
     for i in range(n):
         w = inv_mass[i] * dt
-        vx = vel[i, 0] + w * fx[i]
-        vy = vel[i, 1] + w * fy[i]
-        vz = vel[i, 2] + w * fz[i]
-        vel[i, 0] = vx
-        vel[i, 1] = vy
-        vel[i, 2] = vz
-        pos[i, 0] = x[i] + dt * vx
-        pos[i, 1] = y[i] + dt * vy
-        pos[i, 2] = z[i] + dt * vz
+        k = uintp(3 * i)
+        vx = v[k] + w * fx[i]
+        vy = v[k + 1] + w * fy[i]
+        vz = v[k + 2] + w * fz[i]
+        v[k] = vx
+        v[k + 1] = vy
+        v[k + 2] = vz
+        p[k] = x[i] + dt * vx
+        p[k + 1] = y[i] + dt * vy
+        p[k + 2] = z[i] + dt * vz
 
 
-@njit(cache=True)
+NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
+
+
+@njit(cache=True, error_model="numpy")
 def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt, fix_vel):
     """Provot's deformation constraint over springs [0, n_constrained), Gauss-Seidel order.
 
@@ -300,68 +325,101 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
     velocity correction moves no momentum out of a cloth's free masses (issue 15).
     Springs are visited in build order, which runs away from the pins (a flag's pole, the
     net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
+
+    Issue 19: the same result bit for bit, cheaper: most springs hold, and they are let go
+    on their squared length against the squared limit (a margin wide of its rounding); only
+    the rest take the square root and the exact test. Equal or pinned ends share the excess
+    without a division. Positions and velocities go through flat views (element 3 i + c).
+    (A vectorised check of a run's springs before correcting them, exact where the run's two
+    ends do not overlap, measured slower here: the flags cost more than the branches.)
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
     for s in range(n_constrained):
-        i = springs[s, 0]
-        j = springs[s, 1]
-        dx = pos[j, 0] - pos[i, 0]
-        dy = pos[j, 1] - pos[i, 1]
-        dz = pos[j, 2] - pos[i, 2]
-        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        a = springs[s, 0]
+        b = springs[s, 1]
+        i = 3 * a
+        j = 3 * b
+        dx = p[j] - p[i]
+        dy = p[j + 1] - p[i + 1]
+        dz = p[j + 2] - p[i + 2]
+        d2 = dx * dx + dy * dy + dz * dz
         limit = max_len[s]
-        if length > limit:
-            wi = inv_mass[i]
-            wj = inv_mass[j]
-            if wi == 0.0 and wj == 0.0:
-                continue
-            excess = length - limit
-            over = excess / rest[s]
-            if over > worst:
-                worst = over
-            ux = dx / length
-            uy = dy / length
-            uz = dz / length
+        if not d2 > limit * limit * NEAR_LIMIT:
+            continue
+        length = math.sqrt(d2)
+        if not length > limit:
+            continue
+        wi = inv_mass[a]
+        wj = inv_mass[b]
+        if wi == 0.0 and wj == 0.0:
+            continue
+        excess = length - limit
+        over = excess / rest[s]
+        if over > worst:
+            worst = over
+        ux = dx / length
+        uy = dy / length
+        uz = dz / length
+        if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+            mi = 0.5 * excess
+            mj = mi
+        elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+            mi = 0.0
+            mj = excess
+        elif wj == 0.0:
+            mi = excess
+            mj = 0.0
+        else:
             mi = excess * (wi / (wi + wj))
             mj = excess * (wj / (wi + wj))
-            pos[i, 0] += mi * ux
-            pos[i, 1] += mi * uy
-            pos[i, 2] += mi * uz
-            pos[j, 0] -= mj * ux
-            pos[j, 1] -= mj * uy
-            pos[j, 2] -= mj * uz
-            if fix_vel:
-                vel[i, 0] += mi * ux * inv_dt
-                vel[i, 1] += mi * uy * inv_dt
-                vel[i, 2] += mi * uz * inv_dt
-                vel[j, 0] -= mj * ux * inv_dt
-                vel[j, 1] -= mj * uy * inv_dt
-                vel[j, 2] -= mj * uz * inv_dt
+        p[i] += mi * ux
+        p[i + 1] += mi * uy
+        p[i + 2] += mi * uz
+        p[j] -= mj * ux
+        p[j + 1] -= mj * uy
+        p[j + 2] -= mj * uz
+        if fix_vel:
+            v[i] += mi * ux * inv_dt
+            v[i + 1] += mi * uy * inv_dt
+            v[i + 2] += mi * uz * inv_dt
+            v[j] -= mj * ux * inv_dt
+            v[j + 1] -= mj * uy * inv_dt
+            v[j + 2] -= mj * uz * inv_dt
     return worst
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
     """Long-range attachments (Cloth.tethers): a mass farther than a tether's limit from its
     pinned anchor moves straight back to that distance (its velocity follows, as in Provot's
-    pass). Mass i's tethers are rows tether_start[i]:tether_start[i + 1]."""
+    pass). Mass i's tethers are rows tether_start[i]:tether_start[i + 1]. Like provot_pass,
+    a tether is let go on its squared length (same result bit for bit), flat views."""
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
     for i in range(tether_start.shape[0] - 1):
+        k = 3 * i
         for t in range(tether_start[i], tether_start[i + 1]):
-            a = anchor[t]
-            dx = pos[i, 0] - pos[a, 0]
-            dy = pos[i, 1] - pos[a, 1]
-            dz = pos[i, 2] - pos[a, 2]
-            d = math.sqrt(dx * dx + dy * dy + dz * dz)
-            if d > tether[t]:
-                f = (tether[t] - d) / d
-                pos[i, 0] += f * dx
-                pos[i, 1] += f * dy
-                pos[i, 2] += f * dz
+            a = 3 * anchor[t]
+            dx = p[k] - p[a]
+            dy = p[k + 1] - p[a + 1]
+            dz = p[k + 2] - p[a + 2]
+            d2 = dx * dx + dy * dy + dz * dz
+            limit = tether[t]
+            if not d2 > limit * limit * NEAR_LIMIT:
+                continue
+            d = math.sqrt(d2)
+            if d > limit:
+                f = (limit - d) / d
+                p[k] += f * dx
+                p[k + 1] += f * dy
+                p[k + 2] += f * dz
                 if fix_vel:
-                    vel[i, 0] += f * dx * inv_dt
-                    vel[i, 1] += f * dy * inv_dt
-                    vel[i, 2] += f * dz * inv_dt
+                    v[k] += f * dx * inv_dt
+                    v[k + 1] += f * dy * inv_dt
+                    v[k + 2] += f * dz * inv_dt
 
 
 @njit(cache=True)

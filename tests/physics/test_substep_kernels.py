@@ -1,0 +1,92 @@
+"""Issue 19's cloth substep kernels against the frozen ones from before it
+(game.bench.reference_cloth): the same results to rounding (the constraint pass bit for bit),
+and the same inputs give the same outputs bit for bit, run to run."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from game.bench import reference_cloth as R
+from game.bench.physics import bench_cloth
+from game.physics import kernels as K
+from game.physics.constants import GRAVITY
+
+
+def _substep(cloth, dt, normals_k, forces_k, provot_k) -> float:
+    normals_k(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals, cloth.force)
+    forces_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses, cloth.springs,
+             cloth.spring_runs, cloth.stiffness, cloth.rest_length, cloth.wind_coefficient,
+             cloth.skin_coefficient, cloth.damping, 3.0, 0.5, 1.0, GRAVITY, dt, cloth.force,
+             cloth.normals)
+    return provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
+                    cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+
+
+NEW = (K.vertex_normals, K.cloth_forces_integrate, K.provot_pass)
+OLD = (R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass)
+
+
+def _swinging_cloth():
+    cloth, _ = bench_cloth(24)
+    cloth.skin_coefficient[:] = 0.002  # the skin-friction term too
+    dt = 0.5 * cloth.stable_dt()
+    for _ in range(150):
+        _substep(cloth, dt, *NEW)
+    # a jolt: springs over their limit for the constraint to correct
+    rng = np.random.default_rng(3)
+    cloth.positions += rng.normal(0.0, 0.01, cloth.positions.shape) * (~cloth.pinned)[:, None]
+    return cloth, dt
+
+
+def test_new_substep_matches_the_old_kernels_to_rounding():
+    cloth, dt = _swinging_cloth()
+    twin_pos, twin_vel = cloth.positions.copy(), cloth.velocities.copy()
+    start = cloth.positions.copy()
+    worst_new = _substep(cloth, dt, *NEW)
+    new_pos, new_vel, new_normals = (cloth.positions.copy(), cloth.velocities.copy(),
+                                     cloth.normals.copy())
+    cloth.positions[:], cloth.velocities[:] = twin_pos, twin_vel
+    worst_old = _substep(cloth, dt, *OLD)
+    assert np.abs(new_pos - start).max() > 1e-5  # the cloth moved
+    assert worst_old > 0.0  # the constraint had springs to correct
+    assert np.array_equal(new_normals, cloth.normals)  # same sums in the same order
+    assert np.allclose(new_pos, cloth.positions, rtol=0, atol=1e-13)
+    assert np.allclose(new_vel, cloth.velocities, rtol=0, atol=1e-10)
+    assert abs(worst_new - worst_old) <= 1e-12
+
+
+def test_constraint_pass_is_the_old_one_bit_for_bit_on_a_stretched_cloth():
+    cloth, dt = _swinging_cloth()
+    cloth.inv_mass[100] *= 2.0  # a free mass: unequal masses take the general share
+    assert cloth.inv_mass[100] > 0.0
+    pos, vel = cloth.positions.copy(), cloth.velocities.copy()
+    args = (cloth.inv_mass, cloth.springs, cloth.rest_length, cloth.max_length,
+            cloth.n_constrained, 1.0 / dt, True)
+    worst_new = K.provot_pass(pos, vel, *args)
+    worst_old = R.old_provot_pass(cloth.positions, cloth.velocities, *args)
+    assert worst_old > 0.01  # many springs were over their limit
+    assert worst_new == worst_old
+    assert np.array_equal(pos, cloth.positions) and np.array_equal(vel, cloth.velocities)
+
+
+def test_tether_pass_pulls_a_far_mass_back_to_its_limit():
+    pos = np.array([[0.0, 0.0, 0.0], [3.0, 4.0, 0.0], [0.6, 0.8, 0.0]])
+    vel = np.zeros_like(pos)
+    start = np.array([0, 0, 1, 2], dtype=np.int32)  # mass 0 has none; 1 and 2 one each
+    anchor = np.array([0, 0], dtype=np.int32)
+    tether = np.array([2.5, 2.5])
+    K.tether_pass(pos, vel, start, anchor, tether, 10.0, True)
+    assert np.allclose(pos[1], [1.5, 2.0, 0.0])  # 5 m away -> 2.5 m, along the line
+    assert np.allclose(vel[1], [-15.0, -20.0, 0.0])
+    assert np.array_equal(pos[2], [0.6, 0.8, 0.0])  # 1 m: inside its limit, untouched
+
+
+def test_substeps_are_deterministic_run_to_run():
+    results = []
+    for _ in range(2):
+        cloth, dt = _swinging_cloth()
+        for _ in range(20):
+            _substep(cloth, dt, *NEW)
+        results.append((cloth.positions.copy(), cloth.velocities.copy()))
+    assert np.array_equal(results[0][0], results[1][0])
+    assert np.array_equal(results[0][1], results[1][1])
