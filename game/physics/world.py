@@ -18,7 +18,7 @@ from typing import NamedTuple
 import numpy as np
 
 from game.physics import kernels as K
-from game.physics import xpbd
+from game.physics import rest_cache, xpbd
 from game.physics.cloth import Cloth
 from game.physics.constants import (
     AIR_DENSITY,
@@ -91,12 +91,19 @@ def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
 
 
 def _cached_rest(cloth: Cloth, key: tuple, settle: Callable[[], None]) -> None:
-    """Make the shape `settle()` leaves the cloth in its rest state, settling once per key."""
+    """Make the shape `settle()` leaves the cloth in its rest state, settling once per key:
+    once per process (_REST_CACHE), and across processes through the disk cache of
+    game.physics.rest_cache (keyed by a digest of the cloth, the key and the physics code)."""
     shape = _REST_CACHE.get(key)
     if shape is None:
-        settle()
+        digest = rest_cache.shape_digest(cloth, key)
+        shape = rest_cache.load(digest, cloth.positions.shape)
+        if shape is None:
+            settle()
+            shape = cloth.positions.copy()
+            rest_cache.store(digest, shape)
         cloth.substeps = 0
-        shape = _REST_CACHE[key] = cloth.positions.copy()
+        _REST_CACHE[key] = shape
     cloth.positions[:] = shape
     cloth.settle_here()
 
