@@ -58,6 +58,42 @@ def test_a_window_warms_the_kernels_on_a_worker_while_the_screen_keeps_drawing()
     assert state.view().menu.progress == 1.0
     state.update([], frozenset())
     assert app.after == 1
+    app.kernel_thread.join()  # the match's kernels, loaded while the menu ran
+    from game.physics import kernels
+
+    assert kernels.match_frame.signatures
+
+
+def test_a_window_loads_the_titles_kernels_first_and_the_matchs_behind_the_menu(monkeypatch):
+    calls: list[tuple[str, str]] = []
+    monkeypatch.setattr(loading, "warm_title_kernels",
+                        lambda preset: calls.append(("title", threading.current_thread().name))
+                        or "game.physics")
+    monkeypatch.setattr(loading, "warm_match_kernels",
+                        lambda preset: calls.append(("match", threading.current_thread().name))
+                        or "game.physics")
+    app = _App(headless=False)
+    state = loading.LoadingState(app)
+    state.update([], frozenset())
+    state._worker.join()
+    assert calls == [("title", "shootout-kernels")]  # the menu's only, before the menu
+    while app.after == 0:
+        state.update([], frozenset())
+    app.kernel_thread.join()
+    assert calls[1] == ("match", "shootout-match-kernels")  # the rest behind the menu
+    assert app.physics_source == "game.physics"
+
+
+def test_headless_loads_every_kernel_before_the_menu(monkeypatch):
+    calls: list[str] = []
+    monkeypatch.setattr(loading, "warm_title_kernels", lambda preset: calls.append("title"))
+    monkeypatch.setattr(loading, "warm_match_kernels",
+                        lambda preset: calls.append("match") or "game.physics")
+    app = _App(headless=True)
+    state = loading.LoadingState(app)
+    while app.after == 0:
+        state.update([], frozenset())
+    assert calls == ["match"] and not hasattr(app, "kernel_thread")
 
 
 def test_headless_runs_load_on_the_main_thread_one_task_a_step():

@@ -1,5 +1,10 @@
 """The first screen: a progress bar while numba compiles (or loads from its cache) the kernels.
 
+A window loads only the kernels the title menu needs here (warm_title_kernels) and the
+match's on a background thread while the menu runs (start_match_kernels): a cold first start
+reaches the menu after about half of the compiling (issue 19). Headless runs load them all
+here, on the main thread.
+
 Headless runs do one task per fixed step, so they stay deterministic frame for frame. A window
 compiles the kernels on a worker thread while the main thread keeps drawing this screen: the
 bar then moves with each kernel numba has compiled or loaded (`kernel_progress`), not only
@@ -43,6 +48,57 @@ def kernel_progress() -> tuple[int, int]:
     return compiled, total
 
 
+def warm_title_kernels(preset: str) -> str:
+    """Compile (or load) the kernels the title menu's backdrop steps: its scene's world,
+    stepped twice (a flag: 11 of the 20 kernels a match needs, about half the cold compile
+    time). Returns the physics' source name."""
+    from game.match.world import physics
+    from game.states.backdrop import Backdrop
+
+    backdrop = Backdrop("menu", preset=preset)
+    for _ in range(2):
+        backdrop.step()
+    return physics().source
+
+
+def warm_match_kernels(preset: str) -> str:
+    """Build a match world and kick once: every kernel a match calls compiles (or loads)
+    now, not mid-kick. Returns the physics' source name."""
+    from game.match.kick import KickSetup
+    from game.match.session import DEFAULT_KEEPER, make_world
+    from game.match.world import physics
+
+    api = physics()
+    world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=dict(DEFAULT_KEEPER),
+                                 preset=preset))
+    world.reset()
+    world.kick(api.Shot(speed=25.0, aim_x=1.0, aim_y=1.0, spin=(0.0, 5.0, 0.0)))
+    world.keeper_dive("left")
+    for _ in range(3):
+        world.step()
+    return api.source
+
+
+def start_match_kernels(app) -> threading.Thread:
+    """A window's match kernels, on a background thread while the menu runs
+    (`app.kernel_thread`). numba compiles under one lock, so a match that starts before they
+    are ready waits inside its first step for them, and never runs half-compiled code; a
+    failure here is said once and shows again where the match calls the kernel."""
+    preset = app.settings["physics.preset"]
+
+    def run() -> None:
+        try:
+            warm_match_kernels(preset)
+        except Exception as exc:  # the match will raise it on the main thread
+            print(f"shootout: loading the match's physics kernels failed: {exc}",
+                  file=sys.stderr)
+
+    thread = threading.Thread(target=run, name="shootout-match-kernels", daemon=True)
+    thread.start()
+    app.kernel_thread = thread
+    return thread
+
+
 class LoadingState(State):
     name = "loading"
 
@@ -59,20 +115,14 @@ class LoadingState(State):
         self._partial = 0.0  # how far the task under way is (0..1), for the bar
 
     def _warm_physics(self) -> None:
-        """Build a world and kick once: every kernel compiles (or loads) now, not mid-kick."""
-        from game.match.kick import KickSetup
-        from game.match.session import DEFAULT_KEEPER, make_world
-        from game.match.world import physics
-
-        api = physics()
-        world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=dict(DEFAULT_KEEPER),
-                                     preset=self.app.settings["physics.preset"]))
-        world.reset()
-        world.kick(api.Shot(speed=25.0, aim_x=1.0, aim_y=1.0, spin=(0.0, 5.0, 0.0)))
-        world.keeper_dive("left")
-        for _ in range(3):
-            world.step()
-        self.app.physics_source = api.source
+        """Headless: every kernel now (warm_match_kernels: nothing compiles mid-kick, and the
+        run stays frame-exact). A window: only the title's (warm_title_kernels); the match's
+        load on a background thread once the menu is up (start_match_kernels)."""
+        preset = self.app.settings["physics.preset"]
+        if self.app.headless:
+            self.app.physics_source = warm_match_kernels(preset)
+        else:
+            self.app.physics_source = warm_title_kernels(preset)
 
     def _run_in_worker(self) -> None:
         try:
@@ -108,6 +158,8 @@ class LoadingState(State):
             self.app.mark_startup(part)
             self.done += 1
             return
+        if not self.app.headless:
+            start_match_kernels(self.app)
         self.app.after_loading()
 
     def view(self) -> Frame:
