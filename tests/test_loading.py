@@ -84,16 +84,18 @@ def test_a_window_loads_the_titles_kernels_first_and_the_matchs_behind_the_menu(
     assert app.physics_source == "game.physics"
 
 
-def test_headless_loads_every_kernel_before_the_menu(monkeypatch):
+def test_headless_loads_the_titles_kernels_on_the_main_thread_and_no_thread(monkeypatch):
     calls: list[str] = []
-    monkeypatch.setattr(loading, "warm_title_kernels", lambda preset: calls.append("title"))
-    monkeypatch.setattr(loading, "warm_match_kernels",
-                        lambda preset: calls.append("match") or "game.physics")
+    monkeypatch.setattr(loading, "warm_title_kernels",
+                        lambda preset: calls.append(threading.current_thread().name)
+                        or "game.physics")
+    monkeypatch.setattr(loading, "warm_match_kernels", lambda preset: calls.append("match"))
     app = _App(headless=True)
     state = loading.LoadingState(app)
     while app.after == 0:
         state.update([], frozenset())
-    assert calls == ["match"] and not hasattr(app, "kernel_thread")
+    assert calls == ["MainThread"] and not hasattr(app, "kernel_thread")
+    assert app.physics_source == "game.physics"
 
 
 def test_headless_runs_load_on_the_main_thread_one_task_a_step():

@@ -2,8 +2,8 @@
 
 A window loads only the kernels the title menu needs here (warm_title_kernels) and the
 match's on a background thread while the menu runs (start_match_kernels): a cold first start
-reaches the menu after about half of the compiling (issue 19). Headless runs load them all
-here, on the main thread.
+reaches the menu after about half of the compiling (issue 19). Headless runs load the title's
+here too, on the main thread, and the match's where their first match steps.
 
 Headless runs do one task per fixed step, so they stay deterministic frame for frame. A window
 compiles the kernels on a worker thread while the main thread keeps drawing this screen: the
@@ -115,14 +115,11 @@ class LoadingState(State):
         self._partial = 0.0  # how far the task under way is (0..1), for the bar
 
     def _warm_physics(self) -> None:
-        """Headless: every kernel now (warm_match_kernels: nothing compiles mid-kick, and the
-        run stays frame-exact). A window: only the title's (warm_title_kernels); the match's
-        load on a background thread once the menu is up (start_match_kernels)."""
-        preset = self.app.settings["physics.preset"]
-        if self.app.headless:
-            self.app.physics_source = warm_match_kernels(preset)
-        else:
-            self.app.physics_source = warm_title_kernels(preset)
+        """Only the title's kernels (warm_title_kernels). A window loads the match's on a
+        background thread once the menu is up (start_match_kernels); a headless run loads
+        them where its first match steps (same results, frame for frame: only the wall time
+        of that step differs)."""
+        self.app.physics_source = warm_title_kernels(self.app.settings["physics.preset"])
 
     def _run_in_worker(self) -> None:
         try:
