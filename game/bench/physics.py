@@ -406,6 +406,8 @@ def run(quick: bool) -> dict:
         "default_preset_ms_per_frame<=1.0": default <= 1.0,
         "numba_speedup>=6": cloth["numba_speedup"] >= 6.0,
         "substep_within_3x_floor": cloth["substep_over_floor"] <= 3.0,
+        # issue 19: normals + forces + integration + one constraint pass
+        "cloth_substep_us<=100": cloth["substep_us"] <= 100.0,
     }
     return result
 
