@@ -1,6 +1,6 @@
 """Issue 19's cloth substep kernels against the frozen ones from before it
-(game.bench.reference_cloth): the same results to rounding (the constraint pass bit for bit),
-and the same inputs give the same outputs bit for bit, run to run."""
+(game.bench.reference_cloth): the same results bit for bit (the issue allows rounding; none is
+left), and the same inputs give the same outputs bit for bit, run to run."""
 
 from __future__ import annotations
 
@@ -38,21 +38,22 @@ def _swinging_cloth():
     return cloth, dt
 
 
-def test_new_substep_matches_the_old_kernels_to_rounding():
+def test_new_substeps_give_the_old_kernels_results_bit_for_bit():
+    # every change keeps each sum's terms in the old order, so not even rounding differs
     cloth, dt = _swinging_cloth()
     twin_pos, twin_vel = cloth.positions.copy(), cloth.velocities.copy()
     start = cloth.positions.copy()
-    worst_new = _substep(cloth, dt, *NEW)
+    worst_new = [_substep(cloth, dt, *NEW) for _ in range(30)]
     new_pos, new_vel, new_normals = (cloth.positions.copy(), cloth.velocities.copy(),
                                      cloth.normals.copy())
     cloth.positions[:], cloth.velocities[:] = twin_pos, twin_vel
-    worst_old = _substep(cloth, dt, *OLD)
+    worst_old = [_substep(cloth, dt, *OLD) for _ in range(30)]
     assert np.abs(new_pos - start).max() > 1e-5  # the cloth moved
-    assert worst_old > 0.0  # the constraint had springs to correct
-    assert np.array_equal(new_normals, cloth.normals)  # same sums in the same order
-    assert np.allclose(new_pos, cloth.positions, rtol=0, atol=1e-13)
-    assert np.allclose(new_vel, cloth.velocities, rtol=0, atol=1e-10)
-    assert abs(worst_new - worst_old) <= 1e-12
+    assert worst_old[0] > 0.0  # the constraint had springs to correct
+    assert worst_new == worst_old
+    assert np.array_equal(new_normals, cloth.normals)
+    assert np.array_equal(new_pos, cloth.positions)
+    assert np.array_equal(new_vel, cloth.velocities)
 
 
 def test_constraint_pass_is_the_old_one_bit_for_bit_on_a_stretched_cloth():
