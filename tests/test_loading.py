@@ -59,9 +59,9 @@ def test_a_window_warms_the_kernels_on_a_worker_while_the_screen_keeps_drawing()
     state.update([], frozenset())
     assert app.after == 1
     app.kernel_thread.join()  # the match's kernels, loaded while the menu ran
-    from game.physics import kernels
+    from game.physics import driver
 
-    assert kernels.match_frame.signatures
+    assert driver.match_frame.signatures
 
 
 def test_a_window_loads_the_titles_kernels_first_and_the_matchs_behind_the_menu(monkeypatch):
