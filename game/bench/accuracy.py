@@ -1,22 +1,31 @@
 """`python -m game.bench accuracy [--quick] [--json] [--out DIR]`: what accuracy costs in time.
 
-One run sweeps the knobs that trade accuracy for time (substeps per frame, constraint/collision
-iterations, net mesh spacing) one at a time around a base setting, under both cloth solvers
-(the seed's springs + Provot, and XPBD), over the scenarios in game.bench.scenarios. Every
-setting is measured in physics milliseconds per 60 Hz frame and compared with a reference run
-of the same scenario at a setting finer than every swept one. It writes a Markdown table and a
-work-precision plot (log error against log time, one line per knob and solver) to DIR
-(default: docs/ for the full sweep, out/accuracy_quick/ for --quick), and places the shipped
-presets (game.physics.presets, with their one-line reasons) on the same plot. Without
-matplotlib (the optional `[plot]` extra) the table is still written and the plot is skipped.
+One command regenerates the whole report: docs/ACCURACY.md, docs/accuracy.png (work-precision)
+and docs/accuracy_reference.png (the references' own convergence), with a digest of the physics
+sources they were made from (tests/accuracy/test_report_fresh.py fails once those change).
+
+Per scenario (game.bench.scenarios) it first climbs a ladder of references, the seed's springs
+on the game's 0.12 m mesh at more and more substeps, and shows that it settles (the top rung is
+the time reference; the gap to the rung below is its own uncertainty); for the net shot it also
+climbs XPBD's ladder (the two solvers' limits) and a ladder of finer meshes (the mesh
+reference). Then it sweeps the knobs that trade accuracy for time (substeps per frame,
+constraint/collision iterations, net mesh spacing) one at a time around a base setting, under
+both cloth solvers, each setting timed `repeats` times (median and spread). Substeps and
+iterations are measured against the time reference and the mesh against the mesh reference:
+one reference per axis. Substeps and bound rounds are reported as the world ran them, not as
+asked. The shipped presets (game.physics.presets) are placed on the same plot. Without
+matplotlib (the optional `[plot]` extra) the table is still written and the plots are skipped.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import os
+import re
+import statistics
 import sys
 import tempfile
 import time
@@ -24,9 +33,13 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from game.bench import scenarios as S
-from game.physics.presets import PRESETS, PhysicsPreset
+from game.physics.presets import DEFAULT_PRESET, PRESETS, PhysicsPreset
 
 ROOT = Path(__file__).resolve().parents[2]
+COMMAND = "python -m game.bench accuracy"  # regenerates docs/ACCURACY.md, both plots, the digest
+# what the report is made from: a change to any of these makes it stale
+SOURCE_GLOBS = ("game/physics/*.py", "game/bench/scenarios.py", "game/bench/accuracy.py")
+DIGEST_RE = re.compile(r"physics sources digest `([0-9a-f]{64})`")
 KNOBS = ("substeps", "iterations", "mesh")
 SOLVERS = ("springs", "xpbd")
 PARETO_SCENARIO = "back_net_30"  # the match's everyday case: presets are chosen on it
@@ -35,32 +48,61 @@ PARETO_SCENARIO = "back_net_30"  # the match's everyday case: presets are chosen
 BASE = PhysicsPreset(name="sweep")
 
 
+def source_files(root: Path = ROOT) -> list[Path]:
+    """The files whose contents the report depends on, in a fixed order."""
+    files = {p for pattern in SOURCE_GLOBS for p in root.glob(pattern)}
+    return sorted(files, key=lambda p: p.relative_to(root).as_posix())
+
+
+def source_digest(root: Path = ROOT) -> str:
+    """sha256 over the physics sources (each file's path and bytes)."""
+    h = hashlib.sha256()
+    for path in source_files(root):
+        h.update(path.relative_to(root).as_posix().encode() + b"\0")
+        h.update(path.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def recorded_digest(text: str) -> str | None:
+    """The digest a report says it was made from (None: it records none)."""
+    found = DIGEST_RE.search(text)
+    return found.group(1) if found else None
+
+
 @dataclass(frozen=True)
 class Sweep:
-    """The values each knob takes, the reference setting, and how long scenarios run."""
+    """The knob values, the reference ladders, the repeats, and how long scenarios run."""
 
-    substeps: tuple[int, ...]
+    substeps: tuple[int, ...]  # asked for; the world may run more (reported as run)
     iterations: tuple[int, ...]
     spacings: tuple[float, ...]  # net mesh spacing (m); flags scale with it
-    reference_substeps: int  # the time reference: the base mesh, finest in time
+    ladder: tuple[int, ...]  # springs substeps on the base mesh; the top rung is the reference
     reference_iterations: int
-    reference_spacing: float  # the mesh reference: finest mesh, and no coarser in time
+    mesh_ladder: tuple[float, ...]  # meshes at mesh_reference_substeps; the finest is the reference
     mesh_reference_substeps: int
+    xpbd_ladder: tuple[int, ...]  # XPBD at reference_iterations, for the solvers' common limit
+    repeats: int = 5  # timings per swept setting (median drawn, min-max as error bars)
     quick: bool = False  # scenarios run for their quick_seconds
     scenarios: tuple[str, ...] = tuple(S.SCENARIOS)
+    mesh_scenarios: tuple[str, ...] = ("back_net_30",)  # with a mesh line and mesh ladder
+    xpbd_scenarios: tuple[str, ...] = ("back_net_30",)  # with an XPBD ladder
 
     def values(self, knob: str) -> tuple[float, ...]:
         return {"substeps": self.substeps, "iterations": self.iterations,
                 "mesh": self.spacings}[knob]
 
+    def knobs(self, scenario: str) -> tuple[str, ...]:
+        return KNOBS if scenario in self.mesh_scenarios else KNOBS[:2]
 
-FULL = Sweep(substeps=(2, 3, 4, 10, 20, 40), iterations=(1, 2, 4, 8, 16),
-             spacings=(0.24, 0.18, 0.12, 0.09), reference_substeps=120,
-             reference_iterations=16, reference_spacing=0.06, mesh_reference_substeps=40)
-QUICK = Sweep(substeps=(2, 4, 10), iterations=(1, 4), spacings=(0.24, 0.12),
-              reference_substeps=20, reference_iterations=8, reference_spacing=0.09,
-              mesh_reference_substeps=10,
-              quick=True)
+
+# about 10 minutes on the shared 2-core machine (the ladders are most of it)
+FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 16), spacings=(0.18, 0.12, 0.09),
+             ladder=(16, 32, 64, 128, 256), reference_iterations=16,
+             mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=64,
+             xpbd_ladder=(16, 32, 64), repeats=5)
+QUICK = Sweep(substeps=(4, 8), iterations=(1, 4), spacings=(0.18, 0.12), ladder=(8, 16, 32),
+              reference_iterations=8, mesh_ladder=(0.12, 0.09), mesh_reference_substeps=16,
+              xpbd_ladder=(8, 16), repeats=2, quick=True)
 
 
 def setting(knob: str, value: float, solver: str, base: PhysicsPreset = BASE) -> PhysicsPreset:
@@ -73,86 +115,175 @@ def setting(knob: str, value: float, solver: str, base: PhysicsPreset = BASE) ->
     return preset.with_changes(substeps=int(value))
 
 
-def reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
-    """The time reference: the seed's springs on the base mesh, most substeps and iterations.
-
-    The substeps and iterations lines are measured against it: on a different mesh the net is
-    a different discretisation, and its difference (measured: ~0.4 m in how deep a 30 m/s
-    ball goes between 0.12 m and 0.06 m meshes) would hide every time-stepping error.
-    """
-    return base.with_changes(solver="springs", substeps=sweep.reference_substeps,
-                             iterations=sweep.reference_iterations,
-                             flag_iterations=sweep.reference_iterations)
+def reference_preset(sweep: Sweep, substeps: int | None = None, solver: str = "springs",
+                     base: PhysicsPreset = BASE) -> PhysicsPreset:
+    """A rung of the time ladder (default: its top, the time reference): the base mesh, many
+    substeps and iterations. The substeps and iterations lines are measured against the top."""
+    n = sweep.ladder[-1] if substeps is None else substeps
+    return base.with_changes(solver=solver, substeps=n, iterations=sweep.reference_iterations,
+                             flag_iterations=sweep.reference_iterations,
+                             max_substeps=max(base.max_substeps, 2 * n))
 
 
-def mesh_reference_preset(sweep: Sweep, base: PhysicsPreset = BASE) -> PhysicsPreset:
-    """The mesh reference: the finest mesh, and as many substeps as any swept setting."""
-    preset = base.with_changes(solver="springs", substeps=sweep.mesh_reference_substeps,
-                               iterations=sweep.reference_iterations,
-                               flag_iterations=sweep.reference_iterations)
-    return S.mesh_preset(preset, sweep.reference_spacing)
+def mesh_reference_preset(sweep: Sweep, spacing: float | None = None,
+                          base: PhysicsPreset = BASE) -> PhysicsPreset:
+    """A rung of the mesh ladder (default: the finest, the mesh reference)."""
+    preset = reference_preset(sweep, sweep.mesh_reference_substeps, base=base)
+    return S.mesh_preset(preset, sweep.mesh_ladder[-1] if spacing is None else spacing)
 
 
 def is_finest(sweep: Sweep) -> bool:
     """Each reference is at least as fine as every setting measured against it, on every knob."""
-    return (sweep.reference_substeps >= max(sweep.substeps)
+    return (sweep.ladder[-1] >= max(sweep.substeps)
             and sweep.reference_iterations >= max(sweep.iterations)
-            and sweep.reference_spacing <= min(sweep.spacings)
-            and sweep.mesh_reference_substeps >= max(sweep.substeps))
+            and sweep.mesh_ladder[-1] <= min(sweep.spacings)
+            and sweep.mesh_reference_substeps >= max(sweep.substeps)
+            and list(sweep.ladder) == sorted(sweep.ladder)
+            and list(sweep.mesh_ladder) == sorted(sweep.mesh_ladder, reverse=True))
+
+
+def timed(name: str, preset: PhysicsPreset, seconds: float, repeats: int) -> dict:
+    """Run a scenario `repeats` times: the first run's state, every run's ms per frame.
+
+    The runs must agree bit for bit (physics is deterministic); `deterministic` says so."""
+    first = S.run(name, preset, seconds)
+    ms = [first.ms_per_frame]
+    same = True
+    for _ in range(repeats - 1):
+        again = S.run(name, preset, seconds)
+        ms.append(again.ms_per_frame)
+        same = same and again.fingerprint == first.fingerprint
+    return dict(run=first, ms=ms, deterministic=same)
+
+
+def measured(got: dict, against: S.Run) -> dict:
+    """A timed setting's errors against a reference, its median ms and the repeats' range."""
+    ms = got["ms"]
+    return dict(S.compare(got["run"], against), ms_per_frame=statistics.median(ms),
+                ms_min=min(ms), ms_max=max(ms), ms_repeats=list(ms),
+                deterministic=got["deterministic"])
 
 
 def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict:
-    """Every knob line under every solver for every scenario, plus the shipped presets."""
+    """The reference ladders, every knob line under every solver for every scenario, and the
+    shipped presets."""
     results: dict = {"scenarios": {}, "presets": {}}
     say = progress or (lambda text: None)
     cache: dict[tuple[str, PhysicsPreset], dict] = {}
-    reference = reference_preset(sweep)
-    mesh_reference = mesh_reference_preset(sweep)
+    plain: dict[tuple[str, PhysicsPreset], S.Run] = {}
+
+    def once(name: str, preset: PhysicsPreset, seconds: float) -> S.Run:
+        if (name, preset) not in plain:
+            plain[(name, preset)] = S.run(name, preset, seconds)
+        return plain[(name, preset)]
+
     for name in sweep.scenarios:
         scenario = S.SCENARIOS[name]
         seconds = scenario.quick_seconds if sweep.quick else scenario.seconds
-        say(f"{name}: reference")
-        ref_run = S.run(name, reference, seconds)
-        ref_errors = S.compare(ref_run, ref_run)  # zeros, but the spring's is against exact
-        mesh_ref_run = ref_run
-        if name != "spring":
-            say(f"{name}: mesh reference")
-            mesh_ref_run = S.run(name, mesh_reference, seconds)
-        mesh_ref_errors = S.compare(mesh_ref_run, ref_run)
+        key = scenario.error_key
+        entry: dict = dict(title=scenario.title, seconds=seconds, error_key=key,
+                           ladder=[], xpbd_ladder=[], mesh_ladder=[])
+        if name == "spring":  # the exact solution is the reference
+            ref_run = mesh_ref_run = S.run(name, reference_preset(sweep), seconds)
+            entry["reference_uncertainty"] = 0.0
+        else:
+            rungs = {}
+            for n in sweep.ladder:
+                say(f"{name}: reference ladder, springs {n} substeps")
+                rungs[n] = once(name, reference_preset(sweep, n), seconds)
+            ref_run = rungs[sweep.ladder[-1]]
+            entry["ladder"] = ladder_rows(rungs, ref_run, sweep.ladder)
+            entry["reference_uncertainty"] = entry["ladder"][-2]["step"][key]
+            if name in sweep.xpbd_scenarios:
+                xr = {}
+                for n in sweep.xpbd_ladder:
+                    say(f"{name}: XPBD ladder, {n} substeps")
+                    xr[n] = once(name, reference_preset(sweep, n, "xpbd"), seconds)
+                entry["xpbd_ladder"] = ladder_rows(xr, ref_run, sweep.xpbd_ladder)
+            mesh_ref_run = ref_run
+            if name in sweep.mesh_scenarios:
+                mr = {}
+                for h in sweep.mesh_ladder:
+                    say(f"{name}: mesh ladder, h = {h:g} m")
+                    mr[h] = once(name, mesh_reference_preset(sweep, h), seconds)
+                mesh_ref_run = mr[sweep.mesh_ladder[-1]]
+                entry["mesh_ladder"] = ladder_rows(mr, mesh_ref_run, sweep.mesh_ladder,
+                                                   label="spacing")
+                entry["mesh_error"] = entry["mesh_ladder"][0]["error"]
+        entry["reference"] = S.compare(ref_run, ref_run)  # zeros (the spring's: vs exact)
         points = []
         for solver in SOLVERS:
-            for knob in KNOBS:
-                if knob == "mesh" and name == "spring":
-                    continue
+            for knob in sweep.knobs(name):
                 for value in sweep.values(knob):
                     preset = setting(knob, value, solver)
-                    key = (name, preset)
-                    if key not in cache:
-                        say(f"{name}: {solver} {knob}={value}")
-                        against = mesh_ref_run if knob == "mesh" else ref_run
-                        cache[key] = S.compare(S.run(name, preset, seconds), against)
-                    points.append(dict(solver=solver, knob=knob, value=value, **cache[key]))
-        preset_points = {}
+                    if (name, preset) not in cache:
+                        say(f"{name}: {solver} {knob}={value} x{sweep.repeats}")
+                        cache[(name, preset)] = timed(name, preset, seconds, sweep.repeats)
+                    got = cache[(name, preset)]
+                    against = mesh_ref_run if knob == "mesh" else ref_run
+                    points.append(dict(solver=solver, knob=knob, value=value,
+                                       **measured(got, against)))
+        entry["points"] = points
+        entry["presets"] = {}
         if include_presets:
             for pname, preset in PRESETS.items():
-                say(f"{name}: preset {pname}")
+                say(f"{name}: preset {pname} x{sweep.repeats}")
+                got = timed(name, preset, seconds, sweep.repeats)
                 against = ref_run if preset.net_spacing == BASE.net_spacing else mesh_ref_run
-                preset_points[pname] = S.compare(S.run(name, preset, seconds), against)
-        results["scenarios"][name] = dict(title=scenario.title, seconds=seconds,
-                                          error_key=scenario.error_key, reference=ref_errors,
-                                          mesh_reference=mesh_ref_errors,
-                                          points=points, presets=preset_points)
+                entry["presets"][pname] = measured(got, against)
+        results["scenarios"][name] = entry
     results["presets"] = {n: dict(solver=p.solver, substeps=p.substeps,
                                   iterations=p.iterations, net_spacing=p.net_spacing,
-                                  why=p.why) for n, p in PRESETS.items()}
+                                  flag_cells=list(p.flag_cells), why=p.why)
+                          for n, p in PRESETS.items()}
+    results["default_preset"] = DEFAULT_PRESET
     results["pareto"] = match_front(results)
+    results["agreement"] = solver_agreement(results)
     return results
+
+
+def ladder_rows(runs: dict, reference: S.Run, order: tuple, label: str = "substeps") -> list:
+    """One row per rung: its errors against the top rung (`error`), against the next rung up
+    (`step`: how much one refinement still changes it), and its own depth and bulge."""
+    rows = []
+    for k, value in enumerate(order):
+        run = runs[value]
+        nxt = runs[order[k + 1]] if k + 1 < len(order) else run
+        rows.append({label: value, "error": S.compare(run, reference),
+                     "step": S.compare(run, nxt), "ms_per_frame": run.ms_per_frame,
+                     "substeps_mean": run.substeps_mean, "ball_depth_m": run.ball_depth,
+                     "net_bulge_m": run.net_bulge, "bound_rounds": run.bound_rounds,
+                     "tunnelled": run.tunnelled})
+    return rows
+
+
+def solver_agreement(results: dict) -> list[dict]:
+    """Per scenario with an XPBD ladder: the two solvers' finest ball depth and bulge, their
+    gaps, and the mesh error (0.12 m against the finest mesh) they are judged against."""
+    out = []
+    for name, sc in results["scenarios"].items():
+        if not sc["xpbd_ladder"] or not sc["ladder"]:
+            continue
+        springs, xp = sc["ladder"][-1], sc["xpbd_ladder"][-1]
+        mesh = sc.get("mesh_error", {})
+        row = dict(scenario=name, springs_substeps=springs["substeps"],
+                   xpbd_substeps=xp["substeps"])
+        for q in ("ball_depth", "net_bulge"):
+            gap = abs(springs[f"{q}_m"] - xp[f"{q}_m"])
+            bound = mesh.get(f"{q}_error_m", math.nan)
+            step = sc["xpbd_ladder"][-2]["step"].get(f"{q}_error_m", math.nan)
+            row.update({f"{q}_springs_m": springs[f"{q}_m"], f"{q}_xpbd_m": xp[f"{q}_m"],
+                        f"{q}_gap_m": gap, f"{q}_mesh_error_m": bound,
+                        f"{q}_xpbd_last_step_m": step,
+                        f"{q}_within_mesh_error": bool(gap <= bound)})
+        out.append(row)
+    return out
 
 
 def match_front(results: dict) -> list[dict]:
     """The Pareto front on the everyday shot, leaving out any setting that let a ball through
     the net (or went non-finite) in any scenario, and nets coarser than the regulation 0.12 m
-    (issue 3): no preset may ship one, whatever it costs (XPBD holds a 0.18 m net now)."""
+    (issue 3): no preset may ship one, whatever it costs."""
     unsafe = {(p["solver"], p["knob"], p["value"])
               for sc in results["scenarios"].values() for p in sc["points"]
               if p["tunnelled"] or not p["finite"]
@@ -191,9 +322,18 @@ def knob_label(knob: str, value: float) -> str:
     return f"h = {value:g} m" if knob == "mesh" else f"{knob} = {int(value)}"
 
 
-COLUMNS = [("ms_per_frame", "ms/frame"), ("substeps_mean", "substeps/frame"),
-           ("cloth_rms_m", "RMS cloth (m)"), ("ball_position_error_m", "ball pos (m)"),
-           ("ball_speed_error_m_s", "ball speed (m/s)"), ("ball_depth_error_m", "ball depth (m)"),
+def ms_text(e: dict) -> str:
+    """Median ms per frame and the repeats' range."""
+    if "ms_min" not in e:
+        return fmt(e.get("ms_per_frame", math.nan))
+    return f"{fmt(e['ms_per_frame'])} ({fmt(e['ms_min'])}-{fmt(e['ms_max'])})"
+
+
+COLUMNS = [("substeps_mean", "substeps/frame as run"),
+           ("bound_rounds", "bound rounds/substep as run"),
+           ("cloth_rms_m", "RMS cloth (m)"), ("ball_depth_m", "ball depth (m)"),
+           ("ball_depth_error_m", "depth error (m)"), ("net_bulge_m", "bulge (m)"),
+           ("net_bulge_error_m", "bulge error (m)"), ("ball_position_error_m", "ball pos (m)"),
            ("excess_strain", "strain > 1.1"),
            ("spring_error_m", "spring vs exact (m)"), ("energy_drift", "energy drift"),
            ("tunnelled", "tunnelled")]
@@ -204,137 +344,327 @@ AXIS_LABELS = {"spring_error_m": "largest |x - exact| (m)",
                "ball_depth_error_m": "error in how deep the ball went (m)"}
 
 
-def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str) -> str:
-    """The Markdown report: method, presets with reasons, one table per scenario."""
+def ladder_table(rows: list[dict], key: str, label: str, solver: str) -> list[str]:
+    lines = [f"| {solver} {label} | ms/frame | substeps/frame as run | ball depth (m) | "
+             f"bulge (m) | {key} vs top rung | {key} vs next rung |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        value = r[label]
+        lines.append(f"| {value:g} | {fmt(r['ms_per_frame'])} | {fmt(r['substeps_mean'])} | "
+                     f"{fmt(r['ball_depth_m'], 4)} | {fmt(r['net_bulge_m'], 4)} | "
+                     f"{fmt(r['error'][key])} | "
+                     f"{fmt(r['step'][key]) if r is not rows[-1] else '(top)'} |")
+    return lines
+
+
+def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
+             digest: str | None = None) -> str:
+    """The Markdown report: how it was made, the references' convergence, the solvers'
+    agreement, presets with reasons, one table per scenario."""
     ref = reference_preset(sweep)
     mref = mesh_reference_preset(sweep)
+    digest = digest or source_digest()
+    files = ", ".join(f"`{g}`" for g in SOURCE_GLOBS)
     lines = [
         "# What accuracy costs: the work-precision sweep",
         "",
-        "Written by `python -m game.bench accuracy` (do not edit by hand; rerun it). "
+        f"Written by `{COMMAND}`{' --quick' if sweep.quick else ''} (do not edit by hand: rerun "
+        f"it; it rewrites this file, `accuracy.png` and `accuracy_reference.png`). Made from "
+        f"physics sources digest `{digest}` (sha256 of {files}); "
+        "tests/accuracy/test_report_fresh.py fails once they differ, naming the command. "
         f"This run took {elapsed:.0f} s on a 2-core machine shared with other work, so the "
-        "milliseconds are noisy (compare shapes and ratios, not the last digit).",
+        "milliseconds are noisy: every swept setting and preset is timed "
+        f"{sweep.repeats} times (the table gives the median and the range; the plot draws the "
+        "range as error bars). The errors are deterministic (the repeats agree bit for bit: "
+        "column `deterministic`).",
         "",
-        f"Each knob is varied alone around the base setting (substeps {BASE.substeps}, "
-        f"iterations {BASE.iterations}, net mesh {BASE.net_spacing:g} m: the default "
-        "PhysicsPreset) under both cloth solvers: `springs` (the seed's mass-spring cloth, "
-        "symplectic Euler, Provot's 10% limit) and `xpbd` (compliant distance constraints, "
-        "alpha = 1/k, with the same 10% limit as a hard constraint; like the springs' rounds, "
-        "its passes stop once they hold). The world may add "
-        "substeps beyond the knob (the springs' stability bound, and no more than half a ball "
-        "radius of travel per substep near the goal): `substeps/frame` is what it took. "
-        f"References (springs, finer than every setting measured against them): the "
-        f"substeps and iterations lines against {ref.substeps} substeps x {ref.iterations} "
-        f"iterations on the same {ref.net_spacing:g} m mesh; the mesh lines against a "
-        f"{mref.net_spacing:g} m mesh at {mref.substeps} x {mref.iterations} (same material: "
-        "node mass goes with h^2 and EA with h). A different mesh is a different "
-        "discretisation of the net, and that difference alone (the `mesh` reference row, "
-        "against the time reference) is larger than any time-stepping error here. The mass on "
-        "a spring is compared with its exact solution.",
+        "## How",
         "",
-        "The plot draws, per scenario, the error named in its axis: for the shots how deep the "
-        "ball went behind the line (the ball's later path in the net is chaotic and does not "
-        "converge), for the net and flag the RMS node error, for the spring the error against "
-        "its exact solution. "
-        "Errors: `RMS cloth` is the root-mean-square distance between a cloth node's "
-        "displacement and the reference's nearest node's, over samples every 0.1 s (m); `ball "
-        "pos` / `ball speed`: where the ball is and how fast it moves at the end, against the "
-        "reference; `ball depth`: how far behind the goal line it went, against the "
-        "reference; `strain > 1.1`: the largest structural or shear strain beyond the critical "
-        "rate over the run; `energy drift`: (E_end - E_0) / E_0 of the undamped "
-        "spring (XPBD's is backward Euler's (1 + h^2 w^2)^-N, to 1e-10: the damping of an "
-        "implicit step, not a bug; tests/accuracy/test_xpbd.py); `tunnelled`: the ball "
-        "crossed into the goal and ended outside the net.",
+        f"**References, one per axis.** Substeps and iterations are measured against the time "
+        f"reference: the seed's springs on the game's {ref.net_spacing:g} m mesh at "
+        f"{ref.substeps} substeps x {ref.iterations} iterations, the top of a ladder of "
+        f"{', '.join(str(n) for n in sweep.ladder)} substeps. The mesh line is measured against "
+        f"the mesh reference: a {mref.net_spacing:g} m mesh of the same material (node mass "
+        f"goes with h^2 and EA with h) at {mref.substeps} x {mref.iterations}, the finest of "
+        f"{', '.join(f'{h:g}' for h in sweep.mesh_ladder)} m. A different mesh is a different "
+        "discretisation of the net, so the mesh line and the time lines sit on different axes "
+        "of the plot. The mass on a spring is compared with its exact solution.",
+        "",
+        "**As run, not as asked.** The world adds substeps beyond the knob (the springs' "
+        "stability bound, and no more than half a ball radius of travel per substep near the "
+        "goal) and rounds beyond the iterations (constraint-only rounds until Provot's 10% bound "
+        "holds, kernels.hold_bound): `substeps/frame as run` and `bound rounds/substep as run` "
+        "are counted from the run (XPBD keeps no count of its passes: `-`). The knob values "
+        f"start at {min(sweep.substeps)} substeps, below which the world's floor overrides them "
+        "(2, 3 and 4 all ran the same 4.7 substeps).",
+        "",
+        "**Errors.** For the shots: how deep the ball went behind the line and the net's bulge "
+        "(largest node displacement from rest), against the reference (the ball's later path "
+        "in the net is chaotic and does not converge); for the net and flag the RMS distance "
+        "between a node's displacement and the reference's nearest node's, every 0.1 s; for "
+        "the spring the largest error against its exact solution. `strain > 1.1`: the largest "
+        "structural or shear strain beyond Provot's limit over the run; `energy drift`: "
+        "(E_end - E_0) / E_0 of the undamped spring (XPBD's is backward Euler's "
+        "(1 + h^2 w^2)^-N: an implicit step's damping, tests/accuracy/test_xpbd.py); "
+        "`tunnelled`: the ball crossed into the goal and ended outside the net.",
         "",
         f"![work-precision plot](accuracy.png) {plot_note}",
         "",
-        "## Presets (game/physics/presets.py)",
+        "## The references converge",
         "",
-        "| preset | solver | substeps | iterations | net mesh | why |",
-        "|---|---|---|---|---|---|",
+        "![the references' convergence](accuracy_reference.png)",
+        "",
+        "Each rung's error against the top rung, and against the next rung up (what one more "
+        "doubling still changes): when that falls rung by rung the ladder settles, and the "
+        "last gap is the reference's own uncertainty, drawn as the grey band on the "
+        "work-precision plot (errors inside it are not resolved).",
     ]
+    for name, sc in results["scenarios"].items():
+        if not sc["ladder"]:
+            continue
+        key = sc["error_key"]
+        lines += ["", f"**{name}** ({sc['title']}): reference uncertainty "
+                  f"{fmt(sc['reference_uncertainty'])} ({key}).", ""]
+        lines += ladder_table(sc["ladder"], key, "substeps", "springs")
+        if sc["xpbd_ladder"]:
+            lines += [""] + ladder_table(sc["xpbd_ladder"], key, "substeps", "xpbd")
+        if sc["mesh_ladder"]:
+            lines += ["", f"Mesh ladder at {mref.substeps} x {mref.iterations}, each against "
+                      f"the {mref.net_spacing:g} m mesh:", ""]
+            lines += ladder_table(sc["mesh_ladder"], key, "spacing", "springs")
+    lines += agreement_lines(results)
+    lines += ["", "## Presets (game/physics/presets.py)", "",
+              f"Default: `{results.get('default_preset', DEFAULT_PRESET)}`. Costs here are the "
+              f"sweep's median ms per frame on `{PARETO_SCENARIO}` (net and ball only); "
+              "`python -m game.bench physics` times the whole match (net, two flags, ball, "
+              "keeper) and is the figure the 1.0 ms target is about (quoted in each `why`).",
+              "", "| preset | solver | substeps | iterations | net mesh | flag cells | "
+              f"ms/frame on {PARETO_SCENARIO} | depth error (m) | bulge error (m) | why |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    pareto_sc = results["scenarios"].get(PARETO_SCENARIO, {"presets": {}})
     for name, p in results["presets"].items():
+        e = pareto_sc["presets"].get(name, {})
+        cells = "x".join(str(c) for c in p.get("flag_cells", ()))
         lines.append(f"| {name} | {p['solver']} | {p['substeps']} | {p['iterations']} | "
-                     f"{p['net_spacing']:g} m | {p['why']} |")
+                     f"{p['net_spacing']:g} m | {cells} | {ms_text(e) if e else '-'} | "
+                     f"{fmt(e.get('ball_depth_error_m', math.nan))} | "
+                     f"{fmt(e.get('net_bulge_error_m', math.nan))} | {p['why']} |")
     front = results.get("pareto", [])
     if front:
         key = S.SCENARIOS[PARETO_SCENARIO].error_key
-        lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (cheapest first; settings that let "
-                  "a ball through the net in any scenario, and nets coarser than the "
-                  f"regulation {BASE.net_spacing:g} m, left out): " + "; ".join(
-            f"{p['solver']} {knob_label(p['knob'], p['value'])} "
-            f"({fmt(p['ms_per_frame'])} ms, {fmt(p[key])} m)" for p in front) + "."]
+        lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (median ms, cheapest first; "
+                  "settings that let a ball through the net in any scenario, and nets coarser "
+                  f"than the regulation {BASE.net_spacing:g} m, left out): " + "; ".join(
+                      f"{p['solver']} {knob_label(p['knob'], p['value'])} "
+                      f"({fmt(p['ms_per_frame'])} ms, {fmt(p[key])} m)" for p in front) + "."]
     for name, sc in results["scenarios"].items():
         lines += ["", f"## {name}: {sc['title']} ({sc['seconds']:g} s)", ""]
-        head = "| solver | setting | " + " | ".join(t for _, t in COLUMNS) + " |"
-        lines += [head, "|" + "---|" * (len(COLUMNS) + 2)]
-        rows = [("reference", "time", sc["reference"]),
-                ("reference", "mesh (vs time ref.)", sc["mesh_reference"])]
+        head = ("| solver | setting | ms/frame (range) | "
+                + " | ".join(t for _, t in COLUMNS) + " | deterministic |")
+        lines += [head, "|" + "---|" * (len(COLUMNS) + 4)]
+        rows = [("reference", "time", sc["reference"])]
         rows += [(p["solver"], knob_label(p["knob"], p["value"]), p) for p in sc["points"]]
         rows += [(f"preset {n}", "", e) for n, e in sc["presets"].items()]
         for solver, label, e in rows:
-            lines.append(f"| {solver} | {label} | "
-                         + " | ".join(fmt(e.get(k, math.nan)) for k, _ in COLUMNS) + " |")
+            lines.append(f"| {solver} | {label} | {ms_text(e)} | "
+                         + " | ".join(fmt(e.get(k, math.nan)) for k, _ in COLUMNS)
+                         + f" | {fmt(e.get('deterministic', math.nan))} |")
     return "\n".join(lines) + "\n"
 
 
-def plot(results: dict, path: Path) -> str:
-    """The work-precision plot; returns a note (what was drawn, or why it was skipped)."""
+def agreement_lines(results: dict) -> list[str]:
+    rows = results.get("agreement", [])
+    if not rows:
+        return []
+    lines = ["", "## Do XPBD and the springs converge to the same net?", "",
+             "Each solver's finest rung (iterations as the references') against the other's, "
+             "judged against the mesh error (the 0.12 m mesh against the finest mesh, both "
+             "converged in time): a gap within it means the two solvers agree as well as the "
+             "mesh lets anything be known.", "",
+             "| scenario | quantity | springs (m) | xpbd (m) | gap (m) | mesh error (m) | "
+             "xpbd's last step (m) | within the mesh error |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        for q, title in (("ball_depth", "ball depth"), ("net_bulge", "net bulge")):
+            lines.append(
+                f"| {r['scenario']} | {title} ({r['springs_substeps']} / {r['xpbd_substeps']} "
+                f"substeps) | {fmt(r[f'{q}_springs_m'], 4)} | {fmt(r[f'{q}_xpbd_m'], 4)} | "
+                f"{fmt(r[f'{q}_gap_m'])} | {fmt(r[f'{q}_mesh_error_m'])} | "
+                f"{fmt(r[f'{q}_xpbd_last_step_m'])} | {fmt(r[f'{q}_within_mesh_error'])} |")
+    return lines
+
+
+def _pyplot():
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
+        return None
+    return plt
+
+
+COLOURS = {"substeps": "tab:blue", "iterations": "tab:orange", "mesh": "tab:green"}
+STYLES = {"springs": "-", "xpbd": "--"}
+MARKS = {"low": "v", "medium": "D", "high": "^"}
+
+
+def as_run_label(p: dict) -> str:
+    """What a point ran: substeps per frame, and the springs' rounds (asked + bound rounds)."""
+    if p["knob"] == "iterations":
+        extra = p.get("bound_rounds", math.nan)
+        return f"{int(p['value'])}" + (f"+{extra:.1f}" if math.isfinite(extra) else "")
+    if p["knob"] == "mesh":
+        return f"{p['value']:g}"
+    return f"{p['substeps_mean']:.1f}"
+
+
+def plot(results: dict, path: Path) -> str:
+    """The work-precision plot; returns a note (what was drawn, or why it was skipped)."""
+    plt = _pyplot()
+    if plt is None:
         return "(plot skipped: matplotlib is not installed; `pip install .[plot]`)"
-    names = list(results["scenarios"])
+    axes_spec = []  # (scenario, knobs on this axis, title)
+    for name, sc in results["scenarios"].items():
+        knobs = sorted({p["knob"] for p in sc["points"]} - {"mesh"}, key=KNOBS.index)
+        axes_spec.append((name, knobs, f"{sc['title']}\n(time steps: vs the time reference)"))
+        if any(p["knob"] == "mesh" for p in sc["points"]):
+            axes_spec.append((name, ["mesh"], f"{sc['title']}\n(mesh: vs the mesh reference)"))
     cols = 3
-    rows = math.ceil(len(names) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows), squeeze=False)
-    colours = {"substeps": "tab:blue", "iterations": "tab:orange", "mesh": "tab:green"}
-    styles = {"springs": "-", "xpbd": "--"}
-    marks = {"low": "v", "medium": "D", "high": "^"}
-    for ax, name in zip(axes.ravel(), names, strict=False):
+    rows = math.ceil((len(axes_spec) + 1) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.4 * cols, 4.4 * rows), squeeze=False)
+    flat = axes.ravel()
+    for ax, (name, knobs, title) in zip(flat, axes_spec, strict=False):
         sc = results["scenarios"][name]
         key = sc["error_key"]
         for solver in SOLVERS:
-            for knob in KNOBS:
+            for knob in knobs:
                 pts = [p for p in sc["points"] if p["solver"] == solver and p["knob"] == knob
                        and math.isfinite(p[key]) and p[key] > 0]
                 if not pts:
                     continue
-                ax.plot([p["ms_per_frame"] for p in pts], [p[key] for p in pts],
-                        styles[solver], marker="o", ms=3, color=colours[knob],
-                        label=f"{knob} ({solver})")
-                ax.annotate(knob_label(knob, pts[-1]["value"]).split(" = ")[-1],
-                            (pts[-1]["ms_per_frame"], pts[-1][key]), fontsize=6)
+                xs = [p["ms_per_frame"] for p in pts]
+                err = [[p["ms_per_frame"] - p.get("ms_min", p["ms_per_frame"]) for p in pts],
+                       [p.get("ms_max", p["ms_per_frame"]) - p["ms_per_frame"] for p in pts]]
+                ax.errorbar(xs, [p[key] for p in pts], xerr=err, fmt=STYLES[solver],
+                            marker="o", ms=3, color=COLOURS[knob], capsize=2, elinewidth=0.8,
+                            label=f"{knob} ({solver})")
+                for p in pts:
+                    ax.annotate(as_run_label(p), (p["ms_per_frame"], p[key]), fontsize=6,
+                                xytext=(3, 3), textcoords="offset points")
                 through = [p for p in pts if p["tunnelled"]]
                 if through:
                     ax.plot([p["ms_per_frame"] for p in through], [p[key] for p in through],
                             "x", color="red", ms=8, mew=2)
-        for pname, e in sc["presets"].items():
-            if math.isfinite(e[key]) and e[key] > 0:
-                ax.plot(e["ms_per_frame"], e[key], marks.get(pname, "*"), color="black",
-                        ms=7, label=f"preset {pname}")
+        if "mesh" not in knobs:
+            for pname, e in sc["presets"].items():
+                if math.isfinite(e[key]) and e[key] > 0:
+                    ax.errorbar(e["ms_per_frame"], e[key],
+                                xerr=[[e["ms_per_frame"] - e["ms_min"]],
+                                      [e["ms_max"] - e["ms_per_frame"]]],
+                                fmt=MARKS.get(pname, "*"), color="black", ms=7, capsize=2,
+                                label=f"preset {pname}")
+            band = sc.get("reference_uncertainty", 0.0)
+            if band and math.isfinite(band) and band > 0:
+                ax.axhline(band, color="0.5", ls=":", lw=1.5, zorder=0,
+                           label="reference uncertainty (errors below: unresolved)")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_title(sc["title"], fontsize=9)
-        ax.set_xlabel("physics ms per 60 Hz frame")
+        ax.set_title(title, fontsize=8)
+        ax.set_xlabel("physics ms per 60 Hz frame (median, range of repeats)")
         ax.set_ylabel(AXIS_LABELS[key])
         ax.grid(True, which="both", alpha=0.3)
-    for ax in axes.ravel()[len(names):]:
+    handles, labels = {}, {}
+    for ax in flat[:len(axes_spec)]:
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=False):
+            handles.setdefault(lab, h)
+    for ax in flat[len(axes_spec):]:
         ax.axis("off")
-    handles, labels = axes.ravel()[0].get_legend_handles_labels()
-    spare = axes.ravel()[-1] if len(names) < rows * cols else axes.ravel()[0]
-    spare.legend(handles, labels, loc="center" if spare is not axes.ravel()[0] else "best",
-                 fontsize=8)
+    flat[len(axes_spec)].legend(list(handles.values()), list(handles), loc="center",
+                                fontsize=8)
+    del labels
     fig.suptitle("Work-precision: error against physics time (solid springs, dashed XPBD; "
-                 "red x: the ball went through the net)")
+                 "point labels: substeps per frame as run, or iterations + bound rounds per "
+                 "substep as run; red x: the ball went through the net)", fontsize=9)
     fig.tight_layout()
+    save(fig, path, plt)
+    return ""
+
+
+def plot_reference(results: dict, path: Path) -> str:
+    """The references' own convergence: depth and bulge up the ladders, and each scenario's
+    self-convergence (error against the top rung and against the next rung)."""
+    plt = _pyplot()
+    if plt is None:
+        return "(plot skipped: matplotlib is not installed)"
+    shots = [(n, sc) for n, sc in results["scenarios"].items()
+             if sc["ladder"] and math.isfinite(sc["ladder"][-1]["ball_depth_m"])]
+    panels = [(n, sc, q) for n, sc in shots for q in ("ball_depth_m", "net_bulge_m")]
+    cols = 3
+    rows = math.ceil((len(panels) + 2) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.4 * cols, 4.2 * rows), squeeze=False)
+    flat = axes.ravel()
+    titles = {"ball_depth_m": "ball depth behind the line (m)",
+              "net_bulge_m": "net bulge, largest displacement (m)"}
+    for ax, (name, sc, q) in zip(flat, panels, strict=False):
+        for rows_, label, style in ((sc["ladder"], "springs, 0.12 m", "o-"),
+                                    (sc["xpbd_ladder"], "xpbd, 0.12 m", "s--")):
+            if rows_:
+                ax.plot([r["substeps"] for r in rows_], [r[q] for r in rows_], style, ms=4,
+                        label=label)
+        for r in sc["mesh_ladder"][1:]:
+            ax.plot(r["substeps_mean"], r[q], "^", ms=7,
+                    label=f"springs, {r['spacing']:g} m mesh")
+        ax.set_xscale("log")
+        ax.set_xlabel("substeps per frame (as run)")
+        ax.set_ylabel(titles[q])
+        ax.set_title(f"{name}: {titles[q]}", fontsize=8)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    ax = flat[len(panels)]
+    for name, sc in results["scenarios"].items():
+        if not sc["ladder"]:
+            continue
+        key = sc["error_key"]
+        ladder = sc["ladder"][:-1]
+        xs = [r["substeps"] for r in ladder]
+        line = ax.plot(xs, [max(r["step"][key], 1e-9) for r in ladder], "o-", ms=4,
+                       label=f"{name}: vs next rung")
+        ax.plot(xs, [max(r["error"][key], 1e-9) for r in ladder], ":",
+                color=line[0].get_color(), label=f"{name}: vs top rung")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("springs substeps per frame (0.12 m mesh)")
+    ax.set_ylabel("each scenario's plotted error (m)")
+    ax.set_title("the time ladder settles: what one more doubling changes", fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=6)
+    ax = flat[len(panels) + 1]
+    for name, sc in results["scenarios"].items():
+        if not sc["mesh_ladder"]:
+            continue
+        for q, style in (("ball_depth_m", "o-"), ("net_bulge_m", "s--")):
+            ax.plot([r["spacing"] for r in sc["mesh_ladder"]],
+                    [r[q] for r in sc["mesh_ladder"]], style, label=f"{name}: {titles[q]}")
+    ax.invert_xaxis()
+    ax.set_xlabel("net mesh spacing h (m), finer to the right")
+    ax.set_ylabel("m")
+    ax.set_title("the mesh ladder (springs, time-converged)", fontsize=8)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    for ax in flat[len(panels) + 2:]:
+        ax.axis("off")
+    fig.suptitle("The references' convergence (springs and XPBD ladders, mesh ladder)",
+                 fontsize=9)
+    fig.tight_layout()
+    save(fig, path, plt)
+    return ""
+
+
+def save(fig, path: Path, plt) -> None:
     tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=110)
+    fig.savefig(tmp, dpi=100)
     plt.close(fig)
     os.replace(tmp, path)
-    return ""
 
 
 def write_text(path: Path, text: str) -> None:
@@ -368,51 +698,43 @@ def restore(value):
     return value
 
 
-def write_outputs(results: dict, sweep: Sweep, elapsed: float, out: Path) -> tuple[str, str]:
-    """The plot and the Markdown table into `out`; returns (table text, plot note)."""
+def write_outputs(results: dict, sweep: Sweep, elapsed: float, out: Path,
+                  digest: str | None = None) -> tuple[str, str]:
+    """Both plots and the Markdown report into `out`; returns (report text, plot note)."""
     out.mkdir(parents=True, exist_ok=True)
     note = plot(results, out / "accuracy.png")
-    text = markdown(results, sweep, elapsed, note)
+    plot_reference(results, out / "accuracy_reference.png")
+    text = markdown(results, sweep, elapsed, note, digest)
     write_text(out / "ACCURACY.md", text)
     return text, note
 
 
 def replot(path: Path, out: Path | None) -> int:
-    """Redraw table and plot from a saved `--json` run, with the presets' current reasons."""
+    """Redraw report and plots from a saved `--json` run (no simulation). The report keeps the
+    digest of the sources that run was made from."""
     try:
         results = restore(json.loads(path.read_text(encoding="utf-8")))
     except (OSError, ValueError) as exc:
         print(f"{path}: cannot read a saved accuracy run ({exc})", file=sys.stderr)
         return 2
-    for name, saved in results["presets"].items():
-        preset = PRESETS.get(name)
-        same = preset is not None and (preset.solver, preset.substeps, preset.iterations,
-                                       preset.net_spacing) == (
-            saved["solver"], saved["substeps"], saved["iterations"], saved["net_spacing"])
-        if not same:
-            print(f"{path}: preset {name!r} changed since that run; rerun the sweep",
-                  file=sys.stderr)
-            return 2
-        saved["why"] = preset.why
-    results["pareto"] = match_front(results)
     sweep = QUICK if results.get("quick") else FULL
     out = out or (ROOT / ("out/accuracy_quick" if results.get("quick") else "docs"))
-    _, note = write_outputs(results, sweep, float(results.get("seconds", 0.0)), out)
-    plotted = f"; {note}" if note else f" and {out / 'accuracy.png'}"
-    print(f"wrote {out / 'ACCURACY.md'}{plotted}")
+    _, note = write_outputs(results, sweep, float(results.get("seconds", 0.0)), out,
+                            results.get("digest"))
+    print(f"wrote {out / 'ACCURACY.md'}" + (f"; {note}" if note else " and the plots"))
     return 0
 
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="python -m game.bench accuracy",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("--quick", action="store_true", help="a smaller sweep, under a minute")
+    parser.add_argument("--quick", action="store_true", help="a smaller sweep, a few minutes")
     parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
     parser.add_argument("--out", type=Path, default=None,
-                        help="folder for ACCURACY.md and accuracy.png "
+                        help="folder for ACCURACY.md and the plots "
                              "(default docs/, or out/accuracy_quick/ with --quick)")
     parser.add_argument("--replot", type=Path, metavar="JSON",
-                        help="redraw table and plot from a saved --json run (no simulation)")
+                        help="redraw report and plots from a saved --json run (no simulation)")
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
@@ -422,10 +744,10 @@ def main(argv: list[str]) -> int:
     sweep = QUICK if args.quick else FULL
     out = args.out or (ROOT / ("out/accuracy_quick" if args.quick else "docs"))
     started = time.perf_counter()
+    digest = source_digest()  # the sources as they were when the run started
 
-    def progress(text: str) -> None:
-        if not args.json:
-            print(f"  [{time.perf_counter() - started:5.1f} s] {text}", file=sys.stderr)
+    def progress(text: str) -> None:  # on stderr: --json's object alone goes to stdout
+        print(f"  [{time.perf_counter() - started:5.1f} s] {text}", file=sys.stderr, flush=True)
 
     # compile / load every kernel first (the match kernels too: a stale cache once put 128 ms
     # of compiling into the first XPBD shot's row)
@@ -434,15 +756,21 @@ def main(argv: list[str]) -> int:
     S.run(PARETO_SCENARIO, BASE, 0.05)
     results = run_sweep(sweep, progress)
     elapsed = time.perf_counter() - started
-    text, note = write_outputs(results, sweep, elapsed, out)
-    results.update(quick=args.quick, seconds=elapsed, table=str(out / "ACCURACY.md"),
-                   plot=None if note else str(out / "accuracy.png"), plot_note=note or None,
+    if source_digest() != digest:
+        print("the physics sources changed during the run: its report would not match "
+              f"them; rerun `{COMMAND}`", file=sys.stderr)
+        return 1
+    results.update(quick=args.quick, seconds=elapsed, digest=digest,
                    reference=asdict(reference_preset(sweep)),
                    mesh_reference=asdict(mesh_reference_preset(sweep)))
+    text, note = write_outputs(results, sweep, elapsed, out, digest)
+    results.update(table=str(out / "ACCURACY.md"),
+                   plot=None if note else str(out / "accuracy.png"), plot_note=note or None)
     if args.json:
         print(json.dumps(clean(results), default=str))
     else:
-        print(text)
-        print(f"wrote {out / 'ACCURACY.md'}" + ("" if note else f" and {out / 'accuracy.png'}")
+        print(f"wrote {out / 'ACCURACY.md'}" + ("" if note else
+                                                f", {out / 'accuracy.png'} and "
+                                                f"{out / 'accuracy_reference.png'}")
               + (f"; {note}" if note else ""))
     return 0

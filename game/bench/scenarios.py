@@ -11,6 +11,7 @@ shape (displacements are smooth, positions of different meshes are not comparabl
 
 from __future__ import annotations
 
+import hashlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -57,7 +58,7 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
              shot=Shot(30.0, 1.8, 1.0), error_key="ball_depth_error_m"),
     Scenario("top_corner_40", "40 m/s into the top corner", 1.0, 0.7,
              shot=Shot(40.0, 3.2, 2.1), error_key="ball_depth_error_m"),
-    Scenario("net_wind", "net at rest in a steady 10 m/s wind", 2.0, 0.6,
+    Scenario("net_wind", "net at rest in a steady 10 m/s wind", 1.0, 0.6,
              wind=(0.0, 0.0, -10.0)),
     Scenario("flag_gust", "flag in a gusting 8 m/s wind", 2.0, 0.6, wind=(-8.0, 0.0, 0.0),
              gust=0.6, net=False, flags=1),
@@ -79,6 +80,11 @@ class Run:
     ball_position: np.ndarray | None = None
     ball_speed: float = 0.0
     ball_depth: float = math.nan  # m: how far behind the goal line the ball went (-min z)
+    net_bulge: float = math.nan  # m: largest net node displacement from rest over the run
+    # extra constraint-only rounds per substep the springs took to hold Provot's bound
+    # (kernels.hold_bound, as run; XPBD's passes keep no count: NaN)
+    bound_rounds: float = math.nan
+    fingerprint: str = ""  # digest of the final state: repeats must match it bit for bit
     max_strain: float = 1.0  # largest structural / shear L / l0 of any cloth over the run
     tunnelled: bool = False
     finite: bool = True
@@ -123,25 +129,38 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
     out = Run(name, 0.0, frames, 0.0, rest=rest)
     spent = 0.0
     substeps = 0
+    rounds = 0.0
     strain = 1.0
     deepest = math.inf
+    bulge = 0.0
     for frame in range(frames):
         started = time.process_time()
         world.step()
         spent += time.process_time() - started
         substeps += world.last_substeps
+        rounds += world.frame_stats["bound_rounds"]
         strain = max(strain, float(world.debug_stats()["max_strain"]))
         deepest = min(deepest, float(world.ball_position[2]))
+        if world.net is not None:
+            moved = world.net.positions - world.net.rest_positions
+            bulge = max(bulge, float(np.sqrt((moved * moved).sum(axis=1)).max()))
         if (frame + 1) % SAMPLE_EVERY == 0:
             out.samples.append(cloth.positions - rest)
     if world.net is None:
         substeps = cloth.substeps
     out.ms_per_frame = spent * 1e3 / frames
     out.substeps_mean = substeps / frames
+    if world.net is not None:
+        out.net_bulge = bulge
+        if preset.solver == "springs" and substeps:
+            out.bound_rounds = rounds / substeps
     if scenario.shot is not None:
         out.ball_position = world.ball_position
         out.ball_speed = float(np.linalg.norm(world.ball_velocity))
         out.ball_depth = -deepest
+    out.fingerprint = hashlib.sha256(b"".join(
+        np.ascontiguousarray(a).tobytes() for a in [world.ball_position]
+        + [c.positions for c in world.cloths])).hexdigest()
     out.max_strain = strain
     out.finite = bool(world.finite and world.nonfinite_frames == 0)
     out.tunnelled = bool(scenario.shot is not None and went_through(world))
@@ -264,6 +283,10 @@ def compare(run: Run, reference: Run, tau: float = 0.10) -> dict[str, float | bo
         "ball_position_error_m": math.nan,
         "ball_speed_error_m_s": math.nan,
         "ball_depth_error_m": math.nan,
+        "net_bulge_error_m": math.nan,
+        "ball_depth_m": run.ball_depth,  # the values themselves, for the convergence plots
+        "net_bulge_m": run.net_bulge,
+        "bound_rounds": run.bound_rounds,
         "spring_error_m": run.spring_error_m,
         "energy_drift": run.energy_drift,
     }
@@ -280,4 +303,6 @@ def compare(run: Run, reference: Run, tau: float = 0.10) -> dict[str, float | bo
                                                                - reference.ball_position))
         errors["ball_speed_error_m_s"] = abs(run.ball_speed - reference.ball_speed)
         errors["ball_depth_error_m"] = abs(run.ball_depth - reference.ball_depth)
+    if math.isfinite(run.net_bulge) and math.isfinite(reference.net_bulge):
+        errors["net_bulge_error_m"] = abs(run.net_bulge - reference.net_bulge)
     return errors

@@ -1,14 +1,23 @@
 """The work-precision sweep's machinery on tiny settings: errors fall, the reference is finest."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from game.bench import accuracy as A
 from game.bench import scenarios as S
 from game.physics.presets import PRESETS, PhysicsPreset
 
 TINY = PhysicsPreset(name="tiny", flag_cells=(6, 4))
+TINY_SWEEP = A.Sweep(substeps=(2, 10), iterations=(1,), spacings=(0.12,), ladder=(10, 20),
+                     reference_iterations=1, mesh_ladder=(0.12,), mesh_reference_substeps=10,
+                     xpbd_ladder=(10,), repeats=2, quick=True, scenarios=("spring",))
+
+
+def _spring_results() -> dict:
+    return A.run_sweep(TINY_SWEEP, include_presets=False)
 
 
 def test_spring_error_against_the_exact_solution_falls_as_substeps_rise():
@@ -51,14 +60,47 @@ def test_the_reference_run_is_the_finest_setting():
                     assert ref.flag_cells[0] >= p.flag_cells[0]
                     if knob != "mesh":  # the same mesh: only the time stepping differs
                         assert ref.net_spacing == p.net_spacing
-    coarse = A.Sweep(substeps=(5, 80), iterations=(2,), spacings=(0.12,),
-                     reference_substeps=40, reference_iterations=2, reference_spacing=0.12,
-                     mesh_reference_substeps=80)
+        # the time reference is the top of its ladder, the mesh reference the finest mesh
+        assert time_ref.substeps == max(sweep.ladder)
+        assert mesh_ref.net_spacing == min(sweep.mesh_ladder)
+    coarse = replace(TINY_SWEEP, substeps=(5, 80))
     assert not A.is_finest(coarse)
-    coarse_mesh = A.Sweep(substeps=(5, 10), iterations=(2,), spacings=(0.09, 0.12),
-                          reference_substeps=40, reference_iterations=2,
-                          reference_spacing=0.12, mesh_reference_substeps=10)
+    coarse_mesh = replace(TINY_SWEEP, spacings=(0.06, 0.12))
     assert not A.is_finest(coarse_mesh)
+    unsorted = replace(TINY_SWEEP, ladder=(16, 8))
+    assert not A.is_finest(unsorted)
+
+
+def test_a_timed_setting_gives_its_median_and_the_repeats_range():
+    run = S.run("spring", TINY.with_changes(substeps=5), 0.2)
+    got = dict(run=run, ms=[3.0, 1.0, 2.0, 5.0, 4.0], deterministic=True)
+    e = A.measured(got, run)
+    assert (e["ms_per_frame"], e["ms_min"], e["ms_max"]) == (3.0, 1.0, 5.0)
+    assert e["ms_repeats"] == [3.0, 1.0, 2.0, 5.0, 4.0] and e["deterministic"]
+    again = A.timed("spring", TINY.with_changes(substeps=5), 0.2, 3)
+    assert len(again["ms"]) == 3 and again["deterministic"]
+    assert again["run"].fingerprint == run.fingerprint
+
+
+def test_the_digest_follows_every_physics_source(tmp_path):
+    for rel in ("game/physics/kernels.py", "game/physics/world.py",
+                "game/bench/scenarios.py", "game/bench/accuracy.py", "game/bench/render.py"):
+        path = tmp_path / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(f"# {rel}\n")
+    before = A.source_digest(tmp_path)
+    assert [p.name for p in A.source_files(tmp_path)] == [
+        "accuracy.py", "scenarios.py", "kernels.py", "world.py"]
+    (tmp_path / "game/bench/render.py").write_text("# not physics\n")
+    assert A.source_digest(tmp_path) == before
+    (tmp_path / "game/physics/kernels.py").write_text("# changed\n")
+    changed = A.source_digest(tmp_path)
+    assert changed != before
+    (tmp_path / "game/physics/new.py").write_text("")  # a new physics file counts too
+    assert A.source_digest(tmp_path) != changed
+    text = A.markdown(_spring_results(), TINY_SWEEP, 1.0, "", digest=changed)
+    assert A.recorded_digest(text) == changed
+    assert A.recorded_digest("no digest here") is None
 
 
 def test_the_mesh_knob_keeps_the_material_and_changes_only_the_cells():
@@ -95,14 +137,13 @@ def test_the_match_front_leaves_out_nets_coarser_than_regulation_and_tunnelling_
 
 
 def test_a_spring_only_sweep_gives_a_table_and_falling_errors():
-    sweep = A.Sweep(substeps=(2, 10), iterations=(1,), spacings=(0.12,),
-                    reference_substeps=20, reference_iterations=1, reference_spacing=0.12,
-                    mesh_reference_substeps=10, quick=True, scenarios=("spring",))
-    results = A.run_sweep(sweep, include_presets=False)
+    results = _spring_results()
     pts = [p for p in results["scenarios"]["spring"]["points"]
            if p["solver"] == "springs" and p["knob"] == "substeps"]
     assert pts[0]["spring_error_m"] > pts[1]["spring_error_m"]
-    text = A.markdown(results, sweep, 1.0, "")
+    assert all(len(p["ms_repeats"]) == 2 and p["ms_min"] <= p["ms_per_frame"] <= p["ms_max"]
+               for p in pts)
+    text = A.markdown(results, TINY_SWEEP, 1.0, "")
     assert "## spring: a mass on a spring" in text
     assert "| springs | substeps = 10 |" in text
     for name in PRESETS:
@@ -124,18 +165,17 @@ def test_every_preset_says_why_and_config_yaml_shows_it():
 def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, monkeypatch):
     import sys
 
-    sweep = A.Sweep(substeps=(2,), iterations=(1,), spacings=(0.12,), reference_substeps=10,
-                    reference_iterations=1, reference_spacing=0.12, mesh_reference_substeps=2,
-                    quick=True, scenarios=("spring",))
-    results = A.run_sweep(sweep, include_presets=False)
+    results = _spring_results()
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib now fails
-    text, note = A.write_outputs(results, sweep, 1.0, tmp_path)
+    text, note = A.write_outputs(results, TINY_SWEEP, 1.0, tmp_path)
     assert "plot skipped" in note and "matplotlib" in note
     assert not (tmp_path / "accuracy.png").exists()
+    assert not (tmp_path / "accuracy_reference.png").exists()
     assert (tmp_path / "ACCURACY.md").read_text() == text
     assert note in text
 
 
+@pytest.mark.slow
 def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net_is_not():
     # XPBD at 40 substeps rolls the corner shot down onto the ground behind the back net's
     # rest plane, the net wrapped behind it: the nearest node's normal there points down
@@ -144,3 +184,30 @@ def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net
     assert not held.tunnelled
     through = S.run("top_corner_40", A.setting("mesh", 0.24, "springs"), 1.0)
     assert through.ball_position[2] < -A.BASE.net_depth - 3.0 and through.tunnelled
+
+
+@pytest.mark.slow
+def test_a_shot_sweep_climbs_its_ladders_reports_settings_as_run_and_compares_the_solvers():
+    sweep = A.Sweep(substeps=(2, 4), iterations=(1,), spacings=(0.12,), ladder=(6, 12),
+                    reference_iterations=2, mesh_ladder=(0.12,), mesh_reference_substeps=6,
+                    xpbd_ladder=(6, 12), repeats=2, quick=True, scenarios=("back_net_30",))
+    results = A.run_sweep(sweep, include_presets=False)
+    sc = results["scenarios"]["back_net_30"]
+    assert [r["substeps"] for r in sc["ladder"]] == [6, 12]
+    assert sc["ladder"][-1]["error"]["ball_depth_error_m"] == 0.0  # the top rung is the reference
+    assert sc["reference_uncertainty"] == sc["ladder"][0]["step"]["ball_depth_error_m"] > 0.0
+    springs = {p["value"]: p for p in sc["points"]
+               if p["solver"] == "springs" and p["knob"] == "substeps"}
+    # 2 and 4 substeps ask for different things and run the same: the report says what ran
+    assert springs[2]["substeps_mean"] == springs[4]["substeps_mean"] > 4.0
+    assert springs[2]["ball_depth_m"] == springs[4]["ball_depth_m"]
+    assert all(p["deterministic"] and len(p["ms_repeats"]) == 2 for p in sc["points"])
+    assert math.isfinite(springs[4]["bound_rounds"])
+    assert math.isnan(next(p for p in sc["points"] if p["solver"] == "xpbd")["bound_rounds"])
+    (row,) = results["agreement"]
+    assert row["ball_depth_springs_m"] == sc["ladder"][-1]["ball_depth_m"]
+    assert row["ball_depth_xpbd_m"] == sc["xpbd_ladder"][-1]["ball_depth_m"]
+    assert row["ball_depth_gap_m"] == abs(row["ball_depth_springs_m"] - row["ball_depth_xpbd_m"])
+    text = A.markdown(results, sweep, 1.0, "")
+    assert "## Do XPBD and the springs converge to the same net?" in text
+    assert "| springs substeps |" in text and "| xpbd substeps |" in text
