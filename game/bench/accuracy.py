@@ -96,7 +96,7 @@ class Sweep:
 
 
 # about 10 minutes on the shared 2-core machine (the ladders are most of it)
-FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 16), spacings=(0.18, 0.12, 0.09),
+FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 8, 16), spacings=(0.18, 0.12, 0.09),
              ladder=(16, 32, 64, 128, 256), reference_iterations=16,
              mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=64,
              xpbd_ladder=(16, 32, 64), repeats=5)
@@ -372,8 +372,9 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         f"it; it rewrites this file, `accuracy.png` and `accuracy_reference.png`). Made from "
         f"physics sources digest `{digest}` (sha256 of {files}); "
         "tests/accuracy/test_report_fresh.py fails once they differ, naming the command. "
-        f"This run took {elapsed:.0f} s on a 2-core machine shared with other work, so the "
-        "milliseconds are noisy: every swept setting and preset is timed "
+        f"This run took {elapsed:.0f} s ({results.get('cpu_seconds', math.nan):.0f} s of CPU; "
+        f"load average {results.get('load', '?')}) on a 2-core machine shared with other work, "
+        "so the milliseconds are noisy: every swept setting and preset is timed "
         f"{sweep.repeats} times (the table gives the median and the range; the plot draws the "
         "range as error bars). The errors are deterministic (the repeats agree bit for bit: "
         "column `deterministic`).",
@@ -744,6 +745,8 @@ def main(argv: list[str]) -> int:
     sweep = QUICK if args.quick else FULL
     out = args.out or (ROOT / ("out/accuracy_quick" if args.quick else "docs"))
     started = time.perf_counter()
+    cpu_started = time.process_time()
+    load_started = os.getloadavg()[0]
     digest = source_digest()  # the sources as they were when the run started
 
     def progress(text: str) -> None:  # on stderr: --json's object alone goes to stdout
@@ -756,6 +759,8 @@ def main(argv: list[str]) -> int:
     S.run(PARETO_SCENARIO, BASE, 0.05)
     results = run_sweep(sweep, progress)
     elapsed = time.perf_counter() - started
+    results.update(cpu_seconds=time.process_time() - cpu_started,
+                   load=f"{load_started:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
     if source_digest() != digest:
         print("the physics sources changed during the run: its report would not match "
               f"them; rerun `{COMMAND}`", file=sys.stderr)

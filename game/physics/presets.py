@@ -99,22 +99,31 @@ class PhysicsPreset:
         return replace(self, **changes)
 
 
-# Chosen from the work-precision front in docs/ACCURACY.md (`python -m game.bench accuracy`);
+# Chosen from the work-precision front in docs/ACCURACY.md (`python -m game.bench accuracy`),
+# issue 15: errors are on the 30 m/s shot into the back net against the converged reference
+# (springs, 256 substeps x 16 rounds: ball 1.990 m behind the line, net bulge 0.537 m); costs
+# are `python -m game.bench physics` figures, estimated from CPU minima of the bench's kicks run
+# back to back with the old medium (4 x 8 rounds, 12 x 8 flags), which measured 1.18-1.21 ms.
 # `why` is shown there and in config.yaml's comment. All keep the regulation 0.12 m net
-# (issue 3): with the springs, at 0.18 m and coarser a 40 m/s shot went through it.
+# (issue 3): with the springs, at 0.18 m and coarser a 40 m/s shot went through it. Below
+# 4 x 1 nothing is cheaper: the net's stability bound runs 4.4 substeps a frame whatever is
+# asked, and the net is about 80% of a frame.
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
-        name="low", substeps=4, iterations=1, flag_cells=(9, 6),
-        why="4 substeps x 1 round: the cheapest setting that never let a ball through (the 10% "
-            "bound is held at every preset since issue 15)"),
+        name="low", substeps=4, iterations=1, flag_cells=(6, 4), flag_iterations=2,
+        why="4 substeps x 1 round, 6 x 4 flag cells: the cheapest (about 0.92 ms a frame, only "
+            "3-5% under medium: the net's cost is its stability bound); the 30 m/s ball stops "
+            "0.31 m short of the reference's depth and the net bulges 0.28 m less"),
     "medium": PhysicsPreset(
-        name="medium", iterations=8,
-        why="8 rounds cost little (Provot's pass stops once the net holds): on the front, a "
-            "fifth less depth error than 2 rounds (0.37 vs 0.45 m), strain within 0.02"),
+        name="medium", iterations=2, flag_cells=(6, 4),
+        why="4 substeps x 2 rounds, 6 x 4 flag cells: the most accurate setting under the "
+            "1.0 ms target (about 0.95-0.98 ms): depth error 0.19 m, bulge 0.15 m; 8 rounds "
+            "(0.09 / 0.11 m) cost 1.18-1.21 ms, and coarser flags pay for the second round"),
     "high": PhysicsPreset(
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
-        why="substeps, not rounds (as Macklin et al. 2019 found): 40 cut the error in how deep "
-            "a 30 m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; 2-10x medium's time"),
+        why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge "
+            "within 0.013 m of the reference (below its own 0.011-0.03 m uncertainty), about 7x "
+            "medium's time"),
 }
 DEFAULT_PRESET = "medium"
 
