@@ -103,27 +103,31 @@ class PhysicsPreset:
 # issue 15: errors are on the 30 m/s shot into the back net against the converged reference
 # (springs, 256 substeps x 16 rounds: ball 1.990 m behind the line, net bulge 0.537 m); costs
 # are `python -m game.bench physics` figures, estimated from CPU minima of the bench's kicks run
-# back to back with the old medium (4 x 8 rounds, 12 x 8 flags), which measured 1.18-1.21 ms.
-# `why` is shown there and in config.yaml's comment. All keep the regulation 0.12 m net
-# (issue 3): with the springs, at 0.18 m and coarser a 40 m/s shot went through it. Below
-# 4 x 1 nothing is cheaper: the net's stability bound runs 4.4 substeps a frame whatever is
-# asked, and the net is about 80% of a frame.
+# back to back with the old medium (4 x 8 rounds at tolerance 0.1%, 12 x 8 flags), which
+# measured 1.18-1.21 ms. `why` is shown there and in config.yaml's comment. All keep the
+# regulation 0.12 m net (issue 3): with the springs, at 0.18 m and coarser a 40 m/s shot went
+# through it. Below 4 x 1 nothing is cheaper: the net's stability bound runs 4.4 substeps a
+# frame whatever is asked, and the net is about 80% of a frame. The default needs its 8 rounds
+# (tests/physics/test_contact.py: at 2-6 rounds a 30 m/s shot bulged the net 0.37-0.50 m, short
+# of 0.5 m, and at 2 rolled back out over the line); it pays for them by stopping the rounds at
+# 0.25% over-stretch instead of 0.1% (the bound's own hold stops at 0.4%) and coarser flags.
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(6, 4), flag_iterations=2,
-        why="4 substeps x 1 round, 6 x 4 flag cells: the cheapest (about 0.92 ms a frame, only "
-            "3-5% under medium: the net's cost is its stability bound); the 30 m/s ball stops "
-            "0.31 m short of the reference's depth and the net bulges 0.28 m less"),
+        why="4 substeps x 1 round, 6 x 4 flag cells: the cheapest (about 0.89 ms a frame, "
+            "est.); the 30 m/s ball stops 0.31 m short of the reference's depth and the net "
+            "bulges 0.28 m less"),
     "medium": PhysicsPreset(
-        name="medium", iterations=2, flag_cells=(6, 4),
-        why="4 substeps x 2 rounds, 6 x 4 flag cells: the most accurate setting under the "
-            "1.0 ms target (about 0.95-0.98 ms): depth error 0.19 m, bulge 0.15 m; 8 rounds "
-            "(0.09 / 0.11 m) cost 1.18-1.21 ms, and coarser flags pay for the second round"),
+        name="medium", iterations=8, constraint_tolerance=2.5e-3, flag_cells=(6, 4),
+        flag_iterations=2,
+        why="4 substeps x 8 rounds (stopping at 0.25% over), 6 x 4 flag cells: about 1.0 ms a "
+            "frame (est. 0.97-1.05, at the target's edge); depth error 0.095 m, bulge 0.10 m; "
+            "fewer rounds fail the 0.5 m bulge of a 30 m/s shot"),
     "high": PhysicsPreset(
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
         why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge "
-            "within 0.013 m of the reference (below its own 0.011-0.03 m uncertainty), about 7x "
-            "medium's time"),
+            "within 0.013 m of the reference (about its own uncertainty), about 7x medium's "
+            "time"),
 }
 DEFAULT_PRESET = "medium"
 
