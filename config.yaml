@@ -15,12 +15,13 @@ audio:
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
-#   low: 4 substeps x 1 round: the cheapest setting that never let a ball through (the 10% bound
-#     is held at every preset since issue 15)
-#   medium: 8 rounds cost little (Provot's pass stops once the net holds): on the front, a fifth
-#     less depth error than 2 rounds (0.37 vs 0.45 m), strain within 0.02
-#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 cut the error in how deep a 30
-#     m/s ball goes 5x (0.45 to 0.09 m), strain within 0.007; 2-10x medium's time
+#   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (about 0.89 ms a frame, est.); the
+#     30 m/s ball stops 0.31 m short of the reference's depth and the net bulges 0.28 m less
+#   medium: 4 substeps x 8 rounds (stopping at 0.25% over), 6 x 4 flag cells: about 1.0 ms a frame
+#     (est. 0.97-1.05, at the target's edge); depth error 0.095 m, bulge 0.10 m; fewer rounds fail
+#     the 0.5 m bulge of a 30 m/s shot
+#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge
+#     within 0.013 m of the reference (about its own uncertainty), about 7x medium's time
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 
