@@ -37,8 +37,9 @@ from game.physics.presets import DEFAULT_PRESET, PRESETS, PhysicsPreset
 
 ROOT = Path(__file__).resolve().parents[2]
 COMMAND = "python -m game.bench accuracy"  # regenerates docs/ACCURACY.md, both plots, the digest
-# what the report is made from: a change to any of these makes it stale
-SOURCE_GLOBS = ("game/physics/*.py", "game/bench/scenarios.py", "game/bench/accuracy.py")
+# what the report's runs are made from: a change to any of these (or to FULL, the sweep's
+# settings) makes it stale; the report's own drawing code is not in it (--replot redraws)
+SOURCE_GLOBS = ("game/physics/*.py", "game/bench/scenarios.py")
 DIGEST_RE = re.compile(r"physics sources digest `([0-9a-f]{64})`")
 KNOBS = ("substeps", "iterations", "mesh")
 SOLVERS = ("springs", "xpbd")
@@ -55,11 +56,13 @@ def source_files(root: Path = ROOT) -> list[Path]:
 
 
 def source_digest(root: Path = ROOT) -> str:
-    """sha256 over the physics sources (each file's path and bytes)."""
+    """sha256 over the physics sources (each file's path and bytes) and the full sweep's
+    settings."""
     h = hashlib.sha256()
     for path in source_files(root):
         h.update(path.relative_to(root).as_posix().encode() + b"\0")
         h.update(path.read_bytes() + b"\0")
+    h.update(repr(FULL).encode())
     return h.hexdigest()
 
 
@@ -281,15 +284,18 @@ def solver_agreement(results: dict) -> list[dict]:
 
 
 def match_front(results: dict) -> list[dict]:
-    """The Pareto front on the everyday shot, leaving out any setting that let a ball through
-    the net (or went non-finite) in any scenario, and nets coarser than the regulation 0.12 m
-    (issue 3): no preset may ship one, whatever it costs."""
+    """The Pareto front on the everyday shot over the time-step knobs (all against the time
+    reference), leaving out any setting that let a ball through the net (or went non-finite)
+    in any scenario. The mesh line is left out: it is measured against another reference, and
+    coarser nets than the regulation 0.12 m may not ship (issue 3)."""
     unsafe = {(p["solver"], p["knob"], p["value"])
               for sc in results["scenarios"].values() for p in sc["points"]
               if p["tunnelled"] or not p["finite"]
               or (p["knob"] == "mesh" and p["value"] > BASE.net_spacing + 1e-9)}
     points = results["scenarios"].get(PARETO_SCENARIO, {}).get("points", [])
-    safe = [p for p in points if (p["solver"], p["knob"], p["value"]) not in unsafe]
+    # one reference per front too: the mesh line's errors are against the mesh reference
+    safe = [p for p in points if (p["solver"], p["knob"], p["value"]) not in unsafe
+            and p["knob"] != "mesh"]
     return pareto(safe, S.SCENARIOS[PARETO_SCENARIO].error_key)
 
 
@@ -342,6 +348,20 @@ COLUMNS = [("substeps_mean", "substeps/frame as run"),
 AXIS_LABELS = {"spring_error_m": "largest |x - exact| (m)",
                "cloth_rms_m": "RMS node displacement error (m)",
                "ball_depth_error_m": "error in how deep the ball went (m)"}
+
+
+def settles(rows: list[dict], key: str) -> bool:
+    """The ladder's last gap (top two rungs) is smaller than every gap below it."""
+    steps = [r["step"][key] for r in rows[:-1]]
+    return len(steps) >= 2 and all(steps[-1] < s for s in steps[:-1])
+
+
+def ladder_verdict(rows: list[dict], key: str, what: str) -> str:
+    steps = ", ".join(fmt(r["step"][key]) for r in rows[:-1])
+    if settles(rows, key):
+        return f"{what} settles: yes (gaps up the ladder {steps} m)."
+    return (f"{what} settles: **no** (gaps up the ladder {steps} m): its top rung is not shown "
+            "converged; errors against it below those gaps are not resolved.")
 
 
 def ladder_table(rows: list[dict], key: str, label: str, solver: str) -> list[str]:
@@ -417,8 +437,9 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         "",
         "Each rung's error against the top rung, and against the next rung up (what one more "
         "doubling still changes): when that falls rung by rung the ladder settles, and the "
-        "last gap is the reference's own uncertainty, drawn as the grey band on the "
-        "work-precision plot (errors inside it are not resolved).",
+        "last gap is the reference's own uncertainty, drawn as the dotted grey line on the "
+        "work-precision plot (errors below it are not resolved). `settles` says whether the "
+        "last gap is smaller than every gap before it; where it is not, the report says so.",
     ]
     for name, sc in results["scenarios"].items():
         if not sc["ladder"]:
@@ -427,12 +448,15 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         lines += ["", f"**{name}** ({sc['title']}): reference uncertainty "
                   f"{fmt(sc['reference_uncertainty'])} ({key}).", ""]
         lines += ladder_table(sc["ladder"], key, "substeps", "springs")
+        lines += ["", ladder_verdict(sc["ladder"], key, "The springs' time ladder")]
         if sc["xpbd_ladder"]:
             lines += [""] + ladder_table(sc["xpbd_ladder"], key, "substeps", "xpbd")
+            lines += ["", ladder_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder")]
         if sc["mesh_ladder"]:
             lines += ["", f"Mesh ladder at {mref.substeps} x {mref.iterations}, each against "
                       f"the {mref.net_spacing:g} m mesh:", ""]
             lines += ladder_table(sc["mesh_ladder"], key, "spacing", "springs")
+            lines += ["", ladder_verdict(sc["mesh_ladder"], key, "The mesh ladder")]
     lines += agreement_lines(results)
     lines += ["", "## Presets (game/physics/presets.py)", "",
               f"Default: `{results.get('default_preset', DEFAULT_PRESET)}`. Costs here are the "
@@ -453,9 +477,10 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
     front = results.get("pareto", [])
     if front:
         key = S.SCENARIOS[PARETO_SCENARIO].error_key
-        lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (median ms, cheapest first; "
-                  "settings that let a ball through the net in any scenario, and nets coarser "
-                  f"than the regulation {BASE.net_spacing:g} m, left out): " + "; ".join(
+        lines += ["", f"Pareto front on `{PARETO_SCENARIO}` (median ms, cheapest first; the "
+                  "time-step lines, all against the time reference; settings that let a ball "
+                  "through the net in any scenario left out, and the mesh line, which is "
+                  "measured against another reference): " + "; ".join(
                       f"{p['solver']} {knob_label(p['knob'], p['value'])} "
                       f"({fmt(p['ms_per_frame'])} ms, {fmt(p[key])} m)" for p in front) + "."]
     for name, sc in results["scenarios"].items():
@@ -649,7 +674,8 @@ def plot_reference(results: dict, path: Path) -> str:
     ax.invert_xaxis()
     ax.set_xlabel("net mesh spacing h (m), finer to the right")
     ax.set_ylabel("m")
-    ax.set_title("the mesh ladder (springs, time-converged)", fontsize=8)
+    mesh_substeps = results.get("mesh_reference", {}).get("substeps", "?")
+    ax.set_title(f"the mesh ladder (springs, {mesh_substeps} substeps per frame)", fontsize=8)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7)
     for ax in flat[len(panels) + 2:]:
@@ -662,6 +688,11 @@ def plot_reference(results: dict, path: Path) -> str:
 
 
 def save(fig, path: Path, plt) -> None:
+    from matplotlib.ticker import NullFormatter
+
+    for ax in fig.axes:  # log axes: the decades only (minor labels overlapped)
+        if ax.get_xscale() == "log":
+            ax.xaxis.set_minor_formatter(NullFormatter())
     tmp = path.with_suffix(".tmp.png")
     fig.savefig(tmp, dpi=100)
     plt.close(fig)
@@ -720,6 +751,8 @@ def replot(path: Path, out: Path | None) -> int:
         return 2
     sweep = QUICK if results.get("quick") else FULL
     out = out or (ROOT / ("out/accuracy_quick" if results.get("quick") else "docs"))
+    results["pareto"] = match_front(results)  # what is derived is derived again
+    results["agreement"] = solver_agreement(results)
     _, note = write_outputs(results, sweep, float(results.get("seconds", 0.0)), out,
                             results.get("digest"))
     print(f"wrote {out / 'ACCURACY.md'}" + (f"; {note}" if note else " and the plots"))

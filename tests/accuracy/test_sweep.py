@@ -89,9 +89,10 @@ def test_the_digest_follows_every_physics_source(tmp_path):
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(f"# {rel}\n")
     before = A.source_digest(tmp_path)
-    assert [p.name for p in A.source_files(tmp_path)] == [
-        "accuracy.py", "scenarios.py", "kernels.py", "world.py"]
-    (tmp_path / "game/bench/render.py").write_text("# not physics\n")
+    assert [p.name for p in A.source_files(tmp_path)] == ["scenarios.py", "kernels.py",
+                                                          "world.py"]
+    for rel in ("game/bench/render.py", "game/bench/accuracy.py"):  # drawing, not physics
+        (tmp_path / rel).write_text("# changed\n")
     assert A.source_digest(tmp_path) == before
     (tmp_path / "game/physics/kernels.py").write_text("# changed\n")
     changed = A.source_digest(tmp_path)
@@ -123,17 +124,20 @@ def test_a_pareto_front_keeps_only_settings_nothing_beats():
     assert [(p["ms_per_frame"], p["e"]) for p in front] == [(1, 10), (2, 5), (4, 1)]
 
 
-def test_the_match_front_leaves_out_nets_coarser_than_regulation_and_tunnelling_settings():
+def test_the_match_front_leaves_out_the_mesh_line_and_tunnelling_settings():
     def point(knob, value, ms, err, tunnelled=False):
         return dict(solver="xpbd", knob=knob, value=value, ms_per_frame=ms,
                     ball_depth_error_m=err, finite=True, tunnelled=tunnelled)
     back = [point("mesh", 0.18, 1.0, 0.03), point("mesh", 0.09, 4.0, 0.2),
-            point("iterations", 1, 2.0, 0.4), point("substeps", 40, 9.0, 0.1)]
-    corner = [dict(p, tunnelled=p["knob"] == "substeps") for p in back]
+            point("iterations", 1, 2.0, 0.4), point("substeps", 8, 3.0, 0.25),
+            point("substeps", 40, 9.0, 0.1)]
+    corner = [dict(p, tunnelled=p["value"] == 40) for p in back]
     results = {"scenarios": {A.PARETO_SCENARIO: {"points": back},
                              "top_corner_40": {"points": corner}}}
     front = [(p["knob"], p["value"]) for p in A.match_front(results)]
-    assert front == [("iterations", 1), ("mesh", 0.09)]
+    # the mesh line is against another reference (and 0.18 m is coarser than regulation);
+    # 40 substeps let the corner shot through
+    assert front == [("iterations", 1), ("substeps", 8)]
 
 
 def test_a_spring_only_sweep_gives_a_table_and_falling_errors():
