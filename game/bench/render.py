@@ -47,18 +47,18 @@ SHOTS = ((28.0, 2.4, 1.6), (24.0, -2.8, 0.6), (30.0, 0.8, 2.1), (26.0, -1.5, 1.9
 
 
 def _sample_simulation(frame):
-    from game.render import samples
+    from game.testing import samples
 
     clock = {"t": 0.0}
     flags = [c for c in frame.cloths if c.name.startswith("flag")]
 
     def step() -> None:
         clock["t"] += 1 / 60
-        for cloth, fresh in zip(flags, samples._flags(clock["t"]), strict=True):
+        for cloth, fresh in zip(flags, samples.waving_flags(clock["t"]), strict=True):
             cloth.positions[:] = fresh.positions  # in place, as physics arrays are
         frame.time = clock["t"]
 
-    return step, "sample flags (game.physics not importable)"
+    return step, "sample flags (--no-physics)"
 
 
 def _physics_simulation(frame, preset: str):
@@ -243,21 +243,19 @@ def main(argv: list[str]) -> int:
     display_env.quiet_audio_if_headless(route)
     import pygame
 
-    from game.render import samples
     from game.render.gl import GLRenderer
     from game.render.window import FrameFence, open_window
+    from game.testing import samples
 
     pygame.init()
     open_window(w, h, vsync=False, resizable=False)
     renderer = GLRenderer(w, h)
     renderer.static_cache = not args.no_cache
     frame = samples.sample_frame("match", 0.0)
-    try:
-        if args.no_physics:
-            raise ImportError
-        step, simulation = _physics_simulation(frame, args.preset)
-    except ImportError:
+    if args.no_physics:
         step, simulation = _sample_simulation(frame)
+    else:
+        step, simulation = _physics_simulation(frame, args.preset)
     if args.window:
         result = _window_bench(args, renderer, frame, step, simulation)
         pygame.quit()

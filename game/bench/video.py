@@ -77,8 +77,8 @@ def one_kick_replay():
     """A replay of one CPU kick, recorded on the match package's quick stand-in world."""
     from game import replay as replay_files
     from game.input.actions import Controls
-    from game.match import standin
     from game.match.session import MatchSession, Side
+    from game.testing import standin
 
     session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
                            world_factory=standin.world_for)

@@ -36,7 +36,7 @@ def test_a_sudden_death_decided_before_its_last_round_ignores_the_toss():
 
 def test_the_toss_is_drawn_from_the_match_seed():
     from game.match.session import MatchSession, Side
-    from game.match.standin import world_for
+    from game.testing.standin import world_for
 
     def toss(seed: int) -> int:
         sides = (Side("A", cpu="normal"), Side("B", cpu="normal"))

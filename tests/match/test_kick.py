@@ -7,7 +7,7 @@ from game.input.actions import Controls
 from game.match import kick as K
 from game.match.cpu import LEVELS, CpuKeeper, CpuKicker
 from game.match.session import DEFAULT_KEEPER, start_kick
-from game.match.standin import Shot
+from game.physics import Shot
 
 from .test_session import standin_world
 

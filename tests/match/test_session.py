@@ -5,8 +5,8 @@ real game.physics world to show its replay is bit-identical too.
 """
 
 from game.input.actions import Controls
-from game.match import standin
 from game.match.session import MatchSession, Side, replay_kick
+from game.testing import standin
 
 standin_world = standin.world_for
 

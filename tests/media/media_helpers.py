@@ -81,8 +81,8 @@ def one_kick_replay(path: Path):
     """
     from game import replay as replay_files
     from game.input.actions import Controls
-    from game.match import standin
     from game.match.session import MatchSession, Side
+    from game.testing import standin
 
     session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=3,
                            preset="low", world_factory=standin.world_for)

@@ -8,9 +8,9 @@ from media_helpers import frame_number, numbered_picture
 
 from game import replay as replay_files
 from game.input.actions import Controls
-from game.match import standin
 from game.match.session import MatchSession, Side
 from game.media.replay_export import CLIP_FPS, export_replay, replay_kicks, replay_steps
+from game.testing import standin
 
 SIZE = (64, 48)
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from game.render import samples
 from game.render.ui import Canvas, EffectTargets, draw_effects
+from game.testing import samples
 
 TARGETS = EffectTargets(ball=(600.0, 400.0, 8.0), trail=((560.0, 430.0), (580.0, 415.0)),
                         keeper=(600.0, 300.0, 680.0, 450.0),

@@ -7,7 +7,7 @@ from itertools import combinations
 import numpy as np
 import pytest
 
-from game.render import samples
+from game.testing import samples
 
 from .gl_frames import H, W, render
 

@@ -5,7 +5,7 @@ numbers, and a real match's flag textures."""
 import numpy as np
 import pytest
 
-from game.render import samples
+from game.testing import samples
 
 from .gl_frames import H, W, render
 

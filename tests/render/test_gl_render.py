@@ -5,7 +5,7 @@ import re
 import numpy as np
 import pytest
 
-from game.render import samples
+from game.testing import samples
 
 pytestmark = pytest.mark.gl
 

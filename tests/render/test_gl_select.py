@@ -7,7 +7,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from game.render import samples
+from game.testing import samples
 
 from .gl_frames import H, W, render
 

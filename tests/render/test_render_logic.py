@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from game.frame import Camera, KickerView
-from game.render import samples
 from game.render.bodies import kicker_pose, part_colour
 from game.render.camera import project
 from game.render.meshes import twine_edges
 from game.render.stadium import CROWD_BLOCK, build_stadium
+from game.testing import samples
 
 
 def test_the_camera_target_lands_in_the_middle_of_the_screen():

@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from game.render import samples
 from game.render.ui import MIN_TEXT_PX, Canvas, lay_out_text
+from game.testing import samples
 from tests.render.texts import SIZES, SYNTHETIC, frames
 
 

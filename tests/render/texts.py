@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 
 from game.frame import MenuView, PowerBadge
-from game.render import samples
+from game.testing import samples
 
 DATA = Path(__file__).resolve().parents[2] / "data"
 SIZES = ((800, 600), (1280, 720), (1920, 1080), (3840, 2160))

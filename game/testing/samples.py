@@ -1,11 +1,11 @@
 """Hand-built Frames for every scene, so the renderer's tests and its benchmark have
 something true to draw before (and besides) the game's real states.
 
-When game.physics is there, the net, the flags, the keeper's capsules and the ball in the replay
-come from a real MatchWorld (settled, then a shot into the top corner), computed once per process;
-without it, plausible grids made here stand in. This module is development data for the renderer
-(its tests and benchmark; the README's screenshots come from the real states): the renderer
-itself never imports physics, and nothing here imports OpenGL.
+The net, the flags, the keeper's capsules and the ball in the replay come from a real
+game.physics MatchWorld (settled, then a shot into the top corner), computed once per process.
+This module is development data for the renderer (its tests and benchmark; the README's
+screenshots come from the real states): the renderer itself never imports physics, and nothing
+here imports OpenGL.
 """
 
 from __future__ import annotations
@@ -29,12 +29,10 @@ from game.frame import (
     PowerBadge,
     StatBar,
 )
-from game.render.bodies import sample_keeper
-from game.render.stadium import POST_INSIDE_X, POST_WIDTH
+from game.physics import KeeperSpec, MatchWorld, Shot
 
 SCENES = ("menu", "select", "match", "replay", "results", "pause", "settings")
 
-FLAG_IDS = ("titan", "blitz", "frost", "gale", "velcro")
 KEEPER_COLOURS = {  # primary (shirt), secondary (gloves, shorts) for sample characters
     "titan": ((0.95, 0.55, 0.05), (0.1, 0.1, 0.1)),
     "blitz": ((0.95, 0.85, 0.1), (0.1, 0.1, 0.5)),
@@ -42,10 +40,6 @@ KEEPER_COLOURS = {  # primary (shirt), secondary (gloves, shorts) for sample cha
     "gale": ((0.2, 0.75, 0.35), (0.95, 0.95, 0.95)),
     "velcro": ((0.6, 0.2, 0.75), (0.95, 0.55, 0.1)),
 }
-
-NET_COLUMNS, NET_ROWS = 64, 30
-NET_HALF_WIDTH = POST_INSIDE_X + POST_WIDTH / 2  # the net hangs from the posts' centre lines
-
 
 def grid_triangles(columns: int, rows: int) -> np.ndarray:
     """Two triangles per cell of a columns x rows node grid (row-major node order)."""
@@ -55,38 +49,11 @@ def grid_triangles(columns: int, rows: int) -> np.ndarray:
     return np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)]).astype(np.int32)
 
 
-def net_positions(impact: tuple[float, float] | None = None, depth: float = 0.0) -> np.ndarray:
-    """The net's nodes: from the crossbar back over the stanchions down to the ground bar.
-
-    impact (x, y on the back of the net) and depth push a bulge out behind the goal, as a shot
-    that hit it would.
-    """
-    u = np.linspace(-NET_HALF_WIDTH, NET_HALF_WIDTH, NET_COLUMNS)
-    v = np.linspace(0.0, 1.0, NET_ROWS)
-    # the profile: crossbar (y 2.5, z -0.06) -> roof end (2.19, -1.0) -> ground bar (0, -2.0)
-    seg = 0.3
-    y = np.where(v < seg, 2.5 - (v / seg) * 0.31, 2.19 * (1 - (v - seg) / (1 - seg)))
-    z = np.where(v < seg, -0.06 - (v / seg) * 0.94, -1.0 - (v - seg) / (1 - seg) * 1.0)
-    x2, y2 = np.meshgrid(u, y, indexing="ij")
-    _, z2 = np.meshgrid(u, z, indexing="ij")
-    # a little sag between the supports
-    sag = 0.05 * np.sin(np.pi * (x2 + NET_HALF_WIDTH) / (2 * NET_HALF_WIDTH))
-    z2 = z2 - sag * (y2 > 0.05)
-    if impact is not None and depth:
-        d2 = (x2 - impact[0]) ** 2 + (y2 - impact[1]) ** 2
-        z2 = z2 - depth * np.exp(-d2 / 0.35)
-    pos = np.stack([x2.T, y2.T, z2.T], axis=-1).reshape(-1, 3)  # row-major: rows of columns
-    return np.ascontiguousarray(pos, dtype=np.float64)
-
-
 def net_cloth(struck: bool = False) -> ClothView:
-    """The net at rest, or struck by a shot into its top corner (physics' arrays if present)."""
+    """The net at rest, or struck by a shot into its top corner (physics' arrays)."""
     snap = physics_snapshot()
-    if snap is not None:
-        pos = snap["net_hit" if struck else "net_rest"].copy()
-        return ClothView(name="net", positions=pos, triangles=snap["net_triangles"])
-    pos = net_positions((2.0, 1.5), 0.55) if struck else net_positions()
-    return ClothView(name="net", positions=pos, triangles=grid_triangles(NET_COLUMNS, NET_ROWS))
+    pos = snap["net_hit" if struck else "net_rest"].copy()
+    return ClothView(name="net", positions=pos, triangles=snap["net_triangles"])
 
 
 FLAG_COLUMNS, FLAG_ROWS = 16, 11
@@ -109,17 +76,16 @@ def flag_cloth(name: str, flag_id: str, pole_x: float, pole_z: float, t: float,
                      uvs=uvs, texture=f"textures/flag_{flag_id}.png")
 
 
-@lru_cache(maxsize=1)
-def physics_snapshot() -> dict | None:
-    """Arrays from one real kick: the net at rest and struck, flags in the wind, keeper poses.
+def waving_flags(t: float) -> list[ClothView]:
+    """Two flags waved by a formula, not physics (`game.bench render --no-physics`)."""
+    return [flag_cloth("flag_left", "titan", -9.5, -3.0, t, sign=-1.0),
+            flag_cloth("flag_right", "frost", 9.5, -3.0, t + 1.3, sign=1.0)]
 
-    None when game.physics is not importable (the hand-built grids are used instead).
-    """
-    try:
-        from game.physics import KeeperSpec, MatchWorld, Shot
-    except ImportError:
-        return None
-    world = MatchWorld(preset="medium", keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2),
+
+@lru_cache(maxsize=1)
+def physics_snapshot() -> dict:
+    """Arrays from one real kick: the net at rest and struck, flags in the wind, keeper poses."""
+    world = MatchWorld(preset="medium", keeper=KeeperSpec(),
                        wind=(3.0, 0.0, 0.6), seed=3)
     for _ in range(45):
         world.step()
@@ -155,17 +121,13 @@ def _ball(position, angle: float = 0.3) -> BallView:
     return BallView(position=np.array(position, dtype=np.float64), orientation=rot)
 
 
-def keeper_view(character: str, x: float = 0.0, state: str = "stand",
-                amount: float = 1.0, physics: bool = True) -> BodyView:
-    """A keeper in a character's colours: physics' own capsules if present, else a sample."""
-    snap = physics_snapshot() if physics else None
-    if snap is not None and state in ("stand", "dive"):
-        caps = snap["keeper_stand" if state == "stand" else "keeper_dive"].copy()
-        caps[:, [0, 3]] += x
-        names = snap["keeper_names"]
-        state = "stand" if state == "stand" else snap["keeper_dive_state"]
-    else:
-        caps, names = sample_keeper(x=x, state=state, amount=amount)
+def keeper_view(character: str, x: float = 0.0, state: str = "stand") -> BodyView:
+    """A keeper in a character's colours, physics' own capsules: standing, or diving ("dive")."""
+    snap = physics_snapshot()
+    caps = snap["keeper_stand" if state == "stand" else "keeper_dive"].copy()
+    caps[:, [0, 3]] += x
+    names = snap["keeper_names"]
+    state = "stand" if state == "stand" else snap["keeper_dive_state"]
     primary, secondary = KEEPER_COLOURS.get(character, ((0.9, 0.9, 0.2), (0.1, 0.1, 0.1)))
     return BodyView(capsules=caps, names=names, primary=primary, secondary=secondary,
                     state=state, label=character)
@@ -174,26 +136,19 @@ def keeper_view(character: str, x: float = 0.0, state: str = "stand",
 MATCH_CAMERA = Camera(eye=(0.0, 2.7, 20.0), target=(0.0, 2.0, 0.0), fov_y_deg=44.0)
 
 
-def _flags(t: float) -> list[ClothView]:
-    snap = physics_snapshot()
-    if snap is not None:
-        ids = {"flag_left": "titan", "flag_right": "frost"}
-        return [ClothView(name=name, positions=pos.copy(), triangles=tri, uvs=uv,
-                          texture=f"textures/flag_{ids.get(name, 'default')}.png")
-                for name, pos, tri, uv in snap["flags"]]
-    return [flag_cloth("flag_left", "titan", -9.5, -3.0, t, sign=-1.0),
-            flag_cloth("flag_right", "frost", 9.5, -3.0, t + 1.3, sign=1.0)]
+def _flags() -> list[ClothView]:
+    ids = {"flag_left": "titan", "flag_right": "frost"}
+    return [ClothView(name=name, positions=pos.copy(), triangles=tri, uvs=uv,
+                      texture=f"textures/flag_{ids.get(name, 'default')}.png")
+            for name, pos, tri, uv in physics_snapshot()["flags"]]
 
 
 def _replay_ball() -> tuple[float, float, float]:
-    snap = physics_snapshot()
-    return tuple(snap["ball_hit"]) if snap is not None else (2.0, 1.55, -1.35)
+    return tuple(physics_snapshot()["ball_hit"])
 
 
 def _replay_keeper() -> BodyView:
-    if physics_snapshot() is not None:
-        return keeper_view("titan", state="dive")
-    return keeper_view("titan", x=0.3, state="dive_left", amount=0.8)
+    return keeper_view("titan", state="dive")
 
 
 def _hud(**kw) -> HudView:
@@ -212,7 +167,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
             keepers=[keeper_view("titan", x=0.2)],
             kicker=KickerView(position=(-0.9, 0.0, 13.4), facing=0.3, run_up=0.55,
                               primary=KEEPER_COLOURS["frost"][0]),
-            cloths=[net_cloth(), *_flags(t)],
+            cloths=[net_cloth(), *_flags()],
             hud=_hud(power=0.68, spin=-0.3),
         )
     if scene == "replay":
@@ -223,7 +178,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
             keepers=[_replay_keeper()],
             kicker=KickerView(position=(-0.25, 0.0, 11.3), facing=0.1, run_up=1.25,
                               primary=KEEPER_COLOURS["frost"][0]),
-            cloths=[net_cloth(struck=True), *_flags(t)],
+            cloths=[net_cloth(struck=True), *_flags()],
             hud=_hud(score=(2, 2), kicks=(("goal", "goal", "miss"), ("goal", "miss", "goal")),
                      turn="", message="GOAL!", aim=(2.0, 1.5)),
         )
@@ -238,7 +193,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
             camera=Camera(eye=(-16.0 * math.cos(t * 0.05), 7.0, 24.0), target=(-11.0, 2.5, 3.0),
                           fov_y_deg=45.0),
             ball=_ball((0.0, 0.11, 11.0)), keepers=[keeper_view("frost")],
-            cloths=[net_cloth(), *_flags(t)],
+            cloths=[net_cloth(), *_flags()],
             menu=MenuView(title="SHOOTOUT", subtitle="A penalty shootout for two",
                           items=("Play", "Settings", "Quit"), selected=0,
                           footer="Arrows or W/S to choose, Enter to confirm"),
@@ -247,7 +202,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
         return Frame(
             scene="settings", time=t,
             camera=Camera(eye=(14.0, 6.0, 24.0), target=(0.0, 1.5, 0.0), fov_y_deg=45.0),
-            cloths=[net_cloth(), *_flags(t)],
+            cloths=[net_cloth(), *_flags()],
             menu=MenuView(title="Settings", items=("Fullscreen: off", "V-sync: on",
                                                   "Master volume: 80%", "Physics: medium",
                                                   "Controls", "Back"), selected=3,
@@ -270,7 +225,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
         return Frame(
             scene="select", time=t,
             camera=Camera(eye=(6.0, 3.0, 20.0), target=(0.0, 1.5, 0.0), fov_y_deg=45.0),
-            cloths=[net_cloth(), *_flags(t)],
+            cloths=[net_cloth(), *_flags()],
             keepers=[keeper_view("frost"), keeper_view("titan")],
             menu=MenuView(title="Choose your keeper", items=names, selected=2, preview="frost",
                           picks=("frost", "titan"), players=players,
@@ -281,7 +236,7 @@ def sample_frame(scene: str, t: float = 0.0) -> Frame:
             scene="results", time=t,
             camera=Camera(eye=(4.0, 3.5, 20.0), target=(0.0, 1.3, 0.0), fov_y_deg=42.0),
             ball=_ball((1.2, 0.11, -1.7)), keepers=[keeper_view("titan", x=-0.5)],
-            cloths=[net_cloth(), *_flags(t)],
+            cloths=[net_cloth(), *_flags()],
             hud=_hud(score=(4, 3), kicks=(("goal", "goal", "miss", "goal", "goal"),
                                           ("goal", "miss", "goal", "goal", "miss")), turn=""),
             menu=MenuView(title="Titan wins!", subtitle="4 - 3 on penalties",

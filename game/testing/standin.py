@@ -1,52 +1,23 @@
-"""A ballistic stand-in for `game.physics.MatchWorld`: a cheap world factory for media tests and
-the video benchmark, which need kicks but not cloth.
+"""A ballistic stand-in for `game.physics.MatchWorld`: a cheap world factory for the match and
+media tests and the video benchmark, which need kicks but not cloth.
 
 It keeps the contract in docs/ARCHITECTURE.md (same constructor, methods and attributes) with the
 crudest physics that decides a kick: a point ball under gravity, a keeper as a box of capsules that
-slides and dives, a rigid net. The game itself always plays on game.physics (`game.match.world`).
+slides and dives, a rigid net. It takes game.physics' own types (KeeperSpec, Shot, Outcome,
+Event, FRAME_DT), so a kick set up for one runs on the other. The game itself always plays on
+game.physics (`game.match.world`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-FRAME_DT = 1.0 / 60.0
+from game.physics import FRAME_DT, KeeperSpec, Outcome, Shot
+from game.physics.world import Event
+
 HALF_WIDTH, BAR = 3.66, 2.44
 BALL_R = 0.11
 PENALTY_MARK = 11.0
-
-
-@dataclass(frozen=True)
-class KeeperSpec:
-    height: float = 1.88
-    reach: float = 0.75
-    speed: float = 4.0
-    dive: float = 5.5
-    reaction: float = 0.2
-
-
-@dataclass(frozen=True)
-class Shot:
-    speed: float
-    aim_x: float
-    aim_y: float
-    spin: tuple[float, float, float] = (0.0, 0.0, 0.0)
-
-
-@dataclass(frozen=True)
-class Outcome:
-    kind: str
-    time: float
-    detail: str = ""
-
-
-@dataclass(frozen=True)
-class Event:
-    kind: str
-    time: float
-    speed: float
 
 
 class Cloth:
