@@ -131,7 +131,7 @@ def main(argv: list[str] | None = None) -> int:
     display_env.import_pygame()  # before anything else imports it: see there
 
     if args.export:
-        from game.media.replay_export import export_command
+        from game.replay_export import export_command
 
         return export_command(args)
 

@@ -23,13 +23,13 @@ import pygame
 from game import settings as settings_module
 from game.audio import Audio
 from game.input.hub import InputHub
+from game.input.script import HEADLESS_FRAME_LIMIT
 from game.settings import PLAYERS, Settings, load_all
 
 FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importing physics here
 # would load numba before the loading screen is up)
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
-HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
 WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size
 
 

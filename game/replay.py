@@ -93,6 +93,18 @@ class Replay:
     matches: list[ReplayMatch] = field(default_factory=list)
 
 
+def replay_kicks(replay: Replay, only_last: bool = False) -> list[tuple[ReplayMatch, ReplayKick]]:
+    """(match, kick record) pairs in the order they were played."""
+    kicks = [(match, record) for match in replay.matches for record in match.kicks]
+    return kicks[-1:] if only_last else kicks
+
+
+def estimated_frames(kicks: list[tuple[ReplayMatch, ReplayKick]]) -> int:
+    """A quick guess at a clip's length (the recorded steps), for a progress bar to start
+    from before the exact count (game.replay_export.replay_steps) is known."""
+    return sum(len(record.inputs) for _, record in kicks)
+
+
 def run_length(inputs: list[tuple[int, int]]) -> list[list[int]]:
     out: list[list[int]] = []
     for p1, p2 in inputs:

@@ -90,7 +90,7 @@ def one_kick_replay():
 
 def bench_replay_export(folder: Path) -> tuple[float | None, int]:
     """Replay to clip at 720p in the current GL context: physics + draw + read-back + encode."""
-    from game.media.replay_export import context_draw, export_replay, replay_kicks, replay_steps
+    from game.replay_export import context_draw, export_replay, replay_kicks, replay_steps
 
     replay = one_kick_replay()
     draw = context_draw(SIZE)

@@ -23,11 +23,11 @@ from pathlib import Path
 
 import pygame
 
-from game.app import HEADLESS_FRAME_LIMIT
 from game.safe_read import FileRefused, read_text, shown
 from game.settings import key_code
 
 MAX_SCRIPT_BYTES = 1024 * 1024
+HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: game.app stops it and says so
 
 
 class ScriptError(ValueError):

@@ -2,7 +2,7 @@
 
 Why a process, not a thread: the export draws with its own offscreen GL context at the clip's
 size, which must not share (or stall) the game window's context, and it runs the physics again
-in full; in a process it keeps its own GIL too. The child is `python -m game.media.replay_export`
+in full; in a process it keeps its own GIL too. The child is `python -m game.replay_export`
 with machine-readable progress on stdout, which a reader thread turns into `fraction` for the
 replay screen's HUD.
 
@@ -50,7 +50,6 @@ class BackgroundExport:
     def __init__(self, replay, clip: str | os.PathLike, size: tuple[int, int] = CLIP_SIZE,
                  *, terminal: bool = True) -> None:
         from game import replay as replay_files
-        from game.media.replay_export import estimated_frames, replay_kicks
 
         self.clip = Path(clip)
         # The same bar as the command line's, on the game's terminal (off in tests).
@@ -58,7 +57,8 @@ class BackgroundExport:
         self.size = size
         self.done_frames = 0
         # a guess until the child's first progress line says exactly (it plays the physics)
-        self.total_frames = estimated_frames(replay_kicks(replay, only_last=True))
+        last = replay_files.replay_kicks(replay, only_last=True)
+        self.total_frames = replay_files.estimated_frames(last)
         self.returncode: int | None = None
         self.error = ""
         self._finished = threading.Event()
@@ -75,7 +75,7 @@ class BackgroundExport:
         # stderr goes to a file, not a pipe: a chatty child can never block on a full pipe.
         self._errors = tempfile.TemporaryFile(mode="w+", encoding="utf-8")
         self._process = subprocess.Popen(
-            [sys.executable, "-m", "game.media.replay_export", "--replay", str(self._replay_path),
+            [sys.executable, "-m", "game.replay_export", "--replay", str(self._replay_path),
              "--export", str(self.clip), "--size", f"{size[0]}x{size[1]}",
              "--progress", "machine", "--only-last"],
             cwd=root, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,

@@ -25,7 +25,7 @@ SHOWN_AFTER_STRIKE = 4.0  # s of world time after the strike at most
 
 class ReplayShow:
     """What the kick replay shows, frame by frame, with no app behind it: the game's replay
-    screen draws it live and the F9 clip (game.media.replay_export) encodes the same frames.
+    screen draws it live and the F9 clip (game.replay_export) encodes the same frames.
 
     The kick is re-simulated from its record (setup, inputs, the steps where powers started):
     fast forward through the aim and the meter, then slow motion from the run-up (about a second

@@ -11,7 +11,7 @@ from media_helpers import one_kick_replay
 from game import replay as replay_files
 from game.media import background_export
 from game.media.background_export import BackgroundExport
-from game.media.replay_export import replay_kicks, replay_steps
+from game.replay_export import replay_kicks, replay_steps
 
 
 @pytest.fixture(scope="module")

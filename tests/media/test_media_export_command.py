@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def one_kick(tmp_path_factory) -> tuple[Path, int]:
     """A saved replay of one CPU kick, and the frames its replay screen shows."""
     from game import replay as replay_files
-    from game.media.replay_export import replay_kicks, replay_steps
+    from game.replay_export import replay_kicks, replay_steps
 
     path = tmp_path_factory.mktemp("replay") / "one_kick.json"
     one_kick_replay(path)

@@ -9,7 +9,7 @@ from media_helpers import frame_number, numbered_picture
 from game import replay as replay_files
 from game.input.actions import Controls
 from game.match.session import MatchSession, Side
-from game.media.replay_export import CLIP_FPS, export_replay, replay_kicks, replay_steps
+from game.replay_export import CLIP_FPS, export_replay, replay_kicks, replay_steps
 from game.testing import standin
 
 SIZE = (64, 48)
@@ -69,7 +69,7 @@ def test_each_kick_is_the_replay_screen_of_that_kick(saved_replay, tmp_path):
     """The clip's frames are ReplayShow's, kick after kick: the kick's own world (re-simulated
     from its record, bit for bit), with the kick's number in the HUD."""
     from game.match.session import replay_kick
-    from game.media.replay_export import _rules_before
+    from game.replay_export import _rules_before
     from game.states.replay import ReplayShow
 
     draw = CountingDraw()

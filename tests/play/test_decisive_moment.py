@@ -115,7 +115,7 @@ def test_the_replay_shows_the_score_before_the_kick_then_the_banner(tmp_path):
 
 
 def test_the_f9_clip_is_the_replay_the_player_watched(tmp_path):
-    """ReplayShow (what game.media.replay_export encodes) gives the same frames as the replay
+    """ReplayShow (what game.replay_export encodes) gives the same frames as the replay
     screen: same camera, ball, scoreboard and banner, frame for frame, from about a second
     (slowed) before the strike."""
     app = make_app(tmp_path)

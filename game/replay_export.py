@@ -5,9 +5,11 @@ The kicks are played again from their records exactly as the replay screen plays
 and scoreboard, one clip frame per 1/60 s screen frame), so the clip is the replay the player
 watched, re-simulated bit for bit, not a screen recording.
 
-No OpenGL here: the caller hands in `draw(frame) -> (height, width, 3) uint8` (in the game, the
-GL renderer drawing offscreen and reading the pixels back). This module may import the replay,
-match and scene modules that build frames, and game.media; the renderer is handed in.
+It wires the layers together, as game.app does, so it lives beside app rather than inside one:
+it builds the frames with game.states.replay.ReplayShow (which plays game.match), encodes them
+with game.media, and takes its pictures from `draw(frame) -> (height, width, 3) uint8`, handed
+in; only the command line (`python -m game.replay_export`, `python main.py --replay FILE
+--export CLIP`) makes that draw from game.render (lazily, after choosing the offscreen route).
 """
 
 from __future__ import annotations
@@ -22,16 +24,11 @@ import numpy as np
 from game.frame import Frame
 from game.media.export import CLIP_SIZE, Progress, export_clip
 from game.physics import FRAME_DT
+from game.replay import replay_kicks
 
 CLIP_FPS = round(1.0 / FRAME_DT)  # one clip frame per physics step: real speed
 
 Draw = Callable[[Frame], np.ndarray]
-
-
-def replay_kicks(replay, only_last: bool = False) -> list[tuple[object, object]]:
-    """(match, kick record) pairs in the order they were played."""
-    kicks = [(match, record) for match in replay.matches for record in match.kicks]
-    return kicks[-1:] if only_last else kicks
 
 
 def _rules_before(match, record):
@@ -55,12 +52,6 @@ def _shows(kicks, power_of=None, content=None, powerups=None, world_factory=None
         yield ReplayShow(record.setup, record.inputs, record.activations, match.sides,
                          _rules_before(match, record), power_of=power_of, powerups=powerups,
                          content=content, world_factory=world_factory)
-
-
-def estimated_frames(kicks: list[tuple[object, object]]) -> int:
-    """A quick guess at the clip's length (the recorded steps), for a progress bar to start
-    from before the exact count (replay_steps) is known."""
-    return sum(len(record.inputs) for _, record in kicks)
 
 
 def replay_steps(kicks: list[tuple[object, object]], power_of=None, powerups=None,
@@ -231,8 +222,8 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """`python -m game.media.replay_export`: what the game's background export runs."""
-    parser = argparse.ArgumentParser(prog="python -m game.media.replay_export",
+    """`python -m game.replay_export`: what the game's background export runs."""
+    parser = argparse.ArgumentParser(prog="python -m game.replay_export",
                                      description="Render a replay file to an MP4 clip.")
     parser.add_argument("--replay", required=True, metavar="FILE")
     parser.add_argument("--export", required=True, metavar="CLIP")
