@@ -56,11 +56,6 @@ class FixedSteps:
             self.accumulator = 0.0
         return steps
 
-    @property
-    def alpha(self) -> float:
-        """How far between two steps this frame is drawn (for interpolation)."""
-        return self.accumulator / self.dt
-
 
 def memory_mb() -> float:
     """This process's resident memory now (not the peak), from /proc where there is one."""

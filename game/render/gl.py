@@ -830,10 +830,8 @@ class GLRenderer:
 
         One VideoTexture per VideoView.key, sized once; it uploads only when `serial` changes.
         """
-        try:
-            from game.render.video_texture import VideoTexture
-        except ImportError:
-            return
+        from game.render.video_texture import VideoTexture
+
         h_img, w_img = view.image.shape[:2]
         tex = self._videos.get(view.key)
         if tex is None or (tex.width, tex.height) != (w_img, h_img):
@@ -922,11 +920,3 @@ class GLRenderer:
                     lines.append(f"{k} {v:.2f}" if isinstance(v, float) else f"{k} {v}")
             self._debug_lines = lines
         return self._debug_lines
-
-
-def cloth_uploads(renderer: GLRenderer, name: str) -> int:
-    """How many times a cloth's buffer was updated (tests: in place, one buffer for its life)."""
-    slot = renderer._cloths.get(name)
-    return slot.uploads if slot else 0
-
-

@@ -49,9 +49,7 @@ def load_roster(previous=None, extra_dirs=()):
     `previous`: the Content loaded before (F5 reloads the same folders); `extra_dirs`: mod
     folders (`--data DIR`) for the first load.
     """
-    try:
-        from game.content import load_content, reload_content
-    except ImportError:
-        return BUILT_IN, None, [], []
+    from game.content import load_content, reload_content
+
     content = reload_content(previous) if previous is not None else load_content(extra_dirs)
     return picks_from(content), content, list(content.problems), list(content.warnings)

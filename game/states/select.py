@@ -153,11 +153,9 @@ class CharacterSelect(State):
         from his character's numbers and in his colours: the preview panel's 3D figure."""
         body = self._bodies.get(pick.id)
         if body is None:
-            try:
-                from game.physics import KeeperSpec
-                from game.physics.keeper import PART_NAMES, KeeperBody
-            except ImportError:
-                return None
+            from game.physics import KeeperSpec
+            from game.physics.keeper import PART_NAMES, KeeperBody
+
             try:
                 capsules = KeeperBody(KeeperSpec(**pick.keeper)).capsules.copy()
             except (TypeError, ValueError):  # numbers the physics refuses: no figure, no crash

@@ -12,7 +12,7 @@ def test_a_fast_frame_waits_for_enough_time():
     clock = FixedSteps()
     assert clock.advance(0.008) == 0
     assert clock.advance(0.009) == 1
-    assert 0 <= clock.alpha < 1
+    assert 0 <= clock.accumulator < clock.dt  # what is left waits for the next frame
 
 
 def test_a_slow_frame_is_capped_and_its_backlog_dropped():

@@ -190,7 +190,6 @@ def test_the_ball_casts_a_shadow_along_each_towers_rays_and_nowhere_else(rendere
 
 def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
     from game.render.camera import project
-    from game.render.gl import cloth_uploads
 
     frame = samples.sample_frame("replay", 1.0)
     net = next(c for c in frame.cloths if c.name == "net")
@@ -201,11 +200,11 @@ def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
     frame.ball.position = np.array([0.0, -5.0, 11.0])  # only the net differs between pictures
     net.positions[:] = rest
     before = render(renderer, frame)
-    buffer, uploads = renderer._cloths["net"].positions, cloth_uploads(renderer, "net")
+    buffer, uploads = renderer._cloths["net"].positions, renderer._cloths["net"].uploads
     net.positions[:] = struck  # in place, as physics updates its arrays
     after = render(renderer, frame)
     assert renderer._cloths["net"].positions == buffer  # the same buffer, updated in place
-    assert cloth_uploads(renderer, "net") == uploads + 1
+    assert renderer._cloths["net"].uploads == uploads + 1
     pts = np.array([project(frame.camera, p, W, H)[:2] for p in struck[moved]])
     (x0, y0), (x1, y1) = pts.min(0) - 4, pts.max(0) + 4
     region = (slice(max(int(y0), 0), int(y1)), slice(max(int(x0), 0), int(x1)))
