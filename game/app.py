@@ -25,9 +25,8 @@ from game.audio import Audio
 from game.input.hub import InputHub
 from game.input.script import HEADLESS_FRAME_LIMIT
 from game.settings import PLAYERS, Settings, load_all
+from game.timestep import FRAME_DT
 
-FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importing physics here
-# would load numba before the loading screen is up)
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size

@@ -85,7 +85,7 @@ class Setting:
             ok = value in self.choices
         elif self.kind == "key":
             ok = isinstance(value, str) and key_code(value) is not None
-            if ok and key_code(value) in system_key_codes():
+            if ok and is_menu_key(value):
                 return (f"{self.key}: {_value_words(value)} is a menu key (Esc, P, Return, "
                         "F3, F5, F9, F11 stay with the menus); expected another key")
         else:  # pragma: no cover - a declaration error, caught by the tests
@@ -104,6 +104,21 @@ def _value_words(value: Any) -> str:
 def system_key_codes() -> set[int]:
     """The key codes of SYSTEM_KEYS (no player action may use one)."""
     return {key_code(name) for name in SYSTEM_KEYS}
+
+
+def is_menu_key(name: str) -> bool:
+    """The key rule's first half: a menu key (SYSTEM_KEYS) is no player action's, from any file
+    or screen."""
+    return key_code(name) in system_key_codes()
+
+
+def bound_elsewhere(values: Mapping[str, Any], key: str, name: str) -> Setting | None:
+    """The key rule's second half: one key, one action across both players. The other key
+    setting that already holds `name`'s key in `values`, or None (the settings screen refuses
+    such a press; a file's clash is resolved by `resolve_clashes`)."""
+    code = key_code(name)
+    return next((s for s in DECLARATIONS if s.kind == "key" and s.key != key
+                 and key_code(values[s.key]) == code), None)
 
 
 def key_code(name: str) -> int | None:

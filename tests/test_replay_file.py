@@ -9,11 +9,11 @@ import pytest
 
 from game import replay
 from game.match.kick import KickSetup
-from game.match.session import DEFAULT_KEEPER, Side
+from game.match.session import Side, default_keeper
 
 
 def good_tree() -> dict:
-    kick = replay.ReplayKick(KickSetup(0, 0, 5, dict(DEFAULT_KEEPER), wind=(1.5, 0.0, 0.0)),
+    kick = replay.ReplayKick(KickSetup(0, 0, 5, default_keeper(), wind=(1.5, 0.0, 0.0)),
                              [(0, 0), (0, 0), (1, 0)], "goal", ["0x0p+0"] * 3)
     match = replay.ReplayMatch(1, "medium", (Side("A"), Side("B")), [kick], (1, 0), 0)
     return json.loads(replay.to_json(replay.Replay("game.physics", [match])))

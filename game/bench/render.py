@@ -24,8 +24,8 @@ Reports
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
 The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
-ball, sleeping; a shot every ~2 s in a 3 m/s crosswind) when game.physics is importable, else
-the sample frame's waving flags.
+ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
+frame's flags waved by a formula.
 """
 
 from __future__ import annotations
@@ -40,6 +40,7 @@ import time
 
 from game.cli_args import MAX_SIZE, count, sized
 from game.settings import PRESETS
+from game.timestep import FRAME_DT
 
 TARGETS = {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
 WINDOW_TARGETS = {"fps": 60.0, "frame_ms_p95": 20.0}  # issue 19: what the player gets
@@ -53,7 +54,7 @@ def _sample_simulation(frame):
     flags = [c for c in frame.cloths if c.name.startswith("flag")]
 
     def step() -> None:
-        clock["t"] += 1 / 60
+        clock["t"] += FRAME_DT
         for cloth, fresh in zip(flags, samples.waving_flags(clock["t"]), strict=True):
             cloth.positions[:] = fresh.positions  # in place, as physics arrays are
         frame.time = clock["t"]
@@ -104,7 +105,7 @@ def _physics_simulation(frame, preset: str):
         frame.ball.position = world.ball_position
         frame.ball.orientation = world.ball_orientation
         frame.keepers[0].capsules = world.keeper_capsules
-        frame.time += 1 / 60
+        frame.time += FRAME_DT
 
     return step, f"match scene world, game.physics ({preset})"
 

@@ -8,7 +8,7 @@ kicks before it.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -18,7 +18,13 @@ from game.match.kick import Kick, KickSetup, draw_powerup
 from game.match.rules import Shootout
 from game.match.world import physics
 
-DEFAULT_KEEPER = {"height": 1.88, "reach": 0.75, "speed": 4.0, "dive": 5.5, "reaction": 0.2}
+
+def default_keeper() -> dict[str, float]:
+    """The keeper a side has when no character gives one: game.physics.KeeperSpec's defaults
+    (the one place they are written; read lazily, so importing the match loads no numba)."""
+    return asdict(physics().KeeperSpec())
+
+
 MAX_WIND = 3.0  # m/s across the pitch at most
 
 
@@ -28,7 +34,7 @@ class Side:
 
     name: str
     character: str = "default"
-    keeper: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KEEPER))
+    keeper: dict[str, float] = field(default_factory=default_keeper)
     cpu: str | None = None  # None: a person; else "easy" | "normal" | "hard"
     primary: tuple[float, float, float] = (0.85, 0.15, 0.15)
     secondary: tuple[float, float, float] = (0.1, 0.1, 0.1)

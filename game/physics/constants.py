@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import math
 
-FRAME_DT = 1.0 / 60.0  # one game frame (s); physics substeps inside it
+from game.timestep import FRAME_DT  # noqa: F401  (one game frame; physics substeps inside it)
+
 GRAVITY = 9.81  # m/s^2, acting along -y
 AIR_DENSITY = 1.2  # kg/m^3
 

@@ -11,8 +11,7 @@ from collections.abc import Callable
 
 from game.frame import Frame
 from game.states.base import State
-
-STEP_SECONDS = 1.0 / 60.0  # one fixed step of the app loop (game.app.FRAME_DT)
+from game.timestep import FRAME_DT
 
 
 def player_for(pick, clock: Callable[[], float], loop: bool):
@@ -39,7 +38,7 @@ class IntroState(State):
         self._next()
 
     def clock(self) -> float:
-        return self.steps * STEP_SECONDS
+        return self.steps * FRAME_DT
 
     def _next(self) -> None:
         if self.player is not None:

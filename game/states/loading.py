@@ -61,11 +61,11 @@ class LoadingState(State):
     def _warm_physics(self) -> None:
         """Build a world and kick once: every kernel compiles (or loads) now, not mid-kick."""
         from game.match.kick import KickSetup
-        from game.match.session import DEFAULT_KEEPER, make_world
+        from game.match.session import default_keeper, make_world
         from game.match.world import physics
 
         api = physics()
-        world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=dict(DEFAULT_KEEPER),
+        world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=default_keeper(),
                                      preset=self.app.settings["physics.preset"]))
         world.reset()
         world.kick(api.Shot(speed=25.0, aim_x=1.0, aim_y=1.0, spin=(0.0, 5.0, 0.0)))

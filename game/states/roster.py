@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cache
 
-from game.match.session import DEFAULT_KEEPER, Side
+from game.match.session import Side, default_keeper
 
 
 @dataclass(frozen=True)
 class Pick:
     id: str
     name: str
-    keeper: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KEEPER))
+    keeper: dict[str, float] = field(default_factory=default_keeper)
     primary: tuple[float, float, float] = (0.85, 0.15, 0.15)
     secondary: tuple[float, float, float] = (0.1, 0.1, 0.1)
     power: str = ""
@@ -23,10 +24,15 @@ class Pick:
                     primary=self.primary, secondary=self.secondary)
 
 
-BUILT_IN = (
-    Pick("default", "Keeper"),
-    Pick("default_blue", "Keeper (blue)", primary=(0.15, 0.3, 0.85), secondary=(0.9, 0.9, 0.9)),
-)
+@cache
+def built_in() -> tuple[Pick, ...]:
+    """The two keepers offered when no character loads (made on first use: their numbers are
+    game.physics.KeeperSpec's defaults)."""
+    return (
+        Pick("default", "Keeper"),
+        Pick("default_blue", "Keeper (blue)", primary=(0.15, 0.3, 0.85),
+             secondary=(0.9, 0.9, 0.9)),
+    )
 
 
 def picks_from(content) -> tuple[Pick, ...]:
@@ -40,7 +46,7 @@ def picks_from(content) -> tuple[Pick, ...]:
             secondary=tuple(colours.get("gloves", (0.1, 0.1, 0.1))),
             power=ch.power.name if ch.power else "", character=ch,
         ))
-    return tuple(picks) or BUILT_IN
+    return tuple(picks) or built_in()
 
 
 def load_roster(previous=None, extra_dirs=()):

@@ -18,6 +18,7 @@ from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.hints import select_hint, select_hints
 from game.states.scene import body_look, flag_textures
+from game.timestep import FRAME_DT
 
 AUTOPLAY_WAIT = 20
 
@@ -138,10 +139,10 @@ class CharacterSelect(State):
         if self.app.headless:
             return None
         if shown.id != self.panel_id:
-            from game.states.intro import STEP_SECONDS, player_for
+            from game.states.intro import player_for
 
             self.close_panel()
-            self.panel = player_for(shown, lambda: self.steps * STEP_SECONDS, loop=True)
+            self.panel = player_for(shown, lambda: self.steps * FRAME_DT, loop=True)
             self.panel_id = shown.id
         if self.panel is None:
             return None

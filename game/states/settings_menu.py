@@ -9,8 +9,7 @@ from __future__ import annotations
 
 import pygame
 
-from game.input.hub import SYSTEM_KEYS
-from game.settings import DECLARATIONS, Setting, key_code
+from game.settings import DECLARATIONS, Setting, bound_elsewhere, is_menu_key, key_code
 from game.states.base import MenuState
 from game.states.hints import key_label, menu_hints, setting_label
 
@@ -51,11 +50,11 @@ def binding_clash(values, key: str, name: str) -> str | None:
     code = key_code(name)
     if code is None:
         return f"{name!r} is not a key pygame knows"
-    if code in {key_code(n) for n in SYSTEM_KEYS}:
+    if is_menu_key(name):
         return f"{key_label(name)} is a menu key"
-    for s in DECLARATIONS:
-        if s.kind == "key" and s.key != key and key_code(values[s.key]) == code:
-            return f"{key_label(name)} is already bound to {setting_label(s)}"
+    other = bound_elsewhere(values, key, name)
+    if other is not None:
+        return f"{key_label(name)} is already bound to {setting_label(other)}"
     return None
 
 

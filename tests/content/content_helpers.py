@@ -11,8 +11,7 @@ import shutil
 from pathlib import Path
 
 from game.content import DATA_DIR
-
-FRAME_DT = 1.0 / 60.0
+from game.timestep import FRAME_DT
 
 
 class FakeWorld:

@@ -6,7 +6,7 @@ import pytest
 from game.input.actions import Controls
 from game.match import kick as K
 from game.match.cpu import LEVELS, CpuKeeper, CpuKicker
-from game.match.session import DEFAULT_KEEPER, start_kick
+from game.match.session import default_keeper, start_kick
 from game.physics import Shot
 
 from .test_session import standin_world
@@ -19,7 +19,7 @@ def press(*actions, held=()):
 
 
 def new_kick():
-    return start_kick(K.KickSetup(index=0, kicker=0, seed=1, keeper=dict(DEFAULT_KEEPER)),
+    return start_kick(K.KickSetup(index=0, kicker=0, seed=1, keeper=default_keeper()),
                       standin_world)
 
 

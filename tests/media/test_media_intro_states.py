@@ -9,7 +9,7 @@ import pytest
 from game.input.actions import Controls
 from game.settings import defaults
 from game.states.intro import IntroState
-from game.states.roster import BUILT_IN, load_roster
+from game.states.roster import built_in, load_roster
 
 IDLE = [Controls(), Controls()]
 
@@ -83,7 +83,7 @@ def test_any_key_skips_the_intro_playing(app):
 
 
 def test_built_in_keepers_have_no_intro(app):
-    intro = IntroState(app, BUILT_IN, then=lambda: "match")
+    intro = IntroState(app, built_in(), then=lambda: "match")
     intro.update(IDLE, frozenset())
     assert app.replaced == ["match"] and intro.shown == []
 

@@ -28,7 +28,6 @@ def test_a_huge_gap_counts_as_a_quarter_second():
 
 
 def test_the_loop_steps_at_the_physics_frame_rate():
-    from game.app import FRAME_DT
     from game.physics import FRAME_DT as PHYSICS_DT
 
-    assert FRAME_DT == PHYSICS_DT
+    assert FixedSteps().dt == PHYSICS_DT
