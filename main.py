@@ -90,6 +90,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     args.started = STARTED
+    from game import logs
+
+    logs.setup()  # every problem the game logs: one `shootout: ...` line on stderr
     if args.frames < 1:
         parser.error("--frames must be at least 1")
     if args.kicks is not None and args.kicks < 1:

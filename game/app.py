@@ -11,8 +11,8 @@ screen, imports it only to read pixels).
 from __future__ import annotations
 
 import json
+import logging
 import os
-import sys
 import time
 from argparse import Namespace
 from pathlib import Path
@@ -30,11 +30,12 @@ from game.timestep import FRAME_DT
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size
+log = logging.getLogger(__name__)
 
 
 def _report(messages: list[str]) -> None:
     for line in messages:
-        print(f"shootout: {line}", file=sys.stderr)
+        log.warning(line)
 
 
 class FixedSteps:
@@ -540,7 +541,7 @@ def run(args: Namespace, route: str) -> int:
             try:
                 open_window(width, height, fullscreen=fullscreen, vsync=settings["window.vsync"])
             except pygame.error as exc:
-                print(f"shootout: cannot open an OpenGL 3.3 window: {exc}", file=sys.stderr)
+                log.error("cannot open an OpenGL 3.3 window: %s", exc)
                 return 1
             width, height = pygame.display.get_window_size()
         renderer = make_renderer(route, width, height)

@@ -6,7 +6,7 @@ nothing else in the game needs to know. Volumes come from the audio.* settings.
 
 from __future__ import annotations
 
-import sys
+import logging
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
@@ -16,13 +16,13 @@ NAMES = ("kick", "post", "net", "whistle", "crowd", "crowd_cheer", "crowd_groan"
          "refused")
 
 
-def _stderr(line: str) -> None:
-    print(f"shootout: {line}", file=sys.stderr)
+def _warn(line: str) -> None:
+    logging.getLogger(__name__).warning(line)
 
 
 class Audio:
     def __init__(self, settings: Mapping[str, Any], sounds_dir: Path = SOUNDS_DIR,
-                 report: Callable[[str], None] = _stderr):
+                 report: Callable[[str], None] = _warn):
         self.sounds_dir = Path(sounds_dir)
         self.report = report
         self.sounds: dict[str, Any] = {}

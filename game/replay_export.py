@@ -15,6 +15,7 @@ in; only the command line (`python -m game.replay_export`, `python main.py --rep
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -151,25 +152,26 @@ def export_command(args) -> int:
 
     from game import replay as replay_files
 
+    log = logging.getLogger(__name__)
+
     try:
         replay = replay_files.load(Path(args.replay))
     except replay_files.ReplayError as exc:
-        print(f"shootout: {exc}", file=sys.stderr)
+        log.error("%s", exc)
         return 2
     size = tuple(args.size) if args.size else CLIP_SIZE
     if size[0] % 2 or size[1] % 2:
-        print(f"shootout: --size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
-              f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}", file=sys.stderr)
+        log.error(f"--size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
+                  f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}")
         return 2
     only_last = bool(getattr(args, "only_last", False))
     kicks = replay_kicks(replay, only_last)
     if not kicks:
-        print(f"shootout: {args.replay}: the replay has no kicks to export", file=sys.stderr)
+        log.error(f"{args.replay}: the replay has no kicks to export")
         return 2
     clip = Path(args.export)
     if clip.suffix.lower() != ".mp4":
-        print(f"shootout: --export {clip}: the clip is H.264 MP4, so name it .mp4",
-              file=sys.stderr)
+        log.error(f"--export {clip}: the clip is H.264 MP4, so name it .mp4")
         return 2
 
     def stop(signum, _frame):
@@ -198,14 +200,15 @@ def export_command(args) -> int:
         written = export_replay(replay, clip, size, draw, power_of=content.power_of,
                                 progress=bar, content=content, only_last=only_last)
     except KeyboardInterrupt:
-        print(f"\nshootout: export cancelled; no clip written to {clip}", file=sys.stderr)
+        sys.stderr.write("\n")  # below the progress bar's line
+        log.error(f"export cancelled; no clip written to {clip}")
         return 130
     except OSError as exc:
-        print(f"shootout: cannot write {clip}: {exc.strerror or exc}", file=sys.stderr)
+        log.error(f"cannot write {clip}: {exc.strerror or exc}")
         return 2
     except ValueError as exc:  # a kick the physics refuses that game.replay.load let through
-        print(f"shootout: {args.replay}: a kick cannot be played ({exc}); no clip written to "
-              f"{clip}", file=sys.stderr)
+        log.error(f"{args.replay}: a kick cannot be played ({exc}); no clip written to "
+                  f"{clip}")
         return 2
     frames = counted[0]
     print(f"wrote {written}: {frames} frames, {size[0]}x{size[1]}, {frames / CLIP_FPS:.2f} s, "
@@ -233,8 +236,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only-last", action="store_true",
                         help="only the file's last kick (the earlier ones give its score)")
     args = parser.parse_args(argv)
-    from game import display_env
+    from game import display_env, logs
 
+    logs.setup()
     display_env.choose("offscreen")  # before anything imports OpenGL
     return export_command(args)
 

@@ -14,7 +14,7 @@ checks) and game.physics.scene (the declaration it produces); no pygame, no Open
 
 from __future__ import annotations
 
-import sys
+import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -172,10 +172,10 @@ _DEFAULT: Scenes | None = None
 
 
 def default_scenes() -> Scenes:
-    """The game's scenes, read once per run; their problems are reported once on stderr."""
+    """The game's scenes, read once per run; their problems are logged once."""
     global _DEFAULT
     if _DEFAULT is None:
         _DEFAULT = load_scenes()
         for problem in _DEFAULT.problems:
-            print(f"shootout: {problem}", file=sys.stderr)
+            logging.getLogger(__name__).warning(problem)
     return _DEFAULT

@@ -17,10 +17,10 @@ becomes a title card with the character's name and one message naming the file; 
 from __future__ import annotations
 
 import atexit
+import logging
 import math
 import os
 import queue
-import sys
 import threading
 import time
 import weakref
@@ -244,7 +244,7 @@ _reported_lock = threading.Lock()
 
 
 def report_once(message: str, *, key: str | None = None) -> None:
-    """Print a video problem to stderr once per file for the whole run.
+    """Log a video problem once per file for the whole run.
 
     Character select makes a new player each time a character is highlighted; the player of a
     broken file must not say so again each time.
@@ -254,7 +254,7 @@ def report_once(message: str, *, key: str | None = None) -> None:
         if key in _reported:
             return
         _reported.add(key)
-    print(f"shootout: {message}", file=sys.stderr)
+    logging.getLogger(__name__).warning(message)
 
 
 class VideoPlayer:

@@ -11,6 +11,7 @@ meshes: see docs/ARCHITECTURE.md (llvmpipe sets up every primitive on this threa
 
 from __future__ import annotations
 
+import logging
 import os
 
 import OpenGL
@@ -22,7 +23,6 @@ if not os.environ.get("SHOOTOUT_GL_DEBUG"):
 
 import ctypes  # noqa: E402
 import math  # noqa: E402
-import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -339,7 +339,7 @@ class GLRenderer:
         try:
             tex = upload_texture(load_image(path), repeat=repeat)
         except Exception as exc:  # OSError, ValueError, pygame.error: any unreadable file
-            print(f"shootout: texture {path}: {exc}; drawing it plain", file=sys.stderr)
+            logging.getLogger(__name__).warning("texture %s: %s; drawing it plain", path, exc)
         self._textures[relative] = tex
         return tex
 

@@ -7,7 +7,7 @@ is the kick itself, bit for bit, not a recording of positions.
 
 from __future__ import annotations
 
-import sys
+import logging
 import time
 
 from game.frame import Frame, HudView
@@ -200,7 +200,7 @@ class ReplayFilePlayback(State):
             except ValueError as exc:  # bad input: the run ends with exit 2 (App.refused)
                 self.app.refused.append(f"replay kick {self.current + 1} of {len(self.queue)} "
                                         f"cannot be played ({exc}); skipped")
-                print(f"shootout: {self.app.refused[-1]}", file=sys.stderr)
+                logging.getLogger(__name__).warning(self.app.refused[-1])
                 self.app.record_replayed_kick(match, record, "unplayable", False)
 
     def update(self, controls, system) -> None:
