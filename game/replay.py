@@ -219,7 +219,8 @@ def _kick(k: dict, kw: str) -> ReplayKick:
                           f"{MAX_WIND} m/s")
     setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
                       seed=_seed(k, kw), keeper=_keeper(_need(k, "keeper", dict, kw), kw),
-                      wind=tuple(float(w) for w in wind), preset=_preset(k, kw),
+                      wind=(float(wind[0]), float(wind[1]), float(wind[2])),
+                      preset=_preset(k, kw),
                       powers=_powers(k.get("powers", [None, None]), kw),
                       powerup=_powerup(k.get("powerup"), kw), timeouts=_timeouts(k, kw))
     if not 0 <= setup.index < MAX_KICKS:

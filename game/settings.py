@@ -103,7 +103,7 @@ def _value_words(value: Any) -> str:
 
 def system_key_codes() -> set[int]:
     """The key codes of SYSTEM_KEYS (no player action may use one)."""
-    return {key_code(name) for name in SYSTEM_KEYS}
+    return {code for name in SYSTEM_KEYS if (code := key_code(name)) is not None}
 
 
 def is_menu_key(name: str) -> bool:
@@ -278,7 +278,7 @@ def resolve_clashes(values: dict[str, Any], origin: Mapping[str, str]) -> list[s
     messages: list[str] = []
     keys = [s for s in DECLARATIONS if s.kind == "key"]
     while True:
-        owners: dict[int, list[Setting]] = {}
+        owners: dict[int | None, list[Setting]] = {}
         for s in keys:
             owners.setdefault(key_code(values[s.key]), []).append(s)
         clash = next((group for group in owners.values() if len(group) > 1), None)
@@ -507,7 +507,7 @@ def partial_clip_name(stem: str) -> str:
 def sweep_partial_clips(folder: Path) -> list[Path]:
     """Remove the partial clips in `folder` that no running process is still writing (their
     writer was killed); called at the game's start and before each export."""
-    removed = []
+    removed: list[Path] = []
     try:
         names = os.listdir(folder)
     except OSError:

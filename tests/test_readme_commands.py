@@ -33,6 +33,7 @@ def test_ci_runs_the_install_part_exactly():
     ci_lines = [line.strip() for line in (ROOT / ".ci" / "run").read_text().splitlines()]
     assert install_part(first) in ci_lines
     assert second in ci_lines
+    assert ".venv/bin/mypy" in ci_lines  # the type check, configured in pyproject.toml
 
 
 def test_install_part_drops_only_the_start():

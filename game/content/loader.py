@@ -17,6 +17,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from game.content.effects import Power
 from game.content.fields import Checker, Problem
@@ -79,7 +80,8 @@ def load_content(extra_dirs: Iterable[str | os.PathLike] = (),
             if loaded is None:
                 content.problems.append(f"{_shown(path)}: {kind} skipped: fix the problems above")
                 continue
-            table = content.characters if kind == "character" else content.powerups
+            table: dict[str, Any] = (content.characters if kind == "character"
+                                     else content.powerups)
             if loaded.id in table:
                 content.overridden[f"{kind}:{loaded.id}"] = table[loaded.id].source
             table[loaded.id] = loaded

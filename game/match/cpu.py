@@ -9,6 +9,7 @@ or less fair than a person would be. Each is seeded per kick, so a CPU kick is d
 
 from __future__ import annotations
 
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,7 +58,7 @@ LEVEL = {
 }
 
 
-def _press(held: set[str], pressed: set[str] = frozenset()) -> Controls:
+def _press(held: AbstractSet[str], pressed: AbstractSet[str] = frozenset()) -> Controls:
     return Controls(frozenset(held) | frozenset(pressed), frozenset(pressed))
 
 

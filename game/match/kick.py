@@ -19,11 +19,15 @@ the two players' Controls, so a kick is fully described by its seed, its setup a
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from game.input.actions import Controls
 from game.match.world import physics
+
+if TYPE_CHECKING:
+    from game.content import PowerState, PowerUp
 
 SPIN_RATE = 2.0
 AIM_TIMEOUT = 8.0  # s: with idle timeouts on, the meter starts by itself after this long
@@ -86,7 +90,7 @@ class KickSetup:
 @dataclass
 class Kick:
     setup: KickSetup
-    world: object
+    world: Any  # a game.physics.MatchWorld, or anything keeping its contract (game.testing.standin)
     phase: str = "aim"
     phase_time: float = 0.0
     aim: list[int] = field(default_factory=lambda: [0, 0])  # (column, row) held now: -1, 0, 1
@@ -96,14 +100,14 @@ class Kick:
     power: float | None = None
     locked_power: float | None = None
     dived: bool = False
-    shot: object | None = None
+    shot: Any = None  # the world's Shot once struck
     steps: int = 0
     inputs: list[tuple[int, int]] = field(default_factory=list)  # (player1 code, player2 code)
     powers: tuple = (None, None)  # per side: a game.content PowerState, or None
     activations: list[tuple[int, int]] = field(default_factory=list)  # (step, side) power started
     forced: dict[int, tuple[int, ...]] | None = None  # replays: step -> sides whose power starts
-    powerup: object | None = None  # the kick's power-up (game.content PowerUp), or None
-    powerup_state: object | None = None  # its one-use PowerState once it has been applied
+    powerup: PowerUp | None = None  # the kick's power-up, or None
+    powerup_state: PowerState | None = None  # its one-use PowerState once it has been applied
     decided_step: int | None = None  # the step on which the world decided the outcome
     strike_step: int | None = None  # the step on which the ball was struck
     # special-key presses that reached a power: (step, side, started, why not); the HUD's
@@ -291,7 +295,8 @@ class Kick:
 
     def _strike(self, shot_type) -> None:
         power = self.locked_power if self.locked_power is not None else 0.5
-        aim = shot_aim(tuple(self.aim), tuple(self.held), power, self.spin, self.setup.seed)
+        aim = shot_aim((self.aim[0], self.aim[1]), (self.held[0], self.held[1]), power,
+                       self.spin, self.setup.seed)
         self.target = aim.target
         self.shot = shot_type(speed=aim.speed, aim_x=aim.launch[0], aim_y=aim.launch[1],
                               spin=(0.0, -self.spin * SPIN_RAD_S, 0.0))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -72,7 +73,7 @@ def start_kick(setup: KickSetup, world_factory: Callable = make_world, powers=(N
 
 def power_states(power_of: Callable | None, characters) -> tuple:
     """A fresh content PowerState per side whose character has a power (else None)."""
-    out = []
+    out: list[Any] = []  # game.content.PowerState or None, per side
     for character in characters:
         power = power_of(character) if (power_of and character) else None
         if power is None:
@@ -151,11 +152,13 @@ class MatchSession:
         wind_x = float(np.random.default_rng([seed, 0]).uniform(-MAX_WIND, MAX_WIND))
         return KickSetup(index=index, kicker=kicker, seed=seed,
                          keeper=dict(self.sides[1 - kicker].keeper), wind=(wind_x, 0.0, 0.0),
-                         preset=self.preset, powers=tuple(
-                             s.character if p is not None else None
-                             for s, p in zip(self.sides, self.powers, strict=True)),
+                         preset=self.preset, powers=(self._power_id(0), self._power_id(1)),
                          powerup=draw_powerup(seed, self.powerups),
                          timeouts=(None, None) if self.sides[kicker].cpu else self.timeouts)
+
+    def _power_id(self, side: int) -> str | None:
+        """The character whose power a side's keeper has this match (None: no power)."""
+        return self.sides[side].character if self.powers[side] is not None else None
 
     def next_kick(self) -> None:
         """Set up the next kick (call after a kick is done and its replay shown)."""
