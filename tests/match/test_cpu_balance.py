@@ -8,6 +8,9 @@ from game.match.session import MatchSession, Side
 from game.physics import KeeperSpec, MatchWorld
 
 IDLE = [Controls(), Controls()]
+# The keeper these levels were measured with: a middling one (reach 0.75 m, dive 5.5 m/s; the
+# default keeper, game.physics.KeeperSpec(), reaches 0.80 and dives at 6.0).
+KEEPER = {"height": 1.88, "reach": 0.75, "speed": 4.0, "dive": 5.5, "reaction": 0.2}
 
 
 def quick_world(setup):
@@ -20,7 +23,8 @@ def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
     counts: Counter = Counter()
     match = 0
     while sum(counts.values()) < kicks:
-        session = MatchSession((Side("A", cpu=kicker), Side("B", cpu=keeper)),
+        session = MatchSession((Side("A", cpu=kicker, keeper=dict(KEEPER)),
+                                Side("B", cpu=keeper, keeper=dict(KEEPER))),
                                seed=seed * 1000 + match, world_factory=quick_world,
                                preset="low")
         match += 1
