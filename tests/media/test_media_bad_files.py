@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import threading
 from pathlib import Path
 
@@ -98,10 +99,13 @@ BAD_KINDS = ["missing", "empty", "garbage", "text", "audio_only", "subtitles_onl
 
 
 def play(player: VideoPlayer, clock, seconds: float, fps: float = 30.0) -> None:
-    """Run the player as the game would for `seconds` of (fake) time, one update per frame."""
+    """Run the player as the game would for `seconds` of (fake) time, one update per frame.
+
+    Each update waits for the decoder's answer about the frame due (the frame, a failure or the
+    end: an event, so a busy machine changes nothing), WAIT real seconds at the very most."""
     for n in range(int(seconds * fps) + 1):
         clock.now = n / fps
-        player.update(wait=0.05)
+        player.update(wait=WAIT)
 
 
 @pytest.mark.parametrize("kind", BAD_KINDS)
@@ -164,12 +168,13 @@ def test_the_problem_names_what_is_wrong(tmp_path, clock):
     assert "not a video FFmpeg can read" in reasons["garbage"]
 
 
-def test_the_default_report_says_it_once_per_file_for_the_whole_run(tmp_path, clock, capsys):
+def test_the_default_report_says_it_once_per_file_for_the_whole_run(tmp_path, clock, caplog):
     path = tmp_path / "velcro_missing.mp4"
-    for _ in range(5):  # character select makes a new player each time Velcro is highlighted
-        VideoPlayer(path, title="Velcro", clock=clock).close()
-    lines = [line for line in capsys.readouterr().err.splitlines() if str(path) in line]
-    assert len(lines) == 1
+    with caplog.at_level(logging.WARNING, logger="game.media.player"):
+        for _ in range(5):  # character select makes a new player each time Velcro is highlighted
+            VideoPlayer(path, title="Velcro", clock=clock).close()
+    lines = [r.getMessage() for r in caplog.records if str(path) in r.getMessage()]
+    assert len(lines) == 1 and caplog.records[-1].name == "game.media.player"
 
 
 def test_a_missing_video_gets_a_card_of_the_default_size(tmp_path, clock):

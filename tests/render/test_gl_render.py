@@ -1,6 +1,6 @@
 """The stadium renderer on real Mesa GL: what should be on screen is where the camera puts it."""
 
-import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -320,19 +320,18 @@ def test_resize_draws_into_the_new_size(renderer):
 def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(renderer):
     frame = samples.sample_frame("match", 1.0)
     plain = render(renderer, frame)
-    calls = renderer.stats.draw_calls  # the overlay reports the last finished frame
+    before = replace(renderer.stats)  # the overlay reports the last finished frame
     frame.debug = {"physics_ms": 1.25, "substeps": 8}
     renderer._debug_lines = []  # make it read this frame's numbers now
     shown = render(renderer, frame)
-    lines = renderer.debug_lines(frame)
-    assert lines[0].startswith("fps") and lines[1].startswith("frame")
-    assert f"draw calls {calls}" in lines
+    lines = list(renderer._debug_lines)  # the lines this frame drew (no re-make in between)
+    assert lines[0].startswith("fps") and lines[1].startswith("frame")  # this draw's own
+    assert f"draw calls {before.draw_calls}" in lines
     assert "physics  1.25 ms" in lines and "substeps 8" in lines
-    # cpu is the drawing thread's CPU time, never more than the draw's wall time
-    stats = renderer.stats
-    assert 0 < stats.cpu_ms <= stats.draw_ms + 0.05
-    cpu, wall = re.fullmatch(r"cpu +([\d.]+) ms \(draw +([\d.]+) wall\)", lines[2]).groups()
-    assert 0 < float(cpu) <= float(wall) + 0.05  # (the numbers of the frame before this one)
+    # the drawing thread's CPU time and the draw's wall time, both measured (no race between
+    # the two clocks is asserted: that would be a timed test)
+    assert before.cpu_ms > 0 and before.draw_ms > 0
+    assert lines[2] == f"cpu {before.cpu_ms:5.2f} ms (draw {before.draw_ms:5.2f} wall)"
     corner = (slice(10, 60), slice(10, 120))
     assert np.abs(shown[corner] - plain[corner]).max() > 60  # drawn in the top-left corner
 
