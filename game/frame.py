@@ -12,8 +12,12 @@ World coordinates (shared with game.physics): metres; x to the kicker's right al
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:  # a name for the type checker only: frame imports no game package at run time
+    from game.physics.scene import CrowdMode
 
 
 @dataclass
@@ -210,7 +214,7 @@ class Frame:
     debug: dict[str, float | str] | None = None  # F3 overlay numbers
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     time: float = 0.0
-    crowd: str = "idle"  # the scene's crowd animation: still | idle | cheering (data/scenes/)
+    crowd: CrowdMode = "idle"  # the scene's crowd animation (data/scenes/)
     # power and power-up effects running now, for their visuals (one place draws them:
     # game.render): "slow_ball", "gust", "sticky_gloves", "grow", "shrink", "speed_burst"
     effects: tuple[str, ...] = ()

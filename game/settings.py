@@ -20,7 +20,7 @@ import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, get_args
 
 import yaml
 
@@ -47,12 +47,16 @@ SYSTEM_KEYS = {
 }
 
 
+SettingKind = Literal["int", "float", "bool", "choice", "key"]
+SETTING_KINDS: tuple[str, ...] = get_args(SettingKind)
+
+
 @dataclass(frozen=True)
 class Setting:
-    """One declared setting. `kind` is one of: int, float, bool, choice, key."""
+    """One declared setting. `kind` is one of SETTING_KINDS: int, float, bool, choice, key."""
 
     key: str
-    kind: str
+    kind: SettingKind
     default: Any
     help: str
     minimum: float | None = None

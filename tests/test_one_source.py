@@ -84,3 +84,16 @@ def test_config_yaml_cannot_give_a_player_action_a_menu_key(tmp_path):
         f"{config}:{line}: controls.player1.shoot: 'escape' is a menu key (Esc, P, Return, F3, "
         "F5, F9, F11 stay with the menus); expected another key; using the default "
         "'left shift'"]
+
+
+def test_closed_vocabularies_are_declared_once():
+    from typing import get_args
+
+    from game.match.kick import Kick, KickPhase
+    from game.physics.scene import CROWD_MODES, SceneEffects
+    from game.settings import SETTING_KINDS
+
+    assert {s.kind for s in DECLARATIONS} == set(SETTING_KINDS)  # every kind is used
+    assert CROWD_MODES == ("still", "idle", "cheering")
+    assert SceneEffects("x").crowd in CROWD_MODES
+    assert get_args(KickPhase)[0] == Kick.__dataclass_fields__["phase"].default == "aim"

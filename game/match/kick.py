@@ -19,7 +19,7 @@ the two players' Controls, so a kick is fully described by its seed, its setup a
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
@@ -87,11 +87,15 @@ class KickSetup:
     timeouts: tuple[float | None, float | None] = (None, None)
 
 
+# A kick's phases, in order: the kicker aims, sets the power, runs up; the ball flies; done.
+KickPhase = Literal["aim", "power", "runup", "flight", "done"]
+
+
 @dataclass
 class Kick:
     setup: KickSetup
     world: Any  # a game.physics.MatchWorld, or anything keeping its contract (game.testing.standin)
-    phase: str = "aim"
+    phase: KickPhase = "aim"
     phase_time: float = 0.0
     aim: list[int] = field(default_factory=lambda: [0, 0])  # (column, row) held now: -1, 0, 1
     held: list[float] = field(default_factory=lambda: [0.0, 0.0])  # s each axis has been held
@@ -225,7 +229,7 @@ class Kick:
             return True
         return age >= RESULT_SKIP_AFTER - 1e-9 and any("shoot" in c.pressed for c in controls)
 
-    def _enter(self, phase: str) -> None:
+    def _enter(self, phase: KickPhase) -> None:
         self.phase = phase
         self.phase_time = 0.0
 

@@ -13,6 +13,7 @@ Plain Python over game.physics: no YAML, no pygame, no OpenGL.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Literal, get_args
 
 from game.physics.keeper import PART_NAMES, KeeperSpec
 from game.physics.presets import PhysicsPreset, get_preset
@@ -20,7 +21,8 @@ from game.physics.sleep import SleepRule
 from game.physics.world import MatchWorld, relaxed_cloth
 
 WIND_MODES = ("off", "steady", "gusting")
-CROWD_MODES = ("still", "idle", "cheering")
+CrowdMode = Literal["still", "idle", "cheering"]  # the crowd's animation (game.frame.Frame.crowd)
+CROWD_MODES: tuple[str, ...] = get_args(CrowdMode)
 
 
 @dataclass(frozen=True)
@@ -42,7 +44,7 @@ class SceneEffects:
     wind: WindSpec = field(default_factory=WindSpec)
     ball: bool = False
     keeper: bool = False
-    crowd: str = "still"  # drawn by the renderer; still | idle | cheering
+    crowd: CrowdMode = "still"  # drawn by the renderer
     sleeping: bool = True
     culling: bool = True
     source: str = ""  # the file it was declared in ("" for built-in)
