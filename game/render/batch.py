@@ -28,7 +28,8 @@ class UiBatch(Canvas):
 
     def __init__(self, counter: Counter) -> None:
         self.atlas = Atlas()
-        super().__init__(TextCache(self.atlas))
+        self.cache = TextCache(self.atlas)  # also Canvas's `text`
+        super().__init__(self.cache)
         self.counter = counter
         self.program = program(programs.UI_VERT, programs.UI_FRAG, "ui")
         self.u_screen = GL.glGetUniformLocation(self.program, "u_screen")
@@ -44,6 +45,16 @@ class UiBatch(Canvas):
         self.disc_uv = self.atlas.uv(*self.atlas.place(disc, permanent=True), *disc.shape[1::-1])
         self.solid_texture = self.atlas.texture
         self._uploaded: list[tuple] = []  # what the buffer holds now
+
+    def release(self) -> None:
+        """Delete this batch's program, vertex array and buffer, its white texture, the atlas
+        and the strings that had textures of their own."""
+        self.cache.release()
+        GL.glDeleteVertexArrays(1, [self.vao])
+        GL.glDeleteBuffers(1, [self.vbo])
+        GL.glDeleteTextures([self.white, self.atlas.texture])
+        GL.glUseProgram(0)  # a program in use is only marked for deletion
+        GL.glDeleteProgram(self.program)
 
     def begin(self, width: int, height: int) -> None:
         """A new frame: the only moment the atlas may start again (see TextCache.new_frame),

@@ -25,6 +25,7 @@ import ctypes  # noqa: E402
 import math  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
+from typing import Any  # noqa: E402
 
 import numpy as np  # noqa: E402
 from OpenGL import GL  # noqa: E402
@@ -42,6 +43,7 @@ from game.render.camera import look_at, perspective, project_with, view_projecti
 from game.render.gpu import (  # noqa: E402
     Attribute,
     Counter,
+    GpuObjects,
     empty_texture,
     instance_buffer,
     load_image,
@@ -92,9 +94,10 @@ class _ClothSlot:
         n = len(cloth.positions)
         self.nodes = n
         self.triangles = np.ascontiguousarray(cloth.triangles, dtype=np.uint32).reshape(-1, 3)
-        self.vao = GL.glGenVertexArrays(1)
-        self.positions = GL.glGenBuffers(1)
-        self.uvs = GL.glGenBuffers(1)
+        self.gpu = GpuObjects()
+        self.vao = self.gpu.array(GL.glGenVertexArrays(1))
+        self.positions = self.gpu.buffer(GL.glGenBuffers(1))
+        self.uvs = self.gpu.buffer(GL.glGenBuffers(1))
         GL.glBindVertexArray(self.vao)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
         GL.glBufferData(GL.GL_ARRAY_BUFFER, n * 12, None, GL.GL_DYNAMIC_DRAW)
@@ -110,7 +113,7 @@ class _ClothSlot:
         lines = twine_edges(np.asarray(cloth.positions, dtype=np.float64), self.triangles)
         self.tri_count = self.triangles.size
         self.line_count = lines.size
-        self.ebo = GL.glGenBuffers(1)
+        self.ebo = self.gpu.buffer(GL.glGenBuffers(1))
         idx = np.concatenate([self.triangles.ravel(), lines.ravel()]).astype(np.uint32)
         GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.ebo)
         GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, GL.GL_STATIC_DRAW)
@@ -118,6 +121,10 @@ class _ClothSlot:
         self.rest = np.array(cloth.positions, dtype=np.float64)
         self.still = np.arange(n)  # nodes that have never moved: at first all, soon the pins
         self.uploads = 0
+
+    def release(self) -> None:
+        """Delete the slot's vertex array and its three buffers."""
+        self.gpu.release()
 
     def matches(self, cloth: ClothView) -> bool:
         return len(cloth.positions) == self.nodes and cloth.triangles.size == self.tri_count
@@ -209,7 +216,7 @@ class GLRenderer:
         self._cloths: dict[str, _ClothSlot] = {}
         self._last_draw: float | None = None
         self._debug_lines: list[str] = []
-        self._videos: dict[str, object] = {}  # VideoView.key -> game.render.video_texture
+        self._videos: dict[str, Any] = {}  # VideoView.key -> game.render.video_texture
         self._panel_video: tuple[float, float, float, float] | None = None  # select's layout
         self.select_layout: ui.SelectLayout | None = None  # the last select screen's boxes
         self._hud_key: tuple | None = None  # what the HUD showed last frame (see _hud)
@@ -223,6 +230,7 @@ class GLRenderer:
         self._background_buffers: list[int] = []
         self._debug_at = -1.0
         self.key0, self.key1 = _light_dirs()
+        self.gpu = GpuObjects()  # the stadium's, the programs' and the fixed buffers' names
         self._build_programs()
         self._build_scene()
         self.ui = UiBatch(self.counter)
@@ -232,6 +240,32 @@ class GLRenderer:
         self._effect_started: dict[str, float] = {}  # effect -> frame.time it appeared
         # the skinned bodies' meshes on the GPU, by the meshes they join (a few at a time)
         self._skinned: dict[tuple, tuple[int, list[int], int, int]] = {}
+
+    def close(self) -> None:
+        """Delete every GL object this renderer made (call with its context current); the
+        renderer cannot draw afterwards. Each holder releases its own: cloth slots, skinned
+        meshes, video textures, loaded textures, the background target, the UI batch, and the
+        stadium, programs and fixed buffers (`self.gpu`)."""
+        for slot in self._cloths.values():
+            slot.release()
+        self._cloths.clear()
+        for vao, buffers, _, _ in self._skinned.values():
+            GL.glDeleteVertexArrays(1, [vao])
+            GL.glDeleteBuffers(len(buffers), buffers)
+        self._skinned.clear()
+        for video in self._videos.values():
+            video.delete()
+        self._videos.clear()
+        textures = [t for t in self._textures.values() if t]
+        if textures:
+            GL.glDeleteTextures(textures)
+        self._textures.clear()
+        if self._background is not None:
+            GL.glDeleteFramebuffers(1, [self._background[0]])
+            GL.glDeleteTextures(self._background_buffers)
+            self._background, self._background_buffers = None, []
+        self.ui.release()
+        self.gpu.release()
 
     # -- setup ---------------------------------------------------------------------------
     def _build_programs(self) -> None:
@@ -265,33 +299,36 @@ class GLRenderer:
             GL.glUniform3f(p.u["u_key0"], *self.key0)
             GL.glUniform3f(p.u["u_key1"], *self.key1)
         GL.glUseProgram(0)
+        for value in list(vars(self).values()):
+            if isinstance(value, _Program):
+                self.gpu.program(value.id)
 
     def _build_scene(self) -> None:
         stadium = build_stadium()
         # shared corners shaded once: llvmpipe runs the vertex shader on this thread
         unique, index = np.unique(stadium.static, axis=0, return_inverse=True)
         self.static_count = len(index)
-        self.static_vao, _, _ = vertex_array(
+        self.static_vao = self.gpu.vertex_array(
             unique, [Attribute(0, 3, 0), Attribute(1, 3, 3), Attribute(2, 3, 6),
                      Attribute(3, 1, 9)], indices=index.ravel())
         fans, fan_idx = crowd_block_quads()
         self.spectator_indices = len(fan_idx)
         self.crowd_size = len(stadium.crowd)
-        self.crowd_vao, _, _ = vertex_array(fans, [Attribute(0, 3, 0)], indices=fan_idx)
+        self.crowd_vao = self.gpu.vertex_array(fans, [Attribute(0, 3, 0)], indices=fan_idx)
         self.crowd_blocks = stadium.crowd
         self.crowd_centres = crowd_centres(stadium.crowd)
-        self.crowd_vbo = instance_buffer(
+        self.crowd_vbo = self.gpu.buffer(instance_buffer(
             self.crowd_vao, [Attribute(4, 3, 0), Attribute(5, 2, 3), Attribute(6, 1, 5)],
-            stadium.crowd.nbytes)
+            stadium.crowd.nbytes))
         self._crowd_key: bytes | None = None
         self.crowd_visible = 0
         self.spectators = self.crowd_size * CROWD_BLOCK
         self.glow_count = len(stadium.glows)
-        self.glow_vao, _, _ = vertex_array(QUAD_CORNERS, [Attribute(0, 2, 0)])
-        instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)], 0,
-                        stadium.glows)
+        self.glow_vao = self.gpu.vertex_array(QUAD_CORNERS, [Attribute(0, 2, 0)])
+        self.gpu.buffer(instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)],
+                                        0, stadium.glows))
         # one instance buffer of capsules, read by the bodies' boxes and the shadows' quads
-        self.capsule_vbo = GL.glGenBuffers(1)
+        self.capsule_vbo = self.gpu.buffer(GL.glGenBuffers(1))
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
         GL.glBufferData(GL.GL_ARRAY_BUFFER, MAX_CAPSULES * CAPSULE_FLOATS * 4, None,
                         GL.GL_DYNAMIC_DRAW)
@@ -299,21 +336,21 @@ class GLRenderer:
         self.shadow_vao = self._shadow_quads()
         verts, idx = uv_sphere()
         self.ball_index_count = len(idx)
-        self.ball_vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
-                                                   Attribute(2, 2, 6)], indices=idx)
+        self.ball_vao = self.gpu.vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
+                                                      Attribute(2, 2, 6)], indices=idx)
         self.ball_texture = self.texture("textures/ball.png", repeat=True)
-        self.sky_vao = GL.glGenVertexArrays(1)
+        self.sky_vao = self.gpu.array(GL.glGenVertexArrays(1))
 
     def _capsule_boxes(self) -> tuple[int, int]:
         """The unit cube, wound outward, that CAPSULE_VERT fits round each capsule."""
         verts, idx = unit_cube()
-        vao, _, _ = vertex_array(verts, [Attribute(0, 3, 0)], indices=idx)
+        vao = self.gpu.vertex_array(verts, [Attribute(0, 3, 0)], indices=idx)
         self._capsule_instances(vao)
         return vao, len(idx)
 
     def _shadow_quads(self) -> int:
         """One ground quad a capsule (corners -1..1), placed by SHADOW_VERT from the capsule."""
-        vao, _, _ = vertex_array(QUAD_CORNERS, [Attribute(0, 2, 0)])
+        vao = self.gpu.vertex_array(QUAD_CORNERS, [Attribute(0, 2, 0)])
         self._capsule_instances(vao)
         return vao
 
@@ -647,6 +684,8 @@ class GLRenderer:
     def _slot(self, cloth: ClothView) -> _ClothSlot:
         slot = self._cloths.get(cloth.name)
         if slot is None or not slot.matches(cloth):
+            if slot is not None:
+                slot.release()  # the name now holds a different cloth: its old buffers go
             slot = _ClothSlot(cloth)  # first sight of this cloth (or a different cloth)
             self._cloths[cloth.name] = slot
         return slot

@@ -168,3 +168,56 @@ class Counter:
     def arrays_instanced(self, name: str, mode: int, count: int, instances: int) -> None:
         self._count(name, instances)
         GL.glDrawArraysInstanced(mode, 0, count, instances)
+
+
+class GpuObjects:
+    """The GL names one owner made, deleted together by `release()`: whoever creates a buffer,
+    vertex array, texture, framebuffer or program through (or into) this holds it until then."""
+
+    def __init__(self) -> None:
+        self.buffers: list[int] = []
+        self.arrays: list[int] = []
+        self.textures: list[int] = []
+        self.framebuffers: list[int] = []
+        self.programs: list[int] = []
+
+    def vertex_array(self, *args, **kwargs) -> int:
+        """`vertex_array(...)`, owning its VAO, VBO and index buffer; returns the VAO."""
+        vao, vbo, ebo = vertex_array(*args, **kwargs)
+        self.arrays.append(int(vao))
+        self.buffers += [int(vbo)] + ([int(ebo)] if ebo is not None else [])
+        return vao
+
+    def buffer(self, name: int) -> int:
+        self.buffers.append(int(name))
+        return name
+
+    def array(self, name: int) -> int:
+        self.arrays.append(int(name))
+        return name
+
+    def texture(self, name: int) -> int:
+        self.textures.append(int(name))
+        return name
+
+    def program(self, name: int) -> int:
+        self.programs.append(int(name))
+        return name
+
+    def release(self) -> None:
+        """Delete everything held (in the current context); the owner is empty afterwards."""
+        if self.arrays:
+            GL.glDeleteVertexArrays(len(self.arrays), self.arrays)
+        if self.buffers:
+            GL.glDeleteBuffers(len(self.buffers), self.buffers)
+        if self.textures:
+            GL.glDeleteTextures(self.textures)
+        if self.framebuffers:
+            GL.glDeleteFramebuffers(len(self.framebuffers), self.framebuffers)
+        if self.programs:
+            GL.glUseProgram(0)  # a program in use is only marked for deletion
+        for name in self.programs:
+            GL.glDeleteProgram(name)
+        for names in (self.arrays, self.buffers, self.textures, self.framebuffers,
+                      self.programs):
+            names.clear()

@@ -157,5 +157,12 @@ class TextCache(Metrics):
         self._cache.clear()
         self.atlas.clear()
 
+    def release(self) -> None:
+        """Delete the textures of strings too large for the atlas (the atlas is its owner's)."""
+        own = [e.texture for e in self._cache.values() if e.own]
+        if own:
+            GL.glDeleteTextures(own)
+        self._cache.clear()
+
     def __len__(self) -> int:
         return len(self._cache)

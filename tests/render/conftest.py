@@ -9,4 +9,6 @@ from .gl_frames import H, W
 def renderer(gl_window):
     from game.render.gl import GLRenderer
 
-    return GLRenderer(W, H)
+    renderer = GLRenderer(W, H)
+    yield renderer
+    renderer.close()  # its GL objects go with it (tests/render/test_gl_ownership.py)
