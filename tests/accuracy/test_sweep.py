@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from game.bench import accuracy as A
 from game.bench import scenarios as S
@@ -18,6 +19,7 @@ def test_spring_error_against_the_exact_solution_falls_as_substeps_rise():
     assert errors[2] < 0.1 * errors[0]  # first order: 10x the substeps, ~10x less error
 
 
+@pytest.mark.slow
 def test_springs_keep_energy_and_xpbd_loses_it_on_a_stiff_light_spring():
     springs = S.run("spring", TINY.with_changes(substeps=20), 0.5)
     xpbd = S.run("spring", TINY.with_changes(substeps=20, solver="xpbd"), 0.5)
@@ -136,6 +138,7 @@ def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, 
     assert note in text
 
 
+@pytest.mark.slow
 def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net_is_not():
     # XPBD at 40 substeps rolls the corner shot down onto the ground behind the back net's
     # rest plane, the net wrapped behind it: the nearest node's normal there points down

@@ -77,6 +77,7 @@ def test_no_audio_device_means_silence_and_one_message(autoplay):
     assert len(lines) == 1 and "without sound" in lines[0]
 
 
+@pytest.mark.slow
 def test_saved_replay_plays_back_bit_for_bit(autoplay):
     played, _, path, home = autoplay
     assert json.loads(path.read_text())["format"] == "shootout-replay"
@@ -88,6 +89,7 @@ def test_saved_replay_plays_back_bit_for_bit(autoplay):
     assert all(k["identical"] for k in replayed["kicks"])
 
 
+@pytest.mark.slow
 def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, headless):
     played = autoplay[0]
     again, result = headless("--autoplay", "--seed", "3", replays=False)
@@ -99,6 +101,7 @@ def test_the_same_seed_plays_the_same_match_with_or_without_replays(autoplay, he
     assert all(kick["replay_score"] is None for kick in again["kicks"])  # no replay, no score
 
 
+@pytest.mark.slow
 def test_kicks_option_plays_whole_matches_back_to_back_with_flat_memory(headless):
     summary, result = headless("--autoplay", "--kicks", "20", "--seed", "1", replays=False)
     assert result.returncode == 0, result.stderr
@@ -131,6 +134,7 @@ def two_player_script(end: int) -> str:
     return "\n".join(lines) + "\n"
 
 
+@pytest.mark.slow
 def test_two_players_play_a_match_from_a_script(headless, tmp_path):
     script = tmp_path / "match.txt"
     script.write_text(two_player_script(6000))

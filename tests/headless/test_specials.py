@@ -6,11 +6,14 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from game.content import load_content
 
 from .test_headless import check_kicks_follow_the_rules, two_player_script
 
 
+@pytest.mark.slow
 def test_special_keys_in_a_scripted_match_respect_the_powers_limits(headless, tmp_path):
     lines = two_player_script(6000).splitlines()
     # both players also tap their special key (left ctrl / right ctrl) every 20 frames

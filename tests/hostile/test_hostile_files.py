@@ -131,6 +131,7 @@ def test_a_replay_that_is_not_a_small_regular_file_is_refused_at_once(tmp_path, 
     assert result.stderr.startswith(f"shootout: {path}: {message}")
 
 
+@pytest.mark.slow
 def test_an_edited_outcome_is_not_identical(tmp_path):
     """Recorded here (not from the corpus) so that the kick is this physics' own, bit for bit."""
     config = tmp_path / "fast.yaml"

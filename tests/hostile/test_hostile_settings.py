@@ -177,6 +177,7 @@ while True:
 """
 
 
+@pytest.mark.slow
 def test_a_hundred_kills_during_saves_leave_the_old_or_the_new_file_and_no_temporary(tmp_path):
     user = tmp_path / "settings.yaml"
     versions = {S.user_settings_text(S.defaults().replace(audio__master_volume=v), S.defaults())

@@ -3,6 +3,8 @@ a kick's outcome is decided at the line, so the net changes nothing counted here
 
 from collections import Counter
 
+import pytest
+
 from game.input.actions import Controls
 from game.match.session import MatchSession, Side
 from game.physics import KeeperSpec, MatchWorld
@@ -38,12 +40,14 @@ def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
     return counts
 
 
+@pytest.mark.slow
 def test_normal_against_normal_scores_like_a_real_shootout():
     counts = outcomes("normal", "normal", 100)
     assert 0.65 <= counts["goal"] / 100 <= 0.85
     assert counts["saved"] / 100 >= 0.12
 
 
+@pytest.mark.slow
 def test_harder_keepers_save_more():
     saves = {level: outcomes("normal", level, 80, seed=1)["saved"] / 80
              for level in ("easy", "hard")}

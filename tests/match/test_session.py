@@ -4,6 +4,8 @@ Whole matches run on the ballistic stand-in world (fast, same contract); one kic
 real game.physics world to show its replay is bit-identical too.
 """
 
+import pytest
+
 from game.input.actions import Controls
 from game.match.session import MatchSession, Side, replay_kick
 from game.testing import standin
@@ -49,6 +51,7 @@ def test_a_recorded_kick_replays_bit_for_bit():
         assert kick.world.outcome.kind == result.outcome
 
 
+@pytest.mark.slow
 def test_a_real_physics_kick_replays_bit_for_bit():
     session = MatchSession((Side("A", cpu="hard"), Side("B", cpu="hard")), seed=8, preset="low")
     result = None

@@ -34,6 +34,7 @@ def _main(*args: str, **popen) -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
 
 
+@pytest.mark.slow
 @pytest.mark.gl
 def test_a_replay_exports_to_a_clip_of_every_step(one_kick, tmp_path):
     replay, steps = one_kick

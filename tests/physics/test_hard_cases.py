@@ -294,6 +294,7 @@ def test_a_nan_in_one_mass_resets_that_cloth_and_play_goes_on():
     assert world.nonfinite_frames == 1
 
 
+@pytest.mark.slow
 def test_a_sweep_of_random_shots_never_leaves_through_the_net():
     """12 seeded random kicks (speed, aim in and around the goal, spin, wind, dive); the
     sweep that found the pegged-rope bug ran 250 of these, here a quick sample stays."""

@@ -68,6 +68,7 @@ def test_bad_arguments_print_the_usage_and_exit_2(capsys, args):
     assert "usage: python -m game.sim" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_the_command_runs_as_a_module():
     done = subprocess.run([sys.executable, "-m", "game.sim", "shot", "--speed", "30", "--aim",
                            "1", "1", "--seconds", "0.5", "--json"], cwd=ROOT,

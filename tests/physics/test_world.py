@@ -267,6 +267,7 @@ def kick_for_determinism(world: MatchWorld) -> None:
         world.step()
 
 
+@pytest.mark.slow
 def test_the_same_kick_is_bit_identical_in_two_worlds_and_two_processes():
     a = MatchWorld(flags=2, wind=(3.0, 0.0, 1.0), seed=7)
     b = MatchWorld(flags=2, wind=(3.0, 0.0, 1.0), seed=7)

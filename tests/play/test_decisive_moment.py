@@ -5,6 +5,7 @@ watched), and nothing hides it (the kicker leaves the camera's line to the goal)
 from __future__ import annotations
 
 import pygame
+import pytest
 
 from game.input.actions import Controls
 from game.match.kick import RESULT_BEAT, RESULT_SKIP_AFTER
@@ -147,6 +148,7 @@ def test_the_f9_clip_is_the_replay_the_player_watched(tmp_path):
     assert any(banner for *_, banner in made)  # the same banner as the match
 
 
+@pytest.mark.slow
 def test_from_the_strike_on_the_kicker_hides_under_10_percent_of_the_goal_mouth(tmp_path):
     """For a test set of shots (every outcome, both sides, camera push-in included) the
     kicker's body covers under 10% of the goal mouth's pixels in the match camera, frame by

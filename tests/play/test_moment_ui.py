@@ -5,6 +5,7 @@ what gets drawn, and the settings screen's window size applies at once. Dummy dr
 from __future__ import annotations
 
 import pygame
+import pytest
 
 from game.input.actions import Controls
 from tests.play.helpers import key, make_app, run_frames, tap
@@ -30,6 +31,7 @@ def finished_results(app):
     return results
 
 
+@pytest.mark.slow
 def test_the_results_ignore_esc_and_p_and_leave_on_enter_only_after_the_guard(tmp_path):
     from game.states.results import GUARD_STEPS
 
@@ -46,6 +48,7 @@ def test_the_results_ignore_esc_and_p_and_leave_on_enter_only_after_the_guard(tm
     assert app.top is not results and app.top.name == "menu"
 
 
+@pytest.mark.slow
 def test_shoot_leaves_the_results_after_the_guard(tmp_path):
     from game.states.results import GUARD_STEPS
 

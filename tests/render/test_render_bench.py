@@ -18,6 +18,7 @@ pytestmark = pytest.mark.gl
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow
 def test_the_render_bench_prints_fps_cpu_ms_and_draw_calls_for_the_match_scene():
     out = subprocess.run(
         [sys.executable, "-m", "game.bench", "render", "--json", "--frames", "12",
@@ -59,6 +60,7 @@ def test_the_window_bench_without_a_display_says_how_to_run_it_under_xvfb():
     assert "xvfb-run" in out.stderr and "--window" in out.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no xvfb-run here")
 def test_the_window_bench_times_each_part_of_a_presented_frame():
     env = {**os.environ, "SDL_AUDIODRIVER": "dummy"}
