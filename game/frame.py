@@ -41,7 +41,9 @@ class BodyLook:
 
     Colours are (r, g, b) in 0..1. bulk widens the drawn body (1.0 hugs the physics capsules,
     never narrower: the ball must not pass through what you see). hair: short | long | bald |
-    mohawk; headgear: none | cap | headband | beanie.
+    mohawk; headgear: none | cap | headband | beanie. model: the character's glTF body
+    (game.content.models.Model: plain numpy arrays, hashed by identity), drawn instead of the
+    generated one on the parts it has joints for; None: the generated body.
     """
 
     shirt: tuple[float, float, float] = (0.85, 0.15, 0.15)
@@ -53,6 +55,7 @@ class BodyLook:
     hair: str = "short"
     headgear: str = "none"
     bulk: float = 1.0
+    model: object | None = None
 
 
 @dataclass
@@ -74,6 +77,10 @@ class BodyView:
     # when the pose is physics' alone; mood_age: s since the decision
     mood: str = ""
     mood_age: float = 0.0
+    # radians about y the body has been turned by (0: facing +z, the kicker, as physics poses a
+    # keeper; character select turns its preview). The capsules are already turned; this tells
+    # the mesh which way is his front.
+    facing: float = 0.0
 
 
 @dataclass
