@@ -11,8 +11,8 @@ screen, imports it only to read pixels).
 from __future__ import annotations
 
 import json
+import logging
 import os
-import sys
 import time
 from argparse import Namespace
 from pathlib import Path
@@ -23,19 +23,19 @@ import pygame
 from game import settings as settings_module
 from game.audio import Audio
 from game.input.hub import InputHub
+from game.input.script import HEADLESS_FRAME_LIMIT
 from game.settings import PLAYERS, Settings, load_all
+from game.timestep import FRAME_DT
 
-FRAME_DT = 1.0 / 60.0  # game.physics.FRAME_DT (a test keeps them equal; importing physics here
-# would load numba before the loading screen is up)
 MAX_STEPS_PER_FRAME = 4
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
-HEADLESS_FRAME_LIMIT = 2_000_000  # a run that never ends is a bug: stop and say so
 WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size
+log = logging.getLogger(__name__)
 
 
 def _report(messages: list[str]) -> None:
     for line in messages:
-        print(f"shootout: {line}", file=sys.stderr)
+        log.warning(line)
 
 
 class FixedSteps:
@@ -55,11 +55,6 @@ class FixedSteps:
             self.dropped += self.accumulator
             self.accumulator = 0.0
         return steps
-
-    @property
-    def alpha(self) -> float:
-        """How far between two steps this frame is drawn (for interpolation)."""
-        return self.accumulator / self.dt
 
 
 def memory_mb() -> float:
@@ -546,7 +541,7 @@ def run(args: Namespace, route: str) -> int:
             try:
                 open_window(width, height, fullscreen=fullscreen, vsync=settings["window.vsync"])
             except pygame.error as exc:
-                print(f"shootout: cannot open an OpenGL 3.3 window: {exc}", file=sys.stderr)
+                log.error("cannot open an OpenGL 3.3 window: %s", exc)
                 return 1
             width, height = pygame.display.get_window_size()
         renderer = make_renderer(route, width, height)

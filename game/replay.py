@@ -93,6 +93,18 @@ class Replay:
     matches: list[ReplayMatch] = field(default_factory=list)
 
 
+def replay_kicks(replay: Replay, only_last: bool = False) -> list[tuple[ReplayMatch, ReplayKick]]:
+    """(match, kick record) pairs in the order they were played."""
+    kicks = [(match, record) for match in replay.matches for record in match.kicks]
+    return kicks[-1:] if only_last else kicks
+
+
+def estimated_frames(kicks: list[tuple[ReplayMatch, ReplayKick]]) -> int:
+    """A quick guess at a clip's length (the recorded steps), for a progress bar to start
+    from before the exact count (game.replay_export.replay_steps) is known."""
+    return sum(len(record.inputs) for _, record in kicks)
+
+
 def run_length(inputs: list[tuple[int, int]]) -> list[list[int]]:
     out: list[list[int]] = []
     for p1, p2 in inputs:
@@ -207,7 +219,8 @@ def _kick(k: dict, kw: str) -> ReplayKick:
                           f"{MAX_WIND} m/s")
     setup = KickSetup(index=_need(k, "index", int, kw), kicker=_need(k, "kicker", int, kw),
                       seed=_seed(k, kw), keeper=_keeper(_need(k, "keeper", dict, kw), kw),
-                      wind=tuple(float(w) for w in wind), preset=_preset(k, kw),
+                      wind=(float(wind[0]), float(wind[1]), float(wind[2])),
+                      preset=_preset(k, kw),
                       powers=_powers(k.get("powers", [None, None]), kw),
                       powerup=_powerup(k.get("powerup"), kw), timeouts=_timeouts(k, kw))
     if not 0 <= setup.index < MAX_KICKS:

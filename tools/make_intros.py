@@ -281,7 +281,7 @@ def offscreen_draw():
 
     if "OpenGL" not in sys.modules:
         display_env.choose("offscreen")
-    from game.media.replay_export import gl_draw
+    from game.replay_export import gl_draw
 
     return gl_draw(SIZE)
 
@@ -289,7 +289,7 @@ def offscreen_draw():
 def renderer_draw():
     """A fresh GLRenderer in the current context, so one intro never sees another's state (its
     effect timers, its ball trail): a rebuild of one intro is the same as a rebuild of all."""
-    from game.media.replay_export import context_draw
+    from game.replay_export import context_draw
 
     return context_draw(SIZE)
 

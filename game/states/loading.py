@@ -65,11 +65,11 @@ def warm_match_kernels(preset: str) -> str:
     """Build a match world and kick once: every kernel a match calls compiles (or loads)
     now, not mid-kick. Returns the physics' source name."""
     from game.match.kick import KickSetup
-    from game.match.session import DEFAULT_KEEPER, make_world
+    from game.match.session import default_keeper, make_world
     from game.match.world import physics
 
     api = physics()
-    world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=dict(DEFAULT_KEEPER),
+    world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=default_keeper(),
                                  preset=preset))
     world.reset()
     world.kick(api.Shot(speed=25.0, aim_x=1.0, aim_y=1.0, spin=(0.0, 5.0, 0.0)))

@@ -7,7 +7,7 @@ is the kick itself, bit for bit, not a recording of positions.
 
 from __future__ import annotations
 
-import sys
+import logging
 import time
 
 from game.frame import Frame, HudView
@@ -25,7 +25,7 @@ SHOWN_AFTER_STRIKE = 4.0  # s of world time after the strike at most
 
 class ReplayShow:
     """What the kick replay shows, frame by frame, with no app behind it: the game's replay
-    screen draws it live and the F9 clip (game.media.replay_export) encodes the same frames.
+    screen draws it live and the F9 clip (game.replay_export) encodes the same frames.
 
     The kick is re-simulated from its record (setup, inputs, the steps where powers started):
     fast forward through the aim and the meter, then slow motion from the run-up (about a second
@@ -200,7 +200,7 @@ class ReplayFilePlayback(State):
             except ValueError as exc:  # bad input: the run ends with exit 2 (App.refused)
                 self.app.refused.append(f"replay kick {self.current + 1} of {len(self.queue)} "
                                         f"cannot be played ({exc}); skipped")
-                print(f"shootout: {self.app.refused[-1]}", file=sys.stderr)
+                logging.getLogger(__name__).warning(self.app.refused[-1])
                 self.app.record_replayed_kick(match, record, "unplayable", False)
 
     def update(self, controls, system) -> None:

@@ -21,8 +21,8 @@ from game.settings import PLAYERS
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.hints import select_hint, select_hints
-from game.states.intro import STEP_SECONDS
 from game.states.scene import body_look, flag_textures
+from game.timestep import FRAME_DT
 
 
 def turned(body: BodyView, yaw: float) -> BodyView:
@@ -161,10 +161,10 @@ class CharacterSelect(State):
         if self.app.headless:
             return None
         if shown.id != self.panel_id:
-            from game.states.intro import STEP_SECONDS, player_for
+            from game.states.intro import player_for
 
             self.close_panel()
-            self.panel = player_for(shown, lambda: self.steps * STEP_SECONDS, loop=True)
+            self.panel = player_for(shown, lambda: self.steps * FRAME_DT, loop=True)
             self.panel_id = shown.id
         if self.panel is None:
             return None
@@ -176,11 +176,9 @@ class CharacterSelect(State):
         from his character's numbers and in his colours: the preview panel's 3D figure."""
         body = self._bodies.get(pick.id)
         if body is None:
-            try:
-                from game.physics import KeeperSpec
-                from game.physics.keeper import PART_NAMES, KeeperBody
-            except ImportError:
-                return None
+            from game.physics import KeeperSpec
+            from game.physics.keeper import PART_NAMES, KeeperBody
+
             try:
                 capsules = KeeperBody(KeeperSpec(**pick.keeper)).capsules.copy()
             except (TypeError, ValueError):  # numbers the physics refuses: no figure, no crash
@@ -212,7 +210,7 @@ class CharacterSelect(State):
         shown = roster[self.choice[self.focus]]
         picks = tuple(roster[c].id for c in self.choice)
         bodies = [self.preview_body(roster[c]) for c in self.choice]  # per player, or none
-        yaw = TURN_RATE * self.steps * STEP_SECONDS
+        yaw = TURN_RATE * self.steps * FRAME_DT
         bodies = [turned(b, yaw) if b is not None else None for b in bodies]
         menu = MenuView(
             title="Choose your keeper", items=tuple(p.name for p in roster),

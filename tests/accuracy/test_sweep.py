@@ -27,6 +27,7 @@ def test_spring_error_against_the_exact_solution_falls_as_substeps_rise():
     assert errors[2] < 0.1 * errors[0]  # first order: 10x the substeps, ~10x less error
 
 
+@pytest.mark.slow
 def test_springs_keep_energy_and_xpbd_loses_it_on_a_stiff_light_spring():
     springs = S.run("spring", TINY.with_changes(substeps=20), 0.5)
     xpbd = S.run("spring", TINY.with_changes(substeps=20, solver="xpbd"), 0.5)

@@ -5,6 +5,7 @@ watched), and nothing hides it (the kicker leaves the camera's line to the goal)
 from __future__ import annotations
 
 import pygame
+import pytest
 
 from game.input.actions import Controls
 from game.match.kick import RESULT_BEAT, RESULT_SKIP_AFTER
@@ -115,7 +116,7 @@ def test_the_replay_shows_the_score_before_the_kick_then_the_banner(tmp_path):
 
 
 def test_the_f9_clip_is_the_replay_the_player_watched(tmp_path):
-    """ReplayShow (what game.media.replay_export encodes) gives the same frames as the replay
+    """ReplayShow (what game.replay_export encodes) gives the same frames as the replay
     screen: same camera, ball, scoreboard and banner, frame for frame, from about a second
     (slowed) before the strike."""
     app = make_app(tmp_path)
@@ -147,6 +148,7 @@ def test_the_f9_clip_is_the_replay_the_player_watched(tmp_path):
     assert any(banner for *_, banner in made)  # the same banner as the match
 
 
+@pytest.mark.slow
 def test_from_the_strike_on_the_kicker_hides_under_10_percent_of_the_goal_mouth(tmp_path):
     """For a test set of shots (every outcome, both sides, camera push-in included) the
     kicker's body covers under 10% of the goal mouth's pixels in the match camera, frame by

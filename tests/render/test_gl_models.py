@@ -5,7 +5,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from game.render import samples
+from game.testing import samples
 
 from .gl_frames import H, W, render
 

@@ -5,14 +5,17 @@ The kicks are played again from their records exactly as the replay screen plays
 and scoreboard, one clip frame per 1/60 s screen frame), so the clip is the replay the player
 watched, re-simulated bit for bit, not a screen recording.
 
-No OpenGL here: the caller hands in `draw(frame) -> (height, width, 3) uint8` (in the game, the
-GL renderer drawing offscreen and reading the pixels back). This module may import the replay,
-match and scene modules that build frames, and game.media; the renderer is handed in.
+It wires the layers together, as game.app does, so it lives beside app rather than inside one:
+it builds the frames with game.states.replay.ReplayShow (which plays game.match), encodes them
+with game.media, and takes its pictures from `draw(frame) -> (height, width, 3) uint8`, handed
+in; only the command line (`python -m game.replay_export`, `python main.py --replay FILE
+--export CLIP`) makes that draw from game.render (lazily, after choosing the offscreen route).
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -22,16 +25,11 @@ import numpy as np
 from game.frame import Frame
 from game.media.export import CLIP_SIZE, Progress, export_clip
 from game.physics import FRAME_DT
+from game.replay import replay_kicks
 
 CLIP_FPS = round(1.0 / FRAME_DT)  # one clip frame per physics step: real speed
 
 Draw = Callable[[Frame], np.ndarray]
-
-
-def replay_kicks(replay, only_last: bool = False) -> list[tuple[object, object]]:
-    """(match, kick record) pairs in the order they were played."""
-    kicks = [(match, record) for match in replay.matches for record in match.kicks]
-    return kicks[-1:] if only_last else kicks
 
 
 def _rules_before(match, record):
@@ -55,12 +53,6 @@ def _shows(kicks, power_of=None, content=None, powerups=None, world_factory=None
         yield ReplayShow(record.setup, record.inputs, record.activations, match.sides,
                          _rules_before(match, record), power_of=power_of, powerups=powerups,
                          content=content, world_factory=world_factory)
-
-
-def estimated_frames(kicks: list[tuple[object, object]]) -> int:
-    """A quick guess at the clip's length (the recorded steps), for a progress bar to start
-    from before the exact count (replay_steps) is known."""
-    return sum(len(record.inputs) for _, record in kicks)
 
 
 def replay_steps(kicks: list[tuple[object, object]], power_of=None, powerups=None,
@@ -160,25 +152,26 @@ def export_command(args) -> int:
 
     from game import replay as replay_files
 
+    log = logging.getLogger(__name__)
+
     try:
         replay = replay_files.load(Path(args.replay))
     except replay_files.ReplayError as exc:
-        print(f"shootout: {exc}", file=sys.stderr)
+        log.error("%s", exc)
         return 2
     size = tuple(args.size) if args.size else CLIP_SIZE
     if size[0] % 2 or size[1] % 2:
-        print(f"shootout: --size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
-              f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}", file=sys.stderr)
+        log.error(f"--size {size[0]}x{size[1]}: an H.264 clip needs an even width and "
+                  f"height, e.g. {size[0] // 2 * 2}x{size[1] // 2 * 2}")
         return 2
     only_last = bool(getattr(args, "only_last", False))
     kicks = replay_kicks(replay, only_last)
     if not kicks:
-        print(f"shootout: {args.replay}: the replay has no kicks to export", file=sys.stderr)
+        log.error(f"{args.replay}: the replay has no kicks to export")
         return 2
     clip = Path(args.export)
     if clip.suffix.lower() != ".mp4":
-        print(f"shootout: --export {clip}: the clip is H.264 MP4, so name it .mp4",
-              file=sys.stderr)
+        log.error(f"--export {clip}: the clip is H.264 MP4, so name it .mp4")
         return 2
 
     def stop(signum, _frame):
@@ -207,14 +200,15 @@ def export_command(args) -> int:
         written = export_replay(replay, clip, size, draw, power_of=content.power_of,
                                 progress=bar, content=content, only_last=only_last)
     except KeyboardInterrupt:
-        print(f"\nshootout: export cancelled; no clip written to {clip}", file=sys.stderr)
+        sys.stderr.write("\n")  # below the progress bar's line
+        log.error(f"export cancelled; no clip written to {clip}")
         return 130
     except OSError as exc:
-        print(f"shootout: cannot write {clip}: {exc.strerror or exc}", file=sys.stderr)
+        log.error(f"cannot write {clip}: {exc.strerror or exc}")
         return 2
     except ValueError as exc:  # a kick the physics refuses that game.replay.load let through
-        print(f"shootout: {args.replay}: a kick cannot be played ({exc}); no clip written to "
-              f"{clip}", file=sys.stderr)
+        log.error(f"{args.replay}: a kick cannot be played ({exc}); no clip written to "
+                  f"{clip}")
         return 2
     frames = counted[0]
     print(f"wrote {written}: {frames} frames, {size[0]}x{size[1]}, {frames / CLIP_FPS:.2f} s, "
@@ -231,8 +225,8 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """`python -m game.media.replay_export`: what the game's background export runs."""
-    parser = argparse.ArgumentParser(prog="python -m game.media.replay_export",
+    """`python -m game.replay_export`: what the game's background export runs."""
+    parser = argparse.ArgumentParser(prog="python -m game.replay_export",
                                      description="Render a replay file to an MP4 clip.")
     parser.add_argument("--replay", required=True, metavar="FILE")
     parser.add_argument("--export", required=True, metavar="CLIP")
@@ -242,8 +236,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only-last", action="store_true",
                         help="only the file's last kick (the earlier ones give its score)")
     args = parser.parse_args(argv)
-    from game import display_env
+    from game import display_env, logs
 
+    logs.setup()
     display_env.choose("offscreen")  # before anything imports OpenGL
     return export_command(args)
 
