@@ -17,9 +17,9 @@ audio:
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
 #   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (about 0.89 ms a frame, est.); the
 #     30 m/s ball stops 0.31 m short of the reference's depth and the net bulges 0.28 m less
-#   medium: 4 substeps x 8 rounds (stopping at 0.25% over), 6 x 4 flag cells: about 1.0 ms a frame
-#     (est. 0.97-1.05, at the target's edge); depth error 0.095 m, bulge 0.10 m; fewer rounds fail
-#     the 0.5 m bulge of a 30 m/s shot
+#   medium: 4 substeps x 8 rounds, 6 x 4 flag cells: the coarser flags pay for the rounds; fewer
+#     rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
+#     (springs at 2-6 rounds, XPBD at 0.25%)
 #   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge
 #     within 0.013 m of the reference (about its own uncertainty), about 7x medium's time
 physics:

@@ -109,8 +109,9 @@ class PhysicsPreset:
 # through it. Below 4 x 1 nothing is cheaper: the net's stability bound runs 4.4 substeps a
 # frame whatever is asked, and the net is about 80% of a frame. The default needs its 8 rounds
 # (tests/physics/test_contact.py: at 2-6 rounds a 30 m/s shot bulged the net 0.37-0.50 m, short
-# of 0.5 m, and at 2 rolled back out over the line); it pays for them by stopping the rounds at
-# 0.25% over-stretch instead of 0.1% (the bound's own hold stops at 0.4%) and coarser flags.
+# of 0.5 m, and at 2 rolled back out over the line); it pays for them with coarser flags. Stopping
+# the rounds at 0.25% over-stretch instead of 0.1% was cheaper still, but XPBD stops its passes
+# by the same number and then bulged the net 0.475 m (under 0.5 m), so the default keeps 0.1%.
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(6, 4), flag_iterations=2,
@@ -118,11 +119,10 @@ PRESETS: dict[str, PhysicsPreset] = {
             "est.); the 30 m/s ball stops 0.31 m short of the reference's depth and the net "
             "bulges 0.28 m less"),
     "medium": PhysicsPreset(
-        name="medium", iterations=8, constraint_tolerance=2.5e-3, flag_cells=(6, 4),
-        flag_iterations=2,
-        why="4 substeps x 8 rounds (stopping at 0.25% over), 6 x 4 flag cells: about 1.0 ms a "
-            "frame (est. 0.97-1.05, at the target's edge); depth error 0.095 m, bulge 0.10 m; "
-            "fewer rounds fail the 0.5 m bulge of a 30 m/s shot"),
+        name="medium", iterations=8, flag_cells=(6, 4), flag_iterations=2,
+        why="4 substeps x 8 rounds, 6 x 4 flag cells: the coarser flags pay for the rounds; "
+            "fewer rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a "
+            "30 m/s shot (springs at 2-6 rounds, XPBD at 0.25%)"),
     "high": PhysicsPreset(
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
         why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge "

@@ -17,8 +17,8 @@ half file under the real name.
 from __future__ import annotations
 
 import hashlib
+import logging
 import os
-import sys
 import tempfile
 from functools import lru_cache
 from pathlib import Path
@@ -64,10 +64,10 @@ _SAID: set[str] = set()
 
 
 def _say(message: str) -> None:
-    """One line on stderr, once per process for the same message."""
+    """One log line (game.logs: stderr), once per process for the same message."""
     if message not in _SAID:
         _SAID.add(message)
-        print(f"shootout: {message}", file=sys.stderr)
+        logging.getLogger(__name__).warning(message)
 
 
 def load(digest: str, shape: tuple[int, ...], place: Path | None = None) -> np.ndarray | None:

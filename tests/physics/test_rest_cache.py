@@ -1,5 +1,5 @@
 """Cloth rest shapes on disk (game.physics.rest_cache): a second process loads the shape the
-first one settled, bit for bit; a corrupt, foreign or misshapen file is said on stderr and
+first one settled, bit for bit; a corrupt, foreign or misshapen file is logged (one line) and
 settled again, never trusted; writes are atomic; other inputs mean another file."""
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def test_a_second_start_loads_the_settled_shape_bit_for_bit(cache_folder):
 
 
 @pytest.mark.parametrize("damage", ["garbage", "truncated", "foreign", "shape", "nan"])
-def test_a_bad_file_is_said_and_settled_again(cache_folder, capsys, damage):
+def test_a_bad_file_is_said_and_settled_again(cache_folder, caplog, damage):
     calls: list = []
     cloth = _flag()
     key = ("hung", get_preset("low"), cloth.name, 2)
@@ -70,7 +70,7 @@ def test_a_bad_file_is_said_and_settled_again(cache_folder, capsys, damage):
         rest_cache.store(digest, bad)
     world._cached_rest(cloth, key, lambda: _settle(cloth, calls))
     assert calls == [1]  # not trusted: settled again
-    err = capsys.readouterr().err
+    err = caplog.text
     assert "cloth rest shape" in err and str(path) in err and "settling again" in err
     # and rewritten: the next process loads the settled shape
     assert np.array_equal(rest_cache.load(digest, cloth.positions.shape), cloth.positions)
@@ -89,7 +89,7 @@ def test_other_inputs_have_another_digest():
     assert digest != rest_cache.shape_digest(other, key)
 
 
-def test_an_unwritable_folder_is_said_and_the_game_goes_on(tmp_path, capsys, monkeypatch):
+def test_an_unwritable_folder_is_said_and_the_game_goes_on(tmp_path, caplog, monkeypatch):
     blocker = tmp_path / "file"
     blocker.write_text("a file where the folder should be")
     place = blocker / "rest"
@@ -98,5 +98,5 @@ def test_an_unwritable_folder_is_said_and_the_game_goes_on(tmp_path, capsys, mon
     rest_cache._SAID.clear()
     cloth = _flag()
     world.settled_cloth(cloth, get_preset("low"), 2)
-    assert "cannot keep cloth rest shapes" in capsys.readouterr().err
+    assert "cannot keep cloth rest shapes" in caplog.text
     assert not np.array_equal(cloth.positions, _flag().positions)  # settled all the same
