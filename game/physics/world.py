@@ -26,6 +26,7 @@ from game.physics.constants import (
     BALL_INERTIA,
     BALL_MASS,
     BALL_RADIUS,
+    CROSS_TURBULENCE,
     FRAME_DT,
     GOAL_AREA_DEPTH,
     GOAL_AREA_HALF_WIDTH,
@@ -223,6 +224,10 @@ def energy_report(ledgers: list[dict[str, float] | None], frame_dt: float = FRAM
             "from_time": first * frame_dt, "peak_time": (first + peak + 1) * frame_dt}
 
 
+# the across-wind turbulence's frequencies (Hz): a flag's flapping range, no two in a simple ratio
+TURBULENCE_HZ = (0.9, 1.3, 2.1, 3.4)
+
+
 class MatchWorld:
     """The physics of one penalty kick, stepped in fixed 1/60 s frames (see ARCHITECTURE.md)."""
 
@@ -240,6 +245,7 @@ class MatchWorld:
         self.diagnostics = bool(diagnostics)
         rng = np.random.default_rng(self.seed)
         self._gust_phase = rng.uniform(0.0, 2.0 * math.pi, size=3)
+        self._turbulence_phase = rng.uniform(0.0, 2.0 * math.pi, size=len(TURBULENCE_HZ))
         want_net = self.preset.net if net is None else bool(net)
         n_flags = self.preset.flags if flags is None else int(flags)
         if not 0 <= n_flags <= 2:
@@ -385,6 +391,25 @@ class MatchWorld:
             2 * math.pi * 0.83 * t + p[1])
         return self.wind * (1.0 + self.gust * g)
 
+    def flag_wind(self, t: float) -> np.ndarray:
+        """The air a flag feels: wind_at(t) plus its across-wind turbulence, CROSS_TURBULENCE x
+        the mean speed, half sideways (horizontal, across the wind) and half up, each a sum of
+        incommensurate sines (TURBULENCE_HZ) with phases from the world's seed: deterministic,
+        never the same twice in a match, and zero when the air is still."""
+        wind = self.wind_at(t)
+        speed = float(np.sqrt(self.wind @ self.wind))
+        if speed == 0.0:
+            return wind
+        horizontal = math.hypot(self.wind[0], self.wind[2])
+        side = (np.array([-self.wind[2], 0.0, self.wind[0]]) / horizontal if horizontal > 0.0
+                else np.array([1.0, 0.0, 0.0]))
+        p = self._turbulence_phase
+        waves = [math.sin(2 * math.pi * f * t + p[i]) for i, f in enumerate(TURBULENCE_HZ)]
+        across = (waves[0] + waves[2]) / math.sqrt(2.0)  # unit RMS each
+        up = (waves[1] + waves[3]) / math.sqrt(2.0)
+        share = CROSS_TURBULENCE * speed / math.sqrt(2.0)
+        return wind + share * (across * side + up * np.array([0.0, 1.0, 0.0]))
+
     def _set_ball_params(self) -> None:
         """The numbers the kernels read: fixed ones once, the power hooks every frame."""
         prm = self._prm
@@ -511,6 +536,8 @@ class MatchWorld:
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
         fs = self._flag_stats
         self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
+        if self.flags:
+            self._prm[K.P_WIND:K.P_WIND + 3] = self.flag_wind(self.time)
         for flag in self.flags:
             # asleep: 0 frames; unseen: 0 or 1; making up unseen time: 2 (game.physics.sleep)
             frames = 1 if self.schedule is None else self.schedule.frames_for(flag.name)

@@ -49,3 +49,35 @@ def test_a_flag_streams_in_wind_along_it():
     assert streaming >= 0.6
     # and skin friction is what pulls it further out than the normal term alone would
     assert streaming > tip_share(get_preset("medium", flag_skin_friction=0.0)) + 0.002
+
+
+def edge_sideways(wind, frames: int = 360, seed: int = 0) -> np.ndarray:
+    """The right flag's free edge across the wind (z), frame by frame after a 2 s settle, in
+    wind along its plane (+x, pole to tip)."""
+    world = MatchWorld(net=False, goalkeeper=False, seed=seed)
+    world.set_wind(wind)
+    flag = world.flags[1]
+    edge = flag.uvs[:, 0] == 1.0
+    out = []
+    for i in range(frames):
+        world.step()
+        if i >= 120:
+            out.append(flag.positions[edge, 2].mean())
+    return np.array(out)
+
+
+def test_a_flag_in_wind_along_it_flutters_and_in_still_air_hangs_still():
+    side = edge_sideways((10.0, 0.0, 0.0))
+    swing = side - side.mean()
+    assert swing.std() >= 0.03  # m: the edge flaps across the wind, visibly
+    crossings = int(np.count_nonzero(np.diff(np.sign(swing)) != 0))
+    assert crossings >= 4  # back and forth, not blown once to one side
+    assert tip_share("medium") >= 0.6  # and it still streams
+    still = edge_sideways((0.0, 0.0, 0.0), frames=180)
+    assert np.ptp(still) < 1e-9  # no wind, no turbulence: the flag hangs as it was
+
+
+def test_the_turbulence_is_the_seeds_own():
+    a = edge_sideways((10.0, 0.0, 0.0), frames=180, seed=1)
+    assert np.array_equal(a, edge_sideways((10.0, 0.0, 0.0), frames=180, seed=1))
+    assert not np.array_equal(a, edge_sideways((10.0, 0.0, 0.0), frames=180, seed=2))
