@@ -12,8 +12,12 @@ World coordinates (shared with game.physics): metres; x to the kicker's right al
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:  # a name for the type checker only: frame imports no game package at run time
+    from game.physics.scene import CrowdMode
 
 
 @dataclass
@@ -37,7 +41,9 @@ class BodyLook:
 
     Colours are (r, g, b) in 0..1. bulk widens the drawn body (1.0 hugs the physics capsules,
     never narrower: the ball must not pass through what you see). hair: short | long | bald |
-    mohawk; headgear: none | cap | headband | beanie.
+    mohawk; headgear: none | cap | headband | beanie. model: the character's glTF body
+    (game.content.models.Model: plain numpy arrays, hashed by identity), drawn instead of the
+    generated one on the parts it has joints for; None: the generated body.
     """
 
     shirt: tuple[float, float, float] = (0.85, 0.15, 0.15)
@@ -49,6 +55,7 @@ class BodyLook:
     hair: str = "short"
     headgear: str = "none"
     bulk: float = 1.0
+    model: object | None = None
 
 
 @dataclass
@@ -70,6 +77,10 @@ class BodyView:
     # when the pose is physics' alone; mood_age: s since the decision
     mood: str = ""
     mood_age: float = 0.0
+    # radians about y the body has been turned by (0: facing +z, the kicker, as physics poses a
+    # keeper; character select turns its preview). The capsules are already turned; this tells
+    # the mesh which way is his front.
+    facing: float = 0.0
 
 
 @dataclass
@@ -210,7 +221,7 @@ class Frame:
     debug: dict[str, float | str] | None = None  # F3 overlay numbers
     wind: tuple[float, float, float] = (0.0, 0.0, 0.0)
     time: float = 0.0
-    crowd: str = "idle"  # the scene's crowd animation: still | idle | cheering (data/scenes/)
+    crowd: CrowdMode = "idle"  # the scene's crowd animation (data/scenes/)
     # power and power-up effects running now, for their visuals (one place draws them:
     # game.render): "slow_ball", "gust", "sticky_gloves", "grow", "shrink", "speed_burst"
     effects: tuple[str, ...] = ()

@@ -20,7 +20,7 @@ import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, get_args
 
 import yaml
 
@@ -47,12 +47,16 @@ SYSTEM_KEYS = {
 }
 
 
+SettingKind = Literal["int", "float", "bool", "choice", "key"]
+SETTING_KINDS: tuple[str, ...] = get_args(SettingKind)
+
+
 @dataclass(frozen=True)
 class Setting:
-    """One declared setting. `kind` is one of: int, float, bool, choice, key."""
+    """One declared setting. `kind` is one of SETTING_KINDS: int, float, bool, choice, key."""
 
     key: str
-    kind: str
+    kind: SettingKind
     default: Any
     help: str
     minimum: float | None = None
@@ -85,7 +89,7 @@ class Setting:
             ok = value in self.choices
         elif self.kind == "key":
             ok = isinstance(value, str) and key_code(value) is not None
-            if ok and key_code(value) in system_key_codes():
+            if ok and is_menu_key(value):
                 return (f"{self.key}: {_value_words(value)} is a menu key (Esc, P, Return, "
                         "F3, F5, F9, F11 stay with the menus); expected another key")
         else:  # pragma: no cover - a declaration error, caught by the tests
@@ -103,7 +107,22 @@ def _value_words(value: Any) -> str:
 
 def system_key_codes() -> set[int]:
     """The key codes of SYSTEM_KEYS (no player action may use one)."""
-    return {key_code(name) for name in SYSTEM_KEYS}
+    return {code for name in SYSTEM_KEYS if (code := key_code(name)) is not None}
+
+
+def is_menu_key(name: str) -> bool:
+    """The key rule's first half: a menu key (SYSTEM_KEYS) is no player action's, from any file
+    or screen."""
+    return key_code(name) in system_key_codes()
+
+
+def bound_elsewhere(values: Mapping[str, Any], key: str, name: str) -> Setting | None:
+    """The key rule's second half: one key, one action across both players. The other key
+    setting that already holds `name`'s key in `values`, or None (the settings screen refuses
+    such a press; a file's clash is resolved by `resolve_clashes`)."""
+    code = key_code(name)
+    return next((s for s in DECLARATIONS if s.kind == "key" and s.key != key
+                 and key_code(values[s.key]) == code), None)
 
 
 def key_code(name: str) -> int | None:
@@ -263,7 +282,7 @@ def resolve_clashes(values: dict[str, Any], origin: Mapping[str, str]) -> list[s
     messages: list[str] = []
     keys = [s for s in DECLARATIONS if s.kind == "key"]
     while True:
-        owners: dict[int, list[Setting]] = {}
+        owners: dict[int | None, list[Setting]] = {}
         for s in keys:
             owners.setdefault(key_code(values[s.key]), []).append(s)
         clash = next((group for group in owners.values() if len(group) > 1), None)
@@ -492,7 +511,7 @@ def partial_clip_name(stem: str) -> str:
 def sweep_partial_clips(folder: Path) -> list[Path]:
     """Remove the partial clips in `folder` that no running process is still writing (their
     writer was killed); called at the game's start and before each export."""
-    removed = []
+    removed: list[Path] = []
     try:
         names = os.listdir(folder)
     except OSError:

@@ -54,6 +54,9 @@ READ_WEIGHTS = {"side": {"right": 0.45, "wrong": 0.4, "none": 0.15},
 README_HOLD = RUNUP_TIME  # s: the README's way, direction pressed as the meter is locked
 CPU_LEVEL = "normal"
 ROBIN_SEED = 7  # the round robin's match seeds come from it (--robin-seed)
+# the keeper's body the CPU levels are compared with: a middling one (as tests/match/
+# test_cpu_balance.py's matches use), so only the levels' choices differ
+LEVEL_KEEPER = {"height": 1.88, "reach": 0.75, "speed": 4.0, "dive": 5.5, "reaction": 0.2}
 MAX_FLIGHT = 3.0  # s after the strike before a kick that is still undecided counts as a goal
 
 
@@ -304,18 +307,18 @@ def round_robin(matches: list[tuple], results: list[tuple]
 def cpu_kicks(kicker: str, keeper: str, kicks: int, seed: int = 0) -> dict[str, int]:
     """Outcomes of `kicks` seeded kicks of a `kicker`-level CPU kicker against a `keeper`-level
     CPU keeper, each kick on its own fresh world (low preset, no net, the match's seeded
-    crosswind), the default keeper's body and no power: only the levels' choices differ. The
+    crosswind), LEVEL_KEEPER's body and no power: only the levels' choices differ. The
     same seeds for every pair of levels, so levels are compared on the same kicks."""
     from game.match.cpu import CpuKeeper, CpuKicker
     from game.match.kick import KickSetup
-    from game.match.session import DEFAULT_KEEPER, start_kick
     from game.match.session import kick_seed as match_kick_seed
+    from game.match.session import start_kick
     from game.physics import Shot
 
     counts = dict.fromkeys(("goal", "saved", "post", "wide", "over"), 0)
     for index in range(kicks):
         kick_seed_ = match_kick_seed(seed, index)
-        setup = KickSetup(index=index, kicker=0, seed=kick_seed_, keeper=dict(DEFAULT_KEEPER),
+        setup = KickSetup(index=index, kicker=0, seed=kick_seed_, keeper=dict(LEVEL_KEEPER),
                           wind=wind_for(kick_seed_), preset="low")
         kick = start_kick(setup, quick_world)
         cpu_kicker, cpu_keeper = CpuKicker(kicker, kick_seed_), CpuKeeper(keeper, kick_seed_)

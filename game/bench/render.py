@@ -24,8 +24,8 @@ Reports
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
 The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
-ball, sleeping; a shot every ~2 s in a 3 m/s crosswind) when game.physics is importable, else
-the sample frame's waving flags.
+ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
+frame's flags waved by a formula.
 """
 
 from __future__ import annotations
@@ -40,6 +40,7 @@ import time
 
 from game.cli_args import MAX_SIZE, count, sized
 from game.settings import PRESETS
+from game.timestep import FRAME_DT
 
 TARGETS = {"fps": 60.0, "cpu_ms": 4.0, "draw_calls": 50}
 WINDOW_TARGETS = {"fps": 60.0, "frame_ms_p95": 20.0}  # issue 19: what the player gets
@@ -47,18 +48,18 @@ SHOTS = ((28.0, 2.4, 1.6), (24.0, -2.8, 0.6), (30.0, 0.8, 2.1), (26.0, -1.5, 1.9
 
 
 def _sample_simulation(frame):
-    from game.render import samples
+    from game.testing import samples
 
     clock = {"t": 0.0}
     flags = [c for c in frame.cloths if c.name.startswith("flag")]
 
     def step() -> None:
-        clock["t"] += 1 / 60
-        for cloth, fresh in zip(flags, samples._flags(clock["t"]), strict=True):
+        clock["t"] += FRAME_DT
+        for cloth, fresh in zip(flags, samples.waving_flags(clock["t"]), strict=True):
             cloth.positions[:] = fresh.positions  # in place, as physics arrays are
         frame.time = clock["t"]
 
-    return step, "sample flags (game.physics not importable)"
+    return step, "sample flags (--no-physics)"
 
 
 def _physics_simulation(frame, preset: str):
@@ -104,7 +105,7 @@ def _physics_simulation(frame, preset: str):
         frame.ball.position = world.ball_position
         frame.ball.orientation = world.ball_orientation
         frame.keepers[0].capsules = world.keeper_capsules
-        frame.time += 1 / 60
+        frame.time += FRAME_DT
 
     return step, f"match scene world, game.physics ({preset})"
 
@@ -243,21 +244,19 @@ def main(argv: list[str]) -> int:
     display_env.quiet_audio_if_headless(route)
     import pygame
 
-    from game.render import samples
     from game.render.gl import GLRenderer
     from game.render.window import FrameFence, open_window
+    from game.testing import samples
 
     pygame.init()
     open_window(w, h, vsync=False, resizable=False)
     renderer = GLRenderer(w, h)
     renderer.static_cache = not args.no_cache
     frame = samples.sample_frame("match", 0.0)
-    try:
-        if args.no_physics:
-            raise ImportError
-        step, simulation = _physics_simulation(frame, args.preset)
-    except ImportError:
+    if args.no_physics:
         step, simulation = _sample_simulation(frame)
+    else:
+        step, simulation = _physics_simulation(frame, args.preset)
     if args.window:
         result = _window_bench(args, renderer, frame, step, simulation)
         pygame.quit()

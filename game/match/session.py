@@ -8,7 +8,8 @@ kicks before it.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +19,13 @@ from game.match.kick import Kick, KickSetup, draw_powerup
 from game.match.rules import Shootout
 from game.match.world import physics
 
-DEFAULT_KEEPER = {"height": 1.88, "reach": 0.75, "speed": 4.0, "dive": 5.5, "reaction": 0.2}
+
+def default_keeper() -> dict[str, float]:
+    """The keeper a side has when no character gives one: game.physics.KeeperSpec's defaults
+    (the one place they are written; read lazily, so importing the match loads no numba)."""
+    return asdict(physics().KeeperSpec())
+
+
 MAX_WIND = 3.0  # m/s across the pitch at most
 
 
@@ -28,7 +35,7 @@ class Side:
 
     name: str
     character: str = "default"
-    keeper: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KEEPER))
+    keeper: dict[str, float] = field(default_factory=default_keeper)
     cpu: str | None = None  # None: a person; else "easy" | "normal" | "hard"
     primary: tuple[float, float, float] = (0.85, 0.15, 0.15)
     secondary: tuple[float, float, float] = (0.1, 0.1, 0.1)
@@ -66,7 +73,7 @@ def start_kick(setup: KickSetup, world_factory: Callable = make_world, powers=(N
 
 def power_states(power_of: Callable | None, characters) -> tuple:
     """A fresh content PowerState per side whose character has a power (else None)."""
-    out = []
+    out: list[Any] = []  # game.content.PowerState or None, per side
     for character in characters:
         power = power_of(character) if (power_of and character) else None
         if power is None:
@@ -145,11 +152,13 @@ class MatchSession:
         wind_x = float(np.random.default_rng([seed, 0]).uniform(-MAX_WIND, MAX_WIND))
         return KickSetup(index=index, kicker=kicker, seed=seed,
                          keeper=dict(self.sides[1 - kicker].keeper), wind=(wind_x, 0.0, 0.0),
-                         preset=self.preset, powers=tuple(
-                             s.character if p is not None else None
-                             for s, p in zip(self.sides, self.powers, strict=True)),
+                         preset=self.preset, powers=(self._power_id(0), self._power_id(1)),
                          powerup=draw_powerup(seed, self.powerups),
                          timeouts=(None, None) if self.sides[kicker].cpu else self.timeouts)
+
+    def _power_id(self, side: int) -> str | None:
+        """The character whose power a side's keeper has this match (None: no power)."""
+        return self.sides[side].character if self.powers[side] is not None else None
 
     def next_kick(self) -> None:
         """Set up the next kick (call after a kick is done and its replay shown)."""

@@ -1,7 +1,8 @@
 """numba kernels: flat loops over contiguous float64 arrays, compiled once with cache=True.
 
 Two entry points are called per frame: `cloth_frame` (a cloth on its own: the flags) and
-`match_frame` (ball, net, posts, keeper together, because they touch). Both run all substeps of
+game.physics.driver.match_frame (ball, net, posts, keeper together, because they touch),
+which both solvers share and which is made of the pieces here. Both run all substeps of
 a frame inside one call, so the Python around them never loops over particles or substeps.
 No fastmath: it would delete the NaN checks and change results between machines.
 
@@ -89,7 +90,20 @@ S_FINITE = 6  # 1.0 if every cloth position and velocity is finite after the fra
 S_HELD_DEPTH = 7  # deepest mass the constraint held inside the ball before the reaction (m)
 S_BOUND_ROUNDS = 8  # extra constraint-only rounds this frame took to hold the bound (hold_bound)
 S_E_CONTACT = 9  # J the ball-net contact impulses dissipated this frame (net_ball_collide)
-N_STATS = 10
+# the energy ledger (driver.match_frame, with P_DIAGNOSTICS on and the ball near the net): J of
+# mechanical energy (ball and net kinetic, net elastic, both gravitational) each stage removed
+S_LEDGER_DAMPING = 10  # the net's forces: viscous damping and air (cloth_forces / predict)
+S_LEDGER_CONSTRAINT = 11  # Provot / tethers (springs), the position solve (XPBD)
+S_LEDGER_CONTACT = 12  # ball-net impulses, and the taut net's reaction
+S_LEDGER_OTHER = 13  # the ball's air, ground, posts and keeper; the net on the ground
+S_LEDGER_ON = 14  # 1.0 when this frame kept the ledger
+S_LEDGER_BALL0 = 15  # the ball's kinetic energy at the frame's start (J)
+S_LEDGER_BALL1 = 16  # ... at its end
+S_LEDGER_NET0 = 17  # the net's kinetic + elastic energy at the frame's start (J)
+S_LEDGER_NET1 = 18  # ... at its end
+S_LEDGER_PE0 = 19  # ball + net gravitational energy at the frame's start (J)
+S_LEDGER_PE1 = 20  # ... at its end
+N_STATS = 21
 
 # event kinds (rows of events: kind, time, speed)
 EV_POST = 1.0
@@ -102,6 +116,22 @@ EV_GROUND = 5.0
 RUN_CHUNK = 256  # items per vectorised batch of a run: the batch's scratch stays in L1
 
 
+@njit(cache=True, inline="always")
+def add_range(total, start, part, m):
+    """total[start:start + m] += part[:m]. One array written, one read, one loop: LLVM needs a
+    single overlap check to vectorise it (the three components in one loop needed more checks
+    than it makes, and stayed scalar: issue 19)."""
+    for t in range(m):
+        total[uintp(start + t)] += part[t]
+
+
+@njit(cache=True, inline="always")
+def sub_range(total, start, part, m):
+    """total[start:start + m] -= part[:m] (see add_range)."""
+    for t in range(m):
+        total[uintp(start + t)] -= part[t]
+
+
 @njit(cache=True, error_model="numpy")
 def vertex_normals(pos, tri, tri_runs, normals, work):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
@@ -111,10 +141,15 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
     over contiguous stretches that LLVM vectorises (the per-triangle scatter did not).
     error_model="numpy": a division never raises, so the loops have no exception branches.
     `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
+    Positions and normals are read and written through flat views (element 3 i + c): the
+    stride is then a constant and the copy loops vectorise (an (N, 3) row stride is a
+    run-time number to LLVM, so `pos[i, 0]` loops stayed scalar; issue 19).
     """
     n = pos.shape[0]
     if n == 0:
         return
+    p = pos.reshape(-1)
+    out = normals.reshape(-1)
     x = work[0]
     y = work[1]
     z = work[2]
@@ -122,9 +157,10 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
     sy = work[4]
     sz = work[5]
     for i in range(n):
-        x[i] = pos[i, 0]
-        y[i] = pos[i, 1]
-        z[i] = pos[i, 2]
+        k = uintp(3 * i)
+        x[i] = p[k]
+        y[i] = p[k + 1]
+        z[i] = p[k + 2]
         sx[i] = 0.0
         sy[i] = 0.0
         sz[i] = 0.0
@@ -157,13 +193,10 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
                 tx[t] = e1y * e2z - e1z * e2y
                 ty[t] = e1z * e2x - e1x * e2z
                 tz[t] = e1x * e2y - e1y * e2x
-            for corner in range(3):
-                start = ia if corner == 0 else (ib if corner == 1 else ic)
-                for t in range(m):
-                    a = uintp(start + t)
-                    sx[a] += tx[t]
-                    sy[a] += ty[t]
-                    sz[a] += tz[t]
+            for start in (ia, ib, ic):
+                add_range(sx, start, tx, m)
+                add_range(sy, start, ty, m)
+                add_range(sz, start, tz, m)
             done += m
     for i in range(n):
         nx = sx[i]
@@ -176,10 +209,11 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
         sx[i] = nx * inv if ok else 0.0
         sy[i] = ny * inv if ok else 0.0
         sz[i] = nz * inv if ok else 0.0
-    for i in range(n):
-        normals[i, 0] = sx[i]
-        normals[i, 1] = sy[i]
-        normals[i, 2] = sz[i]
+    for i in range(n):  # a loop of its own: with the selects above it stayed scalar
+        k = uintp(3 * i)
+        out[k] = sx[i]
+        out[k + 1] = sy[i]
+        out[k + 2] = sz[i]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -213,10 +247,16 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
     ends' range and taken from the second ends'. No scatter, no exception branches
     (error_model="numpy"), so LLVM vectorises sqrt and division; a force sum only sees its
     terms in another order than a spring-by-spring loop (rounding-level differences).
+    The per-mass loops read and write positions, velocities and normals through flat views
+    (element 3 i + c, a constant stride), so they vectorise too (issue 19: they were scalar
+    and cost a third of the step).
     """
     n = pos.shape[0]
     if n == 0:
         return
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
+    nr = normals.reshape(-1)
     x = work[0]
     y = work[1]
     z = work[2]
@@ -224,16 +264,15 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
     fy = work[4]
     fz = work[5]
     for i in range(n):
-        x[i] = pos[i, 0]
-        y[i] = pos[i, 1]
-        z[i] = pos[i, 2]
-        vx = vel[i, 0]
-        vy = vel[i, 1]
-        vz = vel[i, 2]
-        nx = normals[i, 0]
-        ny = normals[i, 1]
-        nz = normals[i, 2]
-        ax, ay, az = air_force(c_wind[i], c_skin[i], nx, ny, nz, wx - vx, wy - vy, wz - vz)
+        k = uintp(3 * i)
+        x[i] = p[k]
+        y[i] = p[k + 1]
+        z[i] = p[k + 2]
+        vx = v[k]
+        vy = v[k + 1]
+        vz = v[k + 2]
+        ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
+                               wx - vx, wy - vy, wz - vz)
         cd = c_damp[i]
         fx[i] = ax - cd * vx
         fy[i] = ay - cd * vy - mass[i] * gravity
@@ -266,31 +305,31 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
                 tx[t] = c * dx if ok else 0.0
                 ty[t] = c * dy if ok else 0.0
                 tz[t] = c * dz if ok else 0.0
-            for t in range(m):
-                i = uintp(i0 + t)
-                fx[i] += tx[t]
-                fy[i] += ty[t]
-                fz[i] += tz[t]
-            for t in range(m):
-                j = uintp(j0 + t)
-                fx[j] -= tx[t]
-                fy[j] -= ty[t]
-                fz[j] -= tz[t]
+            add_range(fx, i0, tx, m)
+            sub_range(fx, j0, tx, m)
+            add_range(fy, i0, ty, m)
+            sub_range(fy, j0, ty, m)
+            add_range(fz, i0, tz, m)
+            sub_range(fz, j0, tz, m)
             done += m
     for i in range(n):
         w = inv_mass[i] * dt
-        vx = vel[i, 0] + w * fx[i]
-        vy = vel[i, 1] + w * fy[i]
-        vz = vel[i, 2] + w * fz[i]
-        vel[i, 0] = vx
-        vel[i, 1] = vy
-        vel[i, 2] = vz
-        pos[i, 0] = x[i] + dt * vx
-        pos[i, 1] = y[i] + dt * vy
-        pos[i, 2] = z[i] + dt * vz
+        k = uintp(3 * i)
+        vx = v[k] + w * fx[i]
+        vy = v[k + 1] + w * fy[i]
+        vz = v[k + 2] + w * fz[i]
+        v[k] = vx
+        v[k + 1] = vy
+        v[k + 2] = vz
+        p[k] = x[i] + dt * vx
+        p[k + 1] = y[i] + dt * vy
+        p[k + 2] = z[i] + dt * vz
 
 
-@njit(cache=True)
+NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
+
+
+@njit(cache=True, error_model="numpy")
 def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt, fix_vel):
     """Provot's deformation constraint over springs [0, n_constrained), Gauss-Seidel order.
 
@@ -300,68 +339,101 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
     velocity correction moves no momentum out of a cloth's free masses (issue 15).
     Springs are visited in build order, which runs away from the pins (a flag's pole, the
     net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
+
+    Issue 19: the same result bit for bit, cheaper: most springs hold, and they are let go
+    on their squared length against the squared limit (a margin wide of its rounding); only
+    the rest take the square root and the exact test. Equal or pinned ends share the excess
+    without a division. Positions and velocities go through flat views (element 3 i + c).
+    (A vectorised check of a run's springs before correcting them, exact where the run's two
+    ends do not overlap, measured slower here: the flags cost more than the branches.)
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
     for s in range(n_constrained):
-        i = springs[s, 0]
-        j = springs[s, 1]
-        dx = pos[j, 0] - pos[i, 0]
-        dy = pos[j, 1] - pos[i, 1]
-        dz = pos[j, 2] - pos[i, 2]
-        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        a = springs[s, 0]
+        b = springs[s, 1]
+        i = 3 * a
+        j = 3 * b
+        dx = p[j] - p[i]
+        dy = p[j + 1] - p[i + 1]
+        dz = p[j + 2] - p[i + 2]
+        d2 = dx * dx + dy * dy + dz * dz
         limit = max_len[s]
-        if length > limit:
-            wi = inv_mass[i]
-            wj = inv_mass[j]
-            if wi == 0.0 and wj == 0.0:
-                continue
-            excess = length - limit
-            over = excess / rest[s]
-            if over > worst:
-                worst = over
-            ux = dx / length
-            uy = dy / length
-            uz = dz / length
+        if not d2 > limit * limit * NEAR_LIMIT:
+            continue
+        length = math.sqrt(d2)
+        if not length > limit:
+            continue
+        wi = inv_mass[a]
+        wj = inv_mass[b]
+        if wi == 0.0 and wj == 0.0:
+            continue
+        excess = length - limit
+        over = excess / rest[s]
+        if over > worst:
+            worst = over
+        ux = dx / length
+        uy = dy / length
+        uz = dz / length
+        if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+            mi = 0.5 * excess
+            mj = mi
+        elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+            mi = 0.0
+            mj = excess
+        elif wj == 0.0:
+            mi = excess
+            mj = 0.0
+        else:
             mi = excess * (wi / (wi + wj))
             mj = excess * (wj / (wi + wj))
-            pos[i, 0] += mi * ux
-            pos[i, 1] += mi * uy
-            pos[i, 2] += mi * uz
-            pos[j, 0] -= mj * ux
-            pos[j, 1] -= mj * uy
-            pos[j, 2] -= mj * uz
-            if fix_vel:
-                vel[i, 0] += mi * ux * inv_dt
-                vel[i, 1] += mi * uy * inv_dt
-                vel[i, 2] += mi * uz * inv_dt
-                vel[j, 0] -= mj * ux * inv_dt
-                vel[j, 1] -= mj * uy * inv_dt
-                vel[j, 2] -= mj * uz * inv_dt
+        p[i] += mi * ux
+        p[i + 1] += mi * uy
+        p[i + 2] += mi * uz
+        p[j] -= mj * ux
+        p[j + 1] -= mj * uy
+        p[j + 2] -= mj * uz
+        if fix_vel:
+            v[i] += mi * ux * inv_dt
+            v[i + 1] += mi * uy * inv_dt
+            v[i + 2] += mi * uz * inv_dt
+            v[j] -= mj * ux * inv_dt
+            v[j + 1] -= mj * uy * inv_dt
+            v[j + 2] -= mj * uz * inv_dt
     return worst
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
     """Long-range attachments (Cloth.tethers): a mass farther than a tether's limit from its
     pinned anchor moves straight back to that distance (its velocity follows, as in Provot's
-    pass). Mass i's tethers are rows tether_start[i]:tether_start[i + 1]."""
+    pass). Mass i's tethers are rows tether_start[i]:tether_start[i + 1]. Like provot_pass,
+    a tether is let go on its squared length (same result bit for bit), flat views."""
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
     for i in range(tether_start.shape[0] - 1):
+        k = 3 * i
         for t in range(tether_start[i], tether_start[i + 1]):
-            a = anchor[t]
-            dx = pos[i, 0] - pos[a, 0]
-            dy = pos[i, 1] - pos[a, 1]
-            dz = pos[i, 2] - pos[a, 2]
-            d = math.sqrt(dx * dx + dy * dy + dz * dz)
-            if d > tether[t]:
-                f = (tether[t] - d) / d
-                pos[i, 0] += f * dx
-                pos[i, 1] += f * dy
-                pos[i, 2] += f * dz
+            a = 3 * anchor[t]
+            dx = p[k] - p[a]
+            dy = p[k + 1] - p[a + 1]
+            dz = p[k + 2] - p[a + 2]
+            d2 = dx * dx + dy * dy + dz * dz
+            limit = tether[t]
+            if not d2 > limit * limit * NEAR_LIMIT:
+                continue
+            d = math.sqrt(d2)
+            if d > limit:
+                f = (limit - d) / d
+                p[k] += f * dx
+                p[k + 1] += f * dy
+                p[k + 2] += f * dz
                 if fix_vel:
-                    vel[i, 0] += f * dx * inv_dt
-                    vel[i, 1] += f * dy * inv_dt
-                    vel[i, 2] += f * dz * inv_dt
+                    v[k] += f * dx * inv_dt
+                    v[k + 1] += f * dy * inv_dt
+                    v[k + 2] += f * dz * inv_dt
 
 
 @njit(cache=True)
@@ -716,6 +788,44 @@ def ball_held(ball, caps1, alpha, caps0):
         ball[B_POS + c] = a + t * (b - a) + ball[B_HOLD + c]
 
 
+@njit(cache=True, inline="always")
+def contact_impulse(bx, by, bz, vx, vy, vz, nx, ny, nz, w, w_ball, mu):
+    """The impulses of one ball-mass contact along n (ball toward mass), on the ball's velocity
+    b and the mass's v (inverse masses w_ball, w): a perfectly inelastic normal impulse
+    j = max(0, (b - v) . n) / (w + W), then Coulomb friction jt = min(|v_t| / (w + W), mu j)
+    against the sliding velocity. Returns the new b, the new v and the kinetic energy taken,
+    j vn / 2 + jt |v_t| - jt^2 (w + W) / 2 >= 0. Momentum is kept to rounding. The springs
+    (net_ball_collide) and XPBD (xpbd.net_ball_collide_positions) both use it."""
+    lost = 0.0
+    vn = (bx - vx) * nx + (by - vy) * ny + (bz - vz) * nz
+    if vn > 0.0:
+        j = vn / (w + w_ball)
+        vx += w * j * nx
+        vy += w * j * ny
+        vz += w * j * nz
+        bx -= w_ball * j * nx
+        by -= w_ball * j * ny
+        bz -= w_ball * j * nz
+        lost += 0.5 * j * vn
+        # Coulomb friction of the twine: a tangential impulse toward sticking, at most
+        # mu j; it too is shared by the masses, and it only takes kinetic energy
+        tx = bx - vx
+        ty = by - vy
+        tz = bz - vz
+        vt = math.sqrt(tx * tx + ty * ty + tz * tz)
+        if vt > 1e-12:
+            jt = min(vt / (w + w_ball), mu * j)
+            k = jt / vt
+            vx += w * k * tx
+            vy += w * k * ty
+            vz += w * k * tz
+            bx -= w_ball * k * tx
+            by -= w_ball * k * ty
+            bz -= w_ball * k * tz
+            lost += jt * vt - 0.5 * jt * jt * (w + w_ball)
+    return bx, by, bz, vx, vy, vz, lost
+
+
 @njit(cache=True)
 def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
     """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
@@ -768,66 +878,72 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
         ball[B_POS] -= w_ball * share * nx
         ball[B_POS + 1] -= w_ball * share * ny
         ball[B_POS + 2] -= w_ball * share * nz
-        vn = ((ball[B_VEL] - vel[i, 0]) * nx + (ball[B_VEL + 1] - vel[i, 1]) * ny
-              + (ball[B_VEL + 2] - vel[i, 2]) * nz)
-        if vn > 0.0:
-            j = vn / (w + w_ball)
-            vel[i, 0] += w * j * nx
-            vel[i, 1] += w * j * ny
-            vel[i, 2] += w * j * nz
-            ball[B_VEL] -= w_ball * j * nx
-            ball[B_VEL + 1] -= w_ball * j * ny
-            ball[B_VEL + 2] -= w_ball * j * nz
-            lost += 0.5 * j * vn
-            # Coulomb friction of the twine: a tangential impulse toward sticking, at most
-            # mu j; it too is shared by the masses, and it only takes kinetic energy
-            tx = ball[B_VEL] - vel[i, 0]
-            ty = ball[B_VEL + 1] - vel[i, 1]
-            tz = ball[B_VEL + 2] - vel[i, 2]
-            vt = math.sqrt(tx * tx + ty * ty + tz * tz)
-            if vt > 1e-12:
-                jt = min(vt / (w + w_ball), prm[P_NET_MU] * j)
-                k = jt / vt
-                vel[i, 0] += w * k * tx
-                vel[i, 1] += w * k * ty
-                vel[i, 2] += w * k * tz
-                ball[B_VEL] -= w_ball * k * tx
-                ball[B_VEL + 1] -= w_ball * k * ty
-                ball[B_VEL + 2] -= w_ball * k * tz
-                lost += jt * vt - 0.5 * jt * jt * (w + w_ball)
+        (ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0], vel[i, 1], vel[i, 2],
+         took) = contact_impulse(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0],
+                                 vel[i, 1], vel[i, 2], nx, ny, nz, w, w_ball, prm[P_NET_MU])
+        lost += took
     stats[S_E_CONTACT] += lost
     return pushed
 
 
 @njit(cache=True)
-def net_ball_reaction(pos, ball, prm, dt, lo, hi, stats):
-    """The seed's reaction counting only masses inside the ball (XPBD's contact calls this)."""
-    return net_ball_reaction_within(pos, pos[:0], ball, prm, dt, lo, hi, stats, prm[P_RADIUS])
+def free_net_inverse_mass(inv_mass, mass):
+    """1 / (total mass) of a net with no tied mass, 0 when anything ties it to the frame.
+
+    What takes the momentum the taut-net reaction removes from the ball (issue 15): a net tied
+    to the goal frame hands it on to the frame (the Earth: infinite mass); a free net, nothing
+    outside it, takes it as a whole (net_ball_reaction_within)."""
+    total = 0.0
+    for i in range(inv_mass.shape[0]):
+        if inv_mass[i] == 0.0:
+            return 0.0
+        total += mass[i]
+    return 1.0 / total if total > 0.0 else 0.0
 
 
 @njit(cache=True)
-def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
+def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats, shell):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
-    The push is along the depth-weighted mean direction from the masses within `shell` of the
-    centre (r or more) to the centre, by the depth needed to clear those inside r but at most
-    the ball's own motion into them this substep; the ball loses its speed into the net along
-    that direction and a share of its sliding speed to friction: a taut net stops the ball like
-    a wall with no bounce, never speeding it up.
-    XPBD passes shell = r; so does the springs' contact since issue 15 (its old r + delta / 2
-    shell stopped the ball on masses the impulses had already given its speed).
-    With the masses' velocities given (`vel` not empty: the springs' momentum-exchanging
-    contact, issue 15), the ball loses only its normal speed relative to the held masses'
-    mean: net_ball_collide's impulses gave them the ball's speed, and what they kept after
-    the constraint is what the taut net lets through; the rest is the constraint's (the
-    frame's, through the pins) and is the one place the springs' contact still takes
-    momentum from the ball without handing it to a mass (docs/PHYSICS.md).
+    The push is along the depth-weighted mean direction n from the masses within `shell` of
+    the centre (r or more) to the centre, by the depth needed to clear those inside r but at
+    most the ball's own motion into them this substep (positions only: no momentum).
+    Then an impulse along n takes the ball's normal speed relative to what holds those masses,
+    and a share P_NET_FRICTION of its sliding speed (friction of the twine): a taut net stops
+    the ball like a wall with no bounce, never speeding it up. Who takes that momentum
+    (issue 15: nothing is taken that nobody receives):
+      * a net tied to the frame (w_net = 0, free_net_inverse_mass): the frame, through the
+        pins, as the taut springs would carry it; the ball keeps the held masses' mean normal
+        speed (what the taut net lets through), and its sliding speed is measured against the
+        frame, at rest;
+      * a free net (w_net = 1 / its mass): the whole net, as one body of its mass: the normal
+        impulse j = x / (W + w_net), x the smaller of the ball's normal speed relative to the
+        held masses' mean and relative to the net's centre of mass V, and a tangential one of
+        P_NET_FRICTION x the sliding speed relative to V over (W + w_net); every free mass gets
+        the same velocity change. Momentum is kept to rounding, the kinetic energy drops.
+    The kinetic energy the impulses take is added to stats[S_E_CONTACT].
     Returns the largest depth of a mass still inside the ball afterwards (the residual).
     """
     r = prm[P_RADIUS]
     r2 = r * r
     shell2 = shell * shell
-    relative = vel.shape[0] > 0
+    w_ball = 1.0 / prm[P_MASS]
+    m_ball = prm[P_MASS]
+    free = w_net > 0.0
+    n_all = pos.shape[0]
+    # the free net's momentum, and the velocity change every one of its masses gets
+    px = 0.0
+    py = 0.0
+    pz = 0.0
+    if free:
+        for i in range(n_all):
+            px += mass[i] * vel[i, 0]
+            py += mass[i] * vel[i, 1]
+            pz += mass[i] * vel[i, 2]
+    gx = 0.0
+    gy = 0.0
+    gz = 0.0
+    ke0 = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
     for _round in range(2):
         cx = ball[B_POS]
         cy = ball[B_POS + 1]
@@ -849,11 +965,10 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
             if not d2 < shell2:
                 continue
             found = True
-            if relative:
-                held += 1
-                ux += vel[i, 0]
-                uy += vel[i, 1]
-                uz += vel[i, 2]
+            held += 1
+            ux += vel[i, 0] + gx
+            uy += vel[i, 1] + gy
+            uz += vel[i, 2] + gz
             d = math.sqrt(d2)
             deepest = max(deepest, r - d)
             if d > 1e-9:
@@ -868,7 +983,7 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
                 sy += r * fy
                 sz += r * fz
         if not found:
-            return 0.0
+            break
         nx, ny, nz = unit_or(sx, sy, sz, 0.0, 0.0, -1.0)  # from the ball toward the masses
         if _round == 0:
             stats[S_HELD_DEPTH] = max(stats[S_HELD_DEPTH], deepest)
@@ -891,23 +1006,56 @@ def net_ball_reaction_within(pos, vel, ball, prm, dt, lo, hi, stats, shell):
         # would lift the ball, i.e. add energy, and make a ball at rest in the net hop about
         vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
         push = min(push, prm[P_PUSH_LIMIT] + max(vn, 0.0) * dt)
-        if held > 0:  # what the held masses move at along n, the ball keeps
-            vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
         ball[B_POS] -= push * nx
         ball[B_POS + 1] -= push * ny
         ball[B_POS + 2] -= push * nz
-        if vn > 0.0:
-            ball[B_VEL] -= vn * nx
-            ball[B_VEL + 1] -= vn * ny
-            ball[B_VEL + 2] -= vn * nz
-            vn = 0.0
-            if held > 0:
-                vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
-        # friction of the twine: the sliding part of the velocity shrinks (never grows)
-        keep = 1.0 - prm[P_NET_FRICTION]
+        if not free:
+            vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
+            if vn > 0.0:
+                ball[B_VEL] -= vn * nx
+                ball[B_VEL + 1] -= vn * ny
+                ball[B_VEL + 2] -= vn * nz
+            vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
+            # friction of the twine: the sliding part of the velocity shrinks (never grows)
+            keep = 1.0 - prm[P_NET_FRICTION]
+            for c in range(3):
+                normal = vn * (nx, ny, nz)[c]
+                ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
+            continue
+        # a free net: impulses between the ball and the net as one body (mass 1 / w_net)
+        vx_net = px * w_net + gx
+        vy_net = py * w_net + gy
+        vz_net = pz * w_net + gz
+        rx = ball[B_VEL] - vx_net
+        ry = ball[B_VEL + 1] - vy_net
+        rz = ball[B_VEL + 2] - vz_net
+        x = min(vn - (ux * nx + uy * ny + uz * nz) / held, rx * nx + ry * ny + rz * nz)
+        k = max(0.0, x) / (w_ball + w_net)
+        rn = rx * nx + ry * ny + rz * nz
+        f = prm[P_NET_FRICTION] / (w_ball + w_net)
         for c in range(3):
-            normal = vn * (nx, ny, nz)[c]
-            ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
+            nc = (nx, ny, nz)[c]
+            slide = (rx, ry, rz)[c] - rn * nc
+            j = k * nc + f * slide  # the impulse the ball gives the net
+            ball[B_VEL + c] -= w_ball * j
+            if c == 0:
+                gx += w_net * j
+            elif c == 1:
+                gy += w_net * j
+            else:
+                gz += w_net * j
+    ke_ball = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+    if free and (gx != 0.0 or gy != 0.0 or gz != 0.0):
+        # what the net's kinetic energy gained: P . g + M |g|^2 / 2
+        gained = px * gx + py * gy + pz * gz + 0.5 * (gx * gx + gy * gy + gz * gz) / w_net
+        stats[S_E_CONTACT] += ke0 - ke_ball - gained
+        for i in range(n_all):
+            if mass[i] > 0.0:
+                vel[i, 0] += gx
+                vel[i, 1] += gy
+                vel[i, 2] += gz
+    elif not free:
+        stats[S_E_CONTACT] += ke0 - ke_ball
     depth = 0.0
     cx = ball[B_POS]
     cy = ball[B_POS + 1]
@@ -941,103 +1089,151 @@ def track_line(ball, prev_z, prm, time, track):
         track[T_GOAL_TIME] = time
 
 
-@njit(cache=True)
-def match_frame(n_sub, dt, time0, prm, pos, vel, inv_mass, mass, springs, spring_runs,
-                stiffness, rest, max_len, n_constrained, tether_start, anchor, tether,
-                n_structural, n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals,
-                ball,
-                track, segs, caps0, caps1, catchable, events, stats):
-    """One frame of the match: net cloth, ball flight, ground, posts, keeper and ball-net contact.
+# --- the pieces of a match frame both solvers share (game.physics.driver.match_frame) --------
 
-    Per substep: net forces + symplectic Euler; ball flight; ball vs ground, posts, keeper; then
-    up to `iterations` rounds of (ball-net contact impulses, net-ground, Provot), stopping
-    once both hold; then the reaction that pushes the ball out of masses the taut net still
-    holds inside it. Net arrays may be empty (a world without a net).
-    """
-    gravity = prm[P_GRAVITY]
-    iterations = int(prm[P_ITERATIONS])
-    fix_vel = prm[P_PROVOT_VEL] > 0.5
-    inv_dt = 1.0 / dt
-    active = prm[P_BALL_ACTIVE] > 0.5
-    ball_dt = dt * prm[P_BALL_TIME]
-    r = prm[P_RADIUS]
-    n_nodes = pos.shape[0]
+@njit(cache=True)
+def frame_begin(stats):
+    """Zero the per-frame statistics a match frame accumulates."""
     stats[S_PENETRATION] = 0.0
     stats[S_HELD_DEPTH] = 0.0
     stats[S_CONTACT_SUBSTEPS] = 0.0
     stats[S_BOUND_ROUNDS] = 0.0
     stats[S_E_CONTACT] = 0.0
-    residual = 0.0
-    # the net's bounds at the start of the frame decide whether contact can happen at all
-    lo_x = 1e30
-    hi_x = -1e30
-    lo_y = 1e30
-    hi_y = -1e30
-    lo_z = 1e30
-    hi_z = -1e30
-    for i in range(n_nodes):
-        lo_x = min(lo_x, pos[i, 0])
-        hi_x = max(hi_x, pos[i, 0])
-        lo_y = min(lo_y, pos[i, 1])
-        hi_y = max(hi_y, pos[i, 1])
-        lo_z = min(lo_z, pos[i, 2])
-        hi_z = max(hi_z, pos[i, 2])
+    for k in range(S_LEDGER_DAMPING, N_STATS):
+        stats[k] = 0.0
+
+
+@njit(cache=True)
+def mechanical_energy(pos, vel, mass, springs, stiffness, rest, ball, prm):
+    """The ledger's energies: the ball's kinetic, the net's kinetic + elastic (k (l - l0)^2 / 2
+    per spring), and the gravitational energy of both (J)."""
+    g = prm[P_GRAVITY]
+    m_ball = prm[P_MASS]
+    ball_ke = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+    pe = m_ball * g * ball[B_POS + 1]
+    net = 0.0
+    for i in range(pos.shape[0]):
+        net += 0.5 * mass[i] * (vel[i, 0] ** 2 + vel[i, 1] ** 2 + vel[i, 2] ** 2)
+        pe += mass[i] * g * pos[i, 1]
+    for s in range(springs.shape[0]):
+        i = springs[s, 0]
+        j = springs[s, 1]
+        dx = pos[j, 0] - pos[i, 0]
+        dy = pos[j, 1] - pos[i, 1]
+        dz = pos[j, 2] - pos[i, 2]
+        stretch = math.sqrt(dx * dx + dy * dy + dz * dz) - rest[s]
+        net += 0.5 * stiffness[s] * stretch * stretch
+    return ball_ke, net, pe
+
+
+@njit(cache=True)
+def book(stats, slot, before, pos, vel, mass, springs, stiffness, rest, ball, prm):
+    """Ledger: what the stage just run removed (`before` - now) goes to stats[slot]; returns
+    the energy now."""
+    b, n, p = mechanical_energy(pos, vel, mass, springs, stiffness, rest, ball, prm)
+    now = b + n + p
+    stats[slot] += before - now
+    return now
+
+
+@njit(cache=True)
+def near_net(pos, ball, prm):
+    """Whether the kicked ball can reach the net this frame: inside the net's bounds at the
+    frame's start, widened by r + 0.5 m and the ball's travel in one frame."""
+    n = pos.shape[0]
+    if n == 0 or prm[P_BALL_ACTIVE] <= 0.5:
+        return False
     speed0 = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
-    margin = r + 0.5 + speed0 * prm[P_FRAME_DT] * prm[P_BALL_TIME]
-    near_net = (n_nodes > 0 and active
-                and lo_x - margin < ball[B_POS] < hi_x + margin
-                and lo_y - margin < ball[B_POS + 1] < hi_y + margin
-                and lo_z - margin < ball[B_POS + 2] < hi_z + margin)
-    vertex_normals(pos, tri, tri_runs, normals, force)
-    for sub in range(n_sub):
-        time = time0 + (sub + 1) * dt
-        alpha = (sub + 1) / n_sub
-        if n_nodes > 0:
-            cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
-                                   rest, c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1],
-                                   prm[P_WIND + 2], gravity, dt, force, normals)
-        if active:
-            if ball[B_CAUGHT] >= 0.0:
-                ball_held(ball, caps1, alpha, caps0)
-            else:
-                prev_z = ball[B_POS + 2]
-                ball_flight(ball, prm, ball_dt)
-                ball_ground(ball, prm, ball_dt, time, events, stats)
-                ball_posts(ball, prm, segs, time, track, events, stats)
-                ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events,
-                            stats)
-                track_line(ball, prev_z, prm, time, track)
-        touching = False
-        entry_speed = math.sqrt(ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
-        for _it in range(iterations):
-            pushed = 0
-            if near_net:
-                pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n_nodes,
-                                          stats)
-                if pushed > 0:
-                    touching = True
-            ground_pass(pos, vel, inv_mass)
-            # the constraint goes last, so the strain bound holds when the substep ends
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
-            if residual <= prm[P_TOLERANCE] and pushed == 0:
-                break
-        residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                              tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
-                              stats, sub == n_sub - 1)
-        if near_net and touching:
-            # only masses inside the ball (not the seed's r + delta / 2 shell): the shell
-            # stopped the ball on masses the impulses had already given its speed
-            depth = net_ball_reaction_within(pos, vel, ball, prm, ball_dt, 0, n_nodes, stats, r)
-            if ball[B_POS + 1] < r:
-                ball[B_POS + 1] = r
-            stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
-            stats[S_CONTACT_SUBSTEPS] += 1.0
-            # one "net" event per impact: not while it keeps touching, not for a ball at rest
-            if time - ball[B_IN_NET] > 0.15 and entry_speed > 1.0:
-                add_event(events, stats, EV_NET, time, entry_speed)
-            ball[B_IN_NET] = time
-    frame_statistics(pos, vel, springs, rest, n_structural, n_shear, prm, residual, stats)
+    margin = prm[P_RADIUS] + 0.5 + speed0 * prm[P_FRAME_DT] * prm[P_BALL_TIME]
+    for c in range(3):
+        lo = 1e30
+        hi = -1e30
+        for i in range(n):
+            lo = min(lo, pos[i, c])
+            hi = max(hi, pos[i, c])
+        if not lo - margin < ball[B_POS + c] < hi + margin:
+            return False
+    return True
+
+
+@njit(cache=True)
+def ball_substep(ball, prm, ball_dt, segs, caps0, caps1, alpha, catchable, time, track, events,
+                 stats):
+    """One substep of the kicked ball: carried by the keeper's hand, or flight, ground,
+    posts, keeper and the goal line."""
+    if prm[P_BALL_ACTIVE] <= 0.5:
+        return
+    if ball[B_CAUGHT] >= 0.0:
+        ball_held(ball, caps1, alpha, caps0)
+        return
+    prev_z = ball[B_POS + 2]
+    ball_flight(ball, prm, ball_dt)
+    ball_ground(ball, prm, ball_dt, time, events, stats)
+    ball_posts(ball, prm, segs, time, track, events, stats)
+    ball_keeper(ball, prm, caps0, caps1, alpha, catchable, time, track, events, stats)
+    track_line(ball, prev_z, prm, time, track)
+
+
+@njit(cache=True)
+def spring_rounds(pos, vel, inv_mass, mass, springs, stiffness, rest, max_len, n_constrained,
+                  tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near, frame_end,
+                  stats, ledger, energy):
+    """The springs' rounds of one substep: up to P_ITERATIONS of (ball-net contact impulses,
+    net-ground, Provot), stopping once both hold, then hold_bound's extra rounds. With
+    `ledger`, each stage books what it removed from `energy` (book). Returns whether the ball
+    touched the net, the constraint's residual, and the energy after."""
+    touching = False
+    residual = 0.0
+    n = pos.shape[0]
+    e = energy
+    for _it in range(int(prm[P_ITERATIONS])):
+        pushed = 0
+        if near:
+            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats)
+            if pushed > 0:
+                touching = True
+            if ledger:
+                e = book(stats, S_LEDGER_CONTACT, e, pos, vel, mass, springs, stiffness, rest,
+                         ball, prm)
+        ground_pass(pos, vel, inv_mass)
+        if ledger:
+            e = book(stats, S_LEDGER_OTHER, e, pos, vel, mass, springs, stiffness, rest, ball,
+                     prm)
+        # the constraint goes last, so the strain bound holds when the substep ends
+        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                               inv_dt, fix_vel)
+        if ledger:
+            e = book(stats, S_LEDGER_CONSTRAINT, e, pos, vel, mass, springs, stiffness, rest,
+                     ball, prm)
+        if residual <= prm[P_TOLERANCE] and pushed == 0:
+            break
+    residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+                          tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats,
+                          frame_end)
+    if ledger:
+        e = book(stats, S_LEDGER_CONSTRAINT, e, pos, vel, mass, springs, stiffness, rest, ball,
+                 prm)
+    return touching, residual, e
+
+
+@njit(cache=True)
+def net_reaction_substep(pos, vel, mass, w_net, ball, prm, ball_dt, time, entry_speed,
+                         events, stats):
+    """The end of a substep in which the ball touched the net (both solvers): the taut net's
+    reaction on the masses still inside the ball (only those inside r: the seed's r + delta/2
+    shell stopped the ball on masses the impulses had already given its speed), the ball
+    kept above the ground, the statistics, and one "net" event per impact (not while it
+    keeps touching, not for a ball at rest)."""
+    r = prm[P_RADIUS]
+    depth = net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
+                                     pos.shape[0], stats, r)
+    if ball[B_POS + 1] < r:
+        ball[B_POS + 1] = r
+    stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)
+    stats[S_CONTACT_SUBSTEPS] += 1.0
+    if time - ball[B_IN_NET] > 0.15 and entry_speed > 1.0:
+        add_event(events, stats, EV_NET, time, entry_speed)
+    ball[B_IN_NET] = time
 
 
 @njit(cache=True)

@@ -46,11 +46,13 @@ def body_rows(body: BodyView) -> np.ndarray:
     names = tuple(body.names) if len(body.names) == len(caps) else ("torso",) * len(caps)
     colours, heads = _dress(names, _rgb(body.primary), _rgb(body.secondary))
     rows[:, 7:] = colours
-    if heads:  # hair on the back and top of the head (keepers face the kicker, +z)
+    if heads:  # hair on the back and top of the head (his front: +z turned by his facing)
         hair = rows[heads].copy()
         r = hair[:, 6:7]
+        yaw = float(getattr(body, "facing", 0.0))
         hair[:, [1, 4]] += 0.22 * r
-        hair[:, [2, 5]] -= 0.2 * r
+        hair[:, [0, 3]] -= 0.2 * r * math.sin(yaw)
+        hair[:, [2, 5]] -= 0.2 * r * math.cos(yaw)
         hair[:, 6:7] = 0.97 * r
         hair[:, 7:] = HAIR
         rows = np.concatenate([rows, hair])
@@ -232,46 +234,3 @@ def mood_posed(body: BodyView) -> BodyView:
     np.maximum(caps[:, 1], caps[:, 6], out=caps[:, 1])  # nothing into the grass, as physics
     np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
     return replace(body, capsules=caps)
-
-
-KEEPER_PARTS = ("head", "torso", "pelvis", "upper_arm_l", "forearm_l", "hand_l", "upper_arm_r",
-                "forearm_r", "hand_r", "thigh_l", "shin_l", "foot_l", "thigh_r", "shin_r",
-                "foot_r")
-
-
-def sample_keeper(x: float = 0.0, state: str = "stand", height: float = 1.88,
-                  amount: float = 1.0, z: float = 0.3) -> tuple[np.ndarray, tuple[str, ...]]:
-    """A plausible keeper's capsules for sample frames (physics supplies the real ones).
-
-    state: stand, dive_left, dive_right or jump; amount 0..1 how far into the dive.
-    """
-    s = height / 1.88
-    lean = {"dive_left": 1.0, "dive_right": -1.0}.get(state, 0.0) * amount * 1.25
-    rise = (0.9 * amount if state == "jump" else 0.55 * amount if lean else 0.0) * s
-    shift = -lean / 1.25 * 1.6 * amount * s  # a dive to the keeper's left goes to -x
-    root = np.array([x + shift, rise, z])
-    c, sn = math.cos(lean), math.sin(lean)
-
-    def p(lx, ly):  # a point of the standing body, rolled by the dive about the feet
-        return root + np.array([lx * c - ly * sn, lx * sn + ly * c, 0.0]) * s
-
-    crouch = 0.0 if lean or state == "jump" else 0.05
-    arm_up = 1.0 if lean or state == "jump" else 0.0
-    parts = [
-        (p(0, 1.68 - crouch), p(0, 1.68 - crouch), 0.115),
-        (p(0, 1.0 - crouch), p(0, 1.45 - crouch), 0.17),
-        (p(-0.09, 0.95 - crouch), p(0.09, 0.95 - crouch), 0.15),
-    ]
-    for side in (-1.0, 1.0):
-        sh = (0.22 * side, 1.42 - crouch)
-        el = (0.42 * side, 1.25 - crouch) if not arm_up else (0.3 * side, 1.72)
-        ha = (0.5 * side, 1.08 - crouch) if not arm_up else (0.34 * side, 2.0)
-        parts += [(p(*sh), p(*el), 0.06), (p(*el), p(*ha), 0.05), (p(*ha), p(*ha), 0.075)]
-    for side in (-1.0, 1.0):
-        hip = (0.1 * side, 0.9 - crouch)
-        kn = (0.16 * side, 0.48 - crouch * 0.5)
-        an = (0.2 * side, 0.08)
-        parts += [(p(*hip), p(*kn), 0.085), (p(*kn), p(*an), 0.065),
-                  (p(*an), p(*an) + np.array([0, 0, 0.18 * s]), 0.055)]
-    caps = np.array([(*a, *b, r * s) for a, b, r in parts], dtype=np.float64)
-    return caps, KEEPER_PARTS

@@ -11,6 +11,9 @@ from game.match.cpu import LEVELS
 from game.match.session import MatchSession, Side
 
 IDLE = [Controls(), Controls()]
+# The keeper these levels were measured with: a middling one (reach 0.75 m, dive 5.5 m/s; the
+# default keeper, game.physics.KeeperSpec(), reaches 0.80 and dives at 6.0).
+KEEPER = {"height": 1.88, "reach": 0.75, "speed": 4.0, "dive": 5.5, "reaction": 0.2}
 
 
 def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
@@ -18,7 +21,8 @@ def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
     counts: Counter = Counter()
     match = 0
     while sum(counts.values()) < kicks:
-        session = MatchSession((Side("A", cpu=kicker), Side("B", cpu=keeper)),
+        session = MatchSession((Side("A", cpu=kicker, keeper=dict(KEEPER)),
+                                Side("B", cpu=keeper, keeper=dict(KEEPER))),
                                seed=seed * 1000 + match, world_factory=B.quick_world,
                                preset="low")
         match += 1
@@ -32,6 +36,7 @@ def outcomes(kicker: str, keeper: str, kicks: int, seed: int = 0) -> Counter:
     return counts
 
 
+@pytest.mark.slow
 def test_normal_against_normal_scores_like_a_real_shootout():
     counts = outcomes("normal", "normal", 100)
     assert 0.65 <= counts["goal"] / 100 <= 0.85
@@ -47,6 +52,7 @@ def levels():
     return B.cpu_levels(LEVEL_KICKS)
 
 
+@pytest.mark.slow
 def test_harder_cpu_keepers_save_clearly_more(levels):
     save = levels["keeper_save_rate"]
     assert save["easy"] + GAP <= save["normal"]
@@ -54,6 +60,7 @@ def test_harder_cpu_keepers_save_clearly_more(levels):
     assert save["easy"] > 0.0  # even an easy keeper saves some
 
 
+@pytest.mark.slow
 def test_harder_cpu_kickers_score_clearly_more(levels):
     goals = {level: levels["kicker"][level]["goal_rate"] for level in LEVELS}
     assert goals["easy"] + GAP <= goals["normal"]

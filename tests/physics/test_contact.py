@@ -2,8 +2,8 @@
 
 One contact pass (net_ball_collide) keeps the total momentum of ball and masses to rounding and
 books exactly the energy it takes; an isolated contact (no gravity, no pins, no air, no
-damping) never gains energy, but over whole frames does NOT yet keep momentum to 1e-9 (the
-taut-net reaction: an xfail that turns into a failure once it does); a 30 m/s shot into the
+damping) never gains energy and keeps the total momentum to 1e-9 over whole frames (the
+taut-net reaction hands what it takes to the free net as a whole); a 30 m/s shot into the
 middle of the back net is taken by the net: it bulges and the ball stays in the goal.
 """
 
@@ -14,11 +14,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from game.physics import FRAME_DT, MatchWorld, Shot, get_preset
+from game.physics import FRAME_DT, MatchWorld, Shot, driver, get_preset, xpbd
 from game.physics import kernels as K
 from game.physics.cloth import grid_cloth
 from game.physics.constants import BALL_RADIUS, GOAL_HALF_WIDTH
 from game.physics.goal import net_material
+from game.physics.world import energy_report
 
 BALL_MASS = 0.43
 
@@ -96,8 +97,9 @@ def free_patch_world(speed: float):
     return world, prm, patch, ball
 
 
-def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
-    a = MatchWorld._cloth_arrays(patch)
+def run_patch(world, prm, patch, ball, frames: int, n_sub: int, solver: str = "springs"):
+    xp = solver == "xpbd"
+    net = driver.net_arrays(patch, xpbd.prepare(patch) if xp else None)
     track = np.full(K.N_TRACK, -1.0)
     caps = world.keeper_capsules
     stats = np.zeros(K.N_STATS)
@@ -107,12 +109,9 @@ def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
     booked = 0.0
     for f in range(frames):
         stats[K.S_EVENTS] = 0.0
-        K.match_frame(n_sub, FRAME_DT / n_sub, f * FRAME_DT, prm, a["pos"], a["vel"],
-                      a["inv_mass"], a["mass"], a["springs"], a["spring_runs"], a["stiffness"],
-                      a["rest"], a["max_len"], a["n_con"], a["tether_start"], a["anchor"],
-                      a["tether"], a["n_struct"], a["n_shear"], a["tri"], a["tri_runs"],
-                      a["c_wind"], a["c_skin"], a["c_damp"], a["force"], a["normals"], ball,
-                      track, world._segs, caps, caps, world._catchable, events, stats)
+        driver.match_frame(driver.XPBD if xp else driver.SPRINGS, n_sub, FRAME_DT / n_sub,
+                           f * FRAME_DT, prm, net, ball, track, world._segs, caps, caps,
+                           world._catchable, events, stats)
         booked += stats[K.S_E_CONTACT]
         v = ball[K.B_VEL:K.B_VEL + 3]
         energies.append(0.5 * BALL_MASS * float(v @ v) + patch.energy(gravity=0.0))
@@ -120,47 +119,71 @@ def run_patch(world, prm, patch, ball, frames: int, n_sub: int):
     return drift / np.linalg.norm(p0), energies, booked
 
 
+SOLVERS = ("springs", "xpbd")
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize("speed", [8.0, 30.0])
-def test_an_isolated_contact_never_gains_energy(speed):
+def test_an_isolated_contact_never_gains_energy(speed, solver):
     world, prm, patch, ball = free_patch_world(speed)
     e0 = 0.5 * BALL_MASS * speed**2 + patch.energy(gravity=0.0)
-    _, energies, booked = run_patch(world, prm, patch, ball, 40, 16)
+    _, energies, booked = run_patch(world, prm, patch, ball, 40, 16, solver)
     assert max(energies) <= e0 * (1.0 + 1e-12)
     assert booked > 0.0  # the ball did hit the patch (the impulses booked their loss)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 15 part 1 not met: the reaction on masses the "
-                   "constraint holds inside the ball still takes the ball's normal speed "
-                   "relative to them without handing it to a mass (46% of the momentum at "
-                   "8 m/s, docs/PHYSICS.md)")
+@pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize("speed", [8.0, 30.0])
-def test_an_isolated_contact_keeps_momentum_to_1e_9(speed):
+def test_an_isolated_contact_keeps_momentum_to_1e_9(speed, solver):
     world, prm, patch, ball = free_patch_world(speed)
-    drift, _, _ = run_patch(world, prm, patch, ball, 40, 16)
+    drift, _, _ = run_patch(world, prm, patch, ball, 40, 16, solver)
     assert drift < 1e-9
+    # and the momentum did change hands: the patch carries a good share of it away
+    carried = (patch.masses[:, None] * patch.velocities).sum(axis=0)[2]
+    assert carried < -0.2 * BALL_MASS * speed
 
 
-@pytest.fixture(scope="module")
-def shot_30():
-    world = MatchWorld(flags=0, goalkeeper=False)
+@pytest.fixture(scope="module", params=SOLVERS)
+def shot_30(request):
+    world = MatchWorld(preset=get_preset("medium", solver=request.param), flags=0,
+                       goalkeeper=False)
     world.kick(Shot(30.0, 0.0, 1.2))
     bulge = 0.0
+    ledgers = []
     for _ in range(int(round(2.5 / FRAME_DT))):
         world.step()
+        ledgers.append(world.last_ledger)
         moved = world.net.positions - world.net.rest_positions
         bulge = max(bulge, float(np.sqrt((moved * moved).sum(axis=1)).max()))
-    return world, bulge
+    return world, bulge, energy_report(ledgers)
 
 
 def test_a_30_mps_shot_into_the_back_net_bulges_it_half_a_metre(shot_30):
-    world, bulge = shot_30
+    world, bulge, _ = shot_30
     assert world.outcome.kind == "goal"
     assert bulge >= 0.5
 
 
 def test_a_30_mps_shot_into_the_back_net_stays_in_the_goal(shot_30):
-    world, _ = shot_30
+    world, _, _ = shot_30
     x, _, z = world.ball_position
     assert z <= -0.5  # at least half a metre behind the line after 2.5 s
     assert abs(x) < GOAL_HALF_WIDTH
     assert world.max_penetration < 0.02
+
+
+def test_the_energy_ledger_of_the_30_mps_shot_adds_up_to_the_balls_loss(shot_30):
+    """Every stage of the frame books what it removed; the parts add up to the ball's kinetic
+    loss from its first touch to the net's energy peak (within 2%), and each is what it says:
+    the contact took energy, the net gained some, the constraint took some."""
+    _, _, energy = shot_30
+    lost = energy["ball_kinetic_lost"]
+    assert lost > 50.0  # the ball arrives at about 25 m/s (134 J) and is stopped
+    parts = (energy["net_kinetic_elastic_peak"] + energy["gravitational_gained"]
+             + energy["dissipated_damping"] + energy["dissipated_constraint"]
+             + energy["dissipated_contact"] + energy["other"])
+    assert abs(lost - parts) <= 0.02 * lost
+    assert energy["dissipated_contact"] > 0.0
+    assert energy["dissipated_constraint"] > 0.0
+    assert energy["net_kinetic_elastic_peak"] > 0.0
+    assert energy["from_time"] < energy["peak_time"]

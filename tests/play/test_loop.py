@@ -12,7 +12,7 @@ def test_a_fast_frame_waits_for_enough_time():
     clock = FixedSteps()
     assert clock.advance(0.008) == 0
     assert clock.advance(0.009) == 1
-    assert 0 <= clock.alpha < 1
+    assert 0 <= clock.accumulator < clock.dt  # what is left waits for the next frame
 
 
 def test_a_slow_frame_is_capped_and_its_backlog_dropped():
@@ -28,7 +28,6 @@ def test_a_huge_gap_counts_as_a_quarter_second():
 
 
 def test_the_loop_steps_at_the_physics_frame_rate():
-    from game.app import FRAME_DT
     from game.physics import FRAME_DT as PHYSICS_DT
 
-    assert FRAME_DT == PHYSICS_DT
+    assert FixedSteps().dt == PHYSICS_DT

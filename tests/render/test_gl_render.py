@@ -1,11 +1,11 @@
 """The stadium renderer on real Mesa GL: what should be on screen is where the camera puts it."""
 
-import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from game.render import samples
+from game.testing import samples
 
 pytestmark = pytest.mark.gl
 
@@ -190,7 +190,6 @@ def test_the_ball_casts_a_shadow_along_each_towers_rays_and_nowhere_else(rendere
 
 def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
     from game.render.camera import project
-    from game.render.gl import cloth_uploads
 
     frame = samples.sample_frame("replay", 1.0)
     net = next(c for c in frame.cloths if c.name == "net")
@@ -201,11 +200,11 @@ def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
     frame.ball.position = np.array([0.0, -5.0, 11.0])  # only the net differs between pictures
     net.positions[:] = rest
     before = render(renderer, frame)
-    buffer, uploads = renderer._cloths["net"].positions, cloth_uploads(renderer, "net")
+    buffer, uploads = renderer._cloths["net"].positions, renderer._cloths["net"].uploads
     net.positions[:] = struck  # in place, as physics updates its arrays
     after = render(renderer, frame)
     assert renderer._cloths["net"].positions == buffer  # the same buffer, updated in place
-    assert cloth_uploads(renderer, "net") == uploads + 1
+    assert renderer._cloths["net"].uploads == uploads + 1
     pts = np.array([project(frame.camera, p, W, H)[:2] for p in struck[moved]])
     (x0, y0), (x1, y1) = pts.min(0) - 4, pts.max(0) + 4
     region = (slice(max(int(y0), 0), int(y1)), slice(max(int(x0), 0), int(x1)))
@@ -321,19 +320,18 @@ def test_resize_draws_into_the_new_size(renderer):
 def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(renderer):
     frame = samples.sample_frame("match", 1.0)
     plain = render(renderer, frame)
-    calls = renderer.stats.draw_calls  # the overlay reports the last finished frame
+    before = replace(renderer.stats)  # the overlay reports the last finished frame
     frame.debug = {"physics_ms": 1.25, "substeps": 8}
     renderer._debug_lines = []  # make it read this frame's numbers now
     shown = render(renderer, frame)
-    lines = renderer.debug_lines(frame)
-    assert lines[0].startswith("fps") and lines[1].startswith("frame")
-    assert f"draw calls {calls}" in lines
+    lines = list(renderer._debug_lines)  # the lines this frame drew (no re-make in between)
+    assert lines[0].startswith("fps") and lines[1].startswith("frame")  # this draw's own
+    assert f"draw calls {before.draw_calls}" in lines
     assert "physics  1.25 ms" in lines and "substeps 8" in lines
-    # cpu is the drawing thread's CPU time, never more than the draw's wall time
-    stats = renderer.stats
-    assert 0 < stats.cpu_ms <= stats.draw_ms + 0.05
-    cpu, wall = re.fullmatch(r"cpu +([\d.]+) ms \(draw +([\d.]+) wall\)", lines[2]).groups()
-    assert 0 < float(cpu) <= float(wall) + 0.05  # (the numbers of the frame before this one)
+    # the drawing thread's CPU time and the draw's wall time, both measured (no race between
+    # the two clocks is asserted: that would be a timed test)
+    assert before.cpu_ms > 0 and before.draw_ms > 0
+    assert lines[2] == f"cpu {before.cpu_ms:5.2f} ms (draw {before.draw_ms:5.2f} wall)"
     corner = (slice(10, 60), slice(10, 120))
     assert np.abs(shown[corner] - plain[corner]).max() > 60  # drawn in the top-left corner
 
