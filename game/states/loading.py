@@ -14,6 +14,7 @@ between tasks. The time from start to the menu is measured (`App.startup_s`, spl
 
 from __future__ import annotations
 
+import logging
 import sys
 import threading
 
@@ -90,8 +91,8 @@ def start_match_kernels(app) -> threading.Thread:
         try:
             warm_match_kernels(preset)
         except Exception as exc:  # the match will raise it on the main thread
-            print(f"shootout: loading the match's physics kernels failed: {exc}",
-                  file=sys.stderr)
+            logging.getLogger(__name__).warning(
+                "loading the match's physics kernels failed: %s", exc)
 
     thread = threading.Thread(target=run, name="shootout-match-kernels", daemon=True)
     thread.start()
