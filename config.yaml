@@ -15,13 +15,15 @@ audio:
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
-#   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (about 0.89 ms a frame, est.); the
-#     30 m/s ball stops 0.31 m short of the reference's depth and the net bulges 0.28 m less
-#   medium: 4 substeps x 8 rounds, 6 x 4 flag cells: the coarser flags pay for the rounds; fewer
-#     rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
-#     (springs at 2-6 rounds, XPBD at 0.25%)
+#   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.86 ms a frame in game.bench
+#     physics); the 30 m/s ball stops 0.31 m short of the reference's depth and the net bulges
+#     0.28 m less
+#   medium: 4 substeps x 8 rounds, 6 x 4 flag cells (1.01 ms a frame in game.bench physics, at the
+#     1.0 ms target's edge): the coarser flags pay for the rounds; fewer rounds, or stopping them
+#     at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
 #   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge
-#     within 0.013 m of the reference (about its own uncertainty), about 7x medium's time
+#     within 0.013 m of the reference (about its own uncertainty), about 6x medium's time (6.1 ms
+#     a frame)
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 
