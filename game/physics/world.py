@@ -201,13 +201,15 @@ def energy_report(ledgers: list[dict[str, float] | None], frame_dt: float = FRAM
     ledger frames after it, where the net's kinetic + elastic energy peaked. The parts add up
     to the ball's kinetic loss: net gain + gravitational gain + what each stage removed
     (`unaccounted` is the remainder, rounding when every stage books). None: no contact."""
-    first = next((f for f, led in enumerate(ledgers) if led and led["touching"] > 0), None)
+    first = next((f for f, led in enumerate(ledgers)
+                  if led is not None and led["touching"] > 0), None)
     if first is None:
         return None
-    last = first
-    while last + 1 < len(ledgers) and ledgers[last + 1] is not None:
-        last += 1
-    window = ledgers[first:last + 1]
+    window: list[dict[str, float]] = []
+    for led in ledgers[first:]:  # the unbroken run of ledger frames from the first touch
+        if led is None:
+            break
+        window.append(led)
     peak = max(range(len(window)), key=lambda k: window[k]["net1"])
     start, end = window[0], window[peak]
     part = {key: sum(led[key] for led in window[:peak + 1])
