@@ -201,11 +201,19 @@ class Canvas:
 
     def paragraph(self, text: str, x: float, y: float, size: float, max_width: float,
                   max_lines: int = 2, colour=WHITE, align: str = "left", bold: bool = False,
-                  shadow: bool = True, max_height: float | None = None,
+                  shadow: bool = True, max_height: float | None = None, backing=None,
                   ) -> tuple[float, float]:
         """Text on one line if it fits at its size, else wrapped onto at most max_lines lines
-        of max_width (and max_height in all), shrinking as it must. Returns (widest, height)."""
+        of max_width (and max_height in all), shrinking as it must. `backing`: a colour for a
+        panel behind the lines (16 px either side, 4 above and below, scaled). Returns
+        (widest, height)."""
         lines, px = self.wrap(text, size, max_width, max_lines, bold, max_height)
+        if backing is not None and lines:
+            wide = max(self.text.size(line, px, bold)[0] for line in lines)
+            tall = len(lines) * self.text.size("Ag", px, bold)[1]
+            x0 = {"left": x, "right": x - wide}.get(align, x - wide / 2)
+            pad = 16 * self.scale
+            self.rect(x0 - pad, y - pad / 4, x0 + wide + pad, y + tall + pad / 4, backing)
         widest, top = 0.0, y
         for line in lines:
             w, h = self.label(line, x, top, size, colour, align, bold, shadow, max_width, px=px)
@@ -331,12 +339,7 @@ def draw_hud(ui: Canvas, hud: HudView, aim_px: tuple[float, float] | None, repla
         room = 0.9 * w
         if hud.toast and not hud.banner:  # keep clear of the toast's box on the right
             room = min(room, w - 2 * (min(330 * s, w * 0.36) + 32 * s))
-        lines, px = ui.wrap(hud.message, size, room, 2, bold=True)
-        wide = max(ui.text.size(line, px, True)[0] for line in lines)
-        tall = len(lines) * ui.text.size("Ag", px, True)[1]
-        ui.rect(cx - wide / 2 - 16 * s, below - 4 * s, cx + wide / 2 + 16 * s,
-                below + tall + 4 * s, PANEL)  # a backing: the crowd behind is busy
-        ui.paragraph(hud.message, cx, below, size, room, 2,
+        ui.paragraph(hud.message, cx, below, size, room, 2, backing=PANEL,  # busy crowd behind
                      colour=(ACCENT[0], ACCENT[1] * glow, ACCENT[2], 1), align="center",
                      bold=True)
     if hud.progress is not None:  # a clip export running in the background
