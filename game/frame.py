@@ -73,8 +73,9 @@ class BodyView:
     state: str = "stand"  # stand, step_left, step_right, dive_left, dive_right, jump
     label: str = ""
     look: BodyLook | None = None  # None: the kit from primary / secondary
-    # once the kick is decided: "celebrate" (a save or a miss) or "slump" (a goal); "" before,
-    # when the pose is physics' alone; mood_age: s since the decision
+    # once the kick is decided: "celebrate" (a save or a miss) or "slump" (a goal); "" before;
+    # mood_age: s since the decision. The capsules already show it (physics plays the keeper's
+    # clips, game.anim.keeper): this is for whoever reads the frame, not for posing
     mood: str = ""
     mood_age: float = 0.0
     # radians about y the body has been turned by (0: facing +z, the kicker, as physics poses a
@@ -92,6 +93,11 @@ class KickerView:
     # once the kick is decided: "celebrate" (arms up) or "slump" (head down); "" before
     mood: str = ""
     look: BodyLook | None = None  # the kicker's build and kit (None: primary, white shorts)
+    # which clip his legs play (game.anim.kicker.motion): "" by run_up (run-up, strike,
+    # follow-through), "walk_away" (run_up counts his strides off), "stand"; mood_age: s since
+    # his mood began
+    action: str = ""
+    mood_age: float = 0.0
 
 
 @dataclass

@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from game.anim import Track, sample
+from game.anim import keeper as clips
 from game.physics.constants import GOAL_HALF_WIDTH, GRAVITY
 
 PART_NAMES = ("head", "torso", "arm_l", "arm_r", "hand_l", "hand_r", "leg_l", "leg_r")
@@ -51,6 +53,10 @@ ROLL_RATE = 8.0  # rad/s: how fast a diver turns his trunk toward the ball he se
 MAX_ROLL_DEG = 100.0
 ARM_RATE = 20.0  # rad/s: how fast an arm swings toward the ball
 ARM_LUNGE = 0.4  # m beyond the arm's length within which the hand still goes for the ball
+# The clips (game.anim.keeper) articulate the body around these numbers: the capsules are posed
+# from the state above plus the clip's joint offsets, so what is drawn is what the ball meets.
+CLIP_FADE = 0.12  # s a clip takes to cross-fade into the next
+LIE_TIME = 0.5  # s a diver lies after landing before he may get up (once the kick is decided)
 RANGES = {
     "height": (1.60, 2.10),
     "reach": (0.55, 1.10),
@@ -147,6 +153,20 @@ class KeeperBody:
         self.grounded = False
         self.target: tuple[float, float] | None = None
         self.arm_dirs = np.array([self.default_arm(1.0), self.default_arm(-1.0)])
+        self.side = 1.0  # +1: the roll tilts him toward +x (a dive right), -1 toward -x
+        self.landed_at = -1.0  # when a diver hit the grass
+        self.getting_up = -1.0  # when he started to get up (-1: not yet)
+        self.get_up_from = (0.0, 0.0)  # the roll and pelvis height he gets up from
+        self.up = False  # back on his feet after a dive
+        self.mood = ""  # "celebrate" / "slump" once the kick is decided (react)
+        self.mood_time = -1.0
+        self.touch = ""  # "catch" / "parry": the ball met him (touched)
+        self.touch_time = -1.0
+        self.body_track = Track(fade=CLIP_FADE)
+        self.touch_track = Track(fade=CLIP_FADE)
+        self.clip_pose: dict[str, float] = {}
+        self.body_track.play(clips.READY, 0.0, cut=True)  # he starts in his ready stance
+        self.animate(0.0)
         self.capsules = self.pose()
 
     def standing_height(self) -> float:
@@ -165,6 +185,19 @@ class KeeperBody:
         self.dive_kind = kind
         self.dive_called = time
         return True
+
+    def react(self, outcome_kind: str, time: float) -> None:
+        """The kick is decided (the world's Outcome kind): a goal slumps him, anything else
+        sets him celebrating, once he is on his feet (a diver gets up first)."""
+        if not self.mood:
+            self.mood = "slump" if outcome_kind == "goal" else "celebrate"
+            self.mood_time = float(time)
+
+    def touched(self, kind: str, time: float) -> None:
+        """The ball met him ("parry") or stuck in his hands ("catch", which a parry in the same
+        frame never undoes): the arm layer plays it from `time`."""
+        if kind == "catch" and self.touch != "catch" or not self.touch:
+            self.touch, self.touch_time = kind, float(time)
 
     def update(self, time: float, dt: float, kick_time: float | None,
                ball: tuple[np.ndarray, np.ndarray] | None = None) -> None:
@@ -195,7 +228,38 @@ class KeeperBody:
         else:
             self.fly(time, dt)
         self.steer_arms(dt)
+        self.animate(time + dt)
         self.capsules = self.pose()
+
+    def standing(self) -> bool:
+        """On his feet: never launched, a jumper back down, or a diver who got up."""
+        return (not self.launched or self.up
+                or (self.state == "jump" and self.grounded))
+
+    def animate(self, now: float) -> None:
+        """Choose each layer's clip for the state at `now` and sample the pose they make."""
+        body, touch = self.body_track, self.touch_track
+        if self.mood and self.standing():
+            body.play(clips.CELEBRATE if self.mood == "celebrate" else clips.SLUMP, now)
+            touch.play(None, now)
+        elif not self.launched:
+            body.play({"stand": clips.READY, "step_right": clips.SIDE_STEP_RIGHT,
+                       "step_left": clips.SIDE_STEP_LEFT}.get(self.state, clips.READY), now)
+        elif self.getting_up >= 0.0:
+            body.play(clips.GET_UP, now, start=self.getting_up)
+        elif (self.state == "jump" and self.grounded
+              and now >= self.landed_at + clips.LAND_TIME):
+            body.play(clips.READY, now)
+        else:
+            body.play(clips.dive_clip(self.dive_kind or "up", self.high), now,
+                      {"push": PUSH_TIME, "flight": self.flight_time}, start=self.launch_time)
+        if self.touch and not (self.mood and self.standing()):
+            touch.play(clips.CATCH if self.touch == "catch" else clips.PARRY, now,
+                       start=self.touch_time)
+        pose = body.pose(now)
+        for channel, value in touch.pose(now).items():
+            pose[channel] = pose.get(channel, 0.0) + value
+        self.clip_pose = pose
 
     def default_arm(self, side: float) -> np.ndarray:
         d = arm_direction(side, self.raise_)
@@ -203,7 +267,7 @@ class KeeperBody:
 
     def rotation(self) -> np.ndarray:
         """Body to world rotation for the current roll (tilts +y toward the dive side)."""
-        side = -1.0 if self.state == "dive_left" else 1.0
+        side = self.side
         c, sn = math.cos(self.roll * side), math.sin(self.roll * side)
         return np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])
 
@@ -243,6 +307,7 @@ class KeeperBody:
         if kind == "up":
             self.takeoff = np.array([0.0, JUMP_SHARE * speed, 0.0])
             self.state = "jump"
+            self.flight_time = 2.0 * float(self.takeoff[1]) / GRAVITY  # the clip's flight
         else:
             self.high = kind.startswith("high_")
             side = -1.0 if kind.endswith("left") else 1.0
@@ -250,6 +315,7 @@ class KeeperBody:
             body = (HIGH_BODY_SHARE if self.high else BODY_SHARE) * speed
             self.takeoff = np.array([side * body * math.cos(angle), body * math.sin(angle), 0.0])
             self.state = "dive_left" if side < 0 else "dive_right"
+            self.side = side
             # the roll reaches LYING_ROLL as the body lands: flight time from take-off height
             y0 = self.crouch_height()
             vy = float(self.takeoff[1])
@@ -272,6 +338,9 @@ class KeeperBody:
         """Push-off, then a ballistic pelvis, the body rolling toward the dive side, arms going
         over the head; a diver lands on his side and slides a little; a jumper lands on his feet.
         """
+        if self.up:  # got up after his dive: he stands where he rose
+            self.raise_ = 0.0
+            return
         t = time + dt - self.launch_time
         self.raise_ = min(1.0, t / ARMS_TIME)
         jump = self.state == "jump"
@@ -305,10 +374,34 @@ class KeeperBody:
             self.velocity[1] = 0.0
             if not self.grounded:
                 self.grounded = True
+                self.landed_at = time + dt
                 self.velocity[0] *= 0.0 if jump else LANDING_KEEP
             # sliding on the grass
             v = abs(self.velocity[0])
             self.velocity[0] = math.copysign(max(0.0, v - SLIDE_DECEL * dt), self.velocity[0])
+        if not jump and self.grounded and not self.up:
+            self.get_up(time + dt)
+
+    def get_up(self, now: float) -> None:
+        """A diver on the grass gets up once the kick is decided and he has lain LIE_TIME: the
+        get-up clip's `rise` turns him upright and lifts his pelvis to standing, his arms come
+        down to the ready stance; then he stands where he got up."""
+        if self.getting_up < 0.0:
+            if not self.mood or now < self.landed_at + LIE_TIME:
+                return
+            self.getting_up = now
+            self.get_up_from = (self.roll, float(self.pelvis[1]))
+        rise = sample(clips.GET_UP, now - self.getting_up).get("rise", 0.0)
+        roll, y = self.get_up_from
+        self.roll = roll * (1.0 - rise)
+        self.pelvis[1] = y + (self.standing_height() - y) * rise
+        self.velocity[:] = 0.0
+        self.raise_ = 1.0 - rise
+        if now - self.getting_up >= clips.GET_UP_TIME:
+            self.up = True
+            self.getting_up = -1.0
+            self.roll = 0.0
+            self.pelvis[1] = self.standing_height()
 
     def steer_roll(self, t: float, dt: float) -> float:
         """The body's roll this frame: on its own it goes from PUSH_ROLL_DEG to LYING_ROLL_DEG
@@ -338,35 +431,79 @@ class KeeperBody:
         step = ROLL_RATE * dt
         return self.roll + max(-step, min(step, want - self.roll))
 
-    def pose(self) -> np.ndarray:
-        """(8, 7) capsules in world space for the current state (spheres have a == b)."""
+    def pose(self, clip_pose: dict[str, float] | None = None) -> np.ndarray:
+        """(8, 7) capsules in world space for the current state (spheres have a == b), with
+        the joint offsets of `clip_pose` (default: the clips' pose this frame, `clip_pose`;
+        game.anim.keeper names the channels; all 0 is the bare physics pose, bit for bit)."""
+        c = self.clip_pose if clip_pose is None else clip_pose
         t = self.template
         s = self.scale
         rot = self.rotation()
         arm_len = float(t["arm_r_len"])
         hand_r = float(t["hand_rad"])
+        size = self.spec.height / 1.88  # the clips' metres are a 1.88 m keeper's
+        lean, nod = c.get("lean", 0.0), c.get("nod", 0.0)
+        head, torso_a, torso_b = t["head_c"], t["torso_a"], t["torso_b"]
+        shoulders = [t["shoulder_l"], t["shoulder_r"]]
+        if lean != 0.0 or nod != 0.0:  # the trunk pitches about the pelvis, the head on it
+            torso_a, torso_b = _pitch(torso_a, lean), _pitch(torso_b, lean)
+            top = t["torso_b"]
+            head = _pitch(top + _pitch(t["head_c"] - top, nod), lean)
+            shoulders = [_pitch(p, lean) for p in shoulders]
+        arms = c.get("arms", 0.0)
+        span = (arm_len - hand_r) * math.cos(0.5 * c.get("elbow", 0.0))
         pts = []
-        for i, shoulder_key in enumerate(("shoulder_l", "shoulder_r")):
+        for i, side in enumerate((1.0, -1.0)):
             d = self.arm_dirs[i]
-            sh = t[shoulder_key]
-            pts.append((sh, sh + d * (arm_len - hand_r)))
+            if arms != 0.0:
+                want = arm_direction(side, c.get("raise_", 0.0))
+                want[2] += c.get("forward", 0.0)
+                want = want / np.linalg.norm(want)
+                d = (1.0 - arms) * d + arms * want
+                d = d / max(float(np.linalg.norm(d)), 1e-9)
+            sh = shoulders[i]
+            pts.append((sh, sh + d * span))
         (sl, hl), (sr, hr) = pts
+        ankles = []
+        for hip, ankle, side in ((t["hip_l"], t["ankle_l"], "l"), (t["hip_r"], t["ankle_r"], "r")):
+            out, fwd = c.get("hip_out_" + side, 0.0), c.get("hip_fwd_" + side, 0.0)
+            knee = c.get("knee_" + side, 0.0)
+            if out == 0.0 and fwd == 0.0 and knee == 0.0:
+                ankles.append(ankle)
+                continue
+            leg = ankle - hip
+            turn = out if side == "l" else -out  # outward: his left leg toward +x
+            co, so = math.cos(turn), math.sin(turn)
+            x, y = leg[0] * co - leg[1] * so, leg[0] * so + leg[1] * co
+            cf, sf = math.cos(fwd), math.sin(fwd)
+            y, z = y * cf + leg[2] * sf, -y * sf + leg[2] * cf  # forward: toward +z
+            ankles.append(hip + np.array([x, y, z]) * math.cos(0.5 * knee))
         a = np.array([
-            t["head_c"], t["torso_a"], sl, sr, hl, hr, t["hip_l"], t["hip_r"],
+            head, torso_a, sl, sr, hl, hr, t["hip_l"], t["hip_r"],
         ])
         b = np.array([
-            t["head_c"], t["torso_b"], hl, hr, hl, hr, t["ankle_l"], t["ankle_r"],
+            head, torso_b, hl, hr, hl, hr, ankles[0], ankles[1],
         ])
         radii = np.array([t["head_r"], t["torso_r"], t["arm_rad"], t["arm_rad"], hand_r, hand_r,
                           t["leg_r"], t["leg_r"]], dtype=np.float64)
+        pelvis = self.pelvis
+        drop = c.get("drop", 0.0)
+        if drop != 0.0:
+            pelvis = pelvis - np.array([0.0, drop * size * s, 0.0])
         caps = np.empty((len(PART_NAMES), 7))
-        caps[:, 0:3] = (a * s) @ rot.T + self.pelvis
-        caps[:, 3:6] = (b * s) @ rot.T + self.pelvis
+        caps[:, 0:3] = (a * s) @ rot.T + pelvis
+        caps[:, 3:6] = (b * s) @ rot.T + pelvis
         caps[:, 6] = radii * s
         # no part sinks into the grass: a crouching or lying keeper bends his knees and arms
         np.maximum(caps[:, 1], caps[:, 6], out=caps[:, 1])
         np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
         return caps
+
+
+def _pitch(p: np.ndarray, angle: float) -> np.ndarray:
+    """A body-frame point turned `angle` about the x axis, its top toward +z (the kicker)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([p[0], p[1] * c - p[2] * s, p[1] * s + p[2] * c])
 
 
 def crossing_point(position: np.ndarray, velocity: np.ndarray, z: float

@@ -535,7 +535,10 @@ class MatchWorld:
                 self.max_held_depth = max(self.max_held_depth, float(st[K.S_HELD_DEPTH]))
         for i in range(int(st[K.S_EVENTS])):
             kind, t, speed = self._events_buf[i]
-            self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
+            event = Event(EVENT_KINDS[float(kind)], float(t), float(speed))
+            self.events.append(event)
+            if event.kind in ("keeper", "catch") and self.has_keeper:  # his arms answer it
+                self.keeper.touched("parry" if event.kind == "keeper" else "catch", event.time)
         fs = self._flag_stats
         self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         if self.flags:
@@ -623,6 +626,8 @@ class MatchWorld:
         if outcome is not None:
             self._outcome = outcome
             self._decided_at = self.time
+            if self.has_keeper:  # he gets up, then celebrates or slumps (game.anim.keeper)
+                self.keeper.react(outcome.kind, self.time)
 
     def _decision(self) -> Outcome | None:
         tr = self._track

@@ -9,11 +9,12 @@ physics moves him.
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
 
+from game.anim import kicker as kicker_clips
+from game.anim import overlay, sample, smooth
 from game.frame import BodyView, KickerView
 
 SKIN = (0.86, 0.66, 0.52)
@@ -71,11 +72,6 @@ def _dress(names: tuple[str, ...], primary, secondary) -> tuple[np.ndarray, list
     return colours.reshape(-1, 3), [i for i, n in enumerate(names) if n.lower() == "head"]
 
 
-def _smooth(t: float) -> float:
-    t = min(max(t, 0.0), 1.0)
-    return t * t * (3 - 2 * t)
-
-
 def _leg(hip: np.ndarray, thigh: float, knee: float, fwd: np.ndarray, up: np.ndarray,
          lengths=(0.46, 0.46)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Knee and ankle of a leg swung `thigh` radians forward with the knee bent `knee` back."""
@@ -85,15 +81,16 @@ def _leg(hip: np.ndarray, thigh: float, knee: float, fwd: np.ndarray, up: np.nda
     return k, a, a + 0.2 * _unit(fwd * math.cos(shin * 0.3) - up * 0.1)
 
 
-KICK_START = 0.82  # run_up at which the last stride becomes the kick
+KICK_START = kicker_clips.KICK_START  # run_up at which the last stride becomes the kick
 
 
 def kicker_pose(kicker: KickerView) -> np.ndarray:
     """The kicker's capsules: a run-up of strides, then a plant and a swing that meets the ball.
 
     run_up 0 .. KICK_START runs; KICK_START .. 1 swings the right leg through; 1 .. 1.4 (if the
-    state keeps counting) is the follow-through. At run_up = 1 the right boot is 0.35 m in front
-    of `position` and just off the ground: where the state puts the ball.
+    state keeps counting) is the follow-through (game.anim.kicker's clips, by run_up). At
+    run_up = 1 the right boot is 0.35 m in front of `position` and just off the ground: where
+    the state puts the ball.
     """
     return kicker_parts(kicker)[0]
 
@@ -101,7 +98,9 @@ def kicker_pose(kicker: KickerView) -> np.ndarray:
 def kicker_parts(kicker: KickerView) -> tuple[np.ndarray, tuple[str, ...]]:
     """kicker_pose's rows and a part name for each (KICKER_PARTS: the skinned body's bones)."""
     return _kicker_rows(_rgb(kicker.position), float(kicker.facing), float(kicker.run_up),
-                        _rgb(kicker.primary), str(getattr(kicker, "mood", ""))), KICKER_PARTS
+                        _rgb(kicker.primary), str(getattr(kicker, "mood", "")),
+                        str(getattr(kicker, "action", "")),
+                        float(getattr(kicker, "mood_age", 0.0))), KICKER_PARTS
 
 
 KICKER_PARTS = ("torso", "head", "hair", "pelvis", "thigh_r", "shin_r", "foot_r", "thigh_l",
@@ -112,8 +111,22 @@ def _unit(v: np.ndarray) -> np.ndarray:
     return v / max(float(np.linalg.norm(v)), 1e-9)
 
 
+def kicker_channels(run_up: float, action: str = "", mood: str = "",
+                    mood_age: float = 0.0) -> dict[str, float]:
+    """His joints this frame: the legs' clip by the run-up (game.anim.kicker.motion), a mood's
+    clip over it, faded in over MOOD_FADE s."""
+    clip, t = kicker_clips.motion(run_up, action)
+    pose = sample(clip, t)
+    if mood in ("celebrate", "slump"):
+        top = sample(kicker_clips.CELEBRATE if mood == "celebrate" else kicker_clips.SLUMP,
+                     mood_age)
+        pose = overlay(pose, top, smooth(mood_age / kicker_clips.MOOD_FADE))
+    return pose
+
+
 @lru_cache(maxsize=8)
-def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.ndarray:
+def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "", action: str = "",
+                 mood_age: float = 0.0) -> np.ndarray:
     """kicker_pose's rows for one pose (a kicker standing at the mark asks for the same one
     every frame until the run-up starts). Every part keeps its length from pose to pose, so
     the skinned mesh (game.render.skinning) is made once."""
@@ -125,38 +138,17 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.
     shirt = primary
     shorts = (0.95, 0.95, 0.95)
     sock = tuple(0.85 * c for c in shirt)
-
-    if s < KICK_START:  # running: three strides
-        cycle = 2 * math.pi * 3.0 * s / KICK_START
-        swing = math.sin(cycle)
-        r_thigh, l_thigh = 0.55 * swing, -0.55 * swing
-        r_knee = 0.3 + 0.9 * max(0.0, -math.cos(cycle))
-        l_knee = 0.3 + 0.9 * max(0.0, math.cos(cycle))
-        lean, bob = 0.18, 0.03 * abs(math.sin(cycle))
-        arm_r, arm_l = -0.6 * swing, 0.6 * swing
-        spread = 0.0
-    else:
-        k = (s - KICK_START) / (1.0 - KICK_START)  # 0 .. 1 up to contact, more after
-        back = _smooth(k / 0.55)
-        through = _smooth((k - 0.55) / 0.45) if k > 0.55 else 0.0
-        follow = _smooth((k - 1.0) / 1.2) if k > 1.0 else 0.0
-        r_thigh = -0.95 * back + 1.35 * through + 0.65 * follow
-        r_knee = 0.3 + 1.5 * back - 1.65 * through
-        r_knee = max(r_knee, 0.05)
-        l_thigh, l_knee = 0.25 - 0.2 * follow, 0.35
-        lean, bob = 0.05 - 0.15 * follow, 0.0
-        arm_r, arm_l = 0.5, -0.4
-        spread = 0.9
-    if mood and s == 0.0:  # standing after the kick: straight legs
-        r_thigh = l_thigh = 0.0
-        r_knee = l_knee = 0.05
-        lean, bob = 0.0, 0.0
-    if mood == "slump":  # head down, bent over
-        lean = 0.45
+    c = kicker_channels(s, action, mood, mood_age)
+    g = c.get
+    r_thigh, r_knee, l_thigh, l_knee = g("thigh_r", 0.0), g("knee_r", 0.0), g("thigh_l", 0.0), \
+        g("knee_l", 0.0)
+    lean, bob, arm_r, arm_l, spread = g("lean", 0.0), g("bob", 0.0), g("arm_r", 0.0), \
+        g("arm_l", 0.0), g("spread", 0.0)
+    arms_up, arms_hang, nod = g("arms_up", 0.0), g("arms_hang", 0.0), g("nod", 0.0)
     pelvis = base + up * (0.95 + bob)
     chest = pelvis + up * 0.48 * math.cos(lean) + fwd * 0.48 * math.sin(lean)
     neck = chest + up * 0.06
-    head = neck + up * 0.17 + fwd * 0.03
+    head = neck + up * (0.17 * math.cos(nod)) + fwd * (0.03 + 0.17 * math.sin(nod))
     rows = []
 
     def cap(a, b, r, colour):
@@ -178,59 +170,18 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "") -> np.
         out = right * side * math.sin(spread * 0.8)
         elbow = shoulder + 0.3 * _unit(-up * math.cos(swing) * math.cos(spread * 0.8)
                                        + fwd * math.sin(swing) + out)
-        hand = elbow + 0.28 * _unit(-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
-        if mood == "celebrate":  # both arms thrown up in a V
-            elbow = shoulder + 0.3 * _unit(up * 0.85 + right * side * 0.5)
-            hand = elbow + 0.28 * _unit(up * 0.9 + right * side * 0.35)
-        elif mood == "slump":  # arms hanging
-            elbow = shoulder + 0.3 * _unit(-up + fwd * 0.25)
-            hand = elbow + 0.28 * _unit(-up + fwd * 0.2)
+        fore = _unit(-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
+        upper = _unit(elbow - shoulder)
+        for weight, want_upper, want_fore in (
+                (arms_up, up * 0.85 + right * side * 0.5, up * 0.9 + right * side * 0.35),
+                (arms_hang, -up + fwd * 0.25, -up + fwd * 0.2)):  # a V, or hanging
+            if weight > 0.0:
+                upper = _unit(upper + (_unit(want_upper) - upper) * weight)
+                fore = _unit(fore + (_unit(want_fore) - fore) * weight)
+        elbow = shoulder + 0.3 * upper
+        hand = elbow + 0.28 * fore
         cap(shoulder, elbow, 0.06, shirt)
         cap(elbow, hand, 0.05, SKIN)
     out = np.array(rows, dtype=np.float32)
     out.flags.writeable = False  # cached: callers copy (np.concatenate) and never write
     return out
-
-
-MOOD_TIME = 0.5  # s a keeper takes to throw his arms up, or let them drop, after the decision
-
-
-def mood_posed(body: BodyView) -> BodyView:
-    """A keeper as he is drawn once the kick is decided (BodyView.mood): arms thrown up in a V
-    ("celebrate": a save or a miss), or hanging and his head dropped ("slump": a goal), blended
-    in over MOOD_TIME from the pose physics left him in, standing or lying. Physics decides
-    nothing by then; before the decision (mood "") the body is returned as physics posed it."""
-    mood = getattr(body, "mood", "")
-    names = tuple(body.names)
-    index = {n: k for k, n in enumerate(names)}
-    if mood not in ("celebrate", "slump") or not all(
-            n in index for n in ("torso", "head", "arm_l", "arm_r", "hand_l", "hand_r")):
-        return body
-    caps = np.array(body.capsules, dtype=np.float64).reshape(-1, 7)
-    w = _smooth(float(getattr(body, "mood_age", 0.0)) / MOOD_TIME)
-    if len(caps) != len(names) or w <= 0.0:
-        return body
-    torso = caps[index["torso"]]
-    up = _unit(torso[3:6] - torso[0:3])
-    fwd = _unit(np.array([0.0, 0.0, 1.0]) - up[2] * up)  # keepers face the kicker (+z)
-    left = np.cross(up, fwd)  # his left: +x as he stands
-    for arm, hand, side in (("arm_l", "hand_l", 1.0), ("arm_r", "hand_r", -1.0)):
-        a, b = caps[index[arm], 0:3], caps[index[arm], 3:6]
-        length = float(np.linalg.norm(b - a))
-        if mood == "celebrate":
-            want = 0.88 * up + 0.47 * side * left
-        else:
-            want = -0.95 * up + 0.3 * fwd + 0.08 * side * left
-        now = (b - a) / max(length, 1e-9)
-        blend = (1.0 - w) * now + w * want
-        d = _unit(blend) if np.linalg.norm(blend) > 1e-6 else _unit(want)
-        end = a + d * length
-        caps[index[arm], 3:6] = end
-        caps[index[hand], 0:3] = caps[index[hand], 3:6] = end
-    if mood == "slump":  # his chin on his chest
-        head = caps[index["head"]]
-        head[0:3] += w * (0.55 * fwd - 0.45 * up) * head[6]
-        head[3:6] = head[0:3]
-    np.maximum(caps[:, 1], caps[:, 6], out=caps[:, 1])  # nothing into the grass, as physics
-    np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
-    return replace(body, capsules=caps)

@@ -37,7 +37,6 @@ from game.render.bodies import (  # noqa: E402
     CAPSULE_FLOATS,
     body_rows,
     kicker_parts,
-    mood_posed,
 )
 from game.render.camera import look_at, perspective, project_with, view_projection  # noqa: E402
 from game.render.gpu import (  # noqa: E402
@@ -424,7 +423,7 @@ class GLRenderer:
             self._frame_state(w, h)
             self._scenery(vp, cam, frame, excite)
         in_world = frame.scene != "select"
-        keepers = [mood_posed(k) for k in frame.keepers] if in_world else []
+        keepers = list(frame.keepers) if in_world else []
         rows, traced = self._capsule_rows(frame, keepers)
         self._shadows(vp, rows, frame)
         self._capsules(vp, rows[:traced], cam.eye)

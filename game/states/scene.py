@@ -103,18 +103,21 @@ def kicker_view(kick: Kick, side: Side, look: BodyLook | None = None) -> KickerV
         return KickerView(position=tuple(float(v) for v in pos), facing=RUNUP_FACING, run_up=t,
                           primary=side.primary, mood=mood, look=look)
     walked = min(WALK_DISTANCE, WALK_SPEED * (since - FOLLOW_THROUGH))
+    mood_age = since - FOLLOW_THROUGH - CELEBRATE_AFTER / WALK_SPEED
     if walked < CELEBRATE_AFTER:
-        mood = ""  # arms up only once he is off the line to the goal
+        mood, mood_age = "", 0.0  # arms up only once he is off the line to the goal
     # away from the side he shot at: the result camera closes in on that side of the goal
     way = WALK_AWAY.copy()  # toward -x for a shot to the right or the middle ...
     if kick.shot is not None and kick.shot.aim_x < 0.0:
         way[0] = -way[0]  # ... toward +x for one to the left
     pos = RUNUP_END + way * walked
-    # strides while he moves (run_up below bodies.KICK_START runs), standing once he is there
-    stride = 0.0 if walked >= WALK_DISTANCE else (walked / 1.6) % 0.82
+    # the walk-away clip's strides while he moves (game.anim.kicker), standing once he is there
+    arrived = walked >= WALK_DISTANCE
+    stride = 0.0 if arrived else walked / 1.6
     facing = math.atan2(way[0], -way[2])
     return KickerView(position=tuple(float(v) for v in pos), facing=facing, run_up=stride,
-                      primary=side.primary, mood=mood, look=look)
+                      primary=side.primary, mood=mood, look=look,
+                      action="stand" if arrived else "walk_away", mood_age=max(mood_age, 0.0))
 
 
 PUSH_IN = 0.9  # s the camera takes to close in on the decision

@@ -57,8 +57,10 @@ def test_a_tall_keepers_jump_reaches_the_crossbar():
     top = max(float((c[hands, 1] + c[hands, 6]).max()) for _, c, _ in frames)
     assert top > GOAL_HEIGHT + 0.1
     assert top < GOAL_HEIGHT + 1.0  # a jump, not a flight
-    assert frames[-1][1][head, 1] == pytest.approx(fly(KeeperSpec(2.0, 0.9), "none")[0][1][
-        head, 1])  # and he lands back on his feet
+    standing = fly(KeeperSpec(2.0, 0.9), "none")
+    assert frames[-1][2][1] == standing[0][2][1]  # and he lands back on his feet
+    # in his ready stance again: its bounce moves the head by a couple of centimetres
+    assert frames[-1][1][head, 1] == pytest.approx(standing[0][1][head, 1], abs=0.03)
 
 
 def test_a_dive_at_the_strike_saves_a_low_shot_to_the_corner_but_not_the_top_corner():

@@ -9,12 +9,24 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from game.anim import keeper as keeper_clips
+from game.anim import kicker as kicker_clips
+from game.anim import sample
 from game.content import load_content
 from game.frame import BodyLook, BodyView, KickerView
 from game.physics import KeeperSpec
-from game.physics.keeper import PART_NAMES, KeeperBody
+from game.physics.keeper import PART_NAMES, PUSH_TIME, KeeperBody
 from game.render.bodies import kicker_parts
-from game.render.skinning import KEEPER_FORWARD, body_mesh, figure, figures_of, part_sizes, skin
+from game.render.skinning import (
+    KEEPER_FORWARD,
+    body_mesh,
+    figure,
+    figures_of,
+    kicker_look,
+    part_kind,
+    part_sizes,
+    skin,
+)
 from game.states.scene import body_look
 
 DT = 1.0 / 60.0
@@ -41,15 +53,18 @@ def poses(spec: KeeperSpec, dive: str, scale: float = 1.0):
         yield body.state, body.capsules.copy()
 
 
-def outside_parts(capsules: np.ndarray, look: BodyLook, mesh=None) -> list[str]:
+def outside_parts(capsules: np.ndarray, look: BodyLook, mesh=None,
+                  names: tuple[str, ...] = PART_NAMES) -> list[str]:
     """Parts whose capsule pokes out of the bounds of its own mesh part, as drawn (by the
-    mesh the game makes, or `mesh`)."""
-    shape = figure(capsules, PART_NAMES, look, KEEPER_FORWARD)
+    mesh the game makes, or `mesh`); parts the mesh has no shape for are skipped."""
+    shape = figure(capsules, names, look, KEEPER_FORWARD)
     mesh = mesh or shape.mesh
     world = skin(mesh, shape.bones)
     part = mesh.bone_of_vertex
     bad = []
-    for i, name in enumerate(PART_NAMES):
+    for i, name in enumerate(names):
+        if part_kind(name) in (None, "hair"):
+            continue
         a, b, r = capsules[i, 0:3], capsules[i, 3:6], capsules[i, 6]
         lo, hi = np.minimum(a, b) - r, np.maximum(a, b) + r
         v = world[part == i]
@@ -143,29 +158,67 @@ def test_every_part_is_wound_outward_so_culling_drops_its_far_side():
         assert volume[part == i].sum() > 0, name
 
 
-def test_a_keeper_throws_his_arms_up_after_a_save_and_drops_them_after_a_goal():
-    from dataclasses import replace as with_
+def clip_poses(spec: KeeperSpec, scale: float = 1.0):
+    """Every keeper clip (game.anim.keeper.CLIPS) sampled over its length, each laid over a
+    standing, a flying and a lying keeper: every pose a clip can give, with his own push-off
+    and flight times."""
+    bases = []
+    for kind, seconds in (("none", 0.0), ("right", 0.35), ("high_left", 0.3), ("left", 1.5)):
+        body = KeeperBody(spec)
+        body.scale = scale
+        body.dive(kind, 0.0)
+        t = 0.0
+        while t < seconds:
+            body.update(t, DT, None)
+            t += DT
+        bases.append(body)
+    for clip in keeper_clips.CLIPS.values():
+        for body in bases:
+            durations = {"push": PUSH_TIME, "flight": body.flight_time or 0.5}
+            for t in np.linspace(0.0, clip.length(durations), 9):
+                yield clip.name, body.pose(sample(clip, float(t), durations))
 
-    from game.render.bodies import MOOD_TIME, mood_posed
 
-    caps = KeeperBody(KeeperSpec()).capsules.copy()
-    body = BodyView(caps, PART_NAMES, (0, 0, 0), (0, 0, 0))
-    assert mood_posed(body) is body  # before the decision: physics' pose, untouched
-    assert mood_posed(with_(body, mood="celebrate", mood_age=0.0)).capsules is caps
-    head = caps[PART_NAMES.index("head"), 1]
-    shoulders = caps[PART_NAMES.index("torso"), 4]
-    hands = [PART_NAMES.index("hand_l"), PART_NAMES.index("hand_r")]
-    assert np.all(caps[hands, 1] < shoulders)  # the ready stance: hands low
-    up = mood_posed(with_(body, mood="celebrate", mood_age=MOOD_TIME)).capsules
-    assert np.all(up[hands, 1] > head) and np.all(up[hands, 4] > head)
-    assert up[hands[0], 0] > up[hands[1], 0]  # a V: his left hand on his left (+x)
-    halfway = mood_posed(with_(body, mood="celebrate", mood_age=MOOD_TIME / 2)).capsules
-    assert np.all(caps[hands, 1] < halfway[hands, 1]) and np.all(halfway[hands, 1] < up[hands, 1])
-    down = mood_posed(with_(body, mood="slump", mood_age=2 * MOOD_TIME)).capsules
-    assert np.all(down[hands, 1] < caps[hands, 1])  # hanging lower than in his stance
-    assert down[PART_NAMES.index("head"), 1] < head
-    look = BodyLook(bulk=1.0)
-    assert outside_parts(up, look) == [] and outside_parts(down, look) == []
+def reacting_poses(spec: KeeperSpec, scale: float = 1.0):
+    """A whole kick as the state picks the clips: dive, a parry, lie, get up, react."""
+    for mood, kind in (("saved", "right"), ("goal", "high_left"), ("saved", "up")):
+        body = KeeperBody(spec)
+        body.scale = scale
+        body.dive(kind, 0.0)
+        t = 0.0
+        for i in range(150):
+            if i == 30:
+                body.touched("parry", t)
+            if i == 50:
+                body.react(mood, t)
+            body.update(t, DT, None)
+            t += DT
+            yield body.body_track.clip.name, body.capsules.copy()
+
+
+@pytest.mark.parametrize("height", [1.60, 1.88, 2.10])
+def test_every_capsule_lies_inside_its_mesh_part_in_every_clip(height):
+    spec = KeeperSpec(height=height, reach=0.55 + (height - 1.6))
+    look = BodyLook(hair="bald", bulk=1.0)
+    seen = set()
+    for name, caps in list(clip_poses(spec)) + list(reacting_poses(spec)):
+        seen.add(name)
+        assert outside_parts(caps, look) == [], name
+    assert seen == set(keeper_clips.CLIPS)
+
+
+def test_the_kickers_mesh_holds_his_capsules_in_every_clip():
+    for clip in kicker_clips.CLIPS.values():
+        for t in np.linspace(0.0, clip.length(), 9):
+            for mood in ("", "celebrate", "slump"):
+                action = {"walk_away": "walk_away", "stand": "stand"}.get(clip.name, "")
+                run_up = float(t) + {"strike": kicker_clips.KICK_START,
+                                     "follow_through": 1.0}.get(clip.name, 0.0)
+                view = KickerView((0.0, 0.0, 12.0), 0.3, run_up, mood=mood, action=action,
+                                  mood_age=float(t))
+                rows, names = kicker_parts(view)
+                caps = rows[:, :7].astype(np.float64)
+                assert outside_parts(caps, kicker_look(view), names=names) == [], clip.name
 
 
 @pytest.mark.parametrize("dive", ["none", "left", "up"])
@@ -179,3 +232,13 @@ def test_every_capsule_lies_inside_its_loaded_glb_part_pose_by_pose(dive):
         for scale in (1.0, 1.3):
             for _, caps in poses(KeeperSpec(**character.keeper_numbers()), dive, scale):
                 assert outside_parts(caps, look) == [], (character.id, scale)
+
+
+def test_every_capsule_lies_inside_its_loaded_glb_part_in_every_clip():
+    content = load_content()
+    for character in content.characters.values():
+        look = body_look(character, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
+        spec = KeeperSpec(**character.keeper_numbers())
+        for scale in (1.0, 1.3):
+            for name, caps in list(clip_poses(spec, scale)) + list(reacting_poses(spec, scale)):
+                assert outside_parts(caps, look) == [], (character.id, scale, name)
