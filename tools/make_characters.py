@@ -5,10 +5,12 @@ Run from the repository root: `python tools/make_characters.py [--output DIR]`. 
 data/characters/ is stood up as physics poses him at rest (game.physics.keeper), dressed as the
 game dresses a character without a model (game.render.skinning: build, hair, headgear, kit
 from the YAML) and written as models/ID.glb (game.content.models.write_glb): metres, +y up,
-facing +z, one joint at each end of each body part. The same YAML gives the same bytes, so
-tests rebuild into a temporary folder and compare. Each character's YAML names its file
-(`model: models/ID.glb`); the game loads that, and the generated body stands in when it is
-wrong.
+facing +z, one joint at each end of each body part, each vertex's kit part in `_KIT` (the game
+paints shirt, shorts, socks, gloves, skin and hair from the YAML when it loads the model, so a
+changed colour needs no rebuild; COLOR_0 keeps the colours it was built in). The same YAML
+gives the same bytes, so tests rebuild into a temporary folder and compare. Each character's
+YAML names its file (`model: models/ID.glb`); the game loads that, and the generated body stands
+in when it is wrong.
 """
 
 from __future__ import annotations
@@ -30,10 +32,11 @@ def character_glb(character) -> bytes:
     from game.physics import KeeperSpec
     from game.physics.keeper import PART_NAMES, KeeperBody
     from game.render.skinned_model import model_of_mesh
-    from game.render.skinning import body_mesh, part_sizes
+    from game.render.skinning import body_mesh, kit_slots, part_sizes
     from game.states.scene import body_look
 
-    caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).capsules.copy()
+    # the bind pose: physics' bare pose, without the ready stance's clip (game.anim.keeper)
+    caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).pose({})
     torso = PART_NAMES.index("torso")
     for axis in (0, 2):  # stood at the origin, feet on the ground (y = 0)
         caps[:, [axis, axis + 3]] -= caps[torso, axis]
@@ -42,7 +45,7 @@ def character_glb(character) -> bytes:
     sizes = part_sizes(caps, PART_NAMES)
     mesh = body_mesh(look, PART_NAMES, sizes)
     model, nodes = model_of_mesh(mesh, caps, PART_NAMES, skeleton_joints(),
-                                 [s[0] for s in sizes])
+                                 [s[0] for s in sizes], kit_slots(look, PART_NAMES, sizes))
     return write_glb(model, nodes, GENERATOR)
 
 

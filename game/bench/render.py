@@ -18,7 +18,9 @@ Reports
 - cpu_ms_median and cpu_ms_p95 of the same per-frame numbers (a mean can hide slow frames);
 - draw_calls per frame (and for a frame drawn as a moving camera draws it, stadium live);
 - skinned_vertices and bones: the skinned bodies' vertices and bone matrices in a frame (the
-  keeper and the kicker, one draw: game.render.skinning);
+  keeper and the kicker, one draw: game.render.skinning), dressed as a match dresses them:
+  Titan in goal and Frost kicking, from their YAML looks and shipped .glb models, the keeper
+  posed by physics and his clips, the kicker by his (run-up, strike, follow-through, looped);
 - cpu_ms_moving_camera and fps_moving_camera: a further --moving-frames frames drawn as a
   moving camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
@@ -62,18 +64,29 @@ def _sample_simulation(frame):
     return step, "sample flags (--no-physics)"
 
 
+KEEPER, KICKER = "titan", "frost"  # the shipped characters the bench's bodies are
+
+
 def _physics_simulation(frame, preset: str):
+    from dataclasses import replace
+
+    from game.content import load_content
     from game.frame import BodyView, ClothView
     from game.physics import KeeperSpec, Shot
     from game.physics.scene import compose_world
     from game.scenes import default_scenes
     from game.states.backdrop import watch
+    from game.states.scene import body_look
 
+    # the bodies as a match draws them (game.states.scene.side_look): the shipped characters'
+    # looks, their glTF models (data/models/*.glb) included, the keeper with his own numbers
+    characters = load_content().characters
+    keeper_char, kicker_char = characters[KEEPER], characters[KICKER]
     # the world a match kick gets (game.match.session.make_world): the match scene's parts,
     # sleeping and culling, here with a 3 m/s crosswind so the cloths stay busy
     world = compose_world(default_scenes().get("match"), preset=preset,
-                          keeper=KeeperSpec(1.88, 0.8, 4.0, 6.0, 0.2), wind=(3.0, 0.0, 0.6),
-                          seed=0)
+                          keeper=KeeperSpec(**keeper_char.keeper_numbers()),
+                          wind=(3.0, 0.0, 0.6), seed=0)
     watch(world, frame.camera)  # culling sees what this camera sees, as in a match
     cloths = [ClothView(name="net", positions=world.net.positions,
                         triangles=world.net.triangles)]
@@ -84,7 +97,10 @@ def _physics_simulation(frame, preset: str):
     frame.cloths = cloths
     keeper = frame.keepers[0]
     frame.keepers = [BodyView(capsules=world.keeper_capsules, names=world.keeper_part_names,
-                              primary=keeper.primary, secondary=keeper.secondary)]
+                              primary=keeper.primary, secondary=keeper.secondary,
+                              look=body_look(keeper_char, keeper.primary, keeper.secondary))]
+    kicker = replace(frame.kicker, look=body_look(kicker_char, frame.kicker.primary,
+                                                  frame.kicker.primary))
     state = {"n": 0, "shot": 0}
 
     def new_kick() -> None:
@@ -105,6 +121,9 @@ def _physics_simulation(frame, preset: str):
         frame.ball.position = world.ball_position
         frame.ball.orientation = world.ball_orientation
         frame.keepers[0].capsules = world.keeper_capsules
+        frame.keepers[0].state = world.keeper_state
+        # the kicker runs up, strikes and follows through again and again (his clips)
+        frame.kicker = replace(kicker, run_up=(state["n"] * FRAME_DT / 1.2) % 1.4)
         frame.time += FRAME_DT
 
     return step, f"match scene world, game.physics ({preset})"

@@ -36,6 +36,13 @@ MAX_TRIANGLES = 8000
 MIN_TORSO = 0.05  # m from the torso joint to its tip: what the model's scale is read from
 GLB_MAGIC = b"glTF"
 DEFAULT_COLOUR = (0.7, 0.7, 0.7)  # a primitive with no COLOR_0 and no material colour
+# The kit parts a vertex may wear, painted at load time from the character's YAML colours
+# (docs/MODDING.md, "Models"): the vertex attribute KIT_ATTRIBUTE (a SCALAR of whole numbers,
+# float as written here or an integer type: an index in KIT_SLOTS, NO_KIT: keep the file's
+# colour), or else a primitive's material named after one.
+KIT_SLOTS = ("shirt", "shorts", "socks", "gloves", "skin", "hair")
+KIT_ATTRIBUTE = "_KIT"
+NO_KIT = 255
 
 _COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
                5126: np.float32}
@@ -58,7 +65,8 @@ class Model:
     positions, normals, colours: (V, 3) float32, metres and 0..1; joints: (V, 4) indices into
     `joint_names` (skeleton_joints() order: pairs of NAME, NAME_tip); weights: (V, 4) float32;
     triangles: (T, 3) uint32; inverse_binds: (J, 4, 4) float32, one a joint of `joint_names`
-    (row-major here; glTF stores them column-major).
+    (row-major here; glTF stores them column-major); kit: (V,) int8, the KIT_SLOTS part each
+    vertex wears (-1: its own colour), or None when the file names none.
     """
 
     positions: np.ndarray
@@ -69,6 +77,7 @@ class Model:
     triangles: np.ndarray
     joint_names: tuple[str, ...]
     inverse_binds: np.ndarray
+    kit: np.ndarray | None = None
 
     def bind_positions(self) -> np.ndarray:
         """(J, 3) where each joint sits in the bind pose (the inverse bind's inverse)."""
@@ -170,7 +179,7 @@ def _checked(gltf: pygltflib.GLTF2, blob: bytes) -> Model:
                              f"{MAX_TRIANGLES}")
     if not parts:
         raise ModelError("the skinned mesh has no primitives")
-    arrays: dict[str, list[np.ndarray]] = {k: [] for k in ("p", "n", "c", "j", "w", "t")}
+    arrays: dict[str, list[np.ndarray]] = {k: [] for k in ("p", "n", "c", "j", "w", "t", "k")}
     base = 0
     for primitive, vertices in parts:
         a = primitive.attributes
@@ -186,6 +195,7 @@ def _checked(gltf: pygltflib.GLTF2, blob: bytes) -> Model:
         if j.size and (j.min() < 0 or j.max() >= len(names)):
             raise ModelError("JOINTS_0 names a joint the skin does not have")
         c = _colour(gltf, blob, primitive, vertices)
+        arrays["k"].append(_kit(gltf, blob, primitive, vertices))
         arrays["p"].append(p)
         arrays["n"].append(n)
         arrays["c"].append(c)
@@ -203,14 +213,17 @@ def _checked(gltf: pygltflib.GLTF2, blob: bytes) -> Model:
     if np.any(weights.sum(axis=1) <= 1e-6):
         first = int(np.argmax(weights.sum(axis=1) <= 1e-6))
         raise ModelError(f"vertex {first} has no weight on a skeleton joint")
+    kit = np.concatenate(arrays["k"]).astype(np.int8)
+    kit = kit if np.any(kit >= 0) else None
     out = Model(positions=positions, normals=np.concatenate(arrays["n"]).astype(np.float32),
                 colours=np.concatenate(arrays["c"]).astype(np.float32),
                 joints=np.maximum(mapped, 0).astype(np.uint16), weights=weights,
                 triangles=np.concatenate(arrays["t"]).astype(np.uint32), joint_names=wanted,
-                inverse_binds=binds[order].astype(np.float32))
+                inverse_binds=binds[order].astype(np.float32), kit=kit)
     for array in (out.positions, out.normals, out.colours, out.joints, out.weights,
-                  out.triangles, out.inverse_binds):
-        array.flags.writeable = False
+                  out.triangles, out.inverse_binds, out.kit):
+        if array is not None:
+            array.flags.writeable = False
     return out
 
 
@@ -271,6 +284,27 @@ def _colour(gltf: pygltflib.GLTF2, blob: bytes, primitive, vertices: int) -> np.
     return np.tile(np.clip(np.asarray(colour, dtype=np.float32), 0.0, 1.0), (vertices, 1))
 
 
+def _kit(gltf: pygltflib.GLTF2, blob: bytes, primitive, vertices: int) -> np.ndarray:
+    """Per-vertex kit slots (KIT_SLOTS index, -1: none): the KIT_ATTRIBUTE, else the whole
+    primitive's when its material is named after a kit part."""
+    index = getattr(primitive.attributes, KIT_ATTRIBUTE, None)
+    if index is not None:
+        raw = _accessor(gltf, blob, index, "SCALAR", KIT_ATTRIBUTE, vertices)
+        if not np.all(np.isfinite(raw)) or np.any(raw != np.round(raw)):
+            raise ModelError(f"{KIT_ATTRIBUTE} must be whole numbers")
+        values = raw[:, 0].astype(np.int64)
+        bad = values[(values != NO_KIT) & ((values < 0) | (values >= len(KIT_SLOTS)))]
+        if len(bad):
+            raise ModelError(f"{KIT_ATTRIBUTE} value {int(bad[0])} names no kit part (0 to "
+                             f"{len(KIT_SLOTS) - 1}: {', '.join(KIT_SLOTS)}; {NO_KIT}: none)")
+        return np.where(values == NO_KIT, -1, values).astype(np.int8)
+    slot = -1
+    if primitive.material is not None:
+        name = str(_item(gltf.materials, primitive.material, "material").name or "").lower()
+        slot = KIT_SLOTS.index(name) if name in KIT_SLOTS else -1
+    return np.full(vertices, slot, dtype=np.int8)
+
+
 # -- writing ---------------------------------------------------------------------------------
 
 def _quaternion(r: np.ndarray) -> list[float]:
@@ -329,6 +363,10 @@ def write_glb(model: Model, bind_nodes: np.ndarray, generator: str) -> bytes:
         COLOR_0=add(model.colours, "VEC3", 5126, vertex),
         JOINTS_0=add(model.joints, "VEC4", 5123, vertex),
         WEIGHTS_0=add(model.weights, "VEC4", 5126, vertex))
+    if model.kit is not None:
+        kit = np.asarray(model.kit, dtype=np.int64)
+        setattr(attributes, KIT_ATTRIBUTE,
+                add(np.where(kit < 0, NO_KIT, kit).reshape(-1, 1), "SCALAR", 5126, vertex))
     indices = add(model.triangles.reshape(-1, 1), "SCALAR", 5125, index)
     binds = add(np.asarray(model.inverse_binds).transpose(0, 2, 1).reshape(-1, 16), "MAT4", 5126)
     joints = len(model.joint_names)

@@ -441,55 +441,34 @@ class KeeperBody:
         rot = self.rotation()
         arm_len = float(t["arm_r_len"])
         hand_r = float(t["hand_rad"])
-        size = self.spec.height / 1.88  # the clips' metres are a 1.88 m keeper's
-        lean, nod = c.get("lean", 0.0), c.get("nod", 0.0)
-        head, torso_a, torso_b = t["head_c"], t["torso_a"], t["torso_b"]
-        shoulders = [t["shoulder_l"], t["shoulder_r"]]
-        if lean != 0.0 or nod != 0.0:  # the trunk pitches about the pelvis, the head on it
-            torso_a, torso_b = _pitch(torso_a, lean), _pitch(torso_b, lean)
-            top = t["torso_b"]
-            head = _pitch(top + _pitch(t["head_c"] - top, nod), lean)
-            shoulders = [_pitch(p, lean) for p in shoulders]
-        arms = c.get("arms", 0.0)
-        span = (arm_len - hand_r) * math.cos(0.5 * c.get("elbow", 0.0))
-        pts = []
-        for i, side in enumerate((1.0, -1.0)):
-            d = self.arm_dirs[i]
-            if arms != 0.0:
-                want = arm_direction(side, c.get("raise_", 0.0))
-                want[2] += c.get("forward", 0.0)
-                want = want / np.linalg.norm(want)
-                d = (1.0 - arms) * d + arms * want
-                d = d / max(float(np.linalg.norm(d)), 1e-9)
-            sh = shoulders[i]
-            pts.append((sh, sh + d * span))
-        (sl, hl), (sr, hr) = pts
-        ankles = []
-        for hip, ankle, side in ((t["hip_l"], t["ankle_l"], "l"), (t["hip_r"], t["ankle_r"], "r")):
-            out, fwd = c.get("hip_out_" + side, 0.0), c.get("hip_fwd_" + side, 0.0)
-            knee = c.get("knee_" + side, 0.0)
-            if out == 0.0 and fwd == 0.0 and knee == 0.0:
-                ankles.append(ankle)
-                continue
-            leg = ankle - hip
-            turn = out if side == "l" else -out  # outward: his left leg toward +x
-            co, so = math.cos(turn), math.sin(turn)
-            x, y = leg[0] * co - leg[1] * so, leg[0] * so + leg[1] * co
-            cf, sf = math.cos(fwd), math.sin(fwd)
-            y, z = y * cf + leg[2] * sf, -y * sf + leg[2] * cf  # forward: toward +z
-            ankles.append(hip + np.array([x, y, z]) * math.cos(0.5 * knee))
-        a = np.array([
-            head, torso_a, sl, sr, hl, hr, t["hip_l"], t["hip_r"],
-        ])
-        b = np.array([
-            head, torso_b, hl, hr, hl, hr, ankles[0], ankles[1],
-        ])
+        # rows: head, torso, arm_l, arm_r, hand_l, hand_r, leg_l, leg_r (arms filled below)
+        a = np.array([t["head_c"], t["torso_a"], t["shoulder_l"], t["shoulder_r"],
+                      t["shoulder_l"], t["shoulder_r"], t["hip_l"], t["hip_r"]])
+        b = np.array([t["head_c"], t["torso_b"], t["shoulder_l"], t["shoulder_r"],
+                      t["shoulder_l"], t["shoulder_r"], t["ankle_l"], t["ankle_r"]])
+        if c:
+            self._articulate(c, a, b)
+        span = (arm_len - hand_r) * math.cos(0.5 * c.get("elbow", 0.0)) if c else \
+            arm_len - hand_r
+        dirs = self.arm_dirs
+        arms = c.get("arms", 0.0) if c else 0.0
+        if arms != 0.0:  # the clip's arms over the ones physics steers
+            want = np.array([arm_direction(1.0, c.get("raise_", 0.0)),
+                             arm_direction(-1.0, c.get("raise_", 0.0))])
+            want[:, 2] += c.get("forward", 0.0)
+            want /= np.sqrt(np.einsum("ij,ij->i", want, want))[:, None]
+            dirs = (1.0 - arms) * dirs + arms * want
+            dirs = dirs / np.maximum(np.sqrt(np.einsum("ij,ij->i", dirs, dirs)), 1e-9)[:, None]
+        hands = a[2:4] + dirs * span
+        b[2:4] = hands
+        a[4:6] = hands
+        b[4:6] = hands
         radii = np.array([t["head_r"], t["torso_r"], t["arm_rad"], t["arm_rad"], hand_r, hand_r,
                           t["leg_r"], t["leg_r"]], dtype=np.float64)
         pelvis = self.pelvis
-        drop = c.get("drop", 0.0)
-        if drop != 0.0:
-            pelvis = pelvis - np.array([0.0, drop * size * s, 0.0])
+        drop = c.get("drop", 0.0) if c else 0.0
+        if drop != 0.0:  # the clips' metres are a 1.88 m keeper's
+            pelvis = pelvis - np.array([0.0, drop * self.spec.height / 1.88 * s, 0.0])
         caps = np.empty((len(PART_NAMES), 7))
         caps[:, 0:3] = (a * s) @ rot.T + pelvis
         caps[:, 3:6] = (b * s) @ rot.T + pelvis
@@ -499,11 +478,39 @@ class KeeperBody:
         np.maximum(caps[:, 4], caps[:, 6], out=caps[:, 4])
         return caps
 
+    def _articulate(self, c: dict[str, float], a: np.ndarray, b: np.ndarray) -> None:
+        """The clip's trunk, head and legs on the body-frame rows of `pose` (in place): the
+        trunk pitches about the pelvis with the head nodding on it, each leg swings out and
+        forward from its hip and its knee bend shortens it."""
+        lean, nod = c.get("lean", 0.0), c.get("nod", 0.0)
+        if lean != 0.0 or nod != 0.0:
+            top = b[1].copy()
+            head = top + (a[0] - top) @ _pitch(nod).T
+            a[0] = b[0] = head
+            pitched = _pitch(lean).T
+            a[:4] = a[:4] @ pitched  # head, torso's foot, the shoulders
+            b[:2] = b[:2] @ pitched
+        for row, side in ((6, "l"), (7, "r")):
+            out, fwd = c.get("hip_out_" + side, 0.0), c.get("hip_fwd_" + side, 0.0)
+            knee = c.get("knee_" + side, 0.0)
+            if out == 0.0 and fwd == 0.0 and knee == 0.0:
+                continue
+            lx, ly, lz = (float(v) for v in b[row] - a[row])
+            turn = out if side == "l" else -out  # outward: his left leg toward +x
+            co, so = math.cos(turn), math.sin(turn)
+            x, y = lx * co - ly * so, lx * so + ly * co
+            cf, sf = math.cos(fwd), math.sin(fwd)
+            y, z = y * cf + lz * sf, -y * sf + lz * cf  # forward: toward +z
+            k = math.cos(0.5 * knee)
+            b[row, 0] = a[row, 0] + x * k
+            b[row, 1] = a[row, 1] + y * k
+            b[row, 2] = a[row, 2] + z * k
 
-def _pitch(p: np.ndarray, angle: float) -> np.ndarray:
-    """A body-frame point turned `angle` about the x axis, its top toward +z (the kicker)."""
+
+def _pitch(angle: float) -> np.ndarray:
+    """The rotation by `angle` about the body's x axis that tips +y toward +z (the kicker)."""
     c, s = math.cos(angle), math.sin(angle)
-    return np.array([p[0], p[1] * c - p[2] * s, p[1] * s + p[2] * c])
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
 def crossing_point(position: np.ndarray, velocity: np.ndarray, z: float

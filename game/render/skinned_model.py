@@ -17,7 +17,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from game.render.skinning import VERTEX_FLOATS, Mesh, _layout, bone_matrices, skin
+from game.render.skinning import VERTEX_FLOATS, Mesh, _layout, bone_matrices, kit_painted, skin
 
 FRONT = (0.0, 0.0, 1.0)  # a model faces +z (glTF's front, and the keeper's)
 
@@ -98,6 +98,17 @@ def mesh_from_model(model, names: tuple[str, ...], sizes: tuple) -> tuple[Mesh, 
     return Mesh(verts, tris, names), lengths
 
 
+@lru_cache(maxsize=32)
+def painted_model_mesh(look, names: tuple[str, ...], sizes: tuple) -> tuple[Mesh, np.ndarray]:
+    """mesh_from_model for `look.model`, its kit parts painted in the look's colours (the
+    character's YAML, read at run time: a changed shirt needs no rebuilt .glb); a model that
+    names no kit parts keeps its own colours."""
+    mesh, lengths = mesh_from_model(look.model, names, sizes)
+    if look.model.kit is None:
+        return mesh, lengths
+    return kit_painted(mesh, look.model.kit, look), lengths
+
+
 def _rigid_inverse(m: np.ndarray) -> np.ndarray:
     """Inverses of rotation-and-translation matrices, by transposing (no LAPACK, whose last
     bits may differ from machine to machine: the shipped files are compared byte for byte)."""
@@ -110,12 +121,14 @@ def _rigid_inverse(m: np.ndarray) -> np.ndarray:
 
 
 def model_of_mesh(mesh: Mesh, capsules: np.ndarray, names: tuple[str, ...],
-                  joint_names: tuple[str, ...], rest_lengths: np.ndarray):
+                  joint_names: tuple[str, ...], rest_lengths: np.ndarray,
+                  kit: np.ndarray | None = None):
     """`mesh` (made for `rest_lengths`, torso radii) posed on `capsules` as a bind-pose model
     for the skeleton `joint_names`, and the (J, 4, 4) bind matrices of its joint nodes.
 
     Each part's second end is moved to where the mesh's length ends, so at bind a part's two
-    bones agree and a vertex's place does not depend on its weights."""
+    bones agree and a vertex's place does not depend on its weights. `kit` (skinning.kit_slots)
+    is written with it, so the game paints those vertices from the YAML at load time."""
     from game.content.models import Model  # the file format's arrays (no GL, no pygame)
 
     caps = np.asarray(capsules, dtype=np.float64)[:, :7].copy()
@@ -145,5 +158,6 @@ def model_of_mesh(mesh: Mesh, capsules: np.ndarray, names: tuple[str, ...],
                   colours=mesh.vertices[:, 6:9].astype(np.float32), joints=joints,
                   weights=weights, triangles=np.asarray(mesh.triangles, dtype=np.uint32),
                   joint_names=tuple(joint_names),
-                  inverse_binds=_rigid_inverse(nodes).astype(np.float32))
+                  inverse_binds=_rigid_inverse(nodes).astype(np.float32),
+                  kit=None if kit is None else np.asarray(kit, dtype=np.int8))
     return model, nodes

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -355,6 +355,47 @@ def body_mesh(look: BodyLook, names: tuple[str, ...],
     return b.mesh(names)
 
 
+def _sentinel(slot: int) -> tuple[float, float, float]:
+    """A colour no kit wears (exact in float32) that stands for kit slot `slot`."""
+    return (0.5, 0.25, (slot + 1) / 16.0)
+
+
+@lru_cache(maxsize=32)
+def kit_slots(look: BodyLook, names: tuple[str, ...],
+              sizes: tuple[tuple[float, float], ...]) -> np.ndarray:
+    """(V,) int8: which kit part (game.content.models.KIT_SLOTS) each vertex of
+    body_mesh(look, names, sizes) wears, -1 for none (boots): the same body built in colours
+    that stand for the slots, read back vertex by vertex."""
+    from game.content.models import KIT_SLOTS
+
+    coded = replace(look, **{slot if slot != "hair" else "hair_colour": _sentinel(i)
+                             for i, slot in enumerate(KIT_SLOTS)}, model=None)
+    colours = body_mesh(coded, names, sizes).vertices[:, 6:9]
+    out = np.full(len(colours), -1, dtype=np.int8)
+    for i in range(len(KIT_SLOTS)):
+        out[np.all(colours == np.asarray(_sentinel(i), dtype=np.float32), axis=1)] = i
+    out.flags.writeable = False
+    return out
+
+
+def look_colours(look: BodyLook) -> np.ndarray:
+    """(len(KIT_SLOTS), 3) the look's colour for each kit slot."""
+    from game.content.models import KIT_SLOTS
+
+    return np.array([getattr(look, slot if slot != "hair" else "hair_colour")
+                     for slot in KIT_SLOTS], dtype=np.float32)
+
+
+def kit_painted(mesh: Mesh, kit: np.ndarray, look: BodyLook) -> Mesh:
+    """`mesh` with each vertex of a kit slot (kit[v] >= 0) in the look's colour for it."""
+    verts = mesh.vertices.copy()
+    kit = np.asarray(kit)
+    on = kit >= 0
+    verts[on, 6:9] = look_colours(look)[kit[on]]
+    verts.flags.writeable = False
+    return Mesh(verts, mesh.triangles, mesh.names)
+
+
 def skin(mesh: Mesh, bones: np.ndarray) -> np.ndarray:
     """(V, 3) world positions: SKIN_VERT's sum on the CPU (tests, tools)."""
     v = mesh.vertices.astype(np.float64)
@@ -415,10 +456,10 @@ def look_mesh(look: BodyLook, names: tuple[str, ...], sizes: tuple,
     lengths): the look's glTF model (game.render.skinned_model) when it has joints for every
     part, else the generated body for `sizes` (the kicker's legs are not a keeper's)."""
     if getattr(look, "model", None) is not None:
-        from game.render.skinned_model import NoSkeleton, mesh_from_model
+        from game.render.skinned_model import NoSkeleton, painted_model_mesh
 
         try:
-            return mesh_from_model(look.model, names, sizes)
+            return painted_model_mesh(look, names, sizes)
         except NoSkeleton:
             pass
     return body_mesh(look, names, sizes), lengths

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import shutil
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -15,11 +16,19 @@ from game.content import load_content
 from game.content.__main__ import main as content_main
 from game.content.fields import shown_path
 from game.content.loader import DATA_DIR
-from game.content.models import SKELETON_PARTS, parse_glb, read_model, skeleton_joints, write_glb
+from game.content.models import (
+    KIT_SLOTS,
+    SKELETON_PARTS,
+    ModelError,
+    parse_glb,
+    read_model,
+    skeleton_joints,
+    write_glb,
+)
 from game.physics import KeeperSpec
 from game.physics.keeper import PART_NAMES, KeeperBody
-from game.render.skinned_model import mesh_from_model, model_of_mesh
-from game.render.skinning import KEEPER_FORWARD, body_mesh, figure, part_sizes
+from game.render.skinned_model import mesh_from_model, model_of_mesh, painted_model_mesh
+from game.render.skinning import KEEPER_FORWARD, body_mesh, figure, kit_slots, part_sizes
 from game.states.scene import body_look
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -74,8 +83,74 @@ def test_every_shipped_keeper_is_drawn_from_his_glb():
         assert look.model is character.body_model is not None
         caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).capsules.copy()
         drawn = figure(caps, PART_NAMES, look, KEEPER_FORWARD).mesh
-        loaded, _ = mesh_from_model(look.model, PART_NAMES, part_sizes(caps, PART_NAMES))
-        assert drawn is loaded
+        sizes = part_sizes(caps, PART_NAMES)
+        loaded, _ = mesh_from_model(look.model, PART_NAMES, sizes)
+        assert drawn is painted_model_mesh(look, PART_NAMES, sizes)[0]
+        assert np.array_equal(drawn.vertices[:, :6], loaded.vertices[:, :6])
+        assert np.array_equal(drawn.triangles, loaded.triangles)
+
+
+def test_a_glb_carries_each_vertexs_kit_part_and_reads_it_back():
+    content = load_content()
+    gale = content.characters["gale"]
+    look = body_look(gale, (1, 0, 0), (0, 1, 0))
+    assert look.model.kit is not None
+    caps = KeeperBody(KeeperSpec(**gale.keeper_numbers())).pose({})
+    sizes = part_sizes(caps, PART_NAMES)
+    generated = kit_slots(replace(look, model=None), PART_NAMES, sizes)
+    assert np.array_equal(look.model.kit, generated)  # what make_characters wrote
+    counts = np.bincount(generated + 1, minlength=len(KIT_SLOTS) + 1)
+    assert counts[0] > 0 and np.all(counts[1:5] > 20)  # boots; shirt, shorts, socks, gloves
+    # the slots name what the generated body painted there
+    mesh = body_mesh(replace(look, model=None), PART_NAMES, sizes)
+    for i, slot in enumerate(KIT_SLOTS[:4]):
+        assert np.allclose(mesh.vertices[generated == i, 6:9], getattr(look, slot))
+
+
+def test_a_modder_recolours_a_shipped_glb_from_his_yaml_without_rebuilding_it(tmp_path):
+    """The shorts (and gloves) in a character's YAML reach the .glb body at load time."""
+    folder = make_content_folder(tmp_path / "mod", characters=("titan",), powerups=())
+    yaml_file = folder / "characters" / "titan.yaml"
+    old = load_content(base_dir=folder).characters["titan"].colours
+    text = yaml_file.read_text()
+    assert text.count('shorts: "#1c1c1c"') == 1
+    yaml_file.write_text(text.replace('shorts: "#1c1c1c"', 'shorts: "#ff00cc"'))
+    titan = load_content(base_dir=folder).characters["titan"]
+    assert titan.body_model is not None and titan.colours["shorts"] != old["shorts"]
+    look = body_look(titan, (1, 0, 0), (0, 1, 0))
+    caps = KeeperBody(KeeperSpec(**titan.keeper_numbers())).capsules.copy()
+    drawn = figure(caps, PART_NAMES, look, KEEPER_FORWARD).mesh
+    kit = titan.body_model.kit
+    shorts = kit == KIT_SLOTS.index("shorts")
+    assert np.allclose(drawn.vertices[shorts, 6:9], titan.colours["shorts"], atol=1e-6)
+    assert np.allclose(drawn.vertices[kit == 0, 6:9], titan.colours["shirt"], atol=1e-6)
+    boots = kit < 0  # no kit part: the file's own colour
+    assert np.array_equal(drawn.vertices[boots, 6:9], titan.body_model.colours[boots])
+
+
+def test_a_model_without_kit_parts_keeps_its_colours_and_material_names_give_them():
+    import pygltflib
+
+    model = load_content().characters["titan"].body_model
+    data = write_glb(replace(model, kit=None), np.linalg.inv(
+        model.inverse_binds.astype(np.float64)), "test")
+    plain = parse_glb(data)
+    assert plain.kit is None
+    gltf = pygltflib.GLTF2.load_from_bytes(data)
+    gltf.materials = [pygltflib.Material(name="Shorts")]
+    gltf.meshes[0].primitives[0].material = 0
+    named = parse_glb(b"".join(gltf.save_to_bytes()))
+    assert named.kit is not None and np.all(named.kit == KIT_SLOTS.index("shorts"))
+
+
+def test_a_kit_value_that_names_no_part_is_refused():
+    model = load_content().characters["titan"].body_model
+    kit = np.array(model.kit).copy()
+    kit[3] = 9
+    data = write_glb(replace(model, kit=kit), np.linalg.inv(
+        model.inverse_binds.astype(np.float64)), "test")
+    with pytest.raises(ModelError, match="_KIT value 9 names no kit part"):
+        parse_glb(data)
 
 
 # -- the bad-model corpus --------------------------------------------------------------------

@@ -25,14 +25,18 @@ def green(px) -> np.ndarray:
     return (px[..., 1] > px[..., 0] + 50) & (px[..., 1] > px[..., 2] + 50)
 
 
-def kit(shorts=MAGENTA):
+def kit(shorts=MAGENTA, model=None):
     from game.frame import BodyLook
 
     return BodyLook(shirt=GREEN, shorts=shorts, socks=GREEN, gloves=GREEN, skin=GREEN,
-                    hair_colour=GREEN, hair="bald")
+                    hair_colour=GREEN, hair="bald", model=model)
 
 
-def test_the_shorts_colour_is_on_screen_where_the_keepers_shorts_are(renderer):
+@pytest.mark.parametrize("drawn_from", ["generated", "glb"])
+def test_the_shorts_colour_is_on_screen_where_the_keepers_shorts_are(renderer, drawn_from):
+    """The look's shorts reach the screen, from the generated body or from a shipped .glb,
+    painted by its kit parts at load time (its file was built in Titan's own colours)."""
+    from game.content import load_content
     from game.frame import BodyView
     from game.physics import KeeperSpec
     from game.physics.keeper import PART_NAMES, KeeperBody
@@ -40,9 +44,15 @@ def test_the_shorts_colour_is_on_screen_where_the_keepers_shorts_are(renderer):
 
     frame = samples.sample_frame("match", 1.0)
     frame.kicker, frame.ball, frame.hud = None, None, None
-    caps = KeeperBody(KeeperSpec(height=2.0)).capsules.copy()
+    model = None
+    spec = KeeperSpec(height=2.0)
+    if drawn_from == "glb":
+        titan = load_content().characters["titan"]
+        model, spec = titan.body_model, KeeperSpec(**titan.keeper_numbers())
+        assert model is not None and model.kit is not None
+    caps = KeeperBody(spec).capsules.copy()
     for shorts, expected in ((MAGENTA, True), (GREEN, False)):  # the same spot, other shorts
-        frame.keepers = [BodyView(caps, PART_NAMES, GREEN, GREEN, look=kit(shorts))]
+        frame.keepers = [BodyView(caps, PART_NAMES, GREEN, GREEN, look=kit(shorts, model))]
         pixels = render(renderer, frame)
         for side in ("leg_l", "leg_r"):
             hip, ankle = caps[PART_NAMES.index(side), 0:3], caps[PART_NAMES.index(side), 3:6]

@@ -19,8 +19,9 @@ def magenta(rgb) -> bool:
 
 
 def test_a_keeper_is_drawn_in_his_models_colours_not_his_kits(renderer):
-    """Titan's .glb repainted magenta: his trunk is magenta on screen; with the model taken
-    away, the generated body in his YAML kit (no magenta in it) stands in the same place."""
+    """Titan's .glb repainted magenta and naming no kit parts (so nothing is painted from the
+    YAML at load time): his trunk is magenta on screen; with the model taken away, the
+    generated body in his YAML kit (no magenta in it) stands in the same place."""
     from game.content import load_content
     from game.frame import BodyView
     from game.physics import KeeperSpec
@@ -31,7 +32,7 @@ def test_a_keeper_is_drawn_in_his_models_colours_not_his_kits(renderer):
     titan = load_content().characters["titan"]
     look = body_look(titan, (0.5, 0.5, 0.5), (0.5, 0.5, 0.5))
     painted = replace(look.model, colours=np.tile(np.float32(MAGENTA), (len(
-        look.model.colours), 1)))
+        look.model.colours), 1)), kit=None)
     caps = KeeperBody(KeeperSpec(**titan.keeper_numbers())).capsules.copy()
     torso = caps[PART_NAMES.index("torso")]
     frame = samples.sample_frame("match", 1.0)
