@@ -20,7 +20,8 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 GAME = ROOT / "game"
 DOC = ROOT / "docs" / "ARCHITECTURE.md"
-LOGIC = ("game.physics", "game.content", "game.match", "game.scenes")  # no pygame, no OpenGL
+LOGIC = ("game.anim", "game.physics", "game.content", "game.match", "game.scenes")  # no pygame,
+# no OpenGL
 
 
 def doc_rows() -> dict[str, str]:
