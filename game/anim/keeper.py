@@ -113,11 +113,12 @@ CELEBRATE = Clip("celebrate", (("up", 0.35), ("pump", 0.5)), (
     key("pump", 0.5, raise_=0.92, elbow=0.7, lean=-0.08, knee_l=0.4, knee_r=0.4, drop=0.04),
     key("pump", 1.0, raise_=0.82, elbow=0.2, lean=-0.12, knee_l=0.1, knee_r=0.1, drop=0.0),
 ))
-SLUMP = Clip("slump", (("down", 0.6),), (
+# bent over, hands on his knees, head down
+SLUMP = Clip("slump", (("down", 0.7),), (
     key("down", 0.0, arms=0.0, raise_=0.0, lean=READY_LEAN, nod=0.0, knee_l=READY_KNEE,
         knee_r=READY_KNEE, drop=READY_DROP),
-    key("down", 1.0, arms=1.0, raise_=-0.38, forward=0.3, lean=0.5, nod=0.55, knee_l=0.25,
-        knee_r=0.25, drop=0.04),
+    key("down", 1.0, arms=1.0, raise_=-0.25, forward=1.0, elbow=0.5, lean=0.65, nod=0.6,
+        knee_l=0.5, knee_r=0.5, drop=0.07),
 ))
 
 CLIPS = {c.name: c for c in (READY, SIDE_STEP_LEFT, SIDE_STEP_RIGHT, DIVE_LOW_LEFT,
