@@ -93,13 +93,16 @@ GET_UP = Clip("get_up", (("up", GET_UP_TIME),), (
     key("up", 1.0, rise=1.0, knee_l=0.1, knee_r=0.1, hip_fwd_l=0.0, hip_fwd_r=0.0, lean=0.05),
 ))
 
-# the arm layer, after the ball met him: a catch pulls it in, a parry gives with it
+# the arm layer, after the ball met him: a catch pulls it in (the ball rides with his hands and
+# the kick is decided by the catch), a parry gives with the ball once it is gone (PARRY_WAIT
+# later: a ball still at his hands meets them where the dive put them)
+PARRY_WAIT = 0.15  # s
 CATCH = Clip("catch", (("in", 0.3),), (
     key("in", 0.0, elbow=0.0),
     key("in", 1.0, elbow=1.4),
 ))
-PARRY = Clip("parry", (("give", 0.12), ("back", 0.35)), (
-    key("give", 0.0, elbow=0.0),
+PARRY = Clip("parry", (("wait", PARRY_WAIT), ("give", 0.12), ("back", 0.35)), (
+    key("wait", 1.0, elbow=0.0),
     key("give", 1.0, elbow=0.5),
     key("back", 1.0, elbow=0.1),
 ))
