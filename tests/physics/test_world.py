@@ -164,9 +164,12 @@ def test_the_keeper_body_is_sized_from_the_spec():
     tall = MatchWorld(keeper=KeeperSpec(height=2.05, reach=1.0), net=False, flags=0)
     head = PART_NAMES.index("head")
     hand = PART_NAMES.index("hand_l")
-    top = lambda w: w.keeper_capsules[head, 1] + w.keeper_capsules[head, 6]  # noqa: E731
+    # his full height in the bare physics pose; the ready stance's clip crouches him a little
+    top = lambda w: w.keeper.pose({})[head, 1] + w.keeper.pose({})[head, 6]  # noqa: E731
     assert top(short) == pytest.approx(1.65, abs=0.03)
     assert top(tall) == pytest.approx(2.05, abs=0.03)
+    ready = short.keeper_capsules[head, 1] + short.keeper_capsules[head, 6]
+    assert top(short) - 0.06 < ready < top(short) - 0.01
     fingertip = lambda w: w.keeper_capsules[hand, 6] + np.linalg.norm(  # noqa: E731
         w.keeper_capsules[hand, :3] - w.keeper_capsules[PART_NAMES.index("arm_l"), :3])
     assert fingertip(short) == pytest.approx(0.6) and fingertip(tall) == pytest.approx(1.0)
