@@ -3,7 +3,11 @@
 The seed collided the ball with a plane that followed the keeper and named the fake collisions
 as its main limitation; here the ball meets the body itself. The pose is a template in body
 coordinates (pelvis at the origin, facing +z, toward the kicker) that is rolled for a dive and
-moved with the pelvis; only a dozen points are transformed per frame (numpy, no loops).
+moved with the pelvis; only a dozen points are transformed per frame (numpy, no loops). The
+template is articulated first by the keeper's animation clips (game.anim.keeper: a ready
+stance, side-steps, the dives' legs timed by PUSH_TIME and his flight time, a get-up, a catch,
+a parry, celebrating and slumping), chosen by his state in `animate`; so the capsules the ball
+meets are the pose that is drawn.
 
 Sides are world sides: "left" is -x and "right" is +x (the left and right of the screen for a
 camera behind the kicker). Part names use the keeper's own body: he faces +z, so his left hand
