@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 from OpenGL import GL
 
-from game.render import programs
+from game.render import glsl
 from game.render.gpu import Attribute, Counter, upload_texture, vertex_array
-from game.render.shaders import program
+from game.render.programs import program
 from game.render.text import Atlas, TextCache
 from game.render.ui import SHADOW, Canvas, disc_pixels
 
@@ -31,7 +31,7 @@ class UiBatch(Canvas):
         self.cache = TextCache(self.atlas)  # also Canvas's `text`
         super().__init__(self.cache)
         self.counter = counter
-        self.program = program(programs.UI_VERT, programs.UI_FRAG, "ui")
+        self.program = program(glsl.UI_VERT, glsl.UI_FRAG, "ui")
         self.u_screen = GL.glGetUniformLocation(self.program, "u_screen")
         self.vao, self.vbo, _ = vertex_array(
             None, [Attribute(0, 2, 0), Attribute(1, 2, 2), Attribute(2, 4, 4)], dynamic=True,

@@ -31,7 +31,7 @@ import numpy as np  # noqa: E402
 from OpenGL import GL  # noqa: E402
 
 from game.frame import Camera, ClothView, Frame  # noqa: E402
-from game.render import programs, ui  # noqa: E402
+from game.render import glsl, ui  # noqa: E402
 from game.render.batch import UiBatch  # noqa: E402
 from game.render.bodies import (  # noqa: E402
     CAPSULE_FLOATS,
@@ -57,7 +57,7 @@ from game.render.meshes import (  # noqa: E402
     unit_cube,
     uv_sphere,
 )
-from game.render.shaders import program  # noqa: E402
+from game.render.programs import program  # noqa: E402
 from game.render.skinning import (  # noqa: E402
     MAX_BONES,
     figures_of,
@@ -270,27 +270,27 @@ class GLRenderer:
     # -- setup ---------------------------------------------------------------------------
     def _build_programs(self) -> None:
         keys = ("u_key0", "u_key1")
-        self.p_static = _Program(programs.STATIC_VERT, programs.COLOUR_FRAG, "static",
+        self.p_static = _Program(glsl.STATIC_VERT, glsl.COLOUR_FRAG, "static",
                                  ("u_vp", *keys))
-        self.p_capsule = _Program(programs.CAPSULE_VERT, programs.CAPSULE_FRAG, "capsule",
+        self.p_capsule = _Program(glsl.CAPSULE_VERT, glsl.CAPSULE_FRAG, "capsule",
                                   ("u_vp", "u_eye", *keys))
-        self.p_skin = _Program(programs.SKIN_VERT, programs.COLOUR_FRAG, "skin",
+        self.p_skin = _Program(glsl.SKIN_VERT, glsl.COLOUR_FRAG, "skin",
                                ("u_vp", "u_bones", *keys))
-        self.p_shadow = _Program(programs.SHADOW_VERT, programs.SHADOW_FRAG, "shadow",
+        self.p_shadow = _Program(glsl.SHADOW_VERT, glsl.SHADOW_FRAG, "shadow",
                                  ("u_vp", "u_lamp", "u_shadow_alpha"))
-        self.p_ball = _Program(programs.BALL_VERT, programs.BALL_FRAG, "ball",
+        self.p_ball = _Program(glsl.BALL_VERT, glsl.BALL_FRAG, "ball",
                                ("u_vp", "u_model", "u_texture", *keys))
-        self.p_cloth = _Program(programs.CLOTH_VERT, programs.CLOTH_FRAG, "cloth",
+        self.p_cloth = _Program(glsl.CLOTH_VERT, glsl.CLOTH_FRAG, "cloth",
                                 ("u_vp", "u_colour", "u_texture", *keys))
-        self.p_twine = _Program(programs.TWINE_VERT, programs.TWINE_FRAG, "twine",
+        self.p_twine = _Program(glsl.TWINE_VERT, glsl.TWINE_FRAG, "twine",
                                 ("u_vp", "u_colour"))
-        self.p_crowd = _Program(programs.CROWD_VERT, programs.CROWD_FRAG, "crowd",
+        self.p_crowd = _Program(glsl.CROWD_VERT, glsl.CROWD_FRAG, "crowd",
                                 ("u_vp", "u_time", "u_excite", "u_shirts"))
-        self.p_glow = _Program(programs.GLOW_VERT, programs.GLOW_FRAG, "glow",
+        self.p_glow = _Program(glsl.GLOW_VERT, glsl.GLOW_FRAG, "glow",
                                ("u_view", "u_proj"))
-        self.p_background = _Program(programs.BACKGROUND_VERT, programs.BACKGROUND_FRAG,
+        self.p_background = _Program(glsl.BACKGROUND_VERT, glsl.BACKGROUND_FRAG,
                                      "background", ("u_colour", "u_depth"))
-        self.p_sky = _Program(programs.SKY_VERT, programs.COLOUR_FRAG, "sky", ("u_inv_vp", "u_eye"))
+        self.p_sky = _Program(glsl.SKY_VERT, glsl.COLOUR_FRAG, "sky", ("u_inv_vp", "u_eye"))
         GL.glUseProgram(self.p_crowd.id)
         GL.glUniform3fv(self.p_crowd.u["u_shirts"], len(CROWD_SHIRTS),
                         np.array(CROWD_SHIRTS, dtype=np.float32))
@@ -356,7 +356,7 @@ class GLRenderer:
 
     def _capsule_instances(self, vao: int) -> None:
         """Attach the capsule rows (ends, radius, colour; one per instance) to a VAO, at the
-        locations programs.CAPSULE_ROWS declares."""
+        locations glsl.CAPSULE_ROWS declares."""
         GL.glBindVertexArray(vao)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.capsule_vbo)
         stride = CAPSULE_FLOATS * 4
