@@ -43,7 +43,7 @@ out vec4 frag;
 void main() { frag = vec4(v_colour, 1.0); }
 """
 
-# One capsule a row of the instance buffer (game.render.gl._capsule_instances): its ends, radius
+# One capsule a row of the instance buffer (game.render.passes.bodies): its ends, radius
 # and colour, read by the bodies' and the shadows' vertex shaders alike.
 CAPSULE_ROWS = """
 layout(location = 2) in vec3 i_a;

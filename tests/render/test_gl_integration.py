@@ -49,7 +49,7 @@ def test_the_f3_overlay_lists_a_real_worlds_physics_numbers(renderer):
     frame = samples.sample_frame("match", 1.0)
     plain = render(renderer, frame)
     frame.debug = physics_debug(world)
-    renderer._debug_lines = []
+    renderer.screen.debug_lines_made = []
     shown = render(renderer, frame)
     lines = renderer.debug_lines(frame)
     for key in ("preset", "solver", "substeps", "iterations", "physics_ms_mean", "max_strain"):

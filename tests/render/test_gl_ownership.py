@@ -76,14 +76,14 @@ def test_a_thousand_scene_switches_leave_no_objects_behind(gl_window):
     for f in frames:  # everything made once: both sizes seen
         render(renderer, f)
     settled = live_objects()
-    slot = renderer._cloths["net"]
+    slot = renderer.cloth.slots["net"]
     for switch in range(1000):
         f = frames[switch % 2]
         if switch % 100 == 0:
             render(renderer, f)  # the whole draw, now and then
         else:
-            renderer._slot(f.cloths[0])  # the cloth pass's slot lookup, which replaces slots
-    assert renderer._cloths["net"] is not slot  # the slot really was replaced, many times
+            renderer.cloth.slot(f.cloths[0])  # the cloth pass's slot lookup, which replaces slots
+    assert renderer.cloth.slots["net"] is not slot  # the slot really was replaced, many times
     assert live_objects() == settled
     renderer.close()
 
@@ -94,9 +94,9 @@ def test_a_replaced_cloth_slot_frees_its_buffers(gl_window):
     from game.render.gl import GLRenderer
 
     renderer = GLRenderer(640, 360)
-    old = renderer._slot(grid_cloth(8, 6))
+    old = renderer.cloth.slot(grid_cloth(8, 6))
     names = (old.positions, old.uvs, old.ebo)
     assert all(GL.glIsBuffer(n) for n in names) and GL.glIsVertexArray(old.vao)
-    renderer._slot(grid_cloth(12, 9))
+    renderer.cloth.slot(grid_cloth(12, 9))
     assert not any(GL.glIsBuffer(n) for n in names) and not GL.glIsVertexArray(old.vao)
     renderer.close()

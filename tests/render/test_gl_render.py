@@ -200,11 +200,12 @@ def test_a_shot_into_the_net_changes_its_pixels_through_one_buffer(renderer):
     frame.ball.position = np.array([0.0, -5.0, 11.0])  # only the net differs between pictures
     net.positions[:] = rest
     before = render(renderer, frame)
-    buffer, uploads = renderer._cloths["net"].positions, renderer._cloths["net"].uploads
+    slot = renderer.cloth.slots["net"]
+    buffer, uploads = slot.positions, slot.uploads
     net.positions[:] = struck  # in place, as physics updates its arrays
     after = render(renderer, frame)
-    assert renderer._cloths["net"].positions == buffer  # the same buffer, updated in place
-    assert renderer._cloths["net"].uploads == uploads + 1
+    assert renderer.cloth.slots["net"].positions == buffer  # the same buffer, updated in place
+    assert renderer.cloth.slots["net"].uploads == uploads + 1
     pts = np.array([project(frame.camera, p, W, H)[:2] for p in struck[moved]])
     (x0, y0), (x1, y1) = pts.min(0) - 4, pts.max(0) + 4
     region = (slice(max(int(y0), 0), int(y1)), slice(max(int(x0), 0), int(x1)))
@@ -246,9 +247,10 @@ def test_the_crowd_is_thousands_of_spectators_in_one_instanced_draw(renderer, mo
     monkeypatch.setattr(GL, "glDrawElementsInstanced", counting)
     monkeypatch.setattr(renderer, "static_cache", False)  # draw the crowd this frame
     render(renderer, samples.sample_frame("match", 1.0))
-    crowd = [c for c in calls if c[0] == renderer.spectator_indices]
+    crowd = [c for c in calls if c[0] == renderer.stadium.spectator_indices]
     assert len(crowd) == 1
-    assert crowd[0][1] == renderer.crowd_visible <= renderer.crowd_size  # culled to the view
+    stadium = renderer.stadium
+    assert crowd[0][1] == stadium.crowd_visible <= stadium.crowd_size  # culled to the view
     assert crowd[0][1] * CROWD_BLOCK >= 2000  # still thousands of fans in the picture
     assert renderer.stats.by_pass["crowd"] == 1
 
@@ -322,9 +324,9 @@ def test_the_f3_overlay_shows_fps_frame_time_draw_calls_and_physics_time(rendere
     plain = render(renderer, frame)
     before = replace(renderer.stats)  # the overlay reports the last finished frame
     frame.debug = {"physics_ms": 1.25, "substeps": 8}
-    renderer._debug_lines = []  # make it read this frame's numbers now
+    renderer.screen.debug_lines_made = []  # make it read this frame's numbers now
     shown = render(renderer, frame)
-    lines = list(renderer._debug_lines)  # the lines this frame drew (no re-make in between)
+    lines = list(renderer.screen.debug_lines_made)  # this frame's lines (no re-make since)
     assert lines[0].startswith("fps") and lines[1].startswith("frame")  # this draw's own
     assert f"draw calls {before.draw_calls}" in lines
     assert "physics  1.25 ms" in lines and "substeps 8" in lines
@@ -360,7 +362,7 @@ def test_a_video_picture_fills_the_screen_and_is_uploaded_once_per_new_picture(r
     pixels = render(renderer, frame)
     top, bottom = pixels[H // 4, W // 2], pixels[3 * H // 4, W // 2]
     assert top[0] > 200 and top[2] < 60 and bottom[2] > 200 and bottom[0] < 60
-    texture = renderer._videos["intro.mp4"]
+    texture = renderer.screen.videos["intro.mp4"]
     uploads = texture.uploads
     render(renderer, frame)  # same serial: nothing uploaded
     assert texture.uploads == uploads

@@ -1,0 +1,166 @@
+"""The cloth pass: flags and the net from their cloth arrays, each one buffer updated in place,
+and where each flag's pole stands (under the nodes pinned to it)."""
+
+from __future__ import annotations
+
+import ctypes
+from collections.abc import Callable
+
+import numpy as np
+from OpenGL import GL
+
+from game.frame import ClothView, Frame
+from game.render import glsl
+from game.render.gpu import Counter, GpuObjects
+from game.render.meshes import twine_edges
+from game.render.passes.shared import DEFAULT_FLAG, ShaderProgram, light
+
+POLE_COLOUR = (0.82, 0.82, 0.85)
+
+
+def is_flag(cloth: ClothView) -> bool:
+    """Flags carry uvs (or a texture, or a flag's name); anything else is net twine."""
+    return cloth.uvs is not None or bool(cloth.texture) or cloth.name.startswith("flag")
+
+
+class ClothSlot:
+    """One cloth's GPU buffers: positions updated in place each frame, indices made once."""
+
+    def __init__(self, cloth: ClothView) -> None:
+        n = len(cloth.positions)
+        self.nodes = n
+        self.triangles = np.ascontiguousarray(cloth.triangles, dtype=np.uint32).reshape(-1, 3)
+        self.gpu = GpuObjects()
+        self.vao = self.gpu.array(GL.glGenVertexArrays(1))
+        self.positions = self.gpu.buffer(GL.glGenBuffers(1))
+        self.uvs = self.gpu.buffer(GL.glGenBuffers(1))
+        GL.glBindVertexArray(self.vao)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, n * 12, None, GL.GL_DYNAMIC_DRAW)
+        GL.glEnableVertexAttribArray(0)
+        GL.glVertexAttribPointer(0, 3, GL.GL_FLOAT, GL.GL_FALSE, 12, ctypes.c_void_p(0))
+        uv = (np.zeros((n, 2), np.float32) if cloth.uvs is None
+              else np.ascontiguousarray(cloth.uvs, dtype=np.float32))
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.uvs)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, uv.nbytes, uv, GL.GL_STATIC_DRAW)
+        GL.glEnableVertexAttribArray(1)
+        GL.glVertexAttribPointer(1, 2, GL.GL_FLOAT, GL.GL_FALSE, 8, ctypes.c_void_p(0))
+        # one index buffer: the triangles, then the twine (grid edges without quad diagonals)
+        lines = twine_edges(np.asarray(cloth.positions, dtype=np.float64), self.triangles)
+        self.tri_count = self.triangles.size
+        self.line_count = lines.size
+        self.ebo = self.gpu.buffer(GL.glGenBuffers(1))
+        idx = np.concatenate([self.triangles.ravel(), lines.ravel()]).astype(np.uint32)
+        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.ebo)
+        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, GL.GL_STATIC_DRAW)
+        GL.glBindVertexArray(0)
+        self.rest = np.array(cloth.positions, dtype=np.float64)
+        self.still = np.arange(n)  # nodes that have never moved: at first all, soon the pins
+        self.uploads = 0
+
+    def release(self) -> None:
+        """Delete the slot's vertex array and its three buffers."""
+        self.gpu.release()
+
+    def matches(self, cloth: ClothView) -> bool:
+        return len(cloth.positions) == self.nodes and cloth.triangles.size == self.tri_count
+
+    def upload(self, positions: np.ndarray) -> None:
+        data = np.ascontiguousarray(positions, dtype=np.float32)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.positions)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
+        self.uploads += 1
+
+    def pole(self, positions: np.ndarray) -> tuple[float, float, float] | None:
+        """A flag's pole: under the nodes that have never moved (the ones pinned to it)."""
+        still = self.still  # only these can still be pins, so only these are looked at
+        self.still = still[np.all(np.abs(positions[still] - self.rest[still]) < 1e-7, axis=1)]
+        fixed = positions[self.still] if 0 < len(self.still) < self.nodes else None
+        if fixed is None:  # nothing has moved yet: guess the edge nearest the goal's centre
+            near = np.abs(positions[:, 0]).min()
+            fixed = positions[np.abs(np.abs(positions[:, 0]) - near) < 1e-3]
+        return (float(fixed[:, 0].mean()), float(fixed[:, 2].mean()),
+                float(fixed[:, 1].max()) + 0.08)
+
+
+class ClothPass:
+    """Owns a ClothSlot per cloth name (a name given a cloth of another size gets a new slot,
+    the old one released) and the flag and twine programs."""
+
+    def __init__(self, counter: Counter, texture: Callable[[str], int | None]) -> None:
+        self.counter = counter
+        self.texture = texture
+        self.gpu = GpuObjects()
+        keys = ("u_key0", "u_key1")
+        self.p_cloth = ShaderProgram(self.gpu, glsl.CLOTH_VERT, glsl.CLOTH_FRAG, "cloth",
+                                     ("u_vp", "u_colour", "u_texture", *keys))
+        self.p_twine = ShaderProgram(self.gpu, glsl.TWINE_VERT, glsl.TWINE_FRAG, "twine",
+                                     ("u_vp", "u_colour"))
+        light((self.p_cloth,))
+        self.slots: dict[str, ClothSlot] = {}
+
+    def release(self) -> None:
+        for slot in self.slots.values():
+            slot.release()
+        self.slots.clear()
+        self.gpu.release()
+
+    def slot(self, cloth: ClothView) -> ClothSlot:
+        slot = self.slots.get(cloth.name)
+        if slot is None or not slot.matches(cloth):
+            if slot is not None:
+                slot.release()  # the name now holds a different cloth: its old buffers go
+            slot = ClothSlot(cloth)  # first sight of this cloth (or a different cloth)
+            self.slots[cloth.name] = slot
+        return slot
+
+    def pole_rows(self, frame: Frame) -> list[np.ndarray]:
+        """A capsule row (game.render.bodies.CAPSULE_FLOATS) per flag: its pole."""
+        rows = []
+        for cloth in frame.cloths:
+            if is_flag(cloth):
+                x, z, top = self.slot(cloth).pole(np.asarray(cloth.positions))
+                rows.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
+                                     dtype=np.float32))
+        return rows
+
+    def draw(self, frame: Frame, vp: np.ndarray | None, white: int) -> None:
+        """Flags opaque first, then the net's twine, blended."""
+        if vp is None:
+            return
+        prog = self.p_cloth
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        GL.glUniform1i(prog.u["u_texture"], 0)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        nets = []
+        for cloth in frame.cloths:
+            slot = self.slot(cloth)
+            slot.upload(cloth.positions)
+            if is_flag(cloth):
+                # a flag: its texture (or the default flag's when it names one that is
+                # missing); with no texture at all, plain cloth in its colour
+                tex, tint = None, (1.0, 1.0, 1.0)
+                if cloth.texture:
+                    tex = self.texture(cloth.texture) or self.texture(DEFAULT_FLAG)
+                if tex is None:
+                    tint = tuple(cloth.colour)
+                GL.glUniform4f(prog.u["u_colour"], *tint, 1.0)
+                GL.glBindTexture(GL.GL_TEXTURE_2D, tex or white)
+                GL.glBindVertexArray(slot.vao)
+                self.counter.elements("flag", GL.GL_TRIANGLES, slot.tri_count)
+            else:
+                nets.append((cloth, slot))
+        if not nets:
+            return
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        prog = self.p_twine
+        GL.glUseProgram(prog.id)
+        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        for cloth, slot in nets:
+            GL.glBindVertexArray(slot.vao)
+            r, g, b = cloth.colour
+            GL.glUniform4f(prog.u["u_colour"], r * 0.92, g * 0.92, b * 0.92, 0.95)
+            self.counter.elements("net", GL.GL_LINES, slot.line_count, slot.tri_count)
+        GL.glDisable(GL.GL_BLEND)
