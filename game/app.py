@@ -559,6 +559,8 @@ def run(args: Namespace, route: str) -> int:
 
             app.window = window
             app.fullscreen = bool(fullscreen)
+            # a swap that keeps the back buffer lets a still camera redraw only what moved
+            renderer.kept_back_buffer = window.back_buffer_kept()
         if args.screenshot:
             return _screenshot(app, args, width, height)
         from game.states.loading import LoadingState

@@ -117,20 +117,24 @@ NO_DISPLAY = ("--window needs a display (DISPLAY or WAYLAND_DISPLAY is unset). U
 
 def _window_bench(args, renderer, frame, step, simulation: str) -> dict:
     """Frames as the game's window loop makes them (game.app._run_window): events, a step,
-    the draw, the swap, the frame cap; each part timed, the rasteriser's share fenced out."""
+    the draw, the swap, the frame cap; each part timed, the rasteriser's share fenced out.
+
+    With --compare, blocks of --block frames alternate between the game's way (a still camera
+    puts back only what the last frame drew over, where the window keeps its back buffer) and
+    the old one (the whole picture copied each frame), and both are reported side by side."""
     import pygame
 
-    from game.render.window import wait_until_drawn
+    from game.render.regions import area
+    from game.render.window import back_buffer_kept, wait_until_drawn
     from game.settings import defaults
 
     cap_fps = defaults()["window.frame_cap"] if args.frame_cap is None else args.frame_cap
+    kept = back_buffer_kept() and not args.full_copy
     clock = pygame.time.Clock()
-    parts = {k: [] for k in ("events", "sim", "cpu", "submit", "wait", "present", "cap")}
-    presented: list[float] = []
-    calls: list[int] = []
     quit_asked = False
+    w, h = args.size
 
-    def one(record: bool) -> None:
+    def one(record: dict | None) -> None:
         nonlocal quit_asked
         t0 = time.perf_counter()
         for event in pygame.event.get():
@@ -151,29 +155,62 @@ def _window_bench(args, renderer, frame, step, simulation: str) -> dict:
         if cap_fps:
             clock.tick(cap_fps)
         t6 = time.perf_counter()
-        if record:
+        if record is not None:
+            parts = record["parts"]
             for key, value in (("events", t1 - t0), ("sim", c2 - c1), ("cpu", c3 - c1),
                                ("submit", t3 - t2), ("wait", t4 - t3), ("present", t5 - t4),
                                ("cap", t6 - t5)):
                 parts[key].append(value * 1000.0)
-            presented.append(t5)
-            calls.append(renderer.stats.draw_calls)
+            record["frame"].append((t6 - record["last"]) * 1000.0)
+            record["last"] = t6
+            record["calls"].append(renderer.stats.draw_calls)
+            restored = renderer.restored
+            record["restored"].append(1.0 if restored is None else area(restored) / (w * h))
+
+    def fresh() -> dict:
+        return {"parts": {k: [] for k in ("events", "sim", "cpu", "submit", "wait", "present",
+                                          "cap")},
+                "frame": [], "calls": [], "restored": [], "last": 0.0}
 
     for _ in range(30):  # warm up: first-sight buffers, text textures, numba caches
-        one(False)
-    start = time.perf_counter()
-    for _ in range(args.frames):
-        one(True)
-        if quit_asked:
-            break
-    frame_ms = [(b - a) * 1000.0 for a, b in zip([start] + presented[:-1], presented,
-                                                  strict=True)]
+        one(None)
+    modes = {"partial": kept, "full_copy": False} if args.compare else {"game": kept}
+    records = {name: fresh() for name in modes}
+    block = args.block if args.compare else args.frames
+    done = 0
+    while done < args.frames and not quit_asked:
+        for name, mode in modes.items():
+            renderer.kept_back_buffer = mode
+            record = records[name]
+            one(None)  # the first frame of a block puts back the whole picture: not counted
+            record["last"] = time.perf_counter()
+            for _ in range(min(block, args.frames - done)):
+                one(record)
+        done += block
+    renderer.kept_back_buffer = kept
+    results = {name: _window_result(rec, args, simulation, cap_fps, renderer)
+               for name, rec in records.items()}
+    if not args.compare:
+        return results["game"]
+    result = dict(results["partial"])
+    result["compare"] = {name: {k: r[k] for k in COMPARED} for name, r in results.items()}
+    result["compare"]["fps_ratio"] = round(results["partial"]["fps"]
+                                           / max(results["full_copy"]["fps"], 1e-9), 3)
+    return result
+
+
+COMPARED = ("fps", "frame_ms_p50", "frame_ms_p95", "frame_ms_p99", "cpu_ms", "submit_ms",
+            "wait_ms", "present_ms", "restored_fraction", "draw_calls", "frames")
+
+
+def _window_result(record: dict, args, simulation: str, cap_fps: int, renderer) -> dict:
+    parts, frame_ms = record["parts"], record["frame"]
     mean = statistics.mean
     n = len(frame_ms)
     w, h = args.size
     result = {
         "scene": "match", "size": f"{w}x{h}", "frames": n, "simulation": simulation,
-        "fps": round(n / (presented[-1] - start), 1),
+        "fps": round(n / (sum(frame_ms) / 1000.0), 1),
         "cpu_ms": round(mean(parts["cpu"]), 3),
         "cpu_ms_median": round(statistics.median(parts["cpu"]), 3),
         "cpu_ms_p95": round(_percentile(parts["cpu"], 0.95), 3),
@@ -190,9 +227,13 @@ def _window_bench(args, renderer, frame, step, simulation: str) -> dict:
         "frame_ms_p50": round(_percentile(frame_ms, 0.5), 3),
         "frame_ms_p95": round(_percentile(frame_ms, 0.95), 3),
         "frame_ms_p99": round(_percentile(frame_ms, 0.99), 3),
-        "draw_calls": max(calls),
+        "draw_calls": max(record["calls"]),
         "draw_calls_moving_camera": None,
         "stadium_cached": not args.no_cache,
+        # the share of the screen put back from the still camera's picture a frame (1.0: all
+        # of it, the old way, or a back buffer the window does not keep)
+        "restored_fraction": round(mean(record["restored"]), 3),
+        "back_buffer_kept": renderer.kept_back_buffer,
         "spectators": renderer.spectators,
         "spectators_in_view": None, "crowd_draws_moving_camera": None,
         "route": f"window ({os.environ.get('SDL_VIDEODRIVER', '')}, "
@@ -231,6 +272,14 @@ def main(argv: list[str]) -> int:
     p.add_argument("--frame-cap", type=count(0, 1000), default=None, metavar="FPS",
                    help="with --window: the most frames a second (default: the game's "
                    "window.frame_cap setting; 0: none)")
+    p.add_argument("--compare", action="store_true",
+                   help="with --window: alternate blocks of frames drawn the game's way and "
+                   "with the whole still picture copied each frame (the old way); both "
+                   "reported under 'compare'")
+    p.add_argument("--block", type=count(1, 100_000), default=50,
+                   help="with --compare: frames a block (default 50)")
+    p.add_argument("--full-copy", action="store_true",
+                   help="with --window: copy the whole still picture each frame, as before")
     args = p.parse_args(argv)
     w, h = args.size
 

@@ -45,6 +45,10 @@ class UiBatch(Canvas):
         self.disc_uv = self.atlas.uv(*self.atlas.place(disc, permanent=True), *disc.shape[1::-1])
         self.solid_texture = self.atlas.texture
         self._uploaded: list[tuple] = []  # what the buffer holds now
+        self._uploaded_rects = np.zeros((0, 4), np.float32)  # their x0, y0, x1, y1
+        # this frame's quads' rectangles (pixels, y down), one array a flush: what the 2D
+        # layers drew over (game.render.regions)
+        self.painted: list[np.ndarray] = []
 
     def release(self) -> None:
         """Delete this batch's program, vertex array and buffer, its white texture, the atlas
@@ -60,6 +64,7 @@ class UiBatch(Canvas):
         """A new frame: the only moment the atlas may start again (see TextCache.new_frame),
         so no string drawn this frame, or still in a quad kept from the last, is overwritten."""
         self.text.new_frame()
+        self.painted = []
         super().begin(width, height)
 
     def _text_quad(self, text: str, px: int, bold: bool, x0: float, y0: float, x1: float,
@@ -79,6 +84,7 @@ class UiBatch(Canvas):
             return
         if quads != self._uploaded:  # a HUD that did not change is not rebuilt or re-sent
             self._upload(quads)
+        self.painted.append(self._uploaded_rects)
         GL.glUseProgram(self.program)
         GL.glUniform2f(self.u_screen, float(self.width), float(self.height))
         GL.glBindVertexArray(self.vao)
@@ -95,6 +101,8 @@ class UiBatch(Canvas):
     def _upload(self, quads: list[tuple]) -> None:
         self._uploaded = quads
         q = np.array([row[:12] for row in quads], dtype=np.float32)
+        self._uploaded_rects = np.c_[np.minimum(q[:, 0], q[:, 2]), np.minimum(q[:, 1], q[:, 3]),
+                                     np.maximum(q[:, 0], q[:, 2]), np.maximum(q[:, 1], q[:, 3])]
         x0, y0, x1, y1, u0, v0, u1, v1 = (q[:, i] for i in range(8))
         colour = q[:, 8:12]
         corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x1, y1, u1, v1),

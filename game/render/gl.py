@@ -41,6 +41,7 @@ from game.render.passes.preview import PreviewPass  # noqa: E402
 from game.render.passes.screen import ScreenPass  # noqa: E402
 from game.render.passes.shared import SKY_CLEAR, Textures  # noqa: E402
 from game.render.passes.stadium import StadiumPass  # noqa: E402
+from game.render.regions import cover, moving_boxes, screen_boxes  # noqa: E402
 from game.render.skinning import figures_of  # noqa: E402
 from game.render.stats import RenderStats  # noqa: E402
 
@@ -79,6 +80,12 @@ class GLRenderer:
         self._last_draw: float | None = None
         # the still-camera background (see draw); static_cache = False always draws it live
         self.static_cache = True
+        # True where the target keeps its pixels from one frame to the next (a window whose
+        # swap copies, game.render.window.back_buffer_kept; any FBO): a still camera's frame
+        # then puts back only what the last frame drew over (game.render.regions)
+        self.kept_back_buffer = False
+        self._painted: tuple[tuple, list[tuple[int, int, int, int]]] | None = None
+        self.restored: list[tuple[int, int, int, int]] | None = None  # this frame's, or None
         self._last_camera: tuple | None = None
         self._vp: np.ndarray | None = None  # view-projection of _last_camera
         self.stadium = StadiumPass(self.counter)
@@ -156,22 +163,44 @@ class GLRenderer:
             self._proj = perspective(cam.fov_y_deg, w / max(h, 1))
             self._vp = (self._proj @ self._view).astype(np.float32)
         vp = self._vp
-        self.stadium.draw(target, cam, frame, key, self.static_cache and still and excite == 0.0,
-                          self._view, self._proj, vp, w, h, excite)
+        cached = self.static_cache and still and excite == 0.0
+        painted, self._painted = self._painted, None
+        kept = cached and self.kept_back_buffer
+        self.restored = painted[1] if kept and painted and painted[0] == (key, target) else None
+        self.stadium.draw(target, cam, frame, key, cached, self._view, self._proj, vp, w, h,
+                          excite, self.restored)
         in_world = frame.scene != "select"
         keepers = [mood_posed(k) for k in frame.keepers] if in_world else []
         rows, traced = self.bodies.capsule_rows(frame, keepers, self.cloth.pole_rows(frame))
         self.bodies.shadows(vp, rows, frame)
         self.bodies.capsules(vp, rows[:traced], cam.eye)
         self.stats.skinned_vertices = self.stats.bones = 0
+        figures = figures_of(keepers, frame.kicker) if in_world else []
         if in_world:
-            self.bodies.skinned_bodies(vp, figures_of(keepers, frame.kicker))
+            self.bodies.skinned_bodies(vp, figures)
         if frame.ball is not None and in_world:
             self.bodies.ball(vp, frame, self.ui.white)
         self.cloth.draw(frame, vp, self.ui.white)  # select too: its backdrop's flags fly behind
+        self.preview.begin()
         self.screen.draw(frame, self._view, self._proj, vp, w, h)
+        if kept:  # what this frame drew over the picture: the next one puts back only that
+            ball = frame.ball if in_world else None
+            self._painted = ((key, target), self._drawn_over(rows, ball, frame, figures, vp))
         self.stats.draw_calls = self.counter.calls
         self.stats.by_pass = dict(self.counter.by_pass)
         self.stats.instances = dict(self.counter.instances)
         self.stats.cpu_ms = (time.thread_time() - cpu_start) * 1000.0
         self.stats.draw_ms = (time.perf_counter() - start) * 1000.0
+
+    def _drawn_over(self, rows: np.ndarray, ball, frame: Frame, figures,
+                    vp: np.ndarray) -> list[tuple[int, int, int, int]]:
+        """Rectangles (x, y, w, h, GL window coordinates) covering every pixel this frame drew
+        over the still camera's picture: the moving 3D parts' boxes, the 2D layers' quads and
+        the select screen's preview boxes (game.render.regions)."""
+        w, h = self.width, self.height
+        parts = [screen_boxes(moving_boxes(rows, ball, frame.cloths, figures), vp, w, h)]
+        for quads in self.ui.painted:  # pixels with y down: flipped into GL's y up
+            parts.append(np.c_[quads[:, 0], h - quads[:, 3], quads[:, 2], h - quads[:, 1]])
+        if self.preview.painted:
+            parts.append(np.asarray(self.preview.painted, dtype=np.float64))
+        return cover(np.concatenate(parts), w, h)

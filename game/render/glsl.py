@@ -496,3 +496,13 @@ void main() {
     gl_FragDepth = texelFetch(u_depth, p, 0).r;
 }
 """
+
+BACKGROUND_RECTS_VERT = """
+#version 330 core
+// BACKGROUND_FRAG's copy over a few rectangles only (the parts of the screen the last frame
+// drew over, game.render.regions), two triangles each
+layout(location = 0) in vec2 a_position;  // a corner, in NDC
+void main() {
+    gl_Position = vec4(a_position, 0.0, 1.0);
+}
+"""

@@ -135,6 +135,38 @@ def save_png(pixels: np.ndarray, path: str | os.PathLike) -> Path:
     return path
 
 
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
+
+
+def back_buffer_kept() -> bool:
+    """Whether this window's back buffer keeps its pixels across a swap, so a frame may redraw
+    only what changed (GLRenderer.kept_back_buffer). Tried, not assumed: two colours, each
+    cleared, swapped and read back after its swap; and only on a software rasteriser (Mesa's
+    under GLX copies the back buffer to the window at a swap), where redrawing the whole
+    screen is what costs. A GPU driver is free to exchange buffers and is not asked."""
+    from OpenGL import GL
+
+    renderer = (GL.glGetString(GL.GL_RENDERER) or b"").decode(errors="replace").lower()
+    if not any(name in renderer for name in SOFTWARE_RENDERERS):
+        return False
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glDisable(GL.GL_SCISSOR_TEST)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+    GL.glReadBuffer(GL.GL_BACK)
+    kept = True
+    for colour in ((0.2, 0.6, 0.4), (0.6, 0.2, 0.8)):
+        GL.glClearColor(*colour, 1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        pygame.display.flip()
+        got = np.frombuffer(GL.glReadPixels(0, 0, 1, 1, GL.GL_RGB, GL.GL_UNSIGNED_BYTE),
+                            dtype=np.uint8)
+        kept = kept and bool(np.all(np.abs(got.astype(int) - np.round(np.array(colour) * 255))
+                                    <= 1))
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    return kept
+
+
 def wait_until_drawn() -> None:
     """Flush and wait until every command so far is drawn (what a swap waits for under GLX):
     lets a benchmark tell the rasteriser's time from the swap's own."""

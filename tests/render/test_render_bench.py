@@ -81,3 +81,25 @@ def test_the_window_bench_times_each_part_of_a_presented_frame():
     assert 0 < result["draw_calls"] <= 50
     assert result["targets"] == {"fps": 60.0, "frame_ms_p95": 20.0}
     assert result["meets_targets"] == (result["fps"] >= 60.0 and result["frame_ms_p95"] <= 20.0)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no xvfb-run here")
+def test_the_window_bench_compares_partial_redraws_with_whole_copies_side_by_side():
+    env = {**os.environ, "SDL_AUDIODRIVER": "dummy"}
+    env.pop("SDL_VIDEODRIVER", None)
+    env.pop("PYOPENGL_PLATFORM", None)
+    out = subprocess.run(
+        ["xvfb-run", "-a", "-s", "-screen 0 640x360x24 -nolisten tcp", sys.executable, "-m",
+         "game.bench", "render", "--window", "--compare", "--json", "--frames", "16",
+         "--block", "8", "--size", "320x180", "--frame-cap", "0"],
+        cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    partial, whole = result["compare"]["partial"], result["compare"]["full_copy"]
+    assert partial["frames"] == whole["frames"] == 16  # two blocks of 8 each, alternating
+    assert result["back_buffer_kept"] is True  # Mesa's GLX under Xvfb copies at a swap
+    assert whole["restored_fraction"] == 1.0  # the whole still picture, every frame
+    assert 0 < partial["restored_fraction"] < 1.0  # only what the last frame drew over
+    assert result["compare"]["fps_ratio"] == pytest.approx(partial["fps"] / whole["fps"],
+                                                           rel=1e-2)

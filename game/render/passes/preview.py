@@ -22,6 +22,10 @@ class PreviewPass:
 
     def __init__(self, bodies: BodiesPass) -> None:
         self.bodies = bodies
+        self.painted: list[tuple[int, int, int, int]] = []  # this frame's boxes, x0 y0 x1 y1
+
+    def begin(self) -> None:
+        self.painted = []
 
     def release(self) -> None:
         """Nothing of its own to delete (the bodies pass owns what it draws with)."""
@@ -48,6 +52,7 @@ class PreviewPass:
         eye = (target[0] + np.sin(turn) * distance, target[1], target[2] + np.cos(turn) * distance)
         cam = Camera(eye=eye, target=target, fov_y_deg=fov)
         vp = view_projection(cam, vw, vh).astype(np.float32)
+        self.painted.append((vx, vy, vx + vw, vy + vh))
         GL.glEnable(GL.GL_SCISSOR_TEST)
         GL.glScissor(vx, vy, vw, vh)
         GL.glViewport(vx, vy, vw, vh)

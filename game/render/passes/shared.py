@@ -83,7 +83,8 @@ def frame_state(w: int, h: int, clear: int | None = None) -> None:
     GL.glDepthMask(GL.GL_TRUE)
     if clear is None:
         clear = GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT
-    GL.glClear(clear)
+    if clear:
+        GL.glClear(clear)
     GL.glEnable(GL.GL_DEPTH_TEST)
     GL.glDepthFunc(GL.GL_LEQUAL)
     GL.glDisable(GL.GL_CULL_FACE)  # bodies and the ball turn it on for themselves

@@ -9,11 +9,19 @@ from OpenGL import GL
 
 from game.frame import Camera, Frame
 from game.render import glsl
-from game.render.gpu import Attribute, Counter, GpuObjects, empty_texture, instance_buffer
+from game.render.gpu import (
+    Attribute,
+    Counter,
+    GpuObjects,
+    empty_texture,
+    instance_buffer,
+    vertex_array,
+)
 from game.render.meshes import CROWD_BLOCK, crowd_block_quads
 from game.render.passes.shared import QUAD_CORNERS, ShaderProgram, frame_state, light
 from game.render.stadium import build_stadium, crowd_centres
 
+MAX_REGIONS = 1024  # rectangles put back a frame (more: the whole picture is copied)
 CROWD_RADIUS = 3.2  # metres: a block of seats fits in a sphere this big round its centre
 # the fans' shirts: home reds and whites, away blues and yellows, a few neutrals
 CROWD_SHIRTS = ((0.85, 0.1, 0.12), (0.95, 0.95, 0.95), (0.7, 0.06, 0.08), (0.12, 0.3, 0.85),
@@ -46,6 +54,9 @@ class StadiumPass:
                                     ("u_view", "u_proj"))
         self.p_background = ShaderProgram(self.gpu, glsl.BACKGROUND_VERT, glsl.BACKGROUND_FRAG,
                                           "background", ("u_colour", "u_depth"))
+        self.p_restore = ShaderProgram(self.gpu, glsl.BACKGROUND_RECTS_VERT,
+                                       glsl.BACKGROUND_FRAG, "background_rects",
+                                       ("u_colour", "u_depth"))
         self.p_sky = ShaderProgram(self.gpu, glsl.SKY_VERT, glsl.COLOUR_FRAG, "sky",
                                    ("u_inv_vp", "u_eye"))
         GL.glUseProgram(self.p_crowd.id)
@@ -76,6 +87,10 @@ class StadiumPass:
         self.gpu.buffer(instance_buffer(self.glow_vao, [Attribute(1, 4, 0), Attribute(2, 3, 4)],
                                         0, stadium.glows))
         self.sky_vao = self.gpu.array(GL.glGenVertexArrays(1))  # no attributes: ids make it
+        # the rectangles put back from the picture, two triangles each, remade each frame
+        vao, vbo, _ = vertex_array(None, [Attribute(0, 2, 0)], dynamic=True,
+                                   capacity_bytes=MAX_REGIONS * 6 * 2 * 4)  # no index buffer
+        self.rects_vao, self.rects_vbo = self.gpu.array(vao), self.gpu.buffer(vbo)
         self._background_key: tuple | None = None
         self._background: tuple[int, int, int] | None = None
         self._background_buffers: list[int] = []
@@ -94,16 +109,24 @@ class StadiumPass:
 
     def draw(self, target: int, cam: Camera, frame: Frame, key: tuple, cached: bool,
              view: np.ndarray, proj: np.ndarray, vp: np.ndarray, w: int, h: int,
-             excite: float) -> None:
+             excite: float, restore: list[tuple[int, int, int, int]] | None = None) -> None:
         """Start the frame in `target`: from the still camera's picture when `cached` (drawn
-        again only when `key`, the camera and screen, changed), else everything drawn live."""
+        again only when `key`, the camera and screen, changed), else everything drawn live.
+
+        `restore`: `target` still holds last frame's pixels, which were this picture except in
+        these rectangles (x, y, w, h; game.render.regions): only they are copied back."""
         if cached:
             if self._background_key != key:
                 self._draw_background(view, proj, vp, cam, frame, excite, w, h)
                 self._background_key = key
+                restore = None
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
-            frame_state(w, h, clear=GL.GL_STENCIL_BUFFER_BIT)
-            self._copy_background(target, w, h)
+            if restore is not None and len(restore) <= MAX_REGIONS:
+                frame_state(w, h, clear=0)
+                self._restore_background(w, h, restore)
+            else:
+                frame_state(w, h, clear=GL.GL_STENCIL_BUFFER_BIT)
+                self._copy_background(target, w, h)
         else:
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
             frame_state(w, h)
@@ -165,6 +188,40 @@ class StadiumPass:
         GL.glBindVertexArray(self.sky_vao)
         self.counter.arrays("background", GL.GL_TRIANGLES, 0, 3)
         self.counter.background_copies += 1
+        GL.glDepthFunc(GL.GL_LEQUAL)
+
+    def _restore_background(self, w: int, h: int,
+                            regions: list[tuple[int, int, int, int]]) -> None:
+        """Copy the picture's colours and depths back in `regions` only, and zero the stencil
+        there (the shadows' marks); everywhere else the buffer holds them already."""
+        if not regions:
+            return
+        r = np.asarray(regions, dtype=np.float32).reshape(-1, 4)
+        x0, y0 = r[:, 0] / w * 2 - 1, r[:, 1] / h * 2 - 1
+        x1, y1 = (r[:, 0] + r[:, 2]) / w * 2 - 1, (r[:, 1] + r[:, 3]) / h * 2 - 1
+        quads = np.ascontiguousarray(
+            np.stack([x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1], axis=1), np.float32)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.rects_vbo)
+        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, quads.nbytes, quads)
+        GL.glDepthFunc(GL.GL_ALWAYS)  # depth writes need the test on; this one always passes
+        GL.glEnable(GL.GL_STENCIL_TEST)
+        GL.glStencilMask(0xFF)
+        GL.glStencilFunc(GL.GL_ALWAYS, 0, 0xFF)
+        GL.glStencilOp(GL.GL_REPLACE, GL.GL_REPLACE, GL.GL_REPLACE)
+        prog = self.p_restore
+        GL.glUseProgram(prog.id)
+        GL.glUniform1i(prog.u["u_colour"], 0)
+        GL.glUniform1i(prog.u["u_depth"], 1)
+        colour, depth = self._background_buffers
+        GL.glActiveTexture(GL.GL_TEXTURE1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, depth)
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, colour)
+        GL.glBindVertexArray(self.rects_vao)
+        self.counter.arrays("background", GL.GL_TRIANGLES, 0, 6 * len(r))
+        self.counter.background_copies += 1
+        GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_KEEP)
+        GL.glDisable(GL.GL_STENCIL_TEST)
         GL.glDepthFunc(GL.GL_LEQUAL)
 
     def _sky(self, cam: Camera, vp: np.ndarray) -> None:
