@@ -41,7 +41,8 @@ def capsule_boxes(rows: np.ndarray) -> np.ndarray:
 def points_box(points: np.ndarray) -> np.ndarray:
     """(1, 2, 3): the box round a cloud of points (a cloth's nodes)."""
     p = np.asarray(points).reshape(-1, 3)
-    return np.stack([p.min(axis=0), p.max(axis=0)])[None]
+    # column by column: numpy reduces a long (N, 3) array along its first axis ~8x slower
+    return np.array([[[p[:, k].min() for k in range(3)], [p[:, k].max() for k in range(3)]]])
 
 
 def shadow_boxes(rows: np.ndarray, lamps) -> np.ndarray:
@@ -128,12 +129,17 @@ def screen_boxes(boxes: np.ndarray, vp: np.ndarray, width: int, height: int) -> 
         points = np.concatenate([points, a + t[..., None] * (b - a)], axis=1)  # (N, 20, 3)
         valid = np.concatenate([valid, cut], axis=1)
     w = np.where(valid, np.maximum(points[..., 2], EYE_W), 1.0)
-    x = np.where(valid, (points[..., 0] / w * 0.5 + 0.5) * width, np.nan)
-    y = np.where(valid, (points[..., 1] / w * 0.5 + 0.5) * height, np.nan)
+    x = (points[..., 0] / w * 0.5 + 0.5) * width
+    y = (points[..., 1] / w * 0.5 + 0.5) * height
+    if not valid.all():  # points behind the eye bound nothing
+        x_lo, x_hi = np.where(valid, x, np.inf), np.where(valid, x, -np.inf)
+        y_lo, y_hi = np.where(valid, y, np.inf), np.where(valid, y, -np.inf)
+    else:
+        x_lo = x_hi = x
+        y_lo = y_hi = y
     seen = valid.any(axis=1)
-    x[~seen], y[~seen] = -1.0, -1.0  # nothing in front: an empty rectangle off screen
-    x0, x1 = np.nanmin(x, axis=1) - MARGIN_PX, np.nanmax(x, axis=1) + MARGIN_PX
-    y0, y1 = np.nanmin(y, axis=1) - MARGIN_PX, np.nanmax(y, axis=1) + MARGIN_PX
+    x0, x1 = x_lo.min(axis=1) - MARGIN_PX, x_hi.max(axis=1) + MARGIN_PX
+    y0, y1 = y_lo.min(axis=1) - MARGIN_PX, y_hi.max(axis=1) + MARGIN_PX
     rect = np.stack([np.clip(x0, 0, width), np.clip(y0, 0, height), np.clip(x1, 0, width),
                      np.clip(y1, 0, height)], axis=1)
     rect[~seen] = 0.0
