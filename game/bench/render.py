@@ -4,7 +4,13 @@ Without --window, on the offscreen Mesa route (below). With --window, in a real 
 display, frames made as the game's window loop makes them (events, a step, the draw, the swap,
 the frame cap), each part timed: events_ms, sim_ms / cpu_ms, submit_ms, wait_ms (llvmpipe
 rasterising, fenced before the swap), present_ms (the swap), cap_ms, and frame_ms_p50 / p95 /
-p99 swap to swap; targets: 60 fps and p95 at most 20 ms. Offscreen:
+p99 frame to frame; targets: 60 fps and p95 at most 20 ms. restored_fraction is the share of
+the screen a frame copied back from the still camera's picture (1.0: all of it) and
+back_buffer_kept whether the window keeps its back buffer across a swap, which lets a frame
+put back only what the last one drew over (game.render.regions; --full-copy: never).
+--compare alternates blocks of --block frames drawn that way and with the whole picture
+copied, and reports both under "compare" with their fps_ratio: one run, the same load. No
+display: it says how to run it under Xvfb and exits with 2. Offscreen:
 
 Each frame: one simulation step, the Frame updated from it, `GLRenderer.draw`, a buffer swap.
 Reports

@@ -143,9 +143,12 @@ def back_buffer_kept() -> bool:
     only what changed (GLRenderer.kept_back_buffer). Tried, not assumed: two colours, each
     cleared, swapped and read back after its swap; and only on a software rasteriser (Mesa's
     under GLX copies the back buffer to the window at a swap), where redrawing the whole
-    screen is what costs. A GPU driver is free to exchange buffers and is not asked."""
+    screen is what costs. A GPU driver is free to exchange buffers and is not asked.
+    SHOOTOUT_FULL_REDRAW=1 says no without trying (every frame copies the whole picture)."""
     from OpenGL import GL
 
+    if os.environ.get("SHOOTOUT_FULL_REDRAW"):
+        return False
     renderer = (GL.glGetString(GL.GL_RENDERER) or b"").decode(errors="replace").lower()
     if not any(name in renderer for name in SOFTWARE_RENDERERS):
         return False
