@@ -7,13 +7,13 @@ to the window), the buffer already holds that picture everywhere the last frame 
 so only the rectangles it drew over are copied back (colour, depth and a cleared stencil),
 instead of the whole screen: on a software rasteriser that copy was half of a frame.
 
-What a frame draws over: every moving 3D part, bounded by a world-space box (a cloth's nodes, a
-capsule's ends and radius, a skinned body's posed vertices, a shadow's footprint on the grass
-as SHADOW_VERT lays it), each box projected with its edges clipped at the eye's plane, so a box
-reaching behind the camera is still bounded by what of it lies in front; and the 2D layers'
-quads (game.render.batch records them) and the select screen's preview boxes. They are marked
-on a grid of CELL pixels and given back as a few rectangles (`cover`). No OpenGL here: numpy
-only, so tests can check the bounds against the pixels drawn.
+What a frame draws over: every moving 3D part, bounded by a world-space box (a cloth's nodes,
+a capsule's ends and radius, a skinned body by its bones' posed spheres, a shadow's footprint on
+the grass as SHADOW_VERT lays it), each box projected with its edges clipped at the eye's plane,
+so a box reaching behind the camera is still bounded by what of it lies in front; and the 2D
+layers' quads (game.render.batch records them) and the select screen's preview boxes. They are
+marked on a grid of CELL pixels and given back as a few rectangles (`cover`). No OpenGL here:
+numpy only, so tests can check the bounds against the pixels drawn.
 """
 
 from __future__ import annotations
