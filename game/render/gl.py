@@ -198,7 +198,10 @@ class GLRenderer:
         over the still camera's picture: the moving 3D parts' boxes, the 2D layers' quads and
         the select screen's preview boxes (game.render.regions)."""
         w, h = self.width, self.height
-        parts = [screen_boxes(moving_boxes(rows, ball, frame.cloths, figures), vp, w, h)]
+        boxes = moving_boxes(rows, ball, frame.cloths, figures)
+        if not np.isfinite(boxes).all():  # a part not finite (a cloth that blew up, say)
+            return [(0, 0, w, h)]  # cannot be bounded: the next frame puts back everything
+        parts = [screen_boxes(boxes, vp, w, h)]
         for quads in self.ui.painted:  # pixels with y down: flipped into GL's y up
             parts.append(np.c_[quads[:, 0], h - quads[:, 3], quads[:, 2], h - quads[:, 1]])
         if self.preview.painted:

@@ -88,3 +88,18 @@ def test_a_gpu_driver_is_not_trusted_to_keep_its_back_buffer(gl_window, monkeypa
 
     monkeypatch.setattr(GL, "glGetString", lambda name: b"NVIDIA GeForce RTX 4090/PCIe/SSE2")
     assert back_buffer_kept() is False  # never tried: a GPU may exchange buffers at a swap
+
+
+def test_a_part_that_is_not_finite_makes_the_next_frame_put_back_everything(renderer,
+                                                                          monkeypatch):
+    monkeypatch.setattr(renderer, "kept_back_buffer", True)
+    frame = samples.sample_frame("match", 0.0)
+    render(renderer, frame)
+    render(renderer, frame)
+    net = frame.cloths[0]
+    broken = net.positions.copy()
+    broken[5] = np.nan  # one node of the net lost: the rest is still drawn
+    frame.cloths = [replace(net, positions=broken), *frame.cloths[1:]]
+    render(renderer, frame)
+    render(renderer, frame)
+    assert renderer.restored == [(0, 0, W, H)]
