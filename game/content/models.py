@@ -1,4 +1,4 @@
-"""Character models: skinned glTF 2.0 binaries (.glb) read and written with pygltflib.
+"""Character models: skinned glTF 2.0 binaries (.glb), read with json, written with pygltflib.
 
 A character's `model: models/NAME.glb` (docs/MODDING.md, "Models") is one skinned mesh on the
 keeper's skeleton: two joints a body part, the part's name at its first end and `NAME_tip` at
@@ -9,8 +9,11 @@ anything wrong is a `ModelError` whose message `python -m game.content check` pr
 `file:line: model: message`, while the game draws the generated body instead. `write_glb` is
 the one writer (tools/make_characters.py): the same arrays give the same bytes.
 
-Units and axes are glTF's and the game's: metres, +y up, the body facing +z, his left at +x.
-May import numpy, pygltflib and the standard library (and game.safe_read).
+Reading parses the file's JSON chunk with the json module (`_GltfJson`: the members read by
+name, as pygltflib's classes are); pygltflib, whose decoder took ~50 ms a body at every start,
+is imported only to write (issue 19: the title's content). Units and axes are glTF's and the
+game's: metres, +y up, the body facing +z, his left at +x. May import numpy, pygltflib and the
+standard library (and game.safe_read).
 """
 
 from __future__ import annotations
@@ -18,12 +21,10 @@ from __future__ import annotations
 import json
 import os
 import struct
-import warnings
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-import pygltflib
 
 from game.safe_read import FileRefused, read_bytes
 
@@ -35,6 +36,8 @@ MAX_VERTICES = 4000  # the generated bodies have ~600; every body of a frame is 
 MAX_TRIANGLES = 8000
 MIN_TORSO = 0.05  # m from the torso joint to its tip: what the model's scale is read from
 GLB_MAGIC = b"glTF"
+CHUNK_JSON = 0x4E4F534A  # "JSON", little-endian
+CHUNK_BIN = 0x004E4942  # "BIN\0"
 DEFAULT_COLOUR = (0.7, 0.7, 0.7)  # a primitive with no COLOR_0 and no material colour
 
 _COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
@@ -86,9 +89,9 @@ def read_model(path: str | os.PathLike, folder: str | os.PathLike | None = None)
 
 @lru_cache(maxsize=32)
 def parse_glb(data: bytes) -> Model:
-    """A .glb file's bytes as a checked Model (ModelError otherwise). Kept by its bytes:
-    pygltflib takes ~0.1 s to decode a body's JSON, and the content is read again on F5 and by
-    every test that loads it; a Model is never written to, so one may be shared."""
+    """A .glb file's bytes as a checked Model (ModelError otherwise). Kept by its bytes: the
+    content is read again on F5 and by every test that loads it; a Model is never written to,
+    so one may be shared."""
     if len(data) < 12 or data[:4] != GLB_MAGIC:
         raise ModelError("not a glTF binary file (.glb): it does not start with 'glTF'")
     version, length = struct.unpack("<II", data[4:12])
@@ -98,18 +101,60 @@ def parse_glb(data: bytes) -> Model:
         raise ModelError(f"the file is {len(data)} bytes but its header says {length}: "
                          "cut short or padded")
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            gltf = pygltflib.GLTF2.load_from_bytes(data)
-        blob = gltf.binary_blob() or b""
-    except Exception as exc:  # pygltflib raises whatever its parsing meets on a broken file
+        text, blob = _chunks(data)
+        tree = json.loads(text) if text is not None else None
+    except (ValueError, UnicodeDecodeError, RecursionError) as exc:
         raise ModelError(f"not a readable glTF binary ({type(exc).__name__})") from None
-    if gltf is None or not isinstance(gltf.nodes, list):
+    if not isinstance(tree, dict) or not isinstance(tree.get("nodes"), list):
         raise ModelError("not a readable glTF binary (no JSON chunk)")
-    return _checked(gltf, blob)
+    try:
+        return _checked(_GltfJson(tree), blob)
+    except (AttributeError, TypeError, ValueError, KeyError, IndexError) as exc:
+        # a member of the wrong kind (a number where an object belongs, ...)
+        raise ModelError(f"not a readable glTF binary ({type(exc).__name__})") from None
 
 
-def _checked(gltf: pygltflib.GLTF2, blob: bytes) -> Model:
+def _chunks(data: bytes) -> tuple[bytes | None, bytes]:
+    """The first JSON chunk and the first BIN chunk of a .glb (the header checked already)."""
+    text, blob = None, b""
+    at = 12
+    while at + 8 <= len(data):
+        size, kind = struct.unpack_from("<II", data, at)
+        body = data[at + 8:at + 8 + size]
+        if len(body) != size:
+            raise ValueError("a chunk runs past the end of the file")
+        if kind == CHUNK_JSON and text is None:
+            text = body
+        elif kind == CHUNK_BIN and not blob:
+            blob = body
+        at += 8 + size
+    return text, blob
+
+
+class _GltfJson:
+    """A glTF JSON object whose members are read by name (`node.mesh`), as pygltflib's classes
+    are read: a member the file leaves out is None, objects inside are wrapped alike."""
+
+    __slots__ = ("_members",)
+
+    def __init__(self, members: dict) -> None:
+        self._members = members
+
+    def __getattr__(self, name: str):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        return _wrapped(self._members.get(name))
+
+
+def _wrapped(value):
+    if isinstance(value, dict):
+        return _GltfJson(value)
+    if isinstance(value, list):
+        return [_wrapped(v) for v in value]
+    return value
+
+
+def _checked(gltf: _GltfJson, blob: bytes) -> Model:
     skinned = [n for n in gltf.nodes if n.mesh is not None and n.skin is not None]
     if not skinned:
         raise ModelError("no skinned mesh: the model needs a node with a mesh and a skin "
@@ -220,7 +265,7 @@ def _item(items, index, what: str):
     return items[index]
 
 
-def _accessor(gltf: pygltflib.GLTF2, blob: bytes, index, kind: str, what: str,
+def _accessor(gltf: _GltfJson, blob: bytes, index, kind: str, what: str,
               count: int | None = None) -> np.ndarray:
     """Accessor `index` as a (count, width) array, bounds checked against the binary chunk."""
     acc = _item(gltf.accessors, index, "accessor")
@@ -254,7 +299,7 @@ def _accessor(gltf: pygltflib.GLTF2, blob: bytes, index, kind: str, what: str,
     return out
 
 
-def _colour(gltf: pygltflib.GLTF2, blob: bytes, primitive, vertices: int) -> np.ndarray:
+def _colour(gltf: _GltfJson, blob: bytes, primitive, vertices: int) -> np.ndarray:
     """Per-vertex colours: COLOR_0, else the material's base colour, else DEFAULT_COLOUR."""
     index = getattr(primitive.attributes, "COLOR_0", None)
     if index is not None:
@@ -298,6 +343,8 @@ def write_glb(model: Model, bind_nodes: np.ndarray, generator: str) -> bytes:
     rigid bind-pose joint matrices, row-major; written as translation and rotation), the
     skinned mesh node after them. Deterministic: arrays, names and numbers alone decide the
     bytes."""
+    import pygltflib
+
     chunks: list[bytes] = []
     views: list[pygltflib.BufferView] = []
     accessors: list[pygltflib.Accessor] = []
