@@ -62,6 +62,9 @@ def build_parser() -> argparse.ArgumentParser:
                       metavar="S", help="seed of the matches played (default 0)")
     head.add_argument("--script", metavar="FILE",
                       help="feed key events by frame from FILE (format: README, Headless runs)")
+    p.add_argument("--quit-at-title", action="store_true",
+                   help="start, reach the title menu (a window: and its physics kernels), print "
+                        "the startup report as JSON and quit (python -m game.bench startup)")
     p.add_argument("--save-replay", metavar="FILE", help="write the replay of the match(es)")
     p.add_argument("--replay", metavar="FILE", help="play a replay file back")
     p.add_argument("--export", metavar="CLIP",
@@ -105,6 +108,10 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--autoplay and --script do not go together")
     if (args.autoplay or args.script or args.kicks) and not args.headless:
         parser.error("--autoplay, --kicks and --script need --headless")
+    if args.quit_at_title and (args.screenshot or args.export or args.replay or args.script
+                               or args.autoplay):
+        parser.error("--quit-at-title goes with nothing but --headless, --config, --data, "
+                     "--size and the window options")
     if args.export and not args.replay:
         parser.error("--export needs --replay FILE (the replay to render)")
     if args.export and (args.headless or args.screenshot):

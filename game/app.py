@@ -28,6 +28,8 @@ from game.settings import PLAYERS, Settings, load_all
 from game.timestep import FRAME_DT
 
 MAX_STEPS_PER_FRAME = 4
+# the parts of the start to the title's first frame (App.startup_split, `game.bench startup`)
+STARTUP_PARTS = ("imports", "content", "kernels", "window", "first_frame")
 MAX_FRAME_TIME = 0.25  # s: a longer gap (a debugger, a dragged window) counts as this long
 WINDOW_SYNC_S = 0.25  # s between reads of the window's real drawable size
 log = logging.getLogger(__name__)
@@ -99,10 +101,14 @@ class App:
         self.content = None
         self.data_dirs: list[str] = []
         self.roster_problems: list[str] = []
-        self.startup_s: float | None = None
-        # seconds each part of the start took, in the order they happened (mark_startup)
-        self.startup_split: dict[str, float] = {}
+        self.startup_s: float | None = None  # start to the title's first frame presented
+        # seconds each part of the start took (STARTUP_PARTS, mark_startup): they add up to it
+        self.startup_split: dict[str, float] = dict.fromkeys(STARTUP_PARTS, 0.0)
         self._startup_mark = self.started
+        self._menu_reached = False  # the title (or a replay file's playback) is on the stack
+        self.startup_cpu_s: float | None = None  # this process's CPU seconds by then
+        self.warmup = None  # a window's background kernels (game.states.loading.Warmup)
+        self.quit_at_title = False  # --quit-at-title: report the start once the title is up
         self.matches_started = 0
         self.visited: list[str] = []
         self.entries: dict[str, int] = {}
@@ -197,18 +203,55 @@ class App:
             self.replace(TitleMenu(self))
 
     def mark_menu_reached(self) -> None:
-        if self.startup_s is None:
-            self.mark_startup("to_menu")
-            self.startup_s = time.perf_counter() - self.started
+        """The title (or a replay file's playback) is on the stack: the start ends with the
+        next frame presented (frame_presented)."""
+        self._menu_reached = True
 
-    def mark_startup(self, part: str) -> None:
-        """Until the menu is reached: the time since the last mark was spent on `part`."""
+    def mark_startup(self, part: str) -> float:
+        """Until the title is up: the time since the last mark was spent on `part` (one of
+        STARTUP_PARTS). Returns the time of this mark."""
+        now = time.perf_counter()
+        if self.startup_s is not None:
+            return now
+        self.startup_split[part] = round(self.startup_split.get(part, 0.0)
+                                         + now - self._startup_mark, 6)
+        self._startup_mark = now
+        return now
+
+    def frame_presented(self) -> None:
+        """After each frame is shown (flipped; headless: drawn) until the title's first: the
+        time since the last mark went on drawing ("first_frame": the loading screen's frames
+        and the title's first, with their text atlas and shaders). The title's first frame
+        ends the start (startup_s, logged)."""
         if self.startup_s is not None:
             return
-        now = time.perf_counter()
-        self.startup_split[part] = round(self.startup_split.get(part, 0.0)
-                                         + now - self._startup_mark, 3)
-        self._startup_mark = now
+        now = self.mark_startup("first_frame")
+        if not self._menu_reached:
+            return
+        self.startup_s = now - self.started
+        self.startup_cpu_s = time.process_time()
+        self.startup_split = {k: round(v, 3) for k, v in self.startup_split.items()}
+        parts = ", ".join(f"{k.replace('_', ' ')} {v:.2f}" for k, v in self.startup_split.items())
+        (log.debug if self.headless else log.info)(
+            "startup: %.2f s to the title (%s; CPU %.2f s)", self.startup_s, parts,
+            self.startup_cpu_s)
+
+    def startup_report(self) -> dict:
+        """The start as `--quit-at-title` prints it (and `game.bench startup` reads it): the
+        total to the title's first frame, each part (`*_s`, adding up to the total), the CPU
+        time, and when the title's kernels were in (a window loads them behind the title)."""
+        out = {"total_s": None if self.startup_s is None else round(self.startup_s, 3),
+               "cpu_s": None if self.startup_cpu_s is None else round(self.startup_cpu_s, 3)}
+        out.update({f"{part}_s": self.startup_split.get(part, 0.0) for part in STARTUP_PARTS})
+        warmup = self.warmup
+        ready = getattr(warmup, "title_ready_at", None)
+        out["title_kernels_s"] = out["total_s"] if warmup is None else (
+            None if ready is None else round(ready - self.started, 3))
+        watch = getattr(warmup, "watch", None)
+        out["kernels_compiled"] = watch.compiled if watch is not None else None
+        out["slowest_compiles_s"] = dict(sorted(
+            (watch.seconds if watch is not None else {}).items(), key=lambda kv: -kv[1])[:5])
+        return out
 
     def next_match_seed(self, peek: bool = False) -> int:
         index = self.matches_started
@@ -503,6 +546,7 @@ def run(args: Namespace, route: str) -> int:
     user_path = Path(args.user_settings) if getattr(args, "user_settings", None) else None
     settings, base, messages = load_all(Path(args.config) if args.config else None, user_path)
     _report(messages)
+    settings_read = time.perf_counter()
     data = settings_module.user_data_dir()  # what killed writers left: F9 clips, the last replay
     settings_module.sweep_partial_clips(data / "clips")
     settings_module.sweep_temporary_files(data / "replays" / "last.json")
@@ -551,9 +595,11 @@ def run(args: Namespace, route: str) -> int:
                   save_replay=Path(args.save_replay) if getattr(args, "save_replay", None)
                   else None, replay_file=replay_file, started=started)
         app.data_dirs = list(getattr(args, "data", None) or [])
-        app.startup_split["imports"] = round(entered - app.started, 3)
-        app._startup_mark = entered
-        app.mark_startup("window")  # settings, the window, its GL context and the renderer
+        app.quit_at_title = bool(getattr(args, "quit_at_title", False))
+        app.startup_split["imports"] = round(entered - app.started, 6)
+        app.startup_split["content"] = round(settings_read - entered, 6)  # the settings
+        app._startup_mark = settings_read
+        app.mark_startup("window")  # pygame, the window, its GL context and the renderer
         if route == "window":
             from game.render import window
 
@@ -591,7 +637,7 @@ def _run_headless(app: App, script, args: Namespace) -> int:
     clock = FixedSteps()
     mode = "replay" if app.replay_file else "script" if script else "autoplay" if app.autoplay \
         else "idle"
-    if mode == "idle":
+    if mode == "idle" and not app.quit_at_title:
         _report(["--headless needs --autoplay, --script FILE or --replay FILE"])
         return 2
     while app.running and app.stack:
@@ -602,13 +648,14 @@ def _run_headless(app: App, script, args: Namespace) -> int:
         for event in pygame.event.get():
             app.handle(event)
         app.frame(clock.advance(FRAME_DT))
-        if app.frames == 1:
-            app.mark_startup("first_frame")
+        app.frame_presented()
+        if app.quit_at_title and app.startup_s is not None:
+            break
         if app.frames >= HEADLESS_FRAME_LIMIT:
             _report([f"stopped after {app.frames} frames: the run did not end by itself"])
             break
     app.audio.close()
-    print(json.dumps(app.summary(mode)))
+    print(json.dumps(app.startup_report() if app.quit_at_title else app.summary(mode)))
     return 3 if not app.finite else 2 if app.refused else 0
 
 
@@ -624,9 +671,13 @@ def _run_window(app: App) -> int:
         app.frame(clock.advance(now - last))
         last = now
         pygame.display.flip()
-        if app.frames == 1:
-            app.mark_startup("first_frame")
+        app.frame_presented()
+        if app.quit_at_title and app.startup_s is not None and (
+                app.warmup is None or app.warmup.title_ready):
+            break  # the title is up and its kernels are in: what `game.bench startup` times
         if app.settings["window.frame_cap"]:
             cap.tick(app.settings["window.frame_cap"])
     app.audio.close()
+    if app.quit_at_title:
+        print(json.dumps(app.startup_report()))
     return 0

@@ -12,6 +12,8 @@ BENCHMARKS = {
     "video": "decode + upload ms per 720p frame; export frames per second",
     "scenes": "physics ms per frame of each scene (data/scenes/); match sleeping on vs off",
     "accuracy": "work-precision sweep: error against time for each accuracy knob",
+    "startup": "start to the title menu, cold and warm, in fresh processes: imports, content, "
+               "kernels, window, first frame; CPU seconds; when the title's kernels are in",
     "balance": "save rate per zone and keeper, goal rate, aim, power gains, CPU round robin",
 }
 

@@ -9,10 +9,12 @@ from __future__ import annotations
 from functools import cache
 from types import SimpleNamespace
 
+SOURCE = "game.physics"  # what a replay records as the physics that played it
+
 
 @cache
 def physics() -> SimpleNamespace:
     from game.physics import FRAME_DT, KeeperSpec, MatchWorld, Shot
 
     return SimpleNamespace(MatchWorld=MatchWorld, KeeperSpec=KeeperSpec, Shot=Shot,
-                           FRAME_DT=FRAME_DT, source="game.physics")
+                           FRAME_DT=FRAME_DT, source=SOURCE)

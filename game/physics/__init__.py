@@ -8,15 +8,36 @@ them; a scene's effects and the world built from them (`scene`), sleeping and cu
 docs/ARCHITECTURE.md; model and numbers: docs/PHYSICS.md; scenes and sleeping: docs/SCENES.md.
 """
 
-from game.physics.kernel_cache import clear_if_sources_changed
+from typing import TYPE_CHECKING, Any
 
-clear_if_sources_changed()  # before any kernel module loads its cached machine code
+# name -> the module it comes from: imported on first use, so that importing a light module of
+# the package (constants, presets, scene) imports no numba (issue 19: the title menu's modules
+# import them on the main thread while a thread loads the kernels). Each module with cached
+# kernels clears a stale cache itself before its first kernel runs (kernel_cache.ensure_fresh).
+_EXPORTS = {
+    "Cloth": "cloth", "FRAME_DT": "constants", "KeeperSpec": "keeper", "PRESETS": "presets",
+    "PhysicsPreset": "presets", "get_preset": "presets", "Event": "world",
+    "MatchWorld": "world", "Outcome": "world", "Shot": "world",
+}
 
-from game.physics.cloth import Cloth  # noqa: E402
-from game.physics.constants import FRAME_DT  # noqa: E402
-from game.physics.keeper import KeeperSpec  # noqa: E402
-from game.physics.presets import PRESETS, PhysicsPreset, get_preset  # noqa: E402
-from game.physics.world import Event, MatchWorld, Outcome, Shot  # noqa: E402
+if TYPE_CHECKING:
+    from game.physics.cloth import Cloth
+    from game.physics.constants import FRAME_DT
+    from game.physics.keeper import KeeperSpec
+    from game.physics.presets import PRESETS, PhysicsPreset, get_preset
+    from game.physics.world import Event, MatchWorld, Outcome, Shot
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'game.physics' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f"game.physics.{module}"), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = ["FRAME_DT", "PRESETS", "Cloth", "Event", "KeeperSpec", "MatchWorld", "Outcome",
            "PhysicsPreset", "Shot", "get_preset"]

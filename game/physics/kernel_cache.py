@@ -14,11 +14,21 @@ import os
 import tempfile
 from pathlib import Path
 
-from numba.core import config
-from numba.core.caching import UserProvidedCacheLocator, UserWideCacheLocator
-
 PACKAGE = Path(__file__).resolve().parent
 STAMP = "shootout-physics-sources.sha256"
+_checked = False  # ensure_fresh has run in this process
+
+
+def ensure_fresh() -> None:
+    """clear_if_sources_changed, once a process. Every module that defines cached kernels
+    (kernels, sleep; xpbd and driver import kernels first) calls it as it is imported, so it
+    runs before any kernel is first called (numba reads its cache at the first call), and
+    importing the package itself needs no numba (issue 19: the title imports
+    game.physics.constants and game.physics.scene, the kernels load on a thread)."""
+    global _checked
+    if not _checked:
+        _checked = True
+        clear_if_sources_changed()
 
 
 def sources_digest(package: Path = PACKAGE) -> str:
@@ -32,6 +42,9 @@ def sources_digest(package: Path = PACKAGE) -> str:
 def cache_dirs(package: Path = PACKAGE) -> list[tuple[Path, bool]]:
     """Every place numba may keep this package's kernels, each with whether numba would pick
     it first (that one is made now, stamped, so the kernels compiled into it count as fresh)."""
+    from numba.core import config
+    from numba.core.caching import UserProvidedCacheLocator, UserWideCacheLocator
+
     probe = str(package / "kernels.py")
     dirs = []
     if config.CACHE_DIR:

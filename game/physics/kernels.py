@@ -16,6 +16,10 @@ import math
 import numpy as np
 from numba import njit, uintp
 
+from game.physics.kernel_cache import ensure_fresh
+
+ensure_fresh()  # before any kernel of this module loads its cached machine code
+
 # --- match parameters (prm) -----------------------------------------------------------------
 P_GRAVITY = 0  # m/s^2 (positive number, acts along -y)
 P_WIND = 1  # 3 entries: wind velocity u

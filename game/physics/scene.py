@@ -13,12 +13,14 @@ Plain Python over game.physics: no YAML, no pygame, no OpenGL.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Literal, get_args
+from typing import TYPE_CHECKING, Literal, get_args
 
 from game.physics.keeper import PART_NAMES, KeeperSpec
 from game.physics.presets import PhysicsPreset, get_preset
-from game.physics.sleep import SleepRule
-from game.physics.world import MatchWorld, relaxed_cloth
+
+if TYPE_CHECKING:  # imported where a world is built: reading scenes needs no numba (issue 19)
+    from game.physics.sleep import SleepRule
+    from game.physics.world import MatchWorld
 
 WIND_MODES = ("off", "steady", "gusting")
 CrowdMode = Literal["still", "idle", "cheering"]  # the crowd's animation (game.frame.Frame.crowd)
@@ -58,6 +60,8 @@ class SceneEffects:
         """The sleeping/culling rule for this scene (None when both are off)."""
         if not (self.sleeping or self.culling):
             return None
+        from game.physics.sleep import SleepRule
+
         base = rule or SleepRule()
         return replace(base, sleeping=self.sleeping, culling=self.culling)
 
@@ -75,6 +79,8 @@ def compose_world(effects: SceneEffects, preset: str | PhysicsPreset = "medium",
     `wind` (a match's per-kick wind) replaces the declared velocity, but a scene whose wind is
     "off" stays calm whatever is given: only a power (`set_wind`) turns it on there.
     """
+    from game.physics.world import MatchWorld, relaxed_cloth
+
     preset = get_preset(preset)
     world = MatchWorld(preset=preset, keeper=keeper, seed=seed, net=effects.net,
                        flags=effects.flags, ball=effects.ball, goalkeeper=effects.keeper,

@@ -33,6 +33,9 @@ from numba import njit
 
 from game.physics.cloth import Cloth
 from game.physics.constants import BALL_RADIUS, GRAVITY
+from game.physics.kernel_cache import ensure_fresh
+
+ensure_fresh()  # before any kernel of this module loads its cached machine code
 
 
 @dataclass(frozen=True)

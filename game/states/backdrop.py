@@ -11,8 +11,8 @@ are culled (game.physics.sleep).
 from __future__ import annotations
 
 from game.frame import Camera, ClothView, Frame
-from game.physics.constants import FRAME_DT
 from game.scenes import default_scenes
+from game.timestep import FRAME_DT
 
 BACKDROP_CAMERA = Camera(eye=(-9.0, 1.6, 6.0), target=(-6.0, 1.4, 0.0), fov_y_deg=40.0)
 
@@ -44,16 +44,23 @@ class Backdrop:
     """The physics behind a non-match screen, composed from its scene's declaration."""
 
     def __init__(self, scene: str, preset: str = "medium", seed: int = 0,
-                 camera: Camera = BACKDROP_CAMERA) -> None:
+                 camera: Camera = BACKDROP_CAMERA, build: bool = True) -> None:
+        """build=False: the scene without its world (the title's until a window's kernels are
+        loaded, game.states.loading.Warmup); `follow` hands the clock to the one built."""
         self.effects = default_scenes().get(scene)
         self.camera = camera
         self.world = None
         self.crowd_time = 0.0  # the crowd's animation clock: runs only if the scene animates it
         self.crowd_steps = 0
-        if self.effects.has_physics:
+        if build and self.effects.has_physics:
             from game.physics.scene import compose_world
 
             self.world = compose_world(self.effects, preset=preset, seed=seed)
+
+    def follow(self, before: Backdrop) -> Backdrop:
+        """This backdrop in place of `before` on screen: the crowd's clock goes on from it."""
+        self.crowd_time, self.crowd_steps = before.crowd_time, before.crowd_steps
+        return self
 
     def step(self, app=None) -> None:
         """One fixed step of whatever the scene declares (nothing else)."""

@@ -1,15 +1,20 @@
-"""The first screen: a progress bar while numba compiles (or loads from its cache) the kernels.
+"""The first screen, and the physics kernels numba compiles (or loads from its cache) behind it.
 
-A window loads only the kernels the title menu needs here (warm_title_kernels) and the
-match's on a background thread while the menu runs (start_match_kernels): a cold first start
-reaches the menu after about half of the compiling (issue 19). Headless runs load the title's
-here too, on the main thread, and the match's where their first match steps.
+Headless runs load the title's kernels here on the main thread, one task per fixed step, so they
+stay deterministic frame for frame, and the match's where their first match steps.
 
-Headless runs do one task per fixed step, so they stay deterministic frame for frame. A window
-compiles the kernels on a worker thread while the main thread keeps drawing this screen: the
-bar then moves with each kernel numba has compiled or loaded (`kernel_progress`), not only
-between tasks. The time from start to the menu is measured (`App.startup_s`, split by part in
-`App.startup_split`), reported in the headless summary, not asserted anywhere.
+A window does not wait for any kernel (issue 19). The loading screen starts one background
+thread (`Warmup`) and loads the characters and sounds meanwhile; the title menu opens as soon
+as they are in. The thread builds the title's backdrop world and steps it twice (a flag: 11 of
+the 20 kernels a match needs), hands it to the title, whose flag appears then, and loads the
+match's kernels after it. Until it is done the title shows what it is doing and how far it is
+(`Warmup.progress`: the kernel numba is compiling now, a fraction that never goes back and
+reaches 1), and holds a pick that would open a screen with physics until the title's kernels
+are in (`Warmup.title_ready`). With a warm cache that is well under a second; a cold one
+compiles for 7-45 s on this machine, which no longer keeps anyone from the title.
+
+The time from start to the title's first frame is measured and split by part
+(`App.startup_split`, game.app), reported in the headless summary and logged; never asserted.
 """
 
 from __future__ import annotations
@@ -17,11 +22,13 @@ from __future__ import annotations
 import logging
 import sys
 import threading
+import time
 
 from game.frame import Frame, MenuView
 from game.states.base import State
 
 PHYSICS_PACKAGE = "game.physics"
+log = logging.getLogger(__name__)
 
 
 def kernel_progress() -> tuple[int, int]:
@@ -49,17 +56,85 @@ def kernel_progress() -> tuple[int, int]:
     return compiled, total
 
 
+class CompileWatch:
+    """Which game.physics kernel numba is compiling now, and how many it has compiled, from
+    numba's "numba:compile" events (sent only on a cache miss: a kernel loaded from the cache
+    is not a compile). One per process (`compile_watch()`)."""
+
+    def __init__(self) -> None:
+        self.compiling: list[str] = []  # the kernels being compiled, outermost first
+        self.compiled = 0  # game.physics kernels compiled in this process (cache misses)
+        self.seconds: dict[str, float] = {}  # per kernel: seconds its compile took, callees in
+        self._started: list[float] = []
+
+    @staticmethod
+    def _name(event) -> str | None:
+        func = getattr(event.data.get("dispatcher"), "py_func", None)
+        module = getattr(func, "__module__", "") or ""
+        if not module.startswith(PHYSICS_PACKAGE):
+            return None  # numba's own helpers, compiled for a kernel: named by the kernel
+        return func.__name__
+
+    def on_start(self, event) -> None:
+        name = self._name(event)
+        if name is not None:
+            self.compiling.append(name)
+            self._started.append(time.perf_counter())
+
+    def on_end(self, event) -> None:
+        name = self._name(event)
+        if name is not None and self.compiling:
+            self.compiling.pop()
+            spent = time.perf_counter() - self._started.pop()
+            self.seconds[name] = round(self.seconds.get(name, 0.0) + spent, 3)
+            self.compiled += 1
+
+    @property
+    def current(self) -> str:
+        return self.compiling[-1] if self.compiling else ""
+
+
+_WATCH: CompileWatch | None = None
+
+
+def compile_watch() -> CompileWatch:
+    """The process's CompileWatch, registered with numba the first time (imports numba)."""
+    global _WATCH
+    if _WATCH is None:
+        from numba.core import event
+
+        watch = CompileWatch()
+
+        class _Listener(event.Listener):
+            def on_start(self, ev) -> None:
+                watch.on_start(ev)
+
+            def on_end(self, ev) -> None:
+                watch.on_end(ev)
+
+        event.register("numba:compile", _Listener())
+        _WATCH = watch
+    return _WATCH
+
+
 def warm_title_kernels(preset: str) -> str:
     """Compile (or load) the kernels the title menu's backdrop steps: its scene's world,
     stepped twice (a flag: 11 of the 20 kernels a match needs, about half the cold compile
     time). Returns the physics' source name."""
     from game.match.world import physics
+
+    title_backdrop(preset)
+    return physics().source
+
+
+def title_backdrop(preset: str):
+    """The title's Backdrop, built and stepped twice: every kernel it steps is loaded."""
     from game.states.backdrop import Backdrop
 
     backdrop = Backdrop("menu", preset=preset)
     for _ in range(2):
         backdrop.step()
-    return physics().source
+    return backdrop
 
 
 def warm_match_kernels(preset: str) -> str:
@@ -80,24 +155,81 @@ def warm_match_kernels(preset: str) -> str:
     return api.source
 
 
-def start_match_kernels(app) -> threading.Thread:
-    """A window's match kernels, on a background thread while the menu runs
-    (`app.kernel_thread`). numba compiles under one lock, so a match that starts before they
-    are ready waits inside its first step for them, and never runs half-compiled code; a
-    failure here is said once and shows again where the match calls the kernel."""
-    preset = app.settings["physics.preset"]
+class Warmup:
+    """A window's physics kernels on one background thread: the title's backdrop first (built
+    and stepped there, then taken by the title, `take_title_backdrop`), then the match's.
 
-    def run() -> None:
+    numba compiles under one lock, so a screen that needs a kernel before it is ready waits
+    for it inside its first step and never runs half-compiled code; a failure here is said
+    once and shows again where the game calls the kernel. Times are perf_counter readings.
+    """
+
+    def __init__(self, preset: str) -> None:
+        self.preset = preset
+        self.started: float | None = None
+        self.title_ready_at: float | None = None  # when the title's kernels were all in
+        self.done_at: float | None = None  # when the match's were too (or it failed)
+        self.source = ""  # the physics' source name, once known
+        self.error: BaseException | None = None
+        self.watch: CompileWatch | None = None
+        self._backdrop = None
+        self._taken = False
+        self._shown = 0.0
+        self.thread = threading.Thread(target=self._run, name="shootout-kernels", daemon=True)
+
+    def start(self) -> Warmup:
+        """Start the thread (once: a second call does nothing)."""
+        if self.started is None:
+            self.started = time.perf_counter()
+            self.thread.start()
+        return self
+
+    def _run(self) -> None:
         try:
-            warm_match_kernels(preset)
-        except Exception as exc:  # the match will raise it on the main thread
-            logging.getLogger(__name__).warning(
-                "loading the match's physics kernels failed: %s", exc)
+            self.watch = compile_watch()
+            self._backdrop = title_backdrop(self.preset)
+            self.title_ready_at = time.perf_counter()
+            self.source = warm_match_kernels(self.preset)
+        except Exception as exc:  # the screen calling the kernel raises it on the main thread
+            self.error = exc
+            log.warning("loading the physics kernels failed: %s", exc)
+        finally:
+            if self.title_ready_at is None:
+                self.title_ready_at = time.perf_counter()
+            self.done_at = time.perf_counter()
 
-    thread = threading.Thread(target=run, name="shootout-match-kernels", daemon=True)
-    thread.start()
-    app.kernel_thread = thread
-    return thread
+    @property
+    def title_ready(self) -> bool:
+        """The title's kernels are in (or loading them failed): screens with flags may open."""
+        return self.title_ready_at is not None
+
+    @property
+    def done(self) -> bool:
+        return self.done_at is not None
+
+    def take_title_backdrop(self):
+        """The title's backdrop the thread built, once it is ready and only once (a later
+        title builds its own: its kernels are loaded by then); else None."""
+        if not self.title_ready or self._taken:
+            return None
+        self._taken = True
+        return self._backdrop
+
+    def progress(self) -> tuple[float, str]:
+        """(how far, 0..1, never less than last time and 1 once done; what it is doing)."""
+        if self.done:
+            return 1.0, "ready"
+        compiled, total = kernel_progress()
+        self._shown = max(self._shown, min(compiled / total, 0.99) if total else 0.0)
+        watch = self.watch
+        current = watch.current if watch is not None else ""
+        doing = f"compiling {current}" if current else "loading the physics kernels"
+        return self._shown, doing
+
+    def status(self) -> str:
+        """One line for the title while it runs: what it does and how far it is."""
+        share, doing = self.progress()
+        return f"Preparing the physics: {doing} ({share:.0%})"
 
 
 class LoadingState(State):
@@ -108,60 +240,37 @@ class LoadingState(State):
         self.tasks = [
             ("physics kernels", self._warm_physics, "kernels"),
             ("characters", self.app.load_roster, "content"),
-            ("sounds", self.app.audio.load, "sounds"),
+            ("sounds", self.app.audio.load, "content"),
         ]
+        if not self.app.headless:  # a window: the kernels load behind the screens (Warmup)
+            self.tasks = self.tasks[1:]
         self.done = 0
-        self._worker: threading.Thread | None = None
-        self._worker_error: BaseException | None = None
-        self._partial = 0.0  # how far the task under way is (0..1), for the bar
 
     def _warm_physics(self) -> None:
-        """Only the title's kernels (warm_title_kernels). A window loads the match's on a
-        background thread once the menu is up (start_match_kernels); a headless run loads
-        them where its first match steps (same results, frame for frame: only the wall time
-        of that step differs)."""
+        """Headless: only the title's kernels, on the main thread; the match's load where its
+        first match steps (same results, frame for frame: only that step's wall time
+        differs)."""
         self.app.physics_source = warm_title_kernels(self.app.settings["physics.preset"])
-
-    def _run_in_worker(self) -> None:
-        try:
-            self._warm_physics()
-        except BaseException as exc:  # handed to the main thread, raised there
-            self._worker_error = exc
-
-    def _step_worker(self) -> bool:
-        """A window's kernels: start the worker, then report whether it has finished."""
-        if self._worker is None:
-            self._worker = threading.Thread(target=self._run_in_worker, name="shootout-kernels",
-                                            daemon=True)
-            self._worker.start()
-        if self._worker.is_alive():
-            compiled, total = kernel_progress()
-            self._partial = min(compiled / total, 0.99) if total else 0.0
-            return False
-        self._worker.join()
-        self._partial = 0.0
-        if self._worker_error is not None:
-            raise self._worker_error
-        return True
 
     def update(self, controls, system) -> None:
         super().update(controls, system)
+        if not self.app.headless and getattr(self.app, "warmup", None) is None:
+            # once the window is open (its GL set-up needs the CPU to itself: on 2 cores a
+            # thread started before it cost the title 0.3 s), behind the content and frames
+            self.app.warmup = Warmup(self.app.settings["physics.preset"]).start()
+            from game.match.world import SOURCE
+
+            self.app.physics_source = SOURCE
         if self.done < len(self.tasks):
             _, task, part = self.tasks[self.done]
-            if part == "kernels" and not self.app.headless:
-                if not self._step_worker():
-                    return
-            else:
-                task()
+            task()
             self.app.mark_startup(part)
             self.done += 1
             return
-        if not self.app.headless:
-            start_match_kernels(self.app)
         self.app.after_loading()
 
     def view(self) -> Frame:
         label = self.tasks[self.done][0] if self.done < len(self.tasks) else "ready"
         return Frame(scene="loading", menu=MenuView(
             title="Shootout", subtitle=f"Loading {label}...",
-            progress=(self.done + self._partial) / len(self.tasks)))
+            progress=self.done / len(self.tasks)))

@@ -10,6 +10,7 @@ from game.states.backdrop import Backdrop
 from game.states.base import MenuState
 
 LEVEL_HINT = "Left / right: CPU difficulty (easy, normal, hard)"
+HOLD = "The physics is still loading: pick again in a moment"
 AUTOPLAY_WAIT = 20  # steps the autoplay director lingers on a menu, so it is drawn
 
 
@@ -20,7 +21,25 @@ class TitleMenu(MenuState):
     def __init__(self, app):
         super().__init__(app)
         self.levels = {1: 1, 2: 1}  # menu item -> index into LEVELS (normal to start)
-        self.backdrop = Backdrop("menu", preset=app.settings["physics.preset"])
+        self.backdrop = self._backdrop()
+        self._waiting = self.backdrop.world is None and not self._kernels_ready()
+
+    def _warmup(self):
+        return getattr(self.app, "warmup", None)  # a window's (game.states.loading.Warmup)
+
+    def _kernels_ready(self) -> bool:
+        warmup = self._warmup()
+        return warmup is None or warmup.title_ready
+
+    def _backdrop(self) -> Backdrop:
+        """The one a window's kernel thread built, once it has; until then the scene without
+        its flag (which appears when it is in); headless, a fresh one."""
+        preset = self.app.settings["physics.preset"]
+        if not self._kernels_ready():
+            return Backdrop("menu", preset=preset, build=False)
+        warmup = self._warmup()
+        built = warmup.take_title_backdrop() if warmup is not None else None
+        return built or Backdrop("menu", preset=preset)
 
     def enter(self) -> None:
         self.app.mark_menu_reached()
@@ -40,6 +59,11 @@ class TitleMenu(MenuState):
                 return
             self.selected = 2
             system = system | {"confirm"}
+        if self._waiting and self._kernels_ready():
+            self._waiting = False
+            self.backdrop = self._backdrop().follow(self.backdrop)
+            if self.message == HOLD:
+                self.message = ""
         self.backdrop.step(self.app)
         super().update(controls, system)
 
@@ -47,6 +71,10 @@ class TitleMenu(MenuState):
         view = super().menu_view()
         if self.selected in self.levels and not self.message:
             view = replace(view, footer=LEVEL_HINT)
+        warmup = self._warmup()
+        if warmup is not None and not warmup.done:  # the physics, loading behind the title
+            share, _ = warmup.progress()
+            view = replace(view, subtitle=warmup.status(), progress=share)
         return view
 
     def view(self):
@@ -64,6 +92,10 @@ class TitleMenu(MenuState):
     def on_pick(self, item: str) -> None:
         from game.states.select import CharacterSelect
 
+        if self.selected <= 2 and not self._kernels_ready():
+            # character select steps two flags: it opens once the title's kernels are in
+            self.message = HOLD
+            return
         if self.selected == 0:
             self.app.push(CharacterSelect(self.app, cpu=(None, None)))
         elif self.selected == 1:

@@ -63,10 +63,9 @@ def test_autoplay_plays_a_whole_match_through_every_state(autoplay):
 def test_the_summary_splits_the_start_into_its_parts_in_the_order_they_happened(autoplay):
     summary = autoplay[0]
     split = summary["startup_split"]
-    # headless: the first step loads the kernels, then the first frame is drawn
-    assert list(split) == ["imports", "window", "kernels", "first_frame", "content", "sounds",
-                           "to_menu"]
-    assert all(v >= 0 for v in split.values())
+    # headless: the first step loads the title's kernels, the characters and sounds follow
+    assert list(split) == ["imports", "content", "kernels", "window", "first_frame"]
+    assert all(v >= 0 for v in split.values()) and split["kernels"] > 0
     # every part lies between the process start and the menu, none counted twice
     assert sum(split.values()) == pytest.approx(summary["startup_s"], abs=0.01)
 

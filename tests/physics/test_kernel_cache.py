@@ -56,3 +56,33 @@ def test_the_digest_covers_names_and_contents(package):
     before = kernel_cache.sources_digest(package)
     (package / "xpbd.py").rename(package / "solver.py")
     assert kernel_cache.sources_digest(package) != before
+
+
+def test_importing_a_kernel_module_clears_a_stale_cache_first(tmp_path):
+    """The package imports no numba; each module with cached kernels clears a stale cache as
+    it is imported (kernel_cache.ensure_fresh), before any of its kernels can load."""
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    probe = ("import sys; from game.physics import kernel_cache as c; "
+             "folder = c.cache_dirs()[0][0]; folder.mkdir(parents=True, exist_ok=True); "
+             "(folder / c.STAMP).write_text('stale\\n'); "
+             "(folder / 'kernels.all_finite-1.py311.nbi').write_bytes(b'old'); "
+             "import game.physics.kernels; "
+             "print((folder / 'kernels.all_finite-1.py311.nbi').exists(), "
+             "(folder / c.STAMP).read_text().strip() == c.sources_digest())")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
+    out = subprocess.run([sys.executable, "-c", probe], cwd=root, env=env, capture_output=True,
+                         text=True, check=True).stdout.split()
+    assert out == ["False", "True"]
+
+
+def test_ensure_fresh_clears_once_a_process(monkeypatch):
+    calls = []
+    monkeypatch.setattr(kernel_cache, "_checked", False)
+    monkeypatch.setattr(kernel_cache, "clear_if_sources_changed", lambda: calls.append(1))
+    kernel_cache.ensure_fresh()
+    kernel_cache.ensure_fresh()
+    assert calls == [1]

@@ -1,0 +1,106 @@
+"""The title menu while a window's kernels still load behind it (game.states.loading.Warmup):
+it opens without its flag, shows how far the loading is, holds a pick that would open a screen
+with flags, and takes the flag the thread built once it is in. And the App's startup split."""
+
+from __future__ import annotations
+
+import pytest
+
+from game.app import STARTUP_PARTS
+from game.states.menu import HOLD, TitleMenu
+
+from .helpers import make_app, tap
+
+
+class FakeWarmup:
+    """A Warmup whose thread the test plays: not ready, then the title's kernels, then all."""
+
+    def __init__(self) -> None:
+        self.title_ready = False
+        self.done = False
+        self.backdrop = None
+        self.share = 0.25
+        self.taken = 0
+
+    def take_title_backdrop(self):
+        self.taken += 1
+        return self.backdrop if self.taken == 1 else None
+
+    def progress(self):
+        return (1.0, "ready") if self.done else (self.share, "compiling cloth_frame")
+
+    def status(self) -> str:
+        return f"Preparing the physics: {self.progress()[1]} ({self.progress()[0]:.0%})"
+
+
+def test_the_title_opens_without_its_flag_and_takes_the_one_built_behind_it(tmp_path):
+    from game.states.backdrop import Backdrop
+
+    app = make_app(tmp_path)
+    warmup = FakeWarmup()
+    app.warmup = warmup
+    menu = TitleMenu(app)
+    app.push(menu)
+    tap(app, "down")
+    view = app.renderer.last
+    assert menu.backdrop.world is None and view.cloths == []
+    assert view.menu.progress == 0.25 and "compiling cloth_frame" in view.menu.subtitle
+    crowd = menu.backdrop.crowd_time
+    built = Backdrop("menu", preset=app.settings["physics.preset"])
+    warmup.backdrop, warmup.title_ready = built, True
+    tap(app, "down")
+    assert menu.backdrop is built and len(app.renderer.last.cloths) == 1
+    assert built.crowd_time >= crowd  # the crowd's clock goes on, not back
+    warmup.done = True
+    tap(app, "down")
+    assert app.renderer.last.menu.progress is None  # no bar once everything is in
+
+
+def test_a_pick_that_opens_character_select_waits_for_the_titles_kernels(tmp_path):
+    app = make_app(tmp_path)
+    warmup = FakeWarmup()
+    app.warmup = warmup
+    menu = TitleMenu(app)
+    app.push(menu)
+    tap(app, "return")  # Two players
+    assert app.top is menu and menu.message == HOLD
+    assert app.renderer.last.menu.footer == HOLD
+    warmup.title_ready = True  # the title builds its own flag: the thread handed none over
+    tap(app, "down")
+    assert menu.message == "" and menu.backdrop.world is not None
+    tap(app, "up")
+    tap(app, "return")
+    assert app.top.name == "select"
+
+
+def test_settings_open_while_the_kernels_load(tmp_path):
+    app = make_app(tmp_path)
+    app.warmup = FakeWarmup()
+    menu = TitleMenu(app)
+    app.push(menu)
+    for _ in range(3):
+        tap(app, "down")
+    tap(app, "return")
+    assert app.top.name == "settings"
+
+
+def test_the_startup_split_adds_up_to_the_start_and_ends_with_the_titles_first_frame(tmp_path):
+    app = make_app(tmp_path)
+    assert tuple(app.startup_split) == STARTUP_PARTS
+    app.mark_startup("content")
+    app.frame_presented()  # the loading screen's frame: the start goes on
+    assert app.startup_s is None and app.startup_split["first_frame"] >= 0.0
+    app.push(TitleMenu(app))  # enter() says the title is up
+    assert app.startup_s is None
+    app.frame_presented()
+    assert app.startup_s is not None and app.startup_s > 0
+    assert sum(app.startup_split.values()) == pytest.approx(app.startup_s, abs=0.003)
+    report = app.startup_report()
+    assert set(report) >= {f"{p}_s" for p in STARTUP_PARTS} | {"total_s", "cpu_s"}
+    assert sum(report[f"{p}_s"] for p in STARTUP_PARTS) == pytest.approx(report["total_s"],
+                                                                         abs=0.003)
+    assert report["title_kernels_s"] == report["total_s"]  # headless: loaded before the title
+    before = dict(app.startup_split)
+    app.mark_startup("kernels")
+    app.frame_presented()
+    assert app.startup_split == before  # nothing is counted after the title is up
