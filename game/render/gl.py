@@ -338,7 +338,6 @@ class GLRenderer:
         self.ball_index_count = len(idx)
         self.ball_vao = self.gpu.vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
                                                       Attribute(2, 2, 6)], indices=idx)
-        self.ball_texture = self.texture("textures/ball.png", repeat=True)
         self.sky_vao = self.gpu.array(GL.glGenVertexArrays(1))
 
     def _capsule_boxes(self) -> tuple[int, int]:
@@ -674,7 +673,9 @@ class GLRenderer:
         GL.glUniformMatrix4fv(prog.u["u_model"], 1, GL.GL_TRUE, model)
         GL.glUniform1i(prog.u["u_texture"], 0)
         GL.glActiveTexture(GL.GL_TEXTURE0)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, self.ball_texture or self.ui.white)
+        # uploaded at the first ball drawn, not at start: the title draws none (issue 19)
+        texture = self.texture("textures/ball.png", repeat=True)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, texture or self.ui.white)
         GL.glBindVertexArray(self.ball_vao)
         GL.glEnable(GL.GL_CULL_FACE)  # a closed sphere wound outward: its far half never shows
         GL.glCullFace(GL.GL_BACK)
