@@ -10,7 +10,7 @@ anything wrong is a `ModelError` whose message `python -m game.content check` pr
 the one writer (tools/make_characters.py): the same arrays give the same bytes.
 
 Reading parses the file's JSON chunk with the json module (`_GltfJson`: the members read by
-name, as pygltflib's classes are); pygltflib, whose decoder took ~50 ms a body at every start,
+name, as pygltflib's classes are); pygltflib, whose decoder took ~20 ms a body at every start,
 is imported only to write (issue 19: the title's content). Units and axes are glTF's and the
 game's: metres, +y up, the body facing +z, his left at +x. May import numpy, pygltflib and the
 standard library (and game.safe_read).

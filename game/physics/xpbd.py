@@ -254,6 +254,16 @@ def net_ball_collide_positions(pos, prev, inv_mass, ball, prm, dt, stats):
     return pushed
 
 
+@njit(cache=True, inline="always")
+def copy_rows(src, dst):
+    """dst[:] = src for two (n, 3) arrays, as plain loops: numba compiles a slice assignment
+    with the message of its shape-mismatch error, string formatting that took 3 of the 17 s of
+    a cold match compile here (issue 19 part 3). The same values, copied."""
+    for i in range(src.shape[0]):
+        for k in range(3):
+            dst[i, k] = src[i, k]
+
+
 @njit(cache=True)
 def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, springs, rest,
                 compliance, lam, max_len, n_constrained, n_structural, n_shear, tri, tri_runs,
@@ -270,7 +280,7 @@ def cloth_frame(n_sub, dt, iterations, prm, pos, vel, prev, inv_mass, mass, spri
         predict(pos, vel, prev, inv_mass, mass, c_wind, c_skin, c_damp, normals, prm[K.P_WIND],
                 prm[K.P_WIND + 1], prm[K.P_WIND + 2], gravity, dt)
         lam[:] = 0.0
-        before[:] = pos
+        copy_rows(pos, before)
         for _it in range(iterations):
             residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
                                        n_constrained, inv_dt2)
@@ -299,7 +309,7 @@ def xpbd_rounds(pos, vel, prev, inv_mass, springs, rest, compliance, lam, max_le
     lam[:] = 0.0
     touching = False
     residual = 0.0
-    before[:] = pos
+    copy_rows(pos, before)
     for _it in range(int(prm[K.P_ITERATIONS])):
         residual = solve_distances(pos, inv_mass, springs, rest, compliance, lam, max_len,
                                    n_constrained, inv_dt2)
