@@ -27,12 +27,14 @@ import tempfile
 from pathlib import Path
 
 from game import display_env
+from game.cli_args import count
 
 ROOT = Path(__file__).resolve().parents[2]
 PARTS = ("imports", "content", "kernels", "window", "first_frame")  # game.app.STARTUP_PARTS
 WARM_TARGET_S = 1.5  # issue 19: start to the title with a warm cache
 COLD_TARGET_S = 10.0  # issue 19: a cold first start
 XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24 -nolisten tcp"]
+MAX_RUNS = 50
 TIMEOUT_S = 900  # a cold start on a busy machine compiles for a minute or more
 
 KERNELS = """
@@ -146,14 +148,13 @@ def main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="python -m game.bench startup", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--runs", type=int, default=3, help="warm starts to take the median of")
+    p.add_argument("--runs", type=count(1, MAX_RUNS), default=3,
+                   help=f"warm starts to take the median of (1 to {MAX_RUNS})")
     p.add_argument("--headless", action="store_true",
                    help="no window even where one could open (SDL's dummy driver, no GL)")
     p.add_argument("--kernels", action="store_true",
                    help="also compile every kernel a match needs, cold, and time each")
     args = p.parse_args(argv)
-    if args.runs < 1:
-        p.error("--runs must be at least 1")
     result = run(args.runs, args.headless, args.kernels)
     print(json.dumps(result) if args.json else report(result))
     return 0
