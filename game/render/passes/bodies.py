@@ -77,7 +77,7 @@ class BodiesPass:
         self.ball_index_count = len(idx)
         self.ball_vao = self.gpu.vertex_array(verts, [Attribute(0, 3, 0), Attribute(1, 3, 3),
                                                       Attribute(2, 2, 6)], indices=idx)
-        self.ball_texture = texture("textures/ball.png", repeat=True)
+        self.texture = texture  # the ball's is loaded at the first ball drawn: the title draws none
         self.skinned: dict[tuple, SkinnedSlot] = {}  # by the meshes they join
 
     def release(self) -> None:
@@ -225,7 +225,7 @@ class BodiesPass:
         GL.glUniformMatrix4fv(prog.u["u_model"], 1, GL.GL_TRUE, model)
         GL.glUniform1i(prog.u["u_texture"], 0)
         GL.glActiveTexture(GL.GL_TEXTURE0)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, self.ball_texture or white)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, self.texture("textures/ball.png", repeat=True) or white)
         GL.glBindVertexArray(self.ball_vao)
         GL.glEnable(GL.GL_CULL_FACE)  # a closed sphere wound outward: its far half never shows
         GL.glCullFace(GL.GL_BACK)
