@@ -1,4 +1,5 @@
-"""`python -m game.bench accuracy [--quick] [--json] [--out DIR]`: what accuracy costs in time.
+"""`python -m game.bench accuracy [--quick] [--json] [--out DIR] [--only NAME] [--ladders]`:
+what accuracy costs in time.
 
 One command regenerates the whole report: docs/ACCURACY.md, docs/accuracy.png (work-precision)
 and docs/accuracy_reference.png (the references' own convergence), with a digest of the physics
@@ -29,7 +30,7 @@ import statistics
 import sys
 import tempfile
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from game.bench import scenarios as S
@@ -101,8 +102,8 @@ class Sweep:
 # about 10 minutes on the shared 2-core machine (the ladders are most of it)
 FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 8, 16), spacings=(0.18, 0.12, 0.09),
              ladder=(16, 32, 64, 128, 256), reference_iterations=16,
-             mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=64,
-             xpbd_ladder=(16, 32, 64), repeats=5)
+             mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=128,
+             xpbd_ladder=(16, 32, 64, 128, 256), repeats=5)
 QUICK = Sweep(substeps=(4, 8), iterations=(1, 4), spacings=(0.18, 0.12), ladder=(8, 16, 32),
               reference_iterations=8, mesh_ladder=(0.12, 0.09), mesh_reference_substeps=16,
               xpbd_ladder=(8, 16), repeats=2, quick=True)
@@ -123,8 +124,14 @@ def reference_preset(sweep: Sweep, substeps: int | None = None, solver: str = "s
     """A rung of the time ladder (default: its top, the time reference): the base mesh, many
     substeps and iterations. The substeps and iterations lines are measured against the top."""
     n = sweep.ladder[-1] if substeps is None else substeps
+    # tolerances 0: every round runs, and the bound's extra rounds go on until no spring is
+    # over its limit (or hit the caps). The game's tolerances (0.1%, 0.4% of a spring's rest
+    # length) are decisions that do not shrink with the time step: with them, the net in wind
+    # differed by 0.7 mm RMS between every two rungs (16 to 256 substeps), without them by
+    # 0.71, 0.37, 0.22, 0.10 mm, halving with each doubling (first order)
     return base.with_changes(solver=solver, substeps=n, iterations=sweep.reference_iterations,
                              flag_iterations=sweep.reference_iterations,
+                             constraint_tolerance=0.0, strain_tolerance=0.0,
                              max_substeps=max(base.max_substeps, 2 * n))
 
 
@@ -167,9 +174,10 @@ def measured(got: dict, against: S.Run) -> dict:
                 deterministic=got["deterministic"])
 
 
-def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict:
+def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
+              knobs: bool = True) -> dict:
     """The reference ladders, every knob line under every solver for every scenario, and the
-    shipped presets."""
+    shipped presets (`knobs=False`: the ladders alone, to study a reference)."""
     results: dict = {"scenarios": {}, "presets": {}}
     say = progress or (lambda text: None)
     cache: dict[tuple[str, PhysicsPreset], dict] = {}
@@ -215,7 +223,7 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
                 entry["mesh_error"] = entry["mesh_ladder"][0]["error"]
         entry["reference"] = S.compare(ref_run, ref_run)  # zeros (the spring's: vs exact)
         points = []
-        for solver in SOLVERS:
+        for solver in SOLVERS if knobs else ():
             for knob in sweep.knobs(name):
                 for value in sweep.values(knob):
                     preset = setting(knob, value, solver)
@@ -228,7 +236,7 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
                                        **measured(got, against)))
         entry["points"] = points
         entry["presets"] = {}
-        if include_presets:
+        if include_presets and knobs:
             for pname, preset in PRESETS.items():
                 say(f"{name}: preset {pname} x{sweep.repeats}")
                 got = timed(name, preset, seconds, sweep.repeats)
@@ -769,6 +777,12 @@ def main(argv: list[str]) -> int:
                              "(default docs/, or out/accuracy_quick/ with --quick)")
     parser.add_argument("--replot", type=Path, metavar="JSON",
                         help="redraw report and plots from a saved --json run (no simulation)")
+    parser.add_argument("--only", action="append", metavar="NAME", choices=list(S.SCENARIOS),
+                        help="run only this scenario (repeatable; a partial report, written "
+                             "to out/accuracy_only/ unless --out says otherwise)")
+    parser.add_argument("--ladders", action="store_true",
+                        help="the reference ladders alone, no knob sweep or presets (a partial "
+                             "report, written to out/accuracy_only/ unless --out says otherwise)")
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
@@ -776,7 +790,11 @@ def main(argv: list[str]) -> int:
     if args.replot:
         return replot(args.replot, args.out)
     sweep = QUICK if args.quick else FULL
-    out = args.out or (ROOT / ("out/accuracy_quick" if args.quick else "docs"))
+    partial = bool(args.only) or args.ladders
+    if args.only:
+        sweep = replace(sweep, scenarios=tuple(n for n in sweep.scenarios if n in args.only))
+    default = "out/accuracy_quick" if args.quick else "docs"
+    out = args.out or (ROOT / ("out/accuracy_only" if partial else default))
     started = time.perf_counter()
     cpu_started = time.process_time()
     load_started = os.getloadavg()[0]
@@ -790,7 +808,7 @@ def main(argv: list[str]) -> int:
     S.run("spring", BASE.with_changes(solver="xpbd"), 0.1)
     S.run(PARETO_SCENARIO, BASE.with_changes(solver="xpbd"), 0.05)
     S.run(PARETO_SCENARIO, BASE, 0.05)
-    results = run_sweep(sweep, progress)
+    results = run_sweep(sweep, progress, knobs=not args.ladders)
     elapsed = time.perf_counter() - started
     results.update(cpu_seconds=time.process_time() - cpu_started,
                    load=f"{load_started:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")

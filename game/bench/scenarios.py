@@ -29,7 +29,7 @@ from game.physics.constants import (
     NET_FRONT_Z,
 )
 from game.physics.presets import PhysicsPreset
-from game.physics.world import MatchWorld, Shot, step_cloth, substeps_for
+from game.physics.world import MatchWorld, Shot, relaxed_cloth, step_cloth, substeps_for
 
 SAMPLE_EVERY = 6  # frames (0.1 s) between cloth samples
 
@@ -113,6 +113,37 @@ def mesh_preset(preset: PhysicsPreset, spacing: float) -> PhysicsPreset:
         flag_ea_flexion=preset.flag_ea_flexion * flag_ratio)
 
 
+# the stepping every cloth's start shape is relaxed with, whatever the knobs measured
+RELAX_SUBSTEPS = 32
+RELAX_ITERATIONS = 16
+_START: dict[tuple, list[np.ndarray]] = {}
+
+
+def start_shapes(scenario: Scenario, preset: PhysicsPreset) -> list[np.ndarray]:
+    """The shapes a scenario's cloths start from: at rest, and the same for every setting of
+    the same cloth (mesh and material), whatever its solver, substeps and iterations.
+
+    A scene relaxes its cloths before play (game.physics.scene.compose_world), but at its own
+    stepping: a slack net has many resting shapes, and the one it settles into depends on the
+    substeps (the 64- and 128-substep rungs' relaxed nets differed by up to 0.06 m, RMS 0.013 m,
+    at the bottom corners where the net lies in folds near the ground; hung only, as the world
+    leaves it, the corners still slid 0.08-0.17 m in the first second with no ball). Runs
+    started from different shapes differ by that much at any time step, so no ladder could
+    settle. Every setting of one mesh and material therefore starts from one shape: the
+    world's hung-then-relaxed shape under springs at RELAX_SUBSTEPS x RELAX_ITERATIONS
+    (cached, on disk too: game.physics.rest_cache)."""
+    relax = preset.with_changes(solver="springs", substeps=RELAX_SUBSTEPS,
+                                iterations=RELAX_ITERATIONS, flag_iterations=RELAX_ITERATIONS,
+                                max_substeps=max(preset.max_substeps, RELAX_SUBSTEPS))
+    key = (relax, scenario.net, scenario.flags)
+    if key not in _START:
+        world = MatchWorld(relax, net=scenario.net, flags=scenario.flags)
+        for c in world.cloths:
+            relaxed_cloth(c, relax, RELAX_ITERATIONS)
+        _START[key] = [c.rest_positions.copy() for c in world.cloths]
+    return _START[key]
+
+
 def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
     """Play scenario `name` at `preset` for `seconds` (default: the scenario's length)."""
     scenario = SCENARIOS[name]
@@ -120,6 +151,10 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
     if name == "spring":
         return run_spring(preset, seconds)
     world = MatchWorld(preset, wind=scenario.wind, net=scenario.net, flags=scenario.flags)
+    for c, shape in zip(world.cloths, start_shapes(scenario, preset), strict=True):
+        c.positions[:] = shape
+        c.settle_here()
+    world.reset()
     world.set_wind(scenario.wind, scenario.gust)
     cloth = world.net if world.net is not None else world.flags[0]
     rest = cloth.rest_positions.copy()
