@@ -396,7 +396,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
     lines = [
         "# What accuracy costs: the work-precision sweep",
         "",
-        f"Written by `{COMMAND}`{' --quick' if sweep.quick else ''} (do not edit by hand: rerun "
+        f"Written by `{COMMAND}`{' --quick' if sweep.quick else ''}{partial_note(results, sweep)} "
+        "(do not edit by hand: rerun "
         f"it; it rewrites this file, `accuracy.png` and `accuracy_reference.png`). Made from "
         f"physics sources digest `{digest}` (sha256 of {files}); "
         "tests/accuracy/test_report_fresh.py fails once they differ, naming the command. "
@@ -418,6 +419,20 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         f"{', '.join(f'{h:g}' for h in sweep.mesh_ladder)} m. A different mesh is a different "
         "discretisation of the net, so the mesh line and the time lines sit on different axes "
         "of the plot. The mass on a spring is compared with its exact solution.",
+        "",
+        "**One start, rounds to convergence.** Every setting of one mesh and material starts "
+        "from one resting shape (scenarios.start_shapes: the world's hung net, relaxed under "
+        f"the springs at {S.RELAX_SUBSTEPS} x {S.RELAX_ITERATIONS}), whatever its solver, "
+        "substeps and iterations. A slack net has many resting shapes and each stepping "
+        "relaxes into its own (the 64- and 128-substep rungs' nets differed by up to 0.06 m, "
+        "RMS 0.013 m, in the folds at the bottom corners; hung only, the corners slid "
+        "0.08-0.17 m in the first second with no ball): runs that start apart stay apart at "
+        "any time step, and no ladder could settle. The reference rungs run with the game's "
+        "tolerances at 0 (every round runs; the bound's extra rounds go on until no spring is "
+        "over its limit, or hit their caps): those tolerances (0.1% and 0.4% of a spring's "
+        "rest length) are decisions that do not shrink with the time step, and kept a 0.7 mm "
+        "RMS floor under every gap of the net-in-wind ladder. The swept settings and the "
+        "presets run the game's tolerances, so their errors include what stopping early costs.",
         "",
         "**As run, not as asked.** The world adds substeps beyond the knob (the springs' "
         "stability bound, and no more than half a ball radius of travel per substep near the "
@@ -504,6 +519,15 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
                          + " | ".join(fmt(e.get(k, math.nan)) for k, _ in COLUMNS)
                          + f" | {fmt(e.get('deterministic', math.nan))} |")
     return "\n".join(lines) + "\n"
+
+
+def partial_note(results: dict, sweep: Sweep) -> str:
+    """What a partial run (--only, --ladders) left out, for the report's first line."""
+    left = [n for n in S.SCENARIOS if n not in results["scenarios"]]
+    swept = any(sc["points"] for sc in results["scenarios"].values())
+    parts = ([f"without {', '.join(left)}"] if left and sweep.scenarios != FULL.scenarios
+             else []) + ([] if swept or not results["scenarios"] else ["the ladders alone"])
+    return f" (a partial run: {'; '.join(parts)})" if parts else ""
 
 
 def agreement_lines(results: dict) -> list[str]:
@@ -671,7 +695,8 @@ def plot_reference(results: dict, path: Path) -> str:
     ax.set_ylabel("each scenario's plotted error (m)")
     ax.set_title("the time ladder settles: what one more doubling changes", fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=6)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=6)
     ax = flat[len(panels) + 1]
     for name, sc in results["scenarios"].items():
         if not sc["mesh_ladder"]:
@@ -685,7 +710,8 @@ def plot_reference(results: dict, path: Path) -> str:
     mesh_substeps = results.get("mesh_reference", {}).get("substeps", "?")
     ax.set_title(f"the mesh ladder (springs, {mesh_substeps} substeps per frame)", fontsize=8)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
     for ax in flat[len(panels) + 2:]:
         ax.axis("off")
     fig.suptitle("The references' convergence (springs and XPBD ladders, mesh ladder)",

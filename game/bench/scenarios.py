@@ -132,9 +132,12 @@ def start_shapes(scenario: Scenario, preset: PhysicsPreset) -> list[np.ndarray]:
     settle. Every setting of one mesh and material therefore starts from one shape: the
     world's hung-then-relaxed shape under springs at RELAX_SUBSTEPS x RELAX_ITERATIONS
     (cached, on disk too: game.physics.rest_cache)."""
-    relax = preset.with_changes(solver="springs", substeps=RELAX_SUBSTEPS,
+    plain = PhysicsPreset(name="relax")  # the stepping's other knobs as the game's defaults
+    relax = preset.with_changes(name="relax", solver="springs", substeps=RELAX_SUBSTEPS,
                                 iterations=RELAX_ITERATIONS, flag_iterations=RELAX_ITERATIONS,
-                                max_substeps=max(preset.max_substeps, RELAX_SUBSTEPS))
+                                max_substeps=plain.max_substeps,
+                                constraint_tolerance=plain.constraint_tolerance,
+                                strain_tolerance=plain.strain_tolerance)
     key = (relax, scenario.net, scenario.flags)
     if key not in _START:
         world = MatchWorld(relax, net=scenario.net, flags=scenario.flags)

@@ -1,0 +1,47 @@
+"""Every setting of one cloth starts from one resting shape (game.bench.scenarios.start_shapes),
+the references run their rounds to convergence, and a partial report runs only what it names."""
+
+import numpy as np
+
+from game.bench import accuracy as A
+from game.bench import scenarios as S
+
+
+def test_every_stepping_of_one_mesh_starts_from_the_same_shape_and_another_mesh_does_not():
+    sc = S.SCENARIOS["net_wind"]
+    shapes = [S.start_shapes(sc, p)[0] for p in (
+        A.BASE, A.BASE.with_changes(substeps=16), A.BASE.with_changes(solver="xpbd"),
+        A.setting("iterations", 1, "springs"), A.reference_preset(A.QUICK, 32))]
+    for shape in shapes[1:]:
+        assert np.array_equal(shape, shapes[0])
+    finer = S.start_shapes(sc, A.setting("mesh", 0.09, "springs"))[0]
+    assert finer.shape[0] > shapes[0].shape[0]
+
+
+def test_a_net_at_rest_stays_at_rest_until_the_ball_arrives():
+    # the ball reaches the net at about 0.37 s; hung only (as the world leaves a net), its
+    # bottom corners slid 0.05 m in the first 0.3 s
+    for preset in (A.BASE, A.BASE.with_changes(substeps=16)):
+        calm = S.run("back_net_30", preset, 0.3)
+        assert calm.net_bulge < 0.01, preset.substeps
+    # and a run starts from start_shapes' shape
+    run = S.run("net_wind", A.BASE, 0.1)
+    assert np.array_equal(run.rest, S.start_shapes(S.SCENARIOS["net_wind"], A.BASE)[0])
+
+
+def test_the_references_run_every_round_and_hold_the_bound_to_convergence():
+    for sweep in (A.FULL, A.QUICK):
+        for n in sweep.ladder:
+            ref = A.reference_preset(sweep, n)
+            assert ref.constraint_tolerance == 0.0 and ref.strain_tolerance == 0.0
+        for knob in A.KNOBS:
+            for value in sweep.values(knob):
+                p = A.setting(knob, value, "springs")
+                assert p.strain_tolerance > 0.0  # the swept settings run as the game does
+
+
+def test_only_and_ladders_write_a_partial_report_of_the_named_scenario(tmp_path):
+    assert A.main(["--only", "spring", "--ladders", "--quick", "--out", str(tmp_path)]) == 0
+    text = (tmp_path / "ACCURACY.md").read_text()
+    assert "## spring: a mass on a spring" in text
+    assert "## net_wind" not in text and "| springs | substeps = 4 |" not in text
