@@ -103,7 +103,7 @@ class Sweep:
 FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 8, 16), spacings=(0.18, 0.12, 0.09),
              ladder=(16, 32, 64, 128, 256), reference_iterations=16,
              mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=128,
-             xpbd_ladder=(16, 32, 64, 128, 256), repeats=5)
+             xpbd_ladder=(16, 32, 64, 128), repeats=5)
 QUICK = Sweep(substeps=(4, 8), iterations=(1, 4), spacings=(0.18, 0.12), ladder=(8, 16, 32),
               reference_iterations=8, mesh_ladder=(0.12, 0.09), mesh_reference_substeps=16,
               xpbd_ladder=(8, 16), repeats=2, quick=True)
