@@ -358,6 +358,9 @@ AXIS_LABELS = {"spring_error_m": "largest |x - exact| (m)",
                "ball_depth_error_m": "error in how deep the ball went (m)"}
 
 
+STALLED = 0.8  # a last gap above this share of the one before it has stopped falling
+
+
 def settles(rows: list[dict], key: str) -> bool:
     """The ladder's last gap (top two rungs) is smaller than every gap below it."""
     steps = [r["step"][key] for r in rows[:-1]]
@@ -367,6 +370,13 @@ def settles(rows: list[dict], key: str) -> bool:
 def ladder_verdict(rows: list[dict], key: str, what: str) -> str:
     steps = ", ".join(fmt(r["step"][key]) for r in rows[:-1])
     if settles(rows, key):
+        gaps = [r["step"][key] for r in rows[:-1]]
+        ratio = gaps[-1] / gaps[-2] if gaps[-2] > 0 else 0.0
+        if ratio > STALLED:  # smaller than every gap before, but hardly smaller than the last
+            return (f"{what} settles: yes by the rule, barely (gaps up the ladder {steps} m): "
+                    f"the last gap is {ratio:.0%} of the one before, so the gaps have stopped "
+                    "falling there and the top rung is known to about that last gap, not "
+                    "better.")
         return f"{what} settles: yes (gaps up the ladder {steps} m)."
     return (f"{what} settles: **no** (gaps up the ladder {steps} m): its top rung is not shown "
             "converged; errors against it below those gaps are not resolved.")

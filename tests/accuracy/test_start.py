@@ -45,3 +45,21 @@ def test_only_and_ladders_write_a_partial_report_of_the_named_scenario(tmp_path)
     text = (tmp_path / "ACCURACY.md").read_text()
     assert "## spring: a mass on a spring" in text
     assert "## net_wind" not in text and "| springs | substeps = 4 |" not in text
+
+
+def _rows(gaps):
+    key = "ball_depth_error_m"
+    return [{"step": {key: g}} for g in gaps] + [{"step": {key: 0.0}}], key
+
+
+def test_a_ladder_settles_only_when_its_last_gap_is_the_smallest_and_says_when_it_stalls():
+    rows, key = _rows([0.000714, 0.000374, 0.000223, 0.000101])  # halving: first order
+    assert A.settles(rows, key)
+    assert "settles: yes (gaps" in A.ladder_verdict(rows, key, "L")
+    rows, key = _rows([0.0517, 0.0515, 0.0241, 0.0238])  # smallest, but 99% of the one before
+    assert A.settles(rows, key)
+    verdict = A.ladder_verdict(rows, key, "L")
+    assert "barely" in verdict and "99%" in verdict
+    rows, key = _rows([0.118, 0.0989, 0.00353, 0.0234])  # the old corner shot's ladder
+    assert not A.settles(rows, key)
+    assert "**no**" in A.ladder_verdict(rows, key, "L")
