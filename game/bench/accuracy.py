@@ -358,6 +358,25 @@ AXIS_LABELS = {"spring_error_m": "largest |x - exact| (m)",
                "ball_depth_error_m": "error in how deep the ball went (m)"}
 
 
+# what was found out about a ladder that stalls (measured in issue 15's ladder work; the
+# table above each says what this run gives)
+LADDER_NOTES = {
+    "top_corner_40": (
+        "Why the corner shot's ladder stalls: its deepest point is not the impact. The ball "
+        "meets the net about 0.37 s in and is near 1.44 m deep within three frames at every "
+        "rung from 64 substeps up; it then pushes on into the corner for another 0.25 s and "
+        "is deepest there (frames 37-42 of 60). At 16 and 32 substeps it bounced back out of "
+        "the first impact instead (deepest at frames 22-23), which is why the lower gaps are "
+        "large. From 64 substeps up the rungs part by 1-2 cm in the ball's height during the "
+        "impact itself (frames 22-28), and that did not shrink from 64 to 512 substeps: not "
+        "with the twine's friction off (net_friction 0: 1.628, 1.636, 1.619, 1.597 m at 64-512, "
+        "hung nets), nor with the tolerances at 0, nor with one start shape for all (1.621, "
+        "1.645, 1.622 m at 64-256), nor with the reaction's push slack off (net_push_slack 0: "
+        "1.623, 1.639 m at 64 and 128). Something in the ball-net contact is not consistent in the "
+        "time step at the centimetre level (a per-substep share or push that does not scale "
+        "with dt; not found in this work), so this shot's depth is known to about its last gap. "
+        "The back-net shot, whose deepest point is the impact, settles."),
+}
 STALLED = 0.8  # a last gap above this share of the one before it has stopped falling
 
 
@@ -482,6 +501,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
                   f"{fmt(sc['reference_uncertainty'])} ({key}).", ""]
         lines += ladder_table(sc["ladder"], key, "substeps", "springs")
         lines += ["", ladder_verdict(sc["ladder"], key, "The springs' time ladder")]
+        if name in LADDER_NOTES:
+            lines += ["", LADDER_NOTES[name]]
         if sc["xpbd_ladder"]:
             lines += [""] + ladder_table(sc["xpbd_ladder"], key, "substeps", "xpbd")
             lines += ["", ladder_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder")]
