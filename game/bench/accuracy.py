@@ -376,7 +376,17 @@ LADDER_NOTES = {
         "time step at the centimetre level (a per-substep share or push that does not scale "
         "with dt; not found in this work), so this shot's depth is known to about its last gap. "
         "The back-net shot, whose deepest point is the impact, settles."),
+    "flag_gust": (
+        "Not investigated in the ladder work (suspected, not measured): a flag fluttering in a "
+        "gust is chaotic in detail, so the node-by-node distance at fixed times may never "
+        "converge while the flag's mean shape and flutter amplitude do; this ladder passed the "
+        "rule in the run before only by its last gap, and does not now."),
 }
+MESH_NOTE = (
+    "The mesh rungs run at the same substeps; a finer mesh has a shorter stability bound "
+    "(dt goes with h) and more nodes under the ball, and whether the finest mesh is converged "
+    "in time at this many substeps was not measured (a rung there costs seconds a frame on "
+    "this machine). So the mesh error below is an estimate from a ladder that does not settle.")
 STALLED = 0.8  # a last gap above this share of the one before it has stopped falling
 
 
@@ -511,6 +521,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
                       f"the {mref.net_spacing:g} m mesh:", ""]
             lines += ladder_table(sc["mesh_ladder"], key, "spacing", "springs")
             lines += ["", ladder_verdict(sc["mesh_ladder"], key, "The mesh ladder")]
+            if not settles(sc["mesh_ladder"], key):
+                lines += ["", MESH_NOTE]
     lines += agreement_lines(results)
     lines += ["", "## Presets (game/physics/presets.py)", "",
               f"Default: `{results.get('default_preset', DEFAULT_PRESET)}`. Costs here are the "
