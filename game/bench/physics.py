@@ -177,7 +177,7 @@ def substep_kernels(reference: bool):
     if reference:
         from game.bench import reference_cloth as R
 
-        return R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass
+        return R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs
     return K.vertex_normals, K.cloth_forces_integrate, K.provot_pass
 
 
@@ -211,7 +211,8 @@ def cloth_costs(batches: int) -> dict:
 
         def constraint() -> None:
             provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
-                     cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+                     cloth.spring_runs, cloth.rest_length, cloth.max_length,
+                     cloth.n_constrained, 1.0 / dt, True)
 
         def substep() -> None:
             normals()

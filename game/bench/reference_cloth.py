@@ -253,3 +253,12 @@ def old_provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, i
                 vel[j, 1] -= mj * uy * inv_dt
                 vel[j, 2] -= mj * uz * inv_dt
     return worst
+
+
+@njit(cache=True)
+def old_provot_pass_runs(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                         n_constrained, inv_dt, fix_vel):
+    """old_provot_pass under the call of today's kernels.provot_pass (which takes the springs'
+    runs); the old pass has no use for them. An adapter, not a change: the pass is as frozen."""
+    return old_provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt,
+                           fix_vel)

@@ -160,11 +160,11 @@ def match_frame(solver, n_sub, dt, time0, prm, net, ball, track, segs, caps0, ca
                            net.springs, net.stiffness, net.rest, ball, prm)
         else:
             touching, residual, e = K.spring_rounds(pos, vel, net.inv_mass, net.mass,
-                                                    net.springs, net.stiffness, net.rest,
-                                                    net.max_len, net.n_con, net.tether_start,
-                                                    net.anchor, net.tether, ball, prm, inv_dt,
-                                                    fix_vel, near, sub == n_sub - 1, stats,
-                                                    ledger, e)
+                                                    net.springs, net.spring_runs, net.stiffness,
+                                                    net.rest, net.max_len, net.n_con,
+                                                    net.tether_start, net.anchor, net.tether,
+                                                    ball, prm, inv_dt, fix_vel, near,
+                                                    sub == n_sub - 1, stats, ledger, e)
         if near and touching:
             K.net_reaction_substep(pos, vel, net.mass, w_net, ball, prm, ball_dt, time,
                                    entry_speed, events, stats)

@@ -329,8 +329,74 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
 NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def provot_spring(p, v, inv_mass, springs, rest, max_len, s, inv_dt, fix_vel, worst):
+    """Provot's deformation constraint on spring s (see provot_pass); positions and velocities
+    as flat views (element 3 i + c). Returns `worst` raised to this spring's relative
+    over-stretch if it was over its limit.
+
+    Most springs hold, and they are let go on their squared length against the squared limit
+    (a margin wide of its rounding); only the rest take the square root and the exact test.
+    Equal or pinned ends share the excess without a division."""
+    a = springs[s, 0]
+    b = springs[s, 1]
+    i = 3 * a
+    j = 3 * b
+    dx = p[j] - p[i]
+    dy = p[j + 1] - p[i + 1]
+    dz = p[j + 2] - p[i + 2]
+    d2 = dx * dx + dy * dy + dz * dz
+    limit = max_len[s]
+    if not d2 > limit * limit * NEAR_LIMIT:
+        return worst
+    length = math.sqrt(d2)
+    if not length > limit:
+        return worst
+    wi = inv_mass[a]
+    wj = inv_mass[b]
+    if wi == 0.0 and wj == 0.0:
+        return worst
+    excess = length - limit
+    over = excess / rest[s]
+    if over > worst:
+        worst = over
+    ux = dx / length
+    uy = dy / length
+    uz = dz / length
+    if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+        mi = 0.5 * excess
+        mj = mi
+    elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+        mi = 0.0
+        mj = excess
+    elif wj == 0.0:
+        mi = excess
+        mj = 0.0
+    else:
+        mi = excess * (wi / (wi + wj))
+        mj = excess * (wj / (wi + wj))
+    p[i] += mi * ux
+    p[i + 1] += mi * uy
+    p[i + 2] += mi * uz
+    p[j] -= mj * ux
+    p[j + 1] -= mj * uy
+    p[j + 2] -= mj * uz
+    if fix_vel:
+        v[i] += mi * ux * inv_dt
+        v[i + 1] += mi * uy * inv_dt
+        v[i + 2] += mi * uz * inv_dt
+        v[j] -= mj * ux * inv_dt
+        v[j + 1] -= mj * uy * inv_dt
+        v[j + 2] -= mj * uz * inv_dt
+    return worst
+
+
+CHECK_CHUNK = 128  # springs per vectorised search of provot_pass (32 to 256 measured alike)
+
+
 @njit(cache=True, error_model="numpy")
-def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt, fix_vel):
+def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, inv_dt,
+                fix_vel):
     """Provot's deformation constraint over springs [0, n_constrained), Gauss-Seidel order.
 
     A spring longer than its limit is shortened to exactly the limit, the two ends moving by
@@ -340,68 +406,51 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
     Springs are visited in build order, which runs away from the pins (a flag's pole, the
     net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
 
-    Issue 19: the same result bit for bit, cheaper: most springs hold, and they are let go
-    on their squared length against the squared limit (a margin wide of its rounding); only
-    the rest take the square root and the exact test. Equal or pinned ends share the excess
-    without a division. Positions and velocities go through flat views (element 3 i + c).
-    (A vectorised check of a run's springs before correcting them, exact where the run's two
-    ends do not overlap, measured slower here: the flags cost more than the branches.)
+    Issue 19: most springs hold. The springs go run by run (cloth.index_runs), CHECK_CHUNK at
+    a time: one vectorised loop finds the first spring of the chunk whose squared length
+    passes provot_spring's first test, from the positions as they are now; the springs before
+    it hold (provot_spring would let them go untouched), that one goes through provot_spring,
+    and the search starts again after it, from the positions as that spring left them. So
+    every spring is tested on exactly the positions the spring-by-spring pass showed it: the
+    same result bit for bit. (Giving the whole chunk to the scalar loop on a hit cost more
+    than it saved: a correction pushes neighbours in later chunks over their limits too.)
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
     p = pos.reshape(-1)
     v = vel.reshape(-1)
-    for s in range(n_constrained):
-        a = springs[s, 0]
-        b = springs[s, 1]
-        i = 3 * a
-        j = 3 * b
-        dx = p[j] - p[i]
-        dy = p[j + 1] - p[i + 1]
-        dz = p[j + 2] - p[i + 2]
-        d2 = dx * dx + dy * dy + dz * dz
-        limit = max_len[s]
-        if not d2 > limit * limit * NEAR_LIMIT:
-            continue
-        length = math.sqrt(d2)
-        if not length > limit:
-            continue
-        wi = inv_mass[a]
-        wj = inv_mass[b]
-        if wi == 0.0 and wj == 0.0:
-            continue
-        excess = length - limit
-        over = excess / rest[s]
-        if over > worst:
-            worst = over
-        ux = dx / length
-        uy = dy / length
-        uz = dz / length
-        if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
-            mi = 0.5 * excess
-            mj = mi
-        elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
-            mi = 0.0
-            mj = excess
-        elif wj == 0.0:
-            mi = excess
-            mj = 0.0
-        else:
-            mi = excess * (wi / (wi + wj))
-            mj = excess * (wj / (wi + wj))
-        p[i] += mi * ux
-        p[i + 1] += mi * uy
-        p[i + 2] += mi * uz
-        p[j] -= mj * ux
-        p[j + 1] -= mj * uy
-        p[j + 2] -= mj * uz
-        if fix_vel:
-            v[i] += mi * ux * inv_dt
-            v[i + 1] += mi * uy * inv_dt
-            v[i + 2] += mi * uz * inv_dt
-            v[j] -= mj * ux * inv_dt
-            v[j + 1] -= mj * uy * inv_dt
-            v[j + 2] -= mj * uz * inv_dt
+    for r in range(spring_runs.shape[0]):
+        first = spring_runs[r, 0]
+        if first >= n_constrained:
+            break
+        count = min(spring_runs[r, 1], n_constrained - first)
+        a0 = springs[first, 0]
+        offset = springs[first, 1] - a0
+        done = 0
+        while done < count:
+            m = min(CHECK_CHUNK, count - done)
+            s0 = first + done
+            i0 = 3 * (a0 + done)
+            j0 = i0 + 3 * offset
+            t0 = 0
+            while t0 < m:
+                hit = m  # the first spring from t0 on that passes the first test
+                for t in range(t0, m):
+                    i = i0 + 3 * t
+                    j = j0 + 3 * t
+                    # unsigned indices: no negative-index wraparound, so the loads vectorise
+                    dx = p[uintp(j)] - p[uintp(i)]
+                    dy = p[uintp(j + 1)] - p[uintp(i + 1)]
+                    dz = p[uintp(j + 2)] - p[uintp(i + 2)]
+                    limit = max_len[uintp(s0 + t)]
+                    near = dx * dx + dy * dy + dz * dz > limit * limit * NEAR_LIMIT
+                    hit = min(hit, t if near else m)
+                if hit == m:
+                    break
+                worst = provot_spring(p, v, inv_mass, springs, rest, max_len, s0 + hit, inv_dt,
+                                      fix_vel, worst)
+                t0 = hit + 1
+            done += m
     return worst
 
 
@@ -437,8 +486,8 @@ def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
 
 
 @njit(cache=True)
-def hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained, tether_start, anchor,
-               tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
+def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
+               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
     """Extra constraint-only rounds (tethers, then Provot) while the last pass still found a
     spring over its limit by more than P_STRAIN_TOLERANCE: at most P_STRAIN_ROUNDS of them, or
     P_STRAIN_ROUNDS_END at the frame's last substep (`frame_end`: the shape that is drawn and
@@ -448,8 +497,8 @@ def hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained, tether
         if residual <= prm[P_STRAIN_TOLERANCE]:
             break
         tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel)
-        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                               inv_dt, fix_vel)
+        residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                               n_constrained, inv_dt, fix_vel)
         stats[S_BOUND_ROUNDS] += 1.0
     return residual
 
@@ -511,13 +560,13 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
+            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                   n_constrained, inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE]:
                 break
-        residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                              tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
-                              stats, sub == n_sub - 1)
+        residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                              n_constrained, tether_start, anchor, tether, inv_dt, fix_vel,
+                              residual, prm, stats, sub == n_sub - 1)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
@@ -1175,9 +1224,9 @@ def ball_substep(ball, prm, ball_dt, segs, caps0, caps1, alpha, catchable, time,
 
 
 @njit(cache=True)
-def spring_rounds(pos, vel, inv_mass, mass, springs, stiffness, rest, max_len, n_constrained,
-                  tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near, frame_end,
-                  stats, ledger, energy):
+def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, max_len,
+                  n_constrained, tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near,
+                  frame_end, stats, ledger, energy):
     """The springs' rounds of one substep: up to P_ITERATIONS of (ball-net contact impulses,
     net-ground, Provot), stopping once both hold, then hold_bound's extra rounds. With
     `ledger`, each stage books what it removed from `energy` (book). Returns whether the ball
@@ -1200,14 +1249,14 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, stiffness, rest, max_len, n
             e = book(stats, S_LEDGER_OTHER, e, pos, vel, mass, springs, stiffness, rest, ball,
                      prm)
         # the constraint goes last, so the strain bound holds when the substep ends
-        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                               inv_dt, fix_vel)
+        residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                               n_constrained, inv_dt, fix_vel)
         if ledger:
             e = book(stats, S_LEDGER_CONSTRAINT, e, pos, vel, mass, springs, stiffness, rest,
                      ball, prm)
         if residual <= prm[P_TOLERANCE] and pushed == 0:
             break
-    residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+    residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
                           tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats,
                           frame_end)
     if ledger:

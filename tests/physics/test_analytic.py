@@ -179,12 +179,13 @@ def test_provot_moves_only_the_free_end_and_never_two_fixed_ends():
     # case "both free" first, so its result does not depend on the others
     order = np.array([1, 0, 2])
     sp = springs[order].copy()
-    K.provot_pass(pos, vel, inv_mass, sp[:1], rest, np.full(1, 1.1), 1, 1.0, True)
+    one_run = np.array([[0, 1]], dtype=np.int32)  # (first, count): the one spring passed
+    K.provot_pass(pos, vel, inv_mass, sp[:1], one_run, rest, np.full(1, 1.1), 1, 1.0, True)
     assert pos[1, 0] == pytest.approx(2.45) and pos[2, 0] == pytest.approx(3.55)  # both move
-    K.provot_pass(pos, vel, inv_mass, sp[1:2], rest, np.full(1, 1.1), 1, 1.0, True)
+    K.provot_pass(pos, vel, inv_mass, sp[1:2], one_run, rest, np.full(1, 1.1), 1, 1.0, True)
     assert pos[0, 0] == 0.0 and pos[1, 0] == pytest.approx(1.1)  # only the free end
     fixed = np.array([[0.0, 0, 0], [5.0, 0, 0]])
-    K.provot_pass(fixed, np.zeros((2, 3)), np.zeros(2), springs[:1], rest, np.full(1, 1.1), 1,
-                  1.0, True)
+    K.provot_pass(fixed, np.zeros((2, 3)), np.zeros(2), springs[:1], one_run, rest,
+                  np.full(1, 1.1), 1, 1.0, True)
     assert fixed[1, 0] == 5.0  # both fixed: untouched
     assert vel[1, 0] == pytest.approx(0.45 + (1.1 - 2.45))  # velocities follow the correction

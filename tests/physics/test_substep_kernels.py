@@ -19,11 +19,12 @@ def _substep(cloth, dt, normals_k, forces_k, provot_k) -> float:
              cloth.skin_coefficient, cloth.damping, 3.0, 0.5, 1.0, GRAVITY, dt, cloth.force,
              cloth.normals)
     return provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
-                    cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+                    cloth.spring_runs, cloth.rest_length, cloth.max_length, cloth.n_constrained,
+                    1.0 / dt, True)
 
 
 NEW = (K.vertex_normals, K.cloth_forces_integrate, K.provot_pass)
-OLD = (R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass)
+OLD = (R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs)
 
 
 def _swinging_cloth():
@@ -61,10 +62,10 @@ def test_constraint_pass_is_the_old_one_bit_for_bit_on_a_stretched_cloth():
     cloth.inv_mass[100] *= 2.0  # a free mass: unequal masses take the general share
     assert cloth.inv_mass[100] > 0.0
     pos, vel = cloth.positions.copy(), cloth.velocities.copy()
-    args = (cloth.inv_mass, cloth.springs, cloth.rest_length, cloth.max_length,
-            cloth.n_constrained, 1.0 / dt, True)
+    args = (cloth.inv_mass, cloth.springs, cloth.spring_runs, cloth.rest_length,
+            cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
     worst_new = K.provot_pass(pos, vel, *args)
-    worst_old = R.old_provot_pass(cloth.positions, cloth.velocities, *args)
+    worst_old = R.old_provot_pass_runs(cloth.positions, cloth.velocities, *args)
     assert worst_old > 0.01  # many springs were over their limit
     assert worst_new == worst_old
     assert np.array_equal(pos, cloth.positions) and np.array_equal(vel, cloth.velocities)
