@@ -136,6 +136,23 @@ def _dot(a, b):
 
 
 @njit(cache=True)
+def _poly(x, y):
+    """Rate probe: 16 multiplies and adds per element of an array that stays in L1, in short
+    independent chains (no fastmath, as the kernels compile): what the adders and
+    multipliers do when no load waits on memory (the dot product above streams two arrays,
+    which measures the memory as much as the arithmetic)."""
+    for i in range(x.shape[0]):
+        v = x[i]
+        p1 = v * 0.5 + 0.25
+        p2 = v * 0.125 + 0.0625
+        p3 = v * 0.03125 + 0.015625
+        p4 = v * 0.0078125 + 0.00390625
+        q1 = p1 * p2 + p3 * p4
+        q2 = p3 * p1 + p2 * p4
+        y[i] = q1 * q2 + v
+
+
+@njit(cache=True)
 def _saxpy(alpha, x, y):
     for i in range(x.shape[0]):
         y[i] += alpha * x[i]
@@ -167,8 +184,9 @@ def machine_rates(working_set_bytes: int, batches: int) -> dict:
     x, y = a[:m].copy(), np.zeros(m)
     sqrt_s, _ = best_and_median(time_batches(lambda: _sqrt_all(x, y), 5, 60 * batches))
     div_s, _ = best_and_median(time_batches(lambda: _div_all(x, y), 5, 60 * batches))
+    poly_s, _ = best_and_median(time_batches(lambda: _poly(x, y), 5, 60 * batches))
     return {"flops_per_s": 2 * n / dot_s, "bytes_per_s": 24 * n / saxpy_s, "elements": n,
-            "sqrt_per_s": m / sqrt_s, "div_per_s": m / div_s}
+            "sqrt_per_s": m / sqrt_s, "div_per_s": m / div_s, "l1_flops_per_s": 16 * m / poly_s}
 
 
 def substep_kernels(reference: bool):
@@ -179,6 +197,25 @@ def substep_kernels(reference: bool):
 
         return R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs
     return K.vertex_normals, K.cloth_forces_integrate, K.provot_pass
+
+
+def substep_call(normals_k, forces_k, provot_k):
+    """One njit function running a whole substep (normals, forces + integration, one Provot
+    pass), as the game's frame kernels run them: a single call from Python, so the figure is
+    the kernels' and not three trips through numba's argument unboxing (about 1.5 us each
+    here, with twenty arrays). Compiled at first use (it closes over the kernels given)."""
+
+    @njit
+    def substep(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, max_len,
+                n_constrained, tri, tri_runs, c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt,
+                work, normals):
+        normals_k(pos, tri, tri_runs, normals, work)
+        forces_k(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, c_wind,
+                 c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+        return provot_k(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                        n_constrained, 1.0 / dt, True)
+
+    return substep
 
 
 WARM_SUBSTEPS = 200  # full substeps before timing: the cloth swings, some springs over limit
@@ -214,13 +251,23 @@ def cloth_costs(batches: int) -> dict:
                      cloth.spring_runs, cloth.rest_length, cloth.max_length,
                      cloth.n_constrained, 1.0 / dt, True)
 
+        one_call = substep_call(normals_k, forces_k, provot_k)
+
         def substep() -> None:
+            one_call(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
+                     cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
+                     cloth.max_length, cloth.n_constrained, cloth.triangles,
+                     cloth.triangle_runs, cloth.wind_coefficient, cloth.skin_coefficient,
+                     cloth.damping, wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force,
+                     cloth.normals)
+
+        def three_calls() -> None:
             normals()
             forces()
             constraint()
 
-        return {"substep": substep, "normals": normals, "forces": forces,
-                "constraint": constraint}
+        return {"substep": substep, "three_calls": three_calls, "normals": normals,
+                "forces": forces, "constraint": constraint}
 
     new, old = calls(False), calls(True)
     for _ in range(WARM_SUBSTEPS):
@@ -285,7 +332,9 @@ def cloth_costs(batches: int) -> dict:
     # the divider (square roots and divisions) works beside the adders and multipliers, so
     # the floor is the slowest of the three resources, not their sum
     divider = sqrts / rates["sqrt_per_s"] + divs / rates["div_per_s"]
-    floor = max(flops / rates["flops_per_s"], divider, data / rates["bytes_per_s"])
+    # the flops at the in-L1 rate (the dot product's rate is the memory's as much as the
+    # arithmetic's: issue 19 found it 3x below what the adders and multipliers do)
+    floor = max(flops / rates["l1_flops_per_s"], divider, data / rates["bytes_per_s"])
     us = {key: 1e6 * value for key, value in timed.items()}
     return {
         "nodes": nodes,
@@ -296,6 +345,9 @@ def cloth_costs(batches: int) -> dict:
         "substep_us_median": us["new_substep_median"],
         "reference_substep_us": us["old_substep"],
         "reference_substep_us_median": us["old_substep_median"],
+        # the same three kernels called one by one from Python (numba's unboxing each time)
+        "substep_three_calls_us": us["new_three_calls"],
+        "reference_substep_three_calls_us": us["old_three_calls"],
         "speedup_vs_reference": us["old_substep"] / us["new_substep"],
         "parts_us": {part: us[f"new_{part}"] for part in ("normals", "forces", "constraint")},
         "reference_parts_us": {part: us[f"old_{part}"]
@@ -315,11 +367,13 @@ def cloth_costs(batches: int) -> dict:
         "divs_per_substep": divs,
         "bytes_per_substep": data,
         "measured_gflops": rates["flops_per_s"] / 1e9,
+        "measured_l1_gflops": rates["l1_flops_per_s"] / 1e9,
         "measured_gbytes_per_s": rates["bytes_per_s"] / 1e9,
         "measured_msqrt_per_s": rates["sqrt_per_s"] / 1e6,
         "measured_mdiv_per_s": rates["div_per_s"] / 1e6,
         "floor_sqrt_div_us": 1e6 * divider,
-        "floor_flops_us": 1e6 * flops / rates["flops_per_s"],
+        "floor_flops_us": 1e6 * flops / rates["l1_flops_per_s"],
+        "floor_flops_streaming_us": 1e6 * flops / rates["flops_per_s"],
         "floor_bytes_us": 1e6 * data / rates["bytes_per_s"],
         "floor_us": 1e6 * floor,
         "substep_over_floor": timed["new_substep"] / floor,
@@ -429,12 +483,14 @@ def report(result: dict) -> str:
     lines += ["", f"cloth substep, 64x64 = {c['nodes']} nodes, {c['springs']} springs, "
                   f"{c['constrained_springs']} constrained ({c['springs_over_limit']} over their"
                   " limit): normals + forces + symplectic Euler + one Provot pass, from one "
-                  "state, back to back:",
+                  "state, back to back, in one njit call (the parts: one Python call each):",
               f"  this tree  {c['substep_us']:7.1f} us (median {c['substep_us_median']:.1f}; "
-              f"normals {cp['normals']:.1f}, forces+integrate {cp['forces']:.1f}, constraint "
+              f"three Python calls {c['substep_three_calls_us']:.1f}: normals "
+              f"{cp['normals']:.1f}, forces+integrate {cp['forces']:.1f}, constraint "
               f"{cp['constraint']:.1f})",
               f"  before 19  {c['reference_substep_us']:7.1f} us (median "
-              f"{c['reference_substep_us_median']:.1f}; normals {rp['normals']:.1f}, "
+              f"{c['reference_substep_us_median']:.1f}; three Python calls "
+              f"{c['reference_substep_three_calls_us']:.1f}: normals {rp['normals']:.1f}, "
               f"forces+integrate {rp['forces']:.1f}, constraint {rp['constraint']:.1f}): "
               f"{c['speedup_vs_reference']:.2f}x",
               f"  numpy (normals + forces + integrate) {c['numpy_substep_us']:8.1f} us: numba "
@@ -443,7 +499,8 @@ def report(result: dict) -> str:
               f"  floor: {c['flops_per_substep'] / 1e6:.2f} Mflop, "
               f"{c['sqrts_per_substep']} sqrt, {c['divs_per_substep']} div and "
               f"{c['bytes_per_substep'] / 1e6:.2f} MB per substep at "
-              f"{c['measured_gflops']:.2f} GFLOP/s (dot), {c['measured_msqrt_per_s']:.0f} M "
+              f"{c['measured_l1_gflops']:.1f} GFLOP/s (in L1; a streaming dot product: "
+              f"{c['measured_gflops']:.1f}), {c['measured_msqrt_per_s']:.0f} M "
               f"sqrt/s, {c['measured_mdiv_per_s']:.0f} M div/s (vectorised loops) and "
               f"{c['measured_gbytes_per_s']:.1f} GB/s (saxpy) = {c['floor_us']:.1f} us "
               f"(the slowest of flops {c['floor_flops_us']:.1f}, sqrt+div "
