@@ -132,35 +132,102 @@ def sub_range(total, start, part, m):
         total[uintp(start + t)] -= part[t]
 
 
-@njit(cache=True, error_model="numpy")
-def vertex_normals(pos, tri, tri_runs, normals, work):
-    """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
+@njit(cache=True)
+def grid_columns(n, tri, tri_runs):
+    """The number of masses per column nv if the triangles are exactly one grid patch of
+    n = nu x nv masses as cloth.patch_triangles builds it (mass i nv + j; the (a, b, c) =
+    ([i,j], [i+1,j], [i+1,j+1]) triangles of every cell, then the (a, c, d) = ([i,j],
+    [i+1,j+1], [i,j+1]) ones), each column of cells one run of at most RUN_CHUNK; else 0.
 
-    Triangles are taken run by run (cloth.index_runs: corners at fixed index offsets), a batch
-    of cross products at a time, then added to the three corner ranges: straight-line loops
-    over contiguous stretches that LLVM vectorises (the per-triangle scatter did not).
-    error_model="numpy": a division never raises, so the loops have no exception branches.
-    `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
-    Positions and normals are read and written through flat views (element 3 i + c): the
-    stride is then a constant and the copy loops vectorise (an (N, 3) row stride is a
-    run-time number to LLVM, so `pos[i, 0]` loops stayed scalar; issue 19).
-    """
-    n = pos.shape[0]
-    if n == 0:
-        return
-    p = pos.reshape(-1)
-    out = normals.reshape(-1)
-    x = work[0]
-    y = work[1]
-    z = work[2]
-    sx = work[3]
-    sy = work[4]
-    sz = work[5]
+    A run fixes its triangles (cloth.index_runs: every corner goes up by one along it), so
+    checking the runs' starts, lengths and corner offsets checks every triangle."""
+    runs = tri_runs.shape[0]
+    if runs == 0 or runs % 2 != 0:
+        return 0
+    cols = runs // 2  # nu - 1 columns of cells
+    nv = tri[tri_runs[0, 0], 1] - tri[tri_runs[0, 0], 0]
+    if nv < 2 or nv - 1 > RUN_CHUNK or n != (cols + 1) * nv:
+        return 0
+    if tri.shape[0] != 2 * cols * (nv - 1):
+        return 0
+    for r in range(runs):
+        first = tri_runs[r, 0]
+        if tri_runs[r, 1] != nv - 1 or first != r * (nv - 1):
+            return 0
+        a = tri[first, 0]
+        ob = tri[first, 1] - a
+        oc = tri[first, 2] - a
+        if a != (r % cols) * nv:
+            return 0
+        if r < cols and (ob != nv or oc != nv + 1):
+            return 0
+        if r >= cols and (ob != nv + 1 or oc != 1):
+            return 0
+    return nv
+
+
+@njit(cache=True, inline="always")
+def cell_cross(x, y, z, a, b, c, out, row, k):
+    """out[row:row + 3, k] = (b - a) x (c - a), as vertex_normals' run loop computes it."""
+    e1x = x[b] - x[a]
+    e1y = y[b] - y[a]
+    e1z = z[b] - z[a]
+    e2x = x[c] - x[a]
+    e2y = y[c] - y[a]
+    e2z = z[c] - z[a]
+    out[row, k] = e1y * e2z - e1z * e2y
+    out[row + 1, k] = e1z * e2x - e1x * e2z
+    out[row + 2, k] = e1x * e2y - e1y * e2x
+
+
+@njit(cache=True, error_model="numpy")
+def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
+    """vertex_normals' sums for one grid patch (grid_columns), gathered from the neighbouring
+    cells instead of scattered from the triangles: column by column, the cross products of
+    the column's cells (two triangles each) go to a two-column ring in L1, and each mass adds
+    its six triangles from there. It adds them in the order the run-by-run scatter does
+    (the (a, b, c) triangles' runs first, column after column, and in a run the a, b, c
+    corners' ranges in turn): [i-1,j] as b, [i-1,j-1] as c, [i,j] as a, then [i-1,j-1] as c,
+    [i,j] as a, [i,j-1] as d; a missing cell adds +0.0, which changes no sum (a sum from
+    +0.0 is never -0.0). So the sums are the scatter's bit for bit, with one pass over the
+    masses and no read-modify-write of the sums."""
+    nu = n // nv
+    # ring[slot, 0:3] the (a, b, c) triangles' cross products of one column of cells,
+    # ring[slot, 3:6] the (a, c, d) ones; cell j sits at j + 1, so entries 0 and nv (cells
+    # -1 and nv - 1, which do not exist) stay zero
+    ring = np.zeros((2, 6, nv + 1))
+    for i in range(nu):
+        cur = ring[i % 2]
+        prev = ring[(i + 1) % 2]  # column i - 1 (zeros before the first)
+        if i < nu - 1:
+            base = i * nv
+            for j in range(nv - 1):
+                a = base + j  # indices unsigned: no negative-index wraparound
+                k = uintp(j + 1)
+                cell_cross(x, y, z, uintp(a), uintp(a + nv), uintp(a + nv + 1), cur, 0, k)
+                cell_cross(x, y, z, uintp(a), uintp(a + nv + 1), uintp(a + 1), cur, 3, k)
+        else:
+            cur[:, :] = 0.0  # no cells right of the last column
+        base = i * nv
+        for j in range(nv):
+            v = uintp(base + j)
+            q = uintp(j)
+            r = uintp(j + 1)
+            sx[v] = (((((0.0 + prev[0, r]) + prev[0, q]) + cur[0, r]) + prev[3, q])
+                     + cur[3, r]) + cur[3, q]
+            sy[v] = (((((0.0 + prev[1, r]) + prev[1, q]) + cur[1, r]) + prev[4, q])
+                     + cur[4, r]) + cur[4, q]
+            sz[v] = (((((0.0 + prev[2, r]) + prev[2, q]) + cur[2, r]) + prev[5, q])
+                     + cur[5, r]) + cur[5, q]
+
+
+@njit(cache=True, error_model="numpy")
+def scatter_normal_sums(n, tri, tri_runs, x, y, z, sx, sy, sz):
+    """vertex_normals' sums for any triangles: run by run (cloth.index_runs: corners at fixed
+    index offsets), a batch of cross products at a time, then added to the three corner
+    ranges: straight-line loops over contiguous stretches that LLVM vectorises (the
+    per-triangle scatter did not)."""
     for i in range(n):
-        k = uintp(3 * i)
-        x[i] = p[k]
-        y[i] = p[k + 1]
-        z[i] = p[k + 2]
         sx[i] = 0.0
         sy[i] = 0.0
         sz[i] = 0.0
@@ -198,6 +265,42 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
                 add_range(sy, start, ty, m)
                 add_range(sz, start, tz, m)
             done += m
+
+
+@njit(cache=True, error_model="numpy")
+def vertex_normals(pos, tri, tri_runs, normals, work):
+    """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
+
+    The sums of the triangles' cross products come from grid_normal_sums when the triangles
+    are one grid patch (grid_columns: a flag, the bench cloth), else from
+    scatter_normal_sums (the net's patches); both give the same sums bit for bit.
+    error_model="numpy": a division never raises, so the loops have no exception branches.
+    `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
+    Positions and normals are read and written through flat views (element 3 i + c): the
+    stride is then a constant and the copy loops vectorise (an (N, 3) row stride is a
+    run-time number to LLVM, so `pos[i, 0]` loops stayed scalar; issue 19).
+    """
+    n = pos.shape[0]
+    if n == 0:
+        return
+    p = pos.reshape(-1)
+    out = normals.reshape(-1)
+    x = work[0]
+    y = work[1]
+    z = work[2]
+    sx = work[3]
+    sy = work[4]
+    sz = work[5]
+    for i in range(n):
+        k = uintp(3 * i)
+        x[i] = p[k]
+        y[i] = p[k + 1]
+        z[i] = p[k + 2]
+    nv = grid_columns(n, tri, tri_runs)
+    if nv > 0:
+        grid_normal_sums(n, nv, x, y, z, sx, sy, sz)
+    else:
+        scatter_normal_sums(n, tri, tri_runs, x, y, z, sx, sy, sz)
     for i in range(n):
         nx = sx[i]
         ny = sy[i]

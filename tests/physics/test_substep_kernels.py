@@ -1,6 +1,8 @@
 """Issue 19's cloth substep kernels against the frozen ones from before it
 (game.bench.reference_cloth): the same results bit for bit (the issue allows rounding; none is
-left), and the same inputs give the same outputs bit for bit, run to run."""
+left), and the same inputs give the same outputs bit for bit, run to run. A flag's normals
+are gathered from its grid (kernels.grid_normal_sums), the net's scattered from its patches'
+triangles (kernels.scatter_normal_sums): the same sums bit for bit."""
 
 from __future__ import annotations
 
@@ -8,8 +10,11 @@ import numpy as np
 
 from game.bench import reference_cloth as R
 from game.bench.physics import bench_cloth
+from game.physics import get_preset
 from game.physics import kernels as K
+from game.physics.cloth import index_runs
 from game.physics.constants import GRAVITY
+from game.physics.goal import build_net
 
 
 def _substep(cloth, dt, normals_k, forces_k, provot_k) -> float:
@@ -92,3 +97,33 @@ def test_substeps_are_deterministic_run_to_run():
         results.append((cloth.positions.copy(), cloth.velocities.copy()))
     assert np.array_equal(results[0][0], results[1][0])
     assert np.array_equal(results[0][1], results[1][1])
+
+
+def _sums(kernel, cloth, *args):
+    n = len(cloth.positions)
+    x, y, z = (np.ascontiguousarray(cloth.positions[:, c]) for c in range(3))
+    sums = np.full((3, n), np.nan)  # every entry must be written
+    kernel(n, *args, x, y, z, *sums)
+    return sums
+
+
+def test_a_flag_gathers_its_normals_from_the_grid_bit_for_bit_as_the_scatter_sums():
+    cloth, _ = _swinging_cloth()  # 24 x 24 masses, swung and jolted: no two cells alike
+    nv = K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs)
+    assert nv == 24
+    gathered = _sums(K.grid_normal_sums, cloth, nv)
+    scattered = _sums(K.scatter_normal_sums, cloth, cloth.triangles, cloth.triangle_runs)
+    assert np.abs(scattered).max() > 1e-4 and np.isfinite(scattered).all()
+    assert np.array_equal(gathered.view(np.int64), scattered.view(np.int64))  # and zero signs
+
+
+def test_the_nets_patches_are_no_grid_and_keep_the_scatter():
+    net = build_net(get_preset("medium"))
+    assert K.grid_columns(len(net.positions), net.triangles, net.triangle_runs) == 0
+    # nor is a grid's triangle list with one triangle turned round
+    cloth, _ = bench_cloth(8)
+    tri = cloth.triangles.copy()
+    tri[5, 1], tri[5, 2] = tri[5, 2], tri[5, 1]
+    runs = index_runs(tri)
+    assert K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs) == 8
+    assert K.grid_columns(len(cloth.positions), tri, runs) == 0
