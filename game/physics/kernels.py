@@ -222,58 +222,12 @@ def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
 
 
 @njit(cache=True, error_model="numpy")
-def scatter_normal_sums(n, tri, tri_runs, x, y, z, sx, sy, sz):
-    """vertex_normals' sums for any triangles: run by run (cloth.index_runs: corners at fixed
-    index offsets), a batch of cross products at a time, then added to the three corner
-    ranges: straight-line loops over contiguous stretches that LLVM vectorises (the
-    per-triangle scatter did not)."""
-    for i in range(n):
-        sx[i] = 0.0
-        sy[i] = 0.0
-        sz[i] = 0.0
-    tmp = np.empty((3, RUN_CHUNK))
-    tx = tmp[0]
-    ty = tmp[1]
-    tz = tmp[2]
-    for r in range(tri_runs.shape[0]):
-        first = tri_runs[r, 0]
-        count = tri_runs[r, 1]
-        a0 = tri[first, 0]
-        ob = tri[first, 1] - a0
-        oc = tri[first, 2] - a0
-        done = 0
-        while done < count:
-            m = min(RUN_CHUNK, count - done)
-            ia = a0 + done
-            ib = ia + ob
-            ic = ia + oc
-            for t in range(m):
-                a = uintp(ia + t)  # unsigned: no negative-index wraparound, so it vectorises
-                b = uintp(ib + t)
-                c = uintp(ic + t)
-                e1x = x[b] - x[a]
-                e1y = y[b] - y[a]
-                e1z = z[b] - z[a]
-                e2x = x[c] - x[a]
-                e2y = y[c] - y[a]
-                e2z = z[c] - z[a]
-                tx[t] = e1y * e2z - e1z * e2y
-                ty[t] = e1z * e2x - e1x * e2z
-                tz[t] = e1x * e2y - e1y * e2x
-            for start in (ia, ib, ic):
-                add_range(sx, start, tx, m)
-                add_range(sy, start, ty, m)
-                add_range(sz, start, tz, m)
-            done += m
-
-
-@njit(cache=True, error_model="numpy")
 def vertex_normals(pos, tri, tri_runs, normals, work):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
 
     The sums of the triangles' cross products come from grid_normal_sums when the triangles
-    are one grid patch (grid_columns: a flag, the bench cloth), else from
-    scatter_normal_sums (the net's patches); both give the same sums bit for bit.
+    are one grid patch (grid_columns: a flag, the bench cloth), else they are scattered from
+    the triangles run by run (the net's patches); both give the same sums bit for bit.
     error_model="numpy": a division never raises, so the loops have no exception branches.
     `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
     Positions and normals are read and written through flat views (element 3 i + c): the
@@ -300,7 +254,48 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
     if nv > 0:
         grid_normal_sums(n, nv, x, y, z, sx, sy, sz)
     else:
-        scatter_normal_sums(n, tri, tri_runs, x, y, z, sx, sy, sz)
+        # any triangles: run by run (cloth.index_runs: corners at fixed index offsets), a
+        # batch of cross products at a time, then added to the three corner ranges:
+        # straight-line loops over contiguous stretches that LLVM vectorises (a per-triangle
+        # scatter did not; the same loops in a function of their own ran 1.5x slower)
+        for i in range(n):
+            sx[i] = 0.0
+            sy[i] = 0.0
+            sz[i] = 0.0
+        tmp = np.empty((3, RUN_CHUNK))
+        tx = tmp[0]
+        ty = tmp[1]
+        tz = tmp[2]
+        for r in range(tri_runs.shape[0]):
+            first = tri_runs[r, 0]
+            count = tri_runs[r, 1]
+            a0 = tri[first, 0]
+            ob = tri[first, 1] - a0
+            oc = tri[first, 2] - a0
+            done = 0
+            while done < count:
+                m = min(RUN_CHUNK, count - done)
+                ia = a0 + done
+                ib = ia + ob
+                ic = ia + oc
+                for t in range(m):
+                    a = uintp(ia + t)  # unsigned: no negative-index wraparound, so it vectorises
+                    b = uintp(ib + t)
+                    c = uintp(ic + t)
+                    e1x = x[b] - x[a]
+                    e1y = y[b] - y[a]
+                    e1z = z[b] - z[a]
+                    e2x = x[c] - x[a]
+                    e2y = y[c] - y[a]
+                    e2z = z[c] - z[a]
+                    tx[t] = e1y * e2z - e1z * e2y
+                    ty[t] = e1z * e2x - e1x * e2z
+                    tz[t] = e1x * e2y - e1y * e2x
+                for start in (ia, ib, ic):
+                    add_range(sx, start, tx, m)
+                    add_range(sy, start, ty, m)
+                    add_range(sz, start, tz, m)
+                done += m
     for i in range(n):
         nx = sx[i]
         ny = sy[i]

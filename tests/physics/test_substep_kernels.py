@@ -2,7 +2,7 @@
 (game.bench.reference_cloth): the same results bit for bit (the issue allows rounding; none is
 left), and the same inputs give the same outputs bit for bit, run to run. A flag's normals
 are gathered from its grid (kernels.grid_normal_sums), the net's scattered from its patches'
-triangles (kernels.scatter_normal_sums): the same sums bit for bit."""
+triangles (kernels.vertex_normals): the same sums bit for bit."""
 
 from __future__ import annotations
 
@@ -99,28 +99,35 @@ def test_substeps_are_deterministic_run_to_run():
     assert np.array_equal(results[0][1], results[1][1])
 
 
-def _sums(kernel, cloth, *args):
-    n = len(cloth.positions)
-    x, y, z = (np.ascontiguousarray(cloth.positions[:, c]) for c in range(3))
-    sums = np.full((3, n), np.nan)  # every entry must be written
-    kernel(n, *args, x, y, z, *sums)
-    return sums
+def _normals_both_ways(cloth):
+    """(this tree's normals, the frozen pre-19 kernel's) of a cloth as it stands."""
+    new = np.full_like(cloth.normals, np.nan)  # every entry must be written
+    old = np.full_like(cloth.normals, np.nan)
+    K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, new, cloth.force)
+    R.old_vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, old,
+                         cloth.force)
+    return new, old
 
 
-def test_a_flag_gathers_its_normals_from_the_grid_bit_for_bit_as_the_scatter_sums():
+def test_a_flag_gathers_its_normals_from_the_grid_bit_for_bit_as_the_scatter_did():
     cloth, _ = _swinging_cloth()  # 24 x 24 masses, swung and jolted: no two cells alike
-    nv = K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs)
-    assert nv == 24
-    gathered = _sums(K.grid_normal_sums, cloth, nv)
-    scattered = _sums(K.scatter_normal_sums, cloth, cloth.triangles, cloth.triangle_runs)
-    assert np.abs(scattered).max() > 1e-4 and np.isfinite(scattered).all()
-    assert np.array_equal(gathered.view(np.int64), scattered.view(np.int64))  # and zero signs
+    assert K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs) == 24
+    new, old = _normals_both_ways(cloth)
+    assert np.isfinite(old).all() and np.abs(old).max() > 0.5
+    assert np.array_equal(new.view(np.int64), old.view(np.int64))  # zero signs too
 
 
-def test_the_nets_patches_are_no_grid_and_keep_the_scatter():
+def test_the_nets_normals_are_the_scatters_bit_for_bit():
     net = build_net(get_preset("medium"))
+    rng = np.random.default_rng(5)
+    net.positions += rng.normal(0.0, 0.02, net.positions.shape) * (net.inv_mass > 0)[:, None]
     assert K.grid_columns(len(net.positions), net.triangles, net.triangle_runs) == 0
-    # nor is a grid's triangle list with one triangle turned round
+    new, old = _normals_both_ways(net)
+    assert np.isfinite(old).all() and np.abs(old).max() > 0.5
+    assert np.array_equal(new.view(np.int64), old.view(np.int64))
+
+
+def test_a_grid_with_one_triangle_turned_round_is_no_grid():
     cloth, _ = bench_cloth(8)
     tri = cloth.triangles.copy()
     tri[5, 1], tri[5, 2] = tri[5, 2], tri[5, 1]
