@@ -427,68 +427,6 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
 NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def provot_spring(p, v, inv_mass, springs, rest, max_len, s, inv_dt, fix_vel, worst):
-    """Provot's deformation constraint on spring s (see provot_pass); positions and velocities
-    as flat views (element 3 i + c). Returns `worst` raised to this spring's relative
-    over-stretch if it was over its limit.
-
-    Most springs hold, and they are let go on their squared length against the squared limit
-    (a margin wide of its rounding); only the rest take the square root and the exact test.
-    Equal or pinned ends share the excess without a division."""
-    a = springs[s, 0]
-    b = springs[s, 1]
-    i = 3 * a
-    j = 3 * b
-    dx = p[j] - p[i]
-    dy = p[j + 1] - p[i + 1]
-    dz = p[j + 2] - p[i + 2]
-    d2 = dx * dx + dy * dy + dz * dz
-    limit = max_len[s]
-    if not d2 > limit * limit * NEAR_LIMIT:
-        return worst
-    length = math.sqrt(d2)
-    if not length > limit:
-        return worst
-    wi = inv_mass[a]
-    wj = inv_mass[b]
-    if wi == 0.0 and wj == 0.0:
-        return worst
-    excess = length - limit
-    over = excess / rest[s]
-    if over > worst:
-        worst = over
-    ux = dx / length
-    uy = dy / length
-    uz = dz / length
-    if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
-        mi = 0.5 * excess
-        mj = mi
-    elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
-        mi = 0.0
-        mj = excess
-    elif wj == 0.0:
-        mi = excess
-        mj = 0.0
-    else:
-        mi = excess * (wi / (wi + wj))
-        mj = excess * (wj / (wi + wj))
-    p[i] += mi * ux
-    p[i + 1] += mi * uy
-    p[i + 2] += mi * uz
-    p[j] -= mj * ux
-    p[j + 1] -= mj * uy
-    p[j + 2] -= mj * uz
-    if fix_vel:
-        v[i] += mi * ux * inv_dt
-        v[i + 1] += mi * uy * inv_dt
-        v[i + 2] += mi * uz * inv_dt
-        v[j] -= mj * ux * inv_dt
-        v[j + 1] -= mj * uy * inv_dt
-        v[j + 2] -= mj * uz * inv_dt
-    return worst
-
-
 CHECK_CHUNK = 128  # springs per vectorised search of provot_pass (32 to 256 measured alike)
 
 
@@ -504,14 +442,18 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
     Springs are visited in build order, which runs away from the pins (a flag's pole, the
     net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
 
-    Issue 19: most springs hold. The springs go run by run (cloth.index_runs), CHECK_CHUNK at
-    a time: one vectorised loop finds the first spring of the chunk whose squared length
-    passes provot_spring's first test, from the positions as they are now; the springs before
-    it hold (provot_spring would let them go untouched), that one goes through provot_spring,
-    and the search starts again after it, from the positions as that spring left them. So
-    every spring is tested on exactly the positions the spring-by-spring pass showed it: the
-    same result bit for bit. (Giving the whole chunk to the scalar loop on a hit cost more
-    than it saved: a correction pushes neighbours in later chunks over their limits too.)
+    Issue 19: most springs hold, and they are let go on their squared length against the
+    squared limit (a margin wide of its rounding); only the rest take the square root and the
+    exact test; equal or pinned ends share the excess without a division. The springs go run
+    by run (cloth.index_runs), CHECK_CHUNK at a time: one vectorised loop finds the first
+    spring of the chunk whose squared length passes that first test, from the positions as
+    they are now; the springs before it hold (the spring-by-spring pass would let them go
+    untouched), that one is tested and corrected as the spring-by-spring pass did, and the
+    search starts again after it, from the positions as that spring left them. So every
+    spring is tested on exactly the positions the spring-by-spring pass showed it, by the
+    same code: the same result bit for bit. (Giving the whole chunk to the scalar loop on a
+    hit cost more than it saved: a correction pushes neighbours in later chunks over their
+    limits too.) Positions and velocities go through flat views (element 3 i + c).
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
@@ -545,9 +487,61 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
                     hit = min(hit, t if near else m)
                 if hit == m:
                     break
-                worst = provot_spring(p, v, inv_mass, springs, rest, max_len, s0 + hit, inv_dt,
-                                      fix_vel, worst)
                 t0 = hit + 1
+                # spring s is tested and corrected exactly as the spring-by-spring pass did
+                # (written out here: a function call per spring costs numba's reference
+                # counting of its six arrays, 10x the pass, even when inlined)
+                s = s0 + hit
+                a = springs[s, 0]
+                b = springs[s, 1]
+                i = 3 * a
+                j = 3 * b
+                dx = p[j] - p[i]
+                dy = p[j + 1] - p[i + 1]
+                dz = p[j + 2] - p[i + 2]
+                d2 = dx * dx + dy * dy + dz * dz
+                limit = max_len[s]
+                if not d2 > limit * limit * NEAR_LIMIT:
+                    continue
+                length = math.sqrt(d2)
+                if not length > limit:
+                    continue
+                wi = inv_mass[a]
+                wj = inv_mass[b]
+                if wi == 0.0 and wj == 0.0:
+                    continue
+                excess = length - limit
+                over = excess / rest[s]
+                if over > worst:
+                    worst = over
+                ux = dx / length
+                uy = dy / length
+                uz = dz / length
+                if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+                    mi = 0.5 * excess
+                    mj = mi
+                elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+                    mi = 0.0
+                    mj = excess
+                elif wj == 0.0:
+                    mi = excess
+                    mj = 0.0
+                else:
+                    mi = excess * (wi / (wi + wj))
+                    mj = excess * (wj / (wi + wj))
+                p[i] += mi * ux
+                p[i + 1] += mi * uy
+                p[i + 2] += mi * uz
+                p[j] -= mj * ux
+                p[j + 1] -= mj * uy
+                p[j + 2] -= mj * uz
+                if fix_vel:
+                    v[i] += mi * ux * inv_dt
+                    v[i + 1] += mi * uy * inv_dt
+                    v[i + 2] += mi * uz * inv_dt
+                    v[j] -= mj * ux * inv_dt
+                    v[j + 1] -= mj * uy * inv_dt
+                    v[j + 2] -= mj * uz * inv_dt
             done += m
     return worst
 
