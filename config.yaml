@@ -15,12 +15,14 @@ audio:
   crowd_volume: 0.6            # Crowd ambience; a number from 0.0 to 1.0
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
-#   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.86 ms a frame in game.bench
-#     physics); the 30 m/s ball stops 0.31 m short of the reference's depth and the net bulges
-#     0.28 m less
-#   medium: 4 substeps x 8 rounds, 6 x 4 flag cells (1.01 ms a frame in game.bench physics, at the
-#     1.0 ms target's edge): the coarser flags pay for the rounds; fewer rounds, or stopping them
-#     at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
+#   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.82 ms a frame in game.bench
+#     physics at load 5, 0.84x the kernels before issue 19's vectorised Provot search in the same
+#     minutes: about 0.72 ms when quiet); the 30 m/s ball stops 0.31 m short of the reference's
+#     depth and the net bulges 0.28 m less
+#   medium: 4 substeps x 8 rounds, 6 x 4 flag cells (0.89-1.04 ms a frame in game.bench physics at
+#     load 4-5, 0.85x the 1.00-1.32 ms of the kernels before issue 19's vectorised Provot search
+#     in the same minutes: about 0.86 ms when quiet): the coarser flags pay for the rounds; fewer
+#     rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
 #   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge
 #     within 0.013 m of the reference (about its own uncertainty), about 6x medium's time (6.1 ms
 #     a frame)
