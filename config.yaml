@@ -24,8 +24,10 @@ audio:
 #     in the same minutes: about 0.86 ms when quiet): the coarser flags pay for the rounds; fewer
 #     rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
 #   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge
-#     within 0.013 m of the reference (about its own uncertainty), about 6x medium's time (6.1 ms
-#     a frame)
+#     within 0.013 m of the reference (about its own uncertainty), about 6x medium's time
+#     (game.bench physics at load 5.6: 12.8 ms a frame, CPU 5.4 ms, against 14.8 and 5.9 ms for
+#     the kernels before issue 19's vectorised Provot search in the same minutes; about 5.5 ms
+#     when quiet)
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 

@@ -130,7 +130,9 @@ PRESETS: dict[str, PhysicsPreset] = {
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
         why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge "
             "within 0.013 m of the reference (about its own uncertainty), about 6x medium's "
-            "time (6.1 ms a frame)"),
+            "time (game.bench physics at load 5.6: 12.8 ms a frame, CPU 5.4 ms, against 14.8 "
+            "and 5.9 ms for the kernels before issue 19's vectorised Provot search in the same "
+            "minutes; about 5.5 ms when quiet)"),
 }
 DEFAULT_PRESET = "medium"
 
