@@ -1,6 +1,8 @@
 """Issue 19's cloth substep kernels against the frozen ones from before it
 (game.bench.reference_cloth): the same results bit for bit (the issue allows rounding; none is
-left), and the same inputs give the same outputs bit for bit, run to run."""
+left), and the same inputs give the same outputs bit for bit, run to run. A flag's normals
+are gathered from its grid (kernels.grid_normal_sums), the net's scattered from its patches'
+triangles (kernels.vertex_normals): the same sums bit for bit."""
 
 from __future__ import annotations
 
@@ -8,8 +10,11 @@ import numpy as np
 
 from game.bench import reference_cloth as R
 from game.bench.physics import bench_cloth
+from game.physics import get_preset
 from game.physics import kernels as K
+from game.physics.cloth import index_runs
 from game.physics.constants import GRAVITY
+from game.physics.goal import build_net
 
 
 def _substep(cloth, dt, normals_k, forces_k, provot_k) -> float:
@@ -19,11 +24,12 @@ def _substep(cloth, dt, normals_k, forces_k, provot_k) -> float:
              cloth.skin_coefficient, cloth.damping, 3.0, 0.5, 1.0, GRAVITY, dt, cloth.force,
              cloth.normals)
     return provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
-                    cloth.rest_length, cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
+                    cloth.spring_runs, cloth.rest_length, cloth.max_length, cloth.n_constrained,
+                    1.0 / dt, True)
 
 
 NEW = (K.vertex_normals, K.cloth_forces_integrate, K.provot_pass)
-OLD = (R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass)
+OLD = (R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs)
 
 
 def _swinging_cloth():
@@ -61,10 +67,10 @@ def test_constraint_pass_is_the_old_one_bit_for_bit_on_a_stretched_cloth():
     cloth.inv_mass[100] *= 2.0  # a free mass: unequal masses take the general share
     assert cloth.inv_mass[100] > 0.0
     pos, vel = cloth.positions.copy(), cloth.velocities.copy()
-    args = (cloth.inv_mass, cloth.springs, cloth.rest_length, cloth.max_length,
-            cloth.n_constrained, 1.0 / dt, True)
+    args = (cloth.inv_mass, cloth.springs, cloth.spring_runs, cloth.rest_length,
+            cloth.max_length, cloth.n_constrained, 1.0 / dt, True)
     worst_new = K.provot_pass(pos, vel, *args)
-    worst_old = R.old_provot_pass(cloth.positions, cloth.velocities, *args)
+    worst_old = R.old_provot_pass_runs(cloth.positions, cloth.velocities, *args)
     assert worst_old > 0.01  # many springs were over their limit
     assert worst_new == worst_old
     assert np.array_equal(pos, cloth.positions) and np.array_equal(vel, cloth.velocities)
@@ -91,3 +97,40 @@ def test_substeps_are_deterministic_run_to_run():
         results.append((cloth.positions.copy(), cloth.velocities.copy()))
     assert np.array_equal(results[0][0], results[1][0])
     assert np.array_equal(results[0][1], results[1][1])
+
+
+def _normals_both_ways(cloth):
+    """(this tree's normals, the frozen pre-19 kernel's) of a cloth as it stands."""
+    new = np.full_like(cloth.normals, np.nan)  # every entry must be written
+    old = np.full_like(cloth.normals, np.nan)
+    K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, new, cloth.force)
+    R.old_vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, old,
+                         cloth.force)
+    return new, old
+
+
+def test_a_flag_gathers_its_normals_from_the_grid_bit_for_bit_as_the_scatter_did():
+    cloth, _ = _swinging_cloth()  # 24 x 24 masses, swung and jolted: no two cells alike
+    assert K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs) == 24
+    new, old = _normals_both_ways(cloth)
+    assert np.isfinite(old).all() and np.abs(old).max() > 0.5
+    assert np.array_equal(new.view(np.int64), old.view(np.int64))  # zero signs too
+
+
+def test_the_nets_normals_are_the_scatters_bit_for_bit():
+    net = build_net(get_preset("medium"))
+    rng = np.random.default_rng(5)
+    net.positions += rng.normal(0.0, 0.02, net.positions.shape) * (net.inv_mass > 0)[:, None]
+    assert K.grid_columns(len(net.positions), net.triangles, net.triangle_runs) == 0
+    new, old = _normals_both_ways(net)
+    assert np.isfinite(old).all() and np.abs(old).max() > 0.5
+    assert np.array_equal(new.view(np.int64), old.view(np.int64))
+
+
+def test_a_grid_with_one_triangle_turned_round_is_no_grid():
+    cloth, _ = bench_cloth(8)
+    tri = cloth.triangles.copy()
+    tri[5, 1], tri[5, 2] = tri[5, 2], tri[5, 1]
+    runs = index_runs(tri)
+    assert K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs) == 8
+    assert K.grid_columns(len(cloth.positions), tri, runs) == 0
