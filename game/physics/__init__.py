@@ -16,7 +16,8 @@ from game.physics.cloth import Cloth  # noqa: E402
 from game.physics.constants import FRAME_DT  # noqa: E402
 from game.physics.keeper import KeeperSpec  # noqa: E402
 from game.physics.presets import PRESETS, PhysicsPreset, get_preset  # noqa: E402
-from game.physics.world import Event, MatchWorld, Outcome, Shot  # noqa: E402
+from game.physics.referee import Outcome  # noqa: E402
+from game.physics.world import Event, MatchWorld, Shot  # noqa: E402
 
 __all__ = ["FRAME_DT", "PRESETS", "Cloth", "Event", "KeeperSpec", "MatchWorld", "Outcome",
            "PhysicsPreset", "Shot", "get_preset"]

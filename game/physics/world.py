@@ -28,21 +28,19 @@ from game.physics.constants import (
     BALL_RADIUS,
     CROSS_TURBULENCE,
     FRAME_DT,
-    GOAL_AREA_DEPTH,
-    GOAL_AREA_HALF_WIDTH,
     GOAL_HALF_WIDTH,
     GOAL_HEIGHT,
     GOAL_LINE_BACK,
     GRAVITY,
     PENALTY_MARK,
 )
-from game.physics.goal import POST_NAMES, build_flags, build_net, goal_frame
+from game.physics.goal import build_flags, build_net, goal_frame
 from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
 from game.physics.presets import PhysicsPreset, get_preset
+from game.physics.referee import Outcome, Referee
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
 SOLVERS = ("springs", "xpbd")
-STOP_SPEED = 0.02  # m/s: a ball slower than this at two frame ends in a row has stopped
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
 
@@ -59,12 +57,6 @@ class Shot:
     aim_x: float
     aim_y: float
     spin: tuple[float, float, float] = (0.0, 0.0, 0.0)
-
-
-class Outcome(NamedTuple):
-    kind: str  # goal, saved, post, wide, over
-    time: float  # s (world time of the deciding event)
-    detail: str  # e.g. "caught", "parried", "crossbar", "left post", "wide right"
 
 
 class Event(NamedTuple):
@@ -226,6 +218,39 @@ def energy_report(ledgers: list[dict[str, float] | None], frame_dt: float = FRAM
             "from_time": first * frame_dt, "peak_time": (first + peak + 1) * frame_dt}
 
 
+def set_fixed_params(prm: np.ndarray, pr: PhysicsPreset) -> None:
+    """The match kernel's numbers that never change in a world (the power hooks and the frame's
+    own: MatchWorld._set_ball_params and step)."""
+    prm[K.P_GRAVITY] = GRAVITY
+    prm[K.P_DELTA] = pr.net_contact_gap
+    prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
+    prm[K.P_RADIUS] = BALL_RADIUS
+    prm[K.P_MASS] = BALL_MASS
+    prm[K.P_DRAG_K] = 0.5 * AIR_DENSITY * pr.drag_coefficient * BALL_AREA
+    prm[K.P_LIFT_K] = 0.5 * AIR_DENSITY * BALL_AREA
+    prm[K.P_LIFT_SLOPE] = pr.lift_slope
+    prm[K.P_LIFT_MAX] = pr.lift_max
+    prm[K.P_SPIN_TAU] = pr.spin_decay_time
+    prm[K.P_E_GROUND] = pr.ground_restitution
+    prm[K.P_MU_GROUND] = pr.ground_friction
+    prm[K.P_ROLL] = pr.rolling_resistance
+    prm[K.P_E_POST] = pr.post_restitution
+    prm[K.P_E_KEEPER] = pr.keeper_restitution
+    prm[K.P_MU_KEEPER] = pr.keeper_friction
+    prm[K.P_INERTIA] = BALL_INERTIA
+    prm[K.P_LINE_BACK] = GOAL_LINE_BACK
+    prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
+    prm[K.P_HEIGHT] = GOAL_HEIGHT
+    prm[K.P_FRAME_DT] = FRAME_DT
+    prm[K.P_NET_FRICTION] = pr.net_friction
+    prm[K.P_NET_MU] = pr.net_twine_friction
+    prm[K.P_PUSH_LIMIT] = pr.net_push_slack
+    prm[K.P_TOLERANCE] = pr.constraint_tolerance
+    prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds
+    prm[K.P_STRAIN_TOLERANCE] = pr.strain_tolerance
+    prm[K.P_STRAIN_ROUNDS_END] = pr.strain_rounds_end
+
+
 # the across-wind turbulence's frequencies (Hz): a flag's flapping range, no two in a simple ratio
 TURBULENCE_HZ = (0.9, 1.3, 2.1, 3.4)
 
@@ -295,6 +320,7 @@ class MatchWorld:
         self.component_steps: dict[str, int] = {}
         # sleeping and culling (game.physics.sleep); None steps every cloth every frame
         self.schedule = ClothSchedule(self, sleep) if sleep is not None else None
+        self._referee = Referee(self.preset.net_depth, self.preset.kick_timeout)
         self.reset()
 
     # --- setup ----------------------------------------------------------------------------
@@ -304,7 +330,7 @@ class MatchWorld:
         self.time = 0.0
         self.kick_time: float | None = None
         self.shot: Shot | None = None
-        self._outcome: Outcome | None = None
+        self._referee.reset()
         self.events: list[Event] = []
         self._ball[:] = 0.0
         self._ball[K.B_POS:K.B_POS + 3] = (PENALTY_MARK[0], BALL_RADIUS, PENALTY_MARK[1])
@@ -325,9 +351,6 @@ class MatchWorld:
         self.finite = True
         self.last_substeps = 0
         self.last_ledger: dict[str, float] | None = None
-        self._was_slow = False  # the ball was under STOP_SPEED at the last frame's end
-        self._in_area = False  # the ball has been inside the goal area this kick
-        self._decided_at: float | None = None  # world time the outcome was set
         for cloth in self.cloths:
             cloth.reset()
         if self.schedule is not None:
@@ -416,44 +439,11 @@ class MatchWorld:
         """The numbers the kernels read: fixed ones once, the power hooks every frame."""
         prm = self._prm
         if prm[K.P_MASS] == 0.0:
-            self._set_fixed_params()
+            set_fixed_params(prm, self.preset)
         prm[K.P_CATCH_SPEED] = self.catch_speed
         prm[K.P_BALL_TIME] = self.ball_time_scale
         prm[K.P_DIAGNOSTICS] = 1.0 if self.diagnostics else 0.0
         prm[K.P_ITERATIONS] = self.preset.iterations
-
-    def _set_fixed_params(self) -> None:
-        """The numbers that never change (the hooks: _set_ball_params, which calls this)."""
-        pr = self.preset
-        prm = self._prm
-        prm[K.P_GRAVITY] = GRAVITY
-        prm[K.P_DELTA] = pr.net_contact_gap
-        prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
-        prm[K.P_RADIUS] = BALL_RADIUS
-        prm[K.P_MASS] = BALL_MASS
-        prm[K.P_DRAG_K] = 0.5 * AIR_DENSITY * pr.drag_coefficient * BALL_AREA
-        prm[K.P_LIFT_K] = 0.5 * AIR_DENSITY * BALL_AREA
-        prm[K.P_LIFT_SLOPE] = pr.lift_slope
-        prm[K.P_LIFT_MAX] = pr.lift_max
-        prm[K.P_SPIN_TAU] = pr.spin_decay_time
-        prm[K.P_E_GROUND] = pr.ground_restitution
-        prm[K.P_MU_GROUND] = pr.ground_friction
-        prm[K.P_ROLL] = pr.rolling_resistance
-        prm[K.P_E_POST] = pr.post_restitution
-        prm[K.P_E_KEEPER] = pr.keeper_restitution
-        prm[K.P_MU_KEEPER] = pr.keeper_friction
-        prm[K.P_INERTIA] = BALL_INERTIA
-        prm[K.P_LINE_BACK] = GOAL_LINE_BACK
-        prm[K.P_HALF_WIDTH] = GOAL_HALF_WIDTH
-        prm[K.P_HEIGHT] = GOAL_HEIGHT
-        prm[K.P_FRAME_DT] = FRAME_DT
-        prm[K.P_NET_FRICTION] = pr.net_friction
-        prm[K.P_NET_MU] = pr.net_twine_friction
-        prm[K.P_PUSH_LIMIT] = pr.net_push_slack
-        prm[K.P_TOLERANCE] = pr.constraint_tolerance
-        prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds
-        prm[K.P_STRAIN_TOLERANCE] = pr.strain_tolerance
-        prm[K.P_STRAIN_ROUNDS_END] = pr.strain_rounds_end
 
     def match_substeps(self, dt: float) -> int:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
@@ -480,8 +470,26 @@ class MatchWorld:
             warnings.warn(message, RuntimeWarning, stacklevel=3)
 
     def step(self, dt: float = FRAME_DT) -> None:
-        """Advance one frame (FRAME_DT; a longer dt, e.g. a hiccup, takes more substeps)."""
+        """Advance one frame (FRAME_DT; a longer dt, e.g. a hiccup, takes more substeps).
+
+        The stages, in order: the frame's parameters and wind, the keeper's pose, the match
+        frame (ball, net and their contact: one kernel call), what that frame counted and
+        met, the flags, the ball's finiteness, then the clock and the outcome."""
         started = clock.perf_counter()
+        wind = self._begin_frame(dt)
+        caps0, caps1 = self._pose_keeper(dt)
+        net_on = self._net_awake()
+        ball_before = self._ball.copy()
+        n_sub = self._match_frame(dt, net_on, caps0, caps1)
+        finite = self._book_match_frame(n_sub, net_on, wind)
+        finite = self._step_flags(dt) and finite
+        finite = self._ball_finite(ball_before) and finite
+        self._end_frame(dt, finite)
+        self._time_step(started)
+
+    def _begin_frame(self, dt: float) -> np.ndarray:
+        """Drop the last frame's events (a kick struck this instant stays), set the frame's
+        parameters and the wind, plan the cloths' frames; the wind blowing now."""
         self.events = [e for e in self.events if e.kind == "kick" and e.time == self.time]
         self._set_ball_params()
         wind = self.wind_at(self.time)
@@ -489,6 +497,11 @@ class MatchWorld:
         self._prm[K.P_FRAME_DT] = dt
         if self.schedule is not None:
             self.schedule.plan(dt)
+        return wind
+
+    def _pose_keeper(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Move the keeper through the frame (he sees the ball once it is kicked and free):
+        his capsules at the frame's start and end, between which the kernel sweeps them."""
         caps0 = self._caps_prev
         self.keeper.scale = self.keeper_scale
         self.keeper.speed_factor = self.keeper_speed_factor
@@ -497,14 +510,21 @@ class MatchWorld:
             if self.kick_time is not None and self._ball[K.B_CAUGHT] < 0:
                 ball = (self._ball[K.B_POS:K.B_POS + 3], self._ball[K.B_VEL:K.B_VEL + 3])
             self.keeper.update(self.time, dt, self.kick_time, ball)
-        caps1 = self.keeper_capsules
-        # a sleeping net is handed to the kernel as no net at all: it costs nothing
-        net_on = self.net is not None and (
+        return caps0, self.keeper_capsules
+
+    def _net_awake(self) -> bool:
+        """The net steps this frame (a sleeping net is handed to the kernel as no net at all:
+        it costs nothing)."""
+        return self.net is not None and (
             self.schedule is None or self.schedule.frames_for(self.net.name) > 0)
+
+    def _match_frame(self, dt: float, net_on: bool, caps0: np.ndarray,
+                     caps1: np.ndarray) -> int:
+        """Ball, net and their contact through the frame: one call of the frame driver under
+        the preset's solver, and its energy ledger; the substeps it took (0: nothing moved)."""
         a = self._net_arrays if net_on else self._no_net_arrays
         n_sub = self.match_substeps(dt) if net_on or self.kick_time is not None else 0
         self.last_substeps = n_sub
-        ball_before = self._ball.copy()
         st = self._stats
         st[K.S_EVENTS] = 0.0
         st[K.S_FINITE] = 1.0
@@ -515,6 +535,12 @@ class MatchWorld:
         self._caps_prev = caps1.copy()
         # the frame's energy ledger (kernels.S_LEDGER_*): kept with diagnostics near the net
         self.last_ledger = (ledger_of(st) if n_sub > 0 and st[K.S_LEDGER_ON] > 0.5 else None)
+        return n_sub
+
+    def _book_match_frame(self, n_sub: int, net_on: bool, wind: np.ndarray) -> bool:
+        """Count each part's substeps, keep the net's worst strain and penetration (or reset a
+        net that went non-finite), and take the frame's events; False: the net was reset."""
+        st = self._stats
         self._count("ball", n_sub if self.kick_time is not None else 0)
         if self.has_keeper:
             self._count("keeper", 1)
@@ -536,10 +562,16 @@ class MatchWorld:
         for i in range(int(st[K.S_EVENTS])):
             kind, t, speed = self._events_buf[i]
             self.events.append(Event(EVENT_KINDS[float(kind)], float(t), float(speed)))
+        return finite
+
+    def _step_flags(self, dt: float) -> bool:
+        """Each flag's frame (one kernel call each) in the flags' own air and rounds, unless
+        asleep; False: a flag went non-finite and was reset."""
         fs = self._flag_stats
         self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         if self.flags:
             self._prm[K.P_WIND:K.P_WIND + 3] = self.flag_wind(self.time)
+        finite = True
         for flag in self.flags:
             # asleep: 0 frames; unseen: 0 or 1; making up unseen time: 2 (game.physics.sleep)
             frames = 1 if self.schedule is None else self.schedule.frames_for(flag.name)
@@ -555,11 +587,20 @@ class MatchWorld:
             elif self.diagnostics:
                 self.max_strain_flags = max(self.max_strain_flags, float(fs[K.S_STRAIN_STRUCT]),
                                             float(fs[K.S_STRAIN_SHEAR]))
-        if not np.isfinite(self._ball).all():
-            finite = False
-            self._ball[:] = ball_before
-            self._ball[K.B_VEL:K.B_VEL + 3] = 0.0
-            self._warn("the ball went non-finite: it was stopped where it last was finite")
+        return finite
+
+    def _ball_finite(self, before: np.ndarray) -> bool:
+        """A ball that went non-finite is stopped where it last was finite (False)."""
+        if np.isfinite(self._ball).all():
+            return True
+        self._ball[:] = before
+        self._ball[K.B_VEL:K.B_VEL + 3] = 0.0
+        self._warn("the ball went non-finite: it was stopped where it last was finite")
+        return False
+
+    def _end_frame(self, dt: float, finite: bool) -> None:
+        """Note a non-finite frame, turn the ball, advance the clock, let the cloths' schedule
+        see the frame, and decide the kick if it is decided now."""
         if not finite:
             self.nonfinite_frames += 1
         self.finite = finite
@@ -567,7 +608,10 @@ class MatchWorld:
         self.time += dt
         if self.schedule is not None:
             self.schedule.after(dt)
-        self._decide()
+        self._referee.decide(self._track, self._ball, self.time, self.kick_time)
+
+    def _time_step(self, started: float) -> None:
+        """The step's wall time, and its mean for the F3 overlay."""
         self.last_step_ms = (clock.perf_counter() - started) * 1e3
         self._timed_steps += 1
         if self._timed_steps == 2:  # a world's first step may hold numba's compile: not in the mean
@@ -607,69 +651,9 @@ class MatchWorld:
 
     # --- outcome ----------------------------------------------------------------------------
 
-    def _decide(self) -> None:
-        """Set the outcome once, at the frame the kick is decided; it never changes after.
-
-        A goal at once when the whole ball is over the line between the posts and under the
-        bar; a catch at the catch; a ball that crossed the goal plane outside the mouth at the
-        crossing. Anything else waits for the ball: it has stopped (under STOP_SPEED at two
-        frame ends in a row: in flight the speed changes by g dt per frame, so an apex never
-        counts), it was in the goal area and has left it, it is far out of play, or the
-        kick's time ran out while it is still outside the goal.
-        """
-        if self._outcome is not None or self.kick_time is None:
-            return
-        outcome = self._decision()
-        if outcome is not None:
-            self._outcome = outcome
-            self._decided_at = self.time
-
-    def _decision(self) -> Outcome | None:
-        tr = self._track
-        if tr[K.T_GOAL_TIME] >= 0:
-            detail = "in off the post" if tr[K.T_POST_TIME] >= 0 else (
-                "through the keeper" if tr[K.T_KEEPER_TIME] >= 0 else "")
-            return Outcome("goal", float(tr[K.T_GOAL_TIME]), detail)
-        if tr[K.T_CATCH_TIME] >= 0:
-            return Outcome("saved", float(tr[K.T_CATCH_TIME]), "caught")
-        if tr[K.T_CROSSED] > 0.5 and tr[K.T_IN_MOUTH] < 0.5:
-            return self._miss_outcome(float(tr[K.T_CROSS_TIME]))
-        pos = self._ball[K.B_POS:K.B_POS + 3]
-        slow = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3])) < STOP_SPEED
-        stopped = slow and self._was_slow
-        self._was_slow = slow
-        inside = abs(pos[0]) < GOAL_AREA_HALF_WIDTH and -self.preset.net_depth - 1.0 < pos[2] \
-            < GOAL_AREA_DEPTH
-        left = self._in_area and not inside
-        self._in_area = self._in_area or inside
-        out = abs(pos[0]) > 20 or pos[2] > 30 or pos[2] < -10
-        timed_out = self.time - self.kick_time >= self.preset.kick_timeout
-        if stopped or left or out or timed_out:
-            return self._miss_outcome(self.time, gone=left or out)
-        return None
-
-    def _miss_outcome(self, time: float, gone: bool = False) -> Outcome:
-        """A kick that is no goal: by the keeper, the woodwork, where it crossed, or (`gone`:
-        it left the goal area untouched without crossing the line) wide."""
-        tr = self._track
-        if tr[K.T_KEEPER_TIME] >= 0:
-            return Outcome("saved", float(tr[K.T_KEEPER_TIME]), "parried")
-        if tr[K.T_POST_TIME] >= 0:
-            return Outcome("post", float(tr[K.T_POST_TIME]), POST_NAMES[int(tr[K.T_POST_PART])])
-        if tr[K.T_CROSSED] > 0.5:
-            x, y = tr[K.T_CROSS_X], tr[K.T_CROSS_Y]
-            if abs(x) >= GOAL_HALF_WIDTH:
-                return Outcome("wide", time, "wide right" if x > 0 else "wide left")
-            if y >= GOAL_HEIGHT:
-                return Outcome("over", time, "over the bar")
-        if gone and tr[K.T_CROSSED] < 0.5:
-            side = self._ball[K.B_POS]
-            return Outcome("wide", time, "wide right" if side > 0 else "wide left")
-        return Outcome("saved", time, "stopped short")
-
     @property
     def outcome(self) -> Outcome | None:
-        return self._outcome
+        return self._referee.outcome
 
     @property
     def settled(self) -> bool:
@@ -679,8 +663,8 @@ class MatchWorld:
             return False
         if self.time - self.kick_time >= self.preset.kick_timeout + self.preset.settle_after:
             return True
-        return self._decided_at is not None and (
-            self.time - self._decided_at >= self.preset.settle_after)
+        decided_at = self._referee.decided_at
+        return decided_at is not None and self.time - decided_at >= self.preset.settle_after
 
     # --- state for the frame description and tools -----------------------------------------
 

@@ -12,7 +12,7 @@ import pytest
 
 from game.physics import FRAME_DT, MatchWorld, Shot
 from game.physics.constants import BALL_RADIUS, GOAL_LINE_BACK
-from game.physics.world import STOP_SPEED
+from game.physics.referee import STOP_SPEED
 from game.sim.__main__ import run_shot
 
 OVER = GOAL_LINE_BACK - BALL_RADIUS  # ball centre at this z: the whole ball is over the line
