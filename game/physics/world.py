@@ -172,21 +172,38 @@ def step_cloth(cloth: Cloth, arrays: xpbd.XpbdCloth | None, prm: np.ndarray, n_s
         run_cloth(cloth, prm, n_sub, dt, stats)
 
 
-LEDGER_KEYS = {"damping": K.S_LEDGER_DAMPING, "constraint": K.S_LEDGER_CONSTRAINT,
-               "contact": K.S_LEDGER_CONTACT, "other": K.S_LEDGER_OTHER,
-               "ball0": K.S_LEDGER_BALL0, "ball1": K.S_LEDGER_BALL1, "net0": K.S_LEDGER_NET0,
-               "net1": K.S_LEDGER_NET1, "gravity0": K.S_LEDGER_PE0, "gravity1": K.S_LEDGER_PE1,
-               "touching": K.S_CONTACT_SUBSTEPS}
+class EnergyLedger(NamedTuple):
+    """One match frame's energy ledger (J), from the kernel's S_LEDGER_* statistics: what each
+    stage removed (damping, constraint, contact, other); the ball's kinetic, the net's kinetic
+    + elastic and the gravitational energy at the frame's start (0) and end (1); `touching`,
+    the substeps the ball touched the net."""
+
+    damping: float
+    constraint: float
+    contact: float
+    other: float
+    ball0: float
+    ball1: float
+    net0: float
+    net1: float
+    gravity0: float
+    gravity1: float
+    touching: float
 
 
-def ledger_of(stats: np.ndarray) -> dict[str, float]:
-    """One frame's energy ledger (J): what each stage removed (damping, constraint, contact,
-    other) and the ball's kinetic, the net's kinetic + elastic and the gravitational energy
-    at the frame's start (0) and end (1)."""
-    return {key: float(stats[slot]) for key, slot in LEDGER_KEYS.items()}
+# the stats slot of each EnergyLedger field, in its order
+LEDGER_SLOTS: tuple[int, ...] = (K.S_LEDGER_DAMPING, K.S_LEDGER_CONSTRAINT, K.S_LEDGER_CONTACT,
+                                 K.S_LEDGER_OTHER, K.S_LEDGER_BALL0, K.S_LEDGER_BALL1,
+                                 K.S_LEDGER_NET0, K.S_LEDGER_NET1, K.S_LEDGER_PE0,
+                                 K.S_LEDGER_PE1, K.S_CONTACT_SUBSTEPS)
 
 
-def energy_report(ledgers: list[dict[str, float] | None], frame_dt: float = FRAME_DT
+def ledger_of(stats: np.ndarray) -> EnergyLedger:
+    """The frame's ledger as the kernel booked it in `stats`."""
+    return EnergyLedger(*(float(stats[slot]) for slot in LEDGER_SLOTS))
+
+
+def energy_report(ledgers: list[EnergyLedger | None], frame_dt: float = FRAME_DT
                   ) -> dict[str, float] | None:
     """Where the ball's energy went when it hit the net (issue 15): from the start of the
     first frame the ball touched the net to the end of the frame, within the unbroken run of
@@ -194,21 +211,23 @@ def energy_report(ledgers: list[dict[str, float] | None], frame_dt: float = FRAM
     to the ball's kinetic loss: net gain + gravitational gain + what each stage removed
     (`unaccounted` is the remainder, rounding when every stage books). None: no contact."""
     first = next((f for f, led in enumerate(ledgers)
-                  if led is not None and led["touching"] > 0), None)
+                  if led is not None and led.touching > 0), None)
     if first is None:
         return None
-    window: list[dict[str, float]] = []
+    window: list[EnergyLedger] = []
     for led in ledgers[first:]:  # the unbroken run of ledger frames from the first touch
         if led is None:
             break
         window.append(led)
-    peak = max(range(len(window)), key=lambda k: window[k]["net1"])
+    peak = max(range(len(window)), key=lambda k: window[k].net1)
     start, end = window[0], window[peak]
-    part = {key: sum(led[key] for led in window[:peak + 1])
-            for key in ("damping", "constraint", "contact", "other")}
-    lost = start["ball0"] - end["ball1"]
-    net = end["net1"] - start["net0"]
-    gravity = end["gravity1"] - start["gravity0"]
+    run = window[:peak + 1]
+    part = {"damping": sum(led.damping for led in run),
+            "constraint": sum(led.constraint for led in run),
+            "contact": sum(led.contact for led in run), "other": sum(led.other for led in run)}
+    lost = start.ball0 - end.ball1
+    net = end.net1 - start.net0
+    gravity = end.gravity1 - start.gravity0
     return {"ball_kinetic_lost": lost, "net_kinetic_elastic_peak": net,
             "dissipated_damping": part["damping"],
             "dissipated_constraint": part["constraint"],
@@ -350,7 +369,7 @@ class MatchWorld:
         self.nonfinite_frames = 0
         self.finite = True
         self.last_substeps = 0
-        self.last_ledger: dict[str, float] | None = None
+        self.last_ledger: EnergyLedger | None = None
         for cloth in self.cloths:
             cloth.reset()
         if self.schedule is not None:
