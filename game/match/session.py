@@ -184,7 +184,8 @@ class MatchSession:
             controls[kick.keeper] = self.cpu_keeper.controls(kick, w.ball_position,
                                                              w.ball_velocity)
         kick.step((controls[0], controls[1]), self.shot_type)
-        if kick.phase != "done":
+        # step moved the phase on; mypy still holds it to the "not done" of the test above
+        if kick.phase != "done":  # type: ignore[comparison-overlap]
             return None
         outcome = kick.world.outcome
         kind = outcome.kind if outcome is not None else "wide"

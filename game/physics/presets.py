@@ -9,6 +9,11 @@ The names match `game.settings.PRESETS` (tests/physics/test_presets.py checks it
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
+from typing import Literal, get_args
+
+# the cloth solvers: "springs", the seed's mass-spring + Provot; "xpbd", game.physics.xpbd
+Solver = Literal["springs", "xpbd"]
+SOLVERS: tuple[Solver, ...] = get_args(Solver)
 
 
 @dataclass(frozen=True)
@@ -16,7 +21,7 @@ class PhysicsPreset:
     """All numbers the world is built from. Stiffness is given as EA (N): k = EA / rest length."""
 
     name: str
-    solver: str = "springs"  # "springs": the seed's mass-spring + Provot; "xpbd": game.physics.xpbd
+    solver: Solver = "springs"
     # substeps per 60 Hz frame: at least `substeps`, more when the spring stability bound or the
     # ball's speed near the goal asks for it, never more than `max_substeps` (then a warning).
     substeps: int = 4

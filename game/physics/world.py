@@ -36,11 +36,10 @@ from game.physics.constants import (
 )
 from game.physics.goal import build_flags, build_net, goal_frame
 from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
-from game.physics.presets import PhysicsPreset, get_preset
+from game.physics.presets import SOLVERS, PhysicsPreset, get_preset
 from game.physics.referee import Outcome, Referee
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
 
-SOLVERS = ("springs", "xpbd")
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
 
