@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import json
 import logging
-import os
 import time
 from argparse import Namespace
 from pathlib import Path
@@ -24,6 +23,7 @@ from game import settings as settings_module
 from game.audio import Audio
 from game.input.hub import InputHub
 from game.input.script import HEADLESS_FRAME_LIMIT
+from game.run_record import RunRecord, memory_mb
 from game.settings import PLAYERS, Settings, load_all
 from game.timestep import FRAME_DT
 
@@ -57,17 +57,6 @@ class FixedSteps:
         return steps
 
 
-def memory_mb() -> float:
-    """This process's resident memory now (not the peak), from /proc where there is one."""
-    try:
-        with open("/proc/self/statm") as f:
-            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
-    except (OSError, ValueError):
-        import resource
-
-        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-
-
 class App:
     """The state stack and everything states share: settings, input, audio, roster, summary."""
 
@@ -79,13 +68,13 @@ class App:
         self.base_settings = base
         self.renderer = renderer
         self.autoplay = autoplay
-        self.kick_target = kicks
         self.seed = seed
         self.headless = headless
         self.user_settings = user_settings
         self.save_replay_path = save_replay
         self.replay_file = replay_file
         self.clip_export = None  # game.media.background_export.BackgroundExport (F9 in a replay)
+        self.kernel_thread = None  # the match kernels loading behind the menu (game.states.loading)
         self.started = time.perf_counter() if started is None else started
         self.input = InputHub({p: settings.bindings(p) for p in PLAYERS})
         self.audio = Audio(settings)
@@ -106,18 +95,12 @@ class App:
         self.matches_started = 0
         self.visited: list[str] = []
         self.entries: dict[str, int] = {}
-        self.kicks: list[dict] = []
-        self.matches: list[dict] = []
+        self.record = RunRecord(kick_target=kicks)  # the summary's kicks and matches
         self.saved_matches: list = []
-        self.finite = True
-        self.refused: list[str] = []  # bad input met during the run (exit 2 at the end)
-        self.replay_identical: bool | None = None
-        self.memory: dict[str, float] = {"start": round(memory_mb(), 1)}
         self.last_frame_ms = 0.0
         self.fullscreen = bool(settings["window.fullscreen"]) and not headless
         self.window = None  # game.render.window when there is a real window (run() sets it)
         self.keep_replays = True  # a screenshot's shootout must not replace the player's last
-        self.banner_frames = 0  # drawn match frames showing the current kick's result banner
         self.focus_lost = False  # the window lost focus since the last step (pauses a match)
         self._window_synced = -WINDOW_SYNC_S  # when sync_window last read the drawable
 
@@ -153,9 +136,7 @@ class App:
         while self.stack and not isinstance(self.top, TitleMenu):
             session = getattr(self.stack.pop(), "session", None)
             if session is not None and not session.finished and session.results:
-                self.matches.append({"score": list(session.rules.score), "winner": None,
-                                     "winner_side": None, "kicks": session.rules.kicks_taken,
-                                     "abandoned": True})
+                self.record.match_abandoned(session)
         if not self.stack:
             self.push(TitleMenu(self))
         else:
@@ -292,41 +273,10 @@ class App:
                 "memory_mb": round(memory_mb(), 1)}
 
     # the summary -----------------------------------------------------------------------------
-    def begin_match(self, session) -> None:
-        self._match_no = len(self.matches) + 1
-
-    def record_kick(self, session, result) -> None:
-        kick = session.kick
-        self.finite = self.finite and bool(kick.world.finite) and not getattr(
-            kick.world, "nonfinite_frames", 0)
-        side = result.setup.kicker
-        self.kicks.append({
-            "match": self._match_no, "kick": result.setup.index + 1,
-            "kicker": session.sides[side].name, "kicker_side": side,
-            "outcome": result.outcome, "scored": result.scored,
-            "score": list(session.rules.score),
-            "sudden_death": result.setup.index >= 2 * session.rules.regulation,
-            "banner_frames": self.banner_frames,
-            "replay_score": None,  # set by the kick's replay when it starts (none: no replay)
-        })
-        self.banner_frames = 0
-        if len(self.kicks) == 10:
-            self.memory["after_10_kicks"] = round(memory_mb(), 1)
-
-    def note_replay_score(self, score) -> None:
-        """The kick replay's scoreboard as it started, into the last kick's summary entry."""
-        if self.kicks and "replay_score" in self.kicks[-1]:
-            self.kicks[-1]["replay_score"] = [int(score[0]), int(score[1])]
-
     def end_match(self, session) -> None:
         from game import replay
 
-        rules = session.rules
-        self.matches.append({
-            "score": list(rules.score), "winner": session.sides[rules.winner].name,
-            "winner_side": rules.winner, "kicks": rules.kicks_taken,
-            "ended_early": rules.ended_early, "sudden_death": rules.went_to_sudden_death,
-        })
+        self.record.match_ended(session)
         match = replay.match_from_session(session)
         if self.save_replay_path is not None:
             self.saved_matches.append(match)
@@ -343,44 +293,28 @@ class App:
         except OSError as exc:
             _report([f"{path}: the replay could not be saved ({exc.strerror})"])
 
-    def record_replayed_kick(self, match, record, outcome: str, identical: bool) -> None:
-        side = record.setup.kicker
-        self.kicks.append({"kick": record.setup.index + 1, "kicker": match.sides[side].name,
-                           "kicker_side": side, "outcome": outcome,
-                           "recorded_outcome": record.outcome, "identical": identical})
-        self.replay_identical = identical if self.replay_identical is None else (
-            self.replay_identical and identical)
-
     def finish_replay_file(self) -> None:
-        if self.replay_file is not None and self.replay_file.matches:
-            self.matches = [{"score": list(m.score), "kicks": len(m.kicks)}
-                            for m in self.replay_file.matches]
+        self.record.replay_file_played(self.replay_file)
         if self.headless:
             self.quit()
         else:
             self.pop_to_menu()
 
-    def autoplay_done(self) -> bool:
-        if not self.matches:
-            return False
-        return self.kick_target is None or len(self.kicks) >= self.kick_target
-
     def summary(self, mode: str) -> dict:
-        self.memory["end"] = round(memory_mb(), 1)
-        last = self.matches[-1]["score"] if self.matches else (
-            self.kicks[-1]["score"] if self.kicks and "score" in self.kicks[-1] else None)
+        record = self.record
+        record.memory["end"] = round(memory_mb(), 1)
         out = {
             "mode": mode, "physics": self.physics_source, "states": self.visited,
-            "state_entries": self.entries, "kicks": self.kicks, "matches": self.matches,
-            "score": last, "frames": self.frames, "steps": self.steps,
+            "state_entries": self.entries, "kicks": record.kicks, "matches": record.matches,
+            "score": record.last_score(), "frames": self.frames, "steps": self.steps,
             "startup_s": None if self.startup_s is None else round(self.startup_s, 3),
             "startup_split": dict(self.startup_split),
-            "finite": self.finite, "memory_mb": self.memory, "seed": self.seed,
+            "finite": record.finite, "memory_mb": record.memory, "seed": self.seed,
             # frames on which some text would not fit its box (the renderer lays it out)
             "hud_overflow": int(getattr(self.renderer, "overflow_frames", 0)),
         }
-        if self.replay_identical is not None:
-            out["replay_identical"] = self.replay_identical
+        if record.replay_identical is not None:
+            out["replay_identical"] = record.replay_identical
         return out
 
     # the loop ---------------------------------------------------------------------------------
@@ -415,7 +349,7 @@ class App:
             kick = getattr(getattr(state, "session", None), "kick", None) or getattr(
                 state, "kick", None)
             if not getattr(getattr(kick, "world", None), "finite", True):
-                self.finite = False
+                self.record.finite = False
 
     def frame(self, steps: int) -> None:
         """One drawn frame: the given number of fixed steps, then a draw of the top state."""
@@ -426,7 +360,7 @@ class App:
         began = time.perf_counter()
         frame = self.top.view()
         if frame.scene == "match" and frame.hud is not None and frame.hud.banner:
-            self.banner_frames += 1
+            self.record.banner_frames += 1
         self.renderer.draw(frame)
         self.last_frame_ms = (time.perf_counter() - began) * 1000
         self.frames += 1
@@ -609,7 +543,7 @@ def _run_headless(app: App, script, args: Namespace) -> int:
             break
     app.audio.close()
     print(json.dumps(app.summary(mode)))
-    return 3 if not app.finite else 2 if app.refused else 0
+    return 3 if not app.record.finite else 2 if app.record.refused else 0
 
 
 def _run_window(app: App) -> int:

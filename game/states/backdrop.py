@@ -10,14 +10,19 @@ are culled (game.physics.sleep).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from game.frame import Camera, ClothView, Frame
 from game.physics.constants import FRAME_DT
 from game.scenes import default_scenes
 
+if TYPE_CHECKING:
+    from game.states.host import StateHost
+
 BACKDROP_CAMERA = Camera(eye=(-9.0, 1.6, 6.0), target=(-6.0, 1.4, 0.0), fov_y_deg=40.0)
 
 
-def aspect_of(app) -> float:
+def aspect_of(app: StateHost) -> float:
     """The window's width / height (16:9 when the settings do not say)."""
     try:
         return float(app.settings["window.width"]) / float(app.settings["window.height"])
@@ -25,7 +30,7 @@ def aspect_of(app) -> float:
         return 16.0 / 9.0
 
 
-def watch(world, camera: Camera, app=None) -> None:
+def watch(world, camera: Camera, app: StateHost | None = None) -> None:
     """Give the world the camera that draws it (plain numbers), for culling."""
     schedule = getattr(world, "schedule", None)
     if schedule is None:
@@ -55,7 +60,7 @@ class Backdrop:
 
             self.world = compose_world(self.effects, preset=preset, seed=seed)
 
-    def step(self, app=None) -> None:
+    def step(self, app: StateHost | None = None) -> None:
         """One fixed step of whatever the scene declares (nothing else)."""
         if self.world is not None:
             watch(self.world, self.camera, app)

@@ -8,13 +8,13 @@ from game.frame import Frame, MenuView
 from game.input.actions import Controls
 
 if TYPE_CHECKING:
-    from game.app import App
+    from game.states.host import StateHost
 
 
 class State:
     name = "state"
 
-    def __init__(self, app: App):
+    def __init__(self, app: StateHost):
         self.app = app
         self.steps = 0  # fixed steps this state has run
 
@@ -34,7 +34,7 @@ class MenuState(State):
     title = ""
     items: tuple[str, ...] = ()
 
-    def __init__(self, app: App):
+    def __init__(self, app: StateHost):
         super().__init__(app)
         self.selected = 0
         self.message = ""

@@ -8,10 +8,14 @@ missing video shows its title card for a moment instead (game.media reports it o
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from game.frame import Frame
 from game.states.base import State
 from game.timestep import FRAME_DT
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 
 def player_for(pick, clock: Callable[[], float], loop: bool):
@@ -29,7 +33,7 @@ class IntroState(State):
 
     name = "intro"
 
-    def __init__(self, app, picks, then: Callable[[], State]):
+    def __init__(self, app: StateHost, picks, then: Callable[[], State]):
         super().__init__(app)
         self.then = then
         self.queue = [p for p in picks if getattr(p, "character", None) is not None]

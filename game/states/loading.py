@@ -17,9 +17,13 @@ from __future__ import annotations
 import logging
 import sys
 import threading
+from typing import TYPE_CHECKING
 
 from game.frame import Frame, MenuView
 from game.states.base import State
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 PHYSICS_PACKAGE = "game.physics"
 
@@ -80,7 +84,7 @@ def warm_match_kernels(preset: str) -> str:
     return api.source
 
 
-def start_match_kernels(app) -> threading.Thread:
+def start_match_kernels(app: StateHost) -> threading.Thread:
     """A window's match kernels, on a background thread while the menu runs
     (`app.kernel_thread`). numba compiles under one lock, so a match that starts before they
     are ready waits inside its first step for them, and never runs half-compiled code; a
@@ -103,7 +107,7 @@ def start_match_kernels(app) -> threading.Thread:
 class LoadingState(State):
     name = "loading"
 
-    def __init__(self, app):
+    def __init__(self, app: StateHost):
         super().__init__(app)
         self.tasks = [
             ("physics kernels", self._warm_physics, "kernels"),

@@ -10,6 +10,8 @@ the window losing focus, pause it.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from game.frame import Frame, HudView
 from game.match.session import KickResult, MatchSession, Side
 from game.settings import PLAYERS
@@ -18,6 +20,9 @@ from game.states.backdrop import watch
 from game.states.base import State
 from game.states.hints import kick_hint
 from game.states.scene import BEHIND_KICKER, debug_overlay, pitch_frame, result_camera
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 EVENT_SOUNDS = {"kick": "kick", "post": "post", "net": "net", "keeper": "kick", "catch": "kick"}
 # the crowd at the moment of the decision (the post's clang and the net's swish come with their
@@ -32,7 +37,8 @@ PHASE_ACTOR = {"aim": "kicker", "power": "kicker", "runup": "keeper"}
 class MatchState(State):
     name = "match"
 
-    def __init__(self, app, sides: tuple[Side, Side], picks=None, seed: int | None = None):
+    def __init__(self, app: StateHost, sides: tuple[Side, Side], picks=None,
+                 seed: int | None = None):
         super().__init__(app)
         self.sides = sides
         self.picks = picks
@@ -45,7 +51,7 @@ class MatchState(State):
         self.last: KickResult | None = None
         self.announced = None  # the kick whose decision has been heard
         self.pressed = 0  # special-key presses of this kick already given their sound
-        self.app.begin_match(self.session)
+        self.app.record.begin_match()
         self.app.audio.play("whistle")
 
     def enter(self) -> None:
@@ -76,7 +82,7 @@ class MatchState(State):
         if result is None:
             return
         self.last = result
-        self.app.record_kick(self.session, result)
+        self.app.record.kick(self.session, result)
         if self.app.settings["game.replays"]:
             from game.states.replay import KickReplay
 

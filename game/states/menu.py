@@ -4,10 +4,14 @@ its own difficulty (three levels), changed with left / right on that item, which
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from game.match.cpu import LEVELS
 from game.states.backdrop import Backdrop
 from game.states.base import MenuState
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 LEVEL_HINT = "Left / right: CPU difficulty (easy, normal, hard)"
 AUTOPLAY_WAIT = 20  # steps the autoplay director lingers on a menu, so it is drawn
@@ -17,7 +21,7 @@ class TitleMenu(MenuState):
     name = "menu"
     title = "Shootout"
 
-    def __init__(self, app):
+    def __init__(self, app: StateHost):
         super().__init__(app)
         self.levels = {1: 1, 2: 1}  # menu item -> index into LEVELS (normal to start)
         self.backdrop = Backdrop("menu", preset=app.settings["physics.preset"])
@@ -35,7 +39,7 @@ class TitleMenu(MenuState):
 
     def update(self, controls, system) -> None:
         if self.app.autoplay and self.steps >= AUTOPLAY_WAIT:
-            if self.app.autoplay_done():
+            if self.app.record.autoplay_done():
                 self.app.quit()
                 return
             self.selected = 2

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from game.states.base import MenuState
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 
 class PauseState(MenuState):
@@ -10,7 +15,7 @@ class PauseState(MenuState):
     title = "Paused"
     items = ("Resume", "Settings", "Quit to menu")
 
-    def __init__(self, app, below):
+    def __init__(self, app: StateHost, below):
         super().__init__(app)
         self.below = below
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import time
+from typing import TYPE_CHECKING
 
 from game.frame import Frame, HudView
 from game.match.session import KickResult, Side, make_replay_world, replay_kick
@@ -16,6 +17,9 @@ from game.states import hud
 from game.states.backdrop import watch
 from game.states.base import State
 from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, debug_overlay, pitch_frame
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 SLOW_MOTION = 2  # frames shown per physics step
 FAST_FORWARD = 12  # steps per frame through the aim and the meter (nothing to see there)
@@ -96,7 +100,7 @@ class KickReplay(State):
 
     name = "replay"
 
-    def __init__(self, app, result: KickResult, sides: tuple[Side, Side], rules=None,
+    def __init__(self, app: StateHost, result: KickResult, sides: tuple[Side, Side], rules=None,
                  earlier=()):
         super().__init__(app)
         self.result = result
@@ -111,9 +115,7 @@ class KickReplay(State):
                                content=getattr(app, "content", None))
         watch(self.kick.world, BEHIND_GOAL, app)
         self.export_problem = ""
-        note = getattr(app, "note_replay_score", None)
-        if note is not None:
-            note(self.show.scoreboard()[0])
+        app.record.replay_score(self.show.scoreboard()[0])
 
     @property
     def kick(self):
@@ -170,7 +172,7 @@ class ReplayFilePlayback(State):
 
     name = "replay"
 
-    def __init__(self, app, replay):
+    def __init__(self, app: StateHost, replay):
         super().__init__(app)
         self.replay = replay
         self.queue = [(m, k) for m in replay.matches for k in m.kicks]
@@ -197,11 +199,12 @@ class ReplayFilePlayback(State):
                                             powerups=self.app.powerups)
                 self.kick = next(self.playback, None)
                 return
-            except ValueError as exc:  # bad input: the run ends with exit 2 (App.refused)
-                self.app.refused.append(f"replay kick {self.current + 1} of {len(self.queue)} "
-                                        f"cannot be played ({exc}); skipped")
-                logging.getLogger(__name__).warning(self.app.refused[-1])
-                self.app.record_replayed_kick(match, record, "unplayable", False)
+            except ValueError as exc:  # bad input: the run ends with exit 2 (RunRecord.refused)
+                run = self.app.record
+                run.refused.append(f"replay kick {self.current + 1} of {len(self.queue)} "
+                                   f"cannot be played ({exc}); skipped")
+                logging.getLogger(__name__).warning(run.refused[-1])
+                run.replayed_kick(match, record, "unplayable", False)
 
     def update(self, controls, system) -> None:
         super().update(controls, system)
@@ -216,7 +219,7 @@ class ReplayFilePlayback(State):
         ball = [float(v).hex() for v in self.kick.world.ball_position]
         outcome = self.kick.world.outcome
         kind = outcome.kind if outcome else "wide"
-        self.app.record_replayed_kick(match, record, kind,
+        self.app.record.replayed_kick(match, record, kind,
                                       ball == record.ball_hex and kind == record.outcome)
         self._start_next()
 

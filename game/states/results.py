@@ -7,11 +7,16 @@ result away before it was read).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from game.frame import Frame, HudView, MenuView
 from game.match.session import MatchSession
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.scene import flag_textures
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 AUTOPLAY_WAIT = 30
 GUARD_STEPS = 60  # 1 s at 60 steps a second before Enter or shoot leaves
@@ -20,7 +25,7 @@ GUARD_STEPS = 60  # 1 s at 60 steps a second before Enter or shoot leaves
 class ResultsState(State):
     name = "results"
 
-    def __init__(self, app, session: MatchSession):
+    def __init__(self, app: StateHost, session: MatchSession):
         super().__init__(app)
         self.session = session
         self.backdrop = Backdrop("results", preset=app.settings["physics.preset"])

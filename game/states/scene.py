@@ -9,12 +9,16 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from game.frame import BallView, BodyLook, BodyView, Camera, ClothView, Frame, KickerView
 from game.match.kick import Kick
 from game.match.session import Side
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 # High enough that the kicker, between the camera and the goal, stands below the goal mouth in
 # the picture (he hides about 1% of it at the strike; at 1.9 m it was 10%): see kicker_view.
@@ -212,7 +216,7 @@ def physics_debug(world) -> dict[str, float | int | str]:
     return out
 
 
-def debug_overlay(app, world, /, **extra) -> dict[str, float | int | str] | None:
+def debug_overlay(app: StateHost, world, /, **extra) -> dict[str, float | int | str] | None:
     """The F3 overlay of a pitch screen: the world's numbers, the screen's own `extra`, then the
     app's (frame rate, memory); None while F3 is off."""
     if not getattr(app, "debug", False):

@@ -12,6 +12,7 @@ reloads the characters from their YAML files, so a modder sees an edit without r
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +24,9 @@ from game.states.base import State
 from game.states.hints import select_hint, select_hints
 from game.states.scene import body_look, flag_textures
 from game.timestep import FRAME_DT
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 
 def turned(body: BodyView, yaw: float) -> BodyView:
@@ -78,7 +82,7 @@ def power_limit(power) -> str:
 class CharacterSelect(State):
     name = "select"
 
-    def __init__(self, app, cpu: tuple[str | None, str | None]):
+    def __init__(self, app: StateHost, cpu: tuple[str | None, str | None]):
         super().__init__(app)
         self.cpu = cpu
         roster = app.roster

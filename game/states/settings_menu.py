@@ -7,11 +7,16 @@ player, or to the menu keys). Esc saves the player's file atomically and applies
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import pygame
 
 from game.settings import DECLARATIONS, Setting, bound_elsewhere, is_menu_key, key_code
 from game.states.base import MenuState
 from game.states.hints import key_label, menu_hints, setting_label
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 
 def _show(setting: Setting, value) -> str:
@@ -62,7 +67,7 @@ class SettingsMenu(MenuState):
     name = "settings"
     title = "Settings"
 
-    def __init__(self, app):
+    def __init__(self, app: StateHost):
         super().__init__(app)
         self.values = dict(app.settings)
         self.waiting_for_key: str | None = None

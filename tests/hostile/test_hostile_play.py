@@ -87,10 +87,10 @@ def test_finite_is_read_on_every_step_not_only_at_a_kick_end(tmp_path):
     app.push(state)
     for _ in range(2):
         app.step()
-    assert app.finite
+    assert app.record.finite
     for _ in range(3):
         app.step()
-    assert state.kick.world.finite and not app.finite  # the one bad step was seen
+    assert state.kick.world.finite and not app.record.finite  # the one bad step was seen
 
 
 def test_a_video_above_the_size_limit_is_a_title_card(tmp_path):

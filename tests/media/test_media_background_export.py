@@ -12,6 +12,7 @@ from game import replay as replay_files
 from game.media import background_export
 from game.media.background_export import BackgroundExport
 from game.replay_export import replay_kicks, replay_steps
+from game.run_record import RunRecord
 
 
 @pytest.fixture(scope="module")
@@ -59,6 +60,7 @@ class _App:
     autoplay = False
     physics_source = "game.physics"
     clip_export = None
+    record = RunRecord()
     audio = _Audio()
     powerups: dict = {}
 

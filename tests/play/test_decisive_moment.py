@@ -112,7 +112,7 @@ def test_the_replay_shows_the_score_before_the_kick_then_the_banner(tmp_path):
         replay.update(IDLE, frozenset())
     hud = replay.view().hud
     assert hud.banner and (hud.score, hud.kicks) == rules.board(upto=2)
-    assert app.kicks[-1]["replay_score"] == list(before[0])
+    assert app.record.kicks[-1]["replay_score"] == list(before[0])
 
 
 def test_the_f9_clip_is_the_replay_the_player_watched(tmp_path):
