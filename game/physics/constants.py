@@ -15,7 +15,7 @@ AIR_DENSITY = 1.2  # kg/m^3
 # Wind near the ground is turbulent: EN 1991-1-4 (Eurocode 1, 4.4) gives the along-wind
 # intensity I_v = 1 / ln(z / z0), about 0.2 at a flag's 2 m over a pitch (z0 0.05 m), and the
 # across-wind component is about 0.75 of it (ESDU 85020). The flags feel this share of the mean
-# wind speed across it, sideways and up (game.physics.world.MatchWorld.flag_wind): it is what
+# wind speed across it, sideways and up (game.physics.wind.flag_air): it is what
 # sets a flag in wind along its plane flapping, which a steady wind never would.
 CROSS_TURBULENCE = 0.15
 

@@ -26,7 +26,6 @@ from game.physics.constants import (
     BALL_INERTIA,
     BALL_MASS,
     BALL_RADIUS,
-    CROSS_TURBULENCE,
     FRAME_DT,
     GOAL_HALF_WIDTH,
     GOAL_HEIGHT,
@@ -39,6 +38,7 @@ from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mas
 from game.physics.presets import SOLVERS, PhysicsPreset, get_preset
 from game.physics.referee import Outcome, Referee
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
+from game.physics.wind import TURBULENCE_HZ, flag_air, gusting
 
 EVENT_KINDS = {K.EV_POST: "post", K.EV_NET: "net", K.EV_KEEPER: "keeper", K.EV_CATCH: "catch",
                K.EV_GROUND: "ground"}
@@ -69,16 +69,22 @@ _REST_CACHE: dict[tuple, np.ndarray] = {}
 HANG_SECONDS = 1.5  # how long settled_cloth lets a cloth hang
 
 
+def set_cloth_params(prm: np.ndarray, pr: PhysicsPreset) -> None:
+    """The numbers every cloth frame reads: gravity, Provot's velocity fix, and when the
+    constraint rounds stop."""
+    prm[K.P_GRAVITY] = GRAVITY
+    prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
+    prm[K.P_TOLERANCE] = pr.constraint_tolerance
+    prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds
+    prm[K.P_STRAIN_TOLERANCE] = pr.strain_tolerance
+    prm[K.P_STRAIN_ROUNDS_END] = pr.strain_rounds_end
+
+
 def still_air_params(preset: PhysicsPreset, iterations: int) -> np.ndarray:
     """Kernel parameters for hanging a lone cloth to rest: gravity, still air, no ball."""
     prm = np.zeros(K.N_PARAMS)
-    prm[K.P_GRAVITY] = GRAVITY
+    set_cloth_params(prm, preset)
     prm[K.P_ITERATIONS] = iterations
-    prm[K.P_PROVOT_VEL] = 1.0 if preset.provot_velocity else 0.0
-    prm[K.P_TOLERANCE] = preset.constraint_tolerance
-    prm[K.P_STRAIN_ROUNDS] = preset.strain_rounds
-    prm[K.P_STRAIN_TOLERANCE] = preset.strain_tolerance
-    prm[K.P_STRAIN_ROUNDS_END] = preset.strain_rounds_end
     return prm
 
 
@@ -239,9 +245,8 @@ def energy_report(ledgers: list[EnergyLedger | None], frame_dt: float = FRAME_DT
 def set_fixed_params(prm: np.ndarray, pr: PhysicsPreset) -> None:
     """The match kernel's numbers that never change in a world (the power hooks and the frame's
     own: MatchWorld._set_ball_params and step)."""
-    prm[K.P_GRAVITY] = GRAVITY
+    set_cloth_params(prm, pr)
     prm[K.P_DELTA] = pr.net_contact_gap
-    prm[K.P_PROVOT_VEL] = 1.0 if pr.provot_velocity else 0.0
     prm[K.P_RADIUS] = BALL_RADIUS
     prm[K.P_MASS] = BALL_MASS
     prm[K.P_DRAG_K] = 0.5 * AIR_DENSITY * pr.drag_coefficient * BALL_AREA
@@ -263,14 +268,6 @@ def set_fixed_params(prm: np.ndarray, pr: PhysicsPreset) -> None:
     prm[K.P_NET_FRICTION] = pr.net_friction
     prm[K.P_NET_MU] = pr.net_twine_friction
     prm[K.P_PUSH_LIMIT] = pr.net_push_slack
-    prm[K.P_TOLERANCE] = pr.constraint_tolerance
-    prm[K.P_STRAIN_ROUNDS] = pr.strain_rounds
-    prm[K.P_STRAIN_TOLERANCE] = pr.strain_tolerance
-    prm[K.P_STRAIN_ROUNDS_END] = pr.strain_rounds_end
-
-
-# the across-wind turbulence's frequencies (Hz): a flag's flapping range, no two in a simple ratio
-TURBULENCE_HZ = (0.9, 1.3, 2.1, 3.4)
 
 
 class MatchWorld:
@@ -426,32 +423,13 @@ class MatchWorld:
     # --- stepping ---------------------------------------------------------------------------
 
     def wind_at(self, t: float) -> np.ndarray:
-        """Wind with gusts: u (1 + g (0.6 sin(2 pi 0.31 t + a) + 0.4 sin(2 pi 0.83 t + b)))."""
-        if self.gust == 0.0:
-            return self.wind
-        p = self._gust_phase
-        g = 0.6 * math.sin(2 * math.pi * 0.31 * t + p[0]) + 0.4 * math.sin(
-            2 * math.pi * 0.83 * t + p[1])
-        return self.wind * (1.0 + self.gust * g)
+        """The wind with its gusts at time t (game.physics.wind.gusting)."""
+        return gusting(self.wind, self.gust, self._gust_phase, t)
 
     def flag_wind(self, t: float) -> np.ndarray:
-        """The air a flag feels: wind_at(t) plus its across-wind turbulence, CROSS_TURBULENCE x
-        the mean speed, half sideways (horizontal, across the wind) and half up, each a sum of
-        incommensurate sines (TURBULENCE_HZ) with phases from the world's seed: deterministic,
-        never the same twice in a match, and zero when the air is still."""
-        wind = self.wind_at(t)
-        speed = float(np.sqrt(self.wind @ self.wind))
-        if speed == 0.0:
-            return wind
-        horizontal = math.hypot(self.wind[0], self.wind[2])
-        side = (np.array([-self.wind[2], 0.0, self.wind[0]]) / horizontal if horizontal > 0.0
-                else np.array([1.0, 0.0, 0.0]))
-        p = self._turbulence_phase
-        waves = [math.sin(2 * math.pi * f * t + p[i]) for i, f in enumerate(TURBULENCE_HZ)]
-        across = (waves[0] + waves[2]) / math.sqrt(2.0)  # unit RMS each
-        up = (waves[1] + waves[3]) / math.sqrt(2.0)
-        share = CROSS_TURBULENCE * speed / math.sqrt(2.0)
-        return wind + share * (across * side + up * np.array([0.0, 1.0, 0.0]))
+        """The air a flag feels at time t: wind_at(t) and its across-wind turbulence, with
+        phases from the world's seed (game.physics.wind.flag_air)."""
+        return flag_air(self.wind, self.wind_at(t), self._turbulence_phase, t)
 
     def _set_ball_params(self) -> None:
         """The numbers the kernels read: fixed ones once, the power hooks every frame."""
