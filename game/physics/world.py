@@ -3,7 +3,8 @@
 Components are optional (`net=False`, `flags=0`) so a scene can declare what it needs; each
 counts the substeps it has taken (`component_steps`). The world decides the substeps of each
 frame from the springs' stability bound and the ball's speed near the goal (docs/PHYSICS.md),
-calls one numba kernel for ball + net + keeper and one per flag, then reads the outcome.
+calls one numba kernel for ball + net + keeper and one per flag, then reads the outcome
+(game.physics.referee). The air is game.physics.wind's; `step` names each stage of a frame.
 """
 
 from __future__ import annotations
