@@ -17,8 +17,8 @@ hand states small fakes that have the members a screen needs. The members, by jo
 - what the run did: `record` (game.run_record.RunRecord: the summary's kicks and matches, the
   bad input met), `end_match` (the record, and the match's replay file saved),
   `finish_replay_file` (a replay file ran out: the menu, or the end of a headless run), the
-  startup marks (`mark_startup`, `mark_menu_reached`) and the threads and exports that outlive
-  a screen (`kernel_thread`, `clip_export`).
+  startup marks (`mark_startup`, `mark_menu_reached`) and the work that outlives a screen
+  (`warmup`: a window's kernels loading on a thread; `clip_export`: F9's background export).
 
 Only typing here: no game module is imported at run time.
 """
@@ -28,8 +28,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any, Protocol
 
 if TYPE_CHECKING:
-    import threading
-
     from game.audio import Audio
     from game.content import Content, Power, PowerUp
     from game.input.hub import InputHub
@@ -38,6 +36,7 @@ if TYPE_CHECKING:
     from game.run_record import RunRecord
     from game.settings import Settings
     from game.states.base import State
+    from game.states.loading import Warmup
     from game.states.roster import Pick
 
 
@@ -77,7 +76,7 @@ class StateHost(Protocol):
 
     # what the run did
     record: RunRecord
-    kernel_thread: threading.Thread | None
+    warmup: Warmup | None
     clip_export: BackgroundExport | None
 
     def end_match(self, session: MatchSession) -> None: ...
