@@ -37,6 +37,7 @@ os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 import numpy as np  # noqa: E402
 
 from game.content import Character, load_content  # noqa: E402
+from game.timestep import FRAME_DT  # noqa: E402
 
 SIZE = (640, 360)
 FPS = 30
@@ -175,7 +176,7 @@ def intro_kick(character: Character, content):
     from game.input.actions import Controls
     from game.match.kick import KickSetup
     from game.match.session import Side, make_world, power_states, start_kick
-    from game.match.world import physics
+    from game.physics.world import Shot
 
     script = script_for(character)
     colours = character.colours or {}
@@ -186,8 +187,8 @@ def intro_kick(character: Character, content):
     setup = KickSetup(index=0, kicker=0, seed=1, keeper=dict(keeper.keeper),
                       powers=(None, character.id))
     kick = start_kick(setup, make_world, power_states(content.power_of, setup.powers))
-    shot_type = physics().Shot
-    locks_at = 1 + round(script.power / physics().FRAME_DT)  # the meter's second press
+    shot_type = Shot
+    locks_at = 1 + round(script.power / FRAME_DT)  # the meter's second press
 
     def steps():
         n = 0
@@ -211,12 +212,11 @@ def intro_kick(character: Character, content):
 def intro_frames(character: Character, content, draw, seconds: float = SECONDS):
     """The intro's pictures, (h, w, 3) uint8 each, FPS a second: LEAD s before the strike, the
     rest after it; `draw(frame)` is the game's renderer drawing a Frame and reading it back."""
-    from game.match.world import physics
     from game.states import hud
     from game.states.scene import pitch_frame
 
     kick, sides, steps = intro_kick(character, content)
-    per_frame = max(1, round(1.0 / (FPS * physics().FRAME_DT)))
+    per_frame = max(1, round(1.0 / (FPS * FRAME_DT)))
     total = round(seconds * FPS)
     lead = min(total, round(LEAD * FPS))
     caption = Caption(character, SIZE)

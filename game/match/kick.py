@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from game.input.actions import Controls
-from game.match.world import physics
+from game.timestep import FRAME_DT
 
 if TYPE_CHECKING:
     from game.content import PowerState, PowerUp
@@ -157,14 +157,14 @@ class Kick:
         """Seconds since the outcome was decided (0 before)."""
         if self.decided_step is None:
             return 0.0
-        return (self.steps - self.decided_step) * physics().FRAME_DT
+        return (self.steps - self.decided_step) * FRAME_DT
 
     @property
     def since_strike(self) -> float | None:
         """Seconds since the ball was struck, or None before."""
         if self.strike_step is None:
             return None
-        return (self.steps - self.strike_step) * physics().FRAME_DT
+        return (self.steps - self.strike_step) * FRAME_DT
 
     @property
     def timeout_left(self) -> float | None:
@@ -179,7 +179,7 @@ class Kick:
         """One fixed step: the kicker's and keeper's inputs, then the world."""
         self.inputs.append((controls[0].code, controls[1].code))
         kicker, keeper = controls[self.kicker], controls[self.keeper]
-        dt = physics().FRAME_DT
+        dt = FRAME_DT
         self.phase_time += dt
         self.steps += 1
         if self.phase in ("aim", "power", "runup"):

@@ -17,13 +17,18 @@ from game.input.actions import Controls
 from game.match.cpu import CpuKeeper, CpuKicker
 from game.match.kick import Kick, KickSetup, draw_powerup
 from game.match.rules import Shootout
-from game.match.world import physics
+
+# what a replay file records as the physics that played it (make_world's game.physics)
+PHYSICS_SOURCE = "game.physics"
 
 
 def default_keeper() -> dict[str, float]:
     """The keeper a side has when no character gives one: game.physics.KeeperSpec's defaults
-    (the one place they are written; read lazily, so importing the match loads no numba)."""
-    return asdict(physics().KeeperSpec())
+    (the one place they are written). game.physics is imported where it is used, here and
+    below, so importing the match loads no numba."""
+    from game.physics.keeper import KeeperSpec
+
+    return asdict(KeeperSpec())
 
 
 MAX_WIND = 3.0  # m/s across the pitch at most
@@ -48,11 +53,12 @@ def kick_seed(match_seed: int, index: int) -> int:
 
 def make_world(setup: KickSetup, scene: str = "match"):
     """A kick's world as its scene declares it (data/scenes/, game.scenes)."""
+    from game.physics.keeper import KeeperSpec
     from game.physics.scene import compose_world
     from game.scenes import default_scenes
 
     return compose_world(default_scenes().get(scene), preset=setup.preset,
-                         keeper=physics().KeeperSpec(**setup.keeper), wind=setup.wind,
+                         keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
                          seed=setup.seed)
 
 
@@ -99,9 +105,10 @@ def replay_kick(setup: KickSetup, inputs: list[tuple[int, int]],
     for step, side in activations:
         forced[int(step)] = forced.get(int(step), ()) + (int(side),)
     kick.forced = forced
-    shot = physics().Shot
+    from game.physics.world import Shot
+
     for p1, p2 in inputs:
-        kick.step((Controls.from_code(p1), Controls.from_code(p2)), shot)
+        kick.step((Controls.from_code(p1), Controls.from_code(p2)), Shot)
         yield kick
 
 
@@ -135,7 +142,9 @@ class MatchSession:
         toss = int(np.random.default_rng([seed, 1 << 20]).integers(2))
         self.rules = Shootout(first=first, toss=toss)
         self.world_factory = world_factory
-        self.shot_type = physics().Shot
+        from game.physics.world import Shot
+
+        self.shot_type = Shot
         self.results: list[KickResult] = []
         self.kick: Kick | None = None
         self.cpu_kicker: CpuKicker | None = None

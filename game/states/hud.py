@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from game.frame import FLASH_TIME, PowerBadge
 from game.match.kick import COUNTDOWN, Kick
-from game.match.world import physics
+from game.timestep import FRAME_DT
 
 # the banner's word per outcome kind; a crossbar is a "post" outcome whose detail says so
 BANNERS = {"goal": "GOAL!", "saved": "SAVED!", "post": "POST!", "wide": "WIDE!", "over": "OVER!"}
@@ -72,7 +72,7 @@ def badge(power, kick: Kick, side: int) -> PowerBadge | None:
     for step, who, started, why in reversed(kick.presses):
         if who != side:
             continue
-        age = (kick.steps - step) * physics().FRAME_DT
+        age = (kick.steps - step) * FRAME_DT
         if age < FLASH_TIME:
             flash, reason = ("used", "") if started else ("refused", why)
         break

@@ -125,10 +125,10 @@ def warm_title_kernels(preset: str) -> str:
     """Compile (or load) the kernels the title menu's backdrop steps: its scene's world,
     stepped twice (a flag: 11 of the 20 kernels a match needs, about half the cold compile
     time). Returns the physics' source name."""
-    from game.match.world import physics
+    from game.match.session import PHYSICS_SOURCE
 
     title_backdrop(preset)
-    return physics().source
+    return PHYSICS_SOURCE
 
 
 def title_backdrop(preset: str):
@@ -145,18 +145,17 @@ def warm_match_kernels(preset: str) -> str:
     """Build a match world and kick once: every kernel a match calls compiles (or loads)
     now, not mid-kick. Returns the physics' source name."""
     from game.match.kick import KickSetup
-    from game.match.session import default_keeper, make_world
-    from game.match.world import physics
+    from game.match.session import PHYSICS_SOURCE, default_keeper, make_world
+    from game.physics.world import Shot
 
-    api = physics()
     world = make_world(KickSetup(index=0, kicker=0, seed=0, keeper=default_keeper(),
                                  preset=preset))
     world.reset()
-    world.kick(api.Shot(speed=25.0, aim_x=1.0, aim_y=1.0, spin=(0.0, 5.0, 0.0)))
+    world.kick(Shot(speed=25.0, aim_x=1.0, aim_y=1.0, spin=(0.0, 5.0, 0.0)))
     world.keeper_dive("left")
     for _ in range(3):
         world.step()
-    return api.source
+    return PHYSICS_SOURCE
 
 
 class Warmup:
@@ -262,9 +261,9 @@ class LoadingState(State):
             # once the window is open (its GL set-up needs the CPU to itself: on 2 cores a
             # thread started before it cost the title 0.3 s), behind the content and frames
             self.app.warmup = Warmup(self.app.settings["physics.preset"]).start()
-            from game.match.world import SOURCE
+            from game.match.session import PHYSICS_SOURCE
 
-            self.app.physics_source = SOURCE
+            self.app.physics_source = PHYSICS_SOURCE
         if self.done < len(self.tasks):
             _, task, part = self.tasks[self.done]
             task()

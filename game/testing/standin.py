@@ -5,7 +5,7 @@ It keeps the contract in docs/ARCHITECTURE.md (same constructor, methods and att
 crudest physics that decides a kick: a point ball under gravity, a keeper as a box of capsules that
 slides and dives, a rigid net. It takes game.physics' own types (KeeperSpec, Shot, Outcome,
 Event, FRAME_DT), so a kick set up for one runs on the other. The game itself always plays on
-game.physics (`game.match.world`).
+game.physics (`game.match.session.make_world`).
 """
 
 from __future__ import annotations
