@@ -58,7 +58,7 @@ MAX_MATCHES = 100
 # meter, then the run-up and the flight
 MAX_AIM_SECONDS = 3600.0
 MAX_KICK_STEPS = math.ceil((MAX_AIM_SECONDS + RUNUP_TIME + FLIGHT_TIMEOUT) * 60) + 60
-MAX_WIND = 40.0  # m/s each way: a scene's wind is at most this (game.scenes)
+MAX_WIND = 40.0  # m/s each way: a scene's wind is at most this (game.scene_files)
 MAX_CODE = 1 << 24  # a Controls code: held bits | pressed bits << 16, eight actions each
 MAX_NAME = 40
 OUTCOMES = ("goal", "saved", "post", "wide", "over")  # game.physics.world.Outcome.kind

@@ -20,11 +20,11 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 GAME = ROOT / "game"
 DOC = ROOT / "docs" / "ARCHITECTURE.md"
-LOGIC = ("game.physics", "game.content", "game.match", "game.scenes")  # no pygame, no OpenGL
+LOGIC = ("game.physics", "game.content", "game.match", "game.scene_files")  # no pygame, no OpenGL
 
 
 def doc_rows() -> dict[str, str]:
-    """Package ("game.match", "game.scenes") -> its "may import" cell."""
+    """Package ("game.match", "game.scene_files") -> its "may import" cell."""
     rows = {}
     for line in DOC.read_text().splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]

@@ -175,7 +175,7 @@ def test_the_title_menus_modules_import_no_numba():
     from pathlib import Path
 
     code = ("import sys; import game.states.menu, game.states.loading, game.states.backdrop, "
-            "game.scenes, game.app; print(sorted(m for m in ('numba', 'game.physics.kernels', "
+            "game.scene_files, game.app; print(sorted(m for m in ('numba', 'game.physics.kernels', "
             "'game.physics.world') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], cwd=Path(__file__).resolve().parents[1],
                          capture_output=True, text=True, check=True).stdout.strip()

@@ -56,7 +56,7 @@ def test_setup_writes_one_prefixed_line_per_problem_and_once_only(game_logger):
     stream = io.StringIO()
     logs.setup(stream)
     logs.setup(stream)  # a second call replaces the handler, it does not add one
-    logging.getLogger("game.scenes").warning("data/scenes/x.yaml:3: wind: not a mode")
+    logging.getLogger("game.scene_files").warning("data/scenes/x.yaml:3: wind: not a mode")
     logging.getLogger("game.media.player").info("video v.mp4: ok")
     logging.getLogger("other").warning("not the game's")
     assert stream.getvalue().splitlines() == [

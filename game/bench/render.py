@@ -72,7 +72,7 @@ def _physics_simulation(frame, preset: str):
     from game.frame import BodyView, ClothView
     from game.physics import KeeperSpec, Shot
     from game.physics.scene import compose_world
-    from game.scenes import default_scenes
+    from game.scene_files import default_scenes
     from game.states.backdrop import watch
 
     # the world a match kick gets (game.match.session.make_world): the match scene's parts,

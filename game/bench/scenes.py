@@ -19,7 +19,7 @@ import time
 
 from game.physics import Shot
 from game.physics.scene import compose_world, scene_work
-from game.scenes import SCENE_NAMES, default_scenes
+from game.scene_files import SCENE_NAMES, default_scenes
 from game.settings import PRESETS
 
 WARM_FRAMES = 60  # a second of play before timing: cloths at rest have fallen asleep

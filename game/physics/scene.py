@@ -1,6 +1,6 @@
 """A scene's effects, and the physics world composed from them: what is not declared is not built.
 
-`SceneEffects` is the checked declaration of one scene (game.scenes reads it from
+`SceneEffects` is the checked declaration of one scene (game.scene_files reads it from
 data/scenes/*.yaml): the net, how many flags, the wind (off, steady or gusting), the ball, the
 keeper's body, the crowd's animation, and whether cloths may sleep or be culled.
 `compose_world` builds a MatchWorld with exactly those parts: an undeclared net or flag is never

@@ -1,9 +1,9 @@
 """What a screen simulates, from its scene file: the backdrop world of menus, the match's camera.
 
 A screen that is not the match (title menu, character select, results) gets a `Backdrop`: the
-physics world its scene declares (data/scenes/NAME.yaml via game.scenes), stepped once per fixed
-step, with its cloths handed to the frame and the crowd's own animation clock advanced only when
-the scene animates the crowd. A screen whose scene declares no physics builds no world at all.
+physics world its scene declares (data/scenes/NAME.yaml via game.scene_files), stepped once per
+fixed step, with its cloths handed to the frame and the crowd's own animation clock advanced only
+when the scene animates the crowd. A screen whose scene declares no physics builds no world at all.
 `watch(world, camera, app)` tells a world which camera draws it this frame, so cloths out of view
 are culled (game.physics.sleep).
 """
@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from game.frame import Camera, ClothView, Frame
-from game.scenes import default_scenes
+from game.scene_files import default_scenes
 from game.timestep import FRAME_DT
 
 if TYPE_CHECKING:

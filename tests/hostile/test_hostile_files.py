@@ -183,7 +183,7 @@ def test_a_script_that_is_a_fifo_is_refused_at_once(tmp_path):
 
 
 def test_a_scene_file_that_is_a_fifo_falls_back_without_hanging(tmp_path):
-    from game.scenes import FALLBACK, SCENES_DIR, load_scenes
+    from game.scene_files import FALLBACK, SCENES_DIR, load_scenes
 
     folder = tmp_path / "scenes"
     shutil.copytree(SCENES_DIR, folder)

@@ -6,7 +6,7 @@ import numpy as np
 
 from game.physics.scene import compose_world
 from game.physics.sleep import CameraView
-from game.scenes import load_scenes
+from game.scene_files import load_scenes
 
 SELECT = load_scenes().get("select")  # two flags in a steady 3 m/s breeze: they never sleep
 ON_GOAL = CameraView(eye=(0.0, 1.9, 17.5), target=(0.0, 1.1, 0.0), fov_y_deg=40.0,

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from game.content.fields import shown_path
-from game.scenes import FALLBACK, SCENE_NAMES, SCENES_DIR, check_scene_file, load_scenes
+from game.scene_files import FALLBACK, SCENE_NAMES, SCENES_DIR, check_scene_file, load_scenes
 
 MATCH = """format: 1
 effects:

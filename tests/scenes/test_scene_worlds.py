@@ -8,7 +8,7 @@ from game.content import Power, PowerState
 from game.content.effects import Effect
 from game.physics import Shot
 from game.physics.scene import SceneEffects, compose_world, scene_work
-from game.scenes import load_scenes
+from game.scene_files import load_scenes
 
 SCENES = load_scenes()
 FRAMES = 120

@@ -17,7 +17,7 @@ import pytest
 
 from game.physics import Shot
 from game.physics.scene import compose_world, scene_work
-from game.scenes import load_scenes
+from game.scene_files import load_scenes
 
 MATCH = load_scenes().get("match")
 SETTLE = 60  # frames before the kick: the calm net falls asleep after 0.5 s
