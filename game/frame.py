@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:  # a name for the type checker only: frame imports no game package at run time
-    from game.physics.scene import CrowdMode
+    from game.physics.scene_world import CrowdMode
 
 
 @dataclass

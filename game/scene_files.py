@@ -9,7 +9,7 @@ to `FALLBACK` for that scene (the match keeps everything, other screens get noth
 game goes on. The format is in docs/SCENES.md.
 
 Owns: the scene file format and its checks. May import game.content (YAML reading, field
-checks) and game.physics.scene (the declaration it produces); no pygame, no OpenGL.
+checks) and game.physics.scene_world (the declaration it produces); no pygame, no OpenGL.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from pathlib import Path
 
 from game.content.fields import Checker, Field, Problem, shown_path
 from game.content.safe_yaml import ContentFileError, Document, read_document
-from game.physics.scene import CROWD_MODES, WIND_MODES, SceneEffects, WindSpec
+from game.physics.scene_world import CROWD_MODES, WIND_MODES, SceneEffects, WindSpec
 
 SCENES_DIR = Path(__file__).resolve().parent.parent / "data" / "scenes"
 FORMAT_VERSION = 1

@@ -90,7 +90,7 @@ def test_closed_vocabularies_are_declared_once():
     from typing import get_args
 
     from game.match.kick import Kick, KickPhase
-    from game.physics.scene import CROWD_MODES, SceneEffects
+    from game.physics.scene_world import CROWD_MODES, SceneEffects
     from game.settings import SETTING_KINDS
 
     assert {s.kind for s in DECLARATIONS} == set(SETTING_KINDS)  # every kind is used

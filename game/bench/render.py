@@ -29,8 +29,8 @@ Reports
   moving camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
-The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
-ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
+The simulation is the match scene's world (game.physics.scene_world.compose_world: net, flags,
+keeper, ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
 frame's flags waved by a formula.
 """
 
@@ -71,7 +71,7 @@ def _sample_simulation(frame):
 def _physics_simulation(frame, preset: str):
     from game.frame import BodyView, ClothView
     from game.physics import KeeperSpec, Shot
-    from game.physics.scene import compose_world
+    from game.physics.scene_world import compose_world
     from game.scene_files import default_scenes
     from game.states.backdrop import watch
 

@@ -18,7 +18,7 @@ import sys
 import time
 
 from game.physics import Shot
-from game.physics.scene import compose_world, scene_work
+from game.physics.scene_world import compose_world, scene_work
 from game.scene_files import SCENE_NAMES, default_scenes
 from game.settings import PRESETS
 

@@ -54,7 +54,7 @@ def kick_seed(match_seed: int, index: int) -> int:
 def make_world(setup: KickSetup, scene: str = "match"):
     """A kick's world as its scene declares it (data/scenes/, game.scene_files)."""
     from game.physics.keeper import KeeperSpec
-    from game.physics.scene import compose_world
+    from game.physics.scene_world import compose_world
     from game.scene_files import default_scenes
 
     return compose_world(default_scenes().get(scene), preset=setup.preset,

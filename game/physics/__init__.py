@@ -11,7 +11,7 @@ docs/ARCHITECTURE.md; model and numbers: docs/PHYSICS.md; scenes and sleeping: d
 from typing import TYPE_CHECKING, Any
 
 # name -> the module it comes from: imported on first use, so that importing a light module of
-# the package (constants, presets, scene) imports no numba (issue 19: the title menu's modules
+# the package (constants, presets, scene_world) imports no numba (issue 19: the title menu's modules
 # import them on the main thread while a thread loads the kernels). Each module with cached
 # kernels clears a stale cache itself before its first kernel runs (kernel_cache.ensure_fresh).
 _EXPORTS = {

@@ -24,7 +24,7 @@ def ensure_fresh() -> None:
     (kernels, sleep; xpbd and driver import kernels first) calls it as it is imported, so it
     runs before any kernel is first called (numba reads its cache at the first call), and
     importing the package itself needs no numba (issue 19: the title imports
-    game.physics.constants and game.physics.scene, the kernels load on a thread)."""
+    game.physics.constants and game.physics.scene_world, the kernels load on a thread)."""
     global _checked
     if not _checked:
         _checked = True

@@ -300,7 +300,7 @@ class MatchWorld:
         self.flags: list[Cloth] = build_flags(self.preset, n_flags)
         for flag in self.flags:
             settled_cloth(flag, self.preset, self.preset.flag_iterations)
-        # a scene without a ball never integrates it (game.physics.scene)
+        # a scene without a ball never integrates it (game.physics.scene_world)
         self.has_ball = bool(ball)
         self.keeper = KeeperBody(keeper or KeeperSpec())
         self.has_keeper = bool(goalkeeper)

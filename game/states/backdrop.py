@@ -58,7 +58,7 @@ class Backdrop:
         self.crowd_time = 0.0  # the crowd's animation clock: runs only if the scene animates it
         self.crowd_steps = 0
         if build and self.effects.has_physics:
-            from game.physics.scene import compose_world
+            from game.physics.scene_world import compose_world
 
             self.world = compose_world(self.effects, preset=preset, seed=seed)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from game.physics.scene import compose_world
+from game.physics.scene_world import compose_world
 from game.physics.sleep import CameraView
 from game.scene_files import load_scenes
 

@@ -7,7 +7,7 @@ import pytest
 from game.content import Power, PowerState
 from game.content.effects import Effect
 from game.physics import Shot
-from game.physics.scene import SceneEffects, compose_world, scene_work
+from game.physics.scene_world import SceneEffects, compose_world, scene_work
 from game.scene_files import load_scenes
 
 SCENES = load_scenes()

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from game.physics import Shot
-from game.physics.scene import compose_world, scene_work
+from game.physics.scene_world import compose_world, scene_work
 from game.scene_files import load_scenes
 
 MATCH = load_scenes().get("match")
