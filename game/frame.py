@@ -37,7 +37,7 @@ class BallView:
 
 @dataclass(frozen=True)
 class BodyLook:
-    """How a character looks, from his YAML (game.states.scene.body_look): build and kit.
+    """How a character looks, from his YAML (game.states.pitch.body_look): build and kit.
 
     Colours are (r, g, b) in 0..1. bulk widens the drawn body (1.0 hugs the physics capsules,
     never narrower: the ball must not pass through what you see). hair: short | long | bald |

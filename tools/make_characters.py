@@ -31,7 +31,7 @@ def character_glb(character) -> bytes:
     from game.physics.keeper import PART_NAMES, KeeperBody
     from game.render.skinned_model import model_of_mesh
     from game.render.skinning import body_mesh, part_sizes
-    from game.states.scene import body_look
+    from game.states.pitch import body_look
 
     caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).capsules.copy()
     torso = PART_NAMES.index("torso")

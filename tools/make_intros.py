@@ -213,7 +213,7 @@ def intro_frames(character: Character, content, draw, seconds: float = SECONDS):
     """The intro's pictures, (h, w, 3) uint8 each, FPS a second: LEAD s before the strike, the
     rest after it; `draw(frame)` is the game's renderer drawing a Frame and reading it back."""
     from game.states import hud
-    from game.states.scene import pitch_frame
+    from game.states.pitch import pitch_frame
 
     kick, sides, steps = intro_kick(character, content)
     per_frame = max(1, round(1.0 / (FPS * FRAME_DT)))

@@ -28,7 +28,7 @@ def lineup_frame(content):
     from game.frame import BodyView, Camera, Frame
     from game.physics import KeeperSpec
     from game.physics.keeper import PART_NAMES, KeeperBody
-    from game.states.scene import body_look
+    from game.states.pitch import body_look
     from game.testing import samples
 
     characters = sorted(content.characters.values(), key=lambda c: c.height)

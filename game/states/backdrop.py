@@ -79,12 +79,12 @@ class Backdrop:
     def cloth_views(self, textures: tuple[str, str] | None = None) -> list[ClothView]:
         """The backdrop's cloths as views of the physics arrays (none without a world).
 
-        textures: the two flags' pictures (game.states.scene.flag_textures); default flags
+        textures: the two flags' pictures (game.states.pitch.flag_textures); default flags
         when the screen has no keepers to fly them for.
         """
         if self.world is None:
             return []
-        from game.states.scene import DEFAULT_FLAG, cloth_views
+        from game.states.pitch import DEFAULT_FLAG, cloth_views
 
         return cloth_views(self.world, textures or (DEFAULT_FLAG, DEFAULT_FLAG))
 

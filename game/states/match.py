@@ -19,7 +19,7 @@ from game.states import hud
 from game.states.backdrop import watch
 from game.states.base import State
 from game.states.hints import kick_hint
-from game.states.scene import BEHIND_KICKER, debug_overlay, pitch_frame, result_camera
+from game.states.pitch import BEHIND_KICKER, debug_overlay, pitch_frame, result_camera
 
 if TYPE_CHECKING:
     from game.states.host import StateHost

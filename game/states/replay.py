@@ -16,7 +16,7 @@ from game.match.session import KickResult, Side, make_replay_world, replay_kick
 from game.states import hud
 from game.states.backdrop import watch
 from game.states.base import State
-from game.states.scene import BEHIND_GOAL, BEHIND_KICKER, debug_overlay, pitch_frame
+from game.states.pitch import BEHIND_GOAL, BEHIND_KICKER, debug_overlay, pitch_frame
 
 if TYPE_CHECKING:
     from game.states.host import StateHost

@@ -13,7 +13,7 @@ from game.frame import Frame, HudView, MenuView
 from game.match.session import MatchSession
 from game.states.backdrop import Backdrop
 from game.states.base import State
-from game.states.scene import flag_textures
+from game.states.pitch import flag_textures
 
 if TYPE_CHECKING:
     from game.states.host import StateHost

@@ -22,7 +22,7 @@ from game.settings import PLAYERS
 from game.states.backdrop import Backdrop
 from game.states.base import State
 from game.states.hints import select_hint, select_hints
-from game.states.scene import body_look, flag_textures
+from game.states.pitch import body_look, flag_textures
 from game.timestep import FRAME_DT
 
 if TYPE_CHECKING:

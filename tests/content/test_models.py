@@ -20,7 +20,7 @@ from game.physics import KeeperSpec
 from game.physics.keeper import PART_NAMES, KeeperBody
 from game.render.skinned_model import mesh_from_model, model_of_mesh
 from game.render.skinning import KEEPER_FORWARD, body_mesh, figure, part_sizes
-from game.states.scene import body_look
+from game.states.pitch import body_look
 
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = Path(__file__).resolve().parent / "models"

@@ -13,8 +13,8 @@ from game.match.session import MatchSession, Side
 from game.render.bodies import kicker_pose
 from game.states.match import MatchState
 from game.states.menu import TitleMenu
+from game.states.pitch import BEHIND_KICKER, kicker_view, result_camera
 from game.states.replay import KickReplay, ReplayShow
-from game.states.scene import BEHIND_KICKER, kicker_view, result_camera
 
 from .helpers import key, make_app, run_frames
 from .mouth_cover import hidden_share

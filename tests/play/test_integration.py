@@ -32,7 +32,7 @@ def test_the_match_flags_carry_each_keepers_flag_from_his_yaml(tmp_path):
 
 
 def test_a_keeper_without_a_flag_flies_the_default_one(tmp_path):
-    from game.states.scene import DEFAULT_FLAG, flag_textures
+    from game.states.pitch import DEFAULT_FLAG, flag_textures
 
     app = make_app(tmp_path)
     first = app.roster[0]

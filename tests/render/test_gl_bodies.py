@@ -73,7 +73,7 @@ def silhouettes(renderer, ids) -> dict[str, np.ndarray]:
     from game.frame import BodyView
     from game.physics import KeeperSpec
     from game.physics.keeper import PART_NAMES, KeeperBody
-    from game.states.scene import body_look
+    from game.states.pitch import body_look
 
     content = load_content()
     masks = {}

@@ -41,7 +41,7 @@ def test_the_crowd_follows_the_scenes_mood_in_one_instanced_draw(renderer, monke
 
 def test_the_f3_overlay_lists_a_real_worlds_physics_numbers(renderer):
     from game.physics import MatchWorld
-    from game.states.scene import physics_debug
+    from game.states.pitch import physics_debug
 
     world = MatchWorld(preset="medium", seed=0)
     for _ in range(3):

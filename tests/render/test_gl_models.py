@@ -26,7 +26,7 @@ def test_a_keeper_is_drawn_in_his_models_colours_not_his_kits(renderer):
     from game.physics import KeeperSpec
     from game.physics.keeper import PART_NAMES, KeeperBody
     from game.render.camera import project
-    from game.states.scene import body_look
+    from game.states.pitch import body_look
 
     titan = load_content().characters["titan"]
     look = body_look(titan, (0.5, 0.5, 0.5), (0.5, 0.5, 0.5))

@@ -15,7 +15,7 @@ from game.physics import KeeperSpec
 from game.physics.keeper import PART_NAMES, KeeperBody
 from game.render.bodies import kicker_parts
 from game.render.skinning import KEEPER_FORWARD, body_mesh, figure, figures_of, part_sizes, skin
-from game.states.scene import body_look
+from game.states.pitch import body_look
 
 DT = 1.0 / 60.0
 

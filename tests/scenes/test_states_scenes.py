@@ -6,7 +6,7 @@ from __future__ import annotations
 from game.input.actions import Controls
 from game.match.session import MatchSession, Side, make_replay_world, replay_kick
 from game.states.backdrop import Backdrop, watch
-from game.states.scene import BEHIND_GOAL, BEHIND_KICKER
+from game.states.pitch import BEHIND_GOAL, BEHIND_KICKER
 
 IDLE = [Controls(), Controls()]
 
