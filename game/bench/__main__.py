@@ -18,6 +18,10 @@ BENCHMARKS = {
 }
 
 
+# a benchmark's module when it is not named after the benchmark
+MODULES = {"scenes": "scene_costs"}
+
+
 def usage() -> str:
     lines = ["usage: python -m game.bench NAME [--json] [options]", "", "benchmarks:"]
     lines += [f"  {name:<10} {text}" for name, text in BENCHMARKS.items()]
@@ -32,10 +36,11 @@ def main(argv: list[str]) -> int:
     if name not in BENCHMARKS:
         print(f"unknown benchmark {name!r}\n\n{usage()}", file=sys.stderr)
         return 2
+    path = f"game.bench.{MODULES.get(name, name)}"
     try:
-        module = importlib.import_module(f"game.bench.{name}")
+        module = importlib.import_module(path)
     except ModuleNotFoundError as exc:
-        if exc.name != f"game.bench.{name}":
+        if exc.name != path:
             raise
         print(f"benchmark {name!r} is not built yet", file=sys.stderr)
         return 2

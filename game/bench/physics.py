@@ -29,8 +29,8 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from game.bench.scenes import report_lines as scene_report_lines
-from game.bench.scenes import scene_costs
+from game.bench.scene_costs import report_lines as scene_report_lines
+from game.bench.scene_costs import scene_costs
 from game.physics import PRESETS, MatchWorld, Shot, get_preset
 from game.physics import kernels as K
 from game.physics.cloth import ClothMaterial, grid_cloth

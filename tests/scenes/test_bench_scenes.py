@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from game.bench.scenes import report_lines, scene_costs
+from game.bench.scene_costs import report_lines, scene_costs
 
 
 def test_the_benchmark_reports_every_scene_and_what_sleeping_saves():
