@@ -63,7 +63,8 @@ class BodyView:
     """A posed body as the physics collides with it: capsules and spheres in world space.
 
     capsules: (K, 7) rows of ax, ay, az, bx, by, bz, radius (a sphere is a capsule with a == b).
-    names: a part name per row ("head", "torso", "upper_arm_l", ...), for colouring and tests.
+    names: a part name per row, physics' names (game.physics.keeper.PART_NAMES: "head", "torso",
+    "arm_l", ...), for colouring and tests.
     """
 
     capsules: np.ndarray
