@@ -1,4 +1,5 @@
-"""`python -m game.bench accuracy [--quick] [--json] [--out DIR]`: what accuracy costs in time.
+"""`python -m game.bench accuracy [--quick] [--json] [--out DIR] [--only NAME] [--ladders]`:
+what accuracy costs in time.
 
 One command regenerates the whole report: docs/ACCURACY.md, docs/accuracy.png (work-precision)
 and docs/accuracy_reference.png (the references' own convergence), with a digest of the physics
@@ -29,7 +30,7 @@ import statistics
 import sys
 import tempfile
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from game.bench import scenarios as S
@@ -101,8 +102,8 @@ class Sweep:
 # about 10 minutes on the shared 2-core machine (the ladders are most of it)
 FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 8, 16), spacings=(0.18, 0.12, 0.09),
              ladder=(16, 32, 64, 128, 256), reference_iterations=16,
-             mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=64,
-             xpbd_ladder=(16, 32, 64), repeats=5)
+             mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=128,
+             xpbd_ladder=(16, 32, 64, 128), repeats=5)
 QUICK = Sweep(substeps=(4, 8), iterations=(1, 4), spacings=(0.18, 0.12), ladder=(8, 16, 32),
               reference_iterations=8, mesh_ladder=(0.12, 0.09), mesh_reference_substeps=16,
               xpbd_ladder=(8, 16), repeats=2, quick=True)
@@ -123,8 +124,14 @@ def reference_preset(sweep: Sweep, substeps: int | None = None, solver: str = "s
     """A rung of the time ladder (default: its top, the time reference): the base mesh, many
     substeps and iterations. The substeps and iterations lines are measured against the top."""
     n = sweep.ladder[-1] if substeps is None else substeps
+    # tolerances 0: every round runs, and the bound's extra rounds go on until no spring is
+    # over its limit (or hit the caps). The game's tolerances (0.1%, 0.4% of a spring's rest
+    # length) are decisions that do not shrink with the time step: with them, the net in wind
+    # differed by 0.7 mm RMS between every two rungs (16 to 256 substeps), without them by
+    # 0.71, 0.37, 0.22, 0.10 mm, halving with each doubling (first order)
     return base.with_changes(solver=solver, substeps=n, iterations=sweep.reference_iterations,
                              flag_iterations=sweep.reference_iterations,
+                             constraint_tolerance=0.0, strain_tolerance=0.0,
                              max_substeps=max(base.max_substeps, 2 * n))
 
 
@@ -167,9 +174,10 @@ def measured(got: dict, against: S.Run) -> dict:
                 deterministic=got["deterministic"])
 
 
-def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict:
+def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
+              knobs: bool = True) -> dict:
     """The reference ladders, every knob line under every solver for every scenario, and the
-    shipped presets."""
+    shipped presets (`knobs=False`: the ladders alone, to study a reference)."""
     results: dict = {"scenarios": {}, "presets": {}}
     say = progress or (lambda text: None)
     cache: dict[tuple[str, PhysicsPreset], dict] = {}
@@ -215,7 +223,7 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
                 entry["mesh_error"] = entry["mesh_ladder"][0]["error"]
         entry["reference"] = S.compare(ref_run, ref_run)  # zeros (the spring's: vs exact)
         points = []
-        for solver in SOLVERS:
+        for solver in SOLVERS if knobs else ():
             for knob in sweep.knobs(name):
                 for value in sweep.values(knob):
                     preset = setting(knob, value, solver)
@@ -228,7 +236,7 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True) -> dict
                                        **measured(got, against)))
         entry["points"] = points
         entry["presets"] = {}
-        if include_presets:
+        if include_presets and knobs:
             for pname, preset in PRESETS.items():
                 say(f"{name}: preset {pname} x{sweep.repeats}")
                 got = timed(name, preset, seconds, sweep.repeats)
@@ -350,6 +358,38 @@ AXIS_LABELS = {"spring_error_m": "largest |x - exact| (m)",
                "ball_depth_error_m": "error in how deep the ball went (m)"}
 
 
+# what was found out about a ladder that stalls (measured in issue 15's ladder work; the
+# table above each says what this run gives)
+LADDER_NOTES = {
+    "top_corner_40": (
+        "Why the corner shot's ladder stalls: its deepest point is not the impact. The ball "
+        "meets the net about 0.37 s in and is near 1.44 m deep within three frames at every "
+        "rung from 64 substeps up; it then pushes on into the corner for another 0.25 s and "
+        "is deepest there (frames 37-42 of 60). At 16 and 32 substeps it bounced back out of "
+        "the first impact instead (deepest at frames 22-23), which is why the lower gaps are "
+        "large. From 64 substeps up the rungs part by 1-2 cm in the ball's height during the "
+        "impact itself (frames 22-28), and that did not shrink from 64 to 512 substeps: not "
+        "with the twine's friction off (net_friction 0: 1.628, 1.636, 1.619, 1.597 m at 64-512, "
+        "hung nets), nor with the tolerances at 0, nor with one start shape for all (1.621, "
+        "1.645, 1.622 m at 64-256), nor with the reaction's push slack off (net_push_slack 0: "
+        "1.623, 1.639 m at 64 and 128). Something in the ball-net contact is not consistent in the "
+        "time step at the centimetre level (a per-substep share or push that does not scale "
+        "with dt; not found in this work), so this shot's depth is known to about its last gap. "
+        "The back-net shot, whose deepest point is the impact, settles."),
+    "flag_gust": (
+        "Not investigated in the ladder work (suspected, not measured): a flag fluttering in a "
+        "gust is chaotic in detail, so the node-by-node distance at fixed times may never "
+        "converge while the flag's mean shape and flutter amplitude do; this ladder passed the "
+        "rule in the run before only by its last gap, and does not now."),
+}
+MESH_NOTE = (
+    "The mesh rungs run at the same substeps; a finer mesh has a shorter stability bound "
+    "(dt goes with h) and more nodes under the ball, and whether the finest mesh is converged "
+    "in time at this many substeps was not measured (a rung there costs seconds a frame on "
+    "this machine). So the mesh error below is an estimate from a ladder that does not settle.")
+STALLED = 0.8  # a last gap above this share of the one before it has stopped falling
+
+
 def settles(rows: list[dict], key: str) -> bool:
     """The ladder's last gap (top two rungs) is smaller than every gap below it."""
     steps = [r["step"][key] for r in rows[:-1]]
@@ -359,6 +399,13 @@ def settles(rows: list[dict], key: str) -> bool:
 def ladder_verdict(rows: list[dict], key: str, what: str) -> str:
     steps = ", ".join(fmt(r["step"][key]) for r in rows[:-1])
     if settles(rows, key):
+        gaps = [r["step"][key] for r in rows[:-1]]
+        ratio = gaps[-1] / gaps[-2] if gaps[-2] > 0 else 0.0
+        if ratio > STALLED:  # smaller than every gap before, but hardly smaller than the last
+            return (f"{what} settles: yes by the rule, barely (gaps up the ladder {steps} m): "
+                    f"the last gap is {ratio:.0%} of the one before, so the gaps have stopped "
+                    "falling there and the top rung is known to about that last gap, not "
+                    "better.")
         return f"{what} settles: yes (gaps up the ladder {steps} m)."
     return (f"{what} settles: **no** (gaps up the ladder {steps} m): its top rung is not shown "
             "converged; errors against it below those gaps are not resolved.")
@@ -388,7 +435,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
     lines = [
         "# What accuracy costs: the work-precision sweep",
         "",
-        f"Written by `{COMMAND}`{' --quick' if sweep.quick else ''} (do not edit by hand: rerun "
+        f"Written by `{COMMAND}`{' --quick' if sweep.quick else ''}{partial_note(results, sweep)} "
+        "(do not edit by hand: rerun "
         f"it; it rewrites this file, `accuracy.png` and `accuracy_reference.png`). Made from "
         f"physics sources digest `{digest}` (sha256 of {files}); "
         "tests/accuracy/test_report_fresh.py fails once they differ, naming the command. "
@@ -410,6 +458,20 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         f"{', '.join(f'{h:g}' for h in sweep.mesh_ladder)} m. A different mesh is a different "
         "discretisation of the net, so the mesh line and the time lines sit on different axes "
         "of the plot. The mass on a spring is compared with its exact solution.",
+        "",
+        "**One start, rounds to convergence.** Every setting of one mesh and material starts "
+        "from one resting shape (scenarios.start_shapes: the world's hung net, relaxed under "
+        f"the springs at {S.RELAX_SUBSTEPS} x {S.RELAX_ITERATIONS}), whatever its solver, "
+        "substeps and iterations. A slack net has many resting shapes and each stepping "
+        "relaxes into its own (the 64- and 128-substep rungs' nets differed by up to 0.06 m, "
+        "RMS 0.013 m, in the folds at the bottom corners; hung only, the corners slid "
+        "0.08-0.17 m in the first second with no ball): runs that start apart stay apart at "
+        "any time step, and no ladder could settle. The reference rungs run with the game's "
+        "tolerances at 0 (every round runs; the bound's extra rounds go on until no spring is "
+        "over its limit, or hit their caps): those tolerances (0.1% and 0.4% of a spring's "
+        "rest length) are decisions that do not shrink with the time step, and kept a 0.7 mm "
+        "RMS floor under every gap of the net-in-wind ladder. The swept settings and the "
+        "presets run the game's tolerances, so their errors include what stopping early costs.",
         "",
         "**As run, not as asked.** The world adds substeps beyond the knob (the springs' "
         "stability bound, and no more than half a ball radius of travel per substep near the "
@@ -449,6 +511,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
                   f"{fmt(sc['reference_uncertainty'])} ({key}).", ""]
         lines += ladder_table(sc["ladder"], key, "substeps", "springs")
         lines += ["", ladder_verdict(sc["ladder"], key, "The springs' time ladder")]
+        if name in LADDER_NOTES:
+            lines += ["", LADDER_NOTES[name]]
         if sc["xpbd_ladder"]:
             lines += [""] + ladder_table(sc["xpbd_ladder"], key, "substeps", "xpbd")
             lines += ["", ladder_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder")]
@@ -457,6 +521,8 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
                       f"the {mref.net_spacing:g} m mesh:", ""]
             lines += ladder_table(sc["mesh_ladder"], key, "spacing", "springs")
             lines += ["", ladder_verdict(sc["mesh_ladder"], key, "The mesh ladder")]
+            if not settles(sc["mesh_ladder"], key):
+                lines += ["", MESH_NOTE]
     lines += agreement_lines(results)
     lines += ["", "## Presets (game/physics/presets.py)", "",
               f"Default: `{results.get('default_preset', DEFAULT_PRESET)}`. Costs here are the "
@@ -496,6 +562,15 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
                          + " | ".join(fmt(e.get(k, math.nan)) for k, _ in COLUMNS)
                          + f" | {fmt(e.get('deterministic', math.nan))} |")
     return "\n".join(lines) + "\n"
+
+
+def partial_note(results: dict, sweep: Sweep) -> str:
+    """What a partial run (--only, --ladders) left out, for the report's first line."""
+    left = [n for n in S.SCENARIOS if n not in results["scenarios"]]
+    swept = any(sc["points"] for sc in results["scenarios"].values())
+    parts = ([f"without {', '.join(left)}"] if left and sweep.scenarios != FULL.scenarios
+             else []) + ([] if swept or not results["scenarios"] else ["the ladders alone"])
+    return f" (a partial run: {'; '.join(parts)})" if parts else ""
 
 
 def agreement_lines(results: dict) -> list[str]:
@@ -663,7 +738,8 @@ def plot_reference(results: dict, path: Path) -> str:
     ax.set_ylabel("each scenario's plotted error (m)")
     ax.set_title("the time ladder settles: what one more doubling changes", fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=6)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=6)
     ax = flat[len(panels) + 1]
     for name, sc in results["scenarios"].items():
         if not sc["mesh_ladder"]:
@@ -677,7 +753,8 @@ def plot_reference(results: dict, path: Path) -> str:
     mesh_substeps = results.get("mesh_reference", {}).get("substeps", "?")
     ax.set_title(f"the mesh ladder (springs, {mesh_substeps} substeps per frame)", fontsize=8)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
     for ax in flat[len(panels) + 2:]:
         ax.axis("off")
     fig.suptitle("The references' convergence (springs and XPBD ladders, mesh ladder)",
@@ -769,6 +846,12 @@ def main(argv: list[str]) -> int:
                              "(default docs/, or out/accuracy_quick/ with --quick)")
     parser.add_argument("--replot", type=Path, metavar="JSON",
                         help="redraw report and plots from a saved --json run (no simulation)")
+    parser.add_argument("--only", action="append", metavar="NAME", choices=list(S.SCENARIOS),
+                        help="run only this scenario (repeatable; a partial report, written "
+                             "to out/accuracy_only/ unless --out says otherwise)")
+    parser.add_argument("--ladders", action="store_true",
+                        help="the reference ladders alone, no knob sweep or presets (a partial "
+                             "report, written to out/accuracy_only/ unless --out says otherwise)")
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
@@ -776,7 +859,11 @@ def main(argv: list[str]) -> int:
     if args.replot:
         return replot(args.replot, args.out)
     sweep = QUICK if args.quick else FULL
-    out = args.out or (ROOT / ("out/accuracy_quick" if args.quick else "docs"))
+    partial = bool(args.only) or args.ladders
+    if args.only:
+        sweep = replace(sweep, scenarios=tuple(n for n in sweep.scenarios if n in args.only))
+    default = "out/accuracy_quick" if args.quick else "docs"
+    out = args.out or (ROOT / ("out/accuracy_only" if partial else default))
     started = time.perf_counter()
     cpu_started = time.process_time()
     load_started = os.getloadavg()[0]
@@ -790,7 +877,7 @@ def main(argv: list[str]) -> int:
     S.run("spring", BASE.with_changes(solver="xpbd"), 0.1)
     S.run(PARETO_SCENARIO, BASE.with_changes(solver="xpbd"), 0.05)
     S.run(PARETO_SCENARIO, BASE, 0.05)
-    results = run_sweep(sweep, progress)
+    results = run_sweep(sweep, progress, knobs=not args.ladders)
     elapsed = time.perf_counter() - started
     results.update(cpu_seconds=time.process_time() - cpu_started,
                    load=f"{load_started:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
