@@ -123,7 +123,7 @@ def start_shapes(scenario: Scenario, preset: PhysicsPreset) -> list[np.ndarray]:
     """The shapes a scenario's cloths start from: at rest, and the same for every setting of
     the same cloth (mesh and material), whatever its solver, substeps and iterations.
 
-    A scene relaxes its cloths before play (game.physics.scene.compose_world), but at its own
+    A scene relaxes its cloths before play (game.physics.scene_world.compose_world), but at its own
     stepping: a slack net has many resting shapes, and the one it settles into depends on the
     substeps (the 64- and 128-substep rungs' relaxed nets differed by up to 0.06 m, RMS 0.013 m,
     at the bottom corners where the net lies in folds near the ground; hung only, as the world
