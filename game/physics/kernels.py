@@ -136,13 +136,102 @@ def sub_range(total, start, part, m):
         total[uintp(start + t)] -= part[t]
 
 
+@njit(cache=True)
+def grid_columns(n, tri, tri_runs):
+    """The number of masses per column nv if the triangles are exactly one grid patch of
+    n = nu x nv masses as cloth.patch_triangles builds it (mass i nv + j; the (a, b, c) =
+    ([i,j], [i+1,j], [i+1,j+1]) triangles of every cell, then the (a, c, d) = ([i,j],
+    [i+1,j+1], [i,j+1]) ones), each column of cells one run of at most RUN_CHUNK; else 0.
+
+    A run fixes its triangles (cloth.index_runs: every corner goes up by one along it), so
+    checking the runs' starts, lengths and corner offsets checks every triangle."""
+    runs = tri_runs.shape[0]
+    if runs == 0 or runs % 2 != 0:
+        return 0
+    cols = runs // 2  # nu - 1 columns of cells
+    nv = tri[tri_runs[0, 0], 1] - tri[tri_runs[0, 0], 0]
+    if nv < 2 or nv - 1 > RUN_CHUNK or n != (cols + 1) * nv:
+        return 0
+    if tri.shape[0] != 2 * cols * (nv - 1):
+        return 0
+    for r in range(runs):
+        first = tri_runs[r, 0]
+        if tri_runs[r, 1] != nv - 1 or first != r * (nv - 1):
+            return 0
+        a = tri[first, 0]
+        ob = tri[first, 1] - a
+        oc = tri[first, 2] - a
+        if a != (r % cols) * nv:
+            return 0
+        if r < cols and (ob != nv or oc != nv + 1):
+            return 0
+        if r >= cols and (ob != nv + 1 or oc != 1):
+            return 0
+    return nv
+
+
+@njit(cache=True, inline="always")
+def cell_cross(x, y, z, a, b, c, out, row, k):
+    """out[row:row + 3, k] = (b - a) x (c - a), as vertex_normals' run loop computes it."""
+    e1x = x[b] - x[a]
+    e1y = y[b] - y[a]
+    e1z = z[b] - z[a]
+    e2x = x[c] - x[a]
+    e2y = y[c] - y[a]
+    e2z = z[c] - z[a]
+    out[row, k] = e1y * e2z - e1z * e2y
+    out[row + 1, k] = e1z * e2x - e1x * e2z
+    out[row + 2, k] = e1x * e2y - e1y * e2x
+
+
+@njit(cache=True, error_model="numpy")
+def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
+    """vertex_normals' sums for one grid patch (grid_columns), gathered from the neighbouring
+    cells instead of scattered from the triangles: column by column, the cross products of
+    the column's cells (two triangles each) go to a two-column ring in L1, and each mass adds
+    its six triangles from there. It adds them in the order the run-by-run scatter does
+    (the (a, b, c) triangles' runs first, column after column, and in a run the a, b, c
+    corners' ranges in turn): [i-1,j] as b, [i-1,j-1] as c, [i,j] as a, then [i-1,j-1] as c,
+    [i,j] as a, [i,j-1] as d; a missing cell adds +0.0, which changes no sum (a sum from
+    +0.0 is never -0.0). So the sums are the scatter's bit for bit, with one pass over the
+    masses and no read-modify-write of the sums."""
+    nu = n // nv
+    # ring[slot, 0:3] the (a, b, c) triangles' cross products of one column of cells,
+    # ring[slot, 3:6] the (a, c, d) ones; cell j sits at j + 1, so entries 0 and nv (cells
+    # -1 and nv - 1, which do not exist) stay zero
+    ring = np.zeros((2, 6, nv + 1))
+    for i in range(nu):
+        cur = ring[i % 2]
+        prev = ring[(i + 1) % 2]  # column i - 1 (zeros before the first)
+        if i < nu - 1:
+            base = i * nv
+            for j in range(nv - 1):
+                a = base + j  # indices unsigned: no negative-index wraparound
+                k = uintp(j + 1)
+                cell_cross(x, y, z, uintp(a), uintp(a + nv), uintp(a + nv + 1), cur, 0, k)
+                cell_cross(x, y, z, uintp(a), uintp(a + nv + 1), uintp(a + 1), cur, 3, k)
+        else:
+            cur[:, :] = 0.0  # no cells right of the last column
+        base = i * nv
+        for j in range(nv):
+            v = uintp(base + j)
+            q = uintp(j)
+            r = uintp(j + 1)
+            sx[v] = (((((0.0 + prev[0, r]) + prev[0, q]) + cur[0, r]) + prev[3, q])
+                     + cur[3, r]) + cur[3, q]
+            sy[v] = (((((0.0 + prev[1, r]) + prev[1, q]) + cur[1, r]) + prev[4, q])
+                     + cur[4, r]) + cur[4, q]
+            sz[v] = (((((0.0 + prev[2, r]) + prev[2, q]) + cur[2, r]) + prev[5, q])
+                     + cur[5, r]) + cur[5, q]
+
+
 @njit(cache=True, error_model="numpy")
 def vertex_normals(pos, tri, tri_runs, normals, work):
     """Area-weighted unit normals from the neighbouring triangles; zero where all collapsed.
 
-    Triangles are taken run by run (cloth.index_runs: corners at fixed index offsets), a batch
-    of cross products at a time, then added to the three corner ranges: straight-line loops
-    over contiguous stretches that LLVM vectorises (the per-triangle scatter did not).
+    The sums of the triangles' cross products come from grid_normal_sums when the triangles
+    are one grid patch (grid_columns: a flag, the bench cloth), else they are scattered from
+    the triangles run by run (the net's patches); both give the same sums bit for bit.
     error_model="numpy": a division never raises, so the loops have no exception branches.
     `work` is the cloth's (6, N) scratch: rows 0-2 positions, rows 3-5 the sums.
     Positions and normals are read and written through flat views (element 3 i + c): the
@@ -165,43 +254,52 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
         x[i] = p[k]
         y[i] = p[k + 1]
         z[i] = p[k + 2]
-        sx[i] = 0.0
-        sy[i] = 0.0
-        sz[i] = 0.0
-    tmp = np.empty((3, RUN_CHUNK))
-    tx = tmp[0]
-    ty = tmp[1]
-    tz = tmp[2]
-    for r in range(tri_runs.shape[0]):
-        first = tri_runs[r, 0]
-        count = tri_runs[r, 1]
-        a0 = tri[first, 0]
-        ob = tri[first, 1] - a0
-        oc = tri[first, 2] - a0
-        done = 0
-        while done < count:
-            m = min(RUN_CHUNK, count - done)
-            ia = a0 + done
-            ib = ia + ob
-            ic = ia + oc
-            for t in range(m):
-                a = uintp(ia + t)  # unsigned: no negative-index wraparound, so it vectorises
-                b = uintp(ib + t)
-                c = uintp(ic + t)
-                e1x = x[b] - x[a]
-                e1y = y[b] - y[a]
-                e1z = z[b] - z[a]
-                e2x = x[c] - x[a]
-                e2y = y[c] - y[a]
-                e2z = z[c] - z[a]
-                tx[t] = e1y * e2z - e1z * e2y
-                ty[t] = e1z * e2x - e1x * e2z
-                tz[t] = e1x * e2y - e1y * e2x
-            for start in (ia, ib, ic):
-                add_range(sx, start, tx, m)
-                add_range(sy, start, ty, m)
-                add_range(sz, start, tz, m)
-            done += m
+    nv = grid_columns(n, tri, tri_runs)
+    if nv > 0:
+        grid_normal_sums(n, nv, x, y, z, sx, sy, sz)
+    else:
+        # any triangles: run by run (cloth.index_runs: corners at fixed index offsets), a
+        # batch of cross products at a time, then added to the three corner ranges:
+        # straight-line loops over contiguous stretches that LLVM vectorises (a per-triangle
+        # scatter did not; the same loops in a function of their own ran 1.5x slower)
+        for i in range(n):
+            sx[i] = 0.0
+            sy[i] = 0.0
+            sz[i] = 0.0
+        tmp = np.empty((3, RUN_CHUNK))
+        tx = tmp[0]
+        ty = tmp[1]
+        tz = tmp[2]
+        for r in range(tri_runs.shape[0]):
+            first = tri_runs[r, 0]
+            count = tri_runs[r, 1]
+            a0 = tri[first, 0]
+            ob = tri[first, 1] - a0
+            oc = tri[first, 2] - a0
+            done = 0
+            while done < count:
+                m = min(RUN_CHUNK, count - done)
+                ia = a0 + done
+                ib = ia + ob
+                ic = ia + oc
+                for t in range(m):
+                    a = uintp(ia + t)  # unsigned: no negative-index wraparound, so it vectorises
+                    b = uintp(ib + t)
+                    c = uintp(ic + t)
+                    e1x = x[b] - x[a]
+                    e1y = y[b] - y[a]
+                    e1z = z[b] - z[a]
+                    e2x = x[c] - x[a]
+                    e2y = y[c] - y[a]
+                    e2z = z[c] - z[a]
+                    tx[t] = e1y * e2z - e1z * e2y
+                    ty[t] = e1z * e2x - e1x * e2z
+                    tz[t] = e1x * e2y - e1y * e2x
+                for start in (ia, ib, ic):
+                    add_range(sx, start, tx, m)
+                    add_range(sy, start, ty, m)
+                    add_range(sz, start, tz, m)
+                done += m
     for i in range(n):
         nx = sx[i]
         ny = sy[i]
@@ -333,8 +431,12 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
 NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
 
 
+CHECK_CHUNK = 128  # springs per vectorised search of provot_pass (32 to 256 measured alike)
+
+
 @njit(cache=True, error_model="numpy")
-def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt, fix_vel):
+def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, inv_dt,
+                fix_vel):
     """Provot's deformation constraint over springs [0, n_constrained), Gauss-Seidel order.
 
     A spring longer than its limit is shortened to exactly the limit, the two ends moving by
@@ -344,68 +446,107 @@ def provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_d
     Springs are visited in build order, which runs away from the pins (a flag's pole, the
     net's frame); a symmetric (forward/backward) sweep was tried and converged slower here.
 
-    Issue 19: the same result bit for bit, cheaper: most springs hold, and they are let go
-    on their squared length against the squared limit (a margin wide of its rounding); only
-    the rest take the square root and the exact test. Equal or pinned ends share the excess
-    without a division. Positions and velocities go through flat views (element 3 i + c).
-    (A vectorised check of a run's springs before correcting them, exact where the run's two
-    ends do not overlap, measured slower here: the flags cost more than the branches.)
+    Issue 19: most springs hold, and they are let go on their squared length against the
+    squared limit (a margin wide of its rounding); only the rest take the square root and the
+    exact test; equal or pinned ends share the excess without a division. The springs go run
+    by run (cloth.index_runs), CHECK_CHUNK at a time: one vectorised loop finds the first
+    spring of the chunk whose squared length passes that first test, from the positions as
+    they are now; the springs before it hold (the spring-by-spring pass would let them go
+    untouched), that one is tested and corrected as the spring-by-spring pass did, and the
+    search starts again after it, from the positions as that spring left them. So every
+    spring is tested on exactly the positions the spring-by-spring pass showed it, by the
+    same code: the same result bit for bit. (Giving the whole chunk to the scalar loop on a
+    hit cost more than it saved: a correction pushes neighbours in later chunks over their
+    limits too.) Positions and velocities go through flat views (element 3 i + c).
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
     worst = 0.0
     p = pos.reshape(-1)
     v = vel.reshape(-1)
-    for s in range(n_constrained):
-        a = springs[s, 0]
-        b = springs[s, 1]
-        i = 3 * a
-        j = 3 * b
-        dx = p[j] - p[i]
-        dy = p[j + 1] - p[i + 1]
-        dz = p[j + 2] - p[i + 2]
-        d2 = dx * dx + dy * dy + dz * dz
-        limit = max_len[s]
-        if not d2 > limit * limit * NEAR_LIMIT:
-            continue
-        length = math.sqrt(d2)
-        if not length > limit:
-            continue
-        wi = inv_mass[a]
-        wj = inv_mass[b]
-        if wi == 0.0 and wj == 0.0:
-            continue
-        excess = length - limit
-        over = excess / rest[s]
-        if over > worst:
-            worst = over
-        ux = dx / length
-        uy = dy / length
-        uz = dz / length
-        if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
-            mi = 0.5 * excess
-            mj = mi
-        elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
-            mi = 0.0
-            mj = excess
-        elif wj == 0.0:
-            mi = excess
-            mj = 0.0
-        else:
-            mi = excess * (wi / (wi + wj))
-            mj = excess * (wj / (wi + wj))
-        p[i] += mi * ux
-        p[i + 1] += mi * uy
-        p[i + 2] += mi * uz
-        p[j] -= mj * ux
-        p[j + 1] -= mj * uy
-        p[j + 2] -= mj * uz
-        if fix_vel:
-            v[i] += mi * ux * inv_dt
-            v[i + 1] += mi * uy * inv_dt
-            v[i + 2] += mi * uz * inv_dt
-            v[j] -= mj * ux * inv_dt
-            v[j + 1] -= mj * uy * inv_dt
-            v[j + 2] -= mj * uz * inv_dt
+    for r in range(spring_runs.shape[0]):
+        first = spring_runs[r, 0]
+        if first >= n_constrained:
+            break
+        count = min(spring_runs[r, 1], n_constrained - first)
+        a0 = springs[first, 0]
+        offset = springs[first, 1] - a0
+        done = 0
+        while done < count:
+            m = min(CHECK_CHUNK, count - done)
+            s0 = first + done
+            i0 = 3 * (a0 + done)
+            j0 = i0 + 3 * offset
+            t0 = 0
+            while t0 < m:
+                hit = m  # the first spring from t0 on that passes the first test
+                for t in range(t0, m):
+                    i = i0 + 3 * t
+                    j = j0 + 3 * t
+                    # unsigned indices: no negative-index wraparound, so the loads vectorise
+                    dx = p[uintp(j)] - p[uintp(i)]
+                    dy = p[uintp(j + 1)] - p[uintp(i + 1)]
+                    dz = p[uintp(j + 2)] - p[uintp(i + 2)]
+                    limit = max_len[uintp(s0 + t)]
+                    near = dx * dx + dy * dy + dz * dz > limit * limit * NEAR_LIMIT
+                    hit = min(hit, t if near else m)
+                if hit == m:
+                    break
+                t0 = hit + 1
+                # spring s is tested and corrected exactly as the spring-by-spring pass did
+                # (written out here: a function call per spring costs numba's reference
+                # counting of its six arrays, 10x the pass, even when inlined)
+                s = s0 + hit
+                a = springs[s, 0]
+                b = springs[s, 1]
+                i = 3 * a
+                j = 3 * b
+                dx = p[j] - p[i]
+                dy = p[j + 1] - p[i + 1]
+                dz = p[j + 2] - p[i + 2]
+                d2 = dx * dx + dy * dy + dz * dz
+                limit = max_len[s]
+                if not d2 > limit * limit * NEAR_LIMIT:
+                    continue
+                length = math.sqrt(d2)
+                if not length > limit:
+                    continue
+                wi = inv_mass[a]
+                wj = inv_mass[b]
+                if wi == 0.0 and wj == 0.0:
+                    continue
+                excess = length - limit
+                over = excess / rest[s]
+                if over > worst:
+                    worst = over
+                ux = dx / length
+                uy = dy / length
+                uz = dz / length
+                if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+                    mi = 0.5 * excess
+                    mj = mi
+                elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+                    mi = 0.0
+                    mj = excess
+                elif wj == 0.0:
+                    mi = excess
+                    mj = 0.0
+                else:
+                    mi = excess * (wi / (wi + wj))
+                    mj = excess * (wj / (wi + wj))
+                p[i] += mi * ux
+                p[i + 1] += mi * uy
+                p[i + 2] += mi * uz
+                p[j] -= mj * ux
+                p[j + 1] -= mj * uy
+                p[j + 2] -= mj * uz
+                if fix_vel:
+                    v[i] += mi * ux * inv_dt
+                    v[i + 1] += mi * uy * inv_dt
+                    v[i + 2] += mi * uz * inv_dt
+                    v[j] -= mj * ux * inv_dt
+                    v[j + 1] -= mj * uy * inv_dt
+                    v[j + 2] -= mj * uz * inv_dt
+            done += m
     return worst
 
 
@@ -441,8 +582,8 @@ def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
 
 
 @njit(cache=True)
-def hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained, tether_start, anchor,
-               tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
+def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
+               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
     """Extra constraint-only rounds (tethers, then Provot) while the last pass still found a
     spring over its limit by more than P_STRAIN_TOLERANCE: at most P_STRAIN_ROUNDS of them, or
     P_STRAIN_ROUNDS_END at the frame's last substep (`frame_end`: the shape that is drawn and
@@ -452,8 +593,8 @@ def hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained, tether
         if residual <= prm[P_STRAIN_TOLERANCE]:
             break
         tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel)
-        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                               inv_dt, fix_vel)
+        residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                               n_constrained, inv_dt, fix_vel)
         stats[S_BOUND_ROUNDS] += 1.0
     return residual
 
@@ -515,13 +656,13 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
-            residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                                   inv_dt, fix_vel)
+            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                   n_constrained, inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE]:
                 break
-        residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                              tether_start, anchor, tether, inv_dt, fix_vel, residual, prm,
-                              stats, sub == n_sub - 1)
+        residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                              n_constrained, tether_start, anchor, tether, inv_dt, fix_vel,
+                              residual, prm, stats, sub == n_sub - 1)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
@@ -1179,9 +1320,9 @@ def ball_substep(ball, prm, ball_dt, segs, caps0, caps1, alpha, catchable, time,
 
 
 @njit(cache=True)
-def spring_rounds(pos, vel, inv_mass, mass, springs, stiffness, rest, max_len, n_constrained,
-                  tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near, frame_end,
-                  stats, ledger, energy):
+def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, max_len,
+                  n_constrained, tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near,
+                  frame_end, stats, ledger, energy):
     """The springs' rounds of one substep: up to P_ITERATIONS of (ball-net contact impulses,
     net-ground, Provot), stopping once both hold, then hold_bound's extra rounds. With
     `ledger`, each stage books what it removed from `energy` (book). Returns whether the ball
@@ -1204,14 +1345,14 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, stiffness, rest, max_len, n
             e = book(stats, S_LEDGER_OTHER, e, pos, vel, mass, springs, stiffness, rest, ball,
                      prm)
         # the constraint goes last, so the strain bound holds when the substep ends
-        residual = provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
-                               inv_dt, fix_vel)
+        residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                               n_constrained, inv_dt, fix_vel)
         if ledger:
             e = book(stats, S_LEDGER_CONSTRAINT, e, pos, vel, mass, springs, stiffness, rest,
                      ball, prm)
         if residual <= prm[P_TOLERANCE] and pushed == 0:
             break
-    residual = hold_bound(pos, vel, inv_mass, springs, rest, max_len, n_constrained,
+    residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
                           tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats,
                           frame_end)
     if ledger:
