@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:  # a name for the type checker only: frame imports no game package at run time
-    from game.physics.scene import CrowdMode
+    from game.physics.scene_world import CrowdMode
 
 
 @dataclass
@@ -37,7 +37,7 @@ class BallView:
 
 @dataclass(frozen=True)
 class BodyLook:
-    """How a character looks, from his YAML (game.states.scene.body_look): build and kit.
+    """How a character looks, from his YAML (game.states.pitch.body_look): build and kit.
 
     Colours are (r, g, b) in 0..1. bulk widens the drawn body (1.0 hugs the physics capsules,
     never narrower: the ball must not pass through what you see). hair: short | long | bald |
@@ -63,7 +63,8 @@ class BodyView:
     """A posed body as the physics collides with it: capsules and spheres in world space.
 
     capsules: (K, 7) rows of ax, ay, az, bx, by, bz, radius (a sphere is a capsule with a == b).
-    names: a part name per row ("head", "torso", "upper_arm_l", ...), for colouring and tests.
+    names: a part name per row, physics' names (game.physics.keeper.PART_NAMES: "head", "torso",
+    "arm_l", ...), for colouring and tests.
     """
 
     capsules: np.ndarray

@@ -33,7 +33,7 @@ def character_glb(character) -> bytes:
     from game.physics.keeper import PART_NAMES, KeeperBody
     from game.render.skinned_model import model_of_mesh
     from game.render.skinning import body_mesh, kit_slots, part_sizes
-    from game.states.scene import body_look
+    from game.states.pitch import body_look
 
     # the bind pose: physics' bare pose, without the ready stance's clip (game.anim.keeper)
     caps = KeeperBody(KeeperSpec(**character.keeper_numbers())).pose({})

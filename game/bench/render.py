@@ -31,8 +31,8 @@ Reports
   moving camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
-The simulation is the match scene's world (game.physics.scene.compose_world: net, flags, keeper,
-ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
+The simulation is the match scene's world (game.physics.scene_world.compose_world: net, flags,
+keeper, ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
 frame's flags waved by a formula.
 """
 
@@ -79,12 +79,12 @@ def _physics_simulation(frame, preset: str):
     from game.content import load_content
     from game.frame import BodyView, ClothView
     from game.physics import KeeperSpec, Shot
-    from game.physics.scene import compose_world
-    from game.scenes import default_scenes
+    from game.physics.scene_world import compose_world
+    from game.scene_files import default_scenes
     from game.states.backdrop import watch
-    from game.states.scene import body_look
+    from game.states.pitch import body_look
 
-    # the bodies as a match draws them (game.states.scene.side_look): the shipped characters'
+    # the bodies as a match draws them (game.states.pitch.side_look): the shipped characters'
     # looks, their glTF models (data/models/*.glb) included, the keeper with his own numbers
     characters = load_content().characters
     keeper_char, kicker_char = characters[KEEPER], characters[KICKER]

@@ -11,13 +11,13 @@ docs/ARCHITECTURE.md; model and numbers: docs/PHYSICS.md; scenes and sleeping: d
 from typing import TYPE_CHECKING, Any
 
 # name -> the module it comes from: imported on first use, so that importing a light module of
-# the package (constants, presets, scene) imports no numba (issue 19: the title menu's modules
+# the package (constants, presets, scene_world) imports no numba (issue 19: the title menu's modules
 # import them on the main thread while a thread loads the kernels). Each module with cached
 # kernels clears a stale cache itself before its first kernel runs (kernel_cache.ensure_fresh).
 _EXPORTS = {
     "Cloth": "cloth", "FRAME_DT": "constants", "KeeperSpec": "keeper", "PRESETS": "presets",
     "PhysicsPreset": "presets", "get_preset": "presets", "Event": "world",
-    "MatchWorld": "world", "Outcome": "world", "Shot": "world",
+    "MatchWorld": "world", "Outcome": "referee", "Shot": "world",
 }
 
 if TYPE_CHECKING:
@@ -25,7 +25,8 @@ if TYPE_CHECKING:
     from game.physics.constants import FRAME_DT
     from game.physics.keeper import KeeperSpec
     from game.physics.presets import PRESETS, PhysicsPreset, get_preset
-    from game.physics.world import Event, MatchWorld, Outcome, Shot
+    from game.physics.referee import Outcome
+    from game.physics.world import Event, MatchWorld, Shot
 
 
 def __getattr__(name: str) -> Any:

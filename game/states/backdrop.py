@@ -1,23 +1,28 @@
 """What a screen simulates, from its scene file: the backdrop world of menus, the match's camera.
 
 A screen that is not the match (title menu, character select, results) gets a `Backdrop`: the
-physics world its scene declares (data/scenes/NAME.yaml via game.scenes), stepped once per fixed
-step, with its cloths handed to the frame and the crowd's own animation clock advanced only when
-the scene animates the crowd. A screen whose scene declares no physics builds no world at all.
+physics world its scene declares (data/scenes/NAME.yaml via game.scene_files), stepped once per
+fixed step, with its cloths handed to the frame and the crowd's own animation clock advanced only
+when the scene animates the crowd. A screen whose scene declares no physics builds no world at all.
 `watch(world, camera, app)` tells a world which camera draws it this frame, so cloths out of view
 are culled (game.physics.sleep).
 """
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from game.frame import Camera, ClothView, Frame
-from game.scenes import default_scenes
+from game.scene_files import default_scenes
 from game.timestep import FRAME_DT
+
+if TYPE_CHECKING:
+    from game.states.host import StateHost
 
 BACKDROP_CAMERA = Camera(eye=(-9.0, 1.6, 6.0), target=(-6.0, 1.4, 0.0), fov_y_deg=40.0)
 
 
-def aspect_of(app) -> float:
+def aspect_of(app: StateHost) -> float:
     """The window's width / height (16:9 when the settings do not say)."""
     try:
         return float(app.settings["window.width"]) / float(app.settings["window.height"])
@@ -25,7 +30,7 @@ def aspect_of(app) -> float:
         return 16.0 / 9.0
 
 
-def watch(world, camera: Camera, app=None) -> None:
+def watch(world, camera: Camera, app: StateHost | None = None) -> None:
     """Give the world the camera that draws it (plain numbers), for culling."""
     schedule = getattr(world, "schedule", None)
     if schedule is None:
@@ -53,7 +58,7 @@ class Backdrop:
         self.crowd_time = 0.0  # the crowd's animation clock: runs only if the scene animates it
         self.crowd_steps = 0
         if build and self.effects.has_physics:
-            from game.physics.scene import compose_world
+            from game.physics.scene_world import compose_world
 
             self.world = compose_world(self.effects, preset=preset, seed=seed)
 
@@ -62,7 +67,7 @@ class Backdrop:
         self.crowd_time, self.crowd_steps = before.crowd_time, before.crowd_steps
         return self
 
-    def step(self, app=None) -> None:
+    def step(self, app: StateHost | None = None) -> None:
         """One fixed step of whatever the scene declares (nothing else)."""
         if self.world is not None:
             watch(self.world, self.camera, app)
@@ -74,12 +79,12 @@ class Backdrop:
     def cloth_views(self, textures: tuple[str, str] | None = None) -> list[ClothView]:
         """The backdrop's cloths as views of the physics arrays (none without a world).
 
-        textures: the two flags' pictures (game.states.scene.flag_textures); default flags
+        textures: the two flags' pictures (game.states.pitch.flag_textures); default flags
         when the screen has no keepers to fly them for.
         """
         if self.world is None:
             return []
-        from game.states.scene import DEFAULT_FLAG, cloth_views
+        from game.states.pitch import DEFAULT_FLAG, cloth_views
 
         return cloth_views(self.world, textures or (DEFAULT_FLAG, DEFAULT_FLAG))
 

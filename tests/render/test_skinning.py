@@ -27,7 +27,7 @@ from game.render.skinning import (
     part_sizes,
     skin,
 )
-from game.states.scene import body_look
+from game.states.pitch import body_look
 
 DT = 1.0 / 60.0
 
