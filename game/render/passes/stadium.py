@@ -168,15 +168,8 @@ class StadiumPass:
         self._background = (int(fbo), w, h)
         self._background_buffers = [int(colour), int(depth)]
 
-    def _copy_background(self, target: int, w: int, h: int) -> None:
-        """Start the frame from the still camera's picture: its colours and its depths."""
-        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
-        GL.glViewport(0, 0, w, h)
-        GL.glDisable(GL.GL_BLEND)
-        GL.glEnable(GL.GL_DEPTH_TEST)
-        GL.glDepthFunc(GL.GL_ALWAYS)  # depth writes need the test on; this one always passes
-        GL.glDepthMask(GL.GL_TRUE)
-        prog = self.p_background
+    def _use_picture(self, prog) -> None:
+        """`prog` in use with the still camera's picture bound: colours on unit 0, depths on 1."""
         GL.glUseProgram(prog.id)
         GL.glUniform1i(prog.u["u_colour"], 0)
         GL.glUniform1i(prog.u["u_depth"], 1)
@@ -185,6 +178,16 @@ class StadiumPass:
         GL.glBindTexture(GL.GL_TEXTURE_2D, depth)
         GL.glActiveTexture(GL.GL_TEXTURE0)
         GL.glBindTexture(GL.GL_TEXTURE_2D, colour)
+
+    def _copy_background(self, target: int, w: int, h: int) -> None:
+        """Start the frame from the still camera's picture: its colours and its depths."""
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+        GL.glViewport(0, 0, w, h)
+        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_ALWAYS)  # depth writes need the test on; this one always passes
+        GL.glDepthMask(GL.GL_TRUE)
+        self._use_picture(self.p_background)
         GL.glBindVertexArray(self.sky_vao)
         self.counter.arrays("background", GL.GL_TRIANGLES, 0, 3)
         self.counter.background_copies += 1
@@ -208,15 +211,7 @@ class StadiumPass:
         GL.glStencilMask(0xFF)
         GL.glStencilFunc(GL.GL_ALWAYS, 0, 0xFF)
         GL.glStencilOp(GL.GL_REPLACE, GL.GL_REPLACE, GL.GL_REPLACE)
-        prog = self.p_restore
-        GL.glUseProgram(prog.id)
-        GL.glUniform1i(prog.u["u_colour"], 0)
-        GL.glUniform1i(prog.u["u_depth"], 1)
-        colour, depth = self._background_buffers
-        GL.glActiveTexture(GL.GL_TEXTURE1)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, depth)
-        GL.glActiveTexture(GL.GL_TEXTURE0)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, colour)
+        self._use_picture(self.p_restore)
         GL.glBindVertexArray(self.rects_vao)
         self.counter.arrays("background", GL.GL_TRIANGLES, 0, 6 * len(r))
         self.counter.background_copies += 1
