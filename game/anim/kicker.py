@@ -23,17 +23,25 @@ STRIDE = KICK_START / STRIDES  # run_up of one stride (two steps)
 SWING = 1.0 - KICK_START  # run_up from the plant to the contact
 FOLLOW_END = 1.4  # run_up at the end of the follow-through
 
-# one stride, the right leg forward at a quarter; ends as it starts, so it loops
-RUN_UP = Clip("run_up", (("stride", STRIDE),), (
-    key("stride", 0.0, thigh_r=0.0, knee_r=0.3, thigh_l=0.0, knee_l=1.2, lean=0.18, bob=0.0,
-        arm_r=0.0, arm_l=0.0),
-    key("stride", 0.25, thigh_r=0.55, knee_r=0.3, thigh_l=-0.55, knee_l=0.3, bob=0.03,
-        arm_r=-0.6, arm_l=0.6),
-    key("stride", 0.5, thigh_r=0.0, knee_r=1.2, thigh_l=0.0, knee_l=0.3, bob=0.0, arm_r=0.0,
-        arm_l=0.0),
-    key("stride", 0.75, thigh_r=-0.55, knee_r=0.3, thigh_l=0.55, knee_l=0.3, bob=0.03,
-        arm_r=0.6, arm_l=-0.6),
-), loop=True)
+def _gait(name: str, thigh: float, bent: float, knee: float, lean: float, bob: float,
+          arm: float) -> Clip:
+    """One looping stride (two steps), the right leg forward at a quarter: each thigh swings
+    `thigh` rad either way, the leg passing under him bends to `bent`, the other holds `knee`;
+    he bobs `bob` m at mid-step and his arms swing `arm` rad against his legs."""
+    return Clip(name, (("stride", STRIDE),), (
+        key("stride", 0.0, thigh_r=0.0, knee_r=knee, thigh_l=0.0, knee_l=bent, lean=lean,
+            bob=0.0, arm_r=0.0, arm_l=0.0),
+        key("stride", 0.25, thigh_r=thigh, knee_r=knee, thigh_l=-thigh, knee_l=knee, bob=bob,
+            arm_r=-arm, arm_l=arm),
+        key("stride", 0.5, thigh_r=0.0, knee_r=bent, thigh_l=0.0, knee_l=knee, bob=0.0,
+            arm_r=0.0, arm_l=0.0),
+        key("stride", 0.75, thigh_r=-thigh, knee_r=knee, thigh_l=thigh, knee_l=knee, bob=bob,
+            arm_r=arm, arm_l=-arm),
+    ), loop=True)
+
+
+# the run-up's stride; ends as it starts, so it loops
+RUN_UP = _gait("run_up", thigh=0.55, bent=1.2, knee=0.3, lean=0.18, bob=0.03, arm=0.6)
 
 # the plant and the swing: it starts where a stride starts and ends at the contact
 STRIKE = Clip("strike", (("back", 0.55 * SWING), ("through", 0.45 * SWING)), (
@@ -53,16 +61,7 @@ FOLLOW_THROUGH = Clip("follow_through", (("swing", 0.22), ("hold", FOLLOW_END - 
 ))
 
 # a jog off the pitch: shorter strides, upright
-WALK_AWAY = Clip("walk_away", (("stride", STRIDE),), (
-    key("stride", 0.0, thigh_r=0.0, knee_r=0.25, thigh_l=0.0, knee_l=0.8, lean=0.08, bob=0.0,
-        arm_r=0.0, arm_l=0.0),
-    key("stride", 0.25, thigh_r=0.35, knee_r=0.25, thigh_l=-0.35, knee_l=0.25, bob=0.02,
-        arm_r=-0.4, arm_l=0.4),
-    key("stride", 0.5, thigh_r=0.0, knee_r=0.8, thigh_l=0.0, knee_l=0.25, bob=0.0, arm_r=0.0,
-        arm_l=0.0),
-    key("stride", 0.75, thigh_r=-0.35, knee_r=0.25, thigh_l=0.35, knee_l=0.25, bob=0.02,
-        arm_r=0.4, arm_l=-0.4),
-), loop=True)
+WALK_AWAY = _gait("walk_away", thigh=0.35, bent=0.8, knee=0.25, lean=0.08, bob=0.02, arm=0.4)
 
 STAND = Clip("stand", (("still", 1.0),), (
     key("still", 0.0, knee_r=0.05, knee_l=0.05),
