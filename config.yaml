@@ -17,17 +17,19 @@ audio:
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
 #   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.82 ms a frame in game.bench
 #     physics at load 5, 0.84x the kernels before issue 19's vectorised Provot search in the same
-#     minutes: about 0.72 ms when quiet); the 30 m/s ball stops 0.31 m short of the reference's
-#     depth and the net bulges 0.28 m less
+#     minutes: about 0.72 ms when quiet) and the least accurate: the 30 m/s ball stops shortest of
+#     the reference's depth and the net bulges least (depth and bulge errors: docs/ACCURACY.md,
+#     Presets)
 #   medium: 4 substeps x 8 rounds, 6 x 4 flag cells (0.89-1.04 ms a frame in game.bench physics at
 #     load 4-5, 0.85x the 1.00-1.32 ms of the kernels before issue 19's vectorised Provot search
 #     in the same minutes: about 0.86 ms when quiet): the coarser flags pay for the rounds; fewer
-#     rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot
-#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge
-#     within 0.013 m of the reference (about its own uncertainty), about 6x medium's time
-#     (game.bench physics at load 5.6: 12.8 ms a frame, CPU 5.4 ms, against 14.8 and 5.9 ms for
-#     the kernels before issue 19's vectorised Provot search in the same minutes; about 5.5 ms
-#     when quiet)
+#     rounds, or stopping them at 0.25% over-stretch, fail the 0.5 m bulge of a 30 m/s shot (depth
+#     and bulge errors: docs/ACCURACY.md, Presets)
+#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 is the closest of the three
+#     to the reference in depth and bulge (depth and bulge errors: docs/ACCURACY.md, Presets),
+#     about 6x medium's time (game.bench physics at load 5.6: 12.8 ms a frame, CPU 5.4 ms, against
+#     14.8 and 5.9 ms for the kernels before issue 19's vectorised Provot search in the same
+#     minutes; about 5.5 ms when quiet)
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 

@@ -377,10 +377,23 @@ LADDER_NOTES = {
         "with dt; not found in this work), so this shot's depth is known to about its last gap. "
         "The back-net shot, whose deepest point is the impact, settles."),
     "flag_gust": (
-        "Not investigated in the ladder work (suspected, not measured): a flag fluttering in a "
-        "gust is chaotic in detail, so the node-by-node distance at fixed times may never "
-        "converge while the flag's mean shape and flutter amplitude do; this ladder passed the "
-        "rule in the run before only by its last gap, and does not now."),
+        "What the flag's ladder measures: the node-by-node path over the flag's first second "
+        "(scenarios.Scenario.predictable), not over the whole run. A flag's flutter in a gust is "
+        "chaotic: measured in issue 15 over 8 s at 16, 32, 64, 128, 256 and 512 substeps x 16, "
+        "the gap between neighbouring rungs in 0.5 s windows halves with each doubling up to "
+        "1 s (0-0.5 s: 3.7, 1.8, 0.9, 0.5, 0.2 mm; 0.5-1 s: 10.6, 5.0, 2.5, 1.4, 0.9 mm), slows "
+        "down in 1-1.5 s (25, 13, 7.6, 4.9, 3.5 mm) and from 2 s on stays at 0.05-0.17 m at "
+        "every time step, the size of the flutter itself (its RMS about the mean shape is "
+        "0.11-0.12 m): a time-step change grows exponentially until the rungs are two "
+        "different flutters. Over the whole run the pointwise gaps (0.035, 0.022, 0.022, "
+        "0.030 m at 16-256 in the report before this one) measured that, not a time-step "
+        "error. The flutter's statistics were tried too and do not settle within a run's "
+        "length: the time-averaged shape and the RMS flutter amplitude over 1-8 s differ "
+        "between rungs by 5-13 mm with no trend from 16 to 512 substeps (flutter RMS 0.112, "
+        "0.121, 0.115, 0.118, 0.111, 0.107 m), which is a 7 s window's sampling noise, not "
+        "the time step. Up to 1 s the path is a convergent quantity and is what this ladder "
+        "and the flag's errors below measure; the max strain and the timings are still over "
+        "the whole run."),
 }
 MESH_NOTE = (
     "The mesh rungs run at the same substeps; a finer mesh has a shorter stability bound "
@@ -388,18 +401,45 @@ MESH_NOTE = (
     "in time at this many substeps was not measured (a rung there costs seconds a frame on "
     "this machine). So the mesh error below is an estimate from a ladder that does not settle.")
 STALLED = 0.8  # a last gap above this share of the one before it has stopped falling
+# a ladder whose last two gaps are both under this share of its cloth's mesh spacing has
+# settled, whatever their order: the mesh resolves a node's place to no better than a share
+# of h (the 0.12 m mesh against the finest misses the bulge by centimetres), so time steps
+# that agree to 1% of h agree for every use the report makes of them
+SETTLE_SHARE = 0.01
 
 
-def settles(rows: list[dict], key: str) -> bool:
-    """The ladder's last gap (top two rungs) is smaller than every gap below it."""
+def settle_tolerance(name: str, base: PhysicsPreset = BASE) -> float:
+    """The absolute floor under which a ladder's gaps count as settled (m): SETTLE_SHARE of
+    the spacing of the cloth the scenario measures (the net's, or the flag's cells)."""
+    scenario = S.SCENARIOS[name]
+    if scenario.net:
+        spacing = base.net_spacing
+    else:
+        spacing = min(base.flag_size[0] / base.flag_cells[0],
+                      base.flag_size[1] / base.flag_cells[1])
+    return SETTLE_SHARE * spacing
+
+
+def settles(rows: list[dict], key: str, tolerance: float = 0.0) -> bool:
+    """The ladder settles when its last gap (top two rungs) is smaller than every gap below it
+    (still falling), or when its last two gaps are both under `tolerance` (converged below
+    what the mesh resolves: gaps that small may come in any order, rounding and the solver's
+    own early stops decide it)."""
     steps = [r["step"][key] for r in rows[:-1]]
-    return len(steps) >= 2 and all(steps[-1] < s for s in steps[:-1])
+    if len(steps) < 2:
+        return False
+    return (all(steps[-1] < s for s in steps[:-1])
+            or all(s <= tolerance for s in steps[-2:]))
 
 
-def ladder_verdict(rows: list[dict], key: str, what: str) -> str:
+def ladder_verdict(rows: list[dict], key: str, what: str, tolerance: float = 0.0) -> str:
     steps = ", ".join(fmt(r["step"][key]) for r in rows[:-1])
-    if settles(rows, key):
-        gaps = [r["step"][key] for r in rows[:-1]]
+    gaps = [r["step"][key] for r in rows[:-1]]
+    if len(gaps) >= 2 and all(g <= tolerance for g in gaps[-2:]):
+        return (f"{what} settles: yes, below the tolerance (gaps up the ladder {steps} m; the "
+                f"last two are under {fmt(tolerance)} m, {SETTLE_SHARE:.0%} of the mesh "
+                "spacing, so their order says nothing).")
+    if settles(rows, key, tolerance):
         ratio = gaps[-1] / gaps[-2] if gaps[-2] > 0 else 0.0
         if ratio > STALLED:  # smaller than every gap before, but hardly smaller than the last
             return (f"{what} settles: yes by the rule, barely (gaps up the ladder {steps} m): "
@@ -484,7 +524,9 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         "**Errors.** For the shots: how deep the ball went behind the line and the net's bulge "
         "(largest node displacement from rest), against the reference (the ball's later path "
         "in the net is chaotic and does not converge); for the net and flag the RMS distance "
-        "between a node's displacement and the reference's nearest node's, every 0.1 s; for "
+        "between a node's displacement and the reference's nearest node's, every 0.1 s (the "
+        "flag's over its first second, where its chaotic flutter is still predictable: see "
+        "flag_gust below); for "
         "the spring the largest error against its exact solution. `strain > 1.1`: the largest "
         "structural or shear strain beyond Provot's limit over the run; `energy drift`: "
         "(E_end - E_0) / E_0 of the undamped spring (XPBD's is backward Euler's "
@@ -500,8 +542,17 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         "Each rung's error against the top rung, and against the next rung up (what one more "
         "doubling still changes): when that falls rung by rung the ladder settles, and the "
         "last gap is the reference's own uncertainty, drawn as the dotted grey line on the "
-        "work-precision plot (errors below it are not resolved). `settles` says whether the "
-        "last gap is smaller than every gap before it; where it is not, the report says so.",
+        "work-precision plot (errors below it are not resolved). One rule for every ladder "
+        "(time and mesh, both solvers): it settles when its last gap is smaller than every gap "
+        "before it (still falling), or when its last two gaps are both under "
+        f"{SETTLE_SHARE:.0%} of the measured cloth's mesh spacing "
+        f"({fmt(SETTLE_SHARE * BASE.net_spacing)} m on the net, "
+        f"{fmt(settle_tolerance('flag_gust'))} m on the flag). Below that floor the gaps are "
+        "rounding and the solvers' own stopping, "
+        "and may come in any order, while the mesh itself resolves a node's place to no better "
+        "than centimetres (the mesh error below); two gaps are asked for, so that one rung "
+        "that happens to land near its neighbour does not pass. Where a ladder does not "
+        "settle, the report says so.",
     ]
     for name, sc in results["scenarios"].items():
         if not sc["ladder"]:
@@ -510,18 +561,19 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         lines += ["", f"**{name}** ({sc['title']}): reference uncertainty "
                   f"{fmt(sc['reference_uncertainty'])} ({key}).", ""]
         lines += ladder_table(sc["ladder"], key, "substeps", "springs")
-        lines += ["", ladder_verdict(sc["ladder"], key, "The springs' time ladder")]
+        tol = settle_tolerance(name)
+        lines += ["", ladder_verdict(sc["ladder"], key, "The springs' time ladder", tol)]
         if name in LADDER_NOTES:
             lines += ["", LADDER_NOTES[name]]
         if sc["xpbd_ladder"]:
             lines += [""] + ladder_table(sc["xpbd_ladder"], key, "substeps", "xpbd")
-            lines += ["", ladder_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder")]
+            lines += ["", ladder_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder", tol)]
         if sc["mesh_ladder"]:
             lines += ["", f"Mesh ladder at {mref.substeps} x {mref.iterations}, each against "
                       f"the {mref.net_spacing:g} m mesh:", ""]
             lines += ladder_table(sc["mesh_ladder"], key, "spacing", "springs")
-            lines += ["", ladder_verdict(sc["mesh_ladder"], key, "The mesh ladder")]
-            if not settles(sc["mesh_ladder"], key):
+            lines += ["", ladder_verdict(sc["mesh_ladder"], key, "The mesh ladder", tol)]
+            if not settles(sc["mesh_ladder"], key, tol):
                 lines += ["", MESH_NOTE]
     lines += agreement_lines(results)
     lines += ["", "## Presets (game/physics/presets.py)", "",

@@ -48,6 +48,8 @@ class Scenario:
     net: bool = True
     flags: int = 0
     error_key: str = "cloth_rms_m"  # the error drawn on the work-precision plot
+    # s: the cloth's node-by-node path is compared up to here (its predictable horizon)
+    predictable: float = math.inf
 
 
 SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
@@ -60,8 +62,12 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
              shot=Shot(40.0, 3.2, 2.1), error_key="ball_depth_error_m"),
     Scenario("net_wind", "net at rest in a steady 10 m/s wind", 1.0, 0.6,
              wind=(0.0, 0.0, -10.0)),
+    # a flag's flutter is chaotic: two time steps' flags part exponentially, and from about
+    # 2 s their node-by-node gap is the flutter's own size at every time step (16-512
+    # substeps, issue 15), while up to 1 s it falls at first order; so the path is compared
+    # over its first second, where it is predictable (docs/ACCURACY.md, flag_gust)
     Scenario("flag_gust", "flag in a gusting 8 m/s wind", 2.0, 0.6, wind=(-8.0, 0.0, 0.0),
-             gust=0.6, net=False, flags=1),
+             gust=0.6, net=False, flags=1, predictable=1.0),
     Scenario("spring", "a mass on a spring (exact solution)", 1.0, 0.4, net=False,
              error_key="spring_error_m"),
 )}
@@ -314,7 +320,9 @@ def nearest_rest(rest: np.ndarray, reference_rest: np.ndarray) -> np.ndarray:
 
 
 def compare(run: Run, reference: Run, tau: float = 0.10) -> dict[str, float | bool]:
-    """Errors of `run` against `reference` in physical units (NaN where they do not apply)."""
+    """Errors of `run` against `reference` in physical units (NaN where they do not apply).
+
+    The cloth's RMS is over the samples up to the scenario's predictable horizon."""
     errors: dict[str, float | bool] = {
         "ms_per_frame": run.ms_per_frame,
         "substeps_mean": run.substeps_mean,
@@ -335,6 +343,9 @@ def compare(run: Run, reference: Run, tau: float = 0.10) -> dict[str, float | bo
     if run.samples and reference.samples and run.finite:
         match = nearest_rest(run.rest, reference.rest)
         count = min(len(run.samples), len(reference.samples))
+        horizon = SCENARIOS[run.scenario].predictable
+        if math.isfinite(horizon):
+            count = min(count, max(1, round(horizon / (SAMPLE_EVERY * FRAME_DT))))
         sq = [((run.samples[k] - reference.samples[k][match]) ** 2).sum(axis=1).mean()
               for k in range(count)]
         errors["cloth_rms_m"] = float(math.sqrt(sum(sq) / count))

@@ -105,11 +105,12 @@ class PhysicsPreset:
 
 
 # Chosen from the work-precision front in docs/ACCURACY.md (`python -m game.bench accuracy`),
-# issue 15: errors are on the 30 m/s shot into the back net against the converged reference
-# (springs, 256 substeps x 16 rounds: ball 1.990 m behind the line, net bulge 0.537 m); costs
-# are `python -m game.bench physics` figures, estimated from CPU minima of the bench's kicks run
-# back to back with the old medium (4 x 8 rounds at tolerance 0.1%, 12 x 8 flags), which
-# measured 1.18-1.21 ms. `why` is shown there and in config.yaml's comment. All keep the
+# issue 15, on the 30 m/s shot into the back net against the converged reference. The errors
+# each preset makes there are written in one place only: the report's Presets table (columns
+# "depth error" and "bulge error", beside each `why`), measured by the run that wrote it; the
+# `why` texts say where a preset sits and why, not those numbers, so they cannot go stale when
+# the report is regenerated. Costs are `python -m game.bench physics` figures, with the load
+# they were measured at. `why` is shown in the report and in config.yaml's comment. All keep the
 # regulation 0.12 m net (issue 3): with the springs, at 0.18 m and coarser a 40 m/s shot went
 # through it. Below 4 x 1 nothing is cheaper: the net's stability bound runs 4.4 substeps a
 # frame whatever is asked, and the net is about 80% of a frame. The default needs its 8 rounds
@@ -117,24 +118,26 @@ class PhysicsPreset:
 # of 0.5 m, and at 2 rolled back out over the line); it pays for them with coarser flags. Stopping
 # the rounds at 0.25% over-stretch instead of 0.1% was cheaper still, but XPBD stops its passes
 # by the same number and then bulged the net 0.475 m (under 0.5 m), so the default keeps 0.1%.
+ERRORS_AT = "depth and bulge errors: docs/ACCURACY.md, Presets"
 PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(6, 4), flag_iterations=2,
         why="4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.82 ms a frame in "
             "game.bench physics at load 5, 0.84x the kernels before issue 19's vectorised "
-            "Provot search in the same minutes: about 0.72 ms when quiet); the 30 m/s ball "
-            "stops 0.31 m short of the reference's depth and the net bulges 0.28 m less"),
+            "Provot search in the same minutes: about 0.72 ms when quiet) and the least "
+            "accurate: the 30 m/s ball stops shortest of the reference's depth and the net "
+            f"bulges least ({ERRORS_AT})"),
     "medium": PhysicsPreset(
         name="medium", iterations=8, flag_cells=(6, 4), flag_iterations=2,
         why="4 substeps x 8 rounds, 6 x 4 flag cells (0.89-1.04 ms a frame in game.bench "
             "physics at load 4-5, 0.85x the 1.00-1.32 ms of the kernels before issue 19's "
             "vectorised Provot search in the same minutes: about 0.86 ms when quiet): the "
             "coarser flags pay for the rounds; fewer rounds, or stopping them at 0.25% "
-            "over-stretch, fail the 0.5 m bulge of a 30 m/s shot"),
+            f"over-stretch, fail the 0.5 m bulge of a 30 m/s shot ({ERRORS_AT})"),
     "high": PhysicsPreset(
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
-        why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 brings depth and bulge "
-            "within 0.013 m of the reference (about its own uncertainty), about 6x medium's "
+        why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 is the closest of the "
+            f"three to the reference in depth and bulge ({ERRORS_AT}), about 6x medium's "
             "time (game.bench physics at load 5.6: 12.8 ms a frame, CPU 5.4 ms, against 14.8 "
             "and 5.9 ms for the kernels before issue 19's vectorised Provot search in the same "
             "minutes; about 5.5 ms when quiet)"),

@@ -63,3 +63,20 @@ def test_a_ladder_settles_only_when_its_last_gap_is_the_smallest_and_says_when_i
     rows, key = _rows([0.118, 0.0989, 0.00353, 0.0234])  # the old corner shot's ladder
     assert not A.settles(rows, key)
     assert "**no**" in A.ladder_verdict(rows, key, "L")
+
+
+def test_a_ladder_converged_below_the_tolerance_settles_in_any_order_and_one_small_gap_does_not():
+    tol = A.settle_tolerance("back_net_30")
+    assert tol == A.SETTLE_SHARE * A.BASE.net_spacing  # 1.2 mm on the 0.12 m net
+    assert A.settle_tolerance("flag_gust") == A.SETTLE_SHARE * 0.075  # the flag's 0.9 / 12 cells
+    rows, key = _rows([0.0143, 0.0000427, 0.000263])  # XPBD's: flat from 32 substeps up
+    assert not A.settles(rows, key)  # the order alone says no
+    assert A.settles(rows, key, tol)
+    assert "below the tolerance" in A.ladder_verdict(rows, key, "L", tol)
+    rows, key = _rows([0.0143, 0.0000427, 0.0021])  # the last gap over the floor: no
+    assert not A.settles(rows, key, tol)
+    assert "**no**" in A.ladder_verdict(rows, key, "L", tol)
+    rows, key = _rows([0.0517, 0.0005, 0.0238])  # one small gap is not two
+    assert not A.settles(rows, key, tol)
+    rows, key = _rows([0.0517, 0.0515, 0.0241, 0.0238])  # above the floor: the order decides
+    assert "barely" in A.ladder_verdict(rows, key, "L", tol)
