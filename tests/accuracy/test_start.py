@@ -80,3 +80,18 @@ def test_a_ladder_converged_below_the_tolerance_settles_in_any_order_and_one_sma
     assert not A.settles(rows, key, tol)
     rows, key = _rows([0.0517, 0.0515, 0.0241, 0.0238])  # above the floor: the order decides
     assert "barely" in A.ladder_verdict(rows, key, "L", tol)
+
+
+def test_the_flag_is_compared_over_its_predictable_first_second_and_the_net_over_the_whole_run():
+    rest = np.zeros((4, 3))
+    same = [np.full((4, 3), 0.01 * k) for k in range(20)]  # 2 s of samples, every 0.1 s
+    later = [s + (0.5 if k >= 10 else 0.0) for k, s in enumerate(same)]  # apart after 1 s
+    for name, expected in (("flag_gust", 0.0), ("net_wind", None)):
+        a = S.Run(name, 1.0, 120, 4.0, rest=rest, samples=same)
+        b = S.Run(name, 1.0, 120, 4.0, rest=rest, samples=later)
+        rms = S.compare(a, b)["cloth_rms_m"]
+        if expected is None:
+            assert rms > 0.3  # the net in wind is deterministic: its whole run counts
+        else:
+            assert rms == expected
+    assert S.SCENARIOS["flag_gust"].predictable == 1.0
