@@ -971,30 +971,12 @@ def contact_impulse(bx, by, bz, vx, vy, vz, nx, ny, nz, w, w_ball, mu):
     return bx, by, bz, vx, vy, vz, lost
 
 
-@njit(cache=True, inline="always")
-def contact_skin(prm, bx, by, bz, vx, vy, vz, nx, ny, nz, dt):
-    """How far outside the ball's surface the contact puts a mass: the seed's gap delta, but
-    no more than the ball's approach to the mass in one substep, max(0, (b - v) . n) dt.
-
-    A fixed gap, pushed in every round, is pulled back by the next constraint pass, whose
-    velocity correction turns it into delta / dt toward the ball, and the next round's impulse
-    hands that to the ball: it sprang back out of a taut net faster the smaller the time step
-    (0.8, 2.6, 5.9 m/s at 64, 128, 256 substeps; docs/ACCURACY.md, top_corner_40). Bounded by
-    the approach, the gap is delta for any fast ball at the game's time steps and vanishes for
-    a mass the ball no longer moves into. The springs' contact (net_ball_collide) uses it;
-    XPBD's (xpbd.net_ball_collide_positions) keeps delta: its ladder was flat with it (1.983 m
-    deep at 32-128 substeps), and with this bound its medium 30 m/s shot bulged 0.42 m."""
-    approach = (bx - vx) * nx + (by - vy) * ny + (bz - vz) * nz
-    return min(prm[P_DELTA], max(0.0, approach) * dt)
-
-
 @njit(cache=True)
-def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats, dt):
+def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
     """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
     ball, along the normal n from the ball's centre to the mass,
 
-        overlap  p = r + skin - d (contact_skin: delta, bounded by the approach in one substep
-                 dt), split by inverse mass: the mass moves w / (w + W) p along n,
+        overlap  p = r + delta - d, split by inverse mass: the mass moves w / (w + W) p along n,
                  the ball W / (w + W) p against it (W = 1 / M; positions only, no momentum);
         impulse  j = max(0, (v_ball - v_i) . n) / (w + W): v_i += w j n, v_ball -= W j n,
 
@@ -1008,6 +990,7 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats, dt):
     Only masses with index in [lo, hi) are looked at. Returns how many masses were inside.
     """
     r = prm[P_RADIUS]
+    gap = r + prm[P_DELTA]
     w_ball = 1.0 / prm[P_MASS]
     r2 = r * r
     pushed = 0
@@ -1033,9 +1016,7 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats, dt):
             nz = dz / d
         else:
             nx, ny, nz = unit_or(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], 0.0, 0.0, -1.0)
-        skin = contact_skin(prm, ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0],
-                            vel[i, 1], vel[i, 2], nx, ny, nz, dt)
-        share = (r + skin - d) / (w + w_ball)
+        share = (gap - d) / (w + w_ball)
         pos[i, 0] += w * share * nx
         pos[i, 1] += w * share * ny
         pos[i, 2] += w * share * nz
@@ -1350,11 +1331,10 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
     residual = 0.0
     n = pos.shape[0]
     e = energy
-    dt = 1.0 / inv_dt
     for _it in range(int(prm[P_ITERATIONS])):
         pushed = 0
         if near:
-            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats, dt)
+            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats)
             if pushed > 0:
                 touching = True
             if ledger:

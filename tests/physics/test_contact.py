@@ -58,8 +58,7 @@ def test_one_contact_pass_keeps_momentum_and_books_the_energy_it_takes():
     stats = np.zeros(K.N_STATS)
     p0 = momentum(ball, mass, vel)
     e0 = kinetic(ball, mass, vel)
-    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n, stats,
-                                1.0 / 240.0)
+    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n, stats)
     assert pushed == n
     p1 = momentum(ball, mass, vel)
     e1 = kinetic(ball, mass, vel)
@@ -68,10 +67,9 @@ def test_one_contact_pass_keeps_momentum_and_books_the_energy_it_takes():
     assert e0 - e1 == pytest.approx(stats[K.S_E_CONTACT], rel=1e-9)
     # the ball gave momentum to the masses it hit: it slowed, they sped up along its way
     assert ball[K.B_VEL + 2] > -28.0
-    # every mass left the ball (most of each overlap goes to the light mass): onto its surface,
-    # or beyond it by the skin where the ball moved into it (kernels.contact_skin)
+    # every mass left the ball (most of each overlap goes to the light mass)
     centre = ball[K.B_POS:K.B_POS + 3]
-    assert (np.linalg.norm(pos - centre, axis=1) >= BALL_RADIUS * (1.0 - 1e-12)).all()
+    assert (np.linalg.norm(pos - centre, axis=1) > BALL_RADIUS).all()
 
 
 def free_patch_world(speed: float):
@@ -189,19 +187,3 @@ def test_the_energy_ledger_of_the_30_mps_shot_adds_up_to_the_balls_loss(shot_30)
     assert energy["dissipated_constraint"] > 0.0
     assert energy["net_kinetic_elastic_peak"] > 0.0
     assert energy["from_time"] < energy["peak_time"]
-
-
-def test_the_contact_gap_is_bounded_by_the_balls_approach_in_one_substep():
-    """The gap a contact puts a mass outside the ball is delta for a fast approach and shrinks
-    with it: a fixed gap, pulled back by Provot's velocity correction, became delta / dt of
-    speed toward the ball every round (the ball sprang back faster the finer the time step)."""
-    prm = contact_params()
-    n = (0.0, 0.0, -1.0)  # from the ball toward the mass
-    fast = K.contact_skin(prm, 0.0, 0.0, -28.0, 0.0, 0.0, 0.0, *n, 1.0 / 240.0)
-    assert fast == 0.004
-    slow = K.contact_skin(prm, 0.0, 0.0, -0.5, 0.0, 0.0, -0.1, *n, 1.0 / 240.0)
-    assert slow == pytest.approx(0.4 / 240.0)
-    assert K.contact_skin(prm, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, *n, 1.0 / 240.0) == 0.0  # leaving
-    # a finer step: the same approach gives a proportionally smaller gap
-    assert K.contact_skin(prm, 0.0, 0.0, -0.5, 0.0, 0.0, -0.1, *n, 1.0 / 960.0) == (
-        pytest.approx(slow / 4))

@@ -152,9 +152,8 @@ def test_the_kernels_fallback_direction_for_a_mass_at_the_centre():
     prm[K.P_RADIUS] = BALL_RADIUS
     prm[K.P_DELTA] = 0.004
     prm[K.P_MASS] = 0.43
-    # a 1/240 s substep: the ball's 5 m/s approach covers more than the 4 mm gap
     pushed = K.net_ball_collide(pos, vel, np.full(1, 500.0), np.full(1, 0.002), ball, prm, 0, 1,
-                                np.zeros(K.N_STATS), 1.0 / 240.0)
+                                np.zeros(K.N_STATS))
     assert pushed == 1
     share = 500.0 / (500.0 + 1.0 / 0.43)  # the mass's share of the overlap, by inverse mass
     assert pos[0] == pytest.approx([0.0, 1.0, -share * (BALL_RADIUS + 0.004)])  # along the motion
