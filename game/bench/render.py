@@ -31,9 +31,9 @@ Reports
   moving camera draws them (stadium, crowd, sky and lamps live), as in a replay.
 A still camera (the match's, behind the kicker) reuses a picture of the stadium, crowd and sky
 drawn once (see game.render.gl); --no-cache draws them every frame instead.
-The simulation is the match scene's world (game.physics.scene_world.compose_world: net, flags,
-keeper, ball, sleeping; a shot every ~2 s in a 3 m/s crosswind), or with --no-physics the sample
-frame's flags waved by a formula.
+The simulation is the match scene's world as a match makes it (game.match.session.make_world:
+net, flags, keeper, ball, sleeping, no diagnostics; a shot every ~2 s in a 3 m/s crosswind),
+or with --no-physics the sample frame's flags waved by a formula.
 """
 
 from __future__ import annotations
@@ -78,9 +78,9 @@ def _physics_simulation(frame, preset: str):
 
     from game.content import load_content
     from game.frame import BodyView, ClothView
-    from game.physics import KeeperSpec, Shot
-    from game.physics.scene_world import compose_world
-    from game.scene_files import default_scenes
+    from game.match.kick import KickSetup
+    from game.match.session import make_world
+    from game.physics import Shot
     from game.states.backdrop import watch
     from game.states.pitch import body_look
 
@@ -88,11 +88,12 @@ def _physics_simulation(frame, preset: str):
     # looks, their glTF models (data/models/*.glb) included, the keeper with his own numbers
     characters = load_content().characters
     keeper_char, kicker_char = characters[KEEPER], characters[KICKER]
-    # the world a match kick gets (game.match.session.make_world): the match scene's parts,
-    # sleeping and culling, here with a 3 m/s crosswind so the cloths stay busy
-    world = compose_world(default_scenes().get("match"), preset=preset,
-                          keeper=KeeperSpec(**keeper_char.keeper_numbers()),
-                          wind=(3.0, 0.0, 0.6), seed=0)
+    # the world a match kick gets, from the match's own factory (game.match.session.make_world:
+    # the match scene's parts, sleeping and culling, no diagnostics), here with a 3 m/s
+    # crosswind so the cloths stay busy
+    world = make_world(KickSetup(index=0, kicker=0, seed=0,
+                                 keeper=keeper_char.keeper_numbers(), wind=(3.0, 0.0, 0.6),
+                                 preset=preset))
     watch(world, frame.camera)  # culling sees what this camera sees, as in a match
     cloths = [ClothView(name="net", positions=world.net.positions,
                         triangles=world.net.triangles)]

@@ -52,14 +52,21 @@ def kick_seed(match_seed: int, index: int) -> int:
 
 
 def make_world(setup: KickSetup, scene: str = "match"):
-    """A kick's world as its scene declares it (data/scenes/, game.scene_files)."""
+    """A kick's world as its scene declares it (data/scenes/, game.scene_files).
+
+    It keeps no diagnostics: a match reads neither the energy ledger nor the strain and
+    penetration maxima (F3's max_strain is measured when asked, MatchWorld.debug_stats), and
+    the ledger alone doubled the physics' CPU in the frames near the net. The motion is the
+    same bit for bit with them on or off (tests/match/test_session.py)."""
     from game.physics.keeper import KeeperSpec
     from game.physics.scene_world import compose_world
     from game.scene_files import default_scenes
 
-    return compose_world(default_scenes().get(scene), preset=setup.preset,
-                         keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
-                         seed=setup.seed)
+    world = compose_world(default_scenes().get(scene), preset=setup.preset,
+                          keeper=KeeperSpec(**setup.keeper), wind=setup.wind,
+                          seed=setup.seed)
+    world.diagnostics = False
+    return world
 
 
 def make_replay_world(setup: KickSetup):

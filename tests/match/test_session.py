@@ -75,3 +75,35 @@ def test_the_keeper_cannot_see_the_aim_before_the_strike():
         seen.append((kick.struck, kick.public_aim))
     assert all(aim is None for struck, aim in seen if not struck)
     assert any(aim is not None for struck, aim in seen if struck)
+
+
+
+def _kick_into_the_net(world) -> tuple[bytes, int]:
+    """The whole state after a shot into the net and 90 frames of it, and how many of those
+    frames kept an energy ledger."""
+    import numpy as np
+
+    from game.physics import Shot
+
+    world.kick(Shot(28.0, 2.4, 1.6, spin=(0.0, 0.0, 0.0)))
+    ledgers = 0
+    for _ in range(90):
+        world.step()
+        ledgers += world.last_ledger is not None
+    state = b"".join(np.ascontiguousarray(a).tobytes() for a in (
+        world.net.positions, world.net.velocities, world.ball_position, world.keeper_capsules))
+    return state, ledgers
+
+
+def test_a_match_world_keeps_no_diagnostics_and_moves_as_one_that_does():
+    from game.match.kick import KickSetup
+    from game.match.session import default_keeper, make_world
+
+    setup = KickSetup(index=0, kicker=0, seed=5, keeper=default_keeper(), wind=(2.0, 0.0, 0.5))
+    game_world = make_world(setup)
+    assert game_world.diagnostics is False
+    measured = make_world(setup)
+    measured.diagnostics = True  # what tools and the physics tests keep: the energy ledger
+    (plain, none), (booked, kept) = _kick_into_the_net(game_world), _kick_into_the_net(measured)
+    assert none == 0 and kept > 0  # the ledger was kept near the net, and only when asked
+    assert plain == booked
