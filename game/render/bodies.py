@@ -72,13 +72,33 @@ def _dress(names: tuple[str, ...], primary, secondary) -> tuple[np.ndarray, list
     return colours.reshape(-1, 3), [i for i, n in enumerate(names) if n.lower() == "head"]
 
 
-def _leg(hip: np.ndarray, thigh: float, knee: float, fwd: np.ndarray, up: np.ndarray,
-         lengths=(0.46, 0.46)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+Vec = tuple[float, float, float]
+
+
+def _add(*terms: tuple[float, Vec]) -> Vec:
+    """sum of weight * vector over the terms, in plain floats: the kicker's pose is a few
+    hundred such sums a frame, and numpy's per-call cost on 3-vectors made it 0.3 ms."""
+    x = y = z = 0.0
+    for k, (vx, vy, vz) in terms:
+        x += k * vx
+        y += k * vy
+        z += k * vz
+    return (x, y, z)
+
+
+def _unit(v: Vec) -> Vec:
+    n = max(math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 1e-9)
+    return (v[0] / n, v[1] / n, v[2] / n)
+
+
+def _leg(hip: Vec, thigh: float, knee: float, fwd: Vec, up: Vec,
+         lengths=(0.46, 0.46)) -> tuple[Vec, Vec, Vec]:
     """Knee and ankle of a leg swung `thigh` radians forward with the knee bent `knee` back."""
-    k = hip + lengths[0] * (-up * math.cos(thigh) + fwd * math.sin(thigh))
+    k = _add((1.0, hip), (-lengths[0] * math.cos(thigh), up), (lengths[0] * math.sin(thigh), fwd))
     shin = thigh - knee
-    a = k + lengths[1] * (-up * math.cos(shin) + fwd * math.sin(shin))
-    return k, a, a + 0.2 * _unit(fwd * math.cos(shin * 0.3) - up * 0.1)
+    a = _add((1.0, k), (-lengths[1] * math.cos(shin), up), (lengths[1] * math.sin(shin), fwd))
+    toe = _unit(_add((math.cos(shin * 0.3), fwd), (-0.1, up)))
+    return k, a, _add((1.0, a), (0.2, toe))
 
 
 KICK_START = kicker_clips.KICK_START  # run_up at which the last stride becomes the kick
@@ -107,10 +127,6 @@ KICKER_PARTS = ("torso", "head", "hair", "pelvis", "thigh_r", "shin_r", "foot_r"
                 "shin_l", "foot_l", "upper_arm_r", "forearm_r", "upper_arm_l", "forearm_l")
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / max(float(np.linalg.norm(v)), 1e-9)
-
-
 def kicker_channels(run_up: float, action: str = "", mood: str = "",
                     mood_age: float = 0.0) -> dict[str, float]:
     """His joints this frame: the legs' clip by the run-up (game.anim.kicker.motion), a mood's
@@ -131,10 +147,10 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "", action
     every frame until the run-up starts). Every part keeps its length from pose to pose, so
     the skinned mesh (game.render.skinning) is made once."""
     # facing 0 runs toward -z (the goal); a positive facing turns toward +x, the kicker's right
-    fwd = np.array([math.sin(yaw), 0.0, -math.cos(yaw)])
-    right = np.array([math.cos(yaw), 0.0, math.sin(yaw)])
-    up = np.array([0.0, 1.0, 0.0])
-    base = np.asarray(position, dtype=np.float64)
+    fwd = (math.sin(yaw), 0.0, -math.cos(yaw))
+    right = (math.cos(yaw), 0.0, math.sin(yaw))
+    up = (0.0, 1.0, 0.0)
+    base = tuple(float(c) for c in position)
     shirt = primary
     shorts = (0.95, 0.95, 0.95)
     sock = tuple(0.85 * c for c in shirt)
@@ -145,10 +161,10 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "", action
     lean, bob, arm_r, arm_l, spread = g("lean", 0.0), g("bob", 0.0), g("arm_r", 0.0), \
         g("arm_l", 0.0), g("spread", 0.0)
     arms_up, arms_hang, nod = g("arms_up", 0.0), g("arms_hang", 0.0), g("nod", 0.0)
-    pelvis = base + up * (0.95 + bob)
-    chest = pelvis + up * 0.48 * math.cos(lean) + fwd * 0.48 * math.sin(lean)
-    neck = chest + up * 0.06
-    head = neck + up * (0.17 * math.cos(nod)) + fwd * (0.03 + 0.17 * math.sin(nod))
+    pelvis = _add((1.0, base), (0.95 + bob, up))
+    chest = _add((1.0, pelvis), (0.48 * math.cos(lean), up), (0.48 * math.sin(lean), fwd))
+    neck = _add((1.0, chest), (0.06, up))
+    head = _add((1.0, neck), (0.17 * math.cos(nod), up), (0.03 + 0.17 * math.sin(nod), fwd))
     rows = []
 
     def cap(a, b, r, colour):
@@ -156,30 +172,33 @@ def _kicker_rows(position, yaw: float, s: float, primary, mood: str = "", action
 
     cap(pelvis, chest, 0.17, shirt)
     cap(head, head, 0.115, SKIN)
-    hair = head + up * 0.028 - fwd * 0.03
+    hair = _add((1.0, head), (0.028, up), (-0.03, fwd))
     cap(hair, hair, 0.112, HAIR)
-    cap(pelvis - right * 0.09, pelvis + right * 0.09, 0.15, shorts)
+    cap(_add((1.0, pelvis), (-0.09, right)), _add((1.0, pelvis), (0.09, right)), 0.15, shorts)
     for side, thigh, knee in ((1.0, r_thigh, r_knee), (-1.0, l_thigh, l_knee)):
-        hip = pelvis + right * 0.1 * side - up * 0.05
+        hip = _add((1.0, pelvis), (0.1 * side, right), (-0.05, up))
         kn, ankle, toe = _leg(hip, thigh, knee, fwd, up)
         cap(hip, kn, 0.085, shorts)
         cap(kn, ankle, 0.065, sock)
         cap(ankle, toe, 0.055, BOOT)
     for side, swing in ((1.0, arm_r), (-1.0, arm_l)):
-        shoulder = chest + right * 0.22 * side - up * 0.04
-        out = right * side * math.sin(spread * 0.8)
-        elbow = shoulder + 0.3 * _unit(-up * math.cos(swing) * math.cos(spread * 0.8)
-                                       + fwd * math.sin(swing) + out)
-        fore = _unit(-up * 0.6 + fwd * 0.55 * math.copysign(1, swing) + out * 0.6)
-        upper = _unit(elbow - shoulder)
+        shoulder = _add((1.0, chest), (0.22 * side, right), (-0.04, up))
+        out = _add((side * math.sin(spread * 0.8), right))
+        elbow = _add((1.0, shoulder), (0.3, _unit(_add(
+            (-math.cos(swing) * math.cos(spread * 0.8), up), (math.sin(swing), fwd),
+            (1.0, out)))))
+        fore = _unit(_add((-0.6, up), (0.55 * math.copysign(1, swing), fwd), (0.6, out)))
+        upper = _unit(_add((1.0, elbow), (-1.0, shoulder)))
         for weight, want_upper, want_fore in (
-                (arms_up, up * 0.85 + right * side * 0.5, up * 0.9 + right * side * 0.35),
-                (arms_hang, -up + fwd * 0.25, -up + fwd * 0.2)):  # a V, or hanging
+                (arms_up, _add((0.85, up), (side * 0.5, right)),
+                 _add((0.9, up), (side * 0.35, right))),
+                (arms_hang, _add((-1.0, up), (0.25, fwd)),
+                 _add((-1.0, up), (0.2, fwd)))):  # a V, or hanging
             if weight > 0.0:
-                upper = _unit(upper + (_unit(want_upper) - upper) * weight)
-                fore = _unit(fore + (_unit(want_fore) - fore) * weight)
-        elbow = shoulder + 0.3 * upper
-        hand = elbow + 0.28 * fore
+                upper = _unit(_add((1.0 - weight, upper), (weight, _unit(want_upper))))
+                fore = _unit(_add((1.0 - weight, fore), (weight, _unit(want_fore))))
+        elbow = _add((1.0, shoulder), (0.3, upper))
+        hand = _add((1.0, elbow), (0.28, fore))
         cap(shoulder, elbow, 0.06, shirt)
         cap(elbow, hand, 0.05, SKIN)
     out = np.array(rows, dtype=np.float32)

@@ -83,13 +83,24 @@ def _layout(names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, int]:
     return donor, up_front, index.get("torso", 0)
 
 
+_NEXT, _LAST = np.array([1, 2, 0]), np.array([2, 0, 1])
+
+
 def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Row-wise u x v (np.cross costs ten times as much on a dozen rows)."""
-    out = np.empty_like(u)
-    out[:, 0] = u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1]
-    out[:, 1] = u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2]
-    out[:, 2] = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
-    return out
+    return u[:, _NEXT] * v[:, _LAST] - u[:, _LAST] * v[:, _NEXT]
+
+
+@lru_cache(maxsize=64)
+def _fronts(names: tuple[str, ...], forward: tuple[float, float, float]) -> np.ndarray:
+    """(K, 3) the direction each part's frame turns its +z toward: `forward`, or up for a
+    part whose front is up (a boot)."""
+    _, up_front, _ = _layout(names)
+    ref = np.empty((len(names), 3))
+    ref[:] = np.asarray(forward, dtype=np.float64)
+    ref[up_front] = (0.0, 1.0, 0.0)
+    ref.flags.writeable = False
+    return ref
 
 
 def bone_matrices(capsules: np.ndarray, names: tuple[str, ...], forward,
@@ -100,18 +111,22 @@ def bone_matrices(capsules: np.ndarray, names: tuple[str, ...], forward,
     mesh's length for the part (`rest_lengths`, torso radii; default: the capsule's own) ends
     at the capsule's second end. A vertex weighted between them by how far along the part it
     lies follows a part that is longer or shorter than the mesh was made for (the physics keeps
-    a lying keeper's ends off the grass) and its caps keep their shape.
+    a lying keeper's ends off the grass) and its caps keep their shape. Two bodies a frame
+    are posed through this, so it is written in few numpy calls (each costs a microsecond or
+    two on a dozen rows).
     """
     caps = np.asarray(capsules, dtype=np.float64)[:, :7]
-    donor, up_front, torso = _layout(tuple(names))
+    names = tuple(names)
+    donor, _, torso = _layout(names)
     a, b = caps[:, 0:3], caps[:, 3:6]
-    axis = (b - a)[donor]
-    length = np.sqrt(np.einsum("ij,ij->i", axis, axis))[:, None]
-    y = axis / np.maximum(length, 1e-12)
-    y[length[:, 0] <= 1e-6] = (0.0, 1.0, 0.0)
-    ref = np.empty_like(y)
-    ref[:] = np.asarray(forward, dtype=np.float64)
-    ref[up_front] = (0.0, 1.0, 0.0)
+    d = b - a
+    span = np.sqrt(np.einsum("ij,ij->i", d, d))  # each capsule's own length
+    length = span[donor]
+    y = d[donor] / np.maximum(length, 1e-12)[:, None]
+    short = length <= 1e-6
+    if short.any():
+        y[short] = (0.0, 1.0, 0.0)
+    ref = _fronts(names, tuple(float(c) for c in forward))
     z = ref - np.einsum("ij,ij->i", ref, y)[:, None] * y
     zn = np.sqrt(np.einsum("ij,ij->i", z, z))
     flat = zn <= 1e-4
@@ -121,15 +136,16 @@ def bone_matrices(capsules: np.ndarray, names: tuple[str, ...], forward,
     z /= zn[:, None]
     x = _cross(y, z)
     unit = float(caps[torso, 6]) if len(caps) else 1.0
-    frames = np.zeros((len(caps), 4, 4))
-    frames[:, :3, 0], frames[:, :3, 1], frames[:, :3, 2] = x * unit, y * unit, z * unit
-    frames[:, :3, 3] = a
-    frames[:, 3, 3] = 1.0
-    m = np.repeat(frames, 2, axis=0)
-    own = np.sqrt(np.einsum("ij,ij->i", b - a, b - a)) / max(unit, 1e-12)
+    m = np.zeros((len(caps), 2, 4, 4))  # [part, its two bones]
+    m[:, :, :3, 0] = (x * unit)[:, None]
+    m[:, :, :3, 1] = (y * unit)[:, None]
+    m[:, :, :3, 2] = (z * unit)[:, None]
+    m[:, :, 3, 3] = 1.0
+    m[:, 0, :3, 3] = a
+    own = span / max(unit, 1e-12)
     rest = own if rest_lengths is None else np.asarray(rest_lengths, dtype=np.float64)
-    m[1::2, :3, 3] = np.where(own[:, None] > 1e-9, b - (rest * unit)[:, None] * y, a)
-    return m
+    m[:, 1, :3, 3] = np.where(own[:, None] > 1e-9, b - (rest * unit)[:, None] * y, a)
+    return m.reshape(-1, 4, 4)
 
 
 def part_sizes(capsules: np.ndarray, names: tuple[str, ...]) -> tuple[tuple[float, float], ...]:
@@ -513,13 +529,21 @@ def joined_mesh(figures: list[Figure]) -> Mesh:
     return Mesh(np.concatenate(verts), np.concatenate(tris), tuple(names))
 
 
-def untraced_rows(body) -> np.ndarray:
-    """A keeper's capsule rows (game.render.bodies.body_rows) for the parts the skinned mesh
-    has no shape for (a name it does not know): those are still drawn as traced capsules."""
+def untraced_rows(body, rows: np.ndarray | None = None) -> np.ndarray:
+    """A keeper's capsule rows (game.render.bodies.body_rows; `rows`: those, where the caller
+    has them already) for the parts the skinned mesh has no shape for (a name it does not
+    know): those are still drawn as traced capsules."""
     from game.render.bodies import body_rows
 
-    rows = body_rows(body)
+    if rows is None:
+        rows = body_rows(body)
     names = tuple(body.names)
     if len(names) != len(np.asarray(body.capsules).reshape(-1, 7)):
         return rows  # parts without names: no mesh (figures_of), all capsules
-    return rows[[i for i, n in enumerate(names) if part_kind(n) is None]]
+    return rows[_untraced(names)]
+
+
+@lru_cache(maxsize=32)
+def _untraced(names: tuple[str, ...]) -> list[int]:
+    """Which of these parts the mesh has no shape for (the same for a body's whole life)."""
+    return [i for i, n in enumerate(names) if part_kind(n) is None]

@@ -123,7 +123,8 @@ class BodiesPass:
             bodies += [body_rows(k) for k in keepers]
             if frame.kicker is not None:
                 bodies.append(kicker_parts(frame.kicker)[0])
-            parts += [r for k in keepers if len(r := untraced_rows(k))]
+            parts += [r for k, rows in zip(keepers, bodies, strict=False)
+                      if len(r := untraced_rows(k, rows))]
         parts += poles
         traced = sum(len(p) for p in parts)
         parts += bodies

@@ -57,6 +57,7 @@ class ClothSlot:
         self.rest = np.array(cloth.positions, dtype=np.float64)
         self.still = np.arange(n)  # nodes that have never moved: at first all, soon the pins
         self.uploads = 0
+        self._pole: tuple[bytes, np.ndarray] | None = None  # the pins' bytes and pole row
 
     def release(self) -> None:
         """Delete the slot's vertex array and its three buffers."""
@@ -81,6 +82,20 @@ class ClothSlot:
             fixed = positions[np.abs(np.abs(positions[:, 0]) - near) < 1e-3]
         return (float(fixed[:, 0].mean()), float(fixed[:, 2].mean()),
                 float(fixed[:, 1].max()) + 0.08)
+
+    def pole_row(self, positions: np.ndarray) -> np.ndarray:
+        """The pole as a capsule row (game.render.bodies.CAPSULE_FLOATS); made again only when
+        the nodes it stands under moved (once only the pins are left, never)."""
+        key = positions[self.still].tobytes() if 0 < len(self.still) < self.nodes else b""
+        if self._pole is not None and key and self._pole[0] == key:
+            # the pins have not moved: the still set filter (pole) would keep them all
+            return self._pole[1]
+        x, z, top = self.pole(positions)
+        row = np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)], dtype=np.float32)
+        row.flags.writeable = False  # shared by the frames that follow: callers concatenate
+        key = positions[self.still].tobytes() if 0 < len(self.still) < self.nodes else b""
+        self._pole = (key, row)
+        return row
 
 
 class ClothPass:
@@ -116,13 +131,8 @@ class ClothPass:
 
     def pole_rows(self, frame: Frame) -> list[np.ndarray]:
         """A capsule row (game.render.bodies.CAPSULE_FLOATS) per flag: its pole."""
-        rows = []
-        for cloth in frame.cloths:
-            if is_flag(cloth):
-                x, z, top = self.slot(cloth).pole(np.asarray(cloth.positions))
-                rows.append(np.array([(x, 0.0, z, x, top, z, 0.03, *POLE_COLOUR)],
-                                     dtype=np.float32))
-        return rows
+        return [self.slot(cloth).pole_row(np.asarray(cloth.positions))
+                for cloth in frame.cloths if is_flag(cloth)]
 
     def draw(self, frame: Frame, vp: np.ndarray | None, white: int) -> None:
         """Flags opaque first, then the net's twine, blended."""

@@ -35,8 +35,9 @@ class PreviewPass:
         line: a near-orthographic camera (a narrow field of view from far off), turned a little
         for depth, so his height in pixels is his height in metres times the same factor for
         every keeper. `width`, `height`: the screen's, restored afterwards."""
-        rows = body_rows(body)[:MAX_CAPSULES]
-        traced = untraced_rows(body)
+        every = body_rows(body)
+        rows = every[:MAX_CAPSULES]
+        traced = untraced_rows(body, every)
         x0, y0, x1, y1 = rect
         vx, vy = int(x0), int(height - y1)
         vw, vh = int(x1 - x0), int(y1 - y0)
