@@ -111,22 +111,42 @@ def bone_matrices(capsules: np.ndarray, names: tuple[str, ...], forward,
     mesh's length for the part (`rest_lengths`, torso radii; default: the capsule's own) ends
     at the capsule's second end. A vertex weighted between them by how far along the part it
     lies follows a part that is longer or shorter than the mesh was made for (the physics keeps
-    a lying keeper's ends off the grass) and its caps keep their shape. Two bodies a frame
-    are posed through this, so it is written in few numpy calls (each costs a microsecond or
-    two on a dozen rows).
+    a lying keeper's ends off the grass) and its caps keep their shape.
     """
-    caps = np.asarray(capsules, dtype=np.float64)[:, :7]
-    names = tuple(names)
-    donor, _, torso = _layout(names)
-    a, b = caps[:, 0:3], caps[:, 3:6]
+    return bodies_bones([(capsules, names, forward, rest_lengths)])[0]
+
+
+def bodies_bones(bodies: list[tuple]) -> list[np.ndarray]:
+    """bone_matrices of several bodies, each (capsules, names, forward, rest_lengths or None),
+    worked out together: a frame poses two bodies, and on a dozen rows each numpy call costs
+    more than its arithmetic, so one pass over all their rows costs about what one body did.
+    Every row's numbers are its own body's alone (the same as one body at a time, bit for
+    bit)."""
+    caps = [np.asarray(c, dtype=np.float64)[:, :7] for c, *_ in bodies]
+    counts = [len(c) for c in caps]
+    donors, refs, units, rests = [], [], [], []
+    start = 0
+    for c, (_, names, forward, rest_lengths) in zip(caps, bodies, strict=True):
+        names = tuple(names)
+        donor, _, torso = _layout(names)
+        donors.append(donor + start)
+        refs.append(_fronts(names, tuple(float(v) for v in forward)))
+        unit = float(c[torso, 6]) if len(c) else 1.0
+        units.append(np.full(len(c), unit))
+        rests.append(None if rest_lengths is None
+                     else np.asarray(rest_lengths, dtype=np.float64))
+        start += len(c)
+    every = np.concatenate(caps)
+    a, b = every[:, 0:3], every[:, 3:6]
     d = b - a
     span = np.sqrt(np.einsum("ij,ij->i", d, d))  # each capsule's own length
+    donor = np.concatenate(donors)
     length = span[donor]
     y = d[donor] / np.maximum(length, 1e-12)[:, None]
     short = length <= 1e-6
     if short.any():
         y[short] = (0.0, 1.0, 0.0)
-    ref = _fronts(names, tuple(float(c) for c in forward))
+    ref = np.concatenate(refs)
     z = ref - np.einsum("ij,ij->i", ref, y)[:, None] * y
     zn = np.sqrt(np.einsum("ij,ij->i", z, z))
     flat = zn <= 1e-4
@@ -135,17 +155,18 @@ def bone_matrices(capsules: np.ndarray, names: tuple[str, ...], forward,
         zn[flat] = np.maximum(np.sqrt(np.einsum("ij,ij->i", z[flat], z[flat])), 1e-12)
     z /= zn[:, None]
     x = _cross(y, z)
-    unit = float(caps[torso, 6]) if len(caps) else 1.0
-    m = np.zeros((len(caps), 2, 4, 4))  # [part, its two bones]
+    unit = np.concatenate(units)[:, None]
+    m = np.zeros((len(every), 2, 4, 4))  # [part, its two bones]
     m[:, :, :3, 0] = (x * unit)[:, None]
     m[:, :, :3, 1] = (y * unit)[:, None]
     m[:, :, :3, 2] = (z * unit)[:, None]
     m[:, :, 3, 3] = 1.0
     m[:, 0, :3, 3] = a
-    own = span / max(unit, 1e-12)
-    rest = own if rest_lengths is None else np.asarray(rest_lengths, dtype=np.float64)
-    m[:, 1, :3, 3] = np.where(own[:, None] > 1e-9, b - (rest * unit)[:, None] * y, a)
-    return m.reshape(-1, 4, 4)
+    own = span / np.maximum(unit[:, 0], 1e-12)
+    rest = np.concatenate([own[i - n:i] if r is None else r
+                           for r, n, i in zip(rests, counts, np.cumsum(counts), strict=True)])
+    m[:, 1, :3, 3] = np.where(own[:, None] > 1e-9, b - (rest[:, None] * unit) * y, a)
+    return np.split(m.reshape(-1, 4, 4), 2 * np.cumsum(counts)[:-1])
 
 
 def part_sizes(capsules: np.ndarray, names: tuple[str, ...]) -> tuple[tuple[float, float], ...]:
@@ -444,26 +465,41 @@ _LAST_POSE: dict[tuple, tuple[tuple, Figure]] = {}  # the same -> its last pose 
 def figure(capsules: np.ndarray, names: tuple[str, ...], look: BodyLook, forward) -> Figure:
     """A body posed by `capsules`. Its mesh is made for the part sizes first seen with this
     look and these radii, and kept while the physics moves a part's ends (bone_matrices)."""
-    caps = np.asarray(capsules, dtype=np.float64)[:, :7]
-    _, _, torso = _layout(names)
-    radii = tuple(np.round(caps[:, 6] / max(float(caps[torso, 6]), 1e-6), 3).tolist())
-    key = (look, names, radii)
-    rest = _REST.get(key)
-    if rest is None:
-        if len(_REST) > 64:
-            _REST.clear()
-        sizes = part_sizes(caps, names)
-        rest = _REST[key] = (sizes, np.array([size[0] for size in sizes]))
-    pose = (caps.tobytes(), tuple(forward))
-    last = _LAST_POSE.get(key)
-    if last is not None and last[0] == pose:  # standing still: the same bones as last frame
-        return last[1]
-    mesh, lengths = look_mesh(look, names, rest[0], rest[1])
-    shape = Figure(key, mesh, bone_matrices(caps, names, forward, lengths))
-    if len(_LAST_POSE) > 16:
-        _LAST_POSE.clear()
-    _LAST_POSE[key] = (pose, shape)
-    return shape
+    return posed([(capsules, names, look, forward)])[0]
+
+
+def posed(bodies: list[tuple]) -> list[Figure]:
+    """figure() of each (capsules, names, look, forward), the moved ones' bones worked out
+    together (bodies_bones); a body standing still keeps last frame's figure."""
+    out: list[Figure | None] = []
+    moved = []
+    for capsules, names, look, forward in bodies:
+        caps = np.asarray(capsules, dtype=np.float64)[:, :7]
+        _, _, torso = _layout(names)
+        radii = tuple(np.round(caps[:, 6] / max(float(caps[torso, 6]), 1e-6), 3).tolist())
+        key = (look, names, radii)
+        rest = _REST.get(key)
+        if rest is None:
+            if len(_REST) > 64:
+                _REST.clear()
+            sizes = part_sizes(caps, names)
+            rest = _REST[key] = (sizes, np.array([size[0] for size in sizes]))
+        pose = (caps.tobytes(), tuple(forward))
+        last = _LAST_POSE.get(key)
+        if last is not None and last[0] == pose:  # standing still: last frame's bones
+            out.append(last[1])
+            continue
+        mesh, lengths = look_mesh(look, names, rest[0], rest[1])
+        moved.append((len(out), key, pose, mesh, (caps, names, forward, lengths)))
+        out.append(None)
+    if moved:
+        bones = bodies_bones([m[4] for m in moved])
+        for (i, key, pose, mesh, _), b in zip(moved, bones, strict=True):
+            shape = out[i] = Figure(key, mesh, b)
+            if len(_LAST_POSE) > 16:
+                _LAST_POSE.clear()
+            _LAST_POSE[key] = (pose, shape)
+    return [f for f in out if f is not None]
 
 
 def look_mesh(look: BodyLook, names: tuple[str, ...], sizes: tuple,
@@ -494,7 +530,7 @@ def figures_of(keepers, kicker) -> list[Figure]:
     kicker (KickerView) as game.render.bodies poses him."""
     from game.render.bodies import kicker_parts
 
-    out = []
+    bodies = []
     for body in keepers:
         names = tuple(body.names)
         caps = np.asarray(body.capsules, dtype=np.float64).reshape(-1, 7)
@@ -503,15 +539,15 @@ def figures_of(keepers, kicker) -> list[Figure]:
         look = body.look or default_look(body.primary, body.secondary)
         yaw = float(getattr(body, "facing", 0.0))
         forward = KEEPER_FORWARD if yaw == 0.0 else (math.sin(yaw), 0.0, math.cos(yaw))
-        shape = figure(caps, names, look, forward)
-        if len(shape.mesh.vertices):  # else every part is drawn as its capsule
-            out.append(shape)
+        bodies.append((caps, names, look, forward))
+    keeping = len(bodies)
     if kicker is not None:
         rows, names = kicker_parts(kicker)
         yaw = float(kicker.facing)
-        out.append(figure(rows[:, :7], names, kicker_look(kicker),
-                          (math.sin(yaw), 0.0, -math.cos(yaw))))
-    return out
+        bodies.append((rows[:, :7], names, kicker_look(kicker),
+                       (math.sin(yaw), 0.0, -math.cos(yaw))))
+    # a keeper with no mesh has every part drawn as its capsule; the kicker is always drawn
+    return [f for i, f in enumerate(posed(bodies)) if i >= keeping or len(f.mesh.vertices)]
 
 
 def joined_mesh(figures: list[Figure]) -> Mesh:
