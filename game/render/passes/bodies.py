@@ -150,7 +150,7 @@ class BodiesPass:
             return
         prog = self.p_shadow
         GL.glUseProgram(prog.id)
-        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        prog.matrix("u_vp", vp)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
         GL.glDepthMask(GL.GL_FALSE)
@@ -172,7 +172,7 @@ class BodiesPass:
             return
         prog = self.p_capsule
         GL.glUseProgram(prog.id)
-        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        prog.matrix("u_vp", vp)
         GL.glUniform3f(prog.u["u_eye"], *(float(c) for c in eye))
         GL.glBindVertexArray(self.capsule_vao)
         # Only the box's far faces: they cover the same pixels as its near ones, so each pixel
@@ -207,7 +207,7 @@ class BodiesPass:
         bones = np.concatenate([f.bones for f in figures]).astype(np.float32)
         prog = self.p_skin
         GL.glUseProgram(prog.id)
-        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        prog.matrix("u_vp", vp)
         GL.glUniformMatrix4fv(prog.u["u_bones"], len(bones), GL.GL_TRUE, bones)
         GL.glBindVertexArray(slot.vao)
         GL.glEnable(GL.GL_CULL_FACE)  # closed parts wound outward: their far sides never show
@@ -221,7 +221,7 @@ class BodiesPass:
         ball = frame.ball
         prog = self.p_ball
         GL.glUseProgram(prog.id)
-        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        prog.matrix("u_vp", vp)
         model = _model(ball.position, ball.orientation, float(ball.radius)).astype(np.float32)
         GL.glUniformMatrix4fv(prog.u["u_model"], 1, GL.GL_TRUE, model)
         GL.glUniform1i(prog.u["u_texture"], 0)

@@ -140,7 +140,7 @@ class ClothPass:
             return
         prog = self.p_cloth
         GL.glUseProgram(prog.id)
-        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        prog.matrix("u_vp", vp)
         GL.glUniform1i(prog.u["u_texture"], 0)
         GL.glActiveTexture(GL.GL_TEXTURE0)
         nets = []
@@ -167,7 +167,7 @@ class ClothPass:
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
         prog = self.p_twine
         GL.glUseProgram(prog.id)
-        GL.glUniformMatrix4fv(prog.u["u_vp"], 1, GL.GL_TRUE, vp)
+        prog.matrix("u_vp", vp)
         for cloth, slot in nets:
             GL.glBindVertexArray(slot.vao)
             r, g, b = cloth.colour

@@ -26,6 +26,18 @@ class ShaderProgram:
                  uniforms: tuple[str, ...]) -> None:
         self.id = gpu.program(program(vert, frag, name))
         self.u = {n: GL.glGetUniformLocation(self.id, n) for n in uniforms}
+        self._held: dict[str, np.ndarray] = {}  # the matrix each uniform holds (see matrix)
+
+    def matrix(self, name: str, m: np.ndarray) -> None:
+        """Set a mat4 uniform (row-major `m`) of this program, which must be in use, unless it
+        holds that very array already: a still camera's view-projection is one array from
+        frame to frame (GLRenderer makes a new one when the camera moves, and no one writes
+        into one), so most frames send none. Holding the array keeps it alive, so `is` cannot
+        be fooled by a reused id."""
+        if self._held.get(name) is m:
+            return
+        GL.glUniformMatrix4fv(self.u[name], 1, GL.GL_TRUE, m)
+        self._held[name] = m
 
 
 def light_dirs() -> tuple[np.ndarray, np.ndarray]:
