@@ -227,10 +227,14 @@ class App:
         ready = getattr(warmup, "title_ready_at", None)
         out["title_kernels_s"] = out["total_s"] if warmup is None else (
             None if ready is None else round(ready - self.started, 3))
+        done = getattr(warmup, "done_at", None)
+        out["kernels_ready_s"] = out["title_kernels_s"] if warmup is None else (
+            None if done is None else round(done - self.started, 3))
         watch = getattr(warmup, "watch", None)
-        out["kernels_compiled"] = watch.compiled if watch is not None else None
-        out["slowest_compiles_s"] = dict(sorted(
-            (watch.seconds if watch is not None else {}).items(), key=lambda kv: -kv[1])[:5])
+        seconds = dict(watch.seconds) if watch is not None else {}
+        seconds.update(getattr(warmup, "worker_compiles", {}))  # compiled by its workers
+        out["kernels_compiled"] = warmup.compiled() if warmup is not None else None
+        out["slowest_compiles_s"] = dict(sorted(seconds.items(), key=lambda kv: -kv[1])[:5])
         return out
 
     def next_match_seed(self, peek: bool = False) -> int:
@@ -608,8 +612,8 @@ def _run_window(app: App) -> int:
         pygame.display.flip()
         app.frame_presented()
         if app.quit_at_title and app.startup_s is not None and (
-                app.warmup is None or app.warmup.title_ready):
-            break  # the title is up and its kernels are in: what `game.bench startup` times
+                app.warmup is None or app.warmup.done):
+            break  # the title is up and every kernel is in: what `game.bench startup` times
         if app.settings["window.frame_cap"]:
             cap.tick(app.settings["window.frame_cap"])
     app.audio.close()

@@ -6,9 +6,11 @@ cold (an empty NUMBA_CACHE_DIR, so no compiled kernels and no cached cloth rest 
 under `xvfb-run` when it is installed) or, with neither, headless (`--headless`), and says
 which. Each run reports the total from main.py's first line to the title's first frame
 presented, its parts (imports, content, kernels, window, first frame: they add up to the total),
-the process's CPU seconds by then, and when the title's kernels were in (a window loads them
-on a thread behind the title: `title_kernels_s`). `--kernels` adds the compile seconds of every
-kernel a match needs, cold, in one more fresh process (slow: every kernel compiles).
+the process's CPU seconds by then, when the title's kernels were in (a window loads them
+behind the title: `title_kernels_s`) and when every kernel a match needs was
+(`kernels_ready_s`: a cold start is over then; two worker processes compile them,
+game.states.kernel_workers). `--kernels` adds the compile seconds of every kernel a match
+needs, cold, in one more fresh process (slow: every kernel compiles).
 
 The machine is shared: wall times move with its load (reported, with the CPU seconds, which
 move less). Compare builds by running them back to back, never against a number written down.
@@ -115,6 +117,9 @@ def run(runs: int, headless: bool, kernels: bool) -> dict:
     result["targets"] = {
         f"warm_total_s<={WARM_TARGET_S}": warm["total_s"] <= WARM_TARGET_S,
         f"cold_total_s<{COLD_TARGET_S:g}": cold["total_s"] < COLD_TARGET_S,
+        # a cold start finishes once every kernel a match needs is in (issue 19)
+        f"cold_kernels_ready_s<{COLD_TARGET_S:g}": (cold.get("kernels_ready_s") or 1e9)
+        < COLD_TARGET_S,
     }
     return result
 
@@ -124,13 +129,14 @@ def report(result: dict) -> str:
     lines = [f"start to the title menu, {result['route']} (load average {load[0]:.1f} before, "
              f"{load[3]:.1f} after; 2 shared cores: compare runs made back to back)", "",
              f"  {'':<6} {'total':>7} {'cpu':>6} " + " ".join(f"{p:>11}" for p in PARTS)
-             + f" {'title kernels':>14} {'compiled':>9}"]
+             + f" {'title kernels':>14} {'all kernels':>12} {'compiled':>9}"]
     for label in ("cold", "warm"):
         r = result[label]
         compiled = r.get("kernels_compiled")
         lines.append(f"  {label:<6} {r['total_s']:6.2f}s {r['cpu_s']:5.2f}s "
                      + " ".join(f"{r[p + '_s']:10.3f}s" for p in PARTS)
-                     + f" {r['title_kernels_s']:13.2f}s {'-' if compiled is None else compiled:>9}")
+                     + f" {r['title_kernels_s']:13.2f}s {r.get('kernels_ready_s') or 0:11.2f}s"
+                     + f" {'-' if compiled is None else compiled:>9}")
     lines.append(f"  (warm: median of {len(result['warm_runs'])} runs)")
     slowest = result["cold"].get("slowest_compiles_s") or {}
     if slowest:

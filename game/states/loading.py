@@ -20,9 +20,13 @@ The time from start to the title's first frame is measured and split by part
 from __future__ import annotations
 
 import logging
+import shutil
+import subprocess
 import sys
+import tempfile
 import threading
 import time
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from game.frame import Frame, MenuView
@@ -32,6 +36,7 @@ if TYPE_CHECKING:
     from game.states.host import StateHost
 
 PHYSICS_PACKAGE = "game.physics"
+ROOT = Path(__file__).resolve().parents[2]  # where `python -m game...` finds this game
 log = logging.getLogger(__name__)
 
 
@@ -72,7 +77,8 @@ class CompileWatch:
         self._started: list[float] = []
 
     @staticmethod
-    def _name(event) -> str | None:
+    def physics_name(event) -> str | None:
+        """The game.physics kernel a "numba:compile" event is about, else None."""
         func = getattr(event.data.get("dispatcher"), "py_func", None)
         module = getattr(func, "__module__", "") or ""
         if not module.startswith(PHYSICS_PACKAGE):
@@ -80,13 +86,13 @@ class CompileWatch:
         return func.__name__
 
     def on_start(self, event) -> None:
-        name = self._name(event)
+        name = self.physics_name(event)
         if name is not None:
             self.compiling.append(name)
             self._started.append(time.perf_counter())
 
     def on_end(self, event) -> None:
-        name = self._name(event)
+        name = self.physics_name(event)
         if name is not None and self.compiling:
             self.compiling.pop()
             spent = time.perf_counter() - self._started.pop()
@@ -159,22 +165,35 @@ def warm_match_kernels(preset: str) -> str:
 
 
 class Warmup:
-    """A window's physics kernels on one background thread: the title's backdrop first (built
-    and stepped there, then taken by the title, `take_title_backdrop`), then the match's.
+    """A window's physics kernels, behind the screens: compiled cold by two worker processes
+    (game.states.kernel_workers: the title's and the match's, both cores at work), then loaded
+    from numba's cache on one background thread of the game, the title's backdrop first
+    (built and stepped there, then taken by the title, `take_title_backdrop`), then the match's.
 
     numba compiles under one lock, so a screen that needs a kernel before it is ready waits
-    for it inside its first step and never runs half-compiled code; a failure here is said
-    once and shows again where the game calls the kernel. Times are perf_counter readings.
+    for it inside its first step and never runs half-compiled code; the screens that would
+    (character select, the match) wait on `title_ready` / `done` instead, showing `status`.
+    A worker that cannot start or fails changes nothing but the time: the thread then
+    compiles what is missing itself. A failure here is said once and shows again where the
+    game calls the kernel. Times are perf_counter readings.
     """
 
-    def __init__(self, preset: str) -> None:
+    def __init__(self, preset: str, workers: bool = True) -> None:
         self.preset = preset
+        self.use_workers = workers
         self.started: float | None = None
         self.title_ready_at: float | None = None  # when the title's kernels were all in
         self.done_at: float | None = None  # when the match's were too (or it failed)
         self.source = ""  # the physics' source name, once known
         self.error: BaseException | None = None
         self.watch: CompileWatch | None = None
+        self.workers: dict[str, subprocess.Popen] = {}
+        self.worker_compiles: dict[str, float] = {}  # kernel -> seconds a worker compiled it
+        self._worker_total = 0
+        self._worker_current: dict[str, list[str]] = {}  # worker -> its compiles, outermost first
+        self._readers: dict[str, threading.Thread] = {}
+        self._locks: Path | None = None  # the workers' lock files (a folder of their own)
+        self._errors = None  # the workers' stderr (a temporary file: a pipe could fill)
         self._backdrop = None
         self._taken = False
         self._shown = 0.0
@@ -190,8 +209,12 @@ class Warmup:
     def _run(self) -> None:
         try:
             self.watch = compile_watch()
+            if self.use_workers:
+                self._start_workers()
+            self._wait_for("title")
             self._backdrop = title_backdrop(self.preset)
             self.title_ready_at = time.perf_counter()
+            self._wait_for("match")
             self.source = warm_match_kernels(self.preset)
         except Exception as exc:  # the screen calling the kernel raises it on the main thread
             self.error = exc
@@ -200,6 +223,78 @@ class Warmup:
             if self.title_ready_at is None:
                 self.title_ready_at = time.perf_counter()
             self.done_at = time.perf_counter()
+            self.stop_workers()
+
+    def _start_workers(self) -> None:
+        """Both workers, on a fresh lock folder; the cache is made true to the sources first
+        (kernel_cache), so neither can clear what the other has written."""
+        from game.physics import kernel_cache
+        from game.states import kernel_workers
+
+        kernel_cache.ensure_fresh()
+        self._errors = tempfile.TemporaryFile("w+")
+        locks = self._locks = Path(tempfile.mkdtemp(prefix="shootout-kernel-locks-"))
+        for part in kernel_workers.PARTS:
+            try:
+                worker = subprocess.Popen(
+                    [sys.executable, "-m", "game.states.kernel_workers", part, self.preset,
+                     str(locks)], cwd=ROOT, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                    stderr=self._errors, text=True)
+            except OSError as exc:
+                log.warning("no kernel worker for the %s (%s): compiling here", part, exc)
+                continue
+            self.workers[part] = worker
+            reader = threading.Thread(target=self._read, args=(part, worker), daemon=True,
+                                      name=f"shootout-kernels-{part}")
+            self._readers[part] = reader
+            reader.start()
+
+    def _read(self, part: str, worker: subprocess.Popen) -> None:
+        for line in worker.stdout:
+            self.read_line(part, line)
+
+    def read_line(self, part: str, line: str) -> None:
+        """One line of a worker's report (game.states.kernel_workers)."""
+        word, _, rest = line.strip().partition(" ")
+        if word == "total" and rest.isdigit():
+            self._worker_total = max(self._worker_total, int(rest))
+        elif word == "start":
+            self._worker_current.setdefault(part, []).append(rest)
+        elif word == "end":
+            name, _, seconds = rest.partition(" ")
+            try:
+                self.worker_compiles[name] = round(self.worker_compiles.get(name, 0.0)
+                                                   + float(seconds), 3)
+            except ValueError:
+                pass
+            compiling = self._worker_current.get(part)
+            if compiling:
+                compiling.pop()
+
+    def _wait_for(self, part: str) -> None:
+        """Until that worker has ended (none: at once); a failed one is said, its kernels then
+        compile here."""
+        worker = self.workers.get(part)
+        if worker is None:
+            return
+        self._readers[part].join()
+        code = worker.wait()
+        if code != 0:
+            self._errors.seek(0)
+            log.warning("the %s kernel worker failed (exit %s): compiling here. %s", part,
+                        code, self._errors.read().strip()[-400:])
+
+    def stop_workers(self) -> None:
+        """End the workers still running (the game is quitting, or the thread failed)."""
+        for worker in self.workers.values():
+            if worker.poll() is None:
+                worker.kill()
+            worker.wait()
+            worker.stdout.close()
+        if self._errors is not None:
+            self._errors.close()
+        if self._locks is not None:
+            shutil.rmtree(self._locks, ignore_errors=True)
 
     @property
     def title_ready(self) -> bool:
@@ -208,6 +303,7 @@ class Warmup:
 
     @property
     def done(self) -> bool:
+        """Every kernel a match needs is in (or loading them failed): a match may start."""
         return self.done_at is not None
 
     def take_title_backdrop(self):
@@ -218,19 +314,29 @@ class Warmup:
         self._taken = True
         return self._backdrop
 
+    def compiled(self) -> int:
+        """Physics kernels compiled so far, by the workers and in this process."""
+        here = set(self.watch.seconds) if self.watch is not None else set()
+        return len(here | set(self.worker_compiles))
+
     def progress(self) -> tuple[float, str]:
         """(how far, 0..1, never less than last time and 1 once done; what it is doing)."""
         if self.done:
             return 1.0, "ready"
         compiled, total = kernel_progress()
+        if self._worker_total:  # the workers know every kernel: this process has few yet
+            compiled, total = self.compiled(), self._worker_total
         self._shown = max(self._shown, min(compiled / total, 0.99) if total else 0.0)
         watch = self.watch
         current = watch.current if watch is not None else ""
+        for part in sorted(self._worker_current, key=lambda p: p != "title"):
+            compiling = self._worker_current[part]
+            current = current or (compiling[-1] if compiling else "")
         doing = f"compiling {current}" if current else "loading the physics kernels"
         return self._shown, doing
 
     def status(self) -> str:
-        """One line for the title while it runs: what it does and how far it is."""
+        """One line for a screen while it runs: what it does and how far it is."""
         share, doing = self.progress()
         return f"Preparing the physics: {doing} ({share:.0%})"
 

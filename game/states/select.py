@@ -92,6 +92,7 @@ class CharacterSelect(State):
         self.locked = [cpu[0] is not None, cpu[1] is not None]
         self.focus = 0 if cpu[0] is None or cpu[1] is not None else 1  # whose pick the intro shows
         self.message = ""
+        self.waiting: float | None = None  # how far the match's kernels are, while it waits
         self.backdrop = Backdrop("select", preset=app.settings["physics.preset"])
         self.panel = None  # game.media VideoPlayer looping the highlighted keeper's intro
         self.panel_id = ""
@@ -131,6 +132,15 @@ class CharacterSelect(State):
         if self.app.autoplay and self.steps >= AUTOPLAY_WAIT:
             self.locked = [True, True]
         if all(self.locked):
+            warmup = getattr(self.app, "warmup", None)  # a window's (game.states.loading)
+            if warmup is not None and not warmup.done:
+                # the match's kernels are still coming: wait here with the progress shown,
+                # not frozen inside the match's first step (issue 19)
+                self.waiting = warmup.progress()[0]
+                self.message = warmup.status()
+                return
+            if self.waiting is not None:
+                self.waiting, self.message = None, ""
             self._start()
 
     def _start(self) -> None:
@@ -219,7 +229,7 @@ class CharacterSelect(State):
         menu = MenuView(
             title="Choose your keeper", items=tuple(p.name for p in roster),
             selected=self.choice[self.focus], footer=self.message, preview=shown.id,
-            picks=picks, players=players, hints=select_hints())
+            progress=self.waiting, picks=picks, players=players, hints=select_hints())
         frame = self.backdrop.dress(Frame(scene="select", keepers=bodies if all(bodies) else [],
                                           menu=menu), flag_textures(self.app.content, picks))
         frame.video_view = self.panel_view(shown)

@@ -31,15 +31,18 @@ def test_quit_at_title_goes_with_no_run_of_its_own(tmp_path):
 def test_the_bench_takes_each_numbers_median_and_says_which_targets_are_met(monkeypatch):
     runs = iter([{"total_s": t, "cpu_s": t / 2, "kernels_compiled": k, **{
         f"{p}_s": t / len(STARTUP_PARTS) for p in STARTUP_PARTS}, "title_kernels_s": t + 1,
-        "slowest_compiles_s": {}} for t, k in ((9.0, 12), (1.0, 0), (3.0, 0), (2.0, 0))])
+        "kernels_ready_s": 4 * t, "slowest_compiles_s": {}}
+        for t, k in ((9.0, 12), (1.0, 0), (3.0, 0), (2.0, 0))])
     monkeypatch.setattr(bench, "start_once", lambda *a: next(runs))
     monkeypatch.setattr(bench, "route", lambda: ("window", [], {}))
     result = bench.run(3, headless=False, kernels=False)
     assert result["cold"]["total_s"] == 9.0 and result["warm"]["total_s"] == 2.0
     assert result["warm"]["window_s"] == pytest.approx(2.0 / len(STARTUP_PARTS), abs=1e-3)
-    assert result["targets"] == {"warm_total_s<=1.5": False, "cold_total_s<10": True}
+    assert result["targets"] == {"warm_total_s<=1.5": False, "cold_total_s<10": True,
+                                 "cold_kernels_ready_s<10": False}  # 36 s: not finished
     text = bench.report(result)
     assert "NOT met: warm_total_s<=1.5" in text and "met: cold_total_s<10" in text
+    assert "NOT met: cold_kernels_ready_s<10" in text and "36.00s" in text
     assert len(result["load_average"]) == 6
 
 

@@ -104,3 +104,24 @@ def test_the_startup_split_adds_up_to_the_start_and_ends_with_the_titles_first_f
     app.mark_startup("kernels")
     app.frame_presented()
     assert app.startup_split == before  # nothing is counted after the title is up
+
+
+def test_a_match_picked_before_its_kernels_are_in_waits_on_select_with_the_progress(tmp_path):
+    from game.states.select import CharacterSelect
+
+    app = make_app(tmp_path)
+    warmup = FakeWarmup()
+    warmup.title_ready = True  # the flags are in, the match's kernels not yet
+    app.warmup = warmup
+    app.push(CharacterSelect(app, cpu=("normal", "normal")))  # both picks locked at once
+    for _ in range(3):
+        tap(app, "down")
+    menu = app.renderer.last.menu
+    assert app.top.name == "select" and menu.progress == 0.25
+    assert "compiling cloth_frame (25%)" in menu.footer
+    warmup.share = 0.5
+    tap(app, "down")
+    assert app.renderer.last.menu.progress == 0.5
+    warmup.done = True
+    tap(app, "down")
+    assert app.top.name == "match"  # started by itself once everything is in

@@ -1,0 +1,114 @@
+"""The physics kernels compiled cold in two worker processes, so a first start uses both cores.
+
+numba's front end is Python: a kernel compiled on a thread of the game holds the GIL against the
+window's own frames, and one process compiles on one core at a time. So a window's `Warmup`
+(game.states.loading) starts two of these (`python -m game.states.kernel_workers PART PRESET
+LOCKS`), one for the title's kernels and one for the match's, each running the same warm-up the
+game runs (`warm_title_kernels` / `warm_match_kernels`). They write numba's on-disk cache
+(cache=True, shared by every process on the same NUMBA_CACHE_DIR); the game then loads each
+kernel from it in a fraction of a second. Nothing else passes between them: what the game runs
+is what numba cached, compiled from the same sources, so a match is the same bit for bit.
+
+The two trees share kernels (the cloth forces, the constraint pass, the normals). A kernel is
+compiled under a file lock of its own in LOCKS, so the second worker to want it waits and then
+loads what the first one cached instead of compiling it again (numba looks in its cache before
+compiling). The call graph has no cycles, so the locks cannot deadlock.
+
+Each worker tells the game what it does, one line at a time on stdout (`Worker.read_line`):
+`total N` (the physics kernels it knows), `start NAME`, `end NAME SECONDS` (a cache miss
+compiled, its callees included), then `done`.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from game.states import loading
+
+PARTS = ("title", "match")  # what each worker compiles, in the order the game needs them
+
+
+def lock_compiles(folder: Path) -> None:
+    """From now on this process compiles each kernel under its own lock file in `folder`
+    (held across processes with flock; a kernel already in this process takes no lock)."""
+    try:
+        import fcntl
+    except ImportError:  # no flock: the workers may compile a shared kernel twice, no harm
+        return
+    from numba.core import sigutils
+    from numba.core.dispatcher import Dispatcher
+
+    original = Dispatcher.compile
+    held: dict[str, int] = {}  # lock name -> depth, so a nested compile of it does not wait
+
+    def compile(self, sig):
+        args, _ = sigutils.normalize_signature(sig)
+        if tuple(args) in self.overloads:
+            return original(self, sig)
+        name = f"{self.py_func.__module__}.{self.py_func.__qualname__}"
+        if held.get(name):
+            held[name] += 1
+            try:
+                return original(self, sig)
+            finally:
+                held[name] -= 1
+        with open(folder / f"{name}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            held[name] = 1
+            try:
+                return original(self, sig)
+            finally:
+                held[name] = 0
+                fcntl.flock(lock, fcntl.LOCK_UN)
+
+    Dispatcher.compile = compile
+
+
+def report_compiles(out) -> None:
+    """Write `start NAME` / `end NAME SECONDS` to `out` as numba compiles a physics kernel."""
+    from numba.core import event
+
+    started: list[tuple[str | None, float]] = []
+
+    class _Listener(event.Listener):
+        def on_start(self, ev) -> None:
+            name = loading.CompileWatch.physics_name(ev)
+            started.append((name, time.perf_counter()))
+            if name is not None:
+                out.write(f"start {name}\n")
+                out.flush()
+
+        def on_end(self, ev) -> None:
+            name, t0 = started.pop()
+            if name is not None:
+                out.write(f"end {name} {time.perf_counter() - t0:.3f}\n")
+                out.flush()
+
+    event.register("numba:compile", _Listener())
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 3 or argv[0] not in PARTS:
+        sys.stderr.write(f"usage: python -m game.states.kernel_workers {{{','.join(PARTS)}}} "
+                         "PRESET LOCKS_FOLDER\n")
+        return 2
+    part, preset, locks = argv[0], argv[1], Path(argv[2])
+    from game.physics import driver, kernels, sleep, xpbd  # noqa: F401  (every kernel known)
+
+    lock_compiles(locks)
+    report_compiles(sys.stdout)
+    sys.stdout.write(f"total {loading.kernel_progress()[1]}\n")
+    sys.stdout.flush()
+    if part == "title":
+        loading.warm_title_kernels(preset)
+    else:
+        loading.warm_match_kernels(preset)
+    sys.stdout.write("done\n")
+    sys.stdout.flush()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

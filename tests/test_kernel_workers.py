@@ -1,0 +1,89 @@
+"""The two processes that compile a cold start's kernels (game.states.kernel_workers): what
+they tell the game, the progress the game makes of it, and the lock that keeps the second
+worker from compiling a kernel the first one is already compiling."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+from game.states import kernel_workers, loading
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_workers_lines_make_a_progress_that_counts_each_kernel_once():
+    warmup = loading.Warmup("medium")  # not started: the test plays the workers' lines
+    warmup.read_line("match", "total 40\n")
+    warmup.read_line("match", "start vertex_normals\n")
+    assert warmup.progress() == (0.0, "compiling vertex_normals")
+    warmup.read_line("match", "end vertex_normals 2.5\n")
+    warmup.read_line("title", "start cloth_frame\n")
+    warmup.read_line("title", "start vertex_normals\n")  # nested: compiled by both
+    warmup.read_line("title", "end vertex_normals 0.5\n")
+    assert warmup.compiled() == 1 and warmup.worker_compiles["vertex_normals"] == 3.0
+    assert warmup.progress() == (1 / 40, "compiling cloth_frame")  # the title's first
+    warmup.read_line("title", "end cloth_frame 9.0\n")
+    warmup.read_line("match", "garbage that is no report\n")
+    assert warmup.progress() == (2 / 40, "loading the physics kernels")
+
+
+def test_a_kernel_locked_by_another_process_is_loaded_from_its_cache_not_compiled(tmp_path):
+    module = tmp_path / "lockmod.py"
+    module.write_text(textwrap.dedent("""
+        from numba import njit
+
+        @njit(cache=True)
+        def twice(x):
+            return 2.0 * x
+    """))
+    locks = tmp_path / "locks"
+    locks.mkdir()
+    worker = textwrap.dedent(f"""
+        import sys
+        from pathlib import Path
+        sys.path.insert(0, {str(tmp_path)!r})
+        from game.states.kernel_workers import lock_compiles
+        lock_compiles(Path({str(locks)!r}))
+        import lockmod
+        assert lockmod.twice(2.0) == 4.0
+        print(sum(lockmod.twice.stats.cache_misses.values()))
+    """)
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"), PYTHONPATH=str(ROOT))
+    holder = textwrap.dedent(f"""
+        import fcntl, subprocess, sys
+        sys.path.insert(0, {str(tmp_path)!r})
+        with open({str(locks / "lockmod.twice.lock")!r}, "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)  # as the first worker compiling it would
+            waiter = subprocess.Popen([sys.executable, "-c", {worker!r}],
+                                      stdout=subprocess.PIPE, text=True)
+            import lockmod
+            lockmod.twice(1.0)  # compiled here, into the shared cache, while it waits
+            print(sum(lockmod.twice.stats.cache_misses.values()))
+        print(waiter.communicate()[0].strip())
+    """)
+    done = subprocess.run([sys.executable, "-c", holder], env=env, capture_output=True,
+                          text=True, timeout=300, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["1", "0"]  # compiled once, then loaded
+
+
+def test_a_worker_reports_what_it_compiled_and_ends_with_done(tmp_path):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    done = subprocess.run([sys.executable, "-m", "game.states.kernel_workers", "title",
+                           "medium", str(tmp_path)], env=env, capture_output=True, text=True,
+                          timeout=900, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("total ") and int(lines[0].split()[1]) > 20
+    assert lines[-1] == "done"
+    starts = [line.split()[1] for line in lines if line.startswith("start ")]
+    ends = [line.split()[1] for line in lines if line.startswith("end ")]
+    assert sorted(starts) == sorted(ends)  # every compile it began, it finished
+
+
+def test_a_worker_refuses_a_part_it_does_not_know(tmp_path):
+    assert kernel_workers.main(["penalties", "medium", str(tmp_path)]) == 2
