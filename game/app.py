@@ -614,8 +614,11 @@ def _run_window(app: App) -> int:
         if app.quit_at_title and app.startup_s is not None and (
                 app.warmup is None or app.warmup.done):
             break  # the title is up and every kernel is in: what `game.bench startup` times
-        if app.settings["window.frame_cap"]:
-            cap.tick(app.settings["window.frame_cap"])
+        fps = app.settings["window.frame_cap"]
+        if app.warmup is not None:  # a cold start's workers get the cores the frames spare
+            fps = app.warmup.frame_cap(fps)
+        if fps:
+            cap.tick(fps)
     app.audio.close()
     if app.quit_at_title:
         print(json.dumps(app.startup_report()))

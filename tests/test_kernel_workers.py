@@ -87,3 +87,13 @@ def test_a_worker_reports_what_it_compiled_and_ends_with_done(tmp_path):
 
 def test_a_worker_refuses_a_part_it_does_not_know(tmp_path):
     assert kernel_workers.main(["penalties", "medium", str(tmp_path)]) == 2
+
+
+def test_the_window_draws_fewer_frames_only_while_workers_compile():
+    warmup = loading.Warmup("medium")
+    assert warmup.frame_cap(60) == 60 and warmup.frame_cap(0) == 0  # warm: no workers
+    warmup.workers["match"] = object()  # a cold start: one is compiling
+    assert warmup.frame_cap(60) == loading.WARMUP_FPS < 60
+    assert warmup.frame_cap(0) == loading.WARMUP_FPS and warmup.frame_cap(20) == 20
+    warmup.done_at = 1.0
+    assert warmup.frame_cap(60) == 60

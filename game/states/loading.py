@@ -19,6 +19,7 @@ The time from start to the title's first frame is measured and split by part
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import shutil
 import subprocess
@@ -36,6 +37,7 @@ if TYPE_CHECKING:
     from game.states.host import StateHost
 
 PHYSICS_PACKAGE = "game.physics"
+WARMUP_FPS = 30  # the window's frame cap while a cold start's workers compile (Warmup.frame_cap)
 ROOT = Path(__file__).resolve().parents[2]  # where `python -m game...` finds this game
 log = logging.getLogger(__name__)
 
@@ -65,16 +67,35 @@ def kernel_progress() -> tuple[int, int]:
     return compiled, total
 
 
+class ColdCache(Exception):
+    """A kernel is not in numba's cache (raised while a CompileWatch is `refusing`)."""
+
+
 class CompileWatch:
     """Which game.physics kernel numba is compiling now, and how many it has compiled, from
     numba's "numba:compile" events (sent only on a cache miss: a kernel loaded from the cache
-    is not a compile). One per process (`compile_watch()`)."""
+    is not a compile). One per process (`compile_watch()`).
+
+    While `refusing`, a cache miss raises ColdCache before numba compiles anything (and sets
+    `refused`): a window's Warmup tries the cache first that way, and hands what is missing to
+    its worker processes."""
 
     def __init__(self) -> None:
         self.compiling: list[str] = []  # the kernels being compiled, outermost first
         self.compiled = 0  # game.physics kernels compiled in this process (cache misses)
         self.seconds: dict[str, float] = {}  # per kernel: seconds its compile took, callees in
+        self.refuse = False
+        self.refused = ""  # the kernel a refusal stopped ("": none)
         self._started: list[float] = []
+
+    @contextlib.contextmanager
+    def refusing(self):
+        """Within: a physics kernel missing from the cache raises ColdCache, not compiles."""
+        self.refuse, self.refused = True, ""
+        try:
+            yield self
+        finally:
+            self.refuse = False
 
     @staticmethod
     def physics_name(event) -> str | None:
@@ -87,13 +108,16 @@ class CompileWatch:
 
     def on_start(self, event) -> None:
         name = self.physics_name(event)
+        if name is not None and self.refuse:
+            self.refused = name
+            raise ColdCache(name)
         if name is not None:
             self.compiling.append(name)
             self._started.append(time.perf_counter())
 
     def on_end(self, event) -> None:
         name = self.physics_name(event)
-        if name is not None and self.compiling:
+        if name is not None and self.compiling and self.compiling[-1] == name:
             self.compiling.pop()
             spent = time.perf_counter() - self._started.pop()
             self.seconds[name] = round(self.seconds.get(name, 0.0) + spent, 3)
@@ -209,13 +233,9 @@ class Warmup:
     def _run(self) -> None:
         try:
             self.watch = compile_watch()
-            if self.use_workers:
-                self._start_workers()
-            self._wait_for("title")
-            self._backdrop = title_backdrop(self.preset)
+            self._backdrop = self._load("title", lambda: title_backdrop(self.preset))
             self.title_ready_at = time.perf_counter()
-            self._wait_for("match")
-            self.source = warm_match_kernels(self.preset)
+            self.source = self._load("match", lambda: warm_match_kernels(self.preset))
         except Exception as exc:  # the screen calling the kernel raises it on the main thread
             self.error = exc
             log.warning("loading the physics kernels failed: %s", exc)
@@ -225,16 +245,37 @@ class Warmup:
             self.done_at = time.perf_counter()
             self.stop_workers()
 
-    def _start_workers(self) -> None:
-        """Both workers, on a fresh lock folder; the cache is made true to the sources first
-        (kernel_cache), so neither can clear what the other has written."""
+    def _load(self, part: str, load):
+        """`load()` (the title's or the match's warm-up), from numba's cache; on the first
+        kernel missing there, the workers for this part and the ones after it start, and it
+        loads once this part's worker has compiled its kernels (a warm start starts none)."""
+        if self.use_workers and part not in self.workers:
+            try:
+                with self.watch.refusing():
+                    return load()
+            except Exception:
+                if not self.watch.refused:
+                    raise
+            log.info("%s kernels not in the cache (%s first): compiling them in workers",
+                     part, self.watch.refused)
+            self._start_workers(part)
+        self._wait_for(part)
+        return load()
+
+    def _start_workers(self, first: str) -> None:
+        """The workers for `first` and the parts after it, on one lock folder; the cache is
+        made true to the sources first (kernel_cache), so none clears what another wrote."""
         from game.physics import kernel_cache
         from game.states import kernel_workers
 
         kernel_cache.ensure_fresh()
-        self._errors = tempfile.TemporaryFile("w+")
-        locks = self._locks = Path(tempfile.mkdtemp(prefix="shootout-kernel-locks-"))
-        for part in kernel_workers.PARTS:
+        if self._errors is None:
+            self._errors = tempfile.TemporaryFile("w+")
+            self._locks = Path(tempfile.mkdtemp(prefix="shootout-kernel-locks-"))
+        locks = self._locks
+        for part in kernel_workers.PARTS[kernel_workers.PARTS.index(first):]:
+            if part in self.workers:
+                continue
             try:
                 worker = subprocess.Popen(
                     [sys.executable, "-m", "game.states.kernel_workers", part, self.preset,
@@ -295,6 +336,14 @@ class Warmup:
             self._errors.close()
         if self._locks is not None:
             shutil.rmtree(self._locks, ignore_errors=True)
+
+    def frame_cap(self, fps: int) -> int:
+        """The most frames a second the window should draw (0: no cap) while this runs: at
+        most WARMUP_FPS while its workers compile, so the two cores go to them (the title
+        alone drew at 60 fps for about half a core under Xvfb); `fps` otherwise."""
+        if self.done or not self.workers:
+            return fps
+        return min(fps, WARMUP_FPS) if fps else WARMUP_FPS
 
     @property
     def title_ready(self) -> bool:
