@@ -234,6 +234,9 @@ class App:
         seconds = dict(watch.seconds) if watch is not None else {}
         seconds.update(getattr(warmup, "worker_compiles", {}))  # compiled by its workers
         out["kernels_compiled"] = warmup.compiled() if warmup is not None else None
+        # a cold start's workers: {part: [CPU s, s waiting on the other's locks]}
+        out["worker_cpu_s"] = {part: list(pair) for part, pair in getattr(
+            warmup, "worker_seconds", {}).items()}
         out["slowest_compiles_s"] = dict(sorted(seconds.items(), key=lambda kv: -kv[1])[:5])
         return out
 

@@ -29,6 +29,8 @@ def test_the_workers_lines_make_a_progress_that_counts_each_kernel_once():
     warmup.read_line("title", "end cloth_frame 9.0\n")
     warmup.read_line("match", "garbage that is no report\n")
     assert warmup.progress() == (2 / 40, "loading the physics kernels")
+    warmup.read_line("title", "done 12.50 0.75\n")
+    assert warmup.worker_seconds == {"title": (12.5, 0.75)}
 
 
 def test_a_kernel_locked_by_another_process_is_loaded_from_its_cache_not_compiled(tmp_path):
@@ -79,7 +81,8 @@ def test_a_worker_reports_what_it_compiled_and_ends_with_done(tmp_path):
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()
     assert lines[0].startswith("total ") and int(lines[0].split()[1]) > 20
-    assert lines[-1] == "done"
+    word, cpu, wait = lines[-1].split()
+    assert word == "done" and float(cpu) > 0.1 and float(wait) == 0.0  # alone: no waits
     starts = [line.split()[1] for line in lines if line.startswith("start ")]
     ends = [line.split()[1] for line in lines if line.startswith("end ")]
     assert sorted(starts) == sorted(ends)  # every compile it began, it finished

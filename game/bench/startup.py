@@ -138,6 +138,11 @@ def report(result: dict) -> str:
                      + f" {r['title_kernels_s']:13.2f}s {r.get('kernels_ready_s') or 0:11.2f}s"
                      + f" {'-' if compiled is None else compiled:>9}")
     lines.append(f"  (warm: median of {len(result['warm_runs'])} runs)")
+    workers = result["cold"].get("worker_cpu_s") or {}
+    if workers:  # on an idle machine each runs on a core of its own: its wall ~ CPU + wait
+        lines.append("  cold start's workers (CPU s + s waiting on the other's locks): "
+                     + ", ".join(f"{part} {cpu:.1f} + {wait:.1f}"
+                                 for part, (cpu, wait) in workers.items()))
     slowest = result["cold"].get("slowest_compiles_s") or {}
     if slowest:
         lines.append("  slowest compiles of the cold start (s, callees included): " + ", ".join(

@@ -16,7 +16,8 @@ compiling). The call graph has no cycles, so the locks cannot deadlock.
 
 Each worker tells the game what it does, one line at a time on stdout (`Worker.read_line`):
 `total N` (the physics kernels it knows), `start NAME`, `end NAME SECONDS` (a cache miss
-compiled, its callees included), then `done`.
+compiled, its callees included), then `done CPU WAIT`: the CPU seconds the worker used and the
+seconds it waited on the other's locks (on an idle machine its wall time is about their sum).
 """
 
 from __future__ import annotations
@@ -28,6 +29,9 @@ from pathlib import Path
 from game.states import loading
 
 PARTS = ("title", "match")  # what each worker compiles, in the order the game needs them
+
+
+WAITED = [0.0]  # seconds this process has waited on another's compile locks
 
 
 def lock_compiles(folder: Path) -> None:
@@ -55,7 +59,9 @@ def lock_compiles(folder: Path) -> None:
             finally:
                 held[name] -= 1
         with open(folder / f"{name}.lock", "w") as lock:
+            t0 = time.perf_counter()
             fcntl.flock(lock, fcntl.LOCK_EX)
+            WAITED[0] += time.perf_counter() - t0
             held[name] = 1
             try:
                 return original(self, sig)
@@ -105,7 +111,7 @@ def main(argv: list[str]) -> int:
         loading.warm_title_kernels(preset)
     else:
         loading.warm_match_kernels(preset)
-    sys.stdout.write("done\n")
+    sys.stdout.write(f"done {time.process_time():.2f} {WAITED[0]:.2f}\n")
     sys.stdout.flush()
     return 0
 

@@ -213,6 +213,7 @@ class Warmup:
         self.watch: CompileWatch | None = None
         self.workers: dict[str, subprocess.Popen] = {}
         self.worker_compiles: dict[str, float] = {}  # kernel -> seconds a worker compiled it
+        self.worker_seconds: dict[str, tuple[float, float]] = {}  # worker -> (CPU, lock wait)
         self._worker_total = 0
         self._worker_current: dict[str, list[str]] = {}  # worker -> its compiles, outermost first
         self._readers: dict[str, threading.Thread] = {}
@@ -299,6 +300,12 @@ class Warmup:
         word, _, rest = line.strip().partition(" ")
         if word == "total" and rest.isdigit():
             self._worker_total = max(self._worker_total, int(rest))
+        elif word == "done":
+            try:
+                cpu, wait = (float(v) for v in rest.split())
+            except ValueError:
+                return
+            self.worker_seconds[part] = (cpu, wait)
         elif word == "start":
             self._worker_current.setdefault(part, []).append(rest)
         elif word == "end":
