@@ -733,8 +733,9 @@ def draw_select(ui: Canvas, menu: MenuView, layout: SelectLayout,
         _pick_panel(ui, pick, i, layout, flags[i] if i < len(flags) else None, bodies)
     if menu.footer:
         fit_label(ui, menu.footer, w / 2, layout.message, 18, w - 32 * s, DIM, "center")
-    if menu.progress is not None:  # the match's kernels, still loading (game.states.loading)
-        _progress_bar(ui, w / 2, 160 * s, layout.message + 26 * s, menu.progress)
+    if menu.progress is not None:  # the match's kernels, still loading (game.states.loading):
+        # just above the message, between the two players' key hints
+        _progress_bar(ui, w / 2, 140 * s, layout.message - 20 * s, menu.progress)
     draw_hints(ui, menu.hints)
 
 
