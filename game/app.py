@@ -622,6 +622,8 @@ def _run_window(app: App) -> int:
             fps = app.warmup.frame_cap(fps)
         if fps:
             cap.tick(fps)
+    if app.warmup is not None:
+        app.warmup.stop_workers()  # quitting during a cold start: no compiler outlives the game
     app.audio.close()
     if app.quit_at_title:
         print(json.dumps(app.startup_report()))

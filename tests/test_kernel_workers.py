@@ -100,3 +100,13 @@ def test_the_window_draws_fewer_frames_only_while_workers_compile():
     assert warmup.frame_cap(0) == loading.WARMUP_FPS and warmup.frame_cap(20) == 20
     warmup.done_at = 1.0
     assert warmup.frame_cap(60) == 60
+
+
+def test_quitting_during_a_cold_start_ends_its_workers():
+    warmup = loading.Warmup("medium")
+    worker = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(600)"],
+                              stdout=subprocess.PIPE, text=True)
+    warmup.workers["match"] = worker
+    warmup.stop_workers()
+    assert worker.returncode is not None and worker.returncode != 0  # killed, not left running
+    worker.stdout.close()

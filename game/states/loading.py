@@ -217,6 +217,7 @@ class Warmup:
         self._worker_total = 0
         self._worker_current: dict[str, list[str]] = {}  # worker -> its compiles, outermost first
         self._readers: dict[str, threading.Thread] = {}
+        self._stopping = False  # stop_workers was called: their end is no failure
         self._locks: Path | None = None  # the workers' lock files (a folder of their own)
         self._errors = None  # the workers' stderr (a temporary file: a pipe could fill)
         self._backdrop = None
@@ -245,6 +246,7 @@ class Warmup:
                 self.title_ready_at = time.perf_counter()
             self.done_at = time.perf_counter()
             self.stop_workers()
+            self._close()
 
     def _load(self, part: str, load):
         """`load()` (the title's or the match's warm-up), from numba's cache; on the first
@@ -327,17 +329,23 @@ class Warmup:
             return
         self._readers[part].join()
         code = worker.wait()
-        if code != 0:
+        if code != 0 and not self._stopping:
             self._errors.seek(0)
             log.warning("the %s kernel worker failed (exit %s): compiling here. %s", part,
                         code, self._errors.read().strip()[-400:])
 
     def stop_workers(self) -> None:
-        """End the workers still running (the game is quitting, or the thread failed)."""
-        for worker in self.workers.values():
+        """End the workers still running (the game is quitting, or the thread failed): a
+        kernel they were compiling is not cached (numba writes each file whole, then renames
+        it into place) and compiles on the next start."""
+        self._stopping = True
+        for worker in list(self.workers.values()):
             if worker.poll() is None:
                 worker.kill()
             worker.wait()
+
+    def _close(self) -> None:
+        for worker in self.workers.values():
             worker.stdout.close()
         if self._errors is not None:
             self._errors.close()
