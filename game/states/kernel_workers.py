@@ -95,6 +95,17 @@ def report_compiles(out) -> None:
     event.register("numba:compile", _Listener())
 
 
+def unsettled_nets() -> None:
+    """The match's worker builds its world without letting the net hang first: it needs only
+    the kernels' argument types, and the hang steps `cloth_frame`, the title worker's first
+    kernel, which would keep it waiting on that worker's lock for the whole of the title's
+    tree (measured: 84 s of its 86 at load 10), compiling nothing. Nothing it settles is kept:
+    the rest shapes it would have cached are the game's to make (game.physics.rest_cache)."""
+    from game.physics import world
+
+    world.settled_cloth = lambda cloth, preset, iterations: None
+
+
 def main(argv: list[str]) -> int:
     if len(argv) != 3 or argv[0] not in PARTS:
         sys.stderr.write(f"usage: python -m game.states.kernel_workers {{{','.join(PARTS)}}} "
@@ -110,6 +121,7 @@ def main(argv: list[str]) -> int:
     if part == "title":
         loading.warm_title_kernels(preset)
     else:
+        unsettled_nets()
         loading.warm_match_kernels(preset)
     sys.stdout.write(f"done {time.process_time():.2f} {WAITED[0]:.2f}\n")
     sys.stdout.flush()
