@@ -110,3 +110,19 @@ def test_quitting_during_a_cold_start_ends_its_workers():
     warmup.stop_workers()
     assert worker.returncode is not None and worker.returncode != 0  # killed, not left running
     worker.stdout.close()
+
+
+def test_while_refusing_a_kernel_missing_from_the_cache_raises_before_compiling():
+    import pytest
+    from numba import njit
+
+    def plus_one(x):
+        return x + 1.0
+
+    plus_one.__module__ = "game.physics.probe"  # counted as a physics kernel
+    kernel = njit(plus_one)  # no cache: every first call is a miss
+    watch = loading.compile_watch()
+    with pytest.raises(loading.ColdCache), watch.refusing():
+        kernel(1.0)
+    assert watch.refused == "plus_one" and not kernel.signatures and not watch.refuse
+    assert kernel(1.0) == 2.0 and watch.compiling == []  # compiles as usual afterwards

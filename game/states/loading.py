@@ -5,13 +5,14 @@ stay deterministic frame for frame, and the match's where their first match step
 
 A window does not wait for any kernel (issue 19). The loading screen starts one background
 thread (`Warmup`) and loads the characters and sounds meanwhile; the title menu opens as soon
-as they are in. The thread builds the title's backdrop world and steps it twice (a flag: 11 of
-the 20 kernels a match needs), hands it to the title, whose flag appears then, and loads the
-match's kernels after it. Until it is done the title shows what it is doing and how far it is
-(`Warmup.progress`: the kernel numba is compiling now, a fraction that never goes back and
-reaches 1), and holds a pick that would open a screen with physics until the title's kernels
-are in (`Warmup.title_ready`). With a warm cache that is well under a second; a cold one
-compiles for 7-45 s on this machine, which no longer keeps anyone from the title.
+as they are in. The thread builds the title's backdrop world and steps it twice (a flag),
+hands it to the title, whose flag appears then, and loads the match's kernels after it. It
+tries numba's cache first; on a cold start (a kernel missing there) two worker processes
+compile the title's and the match's kernels into that cache (game.states.kernel_workers) and
+the thread loads them from it. Until it is done the title shows what is compiling and how far
+it is (`Warmup.progress`: a fraction that never goes back and reaches 1), holds a pick that
+would open a screen with physics until the title's kernels are in (`Warmup.title_ready`), and
+character select holds the match until all are (`Warmup.done`).
 
 The time from start to the title's first frame is measured and split by part
 (`App.startup_split`, game.app), reported in the headless summary and logged; never asserted.
@@ -203,6 +204,7 @@ class Warmup:
     """
 
     def __init__(self, preset: str, workers: bool = True) -> None:
+        """workers=False: a cold start compiles on the thread alone (as before the workers)."""
         self.preset = preset
         self.use_workers = workers
         self.started: float | None = None
