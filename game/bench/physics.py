@@ -196,8 +196,8 @@ def substep_kernels(reference: bool):
     if reference:
         from game.bench import reference_cloth as R
 
-        return R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs
-    return K.vertex_normals, K.cloth_forces_integrate, K.provot_pass
+        return R.old_vertex_normals, R.old_forces_integrate_grid, R.old_provot_pass_runs
+    return K.vertex_normals, K.cloth_forces, K.provot_pass
 
 
 def substep_call(normals_k, forces_k, provot_k):
@@ -208,11 +208,11 @@ def substep_call(normals_k, forces_k, provot_k):
 
     @njit
     def substep(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, max_len,
-                n_constrained, tri, tri_runs, c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt,
-                work, normals):
+                n_constrained, tri, tri_runs, nv, grid, c_wind, c_skin, c_damp, wx, wy, wz,
+                gravity, dt, work, normals):
         normals_k(pos, tri, tri_runs, normals, work)
-        forces_k(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, c_wind,
-                 c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+        forces_k(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                 c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
         return provot_k(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
                         n_constrained, 1.0 / dt, True)
 
@@ -233,6 +233,7 @@ def cloth_costs(batches: int) -> dict:
     cloth, ref = bench_cloth()
     wind = np.array([3.0, 0.0, 1.0])
     dt = 0.5 * cloth.stable_dt()
+    nv, grid = cloth.spring_grid  # the bench cloth is one grid patch: its springs gathered
 
     def calls(reference: bool):
         normals_k, forces_k, provot_k = substep_kernels(reference)
@@ -244,7 +245,7 @@ def cloth_costs(batches: int) -> dict:
         def forces() -> None:
             forces_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                      cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
-                     cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping,
+                     nv, grid, cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping,
                      wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force, cloth.normals)
 
         def constraint() -> None:
@@ -258,7 +259,7 @@ def cloth_costs(batches: int) -> dict:
             one_call(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                      cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
                      cloth.max_length, cloth.n_constrained, cloth.triangles,
-                     cloth.triangle_runs, cloth.wind_coefficient, cloth.skin_coefficient,
+                     cloth.triangle_runs, nv, grid, cloth.wind_coefficient, cloth.skin_coefficient,
                      cloth.damping, wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force,
                      cloth.normals)
 

@@ -262,3 +262,13 @@ def old_provot_pass_runs(pos, vel, inv_mass, springs, spring_runs, rest, max_len
     runs); the old pass has no use for them. An adapter, not a change: the pass is as frozen."""
     return old_provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt,
                            fix_vel)
+
+
+@njit(cache=True)
+def old_forces_integrate_grid(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                              nv, grid, c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work,
+                              normals):
+    """old_forces_integrate under the call of today's kernels.cloth_forces (which also takes
+    Cloth.spring_grid); the old kernel has no use for it. An adapter, as above."""
+    old_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, c_wind,
+                         c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)

@@ -66,6 +66,55 @@ def index_runs(items: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(np.stack([starts, counts], axis=1), dtype=np.int32)
 
 
+# the springs of a grid patch by direction (di, dj) from their lower-indexed end [i, j] to
+# the other [i + di, j + dj]: structural, shear (both diagonals), flexion
+GRID_DIRECTIONS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 0), (0, 2))
+
+
+def grid_shape(n: int, triangles: np.ndarray) -> int:
+    """The masses per column nv if a cloth of n masses is one grid patch (its triangles are
+    exactly patch_triangles of the ids i nv + j), else 0."""
+    if len(triangles) == 0:
+        return 0
+    nv = int(triangles[0, 1] - triangles[0, 0])
+    if nv < 2 or n % nv != 0 or n // nv < 2:
+        return 0
+    ids = np.arange(n).reshape(n // nv, nv)
+    return nv if np.array_equal(triangles, patch_triangles(ids)) else 0
+
+
+def grid_springs(n: int, springs: np.ndarray, stiffness: np.ndarray, rest: np.ndarray,
+                 nv: int) -> np.ndarray | None:
+    """The springs of a grid patch (masses i nv + j) laid out by mass and direction for
+    kernels.grid_forces_integrate: (21, 2 P + N) float64, mass m in column P + m (P = 2 nv,
+    the longest offset, so a neighbour off either end of the grid reads a pad). Rows 0-5
+    (kernels.G_STIFF + d) the stiffness and rows 6-11 (G_REST + d) the rest length of the
+    spring from mass m along GRID_DIRECTIONS[d], 0 where there is none (the edges, the pinned
+    pole's own springs, the pads); rows 12-20 the kernel's scratch (tension factors,
+    positions). None unless every spring is such a pair, each once.
+
+    The same numbers as the spring arrays (copied, not recomputed), so a force gathered from
+    this layout only sees its terms in another order."""
+    lo = springs.min(axis=1).astype(np.int64)
+    hi = springs.max(axis=1).astype(np.int64)
+    di = hi // nv - lo // nv
+    dj = hi % nv - lo % nv
+    direction = np.full(len(springs), -1)
+    for d, (a, b) in enumerate(GRID_DIRECTIONS):
+        direction[(di == a) & (dj == b)] = d
+    if (direction < 0).any():
+        return None
+    pad = 2 * nv
+    width = n + 2 * pad
+    slot = direction * width + pad + lo
+    if len(np.unique(slot)) != len(slot):
+        return None
+    layout = np.zeros((21, width))
+    layout[0:6].reshape(-1)[slot] = stiffness
+    layout[6:12].reshape(-1)[slot] = rest
+    return layout
+
+
 def unique_pairs(pairs: np.ndarray) -> np.ndarray:
     """Drop repeated springs (patches share edges), keeping first-seen order for locality."""
     if len(pairs) == 0:
@@ -135,6 +184,20 @@ class Cloth:
         this (it was a flatnonzero over all springs per call)."""
         finite = np.flatnonzero(np.isfinite(self.max_length))
         return int(finite[-1] + 1) if len(finite) else 0
+
+    @cached_property
+    def spring_grid(self) -> tuple[int, np.ndarray]:
+        """(nv, layout) for kernels.grid_forces_integrate when the cloth is one grid patch (a
+        flag, the bench cloth): grid_springs' layout of its springs. (0, an empty layout) for
+        any other cloth (the net), which the run-by-run kernel takes.
+
+        Cached: springs, stiffness and rest lengths are fixed once a cloth is built."""
+        nv = grid_shape(len(self.positions), self.triangles)
+        layout = (grid_springs(len(self.positions), self.springs, self.stiffness,
+                               self.rest_length, nv) if nv else None)
+        if layout is None:
+            return 0, np.zeros((21, 0))
+        return nv, layout
 
     @cached_property
     def tethers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

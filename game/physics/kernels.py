@@ -16,6 +16,7 @@ import math
 import numpy as np
 from numba import njit, uintp
 
+from game.physics.cloth import GRID_DIRECTIONS
 from game.physics.kernel_cache import ensure_fresh
 
 ensure_fresh()  # before any kernel of this module loads its cached machine code
@@ -428,6 +429,153 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
         p[k + 2] = z[i] + dt * vz
 
 
+GRID_BLOCK = 256  # masses per block of grid_forces_integrate: its springs' tensions stay in L1
+# rows of cloth.grid_springs' layout: per direction of cloth.GRID_DIRECTIONS the stiffness, the
+# rest length and the tension factor of the spring from each mass; then the positions x, y, z
+G_STIFF = 0
+G_REST = 6
+G_TENSION = 12
+G_POS = 18
+N_GRID_ROWS = 21
+
+
+@njit(cache=True, error_model="numpy")
+def grid_forces_integrate(pos, vel, inv_mass, mass, nv, grid, c_wind, c_skin, c_damp, wx, wy,
+                          wz, gravity, dt, work, normals):
+    """cloth_forces_integrate for a cloth that is one grid patch (masses i nv + j: a flag, the
+    bench cloth), its springs in cloth.grid_springs' layout `grid`: the same forces and the
+    same symplectic Euler step, gathered per mass instead of scattered per spring.
+
+    The positions are copied to the layout's rows G_POS (before any mass moves). Then block
+    by block of GRID_BLOCK masses (in index order): each spring's tension factor
+    c = -k (1 - l0 / l) goes to the rows G_TENSION at its lower end (one unit-stride loop per
+    direction, sqrt and division vectorised); each mass sums its twelve springs,
+    c (p_mass - p_other) of the ones it starts and of the ones that end at it (their lower
+    ends sit behind it in index order: in this block or an earlier one) and writes its force
+    once (work rows 3-5); then it takes its step with air, damping and gravity. No
+    read-modify-write passes over force sums. Each spring's force on a mass is the very
+    number cloth_forces_integrate adds; only the order of a mass's terms differs, so the
+    results differ from it by rounding only (tests/physics/test_substep_kernels.py bounds
+    it). A missing spring (the grid's edge, the pinned pole's own springs, the layout's pads
+    before and after the masses) has stiffness 0 and adds a zero.
+    """
+    n = pos.shape[0]
+    if n == 0:
+        return
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
+    nr = normals.reshape(-1)
+    w = grid.shape[1]
+    pad = (w - n) // 2  # mass m's column is pad + m (cloth.grid_springs)
+    stiff = grid[G_STIFF:G_STIFF + 6].reshape(-1)  # [d w + pad + m]: the spring from m along d
+    rest = grid[G_REST:G_REST + 6].reshape(-1)
+    tension = grid[G_TENSION:G_TENSION + 6].reshape(-1)
+    x = grid[G_POS]  # [pad + m]: mass m's position
+    y = grid[G_POS + 1]
+    z = grid[G_POS + 2]
+    acc = np.empty(3 * GRID_BLOCK)  # a block's spring force sums (a fresh array: LLVM
+    # knows nothing else writes it, so the gather needs no overlap checks and vectorises)
+    fx = work[3]  # air, damping and gravity per mass
+    fy = work[4]
+    fz = work[5]
+    for i in range(n):
+        k = uintp(3 * i)
+        a = uintp(pad + i)
+        x[a] = p[k]
+        y[a] = p[k + 1]
+        z[a] = p[k + 2]
+        vx = v[k]
+        vy = v[k + 1]
+        vz = v[k + 2]
+        ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
+                               wx - vx, wy - vy, wz - vz)
+        cd = c_damp[i]
+        fx[i] = ax - cd * vx
+        fy[i] = ay - cd * vy - mass[i] * gravity
+        fz[i] = az - cd * vz
+    o0 = GRID_DIRECTIONS[0][0] * nv + GRID_DIRECTIONS[0][1]
+    o1 = GRID_DIRECTIONS[1][0] * nv + GRID_DIRECTIONS[1][1]
+    o2 = GRID_DIRECTIONS[2][0] * nv + GRID_DIRECTIONS[2][1]
+    o3 = GRID_DIRECTIONS[3][0] * nv + GRID_DIRECTIONS[3][1]
+    o4 = GRID_DIRECTIONS[4][0] * nv + GRID_DIRECTIONS[4][1]
+    o5 = GRID_DIRECTIONS[5][0] * nv + GRID_DIRECTIONS[5][1]
+    offsets = (o0, o1, o2, o3, o4, o5)
+    for m0 in range(0, n, GRID_BLOCK):
+        m1 = min(n, m0 + GRID_BLOCK)
+        for d in range(len(GRID_DIRECTIONS)):
+            o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
+            row = d * w + pad
+            for i in range(m0, m1):
+                a = uintp(pad + i)
+                b = uintp(pad + i + o)  # past the last mass: the pad (stiffness 0 there)
+                s = uintp(row + i)
+                dx = x[a] - x[b]
+                dy = y[a] - y[b]
+                dz = z[a] - z[b]
+                length = math.sqrt(dx * dx + dy * dy + dz * dz)
+                c = -stiff[s] * (1.0 - rest[s] / length)
+                ok = length > 1e-12  # a collapsed (or NaN) spring has no direction: no force
+                tension[s] = c if ok else 0.0
+        for i in range(m0, m1):
+            t = pad + i
+            # the factors of the springs mass i starts, and of those that end at it (before
+            # mass 0: the pad's zeros); loaded once for the three components
+            own = (tension[uintp(t)], tension[uintp(t + w)], tension[uintp(t + 2 * w)],
+                   tension[uintp(t + 3 * w)], tension[uintp(t + 4 * w)],
+                   tension[uintp(t + 5 * w)])
+            ending = (tension[uintp(t - o0)], tension[uintp(t + w - o1)],
+                      tension[uintp(t + 2 * w - o2)], tension[uintp(t + 3 * w - o3)],
+                      tension[uintp(t + 4 * w - o4)], tension[uintp(t + 5 * w - o5)])
+            q = uintp(i - m0)
+            m = uintp(i)
+            acc[q] = fx[m] + spring_sum(x, t, own, ending, offsets)
+            acc[q + GRID_BLOCK] = fy[m] + spring_sum(y, t, own, ending, offsets)
+            acc[q + 2 * GRID_BLOCK] = fz[m] + spring_sum(z, t, own, ending, offsets)
+        for i in range(m0, m1):
+            k = uintp(3 * i)
+            q = uintp(i - m0)
+            step = inv_mass[uintp(i)] * dt
+            vx = v[k] + step * acc[q]
+            vy = v[k + 1] + step * acc[q + GRID_BLOCK]
+            vz = v[k + 2] + step * acc[q + 2 * GRID_BLOCK]
+            v[k] = vx
+            v[k + 1] = vy
+            v[k + 2] = vz
+            a = uintp(pad + i)
+            p[k] = x[a] + dt * vx
+            p[k + 1] = y[a] + dt * vy
+            p[k + 2] = z[a] + dt * vz
+
+
+@njit(cache=True, inline="always")
+def spring_sum(x, t, own, ending, offsets):
+    """One component of the twelve spring forces on the mass in layout column t
+    (grid_forces_integrate): c (x_mass - x_other) of each spring it starts (factors `own`,
+    the other end at t + o_d) and of each that ends at it (`ending`, from t - o_d)."""
+    xa = x[uintp(t)]
+    o0, o1, o2, o3, o4, o5 = offsets
+    first = (((own[0] * (xa - x[uintp(t + o0)]) + own[1] * (xa - x[uintp(t + o1)]))
+              + (own[2] * (xa - x[uintp(t + o2)]) + own[3] * (xa - x[uintp(t + o3)])))
+             + (own[4] * (xa - x[uintp(t + o4)]) + own[5] * (xa - x[uintp(t + o5)])))
+    last = (((ending[0] * (xa - x[uintp(t - o0)]) + ending[1] * (xa - x[uintp(t - o1)]))
+             + (ending[2] * (xa - x[uintp(t - o2)]) + ending[3] * (xa - x[uintp(t - o3)])))
+            + (ending[4] * (xa - x[uintp(t - o4)]) + ending[5] * (xa - x[uintp(t - o5)])))
+    return first + last
+
+
+@njit(cache=True)
+def cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                 c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals):
+    """One symplectic Euler step of a cloth: grid_forces_integrate when it is one grid patch
+    (nv > 0, Cloth.spring_grid), else cloth_forces_integrate run by run."""
+    if nv > 0:
+        grid_forces_integrate(pos, vel, inv_mass, mass, nv, grid, c_wind, c_skin, c_damp, wx,
+                              wy, wz, gravity, dt, work, normals)
+    else:
+        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                               c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+
+
 NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
 
 
@@ -640,8 +788,9 @@ def all_finite(pos, vel):
 @njit(cache=True)
 def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
                 max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
-                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, stats):
-    """All substeps of one frame for a cloth that nothing else touches (a flag)."""
+                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats):
+    """All substeps of one frame for a cloth that nothing else touches (a flag); (nv, grid)
+    is Cloth.spring_grid (a flag's springs gathered per mass: grid_forces_integrate)."""
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
     fix_vel = prm[P_PROVOT_VEL] > 0.5
@@ -650,9 +799,9 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
     stats[S_BOUND_ROUNDS] = 0.0
     vertex_normals(pos, tri, tri_runs, normals, force)
     for sub in range(n_sub):
-        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
-                               c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1],
-                               prm[P_WIND + 2], gravity, dt, force, normals)
+        cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                     c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
+                     gravity, dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)

@@ -158,13 +158,14 @@ def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.nd
     """All substeps of one frame for a lone cloth (one kernel call)."""
     a, b, _ = cloth.family_counts
     start, anchor, tether = cloth.tethers
+    nv, grid = cloth.spring_grid
     K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
                   cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
                   cloth.rest_length, cloth.max_length, cloth.n_constrained, start, anchor,
                   tether, a, b,
                   cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient,
                   cloth.skin_coefficient, cloth.damping,
-                  cloth.force, cloth.normals, stats)
+                  cloth.force, cloth.normals, nv, grid, stats)
     cloth.substeps += n_sub
 
 
