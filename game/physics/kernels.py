@@ -171,59 +171,78 @@ def grid_columns(n, tri, tri_runs):
     return nv
 
 
-@njit(cache=True, inline="always")
-def cell_cross(x, y, z, a, b, c, out, row, k):
-    """out[row:row + 3, k] = (b - a) x (c - a), as vertex_normals' run loop computes it."""
-    e1x = x[b] - x[a]
-    e1y = y[b] - y[a]
-    e1z = z[b] - z[a]
-    e2x = x[c] - x[a]
-    e2y = y[c] - y[a]
-    e2z = z[c] - z[a]
-    out[row, k] = e1y * e2z - e1z * e2y
-    out[row + 1, k] = e1z * e2x - e1x * e2z
-    out[row + 2, k] = e1x * e2y - e1y * e2x
-
-
 @njit(cache=True, error_model="numpy")
 def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
     """vertex_normals' sums for one grid patch (grid_columns), gathered from the neighbouring
-    cells instead of scattered from the triangles: column by column, the cross products of
-    the column's cells (two triangles each) go to a two-column ring in L1, and each mass adds
-    its six triangles from there. It adds them in the order the run-by-run scatter does
-    (the (a, b, c) triangles' runs first, column after column, and in a run the a, b, c
-    corners' ranges in turn): [i-1,j] as b, [i-1,j-1] as c, [i,j] as a, then [i-1,j-1] as c,
-    [i,j] as a, [i,j-1] as d; a missing cell adds +0.0, which changes no sum (a sum from
-    +0.0 is never -0.0). So the sums are the scatter's bit for bit, with one pass over the
-    masses and no read-modify-write of the sums."""
+    cells instead of scattered from the triangles. First one loop over the cells [i, j]
+    (corner a = i nv + j) computes both triangles' cross products into an array of this
+    call's own (cell a at pad + a; LLVM then knows nothing else writes it and vectorises the
+    loop); the j = nv - 1 entries are no cells and are set to zero, as are the pads before
+    the first column and from the last one on. Then each mass adds its six triangles in the
+    order the run-by-run scatter does (the (a, b, c) triangles' runs first, column after
+    column, and in a run the a, b, c corners' ranges in turn): [i-1,j] as b, [i-1,j-1] as c,
+    [i,j] as a, then [i-1,j-1] as c, [i,j] as a, [i,j-1] as d; a missing cell adds +0.0,
+    which changes no sum (a sum from +0.0 is never -0.0). So the sums are the scatter's bit
+    for bit, with no read-modify-write of the sums."""
     nu = n // nv
-    # ring[slot, 0:3] the (a, b, c) triangles' cross products of one column of cells,
-    # ring[slot, 3:6] the (a, c, d) ones; cell j sits at j + 1, so entries 0 and nv (cells
-    # -1 and nv - 1, which do not exist) stay zero
-    ring = np.zeros((2, 6, nv + 1))
-    for i in range(nu):
-        cur = ring[i % 2]
-        prev = ring[(i + 1) % 2]  # column i - 1 (zeros before the first)
-        if i < nu - 1:
-            base = i * nv
-            for j in range(nv - 1):
-                a = base + j  # indices unsigned: no negative-index wraparound
-                k = uintp(j + 1)
-                cell_cross(x, y, z, uintp(a), uintp(a + nv), uintp(a + nv + 1), cur, 0, k)
-                cell_cross(x, y, z, uintp(a), uintp(a + nv + 1), uintp(a + 1), cur, 3, k)
-        else:
-            cur[:, :] = 0.0  # no cells right of the last column
-        base = i * nv
-        for j in range(nv):
-            v = uintp(base + j)
-            q = uintp(j)
-            r = uintp(j + 1)
-            sx[v] = (((((0.0 + prev[0, r]) + prev[0, q]) + cur[0, r]) + prev[3, q])
-                     + cur[3, r]) + cur[3, q]
-            sy[v] = (((((0.0 + prev[1, r]) + prev[1, q]) + cur[1, r]) + prev[4, q])
-                     + cur[4, r]) + cur[4, q]
-            sz[v] = (((((0.0 + prev[2, r]) + prev[2, q]) + cur[2, r]) + prev[5, q])
-                     + cur[5, r]) + cur[5, q]
+    pad = nv + 1
+    w = n + pad
+    last = (nu - 1) * nv  # the first mass of the last column: no cells from it on
+    cells = np.empty(6 * w)  # rows (a, b, c) x, y, z then (a, c, d) x, y, z
+    for r in range(6):
+        for t in range(pad):
+            cells[uintp(r * w + t)] = 0.0
+        for t in range(last, n):
+            cells[uintp(r * w + pad + t)] = 0.0
+    for t in range(last):
+        a = uintp(t)  # indices unsigned: no negative-index wraparound, so it vectorises
+        b = uintp(t + nv)
+        c = uintp(t + nv + 1)  # for j = nv - 1 the next column's first mass: set to 0 below
+        d = uintp(t + 1)
+        k = uintp(pad + t)
+        e1x = x[b] - x[a]
+        e1y = y[b] - y[a]
+        e1z = z[b] - z[a]
+        e2x = x[c] - x[a]
+        e2y = y[c] - y[a]
+        e2z = z[c] - z[a]
+        cells[k] = e1y * e2z - e1z * e2y
+        cells[k + uintp(w)] = e1z * e2x - e1x * e2z
+        cells[k + uintp(2 * w)] = e1x * e2y - e1y * e2x
+        e1x = x[c] - x[a]
+        e1y = y[c] - y[a]
+        e1z = z[c] - z[a]
+        e2x = x[d] - x[a]
+        e2y = y[d] - y[a]
+        e2z = z[d] - z[a]
+        cells[k + uintp(3 * w)] = e1y * e2z - e1z * e2y
+        cells[k + uintp(4 * w)] = e1z * e2x - e1x * e2z
+        cells[k + uintp(5 * w)] = e1x * e2y - e1y * e2x
+    for i in range(nu - 1):
+        for r in range(6):
+            cells[uintp(r * w + pad + i * nv + nv - 1)] = 0.0
+    for t in range(n):
+        k = uintp(pad + t)
+        m = uintp(t)
+        b = k - uintp(nv)  # cell [i-1, j]
+        c = b - uintp(1)  # cell [i-1, j-1]
+        d = k - uintp(1)  # cell [i, j-1]
+        w1 = uintp(w)
+        w3 = uintp(3 * w)
+        sx[m] = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+            + cells[d + w3]
+        b += w1
+        c += w1
+        d += w1
+        k += w1
+        sy[m] = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+            + cells[d + w3]
+        b += w1
+        c += w1
+        d += w1
+        k += w1
+        sz[m] = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+            + cells[d + w3]
 
 
 @njit(cache=True, error_model="numpy")
