@@ -196,8 +196,8 @@ def substep_kernels(reference: bool):
     if reference:
         from game.bench import reference_cloth as R
 
-        return R.old_vertex_normals, R.old_forces_integrate_grid, R.old_provot_pass_runs
-    return K.vertex_normals, K.cloth_forces, K.provot_pass
+        return R.old_vertex_normals, R.old_forces_integrate_grid, R.old_constraint_pass
+    return K.vertex_normals, K.cloth_forces, K.constraint_pass
 
 
 def substep_call(normals_k, forces_k, provot_k):
@@ -214,7 +214,7 @@ def substep_call(normals_k, forces_k, provot_k):
         forces_k(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
                  c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
         return provot_k(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                        n_constrained, 1.0 / dt, True)
+                        n_constrained, nv, grid, 1.0 / dt, True)
 
     return substep
 
@@ -251,7 +251,7 @@ def cloth_costs(batches: int) -> dict:
         def constraint() -> None:
             provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
                      cloth.spring_runs, cloth.rest_length, cloth.max_length,
-                     cloth.n_constrained, 1.0 / dt, True)
+                     cloth.n_constrained, nv, grid, 1.0 / dt, True)
 
         one_call = substep_call(normals_k, forces_k, provot_k)
 

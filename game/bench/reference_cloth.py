@@ -272,3 +272,12 @@ def old_forces_integrate_grid(pos, vel, inv_mass, mass, springs, spring_runs, st
     Cloth.spring_grid); the old kernel has no use for it. An adapter, as above."""
     old_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, c_wind,
                          c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+
+
+@njit(cache=True)
+def old_constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
+                        nv, grid, inv_dt, fix_vel):
+    """old_provot_pass under the call of today's kernels.constraint_pass (which also takes
+    Cloth.spring_grid). An adapter, as above."""
+    return old_provot_pass(pos, vel, inv_mass, springs, rest, max_len, n_constrained, inv_dt,
+                           fix_vel)

@@ -69,6 +69,17 @@ def index_runs(items: np.ndarray) -> np.ndarray:
 # the springs of a grid patch by direction (di, dj) from their lower-indexed end [i, j] to
 # the other [i + di, j + dj]: structural, shear (both diagonals), flexion
 GRID_DIRECTIONS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 0), (0, 2))
+# rows of grid_springs' layout: per direction of cloth.GRID_DIRECTIONS the stiffness, the
+# rest length, the Provot limit and the tension factor (scratch) of the spring from each mass;
+# then the positions x, y, z (scratch), and a row whose first entry counts the directions
+# that hold constrained springs
+G_STIFF = 0
+G_REST = 6
+G_LIMIT = 12
+G_TENSION = 18
+G_POS = 24
+G_INFO = 27
+N_GRID_ROWS = 28
 
 
 def grid_shape(n: int, triangles: np.ndarray) -> int:
@@ -84,17 +95,20 @@ def grid_shape(n: int, triangles: np.ndarray) -> int:
 
 
 def grid_springs(n: int, springs: np.ndarray, stiffness: np.ndarray, rest: np.ndarray,
-                 nv: int) -> np.ndarray | None:
+                 max_length: np.ndarray, n_constrained: int, nv: int) -> np.ndarray | None:
     """The springs of a grid patch (masses i nv + j) laid out by mass and direction for
-    kernels.grid_forces_integrate: (21, 2 P + N) float64, mass m in column P + m (P = 2 nv,
-    the longest offset, so a neighbour off either end of the grid reads a pad). Rows 0-5
-    (kernels.G_STIFF + d) the stiffness and rows 6-11 (G_REST + d) the rest length of the
-    spring from mass m along GRID_DIRECTIONS[d], 0 where there is none (the edges, the pinned
-    pole's own springs, the pads); rows 12-20 the kernel's scratch (tension factors,
-    positions). None unless every spring is such a pair, each once.
+    kernels.grid_forces_integrate and kernels.grid_provot_pass: (N_GRID_ROWS, 2 P + N)
+    float64, mass m in column P + m (P = 2 nv, the longest offset, so a neighbour off either
+    end of the grid reads a pad). Per direction d of GRID_DIRECTIONS, rows G_STIFF + d,
+    G_REST + d and G_LIMIT + d hold the stiffness, rest length and Provot limit of the spring
+    from mass m along d (stiffness and rest 0, limit inf where there is none or it is not
+    constrained: the edges, the pinned pole's own springs, the pads); then the kernels'
+    scratch rows, and G_INFO's first entry: how many directions hold constrained springs.
+    None unless every spring is such a pair, each once, and the springs come in the
+    layout's order (direction by direction, by lower mass), which is then the constraint's
+    Gauss-Seidel order too.
 
-    The same numbers as the spring arrays (copied, not recomputed), so a force gathered from
-    this layout only sees its terms in another order."""
+    The same numbers as the spring arrays (copied, not recomputed)."""
     lo = springs.min(axis=1).astype(np.int64)
     hi = springs.max(axis=1).astype(np.int64)
     di = hi // nv - lo // nv
@@ -107,11 +121,16 @@ def grid_springs(n: int, springs: np.ndarray, stiffness: np.ndarray, rest: np.nd
     pad = 2 * nv
     width = n + 2 * pad
     slot = direction * width + pad + lo
-    if len(np.unique(slot)) != len(slot):
+    if not (np.diff(slot) > 0).all():
         return None
-    layout = np.zeros((21, width))
-    layout[0:6].reshape(-1)[slot] = stiffness
-    layout[6:12].reshape(-1)[slot] = rest
+    layout = np.zeros((N_GRID_ROWS, width))
+    dirs = len(GRID_DIRECTIONS)
+    layout[G_STIFF:G_STIFF + dirs].reshape(-1)[slot] = stiffness
+    layout[G_REST:G_REST + dirs].reshape(-1)[slot] = rest
+    limits = layout[G_LIMIT:G_LIMIT + dirs].reshape(-1)
+    limits[:] = np.inf
+    limits[slot[:n_constrained]] = max_length[:n_constrained]
+    layout[G_INFO, 0] = direction[n_constrained - 1] + 1 if n_constrained else 0
     return layout
 
 
@@ -187,16 +206,17 @@ class Cloth:
 
     @cached_property
     def spring_grid(self) -> tuple[int, np.ndarray]:
-        """(nv, layout) for kernels.grid_forces_integrate when the cloth is one grid patch (a
-        flag, the bench cloth): grid_springs' layout of its springs. (0, an empty layout) for
-        any other cloth (the net), which the run-by-run kernel takes.
+        """(nv, layout) for kernels.grid_forces_integrate and grid_provot_pass when the cloth is
+        one grid patch (a flag, the bench cloth): grid_springs' layout of its springs. (0, an
+        empty layout) for any other cloth (the net), which the run-by-run kernels take.
 
         Cached: springs, stiffness and rest lengths are fixed once a cloth is built."""
         nv = grid_shape(len(self.positions), self.triangles)
         layout = (grid_springs(len(self.positions), self.springs, self.stiffness,
-                               self.rest_length, nv) if nv else None)
+                               self.rest_length, self.max_length, self.n_constrained, nv)
+                  if nv else None)
         if layout is None:
-            return 0, np.zeros((21, 0))
+            return 0, np.zeros((1, 0))
         return nv, layout
 
     @cached_property

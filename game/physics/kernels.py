@@ -16,7 +16,15 @@ import math
 import numpy as np
 from numba import njit, uintp
 
-from game.physics.cloth import GRID_DIRECTIONS
+from game.physics.cloth import (
+    G_INFO,
+    G_LIMIT,
+    G_POS,
+    G_REST,
+    G_STIFF,
+    G_TENSION,
+    GRID_DIRECTIONS,
+)
 from game.physics.kernel_cache import ensure_fresh
 
 ensure_fresh()  # before any kernel of this module loads its cached machine code
@@ -449,13 +457,6 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
 
 
 GRID_BLOCK = 256  # masses per block of grid_forces_integrate: its springs' tensions stay in L1
-# rows of cloth.grid_springs' layout: per direction of cloth.GRID_DIRECTIONS the stiffness, the
-# rest length and the tension factor of the spring from each mass; then the positions x, y, z
-G_STIFF = 0
-G_REST = 6
-G_TENSION = 12
-G_POS = 18
-N_GRID_ROWS = 21
 
 
 @njit(cache=True, error_model="numpy")
@@ -718,6 +719,114 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
 
 
 @njit(cache=True, error_model="numpy")
+def grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel):
+    """provot_pass for a cloth that is one grid patch (Cloth.spring_grid): the same springs in
+    the same Gauss-Seidel order, tested and corrected by the same code, so the same result
+    bit for bit; but the search runs over the layout's rows, direction by direction over all
+    masses in CHECK_CHUNK stretches (the run-by-run pass had a short run per column, and its
+    loops' scalar remainders cost as much as the search). A place with no spring, or one
+    not constrained, has limit inf and never passes the first test. Which end of a spring
+    comes first changes no bit: the correction only changes the signs of exact products."""
+    worst = 0.0
+    n = pos.shape[0]
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
+    w = grid.shape[1]
+    pad = (w - n) // 2
+    limits = grid[G_LIMIT:G_LIMIT + len(GRID_DIRECTIONS)].reshape(-1)
+    rests = grid[G_REST:G_REST + len(GRID_DIRECTIONS)].reshape(-1)
+    for d in range(int(grid[G_INFO, 0])):
+        o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
+        row = d * w + pad
+        end = n - o  # from here on the other end is off the grid: no spring
+        done = 0
+        while done < end:
+            m = min(CHECK_CHUNK, end - done)
+            s0 = row + done
+            i0 = 3 * done
+            j0 = i0 + 3 * o
+            t0 = 0
+            while t0 < m:
+                hit = m  # the first spring from t0 on that passes the first test
+                for t in range(t0, m):
+                    i = i0 + 3 * t
+                    j = j0 + 3 * t
+                    dx = p[uintp(j)] - p[uintp(i)]
+                    dy = p[uintp(j + 1)] - p[uintp(i + 1)]
+                    dz = p[uintp(j + 2)] - p[uintp(i + 2)]
+                    limit = limits[uintp(s0 + t)]
+                    near = dx * dx + dy * dy + dz * dz > limit * limit * NEAR_LIMIT
+                    hit = min(hit, t if near else m)
+                if hit == m:
+                    break
+                t0 = hit + 1
+                s = s0 + hit
+                a = done + hit
+                b = a + o
+                i = 3 * a
+                j = 3 * b
+                dx = p[j] - p[i]
+                dy = p[j + 1] - p[i + 1]
+                dz = p[j + 2] - p[i + 2]
+                d2 = dx * dx + dy * dy + dz * dz
+                limit = limits[s]
+                if not d2 > limit * limit * NEAR_LIMIT:
+                    continue
+                length = math.sqrt(d2)
+                if not length > limit:
+                    continue
+                wi = inv_mass[a]
+                wj = inv_mass[b]
+                if wi == 0.0 and wj == 0.0:
+                    continue
+                excess = length - limit
+                over = excess / rests[s]
+                if over > worst:
+                    worst = over
+                ux = dx / length
+                uy = dy / length
+                uz = dz / length
+                if wi == wj:
+                    mi = 0.5 * excess
+                    mj = mi
+                elif wi == 0.0:
+                    mi = 0.0
+                    mj = excess
+                elif wj == 0.0:
+                    mi = excess
+                    mj = 0.0
+                else:
+                    mi = excess * (wi / (wi + wj))
+                    mj = excess * (wj / (wi + wj))
+                p[i] += mi * ux
+                p[i + 1] += mi * uy
+                p[i + 2] += mi * uz
+                p[j] -= mj * ux
+                p[j + 1] -= mj * uy
+                p[j + 2] -= mj * uz
+                if fix_vel:
+                    v[i] += mi * ux * inv_dt
+                    v[i + 1] += mi * uy * inv_dt
+                    v[i + 2] += mi * uz * inv_dt
+                    v[j] -= mj * ux * inv_dt
+                    v[j + 1] -= mj * uy * inv_dt
+                    v[j + 2] -= mj * uz * inv_dt
+            done += m
+    return worst
+
+
+@njit(cache=True)
+def constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, nv,
+                    grid, inv_dt, fix_vel):
+    """Provot's pass: grid_provot_pass when the cloth is one grid patch (nv > 0,
+    Cloth.spring_grid), else provot_pass run by run; the same result either way."""
+    if nv > 0:
+        return grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel)
+    return provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
+                       inv_dt, fix_vel)
+
+
+@njit(cache=True, error_model="numpy")
 def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
     """Long-range attachments (Cloth.tethers): a mass farther than a tether's limit from its
     pinned anchor moves straight back to that distance (its velocity follows, as in Provot's
@@ -750,7 +859,8 @@ def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
 
 @njit(cache=True)
 def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
-               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
+               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end,
+               nv=0, grid=None):
     """Extra constraint-only rounds (tethers, then Provot) while the last pass still found a
     spring over its limit by more than P_STRAIN_TOLERANCE: at most P_STRAIN_ROUNDS of them, or
     P_STRAIN_ROUNDS_END at the frame's last substep (`frame_end`: the shape that is drawn and
@@ -760,8 +870,12 @@ def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constr
         if residual <= prm[P_STRAIN_TOLERANCE]:
             break
         tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel)
-        residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                               n_constrained, inv_dt, fix_vel)
+        if grid is None:
+            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                   n_constrained, inv_dt, fix_vel)
+        else:
+            residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                       n_constrained, nv, grid, inv_dt, fix_vel)
         stats[S_BOUND_ROUNDS] += 1.0
     return residual
 
@@ -824,13 +938,13 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
-            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                   n_constrained, inv_dt, fix_vel)
+            residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                       n_constrained, nv, grid, inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE]:
                 break
         residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
                               n_constrained, tether_start, anchor, tether, inv_dt, fix_vel,
-                              residual, prm, stats, sub == n_sub - 1)
+                              residual, prm, stats, sub == n_sub - 1, nv, grid)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
