@@ -1,8 +1,9 @@
 """Issue 19's cloth substep kernels against the frozen ones from before it
-(game.bench.reference_cloth): the same results bit for bit (the issue allows rounding; none is
-left), and the same inputs give the same outputs bit for bit, run to run. A flag's normals
-are gathered from its grid (kernels.grid_normal_sums), the net's scattered from its patches'
-triangles (kernels.vertex_normals): the same sums bit for bit."""
+(game.bench.reference_cloth). The run-by-run kernels (the net's) give the same results bit for
+bit; a grid patch's forces (a flag's: kernels.grid_forces_integrate) sum each mass's terms in
+another order, so they match to rounding, within a stated tolerance; its constraint pass
+(kernels.grid_provot_pass) and normals (kernels.grid_normal_sums) are the old ones bit for
+bit. The same inputs give the same outputs bit for bit, run to run, on both paths."""
 
 from __future__ import annotations
 
@@ -12,7 +13,15 @@ from game.bench import reference_cloth as R
 from game.bench.physics import bench_cloth
 from game.physics import get_preset
 from game.physics import kernels as K
-from game.physics.cloth import index_runs
+from game.physics.cloth import (
+    G_LIMIT,
+    G_REST,
+    G_STIFF,
+    GRID_DIRECTIONS,
+    N_GRID_ROWS,
+    grid_springs,
+    index_runs,
+)
 from game.physics.constants import GRAVITY
 from game.physics.goal import build_net
 
@@ -134,3 +143,114 @@ def test_a_grid_with_one_triangle_turned_round_is_no_grid():
     runs = index_runs(tri)
     assert K.grid_columns(len(cloth.positions), cloth.triangles, cloth.triangle_runs) == 8
     assert K.grid_columns(len(cloth.positions), tri, runs) == 0
+
+
+# --- the grid path (a flag, the bench cloth): kernels.cloth_forces / constraint_pass over
+# Cloth.spring_grid. Its forces sum each mass's terms in another order than the run-by-run
+# scatter, so the results differ from the frozen kernels by rounding, and are held to them
+# with a tolerance; its constraint pass and its normals are the old ones bit for bit.
+
+def _grid_substep(cloth, dt, grid_path: bool) -> float:
+    nv, grid = cloth.spring_grid if grid_path else (0, np.zeros((1, 0)))
+    K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals,
+                     cloth.force)
+    K.cloth_forces(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
+                   cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length, nv, grid,
+                   cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping, 3.0, 0.5, 1.0,
+                   GRAVITY, dt, cloth.force, cloth.normals)
+    return K.constraint_pass(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
+                             cloth.spring_runs, cloth.rest_length, cloth.max_length,
+                             cloth.n_constrained, nv, grid, 1.0 / dt, True)
+
+
+def _old_substep(cloth, dt) -> float:
+    return _substep(cloth, dt, *OLD)
+
+
+def test_a_flag_takes_the_grid_path_and_the_net_does_not():
+    cloth, _ = bench_cloth(24)
+    nv, grid = cloth.spring_grid
+    assert nv == 24 and grid.shape[0] == N_GRID_ROWS
+    net = build_net(get_preset("medium"))
+    assert net.spring_grid[0] == 0  # several patches: the run-by-run kernels
+
+
+def test_the_grid_layout_holds_every_spring_once_with_its_own_numbers():
+    cloth, _ = bench_cloth(8)
+    nv, grid = cloth.spring_grid
+    pad = (grid.shape[1] - len(cloth.positions)) // 2
+    for s, (a, b) in enumerate(cloth.springs):
+        lo, hi = min(a, b), max(a, b)
+        d = GRID_DIRECTIONS.index((hi // nv - lo // nv, hi % nv - lo % nv))
+        assert grid[G_STIFF + d, pad + lo] == cloth.stiffness[s]
+        assert grid[G_REST + d, pad + lo] == cloth.rest_length[s]
+        limit = cloth.max_length[s] if s < cloth.n_constrained else np.inf
+        assert grid[G_LIMIT + d, pad + lo] == limit
+    # the places without a spring: as many as the layout has beyond the springs
+    assert (grid[G_STIFF:G_STIFF + 6] != 0).sum() == len(cloth.springs)
+
+
+def test_springs_out_of_the_layouts_order_are_no_grid():
+    cloth, _ = bench_cloth(8)
+    n = len(cloth.positions)
+    args = (cloth.stiffness, cloth.rest_length, cloth.max_length, cloth.n_constrained, 8)
+    assert grid_springs(n, cloth.springs, *args) is not None
+    swapped = cloth.springs.copy()
+    swapped[[3, 40]] = swapped[[40, 3]]  # the Gauss-Seidel order is no longer the layout's
+    assert grid_springs(n, swapped, *args) is None
+    doubled = cloth.springs.copy()
+    doubled[5] = doubled[4]
+    assert grid_springs(n, doubled, *args) is None
+
+
+def test_grid_substeps_match_the_frozen_kernels_to_rounding():
+    # Each spring's force on a mass is the same number in both; only the order of the (at
+    # most 12 + air) terms of a mass's sum differs, so one substep's velocities may differ by
+    # a few ulps of the largest term: 1e-12 of the largest velocity is 10^4 ulps above that.
+    # Over 200 substeps the differences stay rounding-sized (measured: positions 1.3e-14 m,
+    # velocities 2.4e-12 m/s on velocities up to 24 m/s).
+    cloth, dt = _swinging_cloth()
+    start_pos, start_vel = cloth.positions.copy(), cloth.velocities.copy()
+    runs = {}
+    for grid_path in (True, False):
+        cloth.positions[:], cloth.velocities[:] = start_pos, start_vel
+        history = []
+        for _ in range(200):
+            worst = _grid_substep(cloth, dt, True) if grid_path else _old_substep(cloth, dt)
+            history.append((cloth.positions.copy(), cloth.velocities.copy(), worst))
+        runs[grid_path] = history
+    new, old = runs[True], runs[False]
+    scale = np.abs(old[0][1]).max()
+    assert scale > 1.0  # the jolted cloth moves
+    assert old[0][2] > 0.0  # and the constraint corrected springs
+    assert np.abs(new[0][1] - old[0][1]).max() <= 1e-12 * scale
+    assert np.abs(new[0][0] - old[0][0]).max() <= 1e-14  # a few ulps of 3 m
+    assert not np.array_equal(new[0][1], old[0][1])  # it is another order of the sums
+    assert np.abs(new[-1][0] - old[-1][0]).max() <= 1e-11
+    assert np.abs(new[-1][1] - old[-1][1]).max() <= 1e-9 * scale
+    assert np.abs(new[-1][0] - start_pos).max() > 1e-3  # 200 substeps moved it
+
+
+def test_grid_substeps_are_deterministic_run_to_run():
+    results = []
+    for _ in range(2):
+        cloth, dt = _swinging_cloth()
+        for _ in range(30):
+            _grid_substep(cloth, dt, True)
+        results.append((cloth.positions.copy(), cloth.velocities.copy()))
+    assert np.array_equal(results[0][0], results[1][0])
+    assert np.array_equal(results[0][1], results[1][1])
+
+
+def test_the_grid_constraint_pass_is_the_old_one_bit_for_bit():
+    cloth, dt = _swinging_cloth()
+    cloth.inv_mass[100] *= 2.0  # unequal masses take the general share
+    nv, grid = cloth.spring_grid
+    pos, vel = cloth.positions.copy(), cloth.velocities.copy()
+    worst_new = K.grid_provot_pass(pos, vel, cloth.inv_mass, nv, grid, 1.0 / dt, True)
+    worst_old = R.old_provot_pass(cloth.positions, cloth.velocities, cloth.inv_mass,
+                                  cloth.springs, cloth.rest_length, cloth.max_length,
+                                  cloth.n_constrained, 1.0 / dt, True)
+    assert worst_old > 0.01
+    assert worst_new == worst_old
+    assert np.array_equal(pos, cloth.positions) and np.array_equal(vel, cloth.velocities)
