@@ -179,10 +179,21 @@ def grid_columns(n, tri, tri_runs):
     return nv
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def unit_normal(nx, ny, nz):
+    """A sum of cross products made a unit normal; a collapsed neighbourhood (or NaN) gets
+    none (zero), hence no wind force."""
+    ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+    inv = 1.0 / ln
+    ok = ln > 1e-8
+    return (nx * inv if ok else 0.0), (ny * inv if ok else 0.0), (nz * inv if ok else 0.0)
+
+
 @njit(cache=True, error_model="numpy")
 def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
-    """vertex_normals' sums for one grid patch (grid_columns), gathered from the neighbouring
-    cells instead of scattered from the triangles. First one loop over the cells [i, j]
+    """vertex_normals' unit normals (sx, sy, sz) for one grid patch (grid_columns), their
+    sums gathered from the neighbouring cells instead of scattered from the triangles (and
+    normalised in the same pass, by the same unit_normal). First one loop over the cells [i, j]
     (corner a = i nv + j) computes both triangles' cross products into an array of this
     call's own (cell a at pad + a; LLVM then knows nothing else writes it and vectorises the
     loop); the j = nv - 1 entries are no cells and are set to zero, as are the pads before
@@ -229,7 +240,7 @@ def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
     for i in range(nu - 1):
         for r in range(6):
             cells[uintp(r * w + pad + i * nv + nv - 1)] = 0.0
-    for t in range(n):
+    for t in range(n):  # each mass's sum, made a unit normal here (one pass fewer)
         k = uintp(pad + t)
         m = uintp(t)
         b = k - uintp(nv)  # cell [i-1, j]
@@ -237,20 +248,21 @@ def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
         d = k - uintp(1)  # cell [i, j-1]
         w1 = uintp(w)
         w3 = uintp(3 * w)
-        sx[m] = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+        nx = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
             + cells[d + w3]
         b += w1
         c += w1
         d += w1
         k += w1
-        sy[m] = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+        ny = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
             + cells[d + w3]
         b += w1
         c += w1
         d += w1
         k += w1
-        sz[m] = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+        nz = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
             + cells[d + w3]
+        sx[m], sy[m], sz[m] = unit_normal(nx, ny, nz)
 
 
 @njit(cache=True, error_model="numpy")
@@ -328,17 +340,8 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
                     add_range(sy, start, ty, m)
                     add_range(sz, start, tz, m)
                 done += m
-    for i in range(n):
-        nx = sx[i]
-        ny = sy[i]
-        nz = sz[i]
-        ln = math.sqrt(nx * nx + ny * ny + nz * nz)
-        inv = 1.0 / ln
-        # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
-        ok = ln > 1e-8
-        sx[i] = nx * inv if ok else 0.0
-        sy[i] = ny * inv if ok else 0.0
-        sz[i] = nz * inv if ok else 0.0
+        for i in range(n):
+            sx[i], sy[i], sz[i] = unit_normal(sx[i], sy[i], sz[i])
     for i in range(n):  # a loop of its own: with the selects above it stayed scalar
         k = uintp(3 * i)
         out[k] = sx[i]
