@@ -3,14 +3,15 @@
 Prints, per preset, milliseconds of physics per 60 Hz frame for the match (net, two flags, ball,
 keeper) over a scripted set of kicks; the cloth substep of a 64x64 cloth with the three spring
 families (normals, forces, integration and one Provot pass, one njit call) in this tree's
-kernels and, back to back from the same state, in the frozen kernels from before issue 19
-(game.bench.reference_cloth), and in well-vectorised numpy (slices); how far the substep is from
-this machine's floor (its flops, square roots, divisions and bytes against an in-L1 flop rate
-and sqrt, division and saxpy rates measured here; the streaming dot product's flop rate is
-reported beside it); and the first-start compile time of the kernels (cold vs. warm cache).
-Numbers are printed, never asserted. The machine is shared, so each figure is the fastest of
-several tries of the same work (a frame from the same state, a short batch of substeps); the
-plain one-run figures are printed beside them.
+kernels (the grid path a flag takes: kernels.cloth_forces and constraint_pass over
+Cloth.spring_grid) and, back to back from the same state, in the frozen kernels from before
+issue 19 (game.bench.reference_cloth), and in well-vectorised numpy (slices); how far the
+substep is from this machine's floor (its flops, square roots, divisions and bytes against an
+in-L1 flop rate and sqrt, division and saxpy rates measured here; the streaming dot product's
+flop rate is reported beside it); and the first-start compile time of the kernels (cold vs.
+warm cache). Numbers are printed, never asserted. The machine is shared, so each figure is the
+fastest of several tries of the same work (a frame from the same state, a short batch of
+substeps); the plain one-run figures are printed beside them.
 """
 
 from __future__ import annotations
