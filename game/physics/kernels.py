@@ -605,6 +605,35 @@ NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its
 CHECK_CHUNK = 128  # springs per vectorised search of provot_pass (32 to 256 measured alike)
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def provot_share(dx, dy, dz, limit, wi, wj):
+    """Provot's correction of one spring (d its second end minus its first, the ends' inverse
+    masses wi, wj): (whether it is corrected, the excess over the limit, the shares mi, mj
+    of the excess the two ends move by, the unit direction u). Corrected when longer than
+    the limit (tested on the squared length first) and not pinned at both ends. Scalars
+    only: numba passes no arrays, so the call costs nothing once inlined."""
+    d2 = dx * dx + dy * dy + dz * dz
+    if not d2 > limit * limit * NEAR_LIMIT:
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    length = math.sqrt(d2)
+    if not length > limit or (wi == 0.0 and wj == 0.0):
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    excess = length - limit
+    if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+        mi = 0.5 * excess
+        mj = mi
+    elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+        mi = 0.0
+        mj = excess
+    elif wj == 0.0:
+        mi = excess
+        mj = 0.0
+    else:
+        mi = excess * (wi / (wi + wj))
+        mj = excess * (wj / (wi + wj))
+    return True, excess, mi, mj, dx / length, dy / length, dz / length
+
+
 @njit(cache=True, error_model="numpy")
 def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, inv_dt,
                 fix_vel):
@@ -674,36 +703,13 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
                 dx = p[j] - p[i]
                 dy = p[j + 1] - p[i + 1]
                 dz = p[j + 2] - p[i + 2]
-                d2 = dx * dx + dy * dy + dz * dz
-                limit = max_len[s]
-                if not d2 > limit * limit * NEAR_LIMIT:
+                fixes, excess, mi, mj, ux, uy, uz = provot_share(dx, dy, dz, max_len[s],
+                                                                 inv_mass[a], inv_mass[b])
+                if not fixes:
                     continue
-                length = math.sqrt(d2)
-                if not length > limit:
-                    continue
-                wi = inv_mass[a]
-                wj = inv_mass[b]
-                if wi == 0.0 and wj == 0.0:
-                    continue
-                excess = length - limit
                 over = excess / rest[s]
                 if over > worst:
                     worst = over
-                ux = dx / length
-                uy = dy / length
-                uz = dz / length
-                if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
-                    mi = 0.5 * excess
-                    mj = mi
-                elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
-                    mi = 0.0
-                    mj = excess
-                elif wj == 0.0:
-                    mi = excess
-                    mj = 0.0
-                else:
-                    mi = excess * (wi / (wi + wj))
-                    mj = excess * (wj / (wi + wj))
                 p[i] += mi * ux
                 p[i + 1] += mi * uy
                 p[i + 2] += mi * uz
@@ -771,36 +777,13 @@ def grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel):
                 dx = p[j] - p[i]
                 dy = p[j + 1] - p[i + 1]
                 dz = p[j + 2] - p[i + 2]
-                d2 = dx * dx + dy * dy + dz * dz
-                limit = limits[s]
-                if not d2 > limit * limit * NEAR_LIMIT:
+                fixes, excess, mi, mj, ux, uy, uz = provot_share(dx, dy, dz, limits[s],
+                                                                 inv_mass[a], inv_mass[b])
+                if not fixes:
                     continue
-                length = math.sqrt(d2)
-                if not length > limit:
-                    continue
-                wi = inv_mass[a]
-                wj = inv_mass[b]
-                if wi == 0.0 and wj == 0.0:
-                    continue
-                excess = length - limit
                 over = excess / rests[s]
                 if over > worst:
                     worst = over
-                ux = dx / length
-                uy = dy / length
-                uz = dz / length
-                if wi == wj:
-                    mi = 0.5 * excess
-                    mj = mi
-                elif wi == 0.0:
-                    mi = 0.0
-                    mj = excess
-                elif wj == 0.0:
-                    mi = excess
-                    mj = 0.0
-                else:
-                    mi = excess * (wi / (wi + wj))
-                    mj = excess * (wj / (wi + wj))
                 p[i] += mi * ux
                 p[i + 1] += mi * uy
                 p[i + 2] += mi * uz
