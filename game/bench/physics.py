@@ -3,14 +3,15 @@
 Prints, per preset, milliseconds of physics per 60 Hz frame for the match (net, two flags, ball,
 keeper) over a scripted set of kicks; the cloth substep of a 64x64 cloth with the three spring
 families (normals, forces, integration and one Provot pass, one njit call) in this tree's
-kernels and, back to back from the same state, in the frozen kernels from before issue 19
-(game.bench.reference_cloth), and in well-vectorised numpy (slices); how far the substep is from
-this machine's floor (its flops, square roots, divisions and bytes against an in-L1 flop rate
-and sqrt, division and saxpy rates measured here; the streaming dot product's flop rate is
-reported beside it); and the first-start compile time of the kernels (cold vs. warm cache).
-Numbers are printed, never asserted. The machine is shared, so each figure is the fastest of
-several tries of the same work (a frame from the same state, a short batch of substeps); the
-plain one-run figures are printed beside them.
+kernels (the grid path a flag takes: kernels.cloth_forces and constraint_pass over
+Cloth.spring_grid) and, back to back from the same state, in the frozen kernels from before
+issue 19 (game.bench.reference_cloth), and in well-vectorised numpy (slices); how far the
+substep is from this machine's floor (its flops, square roots, divisions and bytes against an
+in-L1 flop rate and sqrt, division and saxpy rates measured here; the streaming dot product's
+flop rate is reported beside it); and the first-start compile time of the kernels (cold vs.
+warm cache). Numbers are printed, never asserted. The machine is shared, so each figure is the
+fastest of several tries of the same work (a frame from the same state, a short batch of
+substeps); the plain one-run figures are printed beside them.
 """
 
 from __future__ import annotations
@@ -196,8 +197,8 @@ def substep_kernels(reference: bool):
     if reference:
         from game.bench import reference_cloth as R
 
-        return R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs
-    return K.vertex_normals, K.cloth_forces_integrate, K.provot_pass
+        return R.old_vertex_normals, R.old_forces_integrate_grid, R.old_constraint_pass
+    return K.vertex_normals, K.cloth_forces, K.constraint_pass
 
 
 def substep_call(normals_k, forces_k, provot_k):
@@ -208,13 +209,13 @@ def substep_call(normals_k, forces_k, provot_k):
 
     @njit
     def substep(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, max_len,
-                n_constrained, tri, tri_runs, c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt,
-                work, normals):
+                n_constrained, tri, tri_runs, nv, grid, c_wind, c_skin, c_damp, wx, wy, wz,
+                gravity, dt, work, normals):
         normals_k(pos, tri, tri_runs, normals, work)
-        forces_k(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, c_wind,
-                 c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+        forces_k(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                 c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
         return provot_k(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                        n_constrained, 1.0 / dt, True)
+                        n_constrained, nv, grid, 1.0 / dt, True)
 
     return substep
 
@@ -233,6 +234,7 @@ def cloth_costs(batches: int) -> dict:
     cloth, ref = bench_cloth()
     wind = np.array([3.0, 0.0, 1.0])
     dt = 0.5 * cloth.stable_dt()
+    nv, grid = cloth.spring_grid  # the bench cloth is one grid patch: its springs gathered
 
     def calls(reference: bool):
         normals_k, forces_k, provot_k = substep_kernels(reference)
@@ -244,13 +246,13 @@ def cloth_costs(batches: int) -> dict:
         def forces() -> None:
             forces_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                      cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
-                     cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping,
+                     nv, grid, cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping,
                      wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force, cloth.normals)
 
         def constraint() -> None:
             provot_k(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.springs,
                      cloth.spring_runs, cloth.rest_length, cloth.max_length,
-                     cloth.n_constrained, 1.0 / dt, True)
+                     cloth.n_constrained, nv, grid, 1.0 / dt, True)
 
         one_call = substep_call(normals_k, forces_k, provot_k)
 
@@ -258,7 +260,7 @@ def cloth_costs(batches: int) -> dict:
             one_call(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
                      cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
                      cloth.max_length, cloth.n_constrained, cloth.triangles,
-                     cloth.triangle_runs, cloth.wind_coefficient, cloth.skin_coefficient,
+                     cloth.triangle_runs, nv, grid, cloth.wind_coefficient, cloth.skin_coefficient,
                      cloth.damping, wind[0], wind[1], wind[2], GRAVITY, dt, cloth.force,
                      cloth.normals)
 

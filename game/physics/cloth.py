@@ -66,6 +66,74 @@ def index_runs(items: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(np.stack([starts, counts], axis=1), dtype=np.int32)
 
 
+# the springs of a grid patch by direction (di, dj) from their lower-indexed end [i, j] to
+# the other [i + di, j + dj]: structural, shear (both diagonals), flexion
+GRID_DIRECTIONS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 0), (0, 2))
+# rows of grid_springs' layout: per direction of cloth.GRID_DIRECTIONS the stiffness, the
+# rest length, the Provot limit and the tension factor (scratch) of the spring from each mass;
+# then the positions x, y, z (scratch), and a row whose first entry counts the directions
+# that hold constrained springs
+G_STIFF = 0
+G_REST = 6
+G_LIMIT = 12
+G_TENSION = 18
+G_POS = 24
+G_INFO = 27
+N_GRID_ROWS = 28
+
+
+def grid_shape(n: int, triangles: np.ndarray) -> int:
+    """The masses per column nv if a cloth of n masses is one grid patch (its triangles are
+    exactly patch_triangles of the ids i nv + j), else 0."""
+    if len(triangles) == 0:
+        return 0
+    nv = int(triangles[0, 1] - triangles[0, 0])
+    if nv < 2 or n % nv != 0 or n // nv < 2:
+        return 0
+    ids = np.arange(n).reshape(n // nv, nv)
+    return nv if np.array_equal(triangles, patch_triangles(ids)) else 0
+
+
+def grid_springs(n: int, springs: np.ndarray, stiffness: np.ndarray, rest: np.ndarray,
+                 max_length: np.ndarray, n_constrained: int, nv: int) -> np.ndarray | None:
+    """The springs of a grid patch (masses i nv + j) laid out by mass and direction for
+    kernels.grid_forces_integrate and kernels.grid_provot_pass: (N_GRID_ROWS, 2 P + N)
+    float64, mass m in column P + m (P = 2 nv, the longest offset, so a neighbour off either
+    end of the grid reads a pad). Per direction d of GRID_DIRECTIONS, rows G_STIFF + d,
+    G_REST + d and G_LIMIT + d hold the stiffness, rest length and Provot limit of the spring
+    from mass m along d (stiffness and rest 0, limit inf where there is none or it is not
+    constrained: the edges, the pinned pole's own springs, the pads); then the kernels'
+    scratch rows, and G_INFO's first entry: how many directions hold constrained springs.
+    None unless every spring is such a pair, each once, and the springs come in the
+    layout's order (direction by direction, by lower mass), which is then the constraint's
+    Gauss-Seidel order too.
+
+    The same numbers as the spring arrays (copied, not recomputed)."""
+    lo = springs.min(axis=1).astype(np.int64)
+    hi = springs.max(axis=1).astype(np.int64)
+    di = hi // nv - lo // nv
+    dj = hi % nv - lo % nv
+    direction = np.full(len(springs), -1)
+    for d, (a, b) in enumerate(GRID_DIRECTIONS):
+        direction[(di == a) & (dj == b)] = d
+    if (direction < 0).any():
+        return None
+    pad = 2 * nv
+    width = n + 2 * pad
+    slot = direction * width + pad + lo
+    if not (np.diff(slot) > 0).all():
+        return None
+    layout = np.zeros((N_GRID_ROWS, width))
+    dirs = len(GRID_DIRECTIONS)
+    layout[G_STIFF:G_STIFF + dirs].reshape(-1)[slot] = stiffness
+    layout[G_REST:G_REST + dirs].reshape(-1)[slot] = rest
+    limits = layout[G_LIMIT:G_LIMIT + dirs].reshape(-1)
+    limits[:] = np.inf
+    limits[slot[:n_constrained]] = max_length[:n_constrained]
+    layout[G_INFO, 0] = direction[n_constrained - 1] + 1 if n_constrained else 0
+    return layout
+
+
 def unique_pairs(pairs: np.ndarray) -> np.ndarray:
     """Drop repeated springs (patches share edges), keeping first-seen order for locality."""
     if len(pairs) == 0:
@@ -135,6 +203,21 @@ class Cloth:
         this (it was a flatnonzero over all springs per call)."""
         finite = np.flatnonzero(np.isfinite(self.max_length))
         return int(finite[-1] + 1) if len(finite) else 0
+
+    @cached_property
+    def spring_grid(self) -> tuple[int, np.ndarray]:
+        """(nv, layout) for kernels.grid_forces_integrate and grid_provot_pass when the cloth is
+        one grid patch (a flag, the bench cloth): grid_springs' layout of its springs. (0, an
+        empty layout) for any other cloth (the net), which the run-by-run kernels take.
+
+        Cached: springs, stiffness and rest lengths are fixed once a cloth is built."""
+        nv = grid_shape(len(self.positions), self.triangles)
+        layout = (grid_springs(len(self.positions), self.springs, self.stiffness,
+                               self.rest_length, self.max_length, self.n_constrained, nv)
+                  if nv else None)
+        if layout is None:
+            return 0, np.zeros((1, 0))
+        return nv, layout
 
     @cached_property
     def tethers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

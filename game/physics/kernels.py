@@ -16,6 +16,15 @@ import math
 import numpy as np
 from numba import njit, uintp
 
+from game.physics.cloth import (
+    G_INFO,
+    G_LIMIT,
+    G_POS,
+    G_REST,
+    G_STIFF,
+    G_TENSION,
+    GRID_DIRECTIONS,
+)
 from game.physics.kernel_cache import ensure_fresh
 
 ensure_fresh()  # before any kernel of this module loads its cached machine code
@@ -170,59 +179,90 @@ def grid_columns(n, tri, tri_runs):
     return nv
 
 
-@njit(cache=True, inline="always")
-def cell_cross(x, y, z, a, b, c, out, row, k):
-    """out[row:row + 3, k] = (b - a) x (c - a), as vertex_normals' run loop computes it."""
-    e1x = x[b] - x[a]
-    e1y = y[b] - y[a]
-    e1z = z[b] - z[a]
-    e2x = x[c] - x[a]
-    e2y = y[c] - y[a]
-    e2z = z[c] - z[a]
-    out[row, k] = e1y * e2z - e1z * e2y
-    out[row + 1, k] = e1z * e2x - e1x * e2z
-    out[row + 2, k] = e1x * e2y - e1y * e2x
+@njit(cache=True, inline="always", error_model="numpy")
+def unit_normal(nx, ny, nz):
+    """A sum of cross products made a unit normal; a collapsed neighbourhood (or NaN) gets
+    none (zero), hence no wind force."""
+    ln = math.sqrt(nx * nx + ny * ny + nz * nz)
+    inv = 1.0 / ln
+    ok = ln > 1e-8
+    return (nx * inv if ok else 0.0), (ny * inv if ok else 0.0), (nz * inv if ok else 0.0)
 
 
 @njit(cache=True, error_model="numpy")
 def grid_normal_sums(n, nv, x, y, z, sx, sy, sz):
-    """vertex_normals' sums for one grid patch (grid_columns), gathered from the neighbouring
-    cells instead of scattered from the triangles: column by column, the cross products of
-    the column's cells (two triangles each) go to a two-column ring in L1, and each mass adds
-    its six triangles from there. It adds them in the order the run-by-run scatter does
-    (the (a, b, c) triangles' runs first, column after column, and in a run the a, b, c
-    corners' ranges in turn): [i-1,j] as b, [i-1,j-1] as c, [i,j] as a, then [i-1,j-1] as c,
-    [i,j] as a, [i,j-1] as d; a missing cell adds +0.0, which changes no sum (a sum from
-    +0.0 is never -0.0). So the sums are the scatter's bit for bit, with one pass over the
-    masses and no read-modify-write of the sums."""
+    """vertex_normals' unit normals (sx, sy, sz) for one grid patch (grid_columns), their
+    sums gathered from the neighbouring cells instead of scattered from the triangles (and
+    normalised in the same pass, by the same unit_normal). First one loop over the cells [i, j]
+    (corner a = i nv + j) computes both triangles' cross products into an array of this
+    call's own (cell a at pad + a; LLVM then knows nothing else writes it and vectorises the
+    loop); the j = nv - 1 entries are no cells and are set to zero, as are the pads before
+    the first column and from the last one on. Then each mass adds its six triangles in the
+    order the run-by-run scatter does (the (a, b, c) triangles' runs first, column after
+    column, and in a run the a, b, c corners' ranges in turn): [i-1,j] as b, [i-1,j-1] as c,
+    [i,j] as a, then [i-1,j-1] as c, [i,j] as a, [i,j-1] as d; a missing cell adds +0.0,
+    which changes no sum (a sum from +0.0 is never -0.0). So the sums are the scatter's bit
+    for bit, with no read-modify-write of the sums."""
     nu = n // nv
-    # ring[slot, 0:3] the (a, b, c) triangles' cross products of one column of cells,
-    # ring[slot, 3:6] the (a, c, d) ones; cell j sits at j + 1, so entries 0 and nv (cells
-    # -1 and nv - 1, which do not exist) stay zero
-    ring = np.zeros((2, 6, nv + 1))
-    for i in range(nu):
-        cur = ring[i % 2]
-        prev = ring[(i + 1) % 2]  # column i - 1 (zeros before the first)
-        if i < nu - 1:
-            base = i * nv
-            for j in range(nv - 1):
-                a = base + j  # indices unsigned: no negative-index wraparound
-                k = uintp(j + 1)
-                cell_cross(x, y, z, uintp(a), uintp(a + nv), uintp(a + nv + 1), cur, 0, k)
-                cell_cross(x, y, z, uintp(a), uintp(a + nv + 1), uintp(a + 1), cur, 3, k)
-        else:
-            cur[:, :] = 0.0  # no cells right of the last column
-        base = i * nv
-        for j in range(nv):
-            v = uintp(base + j)
-            q = uintp(j)
-            r = uintp(j + 1)
-            sx[v] = (((((0.0 + prev[0, r]) + prev[0, q]) + cur[0, r]) + prev[3, q])
-                     + cur[3, r]) + cur[3, q]
-            sy[v] = (((((0.0 + prev[1, r]) + prev[1, q]) + cur[1, r]) + prev[4, q])
-                     + cur[4, r]) + cur[4, q]
-            sz[v] = (((((0.0 + prev[2, r]) + prev[2, q]) + cur[2, r]) + prev[5, q])
-                     + cur[5, r]) + cur[5, q]
+    pad = nv + 1
+    w = n + pad
+    last = (nu - 1) * nv  # the first mass of the last column: no cells from it on
+    cells = np.empty(6 * w)  # rows (a, b, c) x, y, z then (a, c, d) x, y, z
+    for r in range(6):
+        for t in range(pad):
+            cells[uintp(r * w + t)] = 0.0
+        for t in range(last, n):
+            cells[uintp(r * w + pad + t)] = 0.0
+    for t in range(last):
+        a = uintp(t)  # indices unsigned: no negative-index wraparound, so it vectorises
+        b = uintp(t + nv)
+        c = uintp(t + nv + 1)  # for j = nv - 1 the next column's first mass: set to 0 below
+        d = uintp(t + 1)
+        k = uintp(pad + t)
+        e1x = x[b] - x[a]
+        e1y = y[b] - y[a]
+        e1z = z[b] - z[a]
+        e2x = x[c] - x[a]
+        e2y = y[c] - y[a]
+        e2z = z[c] - z[a]
+        cells[k] = e1y * e2z - e1z * e2y
+        cells[k + uintp(w)] = e1z * e2x - e1x * e2z
+        cells[k + uintp(2 * w)] = e1x * e2y - e1y * e2x
+        e1x = x[c] - x[a]
+        e1y = y[c] - y[a]
+        e1z = z[c] - z[a]
+        e2x = x[d] - x[a]
+        e2y = y[d] - y[a]
+        e2z = z[d] - z[a]
+        cells[k + uintp(3 * w)] = e1y * e2z - e1z * e2y
+        cells[k + uintp(4 * w)] = e1z * e2x - e1x * e2z
+        cells[k + uintp(5 * w)] = e1x * e2y - e1y * e2x
+    for i in range(nu - 1):
+        for r in range(6):
+            cells[uintp(r * w + pad + i * nv + nv - 1)] = 0.0
+    for t in range(n):  # each mass's sum, made a unit normal here (one pass fewer)
+        k = uintp(pad + t)
+        m = uintp(t)
+        b = k - uintp(nv)  # cell [i-1, j]
+        c = b - uintp(1)  # cell [i-1, j-1]
+        d = k - uintp(1)  # cell [i, j-1]
+        w1 = uintp(w)
+        w3 = uintp(3 * w)
+        nx = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+            + cells[d + w3]
+        b += w1
+        c += w1
+        d += w1
+        k += w1
+        ny = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+            + cells[d + w3]
+        b += w1
+        c += w1
+        d += w1
+        k += w1
+        nz = (((((0.0 + cells[b]) + cells[c]) + cells[k]) + cells[c + w3]) + cells[k + w3]) \
+            + cells[d + w3]
+        sx[m], sy[m], sz[m] = unit_normal(nx, ny, nz)
 
 
 @njit(cache=True, error_model="numpy")
@@ -300,17 +340,8 @@ def vertex_normals(pos, tri, tri_runs, normals, work):
                     add_range(sy, start, ty, m)
                     add_range(sz, start, tz, m)
                 done += m
-    for i in range(n):
-        nx = sx[i]
-        ny = sy[i]
-        nz = sz[i]
-        ln = math.sqrt(nx * nx + ny * ny + nz * nz)
-        inv = 1.0 / ln
-        # a collapsed neighbourhood (or NaN) gets no normal, hence no wind force
-        ok = ln > 1e-8
-        sx[i] = nx * inv if ok else 0.0
-        sy[i] = ny * inv if ok else 0.0
-        sz[i] = nz * inv if ok else 0.0
+        for i in range(n):
+            sx[i], sy[i], sz[i] = unit_normal(sx[i], sy[i], sz[i])
     for i in range(n):  # a loop of its own: with the selects above it stayed scalar
         k = uintp(3 * i)
         out[k] = sx[i]
@@ -428,10 +459,179 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
         p[k + 2] = z[i] + dt * vz
 
 
+GRID_BLOCK = 256  # masses per block of grid_forces_integrate: its springs' tensions stay in L1
+
+
+@njit(cache=True, error_model="numpy")
+def grid_forces_integrate(pos, vel, inv_mass, mass, nv, grid, c_wind, c_skin, c_damp, wx, wy,
+                          wz, gravity, dt, work, normals):
+    """cloth_forces_integrate for a cloth that is one grid patch (masses i nv + j: a flag, the
+    bench cloth), its springs in cloth.grid_springs' layout `grid`: the same forces and the
+    same symplectic Euler step, gathered per mass instead of scattered per spring.
+
+    The positions are copied to the layout's rows G_POS (before any mass moves). Then block
+    by block of GRID_BLOCK masses (in index order): each spring's tension factor
+    c = -k (1 - l0 / l) goes to the rows G_TENSION at its lower end (one unit-stride loop per
+    direction, sqrt and division vectorised); each mass sums its twelve springs,
+    c (p_mass - p_other) of the ones it starts and of the ones that end at it (their lower
+    ends sit behind it in index order: in this block or an earlier one) and writes its force
+    once (work rows 3-5); then it takes its step with air, damping and gravity. No
+    read-modify-write passes over force sums. Each spring's force on a mass is the very
+    number cloth_forces_integrate adds; only the order of a mass's terms differs, so the
+    results differ from it by rounding only (tests/physics/test_substep_kernels.py bounds
+    it). A missing spring (the grid's edge, the pinned pole's own springs, the layout's pads
+    before and after the masses) has stiffness 0 and adds a zero.
+    """
+    n = pos.shape[0]
+    if n == 0:
+        return
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
+    nr = normals.reshape(-1)
+    w = grid.shape[1]
+    pad = (w - n) // 2  # mass m's column is pad + m (cloth.grid_springs)
+    stiff = grid[G_STIFF:G_STIFF + 6].reshape(-1)  # [d w + pad + m]: the spring from m along d
+    rest = grid[G_REST:G_REST + 6].reshape(-1)
+    tension = grid[G_TENSION:G_TENSION + 6].reshape(-1)
+    x = grid[G_POS]  # [pad + m]: mass m's position
+    y = grid[G_POS + 1]
+    z = grid[G_POS + 2]
+    acc = np.empty(3 * GRID_BLOCK)  # a block's spring force sums (a fresh array: LLVM
+    # knows nothing else writes it, so the gather needs no overlap checks and vectorises)
+    fx = work[3]  # air, damping and gravity per mass
+    fy = work[4]
+    fz = work[5]
+    for i in range(n):
+        k = uintp(3 * i)
+        a = uintp(pad + i)
+        x[a] = p[k]
+        y[a] = p[k + 1]
+        z[a] = p[k + 2]
+        vx = v[k]
+        vy = v[k + 1]
+        vz = v[k + 2]
+        ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
+                               wx - vx, wy - vy, wz - vz)
+        cd = c_damp[i]
+        fx[i] = ax - cd * vx
+        fy[i] = ay - cd * vy - mass[i] * gravity
+        fz[i] = az - cd * vz
+    o0 = GRID_DIRECTIONS[0][0] * nv + GRID_DIRECTIONS[0][1]
+    o1 = GRID_DIRECTIONS[1][0] * nv + GRID_DIRECTIONS[1][1]
+    o2 = GRID_DIRECTIONS[2][0] * nv + GRID_DIRECTIONS[2][1]
+    o3 = GRID_DIRECTIONS[3][0] * nv + GRID_DIRECTIONS[3][1]
+    o4 = GRID_DIRECTIONS[4][0] * nv + GRID_DIRECTIONS[4][1]
+    o5 = GRID_DIRECTIONS[5][0] * nv + GRID_DIRECTIONS[5][1]
+    offsets = (o0, o1, o2, o3, o4, o5)
+    for m0 in range(0, n, GRID_BLOCK):
+        m1 = min(n, m0 + GRID_BLOCK)
+        for d in range(len(GRID_DIRECTIONS)):
+            o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
+            row = d * w + pad
+            for i in range(m0, m1):
+                a = uintp(pad + i)
+                b = uintp(pad + i + o)  # past the last mass: the pad (stiffness 0 there)
+                s = uintp(row + i)
+                dx = x[a] - x[b]
+                dy = y[a] - y[b]
+                dz = z[a] - z[b]
+                length = math.sqrt(dx * dx + dy * dy + dz * dz)
+                c = -stiff[s] * (1.0 - rest[s] / length)
+                ok = length > 1e-12  # a collapsed (or NaN) spring has no direction: no force
+                tension[s] = c if ok else 0.0
+        for i in range(m0, m1):
+            t = pad + i
+            # the factors of the springs mass i starts, and of those that end at it (before
+            # mass 0: the pad's zeros); loaded once for the three components
+            own = (tension[uintp(t)], tension[uintp(t + w)], tension[uintp(t + 2 * w)],
+                   tension[uintp(t + 3 * w)], tension[uintp(t + 4 * w)],
+                   tension[uintp(t + 5 * w)])
+            ending = (tension[uintp(t - o0)], tension[uintp(t + w - o1)],
+                      tension[uintp(t + 2 * w - o2)], tension[uintp(t + 3 * w - o3)],
+                      tension[uintp(t + 4 * w - o4)], tension[uintp(t + 5 * w - o5)])
+            q = uintp(i - m0)
+            m = uintp(i)
+            acc[q] = fx[m] + spring_sum(x, t, own, ending, offsets)
+            acc[q + GRID_BLOCK] = fy[m] + spring_sum(y, t, own, ending, offsets)
+            acc[q + 2 * GRID_BLOCK] = fz[m] + spring_sum(z, t, own, ending, offsets)
+        for i in range(m0, m1):
+            k = uintp(3 * i)
+            q = uintp(i - m0)
+            step = inv_mass[uintp(i)] * dt
+            vx = v[k] + step * acc[q]
+            vy = v[k + 1] + step * acc[q + GRID_BLOCK]
+            vz = v[k + 2] + step * acc[q + 2 * GRID_BLOCK]
+            v[k] = vx
+            v[k + 1] = vy
+            v[k + 2] = vz
+            a = uintp(pad + i)
+            p[k] = x[a] + dt * vx
+            p[k + 1] = y[a] + dt * vy
+            p[k + 2] = z[a] + dt * vz
+
+
+@njit(cache=True, inline="always")
+def spring_sum(x, t, own, ending, offsets):
+    """One component of the twelve spring forces on the mass in layout column t
+    (grid_forces_integrate): c (x_mass - x_other) of each spring it starts (factors `own`,
+    the other end at t + o_d) and of each that ends at it (`ending`, from t - o_d)."""
+    xa = x[uintp(t)]
+    o0, o1, o2, o3, o4, o5 = offsets
+    first = (((own[0] * (xa - x[uintp(t + o0)]) + own[1] * (xa - x[uintp(t + o1)]))
+              + (own[2] * (xa - x[uintp(t + o2)]) + own[3] * (xa - x[uintp(t + o3)])))
+             + (own[4] * (xa - x[uintp(t + o4)]) + own[5] * (xa - x[uintp(t + o5)])))
+    last = (((ending[0] * (xa - x[uintp(t - o0)]) + ending[1] * (xa - x[uintp(t - o1)]))
+             + (ending[2] * (xa - x[uintp(t - o2)]) + ending[3] * (xa - x[uintp(t - o3)])))
+            + (ending[4] * (xa - x[uintp(t - o4)]) + ending[5] * (xa - x[uintp(t - o5)])))
+    return first + last
+
+
+@njit(cache=True)
+def cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                 c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals):
+    """One symplectic Euler step of a cloth: grid_forces_integrate when it is one grid patch
+    (nv > 0, Cloth.spring_grid), else cloth_forces_integrate run by run."""
+    if nv > 0:
+        grid_forces_integrate(pos, vel, inv_mass, mass, nv, grid, c_wind, c_skin, c_damp, wx,
+                              wy, wz, gravity, dt, work, normals)
+    else:
+        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                               c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+
+
 NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
 
 
 CHECK_CHUNK = 128  # springs per vectorised search of provot_pass (32 to 256 measured alike)
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def provot_share(dx, dy, dz, limit, wi, wj):
+    """Provot's correction of one spring (d its second end minus its first, the ends' inverse
+    masses wi, wj): (whether it is corrected, the excess over the limit, the shares mi, mj
+    of the excess the two ends move by, the unit direction u). Corrected when longer than
+    the limit (tested on the squared length first) and not pinned at both ends. Scalars
+    only: numba passes no arrays, so the call costs nothing once inlined."""
+    d2 = dx * dx + dy * dy + dz * dz
+    if not d2 > limit * limit * NEAR_LIMIT:
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    length = math.sqrt(d2)
+    if not length > limit or (wi == 0.0 and wj == 0.0):
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    excess = length - limit
+    if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
+        mi = 0.5 * excess
+        mj = mi
+    elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
+        mi = 0.0
+        mj = excess
+    elif wj == 0.0:
+        mi = excess
+        mj = 0.0
+    else:
+        mi = excess * (wi / (wi + wj))
+        mj = excess * (wj / (wi + wj))
+    return True, excess, mi, mj, dx / length, dy / length, dz / length
 
 
 @njit(cache=True, error_model="numpy")
@@ -503,36 +703,13 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
                 dx = p[j] - p[i]
                 dy = p[j + 1] - p[i + 1]
                 dz = p[j + 2] - p[i + 2]
-                d2 = dx * dx + dy * dy + dz * dz
-                limit = max_len[s]
-                if not d2 > limit * limit * NEAR_LIMIT:
+                fixes, excess, mi, mj, ux, uy, uz = provot_share(dx, dy, dz, max_len[s],
+                                                                 inv_mass[a], inv_mass[b])
+                if not fixes:
                     continue
-                length = math.sqrt(d2)
-                if not length > limit:
-                    continue
-                wi = inv_mass[a]
-                wj = inv_mass[b]
-                if wi == 0.0 and wj == 0.0:
-                    continue
-                excess = length - limit
                 over = excess / rest[s]
                 if over > worst:
                     worst = over
-                ux = dx / length
-                uy = dy / length
-                uz = dz / length
-                if wi == wj:  # equal masses: x / (x + x) is 0.5 exactly, no division
-                    mi = 0.5 * excess
-                    mj = mi
-                elif wi == 0.0:  # a pinned end: the free one takes it all (wj / wj is 1)
-                    mi = 0.0
-                    mj = excess
-                elif wj == 0.0:
-                    mi = excess
-                    mj = 0.0
-                else:
-                    mi = excess * (wi / (wi + wj))
-                    mj = excess * (wj / (wi + wj))
                 p[i] += mi * ux
                 p[i + 1] += mi * uy
                 p[i + 2] += mi * uz
@@ -548,6 +725,91 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
                     v[j + 2] -= mj * uz * inv_dt
             done += m
     return worst
+
+
+@njit(cache=True, error_model="numpy")
+def grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel):
+    """provot_pass for a cloth that is one grid patch (Cloth.spring_grid): the same springs in
+    the same Gauss-Seidel order, tested and corrected by the same code, so the same result
+    bit for bit; but the search runs over the layout's rows, direction by direction over all
+    masses in CHECK_CHUNK stretches (the run-by-run pass had a short run per column, and its
+    loops' scalar remainders cost as much as the search). A place with no spring, or one
+    not constrained, has limit inf and never passes the first test. Which end of a spring
+    comes first changes no bit: the correction only changes the signs of exact products."""
+    worst = 0.0
+    n = pos.shape[0]
+    p = pos.reshape(-1)
+    v = vel.reshape(-1)
+    w = grid.shape[1]
+    pad = (w - n) // 2
+    limits = grid[G_LIMIT:G_LIMIT + len(GRID_DIRECTIONS)].reshape(-1)
+    rests = grid[G_REST:G_REST + len(GRID_DIRECTIONS)].reshape(-1)
+    for d in range(int(grid[G_INFO, 0])):
+        o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
+        row = d * w + pad
+        end = n - o  # from here on the other end is off the grid: no spring
+        done = 0
+        while done < end:
+            m = min(CHECK_CHUNK, end - done)
+            s0 = row + done
+            i0 = 3 * done
+            j0 = i0 + 3 * o
+            t0 = 0
+            while t0 < m:
+                hit = m  # the first spring from t0 on that passes the first test
+                for t in range(t0, m):
+                    i = i0 + 3 * t
+                    j = j0 + 3 * t
+                    dx = p[uintp(j)] - p[uintp(i)]
+                    dy = p[uintp(j + 1)] - p[uintp(i + 1)]
+                    dz = p[uintp(j + 2)] - p[uintp(i + 2)]
+                    limit = limits[uintp(s0 + t)]
+                    near = dx * dx + dy * dy + dz * dz > limit * limit * NEAR_LIMIT
+                    hit = min(hit, t if near else m)
+                if hit == m:
+                    break
+                t0 = hit + 1
+                s = s0 + hit
+                a = done + hit
+                b = a + o
+                i = 3 * a
+                j = 3 * b
+                dx = p[j] - p[i]
+                dy = p[j + 1] - p[i + 1]
+                dz = p[j + 2] - p[i + 2]
+                fixes, excess, mi, mj, ux, uy, uz = provot_share(dx, dy, dz, limits[s],
+                                                                 inv_mass[a], inv_mass[b])
+                if not fixes:
+                    continue
+                over = excess / rests[s]
+                if over > worst:
+                    worst = over
+                p[i] += mi * ux
+                p[i + 1] += mi * uy
+                p[i + 2] += mi * uz
+                p[j] -= mj * ux
+                p[j + 1] -= mj * uy
+                p[j + 2] -= mj * uz
+                if fix_vel:
+                    v[i] += mi * ux * inv_dt
+                    v[i + 1] += mi * uy * inv_dt
+                    v[i + 2] += mi * uz * inv_dt
+                    v[j] -= mj * ux * inv_dt
+                    v[j + 1] -= mj * uy * inv_dt
+                    v[j + 2] -= mj * uz * inv_dt
+            done += m
+    return worst
+
+
+@njit(cache=True)
+def constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, nv,
+                    grid, inv_dt, fix_vel):
+    """Provot's pass: grid_provot_pass when the cloth is one grid patch (nv > 0,
+    Cloth.spring_grid), else provot_pass run by run; the same result either way."""
+    if nv > 0:
+        return grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel)
+    return provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
+                       inv_dt, fix_vel)
 
 
 @njit(cache=True, error_model="numpy")
@@ -583,7 +845,8 @@ def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
 
 @njit(cache=True)
 def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
-               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end):
+               tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end,
+               nv=0, grid=None):
     """Extra constraint-only rounds (tethers, then Provot) while the last pass still found a
     spring over its limit by more than P_STRAIN_TOLERANCE: at most P_STRAIN_ROUNDS of them, or
     P_STRAIN_ROUNDS_END at the frame's last substep (`frame_end`: the shape that is drawn and
@@ -593,8 +856,12 @@ def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constr
         if residual <= prm[P_STRAIN_TOLERANCE]:
             break
         tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel)
-        residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                               n_constrained, inv_dt, fix_vel)
+        if grid is None:
+            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                   n_constrained, inv_dt, fix_vel)
+        else:
+            residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                       n_constrained, nv, grid, inv_dt, fix_vel)
         stats[S_BOUND_ROUNDS] += 1.0
     return residual
 
@@ -640,8 +907,9 @@ def all_finite(pos, vel):
 @njit(cache=True)
 def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
                 max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
-                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, stats):
-    """All substeps of one frame for a cloth that nothing else touches (a flag)."""
+                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats):
+    """All substeps of one frame for a cloth that nothing else touches (a flag); (nv, grid)
+    is Cloth.spring_grid (a flag's springs gathered per mass: grid_forces_integrate)."""
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
     fix_vel = prm[P_PROVOT_VEL] > 0.5
@@ -650,19 +918,19 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
     stats[S_BOUND_ROUNDS] = 0.0
     vertex_normals(pos, tri, tri_runs, normals, force)
     for sub in range(n_sub):
-        cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
-                               c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1],
-                               prm[P_WIND + 2], gravity, dt, force, normals)
+        cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                     c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
+                     gravity, dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
-            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                   n_constrained, inv_dt, fix_vel)
+            residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                       n_constrained, nv, grid, inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE]:
                 break
         residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
                               n_constrained, tether_start, anchor, tether, inv_dt, fix_vel,
-                              residual, prm, stats, sub == n_sub - 1)
+                              residual, prm, stats, sub == n_sub - 1, nv, grid)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, 0, n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
