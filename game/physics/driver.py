@@ -166,7 +166,8 @@ def match_frame(solver, n_sub, dt, time0, prm, net, ball, track, segs, caps0, ca
                                                     ball, prm, inv_dt, fix_vel, near,
                                                     sub == n_sub - 1, stats, ledger, e)
         if near and touching:
-            K.net_reaction_substep(pos, vel, net.mass, w_net, ball, prm, ball_dt, time,
+            K.net_reaction_substep(pos, vel, net.mass, net.inv_mass, net.tether_start,
+                                   net.anchor, net.tether, w_net, ball, prm, ball_dt, time,
                                    entry_speed, events, stats)
             if ledger:
                 e = K.book(stats, K.S_LEDGER_CONTACT, e, pos, vel, net.mass, net.springs,

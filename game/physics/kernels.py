@@ -55,7 +55,9 @@ P_STRAIN_ROUNDS = 32  # most extra constraint-only rounds when the rounds left i
 P_STRAIN_TOLERANCE = 33  # ...which stop once no spring is over its limit by more than this share
 P_STRAIN_ROUNDS_END = 34  # most of them at the last substep of a frame
 P_NET_MU = 35  # Coulomb friction coefficient of the ball on the twine (net_ball_collide)
-N_PARAMS = 36
+P_NET_TAUT = 36  # share of a tether's length at which a held mass is taut to the frame
+P_NET_HOLD_DEPTH = 37  # a held mass deeper than this inside the ball: the net holds like a wall
+N_PARAMS = 38
 
 # --- ball state (ball) ----------------------------------------------------------------------
 B_POS = 0  # 3
@@ -1047,7 +1049,8 @@ def free_net_inverse_mass(inv_mass, mass):
 
 
 @njit(cache=True)
-def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats, shell):
+def net_ball_reaction_within(pos, vel, mass, inv_mass, w_net, ball, prm, dt, lo, hi, stats,
+                             shell, tether_start, anchor, tether):
     """Push the ball out of net masses the constraint holds inside it (the seed's reaction).
 
     The push is along the depth-weighted mean direction n from the masses within `shell` of
@@ -1057,10 +1060,20 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
     and a share P_NET_FRICTION of its sliding speed (friction of the twine): a taut net stops
     the ball like a wall with no bounce, never speeding it up. Who takes that momentum
     (issue 15: nothing is taken that nobody receives):
-      * a net tied to the frame (w_net = 0, free_net_inverse_mass): the frame, through the
-        pins, as the taut springs would carry it; the ball keeps the held masses' mean normal
-        speed (what the taut net lets through), and its sliding speed is measured against the
-        frame, at rest;
+      * a net tied to the frame (w_net = 0, free_net_inverse_mass) that is taut to it where it
+        holds the ball: a held mass is tied (a pin: post, bar, peg), or one is at TAUT of a
+        tether's length (Cloth.tethers: the longest its path of springs to a pin may be;
+        TAUT is prm[P_NET_TAUT], the preset's net_taut), or one is held deeper than
+        prm[P_NET_HOLD_DEPTH] inside the ball (the masses cannot keep ahead of it):
+        the frame, through the pins; the ball keeps the held masses' mean normal speed, and
+        its sliding speed is measured against the frame, at rest;
+      * a net tied to the frame but not yet taut to it there (held by springs at their limit
+        near the ball only): the held masses, as one body of their mass (the same impulses as
+        a free net's, with their mass-weighted mean velocity for V and the frame's rest for
+        the net's centre of mass); the constraint carries what they got on through the net.
+        (Handing it to the frame here too stopped a 30 m/s ball within 0.3 m of net motion,
+        97% of its loss, where the net could give 0.6 m: docs/PHYSICS.md, "The net the game
+        plays".)
       * a free net (w_net = 1 / its mass): the whole net, as one body of its mass: the normal
         impulse j = x / (W + w_net), x the smaller of the ball's normal speed relative to the
         held masses' mean and relative to the net's centre of mass V, and a tangential one of
@@ -1075,6 +1088,7 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
     w_ball = 1.0 / prm[P_MASS]
     m_ball = prm[P_MASS]
     free = w_net > 0.0
+    taut2 = prm[P_NET_TAUT] * prm[P_NET_TAUT]
     n_all = pos.shape[0]
     # the free net's momentum, and the velocity change every one of its masses gets
     px = 0.0
@@ -1089,6 +1103,7 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
     gy = 0.0
     gz = 0.0
     ke0 = 0.5 * m_ball * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
+    held_gain = 0.0  # kinetic energy the held masses gained as one body
     for _round in range(2):
         cx = ball[B_POS]
         cy = ball[B_POS + 1]
@@ -1101,7 +1116,12 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
         uz = 0.0
         held = 0
         found = False
+        tied = False
         deepest = 0.0
+        m_held = 0.0
+        hx = 0.0  # the held masses' momentum (the group's, when no pin is held)
+        hy = 0.0
+        hz = 0.0
         for i in range(lo, hi):
             dx = pos[i, 0] - cx
             dy = pos[i, 1] - cy
@@ -1114,6 +1134,20 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
             ux += vel[i, 0] + gx
             uy += vel[i, 1] + gy
             uz += vel[i, 2] + gz
+            if inv_mass[i] > 0.0:
+                m_held += mass[i]
+                hx += mass[i] * vel[i, 0]
+                hy += mass[i] * vel[i, 1]
+                hz += mass[i] * vel[i, 2]
+                for t in range(tether_start[i], tether_start[i + 1]):
+                    a = anchor[t]
+                    ax = pos[i, 0] - pos[a, 0]
+                    ay = pos[i, 1] - pos[a, 1]
+                    az = pos[i, 2] - pos[a, 2]
+                    if ax * ax + ay * ay + az * az >= taut2 * tether[t] * tether[t]:
+                        tied = True
+            else:
+                tied = True
             d = math.sqrt(d2)
             deepest = max(deepest, r - d)
             if d > 1e-9:
@@ -1154,6 +1188,42 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
         ball[B_POS] -= push * nx
         ball[B_POS + 1] -= push * ny
         ball[B_POS + 2] -= push * nz
+        if not free and not tied and m_held > 0.0 and deepest <= prm[P_NET_HOLD_DEPTH]:
+            # the held masses as one body: ball and group exchange the impulses, momentum kept
+            w_h = 1.0 / m_held
+            vhx = hx * w_h
+            vhy = hy * w_h
+            vhz = hz * w_h
+            rx = ball[B_VEL] - vhx
+            ry = ball[B_VEL + 1] - vhy
+            rz = ball[B_VEL + 2] - vhz
+            rn = rx * nx + ry * ny + rz * nz
+            # as on a free net, at most the ball's own speed into the net (against the frame,
+            # at rest) is taken: masses the constraint throws back at the ball stop it, they
+            # never throw it out (that spat a 30 m/s ball back out of the goal)
+            k = max(0.0, min(rn, vn)) / (w_ball + w_h)
+            f = prm[P_NET_FRICTION] / (w_ball + w_h)
+            jx = k * nx + f * (rx - rn * nx)
+            jy = k * ny + f * (ry - rn * ny)
+            jz = k * nz + f * (rz - rn * nz)
+            ball[B_VEL] -= w_ball * jx
+            ball[B_VEL + 1] -= w_ball * jy
+            ball[B_VEL + 2] -= w_ball * jz
+            ex = w_h * jx
+            ey = w_h * jy
+            ez = w_h * jz
+            # what the group's kinetic energy gained: P . e + M |e|^2 / 2
+            held_gain += hx * ex + hy * ey + hz * ez + 0.5 * m_held * (ex * ex + ey * ey
+                                                                        + ez * ez)
+            for i in range(lo, hi):
+                dx = pos[i, 0] - cx
+                dy = pos[i, 1] - cy
+                dz = pos[i, 2] - cz
+                if dx * dx + dy * dy + dz * dz < shell2 and inv_mass[i] > 0.0:
+                    vel[i, 0] += ex
+                    vel[i, 1] += ey
+                    vel[i, 2] += ez
+            continue
         if not free:
             vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
             if vn > 0.0:
@@ -1200,7 +1270,7 @@ def net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, dt, lo, hi, stats
                 vel[i, 1] += gy
                 vel[i, 2] += gz
     elif not free:
-        stats[S_E_CONTACT] += ke0 - ke_ball
+        stats[S_E_CONTACT] += ke0 - ke_ball - held_gain
     depth = 0.0
     cx = ball[B_POS]
     cy = ball[B_POS + 1]
@@ -1362,16 +1432,16 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
 
 
 @njit(cache=True)
-def net_reaction_substep(pos, vel, mass, w_net, ball, prm, ball_dt, time, entry_speed,
-                         events, stats):
+def net_reaction_substep(pos, vel, mass, inv_mass, tether_start, anchor, tether, w_net, ball,
+                         prm, ball_dt, time, entry_speed, events, stats):
     """The end of a substep in which the ball touched the net (both solvers): the taut net's
     reaction on the masses still inside the ball (only those inside r: the seed's r + delta/2
     shell stopped the ball on masses the impulses had already given its speed), the ball
     kept above the ground, the statistics, and one "net" event per impact (not while it
     keeps touching, not for a ball at rest)."""
     r = prm[P_RADIUS]
-    depth = net_ball_reaction_within(pos, vel, mass, w_net, ball, prm, ball_dt, 0,
-                                     pos.shape[0], stats, r)
+    depth = net_ball_reaction_within(pos, vel, mass, inv_mass, w_net, ball, prm, ball_dt, 0,
+                                     pos.shape[0], stats, r, tether_start, anchor, tether)
     if ball[B_POS + 1] < r:
         ball[B_POS + 1] = r
     stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)

@@ -49,7 +49,12 @@ class PhysicsPreset:
     net_ea_structural: float = 4.8  # N  (k = 40 N/m at 0.12 m)
     net_ea_shear: float = 1.0
     net_ea_flexion: float = 0.5
-    net_damping: float = 1.0  # 1/s: C_dis = damping * node mass
+    # 1/s: C_dis = damping * node mass. The twine's own air drag, linearised at the speeds a
+    # shot gives the net: a 3 mm cord (drag coefficient ~1.2, Re ~1e3; Hoerner, Fluid-Dynamic
+    # Drag, ch. 3) of polyethylene (6.7 g/m) slows at 0.5 rho C_d d v / mu = 0.32 v per
+    # second, 1.6-3.2 /s at 5-10 m/s (issue 15: at 1 /s the bulged net stayed a ramp the
+    # ball slid down and rolled out over the line)
+    net_damping: float = 3.0
     net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
     net_contact_gap: float = 0.004  # the seed's delta: masses are put at r + delta
     # Coulomb coefficient of the ball on the twine in the momentum-exchanging contact (issue 15):
@@ -57,6 +62,14 @@ class PhysicsPreset:
     net_twine_friction: float = 0.5
     net_friction: float = 0.05  # share of the ball's sliding speed lost per taut-net contact
     net_push_slack: float = 0.001  # m the reaction may move the ball beyond undoing its motion
+    # a mass the constraint holds inside the ball is taut to the frame (the reaction stops the
+    # ball like a wall) once it is this share of a tether's length from its pin; before that
+    # the held masses take the ball's impulse themselves (docs/PHYSICS.md, issue 15)
+    net_taut: float = 0.99
+    # ...and so once one is held deeper than this inside the ball (the masses cannot keep
+    # ahead of it: a 45 m/s ball into the top corner left one 2.3 cm deep without this, 1.9 cm
+    # with it; at 1 cm the 30 m/s shot into the middle bulged the net 0.486-0.536 m)
+    net_hold_depth: float = 0.015
     # flags (polyester, 110-155 g/m^2)
     flags: int = 2
     flag_size: tuple[float, float] = (0.9, 0.6)  # m along, m down

@@ -268,6 +268,8 @@ def set_fixed_params(prm: np.ndarray, pr: PhysicsPreset) -> None:
     prm[K.P_FRAME_DT] = FRAME_DT
     prm[K.P_NET_FRICTION] = pr.net_friction
     prm[K.P_NET_MU] = pr.net_twine_friction
+    prm[K.P_NET_TAUT] = pr.net_taut
+    prm[K.P_NET_HOLD_DEPTH] = pr.net_hold_depth
     prm[K.P_PUSH_LIMIT] = pr.net_push_slack
 
 

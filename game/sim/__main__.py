@@ -17,7 +17,9 @@ from game.cli_args import number
 from game.physics import FRAME_DT, PRESETS, KeeperSpec, MatchWorld, PhysicsPreset, Shot
 from game.physics.constants import BALL_RADIUS, GOAL_LINE_BACK
 from game.physics.keeper import DIVES
+from game.physics.scene_world import compose_world
 from game.physics.world import energy_report
+from game.scene_files import default_scenes
 
 MAX_AIM = 20.0  # m: well past the posts and the bar, still a shot at the goal
 MAX_SPIN = 200.0  # rad/s: about 32 turns a second, far past any real kick's
@@ -94,8 +96,13 @@ def run_shot(shot: Shot, dive: str = "none", wind: tuple[float, float, float] = 
              gust: float = 0.0, preset: str | PhysicsPreset = "medium",
              seconds: float | None = None) -> dict:
     """Simulate one kick at any preset (or preset variant) and report it: the cheap way to run
-    a scenario at a given setting (tools, checks, accuracy sweeps)."""
-    world = MatchWorld(preset=preset, keeper=KeeperSpec(), wind=wind)
+    a scenario at a given setting (tools, checks, accuracy sweeps).
+
+    The world is the match's (the match scene, game.physics.scene_world.compose_world): its
+    cloths start relaxed, as in a match, so `net_bulge` is the bulge of the net the game plays
+    (issue 15; a net only hung still creeps, and that creep was counted as bulge)."""
+    world = compose_world(default_scenes().get("match"), preset=preset, keeper=KeeperSpec(),
+                          wind=wind)
     world.set_wind(wind, gust)
     world.kick(shot)
     world.keeper_dive(dive)
