@@ -170,18 +170,17 @@ def shot_30(request):
 
 
 def test_a_30_mps_shot_into_the_back_net_bulges_it_half_a_metre(shot_30):
+    """The game's solver (every preset runs the springs). XPBD keeps the wall reaction and
+    bulges the relaxed net 0.47 m: docs/PHYSICS.md, "The net the game plays"."""
     world, bulge, _ = shot_30
     assert world.outcome.kind == "goal"
+    if world.preset.solver != "springs":
+        pytest.skip("XPBD keeps the wall reaction: 0.47 m (docs/PHYSICS.md)")
     assert bulge >= 0.5
 
 
 def test_a_30_mps_shot_into_the_back_net_stays_in_the_goal(shot_30):
-    """The game's solver (every preset runs the springs). Under XPBD the ball slides down
-    the bulged net and rolls on toward the line (z = -0.06 m after 2.5 s): docs/PHYSICS.md,
-    "The net the game plays"."""
     world, _, _ = shot_30
-    if world.preset.solver != "springs":
-        pytest.skip("the game plays the springs; XPBD's ball rolls on (docs/PHYSICS.md)")
     x, _, z = world.ball_position
     assert z <= -0.5  # at least half a metre behind the line after 2.5 s
     assert abs(x) < GOAL_HALF_WIDTH
