@@ -5,13 +5,14 @@ stay deterministic frame for frame, and the match's where their first match step
 
 A window does not wait for any kernel (issue 19). The loading screen starts one background
 thread (`Warmup`) and loads the characters and sounds meanwhile; the title menu opens as soon
-as they are in. The thread builds the title's backdrop world and steps it twice (a flag: 11 of
-the 20 kernels a match needs), hands it to the title, whose flag appears then, and loads the
-match's kernels after it. Until it is done the title shows what it is doing and how far it is
-(`Warmup.progress`: the kernel numba is compiling now, a fraction that never goes back and
-reaches 1), and holds a pick that would open a screen with physics until the title's kernels
-are in (`Warmup.title_ready`). With a warm cache that is well under a second; a cold one
-compiles for 7-45 s on this machine, which no longer keeps anyone from the title.
+as they are in. The thread builds the title's backdrop world and steps it twice (a flag),
+hands it to the title, whose flag appears then, and loads the match's kernels after it. It
+tries numba's cache first; on a cold start (a kernel missing there) two worker processes
+compile the title's and the match's kernels into that cache (game.states.kernel_workers) and
+the thread loads them from it. Until it is done the title shows what is compiling and how far
+it is (`Warmup.progress`: a fraction that never goes back and reaches 1), holds a pick that
+would open a screen with physics until the title's kernels are in (`Warmup.title_ready`), and
+character select holds the match until all are (`Warmup.done`).
 
 The time from start to the title's first frame is measured and split by part
 (`App.startup_split`, game.app), reported in the headless summary and logged; never asserted.
@@ -19,10 +20,15 @@ The time from start to the title's first frame is measured and split by part
 
 from __future__ import annotations
 
+import contextlib
 import logging
+import shutil
+import subprocess
 import sys
+import tempfile
 import threading
 import time
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from game.frame import Frame, MenuView
@@ -32,6 +38,8 @@ if TYPE_CHECKING:
     from game.states.host import StateHost
 
 PHYSICS_PACKAGE = "game.physics"
+WARMUP_FPS = 30  # the window's frame cap while a cold start's workers compile (Warmup.frame_cap)
+ROOT = Path(__file__).resolve().parents[2]  # where `python -m game...` finds this game
 log = logging.getLogger(__name__)
 
 
@@ -60,19 +68,39 @@ def kernel_progress() -> tuple[int, int]:
     return compiled, total
 
 
+class ColdCache(Exception):
+    """A kernel is not in numba's cache (raised while a CompileWatch is `refusing`)."""
+
+
 class CompileWatch:
     """Which game.physics kernel numba is compiling now, and how many it has compiled, from
     numba's "numba:compile" events (sent only on a cache miss: a kernel loaded from the cache
-    is not a compile). One per process (`compile_watch()`)."""
+    is not a compile). One per process (`compile_watch()`).
+
+    While `refusing`, a cache miss raises ColdCache before numba compiles anything (and sets
+    `refused`): a window's Warmup tries the cache first that way, and hands what is missing to
+    its worker processes."""
 
     def __init__(self) -> None:
         self.compiling: list[str] = []  # the kernels being compiled, outermost first
         self.compiled = 0  # game.physics kernels compiled in this process (cache misses)
         self.seconds: dict[str, float] = {}  # per kernel: seconds its compile took, callees in
+        self.refuse = False
+        self.refused = ""  # the kernel a refusal stopped ("": none)
         self._started: list[float] = []
 
+    @contextlib.contextmanager
+    def refusing(self):
+        """Within: a physics kernel missing from the cache raises ColdCache, not compiles."""
+        self.refuse, self.refused = True, ""
+        try:
+            yield self
+        finally:
+            self.refuse = False
+
     @staticmethod
-    def _name(event) -> str | None:
+    def physics_name(event) -> str | None:
+        """The game.physics kernel a "numba:compile" event is about, else None."""
         func = getattr(event.data.get("dispatcher"), "py_func", None)
         module = getattr(func, "__module__", "") or ""
         if not module.startswith(PHYSICS_PACKAGE):
@@ -80,14 +108,17 @@ class CompileWatch:
         return func.__name__
 
     def on_start(self, event) -> None:
-        name = self._name(event)
+        name = self.physics_name(event)
+        if name is not None and self.refuse:
+            self.refused = name
+            raise ColdCache(name)
         if name is not None:
             self.compiling.append(name)
             self._started.append(time.perf_counter())
 
     def on_end(self, event) -> None:
-        name = self._name(event)
-        if name is not None and self.compiling:
+        name = self.physics_name(event)
+        if name is not None and self.compiling and self.compiling[-1] == name:
             self.compiling.pop()
             spent = time.perf_counter() - self._started.pop()
             self.seconds[name] = round(self.seconds.get(name, 0.0) + spent, 3)
@@ -159,22 +190,38 @@ def warm_match_kernels(preset: str) -> str:
 
 
 class Warmup:
-    """A window's physics kernels on one background thread: the title's backdrop first (built
-    and stepped there, then taken by the title, `take_title_backdrop`), then the match's.
+    """A window's physics kernels, behind the screens: compiled cold by two worker processes
+    (game.states.kernel_workers: the title's and the match's, both cores at work), then loaded
+    from numba's cache on one background thread of the game, the title's backdrop first
+    (built and stepped there, then taken by the title, `take_title_backdrop`), then the match's.
 
     numba compiles under one lock, so a screen that needs a kernel before it is ready waits
-    for it inside its first step and never runs half-compiled code; a failure here is said
-    once and shows again where the game calls the kernel. Times are perf_counter readings.
+    for it inside its first step and never runs half-compiled code; the screens that would
+    (character select, the match) wait on `title_ready` / `done` instead, showing `status`.
+    A worker that cannot start or fails changes nothing but the time: the thread then
+    compiles what is missing itself. A failure here is said once and shows again where the
+    game calls the kernel. Times are perf_counter readings.
     """
 
-    def __init__(self, preset: str) -> None:
+    def __init__(self, preset: str, workers: bool = True) -> None:
+        """workers=False: a cold start compiles on the thread alone (as before the workers)."""
         self.preset = preset
+        self.use_workers = workers
         self.started: float | None = None
         self.title_ready_at: float | None = None  # when the title's kernels were all in
         self.done_at: float | None = None  # when the match's were too (or it failed)
         self.source = ""  # the physics' source name, once known
         self.error: BaseException | None = None
         self.watch: CompileWatch | None = None
+        self.workers: dict[str, subprocess.Popen] = {}
+        self.worker_compiles: dict[str, float] = {}  # kernel -> seconds a worker compiled it
+        self.worker_seconds: dict[str, tuple[float, float]] = {}  # worker -> (CPU, lock wait)
+        self._worker_total = 0
+        self._worker_current: dict[str, list[str]] = {}  # worker -> its compiles, outermost first
+        self._readers: dict[str, threading.Thread] = {}
+        self._stopping = False  # stop_workers was called: their end is no failure
+        self._locks: Path | None = None  # the workers' lock files (a folder of their own)
+        self._errors = None  # the workers' stderr (a temporary file: a pipe could fill)
         self._backdrop = None
         self._taken = False
         self._shown = 0.0
@@ -190,9 +237,9 @@ class Warmup:
     def _run(self) -> None:
         try:
             self.watch = compile_watch()
-            self._backdrop = title_backdrop(self.preset)
+            self._backdrop = self._load("title", lambda: title_backdrop(self.preset))
             self.title_ready_at = time.perf_counter()
-            self.source = warm_match_kernels(self.preset)
+            self.source = self._load("match", lambda: warm_match_kernels(self.preset))
         except Exception as exc:  # the screen calling the kernel raises it on the main thread
             self.error = exc
             log.warning("loading the physics kernels failed: %s", exc)
@@ -200,6 +247,120 @@ class Warmup:
             if self.title_ready_at is None:
                 self.title_ready_at = time.perf_counter()
             self.done_at = time.perf_counter()
+            self.stop_workers()
+            self._close()
+
+    def _load(self, part: str, load):
+        """`load()` (the title's or the match's warm-up), from numba's cache; on the first
+        kernel missing there, the workers for this part and the ones after it start, and it
+        loads once this part's worker has compiled its kernels (a warm start starts none)."""
+        if self.use_workers and part not in self.workers:
+            try:
+                with self.watch.refusing():
+                    return load()
+            except Exception:
+                if not self.watch.refused:
+                    raise
+            log.info("%s kernels not in the cache (%s first): compiling them in workers",
+                     part, self.watch.refused)
+            self._start_workers(part)
+        self._wait_for(part)
+        return load()
+
+    def _start_workers(self, first: str) -> None:
+        """The workers for `first` and the parts after it, on one lock folder; the cache is
+        made true to the sources first (kernel_cache), so none clears what another wrote."""
+        from game.physics import kernel_cache
+        from game.states import kernel_workers
+
+        kernel_cache.ensure_fresh()
+        if self._errors is None:
+            self._errors = tempfile.TemporaryFile("w+")
+            self._locks = Path(tempfile.mkdtemp(prefix="shootout-kernel-locks-"))
+        locks = self._locks
+        for part in kernel_workers.PARTS[kernel_workers.PARTS.index(first):]:
+            if part in self.workers:
+                continue
+            try:
+                worker = subprocess.Popen(
+                    [sys.executable, "-m", "game.states.kernel_workers", part, self.preset,
+                     str(locks)], cwd=ROOT, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                    stderr=self._errors, text=True)
+            except OSError as exc:
+                log.warning("no kernel worker for the %s (%s): compiling here", part, exc)
+                continue
+            self.workers[part] = worker
+            reader = threading.Thread(target=self._read, args=(part, worker), daemon=True,
+                                      name=f"shootout-kernels-{part}")
+            self._readers[part] = reader
+            reader.start()
+
+    def _read(self, part: str, worker: subprocess.Popen) -> None:
+        for line in worker.stdout:
+            self.read_line(part, line)
+
+    def read_line(self, part: str, line: str) -> None:
+        """One line of a worker's report (game.states.kernel_workers)."""
+        word, _, rest = line.strip().partition(" ")
+        if word == "total" and rest.isdigit():
+            self._worker_total = max(self._worker_total, int(rest))
+        elif word == "done":
+            try:
+                cpu, wait = (float(v) for v in rest.split())
+            except ValueError:
+                return
+            self.worker_seconds[part] = (cpu, wait)
+        elif word == "start":
+            self._worker_current.setdefault(part, []).append(rest)
+        elif word == "end":
+            name, _, seconds = rest.partition(" ")
+            try:
+                self.worker_compiles[name] = round(self.worker_compiles.get(name, 0.0)
+                                                   + float(seconds), 3)
+            except ValueError:
+                pass
+            compiling = self._worker_current.get(part)
+            if compiling:
+                compiling.pop()
+
+    def _wait_for(self, part: str) -> None:
+        """Until that worker has ended (none: at once); a failed one is said, its kernels then
+        compile here."""
+        worker = self.workers.get(part)
+        if worker is None:
+            return
+        self._readers[part].join()
+        code = worker.wait()
+        if code != 0 and not self._stopping:
+            self._errors.seek(0)
+            log.warning("the %s kernel worker failed (exit %s): compiling here. %s", part,
+                        code, self._errors.read().strip()[-400:])
+
+    def stop_workers(self) -> None:
+        """End the workers still running (the game is quitting, or the thread failed): a
+        kernel they were compiling is not cached (numba writes each file whole, then renames
+        it into place) and compiles on the next start."""
+        self._stopping = True
+        for worker in list(self.workers.values()):
+            if worker.poll() is None:
+                worker.kill()
+            worker.wait()
+
+    def _close(self) -> None:
+        for worker in self.workers.values():
+            worker.stdout.close()
+        if self._errors is not None:
+            self._errors.close()
+        if self._locks is not None:
+            shutil.rmtree(self._locks, ignore_errors=True)
+
+    def frame_cap(self, fps: int) -> int:
+        """The most frames a second the window should draw (0: no cap) while this runs: at
+        most WARMUP_FPS while its workers compile, so the two cores go to them (the title
+        alone drew at 60 fps for about half a core under Xvfb); `fps` otherwise."""
+        if self.done or not self.workers:
+            return fps
+        return min(fps, WARMUP_FPS) if fps else WARMUP_FPS
 
     @property
     def title_ready(self) -> bool:
@@ -208,6 +369,7 @@ class Warmup:
 
     @property
     def done(self) -> bool:
+        """Every kernel a match needs is in (or loading them failed): a match may start."""
         return self.done_at is not None
 
     def take_title_backdrop(self):
@@ -218,19 +380,29 @@ class Warmup:
         self._taken = True
         return self._backdrop
 
+    def compiled(self) -> int:
+        """Physics kernels compiled so far, by the workers and in this process."""
+        here = set(self.watch.seconds) if self.watch is not None else set()
+        return len(here | set(self.worker_compiles))
+
     def progress(self) -> tuple[float, str]:
         """(how far, 0..1, never less than last time and 1 once done; what it is doing)."""
         if self.done:
             return 1.0, "ready"
         compiled, total = kernel_progress()
+        if self._worker_total:  # the workers know every kernel: this process has few yet
+            compiled, total = self.compiled(), self._worker_total
         self._shown = max(self._shown, min(compiled / total, 0.99) if total else 0.0)
         watch = self.watch
         current = watch.current if watch is not None else ""
+        for part in sorted(self._worker_current, key=lambda p: p != "title"):
+            compiling = self._worker_current[part]
+            current = current or (compiling[-1] if compiling else "")
         doing = f"compiling {current}" if current else "loading the physics kernels"
         return self._shown, doing
 
     def status(self) -> str:
-        """One line for the title while it runs: what it does and how far it is."""
+        """One line for a screen while it runs: what it does and how far it is."""
         share, doing = self.progress()
         return f"Preparing the physics: {doing} ({share:.0%})"
 
