@@ -33,14 +33,20 @@ class FakeWarmup:
         return f"Preparing the physics: {self.progress()[1]} ({self.progress()[0]:.0%})"
 
 
-def test_the_title_opens_without_its_flag_and_takes_the_one_built_behind_it(tmp_path):
-    from game.states.backdrop import Backdrop
 
+def title_with_warmup(tmp_path):
+    """An App on its title menu, with a FakeWarmup as its kernels' loader."""
     app = make_app(tmp_path)
     warmup = FakeWarmup()
     app.warmup = warmup
     menu = TitleMenu(app)
     app.push(menu)
+    return app, warmup, menu
+
+def test_the_title_opens_without_its_flag_and_takes_the_one_built_behind_it(tmp_path):
+    from game.states.backdrop import Backdrop
+
+    app, warmup, menu = title_with_warmup(tmp_path)
     tap(app, "down")
     view = app.renderer.last
     assert menu.backdrop.world is None and view.cloths == []
@@ -57,11 +63,7 @@ def test_the_title_opens_without_its_flag_and_takes_the_one_built_behind_it(tmp_
 
 
 def test_a_pick_that_opens_character_select_waits_for_the_titles_kernels(tmp_path):
-    app = make_app(tmp_path)
-    warmup = FakeWarmup()
-    app.warmup = warmup
-    menu = TitleMenu(app)
-    app.push(menu)
+    app, warmup, menu = title_with_warmup(tmp_path)
     tap(app, "return")  # Two players
     assert app.top is menu and menu.message == HOLD
     assert app.renderer.last.menu.footer == HOLD
@@ -74,10 +76,7 @@ def test_a_pick_that_opens_character_select_waits_for_the_titles_kernels(tmp_pat
 
 
 def test_settings_open_while_the_kernels_load(tmp_path):
-    app = make_app(tmp_path)
-    app.warmup = FakeWarmup()
-    menu = TitleMenu(app)
-    app.push(menu)
+    app, _, _ = title_with_warmup(tmp_path)
     for _ in range(3):
         tap(app, "down")
     tap(app, "return")
