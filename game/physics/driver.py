@@ -30,7 +30,10 @@ from game.physics import kernels as K
 from game.physics import xpbd
 from game.physics.cloth import Cloth
 
-SPRINGS = 0
+# the solver argument of match_frame. SPRINGS is None so numba prunes the XPBD branches (and
+# XPBD's the springs') before typing them: a springs frame compiles no XPBD kernel (issue 19,
+# the cold start; numba prunes a branch on `arg is None`, not on an integer's value)
+SPRINGS = None
 XPBD = 1
 
 
@@ -96,7 +99,7 @@ def match_frame(solver, n_sub, dt, time0, prm, net, ball, track, segs, caps0, ca
                 events, stats):
     """All substeps of one match frame: net cloth (under `solver`), ball flight, ground,
     posts, keeper and the ball-net contact. `net` is a NetArrays (empty: no net)."""
-    xp = solver == XPBD
+    xp = solver is not None  # pruned at compile time: see SPRINGS
     pos = net.pos
     vel = net.vel
     n_nodes = pos.shape[0]

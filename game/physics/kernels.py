@@ -731,8 +731,9 @@ def provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_const
     limits too.) Positions and velocities go through flat views (element 3 i + c).
     Returns the largest relative over-stretch seen before correcting (0 when all held).
     """
+    # np.intp(0), not 0: a literal would compile provot_runs a second time (issue 19)
     return provot_runs(pos.reshape(-1), vel.reshape(-1), inv_mass, springs, spring_runs, rest,
-                       max_len, 0, 0, n_constrained, inv_dt, fix_vel)
+                       max_len, np.intp(0), np.intp(0), n_constrained, inv_dt, fix_vel)
 
 
 @njit(cache=True, error_model="numpy")
@@ -1811,9 +1812,10 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
         if ledger:
             e = book(stats, np.intp(S_LEDGER_OTHER), e, pos, vel, mass, springs, stiffness,
                      rest, ball, prm)
-        # the constraint goes last, so the strain bound holds when the substep ends
+        # the constraint goes last, so the strain bound holds when the substep ends (nv as
+        # np.intp(0): a literal 0 would compile its callees once more for it, issue 19)
         residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                   n_constrained, 0, grid, inv_dt, fix_vel)
+                                   n_constrained, np.intp(0), grid, inv_dt, fix_vel)
         if ledger:
             e = book(stats, np.intp(S_LEDGER_CONSTRAINT), e, pos, vel, mass, springs, stiffness,
                      rest, ball, prm)
@@ -1821,7 +1823,7 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
             break
     residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
                           tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats,
-                          frame_end, 0, grid)
+                          frame_end, np.intp(0), grid)
     if ledger:
         e = book(stats, np.intp(S_LEDGER_CONSTRAINT), e, pos, vel, mass, springs, stiffness,
                  rest, ball, prm)
