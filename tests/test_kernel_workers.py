@@ -83,6 +83,9 @@ def test_a_worker_reports_what_it_compiled_and_ends_with_done(tmp_path):
     assert lines[0].startswith("total ") and int(lines[0].split()[1]) > 20
     word, cpu, wait = lines[-1].split()
     assert word == "done" and float(cpu) > 0.1 and float(wait) == 0.0  # alone: no waits
+    assert lines.count("ready") == 1  # its part is in; the kernels after it are AHEAD's
+    ends = [i for i, line in enumerate(lines) if line.startswith("end cloth_frame ")]
+    assert all(i < lines.index("ready") for i in ends)  # the title's top kernel came first
     starts = [line.split()[1] for line in lines if line.startswith("start ")]
     ends = [line.split()[1] for line in lines if line.startswith("end ")]
     assert sorted(starts) == sorted(ends)  # every compile it began, it finished
@@ -126,3 +129,39 @@ def test_while_refusing_a_kernel_missing_from_the_cache_raises_before_compiling(
         kernel(1.0)
     assert watch.refused == "plus_one" and not kernel.signatures and not watch.refuse
     assert kernel(1.0) == 2.0 and watch.compiling == []  # compiles as usual afterwards
+
+
+def test_the_kernels_compiled_ahead_have_the_signatures_the_game_calls_them_with():
+    import importlib
+
+    loading.warm_title_kernels("medium")  # compiled, or loaded from a cache whose every
+    loading.warm_match_kernels("medium")  # kernel and callee was compiled into it
+    for module, name, codes in kernel_workers.AHEAD:
+        kernel = getattr(importlib.import_module(f"game.physics.{module}"), name)
+        cached = [tuple(key[0]) for key in kernel._cache._cache_file._load_index()]
+        assert kernel_workers.signature(codes) in cached, (name, cached)
+
+
+def test_the_argument_codes_make_numba_types():
+    from numba.core import types
+
+    assert kernel_workers.signature("F2 I1 B1 i f b L0") == (
+        types.float64[:, ::1], types.int32[::1], types.int8[::1], types.int64, types.float64,
+        types.boolean, types.literal(0))
+
+
+def test_the_game_loads_a_part_once_its_worker_says_ready_while_it_works_on():
+    import threading
+
+    warmup = loading.Warmup("medium")
+    worker = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(600)"],
+                              stdout=subprocess.PIPE, text=True)
+    warmup.workers["title"] = worker
+    warmup._ready["title"] = threading.Event()
+    warmup.read_line("title", "end cloth_frame 9.0\n")
+    assert not warmup._ready["title"].is_set()
+    warmup.read_line("title", "ready\n")
+    warmup._wait_for("title")  # returns: the worker still runs (it goes on with AHEAD)
+    assert worker.poll() is None and warmup.title_ready_at is None
+    warmup.stop_workers()
+    worker.stdout.close()

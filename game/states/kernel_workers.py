@@ -12,12 +12,24 @@ is what numba cached, compiled from the same sources, so a match is the same bit
 The two trees share kernels (the cloth forces, the constraint pass, the normals). A kernel is
 compiled under a file lock of its own in LOCKS, so the second worker to want it waits and then
 loads what the first one cached instead of compiling it again (numba looks in its cache before
-compiling). The call graph has no cycles, so the locks cannot deadlock.
+compiling; it writes each cache file whole under a temporary name and renames it into place,
+and a kernel's index is only rewritten under that kernel's lock here). The call graph has no
+cycles, so the locks cannot deadlock.
+
+The work is split by kernel, not by screen (issue 19): measured, the match's worker spent 21.9
+of its 45 s waiting on the title's locks, because a match frame's first callees are the flag's
+whole tree. So the match's worker first compiles the kernels of AHEAD, each by its signature,
+front to back: the big callees the title needs late (its constraint passes) and the match's own
+leaves; the title's worker, once the title's kernels are in, takes the list from the back. A
+kernel the other worker is compiling is skipped (never waited for); then each compiles its
+own top kernel, whose callees are all cached by then or nearly.
 
 Each worker tells the game what it does, one line at a time on stdout (`Worker.read_line`):
 `total N` (the physics kernels it knows), `start NAME`, `end NAME SECONDS` (a cache miss
-compiled, its callees included), then `done CPU WAIT`: the CPU seconds the worker used and the
-seconds it waited on the other's locks (on an idle machine its wall time is about their sum).
+compiled, its callees included), `ready` once its own part's kernels are all cached (the game
+loads them then; the worker goes on with AHEAD), then `done CPU WAIT`: the CPU seconds the
+worker used and the seconds it waited on the other's locks (on an idle machine its wall time
+is about their sum).
 """
 
 from __future__ import annotations
@@ -29,6 +41,62 @@ from pathlib import Path
 from game.states import loading
 
 PARTS = ("title", "match")  # what each worker compiles, in the order the game needs them
+
+# (module of game.physics, kernel, argument types): what the workers compile ahead, in the
+# match worker's order. Types: F1 F2 float64 arrays (C order, 1 or 2 dimensions), I1 I2 int32,
+# B1 int8, i int64, f float64, b bool, L0 a literal 0. They are the types the game's own calls
+# give (tests/test_kernel_workers.py checks them against numba's cache index): a wrong one only
+# costs a compile nobody uses.
+AHEAD = (
+    ("kernels", "grid_patch_step", "F1 F1 F1 F1 F1 F1 F1 F1 f f f f f i i F2 F1 F1 F1 b F1 F1 F1"),
+    ("kernels", "hold_bound", "F2 F2 F1 I2 I2 F1 F1 i I1 I1 F1 f b f F1 F1 b i F2"),
+    ("kernels", "net_ball_reaction_within", "F2 F2 F1 F1 f F1 F1 f L0 i F1 f I1 I1 F1"),
+    ("kernels", "ball_keeper", "F1 F1 F2 F2 f B1 f F1 F2 F1"),
+    ("kernels", "net_ball_collide", "F2 F2 F1 F1 F1 F1 L0 i F1"),
+    ("kernels", "ball_posts", "F1 F1 F2 f F1 F2 F1"),
+    ("kernels", "ball_ground", "F1 F1 f f F2 F1"),
+    ("kernels", "ball_flight", "F1 F1 f"),
+    ("kernels", "cloth_forces_integrate", "F2 F2 F1 F1 I2 I2 F1 F1 F1 F1 F1 f f f f f F2 F2"),
+    ("kernels", "near_net", "F2 F1 F1"),
+    ("kernels", "mechanical_energy", "F2 F2 F1 I2 F1 F1 F1 F1"),
+    ("kernels", "book", "F1 i f F2 F2 F1 I2 F1 F1 F1 F1"),
+    ("kernels", "frame_statistics", "F2 F2 I2 F1 i i F1 f F1"),
+)
+
+
+def signature(codes: str) -> tuple:
+    """AHEAD's argument codes as numba types."""
+    from numba.core import types
+
+    arrays = {"F": types.float64, "I": types.int32, "B": types.int8}
+    scalars = {"i": types.int64, "f": types.float64, "b": types.boolean,
+               "L0": types.literal(0)}
+    return tuple(scalars[code] if code in scalars
+                 else types.Array(arrays[code[0]], int(code[1:]), "C") for code in codes.split())
+
+
+def compile_ahead(folder: Path, backwards: bool = False) -> None:
+    """Compile AHEAD's kernels (or load them from the cache), skipping any the other worker
+    holds the lock of; backwards: from the list's end (the title's worker, after the title)."""
+    import importlib
+
+    try:
+        import fcntl
+    except ImportError:
+        fcntl = None
+    for module, name, codes in (reversed(AHEAD) if backwards else AHEAD):
+        kernel = getattr(importlib.import_module(f"game.physics.{module}"), name)
+        sig = signature(codes)
+        if sig in kernel.overloads:
+            continue
+        if fcntl is not None:
+            with open(folder / f"game.physics.{module}.{name}.lock", "w") as lock:
+                try:
+                    fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                except OSError:
+                    continue  # the other worker is compiling it
+                fcntl.flock(lock, fcntl.LOCK_UN)
+        kernel.compile(sig)
 
 
 WAITED = [0.0]  # seconds this process has waited on another's compile locks
@@ -120,9 +188,14 @@ def main(argv: list[str]) -> int:
     sys.stdout.flush()
     if part == "title":
         loading.warm_title_kernels(preset)
+        sys.stdout.write("ready\n")
+        sys.stdout.flush()
+        compile_ahead(locks, backwards=True)
     else:
+        compile_ahead(locks)
         unsettled_nets()
         loading.warm_match_kernels(preset)
+        sys.stdout.write("ready\n")
     sys.stdout.write(f"done {time.process_time():.2f} {WAITED[0]:.2f}\n")
     sys.stdout.flush()
     return 0

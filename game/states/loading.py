@@ -85,9 +85,12 @@ class CompileWatch:
         self.compiling: list[str] = []  # the kernels being compiled, outermost first
         self.compiled = 0  # game.physics kernels compiled in this process (cache misses)
         self.seconds: dict[str, float] = {}  # per kernel: seconds its compile took, callees in
+        self.own_seconds: dict[str, float] = {}  # ... without the callees compiled inside it
+        self.signatures: dict[str, int] = {}  # per kernel: signatures compiled
         self.refuse = False
         self.refused = ""  # the kernel a refusal stopped ("": none)
         self._started: list[float] = []
+        self._inner: list[float] = []  # per compile open: seconds its callees' compiles took
 
     @contextlib.contextmanager
     def refusing(self):
@@ -115,13 +118,19 @@ class CompileWatch:
         if name is not None:
             self.compiling.append(name)
             self._started.append(time.perf_counter())
+            self._inner.append(0.0)
 
     def on_end(self, event) -> None:
         name = self.physics_name(event)
         if name is not None and self.compiling and self.compiling[-1] == name:
             self.compiling.pop()
             spent = time.perf_counter() - self._started.pop()
+            own = spent - self._inner.pop()
+            if self._inner:
+                self._inner[-1] += spent
             self.seconds[name] = round(self.seconds.get(name, 0.0) + spent, 3)
+            self.own_seconds[name] = round(self.own_seconds.get(name, 0.0) + own, 3)
+            self.signatures[name] = self.signatures.get(name, 0) + 1
             self.compiled += 1
 
     @property
@@ -219,6 +228,8 @@ class Warmup:
         self._worker_total = 0
         self._worker_current: dict[str, list[str]] = {}  # worker -> its compiles, outermost first
         self._readers: dict[str, threading.Thread] = {}
+        self._ready: dict[str, threading.Event] = {}  # worker -> its part is in, or it ended
+        self._said_ready: set[str] = set()  # the workers that said their part is in
         self._stopping = False  # stop_workers was called: their end is no failure
         self._locks: Path | None = None  # the workers' lock files (a folder of their own)
         self._errors = None  # the workers' stderr (a temporary file: a pipe could fill)
@@ -290,14 +301,18 @@ class Warmup:
                 log.warning("no kernel worker for the %s (%s): compiling here", part, exc)
                 continue
             self.workers[part] = worker
+            self._ready[part] = threading.Event()
             reader = threading.Thread(target=self._read, args=(part, worker), daemon=True,
                                       name=f"shootout-kernels-{part}")
             self._readers[part] = reader
             reader.start()
 
     def _read(self, part: str, worker: subprocess.Popen) -> None:
-        for line in worker.stdout:
-            self.read_line(part, line)
+        try:
+            for line in worker.stdout:
+                self.read_line(part, line)
+        finally:
+            self._ready[part].set()  # ended (or failed): nothing more to wait for
 
     def read_line(self, part: str, line: str) -> None:
         """One line of a worker's report (game.states.kernel_workers)."""
@@ -310,6 +325,9 @@ class Warmup:
             except ValueError:
                 return
             self.worker_seconds[part] = (cpu, wait)
+        elif word == "ready" and part in self._ready:
+            self._said_ready.add(part)  # it goes on compiling kernels for the other part
+            self._ready[part].set()
         elif word == "start":
             self._worker_current.setdefault(part, []).append(rest)
         elif word == "end":
@@ -324,10 +342,13 @@ class Warmup:
                 compiling.pop()
 
     def _wait_for(self, part: str) -> None:
-        """Until that worker has ended (none: at once); a failed one is said, its kernels then
-        compile here."""
+        """Until that worker has compiled its part (it says `ready`, then helps the other) or
+        ended (none: at once); a failed one is said, its kernels then compile here."""
         worker = self.workers.get(part)
         if worker is None:
+            return
+        self._ready[part].wait()
+        if part in self._said_ready:
             return
         self._readers[part].join()
         code = worker.wait()
