@@ -180,3 +180,26 @@ def test_the_title_menus_modules_import_no_numba():
     out = subprocess.run([sys.executable, "-c", code], cwd=Path(__file__).resolve().parents[1],
                          capture_output=True, text=True, check=True).stdout.strip()
     assert out == "[]"
+
+
+def test_the_compile_watch_parts_a_compile_from_its_callees(monkeypatch):
+    class Func:
+        def __init__(self, name):
+            self.__module__, self.__name__ = "game.physics.kernels", name
+
+    def event(name):
+        return type("Event", (), {"data": {"dispatcher": type("D", (), {
+            "py_func": Func(name)})()}})()
+
+    clock = iter([0.0, 1.0, 4.0, 10.0, 20.0, 22.0])
+    monkeypatch.setattr(loading.time, "perf_counter", lambda: next(clock))
+    watch = loading.CompileWatch()
+    watch.on_start(event("cloth_frame"))
+    watch.on_start(event("vertex_normals"))  # typing cloth_frame compiles its callee
+    watch.on_end(event("vertex_normals"))
+    watch.on_end(event("cloth_frame"))
+    watch.on_start(event("vertex_normals"))  # a second signature of it
+    watch.on_end(event("vertex_normals"))
+    assert watch.seconds == {"cloth_frame": 10.0, "vertex_normals": 5.0}
+    assert watch.own_seconds == {"cloth_frame": 7.0, "vertex_normals": 5.0}
+    assert watch.signatures == {"cloth_frame": 1, "vertex_normals": 2}

@@ -45,7 +45,7 @@ from game.states import loading
 watch = loading.compile_watch()
 loading.warm_title_kernels("medium")
 loading.warm_match_kernels("medium")
-print(json.dumps(watch.seconds))
+print(json.dumps([watch.seconds, watch.own_seconds, watch.signatures]))
 """
 
 
@@ -87,12 +87,16 @@ def median_report(runs: list[dict]) -> dict:
     return out
 
 
-def kernel_compiles(cache: Path) -> dict[str, float]:
+def kernel_compiles(cache: Path) -> tuple[dict[str, float], dict[str, float], dict[str, int]]:
+    """Every kernel a match needs compiled cold in one fresh process: per kernel the seconds
+    with its callees, without them (its own front end, and LLVM re-optimising what is linked
+    under it), and the signatures compiled; the first two slowest first."""
     env = dict(os.environ, NUMBA_CACHE_DIR=str(cache))
     done = subprocess.run([sys.executable, "-c", KERNELS], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=TIMEOUT_S, check=True)
-    seconds = json.loads(done.stdout.splitlines()[-1])
-    return dict(sorted(seconds.items(), key=lambda kv: -kv[1]))
+    seconds, own, signatures = json.loads(done.stdout.splitlines()[-1])
+    return (dict(sorted(seconds.items(), key=lambda kv: -kv[1])),
+            dict(sorted(own.items(), key=lambda kv: -kv[1])), signatures)
 
 
 def run(runs: int, headless: bool, kernels: bool) -> dict:
@@ -111,7 +115,8 @@ def run(runs: int, headless: bool, kernels: bool) -> dict:
                   "warm_runs": warm_runs}
         if kernels:
             with tempfile.TemporaryDirectory(dir=folder) as empty:
-                result["kernel_compile_s"] = kernel_compiles(Path(empty))
+                (result["kernel_compile_s"], result["kernel_own_compile_s"],
+                 result["kernel_signatures"]) = kernel_compiles(Path(empty))
     result["load_average"] = [round(v, 2) for v in (*load_before, *os.getloadavg())]
     warm = result["warm"]
     result["targets"] = {
@@ -148,8 +153,11 @@ def report(result: dict) -> str:
         lines.append("  slowest compiles of the cold start (s, callees included): " + ", ".join(
             f"{k} {v:.2f}" for k, v in slowest.items()))
     if "kernel_compile_s" in result:
-        lines.append("  every kernel a match needs, cold (s, callees included):")
-        lines += [f"    {k:<28} {v:7.2f}" for k, v in result["kernel_compile_s"].items()]
+        lines.append("  every kernel a match needs, cold in one process (s: with its callees, "
+                     "its own, signatures compiled), by its own:")
+        own, signatures = result["kernel_own_compile_s"], result["kernel_signatures"]
+        lines += [f"    {k:<28} {result['kernel_compile_s'][k]:7.2f} {v:7.2f} {signatures[k]:3d}"
+                  for k, v in own.items()]
     lines.append("")
     lines += [f"  {'met' if ok else 'NOT met'}: {name}" for name, ok in result["targets"].items()]
     return "\n".join(lines)

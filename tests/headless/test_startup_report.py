@@ -44,6 +44,13 @@ def test_the_bench_takes_each_numbers_median_and_says_which_targets_are_met(monk
     assert "NOT met: warm_total_s<=1.5" in text and "met: cold_total_s<10" in text
     assert "NOT met: cold_kernels_ready_s<10" in text and "36.00s" in text
     assert len(result["load_average"]) == 6
+    result["kernel_compile_s"] = {"cloth_frame": 9.0, "vertex_normals": 3.0}
+    result["kernel_own_compile_s"] = {"vertex_normals": 3.0, "cloth_frame": 2.5}
+    result["kernel_signatures"] = {"cloth_frame": 1, "vertex_normals": 2}
+    rows = [line.split() for line in bench.report(result).splitlines()
+            if line.startswith("    ") and line.split()[0] in result["kernel_signatures"]]
+    assert rows == [["vertex_normals", "3.00", "3.00", "2"], ["cloth_frame", "9.00", "2.50",
+                                                               "1"]]  # by its own seconds
 
 
 def test_the_bench_falls_back_on_headless_without_a_display_or_xvfb(monkeypatch):
