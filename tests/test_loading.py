@@ -182,7 +182,7 @@ def test_the_title_menus_modules_import_no_numba():
     assert out == "[]"
 
 
-def test_the_compile_watch_parts_a_compile_from_its_callees(monkeypatch):
+def test_the_compile_watch_parts_a_compile_from_its_callees():
     class Func:
         def __init__(self, name):
             self.__module__, self.__name__ = "game.physics.kernels", name
@@ -192,8 +192,8 @@ def test_the_compile_watch_parts_a_compile_from_its_callees(monkeypatch):
             "py_func": Func(name)})()}})()
 
     clock = iter([0.0, 1.0, 4.0, 10.0, 20.0, 22.0])
-    monkeypatch.setattr(loading.time, "perf_counter", lambda: next(clock))
     watch = loading.CompileWatch()
+    watch.clock = lambda: next(clock)
     watch.on_start(event("cloth_frame"))
     watch.on_start(event("vertex_normals"))  # typing cloth_frame compiles its callee
     watch.on_end(event("vertex_normals"))

@@ -10,7 +10,9 @@ the process's CPU seconds by then, when the title's kernels were in (a window lo
 behind the title: `title_kernels_s`) and when every kernel a match needs was
 (`kernels_ready_s`: a cold start is over then; two worker processes compile them,
 game.states.kernel_workers). `--kernels` adds the compile seconds of every kernel a match
-needs, cold, in one more fresh process (slow: every kernel compiles).
+needs, cold, in one more fresh process (slow: every kernel compiles), in CPU seconds: with its
+callees (`kernel_compile_s`), without them (`kernel_own_compile_s`: its own front end and LLVM
+re-optimising all that is linked under it) and its signatures (`kernel_signatures`).
 
 The machine is shared: wall times move with its load (reported, with the CPU seconds, which
 move less). Compare builds by running them back to back, never against a number written down.
@@ -40,9 +42,10 @@ MAX_RUNS = 50
 TIMEOUT_S = 900  # a cold start on a busy machine compiles for a minute or more
 
 KERNELS = """
-import json, sys
+import json, sys, time
 from game.states import loading
 watch = loading.compile_watch()
+watch.clock = time.process_time  # CPU seconds: the machine is shared
 loading.warm_title_kernels("medium")
 loading.warm_match_kernels("medium")
 print(json.dumps([watch.seconds, watch.own_seconds, watch.signatures]))
@@ -88,8 +91,8 @@ def median_report(runs: list[dict]) -> dict:
 
 
 def kernel_compiles(cache: Path) -> tuple[dict[str, float], dict[str, float], dict[str, int]]:
-    """Every kernel a match needs compiled cold in one fresh process: per kernel the seconds
-    with its callees, without them (its own front end, and LLVM re-optimising what is linked
+    """Every kernel a match needs compiled cold in one fresh process: per kernel the CPU
+    seconds with its callees, without them (its own front end, and LLVM re-optimising what is linked
     under it), and the signatures compiled; the first two slowest first."""
     env = dict(os.environ, NUMBA_CACHE_DIR=str(cache))
     done = subprocess.run([sys.executable, "-c", KERNELS], cwd=ROOT, env=env,
@@ -153,8 +156,8 @@ def report(result: dict) -> str:
         lines.append("  slowest compiles of the cold start (s, callees included): " + ", ".join(
             f"{k} {v:.2f}" for k, v in slowest.items()))
     if "kernel_compile_s" in result:
-        lines.append("  every kernel a match needs, cold in one process (s: with its callees, "
-                     "its own, signatures compiled), by its own:")
+        lines.append("  every kernel a match needs, cold in one process (CPU s: with its "
+                     "callees, its own, signatures compiled), by its own:")
         own, signatures = result["kernel_own_compile_s"], result["kernel_signatures"]
         lines += [f"    {k:<28} {result['kernel_compile_s'][k]:7.2f} {v:7.2f} {signatures[k]:3d}"
                   for k, v in own.items()]

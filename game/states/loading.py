@@ -91,6 +91,7 @@ class CompileWatch:
         self.refused = ""  # the kernel a refusal stopped ("": none)
         self._started: list[float] = []
         self._inner: list[float] = []  # per compile open: seconds its callees' compiles took
+        self.clock = time.perf_counter  # what the seconds are read on (a bench: CPU time)
 
     @contextlib.contextmanager
     def refusing(self):
@@ -117,14 +118,14 @@ class CompileWatch:
             raise ColdCache(name)
         if name is not None:
             self.compiling.append(name)
-            self._started.append(time.perf_counter())
+            self._started.append(self.clock())
             self._inner.append(0.0)
 
     def on_end(self, event) -> None:
         name = self.physics_name(event)
         if name is not None and self.compiling and self.compiling[-1] == name:
             self.compiling.pop()
-            spent = time.perf_counter() - self._started.pop()
+            spent = self.clock() - self._started.pop()
             own = spent - self._inner.pop()
             if self._inner:
                 self._inner[-1] += spent
