@@ -163,6 +163,15 @@ def report_compiles(out) -> None:
     event.register("numba:compile", _Listener())
 
 
+def untyped_modules(preset: str) -> tuple[str, ...]:
+    """The physics modules whose kernels this preset's start never compiles: a springs frame
+    prunes XPBD's branches (game.physics.driver.SPRINGS), so the progress counts to the
+    kernels it does compile."""
+    from game.physics.presets import get_preset
+
+    return ("game.physics.xpbd",) if get_preset(preset).solver == "springs" else ()
+
+
 def unsettled_nets() -> None:
     """The match's worker builds its world without letting the net hang first: it needs only
     the kernels' argument types, and the hang steps `cloth_frame`, the title worker's first
@@ -184,7 +193,7 @@ def main(argv: list[str]) -> int:
 
     lock_compiles(locks)
     report_compiles(sys.stdout)
-    sys.stdout.write(f"total {loading.kernel_progress()[1]}\n")
+    sys.stdout.write(f"total {loading.kernel_progress(untyped_modules(preset))[1]}\n")
     sys.stdout.flush()
     if part == "title":
         loading.warm_title_kernels(preset)

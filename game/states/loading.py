@@ -43,8 +43,9 @@ ROOT = Path(__file__).resolve().parents[2]  # where `python -m game...` finds th
 log = logging.getLogger(__name__)
 
 
-def kernel_progress() -> tuple[int, int]:
-    """(compiled, total) numba kernels of game.physics imported so far.
+def kernel_progress(exclude: tuple[str, ...] = ()) -> tuple[int, int]:
+    """(compiled, total) numba kernels of game.physics imported so far, but those of the
+    modules named in `exclude` (a springs match compiles none of game.physics.xpbd's).
 
     A kernel counts once it has a compiled signature (compiled now or loaded from the cache);
     kernels inlined into their callers are never compiled on their own and are not counted.
@@ -53,8 +54,8 @@ def kernel_progress() -> tuple[int, int]:
     """
     compiled = total = 0
     for name, module in list(sys.modules.items()):
-        if module is None or not (name == PHYSICS_PACKAGE
-                                  or name.startswith(PHYSICS_PACKAGE + ".")):
+        if module is None or name in exclude or not (name == PHYSICS_PACKAGE
+                                                     or name.startswith(PHYSICS_PACKAGE + ".")):
             continue
         for value in list(vars(module).values()):
             if not (hasattr(value, "signatures") and hasattr(value, "py_func")):
