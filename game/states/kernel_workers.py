@@ -26,10 +26,10 @@ own top kernel, whose callees are all cached by then or nearly.
 
 Each worker tells the game what it does, one line at a time on stdout (`Worker.read_line`):
 `total N` (the physics kernels it knows), `start NAME`, `end NAME SECONDS` (a cache miss
-compiled, its callees included), `ready` once its own part's kernels are all cached (the game
-loads them then; the worker goes on with AHEAD), then `done CPU WAIT`: the CPU seconds the
-worker used and the seconds it waited on the other's locks (on an idle machine its wall time
-is about their sum).
+compiled, its callees included), `ready` once the title's kernels are all cached (the title's
+worker: the game loads them then, while it goes on with AHEAD), then `done CPU WAIT`: the
+CPU seconds the worker used and the seconds it waited on the other's locks (on an idle machine
+its wall time is about their sum).
 """
 
 from __future__ import annotations
@@ -203,8 +203,7 @@ def main(argv: list[str]) -> int:
     else:
         compile_ahead(locks)
         unsettled_nets()
-        loading.warm_match_kernels(preset)
-        sys.stdout.write("ready\n")
+        loading.warm_match_kernels(preset)  # its end says the match's part is in
     sys.stdout.write(f"done {time.process_time():.2f} {WAITED[0]:.2f}\n")
     sys.stdout.flush()
     return 0
