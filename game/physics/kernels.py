@@ -564,28 +564,48 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
     x = grid[G_POS]
     y = grid[G_POS + 1]
     z = grid[G_POS + 2]
+    skin = False  # any skin friction (a flag's)? The net and the bench cloth have none
     for i in range(count):
-        k = uintp(3 * i)
-        a = uintp(column + i)
-        x[a] = p[k]
-        y[a] = p[k + 1]
-        z[a] = p[k + 2]
-        vx = v[k]
-        vy = v[k + 1]
-        vz = v[k + 2]
-        ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
-                               wx - vx, wy - vy, wz - vz)
-        cd = c_damp[i]
-        fx[i] = ax - cd * vx
-        fy[i] = ay - cd * vy - mass[i] * gravity
-        fz[i] = az - cd * vz
+        skin |= c_skin[i] != 0.0
+    if skin:
+        for i in range(count):
+            k = uintp(3 * i)
+            a = uintp(column + i)
+            x[a] = p[k]
+            y[a] = p[k + 1]
+            z[a] = p[k + 2]
+            vx = v[k]
+            vy = v[k + 1]
+            vz = v[k + 2]
+            ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
+                                   wx - vx, wy - vy, wz - vz)
+            cd = c_damp[i]
+            fx[i] = ax - cd * vx
+            fy[i] = ay - cd * vy - mass[i] * gravity
+            fz[i] = az - cd * vz
+    else:
+        for i in range(count):
+            k = uintp(3 * i)
+            a = uintp(column + i)
+            x[a] = p[k]
+            y[a] = p[k + 1]
+            z[a] = p[k + 2]
+            vx = v[k]
+            vy = v[k + 1]
+            vz = v[k + 2]
+            nx = nr[k]
+            ny = nr[k + 1]
+            nz = nr[k + 2]
+            fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
+            cd = c_damp[i]
+            fx[i] = fw * nx - cd * vx
+            fy[i] = fw * ny - cd * vy - mass[i] * gravity
+            fz[i] = fw * nz - cd * vz
     if seams:
         for i in range(count):
             fx[i] += ex[i]
             fy[i] += ey[i]
             fz[i] += ez[i]
-    acc = np.empty(3 * GRID_BLOCK)  # a block's force sums (a fresh array: LLVM knows nothing
-    # else writes it, so the gather needs no overlap checks and vectorises)
     o0 = GRID_DIRECTIONS[0][0] * nv + GRID_DIRECTIONS[0][1]
     o1 = GRID_DIRECTIONS[1][0] * nv + GRID_DIRECTIONS[1][1]
     o2 = GRID_DIRECTIONS[2][0] * nv + GRID_DIRECTIONS[2][1]
@@ -619,25 +639,25 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
             ending = (tension[uintp(t - o0)], tension[uintp(t + w - o1)],
                       tension[uintp(t + 2 * w - o2)], tension[uintp(t + 3 * w - o3)],
                       tension[uintp(t + 4 * w - o4)], tension[uintp(t + 5 * w - o5)])
-            q = uintp(i - m0)
             m = uintp(i)
-            acc[q] = fx[m] + spring_sum(x, t, own, ending, offsets)
-            acc[q + GRID_BLOCK] = fy[m] + spring_sum(y, t, own, ending, offsets)
-            acc[q + 2 * GRID_BLOCK] = fz[m] + spring_sum(z, t, own, ending, offsets)
-        for i in range(m0, m1):
-            k = uintp(3 * i)
-            q = uintp(i - m0)
-            step = inv_mass[uintp(i)] * dt
-            vx = v[k] + step * acc[q]
-            vy = v[k + 1] + step * acc[q + GRID_BLOCK]
-            vz = v[k + 2] + step * acc[q + 2 * GRID_BLOCK]
-            v[k] = vx
-            v[k + 1] = vy
-            v[k + 2] = vz
-            a = uintp(column + i)
-            p[k] = x[a] + dt * vx
-            p[k + 1] = y[a] + dt * vy
-            p[k + 2] = z[a] + dt * vz
+            fx[m] = fx[m] + spring_sum(x, t, own, ending, offsets)
+            fy[m] = fy[m] + spring_sum(y, t, own, ending, offsets)
+            fz[m] = fz[m] + spring_sum(z, t, own, ending, offsets)
+    # the step, once every block's sums are in: one loop over the patch from its first mass
+    # (per block, from m0, the interleaved stores stayed scalar)
+    for i in range(count):
+        k = uintp(3 * i)
+        a = uintp(column + i)
+        step = inv_mass[i] * dt
+        vx = v[k] + step * fx[i]
+        vy = v[k + 1] + step * fy[i]
+        vz = v[k + 2] + step * fz[i]
+        v[k] = vx
+        v[k + 1] = vy
+        v[k + 2] = vz
+        p[k] = x[a] + dt * vx
+        p[k + 1] = y[a] + dt * vy
+        p[k + 2] = z[a] + dt * vz
 
 
 @njit(cache=True, inline="always")
@@ -821,36 +841,50 @@ def grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel):
     pad = (w - n) // 2
     limits = grid[G_LIMIT:G_LIMIT + len(GRID_DIRECTIONS)].reshape(-1)
     rests = grid[G_REST:G_REST + len(GRID_DIRECTIONS)].reshape(-1)
+    x = grid[G_POS, pad:pad + n]
+    y = grid[G_POS + 1, pad:pad + n]
+    z = grid[G_POS + 2, pad:pad + n]
     for d in range(int(grid[G_INFO, 0])):
         o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
-        # from n - o on the other end is off the grid: no spring
+        # from n - o on the other end is off the grid: no spring; the positions by component
+        # are copied for the first direction, and kept by the corrections from then on
         worst = max(worst, grid_provot_row(pos.reshape(-1), vel.reshape(-1), inv_mass, limits,
-                                           rests, d * w + pad, n - o, o, inv_dt, fix_vel))
+                                           rests, d * w + pad, n - o, o, inv_dt, fix_vel, x,
+                                           y, z, d > 0))
     return worst
 
 
 @njit(cache=True, error_model="numpy")
-def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel):
+def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel, x, y, z,
+                    fresh):
     """grid_provot_pass's search and corrections along one direction (offset o) of one grid
     patch: the springs from its masses 0 .. end - 1 (p, v flat and inv_mass: the patch's
-    stretches), their limits and rest lengths at limits[row + mass]. Returns the largest
-    relative over-stretch seen before correcting (0 when all held)."""
+    stretches), their limits and rest lengths at limits[row + mass]. x, y, z: the patch's
+    positions by component (the layout's scratch rows G_POS), which the search reads at unit
+    stride; copied from p first unless `fresh` says they already are p's (a pass's earlier
+    direction left them so: every correction writes them too). Returns the largest relative
+    over-stretch seen before correcting (0 when all held)."""
+    if not fresh:
+        for i in range(end + o):
+            k = uintp(3 * i)
+            x[i] = p[k]
+            y[i] = p[k + 1]
+            z[i] = p[k + 2]
     worst = 0.0
     done = 0
     while done < end:
         m = min(CHECK_CHUNK, end - done)
         s0 = row + done
-        i0 = 3 * done
-        j0 = i0 + 3 * o
+        b0 = done + o
         t0 = 0
         while t0 < m:
             hit = m  # the first spring from t0 on that passes the first test
             for t in range(t0, m):
-                i = i0 + 3 * t
-                j = j0 + 3 * t
-                dx = p[uintp(j)] - p[uintp(i)]
-                dy = p[uintp(j + 1)] - p[uintp(i + 1)]
-                dz = p[uintp(j + 2)] - p[uintp(i + 2)]
+                a = uintp(done + t)  # unsigned: no negative-index wraparound, so it vectorises
+                b = uintp(b0 + t)
+                dx = x[b] - x[a]
+                dy = y[b] - y[a]
+                dz = z[b] - z[a]
                 limit = limits[uintp(s0 + t)]
                 near = dx * dx + dy * dy + dz * dz > limit * limit * NEAR_LIMIT
                 hit = min(hit, t if near else m)
@@ -878,6 +912,12 @@ def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel)
             p[j] -= mj * ux
             p[j + 1] -= mj * uy
             p[j + 2] -= mj * uz
+            x[a] = p[i]
+            y[a] = p[i + 1]
+            z[a] = p[i + 2]
+            x[b] = p[j]
+            y[b] = p[j + 1]
+            z[b] = p[j + 2]
             if fix_vel:
                 v[i] += mi * ux * inv_dt
                 v[i + 1] += mi * uy * inv_dt
@@ -933,9 +973,13 @@ def patch_provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, g
             b = a + int(info[INFO_TABLE + 4 * q + 1])
             nv = int(info[INFO_TABLE + 4 * q + 2])
             o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
+            column = int(info[INFO_TABLE + 4 * q + 3])
+            # a fresh copy of the patch's positions each time: the runs between move them
             part = grid_provot_row(p[3 * a:3 * b], v[3 * a:3 * b], inv_mass[a:b], limits, rests,
-                                   d * w + int(info[INFO_TABLE + 4 * q + 3]), b - a - o, o,
-                                   inv_dt, fix_vel)
+                                   d * w + column, b - a - o, o, inv_dt, fix_vel,
+                                   grid[G_POS, column:column + b - a],
+                                   grid[G_POS + 1, column:column + b - a],
+                                   grid[G_POS + 2, column:column + b - a], False)
         worst = max(worst, part)
     return worst
 
