@@ -70,8 +70,9 @@ def index_runs(items: np.ndarray) -> np.ndarray:
 # the other [i + di, j + dj]: structural, shear (both diagonals), flexion
 GRID_DIRECTIONS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 0), (0, 2))
 # rows of grid_springs' layout: per direction of cloth.GRID_DIRECTIONS the stiffness, the
-# rest length, the Provot limit and the tension factor (scratch) of the spring from each mass;
-# then the positions x, y, z (scratch); a row of counts and the patch table (G_INFO: the
+# rest length and the Provot limit of the spring from each mass; the spring's force on that
+# mass (scratch: x of the six directions, then y, then z, kernels.grid_patch_step); then the
+# positions x, y, z (scratch); a row of counts and the patch table (G_INFO: the
 # directions that hold constrained springs, the patches, the other springs, then per patch
 # its first mass, its mass count, its nv and the layout column of its first mass); and the
 # springs that are in no patch's grid (the net's seams): their ends, stiffness, rest length;
@@ -79,14 +80,14 @@ GRID_DIRECTIONS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 0), (0, 2))
 G_STIFF = 0
 G_REST = 6
 G_LIMIT = 12
-G_TENSION = 18
-G_POS = 24
-G_INFO = 27
-G_OTHER = 28  # rows G_OTHER .. G_OTHER + 3: first end, second end, stiffness, rest length
+G_FORCE = 18  # 18 rows: component c of direction d in row G_FORCE + 6 c + d
+G_POS = 36
+G_INFO = 39
+G_OTHER = 40  # rows G_OTHER .. G_OTHER + 3: first end, second end, stiffness, rest length
 # step k: entries 4 k .. 4 k + 3: (patch, direction, -, -) searched over the patch's layout
 # row, or (-1, first run, first spring, end spring) run by run (kernels.patch_provot_pass)
-G_STEPS = 32
-N_GRID_ROWS = 33
+G_STEPS = 44
+N_GRID_ROWS = 45
 INFO_DIRECTIONS = 0  # entries of the G_INFO row
 INFO_PATCHES = 1
 INFO_OTHER = 2

@@ -17,6 +17,7 @@ import numpy as np
 from numba import njit, uintp
 
 from game.physics.cloth import (
+    G_FORCE,
     G_INFO,
     G_LIMIT,
     G_OTHER,
@@ -24,7 +25,6 @@ from game.physics.cloth import (
     G_REST,
     G_STEPS,
     G_STIFF,
-    G_TENSION,
     GRID_DIRECTIONS,
     INFO_OTHER,
     INFO_PATCHES,
@@ -560,7 +560,7 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
     w = grid.shape[1]
     stiff = grid[G_STIFF:G_STIFF + 6].reshape(-1)  # [d w + column]: the spring along d
     rest = grid[G_REST:G_REST + 6].reshape(-1)
-    tension = grid[G_TENSION:G_TENSION + 6].reshape(-1)
+    force = grid[G_FORCE:G_FORCE + 18].reshape(-1)  # [(6 c + d) w + column]: component c
     x = grid[G_POS]
     y = grid[G_POS + 1]
     z = grid[G_POS + 2]
@@ -612,7 +612,7 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
     o3 = GRID_DIRECTIONS[3][0] * nv + GRID_DIRECTIONS[3][1]
     o4 = GRID_DIRECTIONS[4][0] * nv + GRID_DIRECTIONS[4][1]
     o5 = GRID_DIRECTIONS[5][0] * nv + GRID_DIRECTIONS[5][1]
-    offsets = (o0, o1, o2, o3, o4, o5)
+    w6 = 6 * w
     for m0 in range(0, count, GRID_BLOCK):
         m1 = min(count, m0 + GRID_BLOCK)
         for d in range(len(GRID_DIRECTIONS)):
@@ -628,21 +628,27 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
                 length = math.sqrt(dx * dx + dy * dy + dz * dz)
                 c = -stiff[s] * (1.0 - rest[s] / length)
                 ok = length > 1e-12  # a collapsed (or NaN) spring has no direction: no force
-                tension[s] = c if ok else 0.0
-        for i in range(m0, m1):
-            t = column + i
-            # the factors of the springs mass i starts, and of those that end at it (before
-            # the patch's first mass: the pad's zeros); loaded once for the three components
-            own = (tension[uintp(t)], tension[uintp(t + w)], tension[uintp(t + 2 * w)],
-                   tension[uintp(t + 3 * w)], tension[uintp(t + 4 * w)],
-                   tension[uintp(t + 5 * w)])
-            ending = (tension[uintp(t - o0)], tension[uintp(t + w - o1)],
-                      tension[uintp(t + 2 * w - o2)], tension[uintp(t + 3 * w - o3)],
-                      tension[uintp(t + 4 * w - o4)], tension[uintp(t + 5 * w - o5)])
-            m = uintp(i)
-            fx[m] = fx[m] + spring_sum(x, t, own, ending, offsets)
-            fy[m] = fy[m] + spring_sum(y, t, own, ending, offsets)
-            fz[m] = fz[m] + spring_sum(z, t, own, ending, offsets)
+                c = c if ok else 0.0
+                force[s] = c * dx
+                force[s + uintp(w6)] = c * dy
+                force[s + uintp(2 * w6)] = c * dz
+        for r in range(3):  # component by component: x, y, z
+            f = fx if r == 0 else (fy if r == 1 else fz)
+            base = r * w6 + column
+            for i in range(m0, m1):
+                t = uintp(base + i)
+                # the springs mass i starts (their force on it as stored), then the ones that
+                # end at it (their lower ends behind it: this block or an earlier one; before
+                # the patch's first mass the pad's zeros), whose force on it is the stored
+                # one negated: -(c dx) is exactly c (-dx), so the sum is the per-spring one's
+                own = (((force[t] + force[t + uintp(w)])
+                        + (force[t + uintp(2 * w)] + force[t + uintp(3 * w)]))
+                       + (force[t + uintp(4 * w)] + force[t + uintp(5 * w)]))
+                end = (((force[t - uintp(o0)] + force[t + uintp(w - o1)])
+                        + (force[t + uintp(2 * w - o2)] + force[t + uintp(3 * w - o3)]))
+                       + (force[t + uintp(4 * w - o4)] + force[t + uintp(5 * w - o5)]))
+                m = uintp(i)
+                f[m] = f[m] + (own - end)
     # the step, once every block's sums are in: one loop over the patch from its first mass
     # (per block, from m0, the interleaved stores stayed scalar)
     for i in range(count):
@@ -658,22 +664,6 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
         p[k] = x[a] + dt * vx
         p[k + 1] = y[a] + dt * vy
         p[k + 2] = z[a] + dt * vz
-
-
-@njit(cache=True, inline="always")
-def spring_sum(x, t, own, ending, offsets):
-    """One component of the twelve spring forces on the mass in layout column t
-    (grid_forces_integrate): c (x_mass - x_other) of each spring it starts (factors `own`,
-    the other end at t + o_d) and of each that ends at it (`ending`, from t - o_d)."""
-    xa = x[uintp(t)]
-    o0, o1, o2, o3, o4, o5 = offsets
-    first = (((own[0] * (xa - x[uintp(t + o0)]) + own[1] * (xa - x[uintp(t + o1)]))
-              + (own[2] * (xa - x[uintp(t + o2)]) + own[3] * (xa - x[uintp(t + o3)])))
-             + (own[4] * (xa - x[uintp(t + o4)]) + own[5] * (xa - x[uintp(t + o5)])))
-    last = (((ending[0] * (xa - x[uintp(t - o0)]) + ending[1] * (xa - x[uintp(t - o1)]))
-             + (ending[2] * (xa - x[uintp(t - o2)]) + ending[3] * (xa - x[uintp(t - o3)])))
-            + (ending[4] * (xa - x[uintp(t - o4)]) + ending[5] * (xa - x[uintp(t - o5)])))
-    return first + last
 
 
 @njit(cache=True, inline="always")
