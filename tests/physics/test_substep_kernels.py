@@ -8,6 +8,7 @@ ones bit for bit. The same inputs give the same outputs bit for bit, run to run,
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from game.bench import reference_cloth as R
 from game.bench.physics import bench_cloth
@@ -48,9 +49,9 @@ NEW = (K.vertex_normals, K.cloth_forces_integrate, K.provot_pass)
 OLD = (R.old_vertex_normals, R.old_forces_integrate, R.old_provot_pass_runs)
 
 
-def _swinging_cloth():
+def _swinging_cloth(skin: float = 0.002):
     cloth, _ = bench_cloth(24)
-    cloth.skin_coefficient[:] = 0.002  # the skin-friction term too
+    cloth.skin_coefficient[:] = skin  # the skin-friction term too (0: the grid step skips it)
     dt = 0.5 * cloth.stable_dt()
     for _ in range(150):
         _substep(cloth, dt, *NEW)
@@ -213,13 +214,15 @@ def test_springs_out_of_the_layouts_order_are_no_grid():
     assert grid_springs(n, doubled, *args) is None
 
 
-def test_grid_substeps_match_the_frozen_kernels_to_rounding():
+@pytest.mark.parametrize("skin", [0.002, 0.0])
+def test_grid_substeps_match_the_frozen_kernels_to_rounding(skin):
     # Each spring's force on a mass is the same number in both; only the order of the (at
     # most 12 + air) terms of a mass's sum differs, so one substep's velocities may differ by
     # a few ulps of the largest term: 1e-12 of the largest velocity is 10^4 ulps above that.
     # Over 200 substeps the differences stay rounding-sized (measured: positions 1.3e-14 m,
-    # velocities 2.4e-12 m/s on velocities up to 24 m/s).
-    cloth, dt = _swinging_cloth()
+    # velocities 2.4e-12 m/s on velocities up to 24 m/s). Without skin friction (the bench
+    # cloth, the net) the grid step takes its loop without the skin term's square root.
+    cloth, dt = _swinging_cloth(skin)
     start_pos, start_vel = cloth.positions.copy(), cloth.velocities.copy()
     runs = {}
     for grid_path in (True, False):
