@@ -467,7 +467,7 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
         p[k + 2] = z[i] + dt * vz
 
 
-GRID_BLOCK = 256  # masses per block of grid_patch_step: its springs' tensions stay in L1
+GRID_BLOCK = 256  # masses per block of grid_patch_step: its springs' forces stay in L1
 
 
 @njit(cache=True, error_model="numpy")
@@ -546,15 +546,17 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
     3 m + c of the flat p, v and nr, and sits in layout column `column` + m).
 
     The positions are copied to the layout's rows G_POS and the air, damping and gravity
-    (plus, with `seams`, the seams' forces ex, ey, ez) go to fx, fy, fz. Then block by block
-    of GRID_BLOCK masses (in index order): each spring's tension factor c = -k (1 - l0 / l)
-    goes to the rows G_TENSION at its lower end (one unit-stride loop per direction, sqrt
-    and division vectorised); each mass sums its twelve springs, c (p_mass - p_other) of the
-    ones it starts and of the ones that end at it (their lower ends sit behind it in index
-    order: in this block or an earlier one), adds them to its other forces and writes the sum
-    once; then it takes its step. No read-modify-write passes over force sums. A missing
+    (plus, with `seams`, the seams' forces ex, ey, ez) go to fx, fy, fz; a patch with no skin
+    friction takes a loop without it (no square root per mass; the same force, bar the sign
+    of a zero). Then block by block of GRID_BLOCK masses (in index order): each spring's force
+    on its lower end, c d with c = -k (1 - l0 / l), goes to the rows G_FORCE at that end (one
+    unit-stride loop per direction, sqrt and division vectorised); each mass adds, component
+    by component, the forces of the six springs it starts and, negated, of the six that end at
+    it (their lower ends sit behind it in index order: in this block or an earlier one): -(c d)
+    is exactly c (-d), so the sum is the per-spring one bit for bit. Then, over the whole patch
+    from its first mass (per block the interleaved stores stayed scalar), the step. A missing
     spring (the patch's edge, the pins' own springs, the pads before and after the patch) has
-    stiffness 0 and adds a zero.
+    stiffness 0 and adds a zero; the pads' force rows are never written and stay zero.
     """
     count = inv_mass.shape[0]
     w = grid.shape[1]
