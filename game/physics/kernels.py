@@ -569,6 +569,9 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
     skin = False  # any skin friction (a flag's)? The net and the bench cloth have none
     for i in range(count):
         skin |= c_skin[i] != 0.0
+    # two whole loops on purpose: a branch on the skin inside one loop kept it scalar (forces
+    # 74 against 66 us on the bench cloth), and a function for the shared lines would pass
+    # numba's reference-counted arrays (see provot_runs)
     if skin:
         for i in range(count):
             k = uintp(3 * i)
