@@ -17,6 +17,7 @@ import numpy as np
 from numba import njit, uintp
 
 from game.physics.cloth import (
+    G_FORCE,
     G_INFO,
     G_LIMIT,
     G_OTHER,
@@ -24,7 +25,6 @@ from game.physics.cloth import (
     G_REST,
     G_STEPS,
     G_STIFF,
-    G_TENSION,
     GRID_DIRECTIONS,
     INFO_OTHER,
     INFO_PATCHES,
@@ -467,7 +467,7 @@ def cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiff
         p[k + 2] = z[i] + dt * vz
 
 
-GRID_BLOCK = 256  # masses per block of grid_patch_step: its springs' tensions stay in L1
+GRID_BLOCK = 256  # masses per block of grid_patch_step: its springs' forces stay in L1
 
 
 @njit(cache=True, error_model="numpy")
@@ -546,53 +546,78 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
     3 m + c of the flat p, v and nr, and sits in layout column `column` + m).
 
     The positions are copied to the layout's rows G_POS and the air, damping and gravity
-    (plus, with `seams`, the seams' forces ex, ey, ez) go to fx, fy, fz. Then block by block
-    of GRID_BLOCK masses (in index order): each spring's tension factor c = -k (1 - l0 / l)
-    goes to the rows G_TENSION at its lower end (one unit-stride loop per direction, sqrt
-    and division vectorised); each mass sums its twelve springs, c (p_mass - p_other) of the
-    ones it starts and of the ones that end at it (their lower ends sit behind it in index
-    order: in this block or an earlier one), adds them to its other forces and writes the sum
-    once; then it takes its step. No read-modify-write passes over force sums. A missing
+    (plus, with `seams`, the seams' forces ex, ey, ez) go to fx, fy, fz; a patch with no skin
+    friction takes a loop without it (no square root per mass; the same force, bar the sign
+    of a zero). Then block by block of GRID_BLOCK masses (in index order): each spring's force
+    on its lower end, c d with c = -k (1 - l0 / l), goes to the rows G_FORCE at that end (one
+    unit-stride loop per direction, sqrt and division vectorised); each mass adds, component
+    by component, the forces of the six springs it starts and, negated, of the six that end at
+    it (their lower ends sit behind it in index order: in this block or an earlier one): -(c d)
+    is exactly c (-d), so the sum is the per-spring one bit for bit. Then, over the whole patch
+    from its first mass (per block the interleaved stores stayed scalar), the step. A missing
     spring (the patch's edge, the pins' own springs, the pads before and after the patch) has
-    stiffness 0 and adds a zero.
+    stiffness 0 and adds a zero; the pads' force rows are never written and stay zero.
     """
     count = inv_mass.shape[0]
     w = grid.shape[1]
     stiff = grid[G_STIFF:G_STIFF + 6].reshape(-1)  # [d w + column]: the spring along d
     rest = grid[G_REST:G_REST + 6].reshape(-1)
-    tension = grid[G_TENSION:G_TENSION + 6].reshape(-1)
+    force = grid[G_FORCE:G_FORCE + 18].reshape(-1)  # [(6 c + d) w + column]: component c
     x = grid[G_POS]
     y = grid[G_POS + 1]
     z = grid[G_POS + 2]
+    skin = False  # any skin friction (a flag's)? The net and the bench cloth have none
     for i in range(count):
-        k = uintp(3 * i)
-        a = uintp(column + i)
-        x[a] = p[k]
-        y[a] = p[k + 1]
-        z[a] = p[k + 2]
-        vx = v[k]
-        vy = v[k + 1]
-        vz = v[k + 2]
-        ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
-                               wx - vx, wy - vy, wz - vz)
-        cd = c_damp[i]
-        fx[i] = ax - cd * vx
-        fy[i] = ay - cd * vy - mass[i] * gravity
-        fz[i] = az - cd * vz
+        skin |= c_skin[i] != 0.0
+    # two whole loops on purpose: a branch on the skin inside one loop kept it scalar (forces
+    # 74 against 66 us on the bench cloth), and a function for the shared lines would pass
+    # numba's reference-counted arrays (see provot_runs)
+    if skin:
+        for i in range(count):
+            k = uintp(3 * i)
+            a = uintp(column + i)
+            x[a] = p[k]
+            y[a] = p[k + 1]
+            z[a] = p[k + 2]
+            vx = v[k]
+            vy = v[k + 1]
+            vz = v[k + 2]
+            ax, ay, az = air_force(c_wind[i], c_skin[i], nr[k], nr[k + 1], nr[k + 2],
+                                   wx - vx, wy - vy, wz - vz)
+            cd = c_damp[i]
+            fx[i] = ax - cd * vx
+            fy[i] = ay - cd * vy - mass[i] * gravity
+            fz[i] = az - cd * vz
+    else:
+        for i in range(count):
+            k = uintp(3 * i)
+            a = uintp(column + i)
+            x[a] = p[k]
+            y[a] = p[k + 1]
+            z[a] = p[k + 2]
+            vx = v[k]
+            vy = v[k + 1]
+            vz = v[k + 2]
+            nx = nr[k]
+            ny = nr[k + 1]
+            nz = nr[k + 2]
+            fw = c_wind[i] * (nx * (wx - vx) + ny * (wy - vy) + nz * (wz - vz))
+            cd = c_damp[i]
+            fx[i] = fw * nx - cd * vx
+            fy[i] = fw * ny - cd * vy - mass[i] * gravity
+            fz[i] = fw * nz - cd * vz
     if seams:
         for i in range(count):
             fx[i] += ex[i]
             fy[i] += ey[i]
             fz[i] += ez[i]
-    acc = np.empty(3 * GRID_BLOCK)  # a block's force sums (a fresh array: LLVM knows nothing
-    # else writes it, so the gather needs no overlap checks and vectorises)
     o0 = GRID_DIRECTIONS[0][0] * nv + GRID_DIRECTIONS[0][1]
     o1 = GRID_DIRECTIONS[1][0] * nv + GRID_DIRECTIONS[1][1]
     o2 = GRID_DIRECTIONS[2][0] * nv + GRID_DIRECTIONS[2][1]
     o3 = GRID_DIRECTIONS[3][0] * nv + GRID_DIRECTIONS[3][1]
     o4 = GRID_DIRECTIONS[4][0] * nv + GRID_DIRECTIONS[4][1]
     o5 = GRID_DIRECTIONS[5][0] * nv + GRID_DIRECTIONS[5][1]
-    offsets = (o0, o1, o2, o3, o4, o5)
+    w6 = 6 * w
     for m0 in range(0, count, GRID_BLOCK):
         m1 = min(count, m0 + GRID_BLOCK)
         for d in range(len(GRID_DIRECTIONS)):
@@ -608,52 +633,42 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
                 length = math.sqrt(dx * dx + dy * dy + dz * dz)
                 c = -stiff[s] * (1.0 - rest[s] / length)
                 ok = length > 1e-12  # a collapsed (or NaN) spring has no direction: no force
-                tension[s] = c if ok else 0.0
-        for i in range(m0, m1):
-            t = column + i
-            # the factors of the springs mass i starts, and of those that end at it (before
-            # the patch's first mass: the pad's zeros); loaded once for the three components
-            own = (tension[uintp(t)], tension[uintp(t + w)], tension[uintp(t + 2 * w)],
-                   tension[uintp(t + 3 * w)], tension[uintp(t + 4 * w)],
-                   tension[uintp(t + 5 * w)])
-            ending = (tension[uintp(t - o0)], tension[uintp(t + w - o1)],
-                      tension[uintp(t + 2 * w - o2)], tension[uintp(t + 3 * w - o3)],
-                      tension[uintp(t + 4 * w - o4)], tension[uintp(t + 5 * w - o5)])
-            q = uintp(i - m0)
-            m = uintp(i)
-            acc[q] = fx[m] + spring_sum(x, t, own, ending, offsets)
-            acc[q + GRID_BLOCK] = fy[m] + spring_sum(y, t, own, ending, offsets)
-            acc[q + 2 * GRID_BLOCK] = fz[m] + spring_sum(z, t, own, ending, offsets)
-        for i in range(m0, m1):
-            k = uintp(3 * i)
-            q = uintp(i - m0)
-            step = inv_mass[uintp(i)] * dt
-            vx = v[k] + step * acc[q]
-            vy = v[k + 1] + step * acc[q + GRID_BLOCK]
-            vz = v[k + 2] + step * acc[q + 2 * GRID_BLOCK]
-            v[k] = vx
-            v[k + 1] = vy
-            v[k + 2] = vz
-            a = uintp(column + i)
-            p[k] = x[a] + dt * vx
-            p[k + 1] = y[a] + dt * vy
-            p[k + 2] = z[a] + dt * vz
-
-
-@njit(cache=True, inline="always")
-def spring_sum(x, t, own, ending, offsets):
-    """One component of the twelve spring forces on the mass in layout column t
-    (grid_forces_integrate): c (x_mass - x_other) of each spring it starts (factors `own`,
-    the other end at t + o_d) and of each that ends at it (`ending`, from t - o_d)."""
-    xa = x[uintp(t)]
-    o0, o1, o2, o3, o4, o5 = offsets
-    first = (((own[0] * (xa - x[uintp(t + o0)]) + own[1] * (xa - x[uintp(t + o1)]))
-              + (own[2] * (xa - x[uintp(t + o2)]) + own[3] * (xa - x[uintp(t + o3)])))
-             + (own[4] * (xa - x[uintp(t + o4)]) + own[5] * (xa - x[uintp(t + o5)])))
-    last = (((ending[0] * (xa - x[uintp(t - o0)]) + ending[1] * (xa - x[uintp(t - o1)]))
-             + (ending[2] * (xa - x[uintp(t - o2)]) + ending[3] * (xa - x[uintp(t - o3)])))
-            + (ending[4] * (xa - x[uintp(t - o4)]) + ending[5] * (xa - x[uintp(t - o5)])))
-    return first + last
+                c = c if ok else 0.0
+                force[s] = c * dx
+                force[s + uintp(w6)] = c * dy
+                force[s + uintp(2 * w6)] = c * dz
+        for r in range(3):  # component by component: x, y, z
+            f = fx if r == 0 else (fy if r == 1 else fz)
+            base = r * w6 + column
+            for i in range(m0, m1):
+                t = uintp(base + i)
+                # the springs mass i starts (their force on it as stored), then the ones that
+                # end at it (their lower ends behind it: this block or an earlier one; before
+                # the patch's first mass the pad's zeros), whose force on it is the stored
+                # one negated: -(c dx) is exactly c (-dx), so the sum is the per-spring one's
+                own = (((force[t] + force[t + uintp(w)])
+                        + (force[t + uintp(2 * w)] + force[t + uintp(3 * w)]))
+                       + (force[t + uintp(4 * w)] + force[t + uintp(5 * w)]))
+                end = (((force[t - uintp(o0)] + force[t + uintp(w - o1)])
+                        + (force[t + uintp(2 * w - o2)] + force[t + uintp(3 * w - o3)]))
+                       + (force[t + uintp(4 * w - o4)] + force[t + uintp(5 * w - o5)]))
+                m = uintp(i)
+                f[m] = f[m] + (own - end)
+    # the step, once every block's sums are in: one loop over the patch from its first mass
+    # (per block, from m0, the interleaved stores stayed scalar)
+    for i in range(count):
+        k = uintp(3 * i)
+        a = uintp(column + i)
+        step = inv_mass[i] * dt
+        vx = v[k] + step * fx[i]
+        vy = v[k + 1] + step * fy[i]
+        vz = v[k + 2] + step * fz[i]
+        v[k] = vx
+        v[k + 1] = vy
+        v[k + 2] = vz
+        p[k] = x[a] + dt * vx
+        p[k + 1] = y[a] + dt * vy
+        p[k + 2] = z[a] + dt * vz
 
 
 @njit(cache=True, inline="always")
@@ -822,36 +837,50 @@ def grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel):
     pad = (w - n) // 2
     limits = grid[G_LIMIT:G_LIMIT + len(GRID_DIRECTIONS)].reshape(-1)
     rests = grid[G_REST:G_REST + len(GRID_DIRECTIONS)].reshape(-1)
+    x = grid[G_POS, pad:pad + n]
+    y = grid[G_POS + 1, pad:pad + n]
+    z = grid[G_POS + 2, pad:pad + n]
     for d in range(int(grid[G_INFO, 0])):
         o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
-        # from n - o on the other end is off the grid: no spring
+        # from n - o on the other end is off the grid: no spring; the positions by component
+        # are copied for the first direction, and kept by the corrections from then on
         worst = max(worst, grid_provot_row(pos.reshape(-1), vel.reshape(-1), inv_mass, limits,
-                                           rests, d * w + pad, n - o, o, inv_dt, fix_vel))
+                                           rests, d * w + pad, n - o, o, inv_dt, fix_vel, x,
+                                           y, z, d > 0))
     return worst
 
 
 @njit(cache=True, error_model="numpy")
-def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel):
+def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel, x, y, z,
+                    fresh):
     """grid_provot_pass's search and corrections along one direction (offset o) of one grid
     patch: the springs from its masses 0 .. end - 1 (p, v flat and inv_mass: the patch's
-    stretches), their limits and rest lengths at limits[row + mass]. Returns the largest
-    relative over-stretch seen before correcting (0 when all held)."""
+    stretches), their limits and rest lengths at limits[row + mass]. x, y, z: the patch's
+    positions by component (the layout's scratch rows G_POS), which the search reads at unit
+    stride; copied from p first unless `fresh` says they already are p's (a pass's earlier
+    direction left them so: every correction writes them too). Returns the largest relative
+    over-stretch seen before correcting (0 when all held)."""
+    if not fresh:
+        for i in range(end + o):
+            k = uintp(3 * i)
+            x[i] = p[k]
+            y[i] = p[k + 1]
+            z[i] = p[k + 2]
     worst = 0.0
     done = 0
     while done < end:
         m = min(CHECK_CHUNK, end - done)
         s0 = row + done
-        i0 = 3 * done
-        j0 = i0 + 3 * o
+        b0 = done + o
         t0 = 0
         while t0 < m:
             hit = m  # the first spring from t0 on that passes the first test
             for t in range(t0, m):
-                i = i0 + 3 * t
-                j = j0 + 3 * t
-                dx = p[uintp(j)] - p[uintp(i)]
-                dy = p[uintp(j + 1)] - p[uintp(i + 1)]
-                dz = p[uintp(j + 2)] - p[uintp(i + 2)]
+                a = uintp(done + t)  # unsigned: no negative-index wraparound, so it vectorises
+                b = uintp(b0 + t)
+                dx = x[b] - x[a]
+                dy = y[b] - y[a]
+                dz = z[b] - z[a]
                 limit = limits[uintp(s0 + t)]
                 near = dx * dx + dy * dy + dz * dz > limit * limit * NEAR_LIMIT
                 hit = min(hit, t if near else m)
@@ -879,6 +908,12 @@ def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel)
             p[j] -= mj * ux
             p[j + 1] -= mj * uy
             p[j + 2] -= mj * uz
+            x[a] = p[i]
+            y[a] = p[i + 1]
+            z[a] = p[i + 2]
+            x[b] = p[j]
+            y[b] = p[j + 1]
+            z[b] = p[j + 2]
             if fix_vel:
                 v[i] += mi * ux * inv_dt
                 v[i + 1] += mi * uy * inv_dt
@@ -934,9 +969,13 @@ def patch_provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, g
             b = a + int(info[INFO_TABLE + 4 * q + 1])
             nv = int(info[INFO_TABLE + 4 * q + 2])
             o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
+            column = int(info[INFO_TABLE + 4 * q + 3])
+            # a fresh copy of the patch's positions each time: the runs between move them
             part = grid_provot_row(p[3 * a:3 * b], v[3 * a:3 * b], inv_mass[a:b], limits, rests,
-                                   d * w + int(info[INFO_TABLE + 4 * q + 3]), b - a - o, o,
-                                   inv_dt, fix_vel)
+                                   d * w + column, b - a - o, o, inv_dt, fix_vel,
+                                   grid[G_POS, column:column + b - a],
+                                   grid[G_POS + 1, column:column + b - a],
+                                   grid[G_POS + 2, column:column + b - a], False)
         worst = max(worst, part)
     return worst
 
