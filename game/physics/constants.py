@@ -32,7 +32,7 @@ GOAL_AREA_DEPTH = 5.5
 NET_FRONT_Z = -0.07  # where the net is tied on, just behind the posts and crossbar
 # the pegged bottom rope lies on the grass: a tie at exactly y = 0 would sit exactly at the
 # ball's radius from a ball rolling over it, so the ball could slip over the pegs
-NET_GROUND_TIE = 0.01
+NET_GROUND_TIE = 0.03
 
 # Ball: size 5 (circumference 0.68-0.70 m, mass 0.41-0.45 kg).
 BALL_RADIUS = 0.11

@@ -1351,69 +1351,43 @@ def contact_impulse(bx, by, bz, vx, vy, vz, nx, ny, nz, w, w_ball, mu):
         lost += 0.5 * j * vn
         # Coulomb friction of the twine: a tangential impulse toward sticking, at most
         # mu j; it too is shared by the masses, and it only takes kinetic energy
-        bx, by, bz, vx, vy, vz, took = twine_friction(bx, by, bz, vx, vy, vz, bx - vx, by - vy,
-                                                      bz - vz, w, w_ball, mu * j)
-        lost += took
+        tx = bx - vx
+        ty = by - vy
+        tz = bz - vz
+        vt = math.sqrt(tx * tx + ty * ty + tz * tz)
+        if vt > 1e-12:
+            jt = min(vt / (w + w_ball), mu * j)
+            k = jt / vt
+            vx += w * k * tx
+            vy += w * k * ty
+            vz += w * k * tz
+            bx -= w_ball * k * tx
+            by -= w_ball * k * ty
+            bz -= w_ball * k * tz
+            lost += jt * vt - 0.5 * jt * jt * (w + w_ball)
     return bx, by, bz, vx, vy, vz, lost
 
 
-@njit(cache=True, inline="always")
-def twine_friction(bx, by, bz, vx, vy, vz, tx, ty, tz, w, w_ball, most):
-    """A tangential impulse jt = min(|t| / (w + W), most) against the sliding velocity t
-    (ball relative to mass, its normal part taken out by the caller), shared by inverse mass.
-    Returns the new velocities and the kinetic energy taken, jt |t| - jt^2 (w + W) / 2 >= 0."""
-    vt = math.sqrt(tx * tx + ty * ty + tz * tz)
-    if not vt > 1e-12:
-        return bx, by, bz, vx, vy, vz, 0.0
-    jt = min(vt / (w + w_ball), most)
-    k = jt / vt
-    vx += w * k * tx
-    vy += w * k * ty
-    vz += w * k * tz
-    bx -= w_ball * k * tx
-    by -= w_ball * k * ty
-    bz -= w_ball * k * tz
-    return bx, by, bz, vx, vy, vz, jt * vt - 0.5 * jt * jt * (w + w_ball)
-
-
-CONTACT_SKIN = 16.0  # the skin in g dt^2 (net_ball_collide): 4 left the roof's ball at 0.3 m/s
-
-
 @njit(cache=True)
-def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, inv_dt, stats):
+def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
     """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
     ball, along the normal n from the ball's centre to the mass,
 
-        overlap  p = r - d, a non-penetration constraint split by inverse mass: the mass moves
-                 w / (w + W) p out along n, the ball W / (w + W) p back (W = 1 / M), and the
-                 displacement is velocity for both: one impulse J = p / ((w + W) dt), so the
-                 mass carries the motion it was given and momentum is kept; the masses go a
-                 skin s = min(delta, 16 g dt^2) further (positions only), so that a ball
-                 resting on the net (sinking g dt^2 a substep) ends the rounds clear of the
-                 masses the constraint pulls back (without it a ball on the roof rocked at
-                 0.5 m/s); its momentum, m s / dt per pass, vanishes like dt;
+        overlap  p = r + delta - d, split by inverse mass: the mass moves w / (w + W) p along n,
+                 the ball W / (w + W) p against it (W = 1 / M; positions only, no momentum);
         impulse  j = max(0, (v_ball - v_i) . n) / (w + W): v_i += w j n, v_ball -= W j n,
 
     a perfectly inelastic normal impulse, then Coulomb friction: a tangential impulse
-    jt = min(|v_t| / (w + W), mu (j + J)) against the sliding velocity v_t (P_NET_MU; J the
-    overlap's impulse, which presses the ball on the twine as much as j does). Total
-    momentum is unchanged to rounding; the kinetic energy the stage takes, the impulses'
-    j vn / 2 + jt |v_t| - jt^2 (w + W) / 2 >= 0 and the overlap's J vn - J^2 (w + W) / 2
-    (J = p / ((w + W) dt); negative where the overlap is deeper than twice the approach in
-    one substep), is summed into stats[S_E_CONTACT] (the ledger books the whole stage, elastic
-    energy included, from the energies). The net then slows the ball through its
-    own springs, mass and damping; nothing is taken from the ball that a mass does not receive.
-    Why not the seed's overlap (to r + delta, positions only): the push stretched the net with
-    no velocity and no work booked, the constraint pulled the mass back as velocity toward the
-    ball, and the next impulse handed that to the ball: momentum from the frame into the ball
-    of about m (depth + delta) / dt per pass, which threw a converged (160 x 2) ball back out
-    of the goal (docs/PHYSICS.md, "The springs' contact"). A mass exactly at the centre goes
-    along the ball's motion. Tied masses (inv_mass 0) are counted but left to the reaction (the
-    frame holds them). Only masses with index in [lo, hi) are looked at. Returns how many
-    masses were inside.
+    jt = min(|v_t| / (w + W), mu j) against the sliding velocity v_t (P_NET_MU). Total
+    momentum is unchanged to rounding and the kinetic energy drops by exactly
+    j vn / 2 + jt |v_t| - jt^2 (w + W) / 2 >= 0 (summed into stats[S_E_CONTACT]). The net then
+    slows the ball through its own springs, mass and damping; nothing is taken from the ball
+    that a mass does not receive. A mass exactly at the centre goes along the ball's motion.
+    Tied masses (inv_mass 0) are counted but left to the reaction (the frame holds them).
+    Only masses with index in [lo, hi) are looked at. Returns how many masses were inside.
     """
     r = prm[P_RADIUS]
-    gap = r + min(prm[P_DELTA], CONTACT_SKIN * prm[P_GRAVITY] / (inv_dt * inv_dt))
+    gap = r + prm[P_DELTA]
     w_ball = 1.0 / prm[P_MASS]
     r2 = r * r
     pushed = 0
@@ -1440,38 +1414,15 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, inv_dt, stats)
         else:
             nx, ny, nz = unit_or(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], 0.0, 0.0, -1.0)
         share = (gap - d) / (w + w_ball)
-        kick = share * inv_dt
-        # the kick's kinetic energy change, booked with the impulses': - J vn + J^2 (w + W) / 2
-        vn = ((ball[B_VEL] - vel[i, 0]) * nx + (ball[B_VEL + 1] - vel[i, 1]) * ny
-              + (ball[B_VEL + 2] - vel[i, 2]) * nz)
-        lost += kick * vn - 0.5 * kick * kick * (w + w_ball)
         pos[i, 0] += w * share * nx
         pos[i, 1] += w * share * ny
         pos[i, 2] += w * share * nz
-        vel[i, 0] += w * kick * nx
-        vel[i, 1] += w * kick * ny
-        vel[i, 2] += w * kick * nz
         ball[B_POS] -= w_ball * share * nx
         ball[B_POS + 1] -= w_ball * share * ny
         ball[B_POS + 2] -= w_ball * share * nz
-        ball[B_VEL] -= w_ball * kick * nx
-        ball[B_VEL + 1] -= w_ball * kick * ny
-        ball[B_VEL + 2] -= w_ball * kick * nz
         (ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0], vel[i, 1], vel[i, 2],
          took) = contact_impulse(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0],
                                  vel[i, 1], vel[i, 2], nx, ny, nz, w, w_ball, prm[P_NET_MU])
-        lost += took
-        # the overlap's impulse presses the ball on the twine too: Coulomb friction up to
-        # mu J more against what still slides (without it, a ball resting on the roof, held
-        # by the overlap alone, slid on it at 0.5 m/s)
-        tx = ball[B_VEL] - vel[i, 0]
-        ty = ball[B_VEL + 1] - vel[i, 1]
-        tz = ball[B_VEL + 2] - vel[i, 2]
-        tn = tx * nx + ty * ny + tz * nz
-        (ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0], vel[i, 1], vel[i, 2],
-         took) = twine_friction(ball[B_VEL], ball[B_VEL + 1], ball[B_VEL + 2], vel[i, 0],
-                                vel[i, 1], vel[i, 2], tx - tn * nx, ty - tn * ny, tz - tn * nz,
-                                w, w_ball, prm[P_NET_MU] * kick)
         lost += took
     stats[S_E_CONTACT] += lost
     return pushed
@@ -1850,8 +1801,7 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
     for _it in range(int(prm[P_ITERATIONS])):
         pushed = 0
         if near:
-            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, inv_dt,
-                                      stats)
+            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats)
             if pushed > 0:
                 touching = True
             if ledger:
@@ -1889,60 +1839,6 @@ def net_reaction_substep(pos, vel, mass, inv_mass, tether_start, anchor, tether,
     r = prm[P_RADIUS]
     depth = net_ball_reaction_within(pos, vel, mass, inv_mass, w_net, ball, prm, ball_dt, 0,
                                      pos.shape[0], stats, r, tether_start, anchor, tether)
-    if w_net == 0.0:
-        # the velocity pass of a position solve (Mueller et al. 2020, "Detailed rigid body
-        # simulation with extended position based dynamics", 3.6: no restitution, e = 0):
-        # where the net the ball touches is taut to the frame, the rounds' overlap impulses
-        # (repeated while the constraint holds the masses in place) must not leave the ball
-        # moving away from those masses faster than they move; what they gave beyond that
-        # goes back to the frame through the pins (it sent a 45 m/s ball out of the top
-        # corner at 2.4 m/s, issue 15)
-        reach2 = (r + prm[P_DELTA]) * (r + prm[P_DELTA])
-        taut2 = prm[P_NET_TAUT] * prm[P_NET_TAUT]
-        sx = 0.0
-        sy = 0.0
-        sz = 0.0
-        un = 0.0
-        m_touch = 0.0
-        tied = False
-        for i in range(pos.shape[0]):
-            dx = pos[i, 0] - ball[B_POS]
-            dy = pos[i, 1] - ball[B_POS + 1]
-            dz = pos[i, 2] - ball[B_POS + 2]
-            d2 = dx * dx + dy * dy + dz * dz
-            if not d2 < reach2 or d2 < 1e-18:
-                continue
-            d = math.sqrt(d2)
-            # depth-weighted toward the mass, as the reaction's normal
-            k = (r + prm[P_DELTA] - d) / d
-            sx += k * dx
-            sy += k * dy
-            sz += k * dz
-            m_touch += mass[i]
-            if inv_mass[i] == 0.0:
-                tied = True
-                continue
-            un += mass[i] * (vel[i, 0] * dx + vel[i, 1] * dy + vel[i, 2] * dz) / d
-            for t in range(tether_start[i], tether_start[i + 1]):
-                a = anchor[t]
-                ax = pos[i, 0] - pos[a, 0]
-                ay = pos[i, 1] - pos[a, 1]
-                az = pos[i, 2] - pos[a, 2]
-                if ax * ax + ay * ay + az * az >= taut2 * tether[t] * tether[t]:
-                    tied = True
-        if tied and m_touch > 0.0:
-            nx, ny, nz = unit_or(sx, sy, sz, 0.0, 0.0, -1.0)
-            vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
-            # the masses' mean speed along their own normals: away from the ball > 0
-            floor = min(un / m_touch, 0.0)
-            if vn < floor:
-                ke0 = 0.5 * prm[P_MASS] * (ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2
-                                           + ball[B_VEL + 2] ** 2)
-                ball[B_VEL] += (floor - vn) * nx
-                ball[B_VEL + 1] += (floor - vn) * ny
-                ball[B_VEL + 2] += (floor - vn) * nz
-                stats[S_E_CONTACT] += ke0 - 0.5 * prm[P_MASS] * (
-                    ball[B_VEL] ** 2 + ball[B_VEL + 1] ** 2 + ball[B_VEL + 2] ** 2)
     if ball[B_POS + 1] < r:
         ball[B_POS + 1] = r
     stats[S_PENETRATION] = max(stats[S_PENETRATION], depth)

@@ -182,11 +182,9 @@ def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, 
 
 @pytest.mark.slow
 def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net_is_not():
-    # the springs at 80 substeps carry the 30 m/s shot 0.35 m behind the back net's rest
-    # plane, the net wrapped round it (z -1.85 m after 0.6 s). (The seed's contact dropped the
-    # 40 m/s corner shot onto the ground there; the velocity-consistent contact holds it
-    # shallower: z -0.49 to -1.48 m at 20-160 substeps, so it no longer makes the fold.)
-    held = S.run("back_net_30", A.setting("substeps", 80, "springs"), 0.6)
+    # the springs at 80 substeps drop the corner shot onto the ground behind the back net's
+    # rest plane, the net wrapped behind it: the nearest node's normal there points down
+    held = S.run("top_corner_40", A.setting("substeps", 80, "springs"), 1.0)
     assert held.ball_position[2] < -A.BASE.net_depth  # deeper than the rest shape's back
     assert not held.tunnelled
     through = S.run("top_corner_40", A.setting("mesh", 0.24, "springs"), 1.0)

@@ -24,7 +24,6 @@ from game.physics.presets import DEFAULT_PRESET
 from game.physics.world import energy_report
 
 BALL_MASS = 0.43
-INV_DT = 4.0 / FRAME_DT  # 1 / one substep of the default preset (4 substeps a frame)
 
 
 def momentum(ball: np.ndarray, mass: np.ndarray, vel: np.ndarray) -> np.ndarray:
@@ -46,19 +45,13 @@ def contact_params() -> np.ndarray:
 
 
 def test_one_contact_pass_keeps_momentum_and_books_the_energy_it_takes():
-    """Masses inside the ball with velocities of their own, some sliding: the overlap's and
-    the impulses' exchanges keep the momentum to rounding, and the kinetic energy drops by
-    exactly what stats books. The masses sit in front of the ball (it moves along -z), as deep
-    as one substep's approach puts them: the overlap is velocity (one impulse
-    p / ((w + W) dt)), so a mass deeper than twice its approach in one substep would be
-    thrown out with energy the overlap held (measured: the seed's all-round placement at
-    0.05-0.8 r gained 0.44 J), which a mass the ball ran into cannot be."""
+    """Masses inside the ball with velocities of their own, some sliding: the impulses keep
+    the momentum to rounding, and the kinetic energy drops by exactly what stats books."""
     rng = np.random.default_rng(3)
     n = 12
     ball = np.zeros(K.N_BALL)
     ball[K.B_VEL:K.B_VEL + 3] = (1.5, -2.0, -28.0)
     directions = rng.normal(size=(n, 3))
-    directions[:, 2] = -np.abs(directions[:, 2]) - 1.0  # in front of the ball
     directions /= np.linalg.norm(directions, axis=1)[:, None]
     pos = directions * rng.uniform(0.2, 0.95, size=(n, 1)) * BALL_RADIUS
     vel = rng.normal(scale=3.0, size=(n, 3))
@@ -67,8 +60,7 @@ def test_one_contact_pass_keeps_momentum_and_books_the_energy_it_takes():
     stats = np.zeros(K.N_STATS)
     p0 = momentum(ball, mass, vel)
     e0 = kinetic(ball, mass, vel)
-    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n,
-                                INV_DT, stats)
+    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n, stats)
     assert pushed == n
     p1 = momentum(ball, mass, vel)
     e1 = kinetic(ball, mass, vel)

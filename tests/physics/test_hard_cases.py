@@ -152,22 +152,15 @@ def test_the_kernels_fallback_direction_for_a_mass_at_the_centre():
     prm[K.P_RADIUS] = BALL_RADIUS
     prm[K.P_DELTA] = 0.004
     prm[K.P_MASS] = 0.43
-    prm[K.P_GRAVITY] = 9.81
-    inv_dt = 240.0  # a substep of 1/240 s
-    skin = 16.0 * 9.81 / inv_dt**2  # the contact's skin, 16 g dt^2 (under delta here)
     pushed = K.net_ball_collide(pos, vel, np.full(1, 500.0), np.full(1, 0.002), ball, prm, 0, 1,
-                                inv_dt, np.zeros(K.N_STATS))
+                                np.zeros(K.N_STATS))
     assert pushed == 1
     share = 500.0 / (500.0 + 1.0 / 0.43)  # the mass's share of the overlap, by inverse mass
-    # along the motion, to r + the skin
-    assert pos[0] == pytest.approx([0.0, 1.0, -share * (BALL_RADIUS + skin)])
-    # the overlap to r + the skin is velocity for both (one impulse (r + s) / ((w + W) dt)):
-    # momentum kept, and the mass leaves faster than the ball, so no inelastic impulse follows
-    kick = (BALL_RADIUS + skin) / ((500.0 + 1.0 / 0.43) / inv_dt)
-    assert vel[0, 2] == pytest.approx(-500.0 * kick)
-    assert ball[K.B_VEL + 2] == pytest.approx(-5.0 + kick / 0.43)
-    assert 0.43 * ball[K.B_VEL + 2] + 0.002 * vel[0, 2] == pytest.approx(0.43 * -5.0)
-    assert vel[0, 2] < ball[K.B_VEL + 2]
+    assert pos[0] == pytest.approx([0.0, 1.0, -share * (BALL_RADIUS + 0.004)])  # along the motion
+    # the inelastic impulse: both end at the common speed, momentum kept
+    common = 0.43 * -5.0 / (0.43 + 0.002)
+    assert vel[0, 2] == pytest.approx(common)
+    assert ball[K.B_VEL + 2] == pytest.approx(common)
 
 
 def test_a_collapsed_cell_gets_no_wind_force_and_stays_finite():

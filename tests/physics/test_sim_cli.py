@@ -35,12 +35,8 @@ def test_a_top_corner_shot_reports_a_goal_that_stayed_in(capsys):
     # the net was pushed back and the ball went in behind the line (numbers: docs/PHYSICS.md)
     assert result["net_bulge"] > 0.05 and result["ball_depth"] > 0.2
     # where the ball's energy went (issue 15): the parts add up to its kinetic loss
-    # (the window is first touch to the net's energy peak; with the overlap resolved as
-    # velocity for both bodies the masses take the kick at once and the net peaks 2 frames
-    # after the touch, 0.317 -> 0.35 s, when the ball has lost 21.9 J: measured, docs/PHYSICS.md
-    # "The springs' contact"; the seed's positions-only overlap peaked later, at > 50 J)
     energy = result["energy"]
-    assert energy["ball_kinetic_lost"] > 10.0
+    assert energy["ball_kinetic_lost"] > 50.0
     parts = (energy["net_kinetic_elastic_peak"] + energy["gravitational_gained"]
              + energy["dissipated_damping"] + energy["dissipated_constraint"]
              + energy["dissipated_contact"] + energy["other"])
