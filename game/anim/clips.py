@@ -109,29 +109,47 @@ def _mirror(channel: str) -> str:
 
 def sample(clip: Clip, t: float, durations: Mapping[str, float] | None = None) -> Pose:
     """The clip's channels `t` seconds after it started."""
+    return sample_plan(plan(clip, durations), clip.ease, t)
+
+
+Plan = tuple[tuple[tuple[str, list[tuple[float, float]]], ...], float, bool]
+
+
+def plan(clip: Clip, durations: Mapping[str, float] | None = None) -> Plan:
+    """What `sample` needs of a clip and its durations, whatever the time: each channel's
+    (time, value) keys, the clip's length and whether it wraps. A Track keeps its clip's plan,
+    so the keeper's pose, sampled every frame, does not lay the keys out again each time."""
     starts = clip.phase_starts(durations)
     times = [starts[k.phase][0] + k.at * starts[k.phase][1] for k in clip.keys]
     last = starts[clip.phases[-1][0]]
     total = last[0] + last[1]
     wrap = clip.loop and total > 0.0
-    if wrap:
-        t = math.fmod(t, total)
-        if t < 0.0:
-            t += total
-    out: Pose = {}
+    tracks = []
     for channel, keyed in clip.tracks:
         track = [(times[i], v) for i, v in keyed]
         if wrap:  # the first key again one length later
             track.append((track[0][0] + total, track[0][1]))
-        out[channel] = _at(track, t, clip.ease)
-    return out
+        tracks.append((channel, track))
+    return tuple(tracks), total, wrap
+
+
+def sample_plan(laid: Plan, ease: str, t: float) -> Pose:
+    """`sample` from a clip's plan (the same numbers, bit for bit)."""
+    tracks, total, wrap = laid
+    if wrap:
+        t = math.fmod(t, total)
+        if t < 0.0:
+            t += total
+    return {channel: _at(track, t, ease) for channel, track in tracks}
 
 
 def _at(track: list[tuple[float, float]], t: float, ease: str) -> float:
     if t <= track[0][0]:
         return track[0][1]
-    for (t0, v0), (t1, v1) in zip(track, track[1:], strict=False):
+    for k in range(1, len(track)):  # the first key at or after t, and the one before it
+        t1, v1 = track[k]
         if t <= t1:
+            t0, v0 = track[k - 1]
             if t1 - t0 <= 1e-12:
                 return v1
             u = (t - t0) / (t1 - t0)
@@ -164,6 +182,9 @@ class Track:
     switched: float = 0.0  # when it took over (the cross-fade runs from here)
     durations: dict[str, float] = field(default_factory=dict)
     was: Pose = field(default_factory=dict)
+    # the clip's plan for its durations, and what it was made for (clip, durations' items)
+    _plan: Plan | None = field(default=None, init=False, repr=False, compare=False)
+    _plan_of: tuple = field(default=(), init=False, repr=False, compare=False)
 
     def play(self, clip: Clip | None, time: float,
              durations: Mapping[str, float] | None = None, start: float | None = None,
@@ -185,8 +206,14 @@ class Track:
             self.switched = self.start - self.fade
 
     def pose(self, time: float) -> Pose:
-        now = ({} if self.clip is None
-               else sample(self.clip, time - self.start, self.durations))
+        now: Pose = {}
+        if self.clip is not None:
+            made_for = (self.clip, tuple(self.durations.items()))
+            if (self._plan is None or made_for[0] is not self._plan_of[0]
+                    or made_for[1] != self._plan_of[1]):
+                self._plan = plan(self.clip, self.durations)
+                self._plan_of = made_for
+            now = sample_plan(self._plan, self.clip.ease, time - self.start)
         if self.fade > 0.0 and time - self.switched < self.fade:
             return blend(self.was, now, smooth((time - self.switched) / self.fade))
         return now

@@ -119,6 +119,12 @@ def body_template(spec: KeeperSpec) -> dict[str, np.ndarray]:
     }
 
 
+def length(v: np.ndarray) -> float:
+    """|v| of a 3-vector, as np.linalg.norm computes it (sqrt of v . v, bit for bit) without
+    its checks: the pose runs this a few times a frame."""
+    return math.sqrt(float(v.dot(v)))
+
+
 def arm_direction(side: float, raise_: float) -> np.ndarray:
     """Unit arm direction in the body frame: raise_ 0 is the ready stance (hands low and out),
     1 is straight over the head (a full-stretch dive or a jump)."""
@@ -132,6 +138,20 @@ class KeeperBody:
     def __init__(self, spec: KeeperSpec) -> None:
         self.spec = spec
         self.template = body_template(spec)
+        t = self.template
+        # pose()'s rows in body coordinates and radii, stacked once (the template never
+        # changes; each frame copies them instead of building them again from the dict)
+        self._rows_a = np.array([t["head_c"], t["torso_a"], t["shoulder_l"], t["shoulder_r"],
+                                 t["shoulder_l"], t["shoulder_r"], t["hip_l"], t["hip_r"]])
+        self._rows_b = np.array([t["head_c"], t["torso_b"], t["shoulder_l"], t["shoulder_r"],
+                                 t["shoulder_l"], t["shoulder_r"], t["ankle_l"], t["ankle_r"]])
+        self._radii = np.array([t["head_r"], t["torso_r"], t["arm_rad"], t["arm_rad"],
+                                t["hand_rad"], t["hand_rad"], t["leg_r"], t["leg_r"]],
+                               dtype=np.float64)
+        self._arm_len = float(t["arm_r_len"])
+        self._hand_r = float(t["hand_rad"])
+        self._arm_kept: dict[float, tuple] = {}  # default_arm's last answer per side
+        self._rot_kept: tuple = ((), None)  # rotation's last (roll, side) and matrix
         self.scale = 1.0
         self.speed_factor = 1.0
         self.reset()
@@ -266,14 +286,29 @@ class KeeperBody:
         self.clip_pose = pose
 
     def default_arm(self, side: float) -> np.ndarray:
+        """The unit arm of the stance / dive pose for this raise_ (kept for the last raise_
+        each side was asked at: steer_arms asks every frame; callers never write to it)."""
+        key = (side, self.raise_)
+        kept = self._arm_kept.get(side)
+        if kept is not None and kept[0] == key:
+            return kept[1]
         d = arm_direction(side, self.raise_)
-        return d / np.linalg.norm(d)
+        arm = d / length(d)
+        self._arm_kept[side] = (key, arm)
+        return arm
 
     def rotation(self) -> np.ndarray:
-        """Body to world rotation for the current roll (tilts +y toward the dive side)."""
+        """Body to world rotation for the current roll (tilts +y toward the dive side); kept
+        for the last (roll, side), as steer_arms and pose both ask for it each frame (callers
+        never write to it)."""
+        key = (self.roll, self.side)
+        if self._rot_kept[0] == key:
+            return self._rot_kept[1]
         side = self.side
         c, sn = math.cos(self.roll * side), math.sin(self.roll * side)
-        return np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])
+        rot = np.array([[c, sn, 0.0], [-sn, c, 0.0], [0.0, 0.0, 1.0]])
+        self._rot_kept = (key, rot)
+        return rot
 
     def steer_arms(self, dt: float) -> None:
         """Each arm swings (at most ARM_RATE) toward the ball the keeper sees, when it will pass
@@ -290,7 +325,7 @@ class KeeperBody:
             want = self.default_arm(side)
             if target is not None:
                 d = target - t[key]
-                dist = float(np.linalg.norm(d))
+                dist = length(d)
                 if 1e-6 < dist < reach + ARM_LUNGE:
                     want = d / dist
             now = self.arm_dirs[i]
@@ -301,7 +336,7 @@ class KeeperBody:
                 self.arm_dirs[i] = want
             else:  # turn by `step` toward `want` in their common plane
                 perp = want - cos_a * now
-                perp /= np.linalg.norm(perp)
+                perp /= length(perp)
                 self.arm_dirs[i] = math.cos(step) * now + math.sin(step) * perp
 
     def launch(self, kind: str, time: float) -> None:
@@ -440,16 +475,13 @@ class KeeperBody:
         the joint offsets of `clip_pose` (default: the clips' pose this frame, `clip_pose`;
         game.anim.keeper names the channels; all 0 is the bare physics pose, bit for bit)."""
         c = self.clip_pose if clip_pose is None else clip_pose
-        t = self.template
         s = self.scale
         rot = self.rotation()
-        arm_len = float(t["arm_r_len"])
-        hand_r = float(t["hand_rad"])
+        arm_len = self._arm_len
+        hand_r = self._hand_r
         # rows: head, torso, arm_l, arm_r, hand_l, hand_r, leg_l, leg_r (arms filled below)
-        a = np.array([t["head_c"], t["torso_a"], t["shoulder_l"], t["shoulder_r"],
-                      t["shoulder_l"], t["shoulder_r"], t["hip_l"], t["hip_r"]])
-        b = np.array([t["head_c"], t["torso_b"], t["shoulder_l"], t["shoulder_r"],
-                      t["shoulder_l"], t["shoulder_r"], t["ankle_l"], t["ankle_r"]])
+        a = self._rows_a.copy()
+        b = self._rows_b.copy()
         if c:
             self._articulate(c, a, b)
         span = (arm_len - hand_r) * math.cos(0.5 * c.get("elbow", 0.0)) if c else \
@@ -467,8 +499,7 @@ class KeeperBody:
         b[2:4] = hands
         a[4:6] = hands
         b[4:6] = hands
-        radii = np.array([t["head_r"], t["torso_r"], t["arm_rad"], t["arm_rad"], hand_r, hand_r,
-                          t["leg_r"], t["leg_r"]], dtype=np.float64)
+        radii = self._radii
         pelvis = self.pelvis
         drop = c.get("drop", 0.0) if c else 0.0
         if drop != 0.0:  # the clips' metres are a 1.88 m keeper's
@@ -499,16 +530,16 @@ class KeeperBody:
             knee = c.get("knee_" + side, 0.0)
             if out == 0.0 and fwd == 0.0 and knee == 0.0:
                 continue
-            lx, ly, lz = (float(v) for v in b[row] - a[row])
+            a0, a1, a2 = a[row].tolist()  # plain floats: the same arithmetic, cheaper
+            b0, b1, b2 = b[row].tolist()
+            lx, ly, lz = b0 - a0, b1 - a1, b2 - a2
             turn = out if side == "l" else -out  # outward: his left leg toward +x
             co, so = math.cos(turn), math.sin(turn)
             x, y = lx * co - ly * so, lx * so + ly * co
             cf, sf = math.cos(fwd), math.sin(fwd)
             y, z = y * cf + lz * sf, -y * sf + lz * cf  # forward: toward +z
             k = math.cos(0.5 * knee)
-            b[row, 0] = a[row, 0] + x * k
-            b[row, 1] = a[row, 1] + y * k
-            b[row, 2] = a[row, 2] + z * k
+            b[row] = (a0 + x * k, a1 + y * k, a2 + z * k)
 
 
 def _pitch(angle: float) -> np.ndarray:

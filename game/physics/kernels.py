@@ -1025,12 +1025,19 @@ def ground_pass(pos, vel, inv_mass):
 
 @njit(cache=True)
 def all_finite(pos, vel):
-    """True when every position and velocity component is finite."""
+    """True when every position and velocity component is finite: x - x is 0 for a finite x
+    and NaN for an infinite or NaN one, so four running sums of it stay 0 exactly when all
+    are (no branch per number, every frame over the whole net)."""
+    s0 = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    s3 = 0.0
     for i in range(pos.shape[0]):
-        for c in range(3):
-            if not math.isfinite(pos[i, c]) or not math.isfinite(vel[i, c]):
-                return False
-    return True
+        s0 += pos[i, 0] - pos[i, 0]
+        s1 += (pos[i, 1] - pos[i, 1]) + (pos[i, 2] - pos[i, 2])
+        s2 += vel[i, 0] - vel[i, 0]
+        s3 += (vel[i, 1] - vel[i, 1]) + (vel[i, 2] - vel[i, 2])
+    return s0 + s1 + s2 + s3 == 0.0
 
 
 @njit(cache=True)

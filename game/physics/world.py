@@ -35,7 +35,7 @@ from game.physics.constants import (
     PENALTY_MARK,
 )
 from game.physics.goal import build_flags, build_net, goal_frame
-from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask
+from game.physics.keeper import PART_NAMES, KeeperBody, KeeperSpec, catching_mask, length
 from game.physics.presets import SOLVERS, PhysicsPreset, get_preset
 from game.physics.referee import Outcome, Referee
 from game.physics.sleep import ClothSchedule, SleepRule, settle_to_rest
@@ -316,6 +316,7 @@ class MatchWorld:
         self._stats = np.zeros(K.N_STATS)
         self._flag_stats = np.zeros(K.N_STATS)
         self._events_buf = K.empty_events()
+        self._substeps_kept: dict[tuple, int] = {}  # _substeps_for
         # XPBD's own arrays per cloth (compliance, multipliers, previous positions)
         self._xpbd: dict[str, xpbd.XpbdCloth] = {}
         if self.preset.solver == "xpbd":
@@ -430,10 +431,12 @@ class MatchWorld:
         """The wind with its gusts at time t (game.physics.wind.gusting)."""
         return gusting(self.wind, self.gust, self._gust_phase, t)
 
-    def flag_wind(self, t: float) -> np.ndarray:
-        """The air a flag feels at time t: wind_at(t) and its across-wind turbulence, with
-        phases from the world's seed (game.physics.wind.flag_air)."""
-        return flag_air(self.wind, self.wind_at(t), self._turbulence_phase, t)
+    def flag_wind(self, t: float, gusted: np.ndarray | None = None) -> np.ndarray:
+        """The air a flag feels at time t: wind_at(t) (or `gusted`, when the caller has it
+        already) and its across-wind turbulence, with phases from the world's seed
+        (game.physics.wind.flag_air)."""
+        return flag_air(self.wind, self.wind_at(t) if gusted is None else gusted,
+                        self._turbulence_phase, t)
 
     def _set_ball_params(self) -> None:
         """The numbers the kernels read: fixed ones once, the power hooks every frame."""
@@ -449,10 +452,10 @@ class MatchWorld:
         """Substeps for ball + net this frame: the stability bound, and near the goal the ball
         may move at most `ball_travel` radii per substep (no tunnelling through net or posts)."""
         pr = self.preset
-        n = substeps_for(self.net, pr, dt)
+        n = self._substeps_for(self.net, dt)
         if self.kick_time is not None and self._ball[K.B_CAUGHT] < 0:
             pos = self._ball[K.B_POS:K.B_POS + 3]
-            speed = float(np.linalg.norm(self._ball[K.B_VEL:K.B_VEL + 3]))
+            speed = length(self._ball[K.B_VEL:K.B_VEL + 3])
             travel = speed * dt * self.ball_time_scale
             near = (pos[2] < 2.5 + travel and pos[2] > -pr.net_depth - 1.0 - travel
                     and abs(pos[0]) < GOAL_HALF_WIDTH + 2.0 + travel)
@@ -462,6 +465,15 @@ class MatchWorld:
             self._warn(f"{n} substeps needed this frame, capped at {pr.max_substeps}: "
                        "stiffness or time step too large for this preset")
             n = pr.max_substeps
+        return n
+
+    def _substeps_for(self, cloth: Cloth | None, dt: float) -> int:
+        """substeps_for this world's preset, kept per (cloth, dt): a cloth's stability bound
+        is fixed once it is built, and every frame asks again for the same dt."""
+        key = (None if cloth is None else cloth.name, dt)
+        n = self._substeps_kept.get(key)
+        if n is None:
+            n = self._substeps_kept[key] = substeps_for(cloth, self.preset, dt)
         return n
 
     def _warn(self, message: str) -> None:
@@ -482,7 +494,7 @@ class MatchWorld:
         ball_before = self._ball.copy()
         n_sub = self._match_frame(dt, net_on, caps0, caps1)
         finite = self._book_match_frame(n_sub, net_on, wind)
-        finite = self._step_flags(dt) and finite
+        finite = self._step_flags(dt, wind) and finite
         finite = self._ball_finite(ball_before) and finite
         self._end_frame(dt, finite)
         self._time_step(started)
@@ -567,20 +579,21 @@ class MatchWorld:
                 self.keeper.touched("parry" if event.kind == "keeper" else "catch", event.time)
         return finite
 
-    def _step_flags(self, dt: float) -> bool:
-        """Each flag's frame (one kernel call each) in the flags' own air and rounds, unless
-        asleep; False: a flag went non-finite and was reset."""
+    def _step_flags(self, dt: float, wind: np.ndarray) -> bool:
+        """Each flag's frame (one kernel call each) in the flags' own air (from `wind`, the
+        frame's wind_at) and rounds, unless asleep; False: a flag went non-finite and was
+        reset."""
         fs = self._flag_stats
         self._prm[K.P_ITERATIONS] = self.preset.flag_iterations
         if self.flags:
-            self._prm[K.P_WIND:K.P_WIND + 3] = self.flag_wind(self.time)
+            self._prm[K.P_WIND:K.P_WIND + 3] = self.flag_wind(self.time, wind)
         finite = True
         for flag in self.flags:
             # asleep: 0 frames; unseen: 0 or 1; making up unseen time: 2 (game.physics.sleep)
             frames = 1 if self.schedule is None else self.schedule.frames_for(flag.name)
             if frames == 0:
                 continue
-            n_flag = substeps_for(flag, self.preset, dt * frames)
+            n_flag = self._substeps_for(flag, dt * frames)
             step_cloth(flag, self._xpbd.get(flag.name), self._prm, n_flag, dt * frames / n_flag,
                        self.preset.flag_iterations, fs)
             self._count(flag.name, n_flag)
@@ -594,7 +607,9 @@ class MatchWorld:
 
     def _ball_finite(self, before: np.ndarray) -> bool:
         """A ball that went non-finite is stopped where it last was finite (False)."""
-        if np.isfinite(self._ball).all():
+        # the sum of its 18 numbers is finite exactly when each is (none is near 1e307: a sum
+        # cannot overflow), and costs a third of np.isfinite(...).all()
+        if math.isfinite(self._ball.sum()):
             return True
         self._ball[:] = before
         self._ball[K.B_VEL:K.B_VEL + 3] = 0.0
@@ -643,7 +658,7 @@ class MatchWorld:
 
     def _turn_ball(self, dt: float) -> None:
         w = self._ball[K.B_SPIN:K.B_SPIN + 3]
-        rate = float(np.linalg.norm(w))
+        rate = length(w)
         angle = rate * dt * self.ball_time_scale
         if angle < 1e-12:
             return
