@@ -147,7 +147,7 @@ PRESETS: dict[str, PhysicsPreset] = {
         name="medium", iterations=8, flag_cells=(6, 4), flag_iterations=2,
         why="4 substeps x 8 rounds, 6 x 4 flag cells (1.12 ms a frame in game.bench physics "
             "at load 1.0 with the net's grid path, 0.96 ms at load 0.7; the frame's Python "
-            "cut since takes 0.93x of that, back to back at load 5-7: docs/PHYSICS.md): "
+            "cut since takes 0.90x of that, back to back at load 1.4-1.9: docs/PHYSICS.md): "
             "the coarser flags pay for the rounds; the front's cheaper 4 x 2, and 3, 4, 6 or "
             "16 rounds, fail one of the game's play checks (docs/ACCURACY.md), stopping the "
             f"rounds at 0.25% over-stretch the 0.5 m bulge ({ERRORS_AT})"),
