@@ -100,7 +100,8 @@ def test_the_window_draws_fewer_frames_only_while_workers_compile():
     assert warmup.frame_cap(60) == 60 and warmup.frame_cap(0) == 0  # warm: no workers
     warmup.workers["match"] = object()  # a cold start: one is compiling
     assert warmup.frame_cap(60) == loading.WARMUP_FPS < 60
-    assert warmup.frame_cap(0) == loading.WARMUP_FPS and warmup.frame_cap(20) == 20
+    slow = loading.WARMUP_FPS - 2  # a cap already under the warm-up's stays
+    assert warmup.frame_cap(0) == loading.WARMUP_FPS and warmup.frame_cap(slow) == slow
     warmup.done_at = 1.0
     assert warmup.frame_cap(60) == 60
 

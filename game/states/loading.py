@@ -38,7 +38,7 @@ if TYPE_CHECKING:
     from game.states.host import StateHost
 
 PHYSICS_PACKAGE = "game.physics"
-WARMUP_FPS = 30  # the window's frame cap while a cold start's workers compile (Warmup.frame_cap)
+WARMUP_FPS = 12  # the window's frame cap while a cold start's workers compile (Warmup.frame_cap)
 ROOT = Path(__file__).resolve().parents[2]  # where `python -m game...` finds this game
 log = logging.getLogger(__name__)
 
@@ -380,7 +380,8 @@ class Warmup:
     def frame_cap(self, fps: int) -> int:
         """The most frames a second the window should draw (0: no cap) while this runs: at
         most WARMUP_FPS while its workers compile, so the two cores go to them (the title
-        alone drew at 60 fps for about half a core under Xvfb); `fps` otherwise."""
+        alone drew at 60 fps for about half a core under Xvfb, and a windowed cold start had its
+        kernels in at 25 s at 12 fps against 35 s at 30); `fps` otherwise."""
         if self.done or not self.workers:
             return fps
         return min(fps, WARMUP_FPS) if fps else WARMUP_FPS
