@@ -95,6 +95,13 @@ INFO_STEPS = 3
 INFO_TABLE = 4  # patch p: entries INFO_TABLE + 4 p .. + 3: first mass, count, nv, column
 
 
+def empty_layout() -> np.ndarray:
+    """A layout of no patch, no spring and no constraint step (every G_INFO count 0): what a
+    frame with no net takes in the place of the net's (driver.net_layout), so it runs the
+    kernel the net's frames compiled and touches nothing."""
+    return np.zeros((N_GRID_ROWS, 1))
+
+
 def grid_shape(n: int, triangles: np.ndarray) -> int:
     """The masses per column nv if a cloth of n masses is one grid patch (its triangles are
     exactly patch_triangles of the ids i nv + j), else 0."""
@@ -324,15 +331,18 @@ class Cloth:
         return int(finite[-1] + 1) if len(finite) else 0
 
     @cached_property
-    def spring_grid(self) -> tuple[int, np.ndarray]:
-        """(nv, layout) for the grid kernels. A cloth that is one grid patch (a flag, the bench
-        cloth): its nv and grid_springs' layout, which kernels.grid_forces_integrate and
-        grid_provot_pass take. A cloth of several grid patches (the net: roof and back, two
-        sides; grid_patches): nv 0 and patch_layout's layout, whose patches'
-        springs grid_forces_integrate gathers per mass (the seams between them go spring by
-        spring), while the constraint stays run by run (provot_pass: its Gauss-Seidel order
-        interleaves the seams with the patches' springs). (0, an empty layout) for any other
-        cloth, which the run-by-run kernels take.
+    def spring_grid(self) -> tuple[int | None, np.ndarray | None]:
+        """(nv, layout) for the grid kernels, in the form the kernels take it: the path it
+        picks is fixed when a kernel is compiled (numba prunes a branch on an argument that is
+        None; issue 19, the cold start), so a frame compiles only the path its cloth takes.
+        A cloth that is one grid patch (a flag, the bench cloth): its nv and grid_springs'
+        layout, which kernels.grid_forces_integrate and grid_provot_pass take. A cloth of
+        several grid patches (the net: roof and back, two sides; grid_patches): nv None and
+        patch_layout's layout, whose patches' springs grid_forces_integrate gathers per mass
+        (the seams between them go spring by spring) and whose constraint goes step by step
+        (patch_provot_pass: provot_pass's Gauss-Seidel order, which interleaves the seams with
+        the patches' springs). (None, None) for any other cloth, which the run-by-run kernels
+        take (cloth_forces_integrate, provot_pass).
 
         Cached: springs, stiffness and rest lengths are fixed once a cloth is built."""
         n = len(self.positions)
@@ -346,8 +356,8 @@ class Cloth:
             layout = patch_layout(n, self.springs, self.stiffness, self.rest_length,
                                   self.max_length, self.n_constrained, self.grid_patches)
             if layout is not None:
-                return 0, layout
-        return 0, np.zeros((1, 0))
+                return None, layout
+        return None, None
 
     @cached_property
     def tethers(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

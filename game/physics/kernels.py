@@ -136,6 +136,14 @@ EV_GROUND = 5.0
 
 RUN_CHUNK = 256  # items per vectorised batch of a run: the batch's scratch stays in L1
 
+# how a frame's cloth gives its springs (Cloth.spring_grid), as a constant the frame kernels
+# pass down (forces_path, provot_path, hold_bound): numba prunes a branch on constants before
+# typing it, so each frame compiles only its cloth's path (issue 19, the cold start; a branch
+# on an argument's value, or on `grid is None` for an array, would type and compile them all)
+RUNS = 0  # springs run by run (cloth_forces_integrate, provot_pass): no grid layout
+ONE_PATCH = 1  # one grid patch (a flag, the bench cloth): grid_forces_integrate, grid_provot_pass
+PATCHES = 2  # several grid patches (the net): grid_forces_integrate, patch_provot_pass
+
 
 @njit(cache=True, inline="always")
 def add_range(total, start, part, m):
@@ -672,17 +680,31 @@ def grid_patch_step(p, v, nr, inv_mass, mass, c_wind, c_skin, c_damp, wx, wy, wz
 
 
 @njit(cache=True, inline="always")
-def cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
-                 c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals):
-    """One symplectic Euler step of a cloth: grid_forces_integrate when it is made of grid
-    patches (a layout in `grid`, Cloth.spring_grid: a flag, the net), else
-    cloth_forces_integrate run by run. (nv, the one patch's nv, is constraint_pass's.)"""
-    if grid.shape[1] > 0:
-        grid_forces_integrate(pos, vel, inv_mass, mass, grid, c_wind, c_skin, c_damp, wx, wy,
-                              wz, gravity, dt, work, normals)
-    else:
+def forces_path(kind, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, grid,
+                c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals):
+    """One symplectic Euler step of a cloth whose springs come as `kind` (a constant: RUNS,
+    ONE_PATCH, PATCHES): cloth_forces_integrate run by run, else grid_forces_integrate over
+    the layout `grid` (Cloth.spring_grid: a flag, the net)."""
+    if kind == RUNS:
         cloth_forces_integrate(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
                                c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+    else:
+        grid_forces_integrate(pos, vel, inv_mass, mass, grid, c_wind, c_skin, c_damp, wx, wy,
+                              wz, gravity, dt, work, normals)
+
+
+@njit(cache=True, inline="always")
+def cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
+                 c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals):
+    """forces_path chosen at run time from Cloth.spring_grid's (nv, grid): run by run when
+    `grid` is None (for the tests and benches that call the paths from Python; the frames
+    pass their constant kind). (nv, the one patch's nv, is constraint_pass's.)"""
+    if grid is None:
+        forces_path(RUNS, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, grid,
+                    c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
+    else:
+        forces_path(PATCHES, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                    grid, c_wind, c_skin, c_damp, wx, wy, wz, gravity, dt, work, normals)
 
 
 NEAR_LIMIT = 1.0 - 1e-12  # the squared-length pre-check's margin (far above its rounding)
@@ -926,18 +948,33 @@ def grid_provot_row(p, v, inv_mass, limits, rests, row, end, o, inv_dt, fix_vel,
 
 
 @njit(cache=True, inline="always")
-def constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, nv,
-                    grid, inv_dt, fix_vel):
-    """Provot's pass: grid_provot_pass when the cloth is one grid patch (nv > 0,
-    Cloth.spring_grid), patch_provot_pass when it is several (a layout with steps: the net),
-    else provot_pass run by run; the same result every way."""
-    if nv > 0:
+def provot_path(kind, pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, nv,
+                grid, inv_dt, fix_vel):
+    """Provot's pass for a cloth whose springs come as `kind` (a constant, see forces_path):
+    provot_pass run by run, grid_provot_pass over one grid patch (nv, grid), patch_provot_pass
+    over several (the net); the same result every way."""
+    if kind == ONE_PATCH:
         return grid_provot_pass(pos, vel, inv_mass, nv, grid, inv_dt, fix_vel)
-    if grid.shape[1] > 0 and grid[G_INFO, INFO_STEPS] > 0:
+    if kind == PATCHES:
         return patch_provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, grid,
                                  inv_dt, fix_vel)
     return provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
                        inv_dt, fix_vel)
+
+
+@njit(cache=True, inline="always")
+def constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained, nv,
+                    grid, inv_dt, fix_vel):
+    """provot_path chosen at run time from Cloth.spring_grid's (nv, grid), as cloth_forces:
+    run by run when `grid` is None, over several patches when nv is None, else one patch."""
+    if grid is None:
+        return provot_path(RUNS, pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                           n_constrained, nv, grid, inv_dt, fix_vel)
+    if nv is None:
+        return provot_path(PATCHES, pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                           n_constrained, nv, grid, inv_dt, fix_vel)
+    return provot_path(ONE_PATCH, pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                       n_constrained, nv, grid, inv_dt, fix_vel)
 
 
 @njit(cache=True, error_model="numpy")
@@ -971,11 +1008,12 @@ def patch_provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len, g
             o = GRID_DIRECTIONS[d][0] * nv + GRID_DIRECTIONS[d][1]
             column = int(info[INFO_TABLE + 4 * q + 3])
             # a fresh copy of the patch's positions each time: the runs between move them
+            # (np.bool_(False), not False: a literal would compile grid_provot_row twice)
             part = grid_provot_row(p[3 * a:3 * b], v[3 * a:3 * b], inv_mass[a:b], limits, rests,
                                    d * w + column, b - a - o, o, inv_dt, fix_vel,
                                    grid[G_POS, column:column + b - a],
                                    grid[G_POS + 1, column:column + b - a],
-                                   grid[G_POS + 2, column:column + b - a], False)
+                                   grid[G_POS + 2, column:column + b - a], np.bool_(False))
         worst = max(worst, part)
     return worst
 
@@ -1011,25 +1049,22 @@ def tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel):
                     v[k + 2] += f * dz * inv_dt
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
                tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats, frame_end,
-               nv=0, grid=None):
-    """Extra constraint-only rounds (tethers, then Provot) while the last pass still found a
+               nv=0, grid=None, kind=RUNS):
+    """Extra constraint-only rounds (tethers, then Provot: provot_path of `kind`, a constant,
+    over (nv, grid); run by run when left out, as XPBD's) while the last pass still found a
     spring over its limit by more than P_STRAIN_TOLERANCE: at most P_STRAIN_ROUNDS of them, or
     P_STRAIN_ROUNDS_END at the frame's last substep (`frame_end`: the shape that is drawn and
-    measured). Returns the last pass's residual."""
+    measured). Returns the last pass's residual. Inlined: the kind prunes the other paths."""
     cap = prm[P_STRAIN_ROUNDS_END] if frame_end else prm[P_STRAIN_ROUNDS]
     for _ in range(int(cap)):
         if residual <= prm[P_STRAIN_TOLERANCE]:
             break
         tether_pass(pos, vel, tether_start, anchor, tether, inv_dt, fix_vel)
-        if grid is None:
-            residual = provot_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                   n_constrained, inv_dt, fix_vel)
-        else:
-            residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                       n_constrained, nv, grid, inv_dt, fix_vel)
+        residual = provot_path(kind, pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                               n_constrained, nv, grid, inv_dt, fix_vel)
         stats[S_BOUND_ROUNDS] += 1.0
     return residual
 
@@ -1080,12 +1115,14 @@ def all_finite(pos, vel):
     return s0 + s1 + s2 + s3 == 0.0
 
 
-@njit(cache=True)
-def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
-                max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
-                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats):
-    """All substeps of one frame for a cloth that nothing else touches (a flag); (nv, grid)
-    is Cloth.spring_grid (a flag's springs gathered per mass: grid_forces_integrate)."""
+@njit(cache=True, inline="always")
+def lone_frame(kind, n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
+               rest, max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
+               tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats):
+    """All substeps of one frame for a cloth that nothing else touches (a flag), whose springs
+    come as `kind` (a constant: forces_path) in Cloth.spring_grid's (nv, grid). Inlined into
+    one entry kernel per kind (cloth_frame, patches_frame, runs_frame), each compiled only
+    where a cloth of its kind is stepped."""
     gravity = prm[P_GRAVITY]
     iterations = int(prm[P_ITERATIONS])
     fix_vel = prm[P_PROVOT_VEL] > 0.5
@@ -1094,23 +1131,66 @@ def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, 
     stats[S_BOUND_ROUNDS] = 0.0
     vertex_normals(pos, tri, tri_runs, normals, force)
     for sub in range(n_sub):
-        cloth_forces(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, nv, grid,
-                     c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
-                     gravity, dt, force, normals)
+        forces_path(kind, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, grid,
+                    c_wind, c_skin, c_damp, prm[P_WIND], prm[P_WIND + 1], prm[P_WIND + 2],
+                    gravity, dt, force, normals)
         residual = 0.0
         for _it in range(iterations):
             ground_pass(pos, vel, inv_mass)
-            residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                       n_constrained, nv, grid, inv_dt, fix_vel)
+            residual = provot_path(kind, pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                                   n_constrained, nv, grid, inv_dt, fix_vel)
             if residual <= prm[P_TOLERANCE]:
                 break
         residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
                               n_constrained, tether_start, anchor, tether, inv_dt, fix_vel,
-                              residual, prm, stats, sub == n_sub - 1, nv, grid)
+                              residual, prm, stats, sub == n_sub - 1, nv, grid, kind)
     stats[S_STRAIN_STRUCT] = max_strain(pos, springs, rest, np.intp(0), n_structural)
     stats[S_STRAIN_SHEAR] = max_strain(pos, springs, rest, n_structural, n_structural + n_shear)
     stats[S_CONSTRAINT_RES] = residual
     stats[S_FINITE] = 1.0 if all_finite(pos, vel) else 0.0
+
+
+@njit(cache=True)
+def cloth_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+                max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
+                tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats):
+    """lone_frame for a cloth that is one grid patch (a flag: Cloth.spring_grid's nv and
+    layout, its springs gathered per mass: grid_forces_integrate, grid_provot_pass)."""
+    lone_frame(ONE_PATCH, n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs,
+               stiffness, rest, max_len, n_constrained, tether_start, anchor, tether,
+               n_structural, n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals,
+               nv, grid, stats)
+
+
+@njit(cache=True)
+def patches_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
+                  rest, max_len, n_constrained, tether_start, anchor, tether, n_structural,
+                  n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid,
+                  stats):
+    """lone_frame for a cloth of several grid patches alone (the net outside a match: tests,
+    benches; a world hangs it in the match frame, world.lone_frame)."""
+    lone_frame(PATCHES, n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs,
+               stiffness, rest, max_len, n_constrained, tether_start, anchor, tether,
+               n_structural, n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals,
+               nv, grid, stats)
+
+
+@njit(cache=True)
+def runs_frame(n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest,
+               max_len, n_constrained, tether_start, anchor, tether, n_structural, n_shear,
+               tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats):
+    """lone_frame for a cloth with no grid layout (its springs run by run: a chain, a single
+    spring)."""
+    lone_frame(RUNS, n_sub, dt, prm, pos, vel, inv_mass, mass, springs, spring_runs, stiffness,
+               rest, max_len, n_constrained, tether_start, anchor, tether, n_structural,
+               n_shear, tri, tri_runs, c_wind, c_skin, c_damp, force, normals, nv, grid, stats)
+
+
+def frame_kernel(nv: int | None, grid: np.ndarray | None):
+    """The lone cloth's frame kernel for Cloth.spring_grid's (nv, grid)."""
+    if grid is None:
+        return runs_frame
+    return patches_frame if nv is None else cloth_frame
 
 
 # --- ball -----------------------------------------------------------------------------------
@@ -1835,12 +1915,13 @@ def ball_substep(ball, prm, ball_dt, segs, caps0, caps1, alpha, catchable, time,
 @njit(cache=True, inline="always")
 def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, rest, max_len,
                   n_constrained, tether_start, anchor, tether, ball, prm, inv_dt, fix_vel, near,
-                  frame_end, stats, ledger, energy, grid):
+                  frame_end, stats, ledger, booking, energy, grid):
     """The springs' rounds of one substep: up to P_ITERATIONS of (ball-net contact impulses,
-    net-ground, Provot: constraint_pass, over the net's layout `grid` patch_provot_pass),
-    stopping once both hold, then hold_bound's extra rounds. With
-    `ledger`, each stage books what it removed from `energy` (book). Returns whether the ball
-    touched the net, the constraint's residual, and the energy after."""
+    net-ground, Provot: patch_provot_pass over the net's layout `grid`, driver.net_arrays),
+    stopping once both hold, then hold_bound's extra rounds. With `booking` (the frame keeps
+    the energy ledger; never with `ledger` None, which compiles no ledger: driver.NO_LEDGER),
+    each stage books what it removed from `energy` (book). Returns whether the ball touched
+    the net, the constraint's residual, and the energy after."""
     touching = False
     residual = 0.0
     n = pos.shape[0]
@@ -1851,26 +1932,25 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
             pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats)
             if pushed > 0:
                 touching = True
-            if ledger:
+            if ledger is not None and booking:
                 e = book(stats, np.intp(S_LEDGER_CONTACT), e, pos, vel, mass, springs, stiffness,
                          rest, ball, prm)
         ground_pass(pos, vel, inv_mass)
-        if ledger:
+        if ledger is not None and booking:
             e = book(stats, np.intp(S_LEDGER_OTHER), e, pos, vel, mass, springs, stiffness,
                      rest, ball, prm)
-        # the constraint goes last, so the strain bound holds when the substep ends (nv as
-        # np.intp(0): a literal 0 would compile its callees once more for it, issue 19)
-        residual = constraint_pass(pos, vel, inv_mass, springs, spring_runs, rest, max_len,
-                                   n_constrained, np.intp(0), grid, inv_dt, fix_vel)
-        if ledger:
+        # the constraint goes last, so the strain bound holds when the substep ends
+        residual = provot_path(PATCHES, pos, vel, inv_mass, springs, spring_runs, rest, max_len,
+                               n_constrained, np.intp(0), grid, inv_dt, fix_vel)
+        if ledger is not None and booking:
             e = book(stats, np.intp(S_LEDGER_CONSTRAINT), e, pos, vel, mass, springs, stiffness,
                      rest, ball, prm)
         if residual <= prm[P_TOLERANCE] and pushed == 0:
             break
     residual = hold_bound(pos, vel, inv_mass, springs, spring_runs, rest, max_len, n_constrained,
                           tether_start, anchor, tether, inv_dt, fix_vel, residual, prm, stats,
-                          frame_end, np.intp(0), grid)
-    if ledger:
+                          frame_end, np.intp(0), grid, PATCHES)
+    if ledger is not None and booking:
         e = book(stats, np.intp(S_LEDGER_CONSTRAINT), e, pos, vel, mass, springs, stiffness,
                  rest, ball, prm)
     return touching, residual, e

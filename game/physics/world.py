@@ -117,7 +117,10 @@ def settled_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
         n_sub = substeps_for(cloth, preset, FRAME_DT)
         arrays = xpbd.prepare(cloth, preset.compliance) if preset.solver == "xpbd" else None
         for _ in range(int(HANG_SECONDS / FRAME_DT)):
-            step_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
+            if arrays is not None:
+                xpbd.run_cloth(cloth, arrays, prm, n_sub, FRAME_DT / n_sub, iterations, stats)
+            else:
+                lone_frame(cloth, prm, n_sub, FRAME_DT / n_sub, stats)
 
     _cached_rest(cloth, ("hung", preset, cloth.name, iterations), hang)
 
@@ -136,7 +139,7 @@ def relaxed_cloth(cloth: Cloth, preset: PhysicsPreset, iterations: int) -> None:
 
         def step_frame(c: Cloth) -> None:
             n = substeps_for(c, preset, FRAME_DT)
-            run_cloth(c, prm, n, FRAME_DT / n, stats)
+            lone_frame(c, prm, n, FRAME_DT / n, stats)
 
         settle_to_rest(cloth, step_frame)
 
@@ -155,17 +158,36 @@ def substeps_for(cloth: Cloth | None, preset: PhysicsPreset, dt: float) -> int:
 
 
 def run_cloth(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.ndarray) -> None:
-    """All substeps of one frame for a lone cloth (one kernel call)."""
+    """All substeps of one frame for a lone cloth (one call of the frame kernel of its
+    springs' kind, kernels.frame_kernel: a flag's is cloth_frame)."""
     a, b, _ = cloth.family_counts
     start, anchor, tether = cloth.tethers
     nv, grid = cloth.spring_grid
-    K.cloth_frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass,
-                  cloth.masses, cloth.springs, cloth.spring_runs, cloth.stiffness,
-                  cloth.rest_length, cloth.max_length, cloth.n_constrained, start, anchor,
-                  tether, a, b,
-                  cloth.triangles, cloth.triangle_runs, cloth.wind_coefficient,
-                  cloth.skin_coefficient, cloth.damping,
-                  cloth.force, cloth.normals, nv, grid, stats)
+    frame = K.frame_kernel(nv, grid)
+    frame(n_sub, dt, prm, cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
+          cloth.springs, cloth.spring_runs, cloth.stiffness, cloth.rest_length,
+          cloth.max_length, cloth.n_constrained, start, anchor, tether, a, b, cloth.triangles,
+          cloth.triangle_runs, cloth.wind_coefficient, cloth.skin_coefficient, cloth.damping,
+          cloth.force, cloth.normals, nv, grid, stats)
+    cloth.substeps += n_sub
+
+
+def lone_frame(cloth: Cloth, prm: np.ndarray, n_sub: int, dt: float, stats: np.ndarray) -> None:
+    """One springs frame of a cloth hanging or relaxing alone (settled_cloth, relaxed_cloth):
+    run_cloth's, but a cloth of several grid patches (the net) goes through the match frame
+    it plays in, with no ball (prm's P_BALL_ACTIVE is 0: driver.match_frame's springs
+    substeps are then kernels.patches_frame's, bit for bit; `stats` gets the match frame's
+    numbers). So hanging the net compiles no frame kernel of its own (issue 19, the cold
+    start: patches_frame would be one more big compile, besides the flags' cloth_frame)."""
+    nv, grid = cloth.spring_grid
+    if nv is not None or grid is None:
+        run_cloth(cloth, prm, n_sub, dt, stats)
+        return
+    stats[K.S_EVENTS] = 0.0
+    driver.match_frame(driver.SPRINGS, driver.NO_LEDGER, n_sub, dt, 0.0, prm,
+                       driver.net_arrays(cloth), np.zeros(K.N_BALL), np.zeros(K.N_TRACK),
+                       np.zeros((0, 7)), np.zeros((0, 7)), np.zeros((0, 7)),
+                       np.zeros(0, dtype=np.int8), K.empty_events(), stats)
     cloth.substeps += n_sub
 
 
@@ -541,8 +563,10 @@ class MatchWorld:
         st[K.S_EVENTS] = 0.0
         st[K.S_FINITE] = 1.0
         if n_sub > 0:
-            driver.match_frame(self._solver, n_sub, dt / n_sub, self.time, self._prm, a,
-                               self._ball, self._track, self._segs, caps0, caps1,
+            # the ledger is compiled in only where diagnostics are on (driver.NO_LEDGER)
+            driver.match_frame(self._solver, driver.LEDGER if self.diagnostics
+                               else driver.NO_LEDGER, n_sub, dt / n_sub, self.time, self._prm,
+                               a, self._ball, self._track, self._segs, caps0, caps1,
                                self._catchable, self._events_buf, st)
         self._caps_prev = caps1.copy()
         # the frame's energy ledger (kernels.S_LEDGER_*): kept with diagnostics near the net

@@ -61,6 +61,9 @@ class Backdrop:
             from game.physics.scene_world import compose_world
 
             self.world = compose_world(self.effects, preset=preset, seed=seed)
+            # nothing reads a backdrop's diagnostics; with them its net's frames would compile
+            # a match frame of their own, with the energy ledger (driver.NO_LEDGER)
+            self.world.diagnostics = False
 
     def follow(self, before: Backdrop) -> Backdrop:
         """This backdrop in place of `before` on screen: the crowd's clock goes on from it."""

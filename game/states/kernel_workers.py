@@ -49,17 +49,14 @@ PARTS = ("title", "match")  # what each worker compiles, in the order the game n
 # costs a compile nobody uses.
 AHEAD = (
     ("kernels", "grid_patch_step", "F1 F1 F1 F1 F1 F1 F1 F1 f f f f f i i F2 F1 F1 F1 b F1 F1 F1"),
-    ("kernels", "hold_bound", "F2 F2 F1 I2 I2 F1 F1 i I1 I1 F1 f b f F1 F1 b i F2"),
     ("kernels", "net_ball_reaction_within", "F2 F2 F1 F1 f F1 F1 f L0 i F1 f I1 I1 F1"),
+    ("kernels", "patch_provot_pass", "F2 F2 F1 I2 I2 F1 F1 F2 f b"),
     ("kernels", "ball_keeper", "F1 F1 F2 F2 f B1 f F1 F2 F1"),
     ("kernels", "net_ball_collide", "F2 F2 F1 F1 F1 F1 L0 i F1"),
     ("kernels", "ball_posts", "F1 F1 F2 f F1 F2 F1"),
     ("kernels", "ball_ground", "F1 F1 f f F2 F1"),
     ("kernels", "ball_flight", "F1 F1 f"),
-    ("kernels", "cloth_forces_integrate", "F2 F2 F1 F1 I2 I2 F1 F1 F1 F1 F1 f f f f f F2 F2"),
     ("kernels", "near_net", "F2 F1 F1"),
-    ("kernels", "mechanical_energy", "F2 F2 F1 I2 F1 F1 F1 F1"),
-    ("kernels", "book", "F1 i f F2 F2 F1 I2 F1 F1 F1 F1"),
     ("kernels", "frame_statistics", "F2 F2 I2 F1 i i F1 f F1"),
 )
 

@@ -111,9 +111,9 @@ def run_patch(world, prm, patch, ball, frames: int, n_sub: int, solver: str = "s
     booked = 0.0
     for f in range(frames):
         stats[K.S_EVENTS] = 0.0
-        driver.match_frame(driver.XPBD if xp else driver.SPRINGS, n_sub, FRAME_DT / n_sub,
-                           f * FRAME_DT, prm, net, ball, track, world._segs, caps, caps,
-                           world._catchable, events, stats)
+        driver.match_frame(driver.XPBD if xp else driver.SPRINGS, driver.LEDGER, n_sub,
+                           FRAME_DT / n_sub, f * FRAME_DT, prm, net, ball, track, world._segs,
+                           caps, caps, world._catchable, events, stats)
         booked += stats[K.S_E_CONTACT]
         v = ball[K.B_VEL:K.B_VEL + 3]
         energies.append(0.5 * BALL_MASS * float(v @ v) + patch.energy(gravity=0.0))

@@ -159,7 +159,7 @@ def test_a_grid_with_one_triangle_turned_round_is_no_grid():
 # with a tolerance; its constraint pass and its normals are the old ones bit for bit.
 
 def _grid_substep(cloth, dt, grid_path: bool) -> float:
-    nv, grid = cloth.spring_grid if grid_path else (0, np.zeros((1, 0)))
+    nv, grid = cloth.spring_grid if grid_path else (None, None)
     K.vertex_normals(cloth.positions, cloth.triangles, cloth.triangle_runs, cloth.normals,
                      cloth.force)
     K.cloth_forces(cloth.positions, cloth.velocities, cloth.inv_mass, cloth.masses,
@@ -181,8 +181,8 @@ def test_a_flag_takes_the_grid_path_and_the_net_its_patches_path():
     assert nv == 24 and grid.shape[0] == N_GRID_ROWS
     net = build_net(get_preset("medium"))
     nv, grid = net.spring_grid
-    # several patches: a layout of them (nv 0: no one patch's grid_provot_pass)
-    assert nv == 0 and grid.shape[0] == N_GRID_ROWS
+    # several patches: a layout of them (nv None: no one patch's grid_provot_pass)
+    assert nv is None and grid.shape[0] == N_GRID_ROWS
     assert grid[G_INFO, INFO_PATCHES] == 3  # the roof and the back are one block of masses
 
 
@@ -316,7 +316,7 @@ def _net_substep(net, grid, dt, normals=True) -> None:
     if normals:
         K.vertex_normals(net.positions, net.triangles, net.triangle_runs, net.normals, net.force)
     K.cloth_forces(net.positions, net.velocities, net.inv_mass, net.masses, net.springs,
-                   net.spring_runs, net.stiffness, net.rest_length, 0, grid,
+                   net.spring_runs, net.stiffness, net.rest_length, None, grid,
                    net.wind_coefficient, net.skin_coefficient, net.damping, 6.0, 0.5, 2.0,
                    GRAVITY, dt, net.force, net.normals)
     K.provot_pass(net.positions, net.velocities, net.inv_mass, net.springs, net.spring_runs,
@@ -335,7 +335,7 @@ def _jolted_net():
 def _net_runs(net, grid, substeps):
     start_pos, start_vel = net.positions.copy(), net.velocities.copy()
     runs = {}
-    for path, layout in (("grid", grid), ("runs", np.zeros((1, 0)))):
+    for path, layout in (("grid", grid), ("runs", None)):
         net.positions[:], net.velocities[:] = start_pos, start_vel
         history = []
         for _ in range(substeps):
@@ -371,7 +371,7 @@ def test_the_nets_tolerance_catches_a_missing_seam():
     _net_substep(net, cut, dt)
     without = net.velocities.copy()
     net.positions[:], net.velocities[:] = start_pos, start_vel
-    _net_substep(net, np.zeros((1, 0)), dt)
+    _net_substep(net, None, dt)
     assert np.abs(without - net.velocities).max() > 1e-6 * np.abs(net.velocities).max()
 
 
@@ -395,7 +395,7 @@ def test_the_nets_constraint_over_its_patches_is_provot_pass_bit_for_bit():
     pos, vel = net.positions.copy(), net.velocities.copy()
     for _ in range(3):  # a pass after a pass: the corrections' pushes are corrected too
         worst_new = K.constraint_pass(pos, vel, net.inv_mass, net.springs, net.spring_runs,
-                                      net.rest_length, net.max_length, net.n_constrained, 0,
+                                      net.rest_length, net.max_length, net.n_constrained, None,
                                       grid, 1.0 / dt, True)
         worst_old = K.provot_pass(net.positions, net.velocities, net.inv_mass, net.springs,
                                   net.spring_runs, net.rest_length, net.max_length,
