@@ -1,5 +1,5 @@
 """`python -m game.bench accuracy [--quick] [--json] [--out DIR] [--only NAME] [--ladders]
-[--play-checks]`:
+[--play-checks] [--sensitivity [--rungs N]]`:
 what accuracy costs in time.
 
 One command regenerates the whole report: docs/ACCURACY.md, docs/accuracy.png (work-precision)
@@ -92,6 +92,12 @@ class Sweep:
     scenarios: tuple[str, ...] = tuple(S.SCENARIOS)
     mesh_scenarios: tuple[str, ...] = ("back_net_30",)  # with a mesh line and mesh ladder
     xpbd_scenarios: tuple[str, ...] = ("back_net_30",)  # with an XPBD ladder
+    # the impact's sensitivity (`sensitivity`): each shot ladder's top `sensitivity_rungs`
+    # rungs are run again with the aim moved by `aim_offset` (m) in `aim_samples` directions;
+    # 0 samples: not measured
+    aim_offset: float = 1e-4
+    aim_samples: int = 0
+    sensitivity_rungs: int = 1
 
     def values(self, knob: str) -> tuple[float, ...]:
         return {"substeps": self.substeps, "iterations": self.iterations,
@@ -101,14 +107,16 @@ class Sweep:
         return KNOBS if scenario in self.mesh_scenarios else KNOBS[:2]
 
 
-# about 10 minutes on the shared 2-core machine (the ladders are most of it)
+# about 15 minutes on the shared 2-core machine (the ladders are most of it), and about 5 more
+# for the impact's sensitivity: 3 moved aims at each shot ladder's top rung, 9 runs of 1 s at
+# 0.5-0.75 s a frame (the springs' 256 substeps, XPBD's 128)
 FULL = Sweep(substeps=(4, 8, 16, 32), iterations=(1, 2, 4, 8, 16), spacings=(0.18, 0.12, 0.09),
              ladder=(16, 32, 64, 128, 256), reference_iterations=16,
              mesh_ladder=(0.12, 0.09, 0.06), mesh_reference_substeps=128,
-             xpbd_ladder=(16, 32, 64, 128), repeats=5)
+             xpbd_ladder=(16, 32, 64, 128), repeats=5, aim_samples=3)
 QUICK = Sweep(substeps=(4, 8), iterations=(1, 4), spacings=(0.18, 0.12), ladder=(8, 16, 32),
               reference_iterations=8, mesh_ladder=(0.12, 0.09), mesh_reference_substeps=16,
-              xpbd_ladder=(8, 16), repeats=2, quick=True)
+              xpbd_ladder=(8, 16), repeats=2, quick=True, aim_samples=2)
 
 
 def setting(knob: str, value: float, solver: str, base: PhysicsPreset = BASE) -> PhysicsPreset:
@@ -176,6 +184,55 @@ def measured(got: dict, against: S.Run) -> dict:
                 deterministic=got["deterministic"])
 
 
+# --- the impact's sensitivity -------------------------------------------------------------------
+
+SHOT_QUANTITIES = ("ball_depth", "net_bulge")  # what a shot measures (S.Run attributes, m)
+
+
+def aim_shifts(offset: float, samples: int) -> list[tuple[float, float]]:
+    """`samples` moves of the aim on the goal plane, each exactly `offset` long, spread evenly
+    round a circle (the first along +x): no direction is favoured, and every run is moved as
+    far as the offset says."""
+    return [(offset * math.cos(2.0 * math.pi * k / samples),
+             offset * math.sin(2.0 * math.pi * k / samples)) for k in range(samples)]
+
+
+def sensitivity(name: str, preset: PhysicsPreset, seconds: float, base: S.Run,
+                sweep: Sweep, progress=None) -> dict:
+    """One rung's sensitivity floor: the shot run again with its aim moved by sweep.aim_offset
+    in sweep.aim_samples directions (aim_shifts); with the rung's own run (`base`, aim as
+    given) that is aim_samples + 1 samples of each quantity. Their spread (max - min) is what
+    no time step can resolve: the impact turns a 0.1 mm change in where the ball arrives into
+    centimetres; their mean is the ensemble's."""
+    say = progress or (lambda text: None)
+    runs = [base]
+    for k, shift in enumerate(aim_shifts(sweep.aim_offset, sweep.aim_samples)):
+        say(f"{name}: sensitivity, {preset.solver} {preset.substeps} substeps, aim moved "
+            f"{k + 1}/{sweep.aim_samples}")
+        runs.append(S.run(name, preset, seconds, aim_shift=shift))
+    out: dict = dict(substeps=preset.substeps, solver=preset.solver,
+                     aim_offset_m=sweep.aim_offset, samples=len(runs),
+                     tunnelled=any(r.tunnelled for r in runs))
+    for q in SHOT_QUANTITIES:
+        values = [float(getattr(r, q)) for r in runs]
+        out[f"{q}_values_m"] = values
+        out[f"{q}_floor_m"] = max(values) - min(values)
+        out[f"{q}_mean_m"] = statistics.fmean(values)
+        out[f"{q}_std_m"] = statistics.stdev(values) if len(values) > 1 else math.nan
+    return out
+
+
+def ladder_sensitivity(name: str, runs: dict, order: tuple, solver: str, sweep: Sweep,
+                       seconds: float, progress=None) -> list[dict]:
+    """The sensitivity of a shot ladder's top sweep.sensitivity_rungs rungs (lowest first,
+    the top rung last); empty when the sweep measures none."""
+    if sweep.aim_samples < 1 or S.SCENARIOS[name].shot is None:
+        return []
+    top = order[-max(1, sweep.sensitivity_rungs):]
+    return [sensitivity(name, reference_preset(sweep, n, solver), seconds, runs[n], sweep,
+                        progress) for n in top]
+
+
 def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
               knobs: bool = True) -> dict:
     """The reference ladders, every knob line under every solver for every scenario, and the
@@ -195,7 +252,8 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
         seconds = scenario.quick_seconds if sweep.quick else scenario.seconds
         key = scenario.error_key
         entry: dict = dict(title=scenario.title, seconds=seconds, error_key=key,
-                           ladder=[], xpbd_ladder=[], mesh_ladder=[])
+                           ladder=[], xpbd_ladder=[], mesh_ladder=[],
+                        sensitivity={"springs": [], "xpbd": []})
         if name == "spring":  # the exact solution is the reference
             ref_run = mesh_ref_run = S.run(name, reference_preset(sweep), seconds)
             entry["reference_uncertainty"] = 0.0
@@ -206,13 +264,17 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
                 rungs[n] = once(name, reference_preset(sweep, n), seconds)
             ref_run = rungs[sweep.ladder[-1]]
             entry["ladder"] = ladder_rows(rungs, ref_run, sweep.ladder)
-            entry["reference_uncertainty"] = entry["ladder"][-2]["step"][key]
+            entry["sensitivity"]["springs"] = ladder_sensitivity(
+                name, rungs, sweep.ladder, "springs", sweep, seconds, say)
             if name in sweep.xpbd_scenarios:
                 xr = {}
                 for n in sweep.xpbd_ladder:
                     say(f"{name}: XPBD ladder, {n} substeps")
                     xr[n] = once(name, reference_preset(sweep, n, "xpbd"), seconds)
                 entry["xpbd_ladder"] = ladder_rows(xr, ref_run, sweep.xpbd_ladder)
+                entry["sensitivity"]["xpbd"] = ladder_sensitivity(
+                    name, xr, sweep.xpbd_ladder, "xpbd", sweep, seconds, say)
+            entry.update(uncertainty(entry))
             mesh_ref_run = ref_run
             if name in sweep.mesh_scenarios:
                 mr = {}
@@ -260,6 +322,73 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
     return results
 
 
+def run_sensitivity(sweep: Sweep, progress=None) -> dict:
+    """The shots' sensitivity alone: each shot ladder's top sweep.sensitivity_rungs rungs, run
+    as given and with the aim moved (no lower rungs, knobs or presets). Its `ladder` rows are
+    those rungs only, so their gaps are the full ladder's last ones."""
+    say = progress or (lambda text: None)
+    results: dict = {"scenarios": {}, "sweep": asdict(sweep)}
+    for name in sweep.scenarios:
+        scenario = S.SCENARIOS[name]
+        if scenario.shot is None:
+            continue
+        seconds = scenario.quick_seconds if sweep.quick else scenario.seconds
+        entry: dict = dict(title=scenario.title, seconds=seconds, error_key=scenario.error_key,
+                           sensitivity={})
+        ladders = [("springs", sweep.ladder, "ladder")]
+        if name in sweep.xpbd_scenarios:
+            ladders.append(("xpbd", sweep.xpbd_ladder, "xpbd_ladder"))
+        for solver, order, field in ladders:
+            top = order[-max(1, sweep.sensitivity_rungs):]
+            runs = {}
+            for n in top:
+                say(f"{name}: {solver} {n} substeps, aim as given")
+                runs[n] = S.run(name, reference_preset(sweep, n, solver), seconds)
+            entry[field] = ladder_rows(runs, runs[top[-1]], top)
+            entry["sensitivity"][solver] = ladder_sensitivity(name, runs, top, solver, sweep,
+                                                              seconds, say)
+        results["scenarios"][name] = entry
+    return results
+
+
+def sensitivity_report(results: dict) -> list[str]:
+    """--sensitivity's printout: per shot, the floors measured and each ladder's verdict."""
+    lines: list[str] = []
+    for name, sc in results["scenarios"].items():
+        lines += ["", f"**{name}** ({sc['title']})"] + sensitivity_lines(sc)
+        for solver, field in (("springs", "ladder"), ("xpbd", "xpbd_ladder")):
+            rows = sc.get(field, [])
+            if len(rows) >= 3:
+                what = {"springs": "The springs' top rungs", "xpbd": "XPBD's top rungs"}
+                lines += ["", shot_verdict(rows, sc["error_key"], what[solver],
+                                           sc["sensitivity"][solver])]
+            elif rows:
+                lines += ["", f"{solver}: {len(rows)} rung(s): the verdict needs the last two "
+                          "gaps (--rungs 3)."]
+    return lines
+
+
+def floor_of(sc: dict, solver: str, quantity: str) -> float:
+    """A shot ladder's sensitivity floor for `quantity` ("ball_depth", "net_bulge", or an
+    error key naming one): the spread measured at its top rung (NaN: not measured)."""
+    rows = sc.get("sensitivity", {}).get(solver, [])
+    q = quantity.removesuffix("_error_m")
+    if not rows or f"{q}_floor_m" not in rows[-1]:
+        return math.nan
+    return rows[-1][f"{q}_floor_m"]
+
+
+def uncertainty(sc: dict) -> dict:
+    """The time reference's own uncertainty, drawn on the work-precision plot: its ladder's
+    last gap, or for a shot the larger of that and the sensitivity floor at the top rung
+    (below either the reference cannot tell errors apart)."""
+    gap = sc["ladder"][-2]["step"][sc["error_key"]]
+    floor = floor_of(sc, "springs", sc["error_key"])
+    both = max(gap, floor) if math.isfinite(floor) else gap
+    return dict(reference_uncertainty=both, reference_last_gap=gap,
+                reference_floor=floor)
+
+
 def ladder_rows(runs: dict, reference: S.Run, order: tuple, label: str = "substeps") -> list:
     """One row per rung: its errors against the top rung (`error`), against the next rung up
     (`step`: how much one refinement still changes it), and its own depth and bulge."""
@@ -286,14 +415,21 @@ def solver_agreement(results: dict) -> list[dict]:
         mesh = sc.get("mesh_error", {})
         row = dict(scenario=name, springs_substeps=springs["substeps"],
                    xpbd_substeps=xp["substeps"])
-        for q in ("ball_depth", "net_bulge"):
+        for q in SHOT_QUANTITIES:
             gap = abs(springs[f"{q}_m"] - xp[f"{q}_m"])
             bound = mesh.get(f"{q}_error_m", math.nan)
             step = sc["xpbd_ladder"][-2]["step"].get(f"{q}_error_m", math.nan)
+            # the larger of the two finest rungs' floors: each solver's value is known to
+            # no better than its own (NaN: not measured)
+            floors = [floor_of(sc, solver, q) for solver in SOLVERS]
+            floor = max(floors) if all(math.isfinite(f) for f in floors) else math.nan
             row.update({f"{q}_springs_m": springs[f"{q}_m"], f"{q}_xpbd_m": xp[f"{q}_m"],
                         f"{q}_gap_m": gap, f"{q}_mesh_error_m": bound,
                         f"{q}_xpbd_last_step_m": step,
-                        f"{q}_within_mesh_error": bool(gap <= bound)})
+                        f"{q}_within_mesh_error": bool(gap <= bound),
+                        f"{q}_floor_m": floor,
+                        f"{q}_within_floor": bool(gap <= floor) if math.isfinite(floor)
+                        else math.nan})
         out.append(row)
     return out
 
@@ -469,6 +605,46 @@ def settles(rows: list[dict], key: str, tolerance: float = 0.0) -> bool:
             or all(s <= tolerance for s in steps[-2:]))
 
 
+def settles_within(rows: list[dict], key: str, floor: float) -> bool:
+    """A shot ladder settles within its sensitivity floor when its last two gaps (the top rung
+    to the one below, and that to the one below it) are both at most `floor`, the spread a
+    0.1 mm move of the aim gives at the top rung: the time step then changes the shot no more
+    than where the ball arrives does, which no time step resolves. Two gaps, so that one
+    rung that happens to land near its neighbour does not pass (as in `settles`)."""
+    steps = [r["step"][key] for r in rows[:-1]]
+    return (len(steps) >= 2 and math.isfinite(floor)
+            and all(s <= floor for s in steps[-2:]))
+
+
+def floor_text(row: dict, quantity: str = "ball_depth") -> str:
+    """How a floor was measured, in words: the rung, the samples and the aim's moves."""
+    values = ", ".join(f"{v:.4f}" for v in row[f"{quantity}_values_m"])
+    return (f"{fmt(row[f'{quantity}_floor_m'])} m (max - min of {row['samples']} runs at "
+            f"{row['substeps']} substeps: the aim as given and moved "
+            f"{row['aim_offset_m'] * 1e3:g} mm in {row['samples'] - 1} directions "
+            f"{360 / max(1, row['samples'] - 1):g} degrees apart; {values} m; standard "
+            f"deviation {fmt(row[f'{quantity}_std_m'])} m)")
+
+
+def shot_verdict(rows: list[dict], key: str, what: str, floor_rows: list[dict]) -> str:
+    """A shot ladder's verdict against its measured sensitivity floor (the top rung's)."""
+    if not floor_rows:
+        return ""
+    q = key.removesuffix("_error_m")
+    floor = floor_rows[-1][f"{q}_floor_m"]
+    last = [r["step"][key] for r in rows[:-1]][-2:]
+    gaps = ", ".join(fmt(g) for g in last)
+    head = (f"{what} against the impact's sensitivity: the floor is "
+            f"{floor_text(floor_rows[-1], q)}.")
+    if settles_within(rows, key, floor):
+        return (f"{head} Settles within the floor: **yes** (the last two gaps, {gaps} m, are "
+                "both within it: the time step changes the depth no more than a 0.1 mm move "
+                "of the aim does, so the top rung is converged as far as the impact can be "
+                f"known, to about {fmt(max(floor, last[-1]))} m).")
+    return (f"{head} Settles within the floor: **no** (the last two gaps are {gaps} m): the "
+            "time step still changes the depth by more than the impact's own sensitivity.")
+
+
 def ladder_verdict(rows: list[dict], key: str, what: str, tolerance: float = 0.0) -> str:
     steps = ", ".join(fmt(r["step"][key]) for r in rows[:-1])
     gaps = [r["step"][key] for r in rows[:-1]]
@@ -590,21 +766,54 @@ def markdown(results: dict, sweep: Sweep, elapsed: float, plot_note: str,
         "than centimetres (the mesh error below); two gaps are asked for, so that one rung "
         "that happens to land near its neighbour does not pass. Where a ladder does not "
         "settle, the report says so.",
+        "",
+        "**The shots: judged against their own sensitivity, measured.** A shot's depth and "
+        "bulge are ill-conditioned in where the ball arrives (top_corner_40 below says why), "
+        "so no time step resolves them below a floor of their own, and a shot ladder's gaps "
+        "below it measure the impact, not the time step. The report measures that floor: at "
+        "each shot ladder's top rung the same shot is run again with its aim moved on the "
+        f"goal plane by {sweep.aim_offset * 1e3:g} mm in {sweep.aim_samples} directions "
+        f"{360 / max(1, sweep.aim_samples):g} degrees apart (accuracy.aim_shifts); with the "
+        f"rung's own run that is {sweep.aim_samples + 1} samples, and the floor is their spread "
+        f"(max - min; the standard deviation is given beside it). {sweep.aim_offset * 1e3:g} mm "
+        "is less than the 0.2-0.5 mm the rungs' own paths are apart just before the impact, "
+        "so the floor does not overstate what a time step's change does to the arrival; the "
+        "sample count is what the budget allows (the springs' 256-substep rung costs 0.5-0.75 "
+        "s a frame: the moved aims add about 5 minutes to this run). A shot ladder settles "
+        "within the floor when its last two gaps are both at most the floor "
+        "(accuracy.settles_within): the time step then changes the shot no more than a move "
+        "of the aim too small to see does. The rule above is still applied to the shot "
+        "ladders and its verdict printed beside the new one; the mesh ladder, whose finest "
+        "rung costs seconds a frame, is judged by the rule above alone. For the shots the "
+        "reference uncertainty drawn on the work-precision plot is the larger of the "
+        "springs' last gap and their floor.",
     ]
     for name, sc in results["scenarios"].items():
         if not sc["ladder"]:
             continue
         key = sc["error_key"]
+        floor = sc.get("reference_floor", math.nan)
+        how = (f" ({key}: the larger of the last gap, {fmt(sc['reference_last_gap'])} m, and "
+               f"the sensitivity floor at the top rung, {fmt(floor)} m)"
+               if math.isfinite(floor) else f" ({key})")
         lines += ["", f"**{name}** ({sc['title']}): reference uncertainty "
-                  f"{fmt(sc['reference_uncertainty'])} ({key}).", ""]
+                  f"{fmt(sc['reference_uncertainty'])}{how}.", ""]
         lines += ladder_table(sc["ladder"], key, "substeps", "springs")
         tol = settle_tolerance(name)
+        sens = sc.get("sensitivity", {})
         lines += ["", ladder_verdict(sc["ladder"], key, "The springs' time ladder", tol)]
+        if sens.get("springs"):
+            lines += ["", shot_verdict(sc["ladder"], key, "The springs' time ladder",
+                                       sens["springs"])]
         if name in LADDER_NOTES:
             lines += ["", LADDER_NOTES[name]]
         if sc["xpbd_ladder"]:
             lines += [""] + ladder_table(sc["xpbd_ladder"], key, "substeps", "xpbd")
             lines += ["", ladder_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder", tol)]
+            if sens.get("xpbd"):
+                lines += ["", shot_verdict(sc["xpbd_ladder"], key, "XPBD's time ladder",
+                                           sens["xpbd"])]
+        lines += sensitivity_lines(sc)
         if sc["mesh_ladder"]:
             lines += ["", f"Mesh ladder at {mref.substeps} x {mref.iterations}, each against "
                       f"the {mref.net_spacing:g} m mesh:", ""]
@@ -682,6 +891,30 @@ def play_check_lines(results: dict) -> list[str]:
             "one setting's pass is one sample of it. Result: " + pick + ".", ""] + P.table(rows)
 
 
+def sensitivity_lines(sc: dict) -> list[str]:
+    """The shot's measured sensitivity, rung by rung: each quantity's spread and mean over the
+    moved aims (and, over two or more rungs, how much the ensemble mean still changes)."""
+    sens = sc.get("sensitivity", {})
+    if not any(sens.get(solver) for solver in SOLVERS):
+        return []
+    lines = ["", "The impact's sensitivity, measured (the aim moved on the goal plane; each "
+             "row's runs are the rung's own and the moved ones):", "",
+             "| solver | substeps | runs | aim moved (mm) | ball depth spread (m) | "
+             "ball depth std (m) | ball depth ensemble mean (m) | mean vs next rung (m) | "
+             "bulge spread (m) | bulge ensemble mean (m) |", "|" + "---|" * 10]
+    for solver in SOLVERS:
+        rows = sens.get(solver, [])
+        for k, r in enumerate(rows):
+            nxt = (fmt(abs(rows[k + 1]["ball_depth_mean_m"] - r["ball_depth_mean_m"]))
+                   if k + 1 < len(rows) else "(top)")
+            lines.append(
+                f"| {solver} | {r['substeps']} | {r['samples']} | {r['aim_offset_m'] * 1e3:g} | "
+                f"{fmt(r['ball_depth_floor_m'])} | {fmt(r['ball_depth_std_m'])} | "
+                f"{fmt(r['ball_depth_mean_m'], 4)} | {nxt} | {fmt(r['net_bulge_floor_m'])} | "
+                f"{fmt(r['net_bulge_mean_m'], 4)} |")
+    return lines
+
+
 def partial_note(results: dict, sweep: Sweep) -> str:
     """What a partial run (--only, --ladders) left out, for the report's first line."""
     left = [n for n in S.SCENARIOS if n not in results["scenarios"]]
@@ -698,17 +931,23 @@ def agreement_lines(results: dict) -> list[str]:
     lines = ["", "## Do XPBD and the springs converge to the same net?", "",
              "Each solver's finest rung (iterations as the references') against the other's, "
              "judged against the mesh error (the 0.12 m mesh against the finest mesh, both "
-             "converged in time): a gap within it means the two solvers agree as well as the "
-             "mesh lets anything be known.", "",
+             "converged in time) and against the impact's sensitivity floor (the larger of the "
+             "two finest rungs' spreads over moved aims, measured above): a gap within the "
+             "mesh error means the two solvers agree as well as the mesh lets anything be "
+             "known, and a gap within the floor that they agree as well as the impact can be "
+             "known (no time step resolves a shot below it).", "",
              "| scenario | quantity | springs (m) | xpbd (m) | gap (m) | mesh error (m) | "
-             "xpbd's last step (m) | within the mesh error |", "|---|---|---|---|---|---|---|---|"]
+             "xpbd's last step (m) | within the mesh error | sensitivity floor (m) | "
+             "within the floor |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         for q, title in (("ball_depth", "ball depth"), ("net_bulge", "net bulge")):
             lines.append(
                 f"| {r['scenario']} | {title} ({r['springs_substeps']} / {r['xpbd_substeps']} "
                 f"substeps) | {fmt(r[f'{q}_springs_m'], 4)} | {fmt(r[f'{q}_xpbd_m'], 4)} | "
                 f"{fmt(r[f'{q}_gap_m'])} | {fmt(r[f'{q}_mesh_error_m'])} | "
-                f"{fmt(r[f'{q}_xpbd_last_step_m'])} | {fmt(r[f'{q}_within_mesh_error'])} |")
+                f"{fmt(r[f'{q}_xpbd_last_step_m'])} | {fmt(r[f'{q}_within_mesh_error'])} | "
+                f"{fmt(r.get(f'{q}_floor_m', math.nan))} | "
+                f"{fmt(r.get(f'{q}_within_floor', math.nan))} |")
     return lines
 
 
@@ -970,6 +1209,14 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--ladders", action="store_true",
                         help="the reference ladders alone, no knob sweep or presets (a partial "
                              "report, written to out/accuracy_only/ unless --out says otherwise)")
+    parser.add_argument("--sensitivity", action="store_true",
+                        help="only the shots' sensitivity floors: each shot ladder's top rungs "
+                             "run with the aim moved, and the verdicts against the floors "
+                             "(printed, no report written)")
+    parser.add_argument("--rungs", type=int, default=None, metavar="N",
+                        help="with --sensitivity: measure the top N rungs of each shot ladder "
+                             "(default: the sweep's; 3 gives the last two gaps and the "
+                             "ensemble mean's)")
     parser.add_argument("--play-checks", action="store_true",
                         help="only the presets' play checks on the match's net (printed, "
                              "no report written)")
@@ -990,6 +1237,20 @@ def main(argv: list[str]) -> int:
     partial = bool(args.only) or args.ladders
     if args.only:
         sweep = replace(sweep, scenarios=tuple(n for n in sweep.scenarios if n in args.only))
+    if args.sensitivity:
+        if args.rungs is not None:
+            if args.rungs < 1:
+                print(f"--rungs {args.rungs}: must be at least 1", file=sys.stderr)
+                return 2
+            sweep = replace(sweep, sensitivity_rungs=args.rungs)
+        started = time.perf_counter()
+        results = run_sensitivity(sweep, lambda text: print(
+            f"  [{time.perf_counter() - started:5.1f} s] {text}", file=sys.stderr, flush=True))
+        if args.json:
+            print(json.dumps(clean(results), default=str))
+        else:
+            print("\n".join(sensitivity_report(results)))
+        return 0
     default = "out/accuracy_quick" if args.quick else "docs"
     out = args.out or (ROOT / ("out/accuracy_only" if partial else default))
     started = time.perf_counter()

@@ -14,7 +14,7 @@ from __future__ import annotations
 import hashlib
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -84,6 +84,9 @@ class Run:
     rest: np.ndarray | None = None  # (N, 3) the cloth's rest shape (for mesh matching)
     samples: list[np.ndarray] = field(default_factory=list)  # displacements every 0.1 s
     ball_position: np.ndarray | None = None
+    # (x, y) where the ball's centre first crossed the goal plane z = 0 (as the world tracks
+    # it: its first position past the plane), None before it does
+    crossing: tuple[float, float] | None = None
     ball_speed: float = 0.0
     ball_depth: float = math.nan  # m: how far behind the goal line the ball went (-min z)
     net_bulge: float = math.nan  # m: largest net node displacement from rest over the run
@@ -153,8 +156,16 @@ def start_shapes(scenario: Scenario, preset: PhysicsPreset) -> list[np.ndarray]:
     return _START[key]
 
 
-def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
-    """Play scenario `name` at `preset` for `seconds` (default: the scenario's length)."""
+def aimed(shot: Shot, aim_shift: tuple[float, float]) -> Shot:
+    """The same kick aimed `aim_shift` (dx, dy in m) away on the goal plane."""
+    return replace(shot, aim_x=shot.aim_x + aim_shift[0], aim_y=shot.aim_y + aim_shift[1])
+
+
+def run(name: str, preset: PhysicsPreset, seconds: float | None = None,
+        aim_shift: tuple[float, float] = (0.0, 0.0)) -> Run:
+    """Play scenario `name` at `preset` for `seconds` (default: the scenario's length), its
+    shot's aim moved by `aim_shift` (m on the goal plane: the impact's sensitivity, see
+    game.bench.accuracy.sensitivity)."""
     scenario = SCENARIOS[name]
     seconds = scenario.seconds if seconds is None else seconds
     if name == "spring":
@@ -168,7 +179,7 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
     cloth = world.net if world.net is not None else world.flags[0]
     rest = cloth.rest_positions.copy()
     if scenario.shot is not None:
-        world.kick(scenario.shot)
+        world.kick(aimed(scenario.shot, aim_shift))
     frames = round(seconds / FRAME_DT)
     out = Run(name, 0.0, frames, 0.0, rest=rest)
     spent = 0.0
@@ -200,6 +211,7 @@ def run(name: str, preset: PhysicsPreset, seconds: float | None = None) -> Run:
             out.bound_rounds = rounds / substeps
     if scenario.shot is not None:
         out.ball_position = world.ball_position
+        out.crossing = world.crossing
         out.ball_speed = float(np.linalg.norm(world.ball_velocity))
         out.ball_depth = -deepest
     out.fingerprint = hashlib.sha256(b"".join(

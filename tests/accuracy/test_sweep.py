@@ -195,12 +195,24 @@ def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net
 def test_a_shot_sweep_climbs_its_ladders_reports_settings_as_run_and_compares_the_solvers():
     sweep = A.Sweep(substeps=(2, 4), iterations=(1,), spacings=(0.12,), ladder=(6, 12),
                     reference_iterations=2, mesh_ladder=(0.12,), mesh_reference_substeps=6,
-                    xpbd_ladder=(6, 12), repeats=2, quick=True, scenarios=("back_net_30",))
+                    xpbd_ladder=(6, 12), repeats=2, quick=True, scenarios=("back_net_30",),
+                    aim_samples=2)
     results = A.run_sweep(sweep, include_presets=False)
     sc = results["scenarios"]["back_net_30"]
     assert [r["substeps"] for r in sc["ladder"]] == [6, 12]
     assert sc["ladder"][-1]["error"]["ball_depth_error_m"] == 0.0  # the top rung is the reference
-    assert sc["reference_uncertainty"] == sc["ladder"][0]["step"]["ball_depth_error_m"] > 0.0
+    gap = sc["ladder"][0]["step"]["ball_depth_error_m"]
+    assert sc["reference_last_gap"] == gap > 0.0
+    # each shot ladder's top rung, run as given and with the aim moved twice
+    for solver in A.SOLVERS:
+        (floor,) = sc["sensitivity"][solver]
+        assert floor["substeps"] == 12 and floor["samples"] == 3
+        top = sc["ladder" if solver == "springs" else "xpbd_ladder"][-1]
+        assert floor["ball_depth_values_m"][0] == top["ball_depth_m"]
+        assert floor["ball_depth_floor_m"] == (max(floor["ball_depth_values_m"])
+                                               - min(floor["ball_depth_values_m"]))
+    assert sc["reference_floor"] == sc["sensitivity"]["springs"][0]["ball_depth_floor_m"]
+    assert sc["reference_uncertainty"] == max(gap, sc["reference_floor"])
     springs = {p["value"]: p for p in sc["points"]
                if p["solver"] == "springs" and p["knob"] == "substeps"}
     # 2 and 4 substeps ask for different things and run the same: the report says what ran
@@ -213,6 +225,11 @@ def test_a_shot_sweep_climbs_its_ladders_reports_settings_as_run_and_compares_th
     assert row["ball_depth_springs_m"] == sc["ladder"][-1]["ball_depth_m"]
     assert row["ball_depth_xpbd_m"] == sc["xpbd_ladder"][-1]["ball_depth_m"]
     assert row["ball_depth_gap_m"] == abs(row["ball_depth_springs_m"] - row["ball_depth_xpbd_m"])
+    assert row["ball_depth_floor_m"] == max(sc["sensitivity"][s][0]["ball_depth_floor_m"]
+                                            for s in A.SOLVERS)
     text = A.markdown(results, sweep, 1.0, "")
     assert "## Do XPBD and the springs converge to the same net?" in text
+    assert "The impact's sensitivity, measured" in text
+    assert text.count("against the impact's sensitivity: the floor is") == 2
+    assert "| within the floor |" in text
     assert "| springs substeps |" in text and "| xpbd substeps |" in text
