@@ -641,6 +641,9 @@ def shot_verdict(rows: list[dict], key: str, what: str, floor_rows: list[dict]) 
                 "both within it: the time step changes the depth no more than a 0.1 mm move "
                 "of the aim does, so the top rung is converged as far as the impact can be "
                 f"known, to about {fmt(max(floor, last[-1]))} m).")
+    if len(last) < 2:
+        return (f"{head} Settles within the floor: **no** (one gap, {gaps} m, is not two: the "
+                "rule asks for the last two).")
     return (f"{head} Settles within the floor: **no** (the last two gaps are {gaps} m): the "
             "time step still changes the depth by more than the impact's own sensitivity.")
 
@@ -1069,6 +1072,19 @@ def plot_reference(results: dict, path: Path) -> str:
             if rows_:
                 ax.plot([r["substeps"] for r in rows_], [r[q] for r in rows_], style, ms=4,
                         label=label)
+        for solver, colour in (("springs", "0.2"), ("xpbd", "0.55")):
+            rows_ = sc.get("sensitivity", {}).get(solver, [])
+            if rows_:  # the spread over moved aims: what no time step resolves
+                q_ = q.removesuffix("_m")
+                lows = [min(r[f"{q_}_values_m"]) for r in rows_]
+                highs = [max(r[f"{q_}_values_m"]) for r in rows_]
+                means = [r[f"{q_}_mean_m"] for r in rows_]
+                ax.errorbar([r["substeps"] for r in rows_], means,
+                            yerr=[[m - lo for m, lo in zip(means, lows, strict=True)],
+                                  [hi - m for m, hi in zip(means, highs, strict=True)]],
+                            fmt="_", ms=10, color=colour, capsize=4,
+                            label=f"{solver}: mean and spread over the aim moved "
+                                  f"{rows_[0]['aim_offset_m'] * 1e3:g} mm")
         for r in sc["mesh_ladder"][1:]:
             ax.plot(r["substeps_mean"], r[q], "^", ms=7,
                     label=f"springs, {r['spacing']:g} m mesh")
@@ -1089,6 +1105,10 @@ def plot_reference(results: dict, path: Path) -> str:
                        label=f"{name}: vs next rung")
         ax.plot(xs, [max(r["error"][key], 1e-9) for r in ladder], ":",
                 color=line[0].get_color(), label=f"{name}: vs top rung")
+        floor = floor_of(sc, "springs", key)
+        if math.isfinite(floor) and floor > 0:  # a shot's gaps under it measure the impact
+            ax.axhline(floor, color=line[0].get_color(), ls="--", lw=0.8,
+                       label=f"{name}: sensitivity floor at the top rung")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("springs substeps per frame (0.12 m mesh)")

@@ -96,6 +96,8 @@ def test_a_shot_ladder_settles_within_its_floor_and_not_when_a_last_gap_exceeds_
     assert "**yes**" in verdict and "0.025 m" in verdict and "4 runs at 256 substeps" in verdict
     verdict = A.shot_verdict(xpbd, key, "L", [_floor_row([1.977, 1.970])])
     assert "**no**" in verdict and "0.0155, 0.0149 m" in verdict
+    verdict = A.shot_verdict(_rows([0.001]), key, "L", [floor])  # within, but only one gap
+    assert "**no**" in verdict and "one gap" in verdict
 
 
 def test_the_plotted_uncertainty_of_a_shot_is_the_larger_of_its_last_gap_and_its_floor():
