@@ -512,13 +512,18 @@ LADDER_NOTES = {
         "ill-conditioned in where the ball arrives: moving the aim by 0.1 mm (the paths stay "
         "0.1 mm apart up to the impact) changed the corner shot's depth from 1.645 to 1.611 m "
         "at 128 substeps and from 1.622 to 1.603 m at 256, and the back-net shot's from 2.001 "
-        "to 1.963 m at 128 (1 mm: 1.628 and 1.962 m; -1 mm: 1.646 and 1.997 m). The ball meets "
+        "to 1.963 m at 128 (1 mm: 1.628 and 1.962 m; -1 mm: 1.646 and 1.997 m), on the contact "
+        "of that time (this report measures it again on the current one, beside each shot's "
+        "ladders). The ball meets "
         "a lattice of point masses 0.12 m apart under a hard contact and a hard strain limit, "
         "and which masses it meets in which round decides the outcome at that level; the "
         "rungs' paths are 0.2-0.5 mm apart just before the impact (falling at first order), "
-        "and the impact turns that into 1-4 cm. So a shot's depth is known to about 2-4 cm at "
-        "any time step, and a ladder gap below that (the back-net shot's last, too) measures "
-        "the impact's sensitivity more than the time step. Second, one term of the contact is "
+        "and the impact turns that into 1-4 cm. So a shot's depth is known only to a floor of "
+        "its own at any time step, and a ladder gap below that measures the impact's "
+        "sensitivity more than the time step: this report measures that floor at each shot "
+        "ladder's top rung (the aim moved: the verdicts and the table beside each shot's "
+        "ladders) and judges the shot ladders against it. "
+        "Second, one term of the contact is "
         "not consistent in the time step: the contact puts each mass it finds inside the ball "
         "at r + delta (delta 4 mm, the seed's gap) in every round of a substep; near a taut "
         "net the next Provot pass pulls the mass back by about that much and, with its "
@@ -545,10 +550,20 @@ LADDER_NOTES = {
         "at the substeps', the 64, 128 and 256 rungs still parted by 7-12 mm two frames after "
         "the corner impact (12 and 9 mm as they are)."),
     "back_net_30": (
-        "The back-net shot's deepest point is its first impact (frame 29 at 64-256 substeps), "
-        "but that impact is as sensitive to where the ball arrives as the corner's: see "
-        "top_corner_40 below (0.1 mm of aim moved its depth by 3.8 cm at 128 substeps), so its "
-        "last gap is known to be small only to about that."),
+        "The back-net shot's deepest point is its first impact (frame 29 at 64-256 substeps). "
+        "Its gaps are judged against its own sensitivity floor, measured at each ladder's top "
+        "rung (above and below), and the floor tells the two causes of a stalled ladder apart "
+        "(top_corner_40 below explains both). Measured in issue 15 with `python -m game.bench "
+        "accuracy --sensitivity --rungs 3` (4 runs a rung, the aim moved 0.1 mm): the springs' "
+        "impact is well-conditioned at the top of their ladder (depth spread 0.0137, 0.0008, "
+        "0.0016 m at 64, 128, 256 substeps; 0.0026 m over 7 runs at 256), so their 9-10 mm "
+        "gaps are the time step's, not the impact's: the depth falls by about 1 cm a doubling "
+        "(ensemble means 2.001, 1.997, 1.987 m), which fits the contact's gap term, not "
+        "consistent in the time step (top_corner_40 below), rather than the impact. XPBD's "
+        "impact is ill-conditioned (spread "
+        "0.021, 0.012, 0.015 m at 32, 64, 128; 0.015 m over 7 runs at 128), its gaps sit at "
+        "its floor, and its ensemble means (1.982, 1.989, 1.985 m) change by 7 and 4 mm, "
+        "falling and within the floor."),
     "flag_gust": (
         "What the flag's ladder measures: the node-by-node path over the flag's first second "
         "(scenarios.Scenario.predictable), not over the whole run. A flag's flutter in a gust is "
@@ -636,6 +651,11 @@ def shot_verdict(rows: list[dict], key: str, what: str, floor_rows: list[dict]) 
     gaps = ", ".join(fmt(g) for g in last)
     head = (f"{what} against the impact's sensitivity: the floor is "
             f"{floor_text(floor_rows[-1], q)}.")
+    std = floor_rows[-1][f"{q}_std_m"]
+    if math.isfinite(std) and std > 0:  # how the gaps read as noise, beside the rule
+        head += (" In standard deviations of the difference of two such runs (std x sqrt 2) "
+                 "the last gaps are " + ", ".join(f"{g / (std * math.sqrt(2.0)):.1f}"
+                                                  for g in last) + ".")
     if settles_within(rows, key, floor):
         return (f"{head} Settles within the floor: **yes** (the last two gaps, {gaps} m, are "
                 "both within it: the time step changes the depth no more than a 0.1 mm move "
@@ -644,8 +664,11 @@ def shot_verdict(rows: list[dict], key: str, what: str, floor_rows: list[dict]) 
     if len(last) < 2:
         return (f"{head} Settles within the floor: **no** (one gap, {gaps} m, is not two: the "
                 "rule asks for the last two).")
-    return (f"{head} Settles within the floor: **no** (the last two gaps are {gaps} m): the "
-            "time step still changes the depth by more than the impact's own sensitivity.")
+    over = max(last) - floor
+    return (f"{head} Settles within the floor: **no** (the last two gaps are {gaps} m; the "
+            f"larger is over the floor by {fmt(over)} m, {over / floor:.0%} of it): the time "
+            f"step still changes the depth by more than the {floor_rows[-1]['samples']} runs' "
+            "spread.")
 
 
 def ladder_verdict(rows: list[dict], key: str, what: str, tolerance: float = 0.0) -> str:
