@@ -10,7 +10,10 @@ Per scenario (game.bench.scenarios) it first climbs a ladder of references, the 
 on the game's 0.12 m mesh at more and more substeps, and shows that it settles (the top rung is
 the time reference; the gap to the rung below is its own uncertainty); for the net shot it also
 climbs XPBD's ladder (the two solvers' limits) and a ladder of finer meshes (the mesh
-reference). Then it sweeps the knobs that trade accuracy for time (substeps per frame,
+reference). A shot's depth is ill-conditioned in where the ball arrives, so each shot ladder's
+top rung is run again with the aim moved a fraction of a millimetre (`sensitivity`): the spread
+is the floor no time step resolves, and the shot ladders are judged against it
+(`settles_within`). Then it sweeps the knobs that trade accuracy for time (substeps per frame,
 constraint/collision iterations, net mesh spacing) one at a time around a base setting, under
 both cloth solvers, each setting timed `repeats` times (median and spread). Substeps and
 iterations are measured against the time reference and the mesh against the mesh reference:
@@ -522,7 +525,12 @@ LADDER_NOTES = {
         "its own at any time step, and a ladder gap below that measures the impact's "
         "sensitivity more than the time step: this report measures that floor at each shot "
         "ladder's top rung (the aim moved: the verdicts and the table beside each shot's "
-        "ladders) and judges the shot ladders against it. "
+        "ladders) and judges the shot ladders against it. Measured in issue 15 with `python "
+        "-m game.bench accuracy --sensitivity --rungs 3` (4 runs a rung, the aim moved 0.1 mm) "
+        "on the current contact, the corner's depth spreads 0.0055, 0.0201 and 0.0277 m at 64, "
+        "128 and 256 substeps (0.0293 m over 7 runs at 256), growing with the substeps, and "
+        "its ensemble means fall 1.621, 1.614, 1.599 m: the ensemble does not settle either, "
+        "so the second cause, below, shows as a drift under the first's scatter. "
         "Second, one term of the contact is "
         "not consistent in the time step: the contact puts each mass it finds inside the ball "
         "at r + delta (delta 4 mm, the seed's gap) in every round of a substep; near a taut "
