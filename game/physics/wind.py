@@ -38,7 +38,7 @@ def flag_air(wind: np.ndarray, gusted: np.ndarray, phase: np.ndarray, t: float) 
     # plain floats, in the order numpy's elementwise ops take them (the same bits, a tenth of
     # the time: this runs every frame)
     if horizontal > 0.0:
-        s0, s1, s2 = -w2 / horizontal, 0.0 / horizontal, w0 / horizontal
+        s0, s1, s2 = -w2 / horizontal, 0.0, w0 / horizontal
     else:
         s0, s1, s2 = 1.0, 0.0, 0.0
     waves = [math.sin(2 * math.pi * f * t + phase[i]) for i, f in enumerate(TURBULENCE_HZ)]
@@ -46,5 +46,5 @@ def flag_air(wind: np.ndarray, gusted: np.ndarray, phase: np.ndarray, t: float) 
     up = (waves[1] + waves[3]) / math.sqrt(2.0)
     share = CROSS_TURBULENCE * speed / math.sqrt(2.0)
     g0, g1, g2 = (float(v) for v in gusted)
-    return np.array([g0 + share * (across * s0 + up * 0.0), g1 + share * (across * s1 + up * 1.0),
+    return np.array([g0 + share * (across * s0 + up * 0.0), g1 + share * (across * s1 + up),
                      g2 + share * (across * s2 + up * 0.0)])
