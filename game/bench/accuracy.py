@@ -256,7 +256,7 @@ def run_sweep(sweep: Sweep, progress=None, include_presets: bool = True,
         key = scenario.error_key
         entry: dict = dict(title=scenario.title, seconds=seconds, error_key=key,
                            ladder=[], xpbd_ladder=[], mesh_ladder=[],
-                        sensitivity={"springs": [], "xpbd": []})
+                           sensitivity={"springs": [], "xpbd": []})
         if name == "spring":  # the exact solution is the reference
             ref_run = mesh_ref_run = S.run(name, reference_preset(sweep), seconds)
             entry["reference_uncertainty"] = 0.0
@@ -665,10 +665,11 @@ def shot_verdict(rows: list[dict], key: str, what: str, floor_rows: list[dict]) 
                  "the last gaps are " + ", ".join(f"{g / (std * math.sqrt(2.0)):.1f}"
                                                   for g in last) + ".")
     if settles_within(rows, key, floor):
+        moved = floor_rows[-1]["aim_offset_m"] * 1e3
         return (f"{head} Settles within the floor: **yes** (the last two gaps, {gaps} m, are "
-                "both within it: the time step changes the depth no more than a 0.1 mm move "
-                "of the aim does, so the top rung is converged as far as the impact can be "
-                f"known, to about {fmt(max(floor, last[-1]))} m).")
+                f"both within it: the time step changes the depth no more than a {moved:g} mm "
+                "move of the aim does, so the top rung is converged as far as the impact can "
+                f"be known, to about {fmt(max(floor, last[-1]))} m).")
     if len(last) < 2:
         return (f"{head} Settles within the floor: **no** (one gap, {gaps} m, is not two: the "
                 "rule asks for the last two).")
