@@ -1668,13 +1668,22 @@ def net_ball_reaction_within(pos, vel, mass, inv_mass, w_net, ball, prm, dt, lo,
             continue
         if not free:
             vn -= max(0.0, (ux * nx + uy * ny + uz * nz) / held)
+            stopped = 0.0
             if vn > 0.0:
+                stopped = vn
                 ball[B_VEL] -= vn * nx
                 ball[B_VEL + 1] -= vn * ny
                 ball[B_VEL + 2] -= vn * nz
             vn = ball[B_VEL] * nx + ball[B_VEL + 1] * ny + ball[B_VEL + 2] * nz
-            # friction of the twine: the sliding part of the velocity shrinks (never grows)
+            # friction of the twine: the sliding part of the velocity shrinks (never grows):
+            # Coulomb's mu x the normal speed the stop took, at least the share P_NET_FRICTION
+            tx = ball[B_VEL] - vn * nx
+            ty = ball[B_VEL + 1] - vn * ny
+            tz = ball[B_VEL + 2] - vn * nz
+            vt = math.sqrt(tx * tx + ty * ty + tz * tz)
             keep = 1.0 - prm[P_NET_FRICTION]
+            if vt > 1e-12:
+                keep = min(keep, max(0.0, 1.0 - prm[P_NET_MU] * stopped / vt))
             for c in range(3):
                 normal = vn * (nx, ny, nz)[c]
                 ball[B_VEL + c] = normal + keep * (ball[B_VEL + c] - normal)
