@@ -1415,8 +1415,11 @@ def contact_impulse(bx, by, bz, vx, vy, vz, nx, ny, nz, w, w_ball, mu):
     return bx, by, bz, vx, vy, vz, lost
 
 
+CONTACT_SKIN = 16.0
+
+
 @njit(cache=True)
-def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
+def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, inv_dt, stats):
     """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
     ball, along the normal n from the ball's centre to the mass,
 
@@ -1434,7 +1437,7 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, stats):
     Only masses with index in [lo, hi) are looked at. Returns how many masses were inside.
     """
     r = prm[P_RADIUS]
-    gap = r + prm[P_DELTA]
+    gap = r + min(prm[P_DELTA], CONTACT_SKIN * prm[P_GRAVITY] / (inv_dt * inv_dt))
     w_ball = 1.0 / prm[P_MASS]
     r2 = r * r
     pushed = 0
@@ -1857,7 +1860,7 @@ def spring_rounds(pos, vel, inv_mass, mass, springs, spring_runs, stiffness, res
     for _it in range(int(prm[P_ITERATIONS])):
         pushed = 0
         if near:
-            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, stats)
+            pushed = net_ball_collide(pos, vel, inv_mass, mass, ball, prm, 0, n, inv_dt, stats)
             if pushed > 0:
                 touching = True
             if ledger:
