@@ -1415,6 +1415,10 @@ def contact_impulse(bx, by, bz, vx, vy, vz, nx, ny, nz, w, w_ball, mu):
     return bx, by, bz, vx, vy, vz, lost
 
 
+# the springs' contact skin in g dt^2 (net_ball_collide): the seed's gap delta, bounded so
+# that it vanishes with the time step (a ball resting on the net sinks g dt^2 a substep, so
+# the skin keeps it clear of the masses the constraint pulls back; 4 left the roof's ball
+# rocking at 0.3 m/s, fa4a1fc)
 CONTACT_SKIN = 16.0
 
 
@@ -1423,8 +1427,14 @@ def net_ball_collide(pos, vel, inv_mass, mass, ball, prm, lo, hi, inv_dt, stats)
     """Ball-net contact that exchanges momentum (issue 15): for each free net mass inside the
     ball, along the normal n from the ball's centre to the mass,
 
-        overlap  p = r + delta - d, split by inverse mass: the mass moves w / (w + W) p along n,
-                 the ball W / (w + W) p against it (W = 1 / M; positions only, no momentum);
+        overlap  p = r + s - d, split by inverse mass: the mass moves w / (w + W) p along n,
+                 the ball W / (w + W) p against it (W = 1 / M; positions only, no momentum),
+                 s = min(delta, CONTACT_SKIN g dt^2) (dt = 1 / inv_dt, the substep): the
+                 seed's fixed gap delta was a push the next Provot pass turned into speed
+                 toward the ball, m (depth + delta) / dt a round, which the next impulse
+                 handed to the ball; it grew as the step shrank and threw a ball that finer
+                 steps resolved back out of the goal (80 x 2: 12 of 25 play shots kept);
+                 bounded so, it vanishes like dt (docs/PHYSICS.md, "The net keeps the ball");
         impulse  j = max(0, (v_ball - v_i) . n) / (w + W): v_i += w j n, v_ball -= W j n,
 
     a perfectly inelastic normal impulse, then Coulomb friction: a tangential impulse
@@ -1503,7 +1513,10 @@ def net_ball_reaction_within(pos, vel, mass, inv_mass, w_net, ball, prm, dt, lo,
     most the ball's own motion into them this substep (positions only: no momentum).
     Then an impulse along n takes the ball's normal speed relative to what holds those masses,
     and a share P_NET_FRICTION of its sliding speed (friction of the twine): a taut net stops
-    the ball like a wall with no bounce, never speeding it up. Who takes that momentum
+    the ball like a wall with no bounce, never speeding it up. Where that wall stop takes
+    normal speed u, its friction is Coulomb's, as in contact_impulse: the sliding speed drops
+    by up to P_NET_MU u (at least by the share); with the share alone a 45 m/s ball kept
+    12 m/s along the rear corner's netting and came back out of the goal. Who takes that momentum
     (issue 15: nothing is taken that nobody receives):
       * a net tied to the frame (w_net = 0, free_net_inverse_mass) that is taut to it where it
         holds the ball: a held mass is tied (a pin: post, bar, peg), or one is at TAUT of a

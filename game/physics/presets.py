@@ -56,8 +56,9 @@ class PhysicsPreset:
     # ball slid down and rolled out over the line)
     net_damping: float = 3.0
     net_wind: float = 0.3  # C_vi per unit area (N s/m^3); twine: mostly holes
-    # the seed's delta: the springs put masses at r + delta (XPBD at r: docs/PHYSICS.md, "XPBD
-    # and the taut rule")
+    # the seed's delta: the springs put masses at r + min(delta, 16 g dt^2) (the skin vanishes
+    # with the step: kernels.net_ball_collide; XPBD at r: docs/PHYSICS.md, "XPBD and the taut
+    # rule")
     net_contact_gap: float = 0.004
     # Coulomb coefficient of the ball on the twine in the momentum-exchanging contact (issue 15):
     # chosen, not measured (rubber/PU on polyethylene cord is usually quoted at 0.3-0.6)

@@ -52,7 +52,7 @@ AHEAD = (
     ("kernels", "hold_bound", "F2 F2 F1 I2 I2 F1 F1 i I1 I1 F1 f b f F1 F1 b i F2"),
     ("kernels", "net_ball_reaction_within", "F2 F2 F1 F1 f F1 F1 f L0 i F1 f I1 I1 F1"),
     ("kernels", "ball_keeper", "F1 F1 F2 F2 f B1 f F1 F2 F1"),
-    ("kernels", "net_ball_collide", "F2 F2 F1 F1 F1 F1 L0 i F1"),
+    ("kernels", "net_ball_collide", "F2 F2 F1 F1 F1 F1 L0 i f F1"),
     ("kernels", "ball_posts", "F1 F1 F2 f F1 F2 F1"),
     ("kernels", "ball_ground", "F1 F1 f f F2 F1"),
     ("kernels", "ball_flight", "F1 F1 f"),

@@ -182,9 +182,9 @@ def test_without_matplotlib_the_table_is_written_and_the_plot_skipped(tmp_path, 
 
 @pytest.mark.slow
 def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net_is_not():
-    # the springs at 80 substeps drop the corner shot onto the ground behind the back net's
-    # rest plane, the net wrapped behind it: the nearest node's normal there points down
-    held = S.run("top_corner_40", A.setting("substeps", 80, "springs"), 1.0)
+    # the springs at 40 substeps carry the back-net shot behind the back net's rest plane
+    # (z -1.64 after 1 s, measured), the net wrapped round it
+    held = S.run("back_net_30", A.setting("substeps", 40, "springs"), 1.0)
     assert held.ball_position[2] < -A.BASE.net_depth  # deeper than the rest shape's back
     assert not held.tunnelled
     through = S.run("top_corner_40", A.setting("mesh", 0.24, "springs"), 1.0)

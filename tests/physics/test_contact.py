@@ -41,6 +41,7 @@ def contact_params() -> np.ndarray:
     prm[K.P_DELTA] = 0.004
     prm[K.P_MASS] = BALL_MASS
     prm[K.P_NET_MU] = 0.5
+    prm[K.P_GRAVITY] = 9.81  # the contact's skin: min(delta, 16 g dt^2), 2.7 mm at dt 1/240 s
     return prm
 
 
@@ -60,7 +61,8 @@ def test_one_contact_pass_keeps_momentum_and_books_the_energy_it_takes():
     stats = np.zeros(K.N_STATS)
     p0 = momentum(ball, mass, vel)
     e0 = kinetic(ball, mass, vel)
-    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n, stats)
+    pushed = K.net_ball_collide(pos, vel, inv_mass, mass, ball, contact_params(), 0, n, 240.0,
+                                stats)
     assert pushed == n
     p1 = momentum(ball, mass, vel)
     e1 = kinetic(ball, mass, vel)

@@ -142,7 +142,11 @@ def test_a_net_mass_exactly_at_the_ball_centre_is_pushed_out_finitely(world):
     assert np.linalg.norm(world.ball_velocity) < 2.0  # no blow-up from a 1/0 force
 
 
-def test_the_kernels_fallback_direction_for_a_mass_at_the_centre():
+@pytest.mark.parametrize("inv_dt, skin", [
+    (60.0, 0.004),  # a long step: the seed's delta
+    (1000.0, 16.0 * 9.81 / 1000.0 ** 2),  # a short one: the skin 16 g dt^2 (0.16 mm)
+])
+def test_the_kernels_fallback_direction_for_a_mass_at_the_centre(inv_dt, skin):
     pos = np.array([[0.0, 1.0, 0.0]])
     vel = np.zeros((1, 3))
     ball = np.zeros(K.N_BALL)
@@ -152,11 +156,13 @@ def test_the_kernels_fallback_direction_for_a_mass_at_the_centre():
     prm[K.P_RADIUS] = BALL_RADIUS
     prm[K.P_DELTA] = 0.004
     prm[K.P_MASS] = 0.43
+    prm[K.P_GRAVITY] = 9.81
     pushed = K.net_ball_collide(pos, vel, np.full(1, 500.0), np.full(1, 0.002), ball, prm, 0, 1,
-                                np.zeros(K.N_STATS))
+                                inv_dt, np.zeros(K.N_STATS))
     assert pushed == 1
     share = 500.0 / (500.0 + 1.0 / 0.43)  # the mass's share of the overlap, by inverse mass
-    assert pos[0] == pytest.approx([0.0, 1.0, -share * (BALL_RADIUS + 0.004)])  # along the motion
+    # along the motion, to r + the skin: min(delta, CONTACT_SKIN g dt^2)
+    assert pos[0] == pytest.approx([0.0, 1.0, -share * (BALL_RADIUS + skin)], rel=1e-12)
     # the inelastic impulse: both end at the common speed, momentum kept
     common = 0.43 * -5.0 / (0.43 + 0.002)
     assert vel[0, 2] == pytest.approx(common)

@@ -36,7 +36,10 @@ def test_a_top_corner_shot_reports_a_goal_that_stayed_in(capsys):
     assert result["net_bulge"] > 0.05 and result["ball_depth"] > 0.2
     # where the ball's energy went (issue 15): the parts add up to its kinetic loss
     energy = result["energy"]
-    assert energy["ball_kinetic_lost"] > 50.0
+    # (to the net's peak, 2 frames after the first touch: about 20 J of the ball's 344 J since
+    # the contact's skin shrinks with the step, 200 J before, when the seed's 4 mm gap's push
+    # and the wall stop took it at once)
+    assert energy["ball_kinetic_lost"] > 10.0
     parts = (energy["net_kinetic_elastic_peak"] + energy["gravitational_gained"]
              + energy["dissipated_damping"] + energy["dissipated_constraint"]
              + energy["dissipated_contact"] + energy["other"])
