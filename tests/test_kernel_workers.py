@@ -169,13 +169,14 @@ def test_the_game_loads_a_part_once_its_worker_says_ready_while_it_works_on():
 
 
 def test_a_springs_start_counts_no_xpbd_kernel_in_its_progress():
-    from game.physics import driver, xpbd  # noqa: F401  (every kernel known)
+    from game.physics import driver, kernels, xpbd  # noqa: F401  (every kernel known)
 
-    assert kernel_workers.untyped_modules("medium") == ("game.physics.xpbd",)
+    untyped = kernel_workers.untyped_modules("medium")
+    assert untyped[0] == "game.physics.xpbd"
     own = [v for v in vars(xpbd).values() if hasattr(v, "py_func")
            and v.py_func.__module__ == xpbd.__name__
            and v.targetoptions.get("inline") != "always"]
     everything = loading.kernel_progress()[1]
-    assert len(own) > 0
-    assert loading.kernel_progress(kernel_workers.untyped_modules("medium"))[1] == everything \
-        - len(own)
+    assert len(own) > 0 and len(kernels.NOT_IN_A_GAME) > 0
+    assert loading.kernel_progress(untyped)[1] == everything - len(own) \
+        - len(kernels.NOT_IN_A_GAME)  # each named one is a kernel, and counted out once

@@ -143,6 +143,10 @@ RUN_CHUNK = 256  # items per vectorised batch of a run: the batch's scratch stay
 RUNS = 0  # springs run by run (cloth_forces_integrate, provot_pass): no grid layout
 ONE_PATCH = 1  # one grid patch (a flag, the bench cloth): grid_forces_integrate, grid_provot_pass
 PATCHES = 2  # several grid patches (the net): grid_forces_integrate, patch_provot_pass
+# the kernels here a springs game never compiles (its frames' kinds and driver.NO_LEDGER prune
+# them; tests/physics/test_compiled_paths.py checks): a cold start's progress counts without them
+NOT_IN_A_GAME = ("runs_frame", "patches_frame", "cloth_forces_integrate", "provot_pass", "book",
+                 "mechanical_energy")
 
 
 @njit(cache=True, inline="always")

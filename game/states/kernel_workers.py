@@ -161,12 +161,17 @@ def report_compiles(out) -> None:
 
 
 def untyped_modules(preset: str) -> tuple[str, ...]:
-    """The physics modules whose kernels this preset's start never compiles: a springs frame
-    prunes XPBD's branches (game.physics.driver.SPRINGS), so the progress counts to the
-    kernels it does compile."""
+    """The physics modules, and kernels (module.name), this preset's start never compiles, so
+    the progress counts to the kernels it does compile: a springs frame prunes XPBD's
+    branches (game.physics.driver.SPRINGS), and the game's frames the paths and the ledger of
+    kernels.NOT_IN_A_GAME (an XPBD start keeps the springs' paths: its frames' solver is no
+    None, and counts them all)."""
+    from game.physics import kernels
     from game.physics.presets import get_preset
 
-    return ("game.physics.xpbd",) if get_preset(preset).solver == "springs" else ()
+    if get_preset(preset).solver != "springs":
+        return ()
+    return ("game.physics.xpbd", *(f"{kernels.__name__}.{name}" for name in kernels.NOT_IN_A_GAME))
 
 
 def unsettled_nets() -> None:

@@ -45,7 +45,8 @@ log = logging.getLogger(__name__)
 
 def kernel_progress(exclude: tuple[str, ...] = ()) -> tuple[int, int]:
     """(compiled, total) numba kernels of game.physics imported so far, but those of the
-    modules named in `exclude` (a springs match compiles none of game.physics.xpbd's).
+    modules named in `exclude` (a springs match compiles none of game.physics.xpbd's) and the
+    kernels it names as module.name.
 
     A kernel counts once it has a compiled signature (compiled now or loaded from the cache);
     kernels inlined into their callers are never compiled on their own and are not counted.
@@ -63,6 +64,8 @@ def kernel_progress(exclude: tuple[str, ...] = ()) -> tuple[int, int]:
             if value.py_func.__module__ != name:
                 continue  # imported from another module: counted there
             if getattr(value, "targetoptions", {}).get("inline") == "always":
+                continue
+            if f"{name}.{value.py_func.__name__}" in exclude:
                 continue
             total += 1
             compiled += bool(value.signatures)

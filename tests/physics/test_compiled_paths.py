@@ -82,7 +82,7 @@ def _is_the_games(kernel, signature) -> bool:
 def test_the_match_frame_compiles_only_the_nets_patches_path_and_no_ledger():
     called = kernels_called(driver.match_frame, _game_signature(driver.match_frame))
     assert {"grid_forces_integrate", "patch_provot_pass", "net_ball_collide"} <= called
-    assert not called & (RUN_BY_RUN | LEDGER | {"grid_provot_pass"})
+    assert not called & (RUN_BY_RUN | LEDGER | set(K.NOT_IN_A_GAME) | {"grid_provot_pass"})
     assert not {name for name in called if name.startswith("xpbd") or name in (
         "predict", "xpbd_rounds", "settle_length")}
 
@@ -100,14 +100,17 @@ def test_the_flags_frame_compiles_only_the_one_patch_path():
     signature = _game_signature(K.cloth_frame)
     called = kernels_called(K.cloth_frame, signature)
     assert {"grid_forces_integrate", "grid_provot_pass", "vertex_normals"} <= called
-    assert not called & (RUN_BY_RUN | {"patch_provot_pass"})
+    assert not called & (RUN_BY_RUN | set(K.NOT_IN_A_GAME) | {"patch_provot_pass"})
 
 
-def test_the_games_worlds_share_one_signature_of_each_frame_kernel(tmp_path):
-    # a fresh process (the suite's other tests type these kernels their own ways): the
-    # title's backdrop, a match's kick, its replay and the results screen, as the game builds
-    # them; each frame kernel must then have the one signature the workers compile ahead
+def test_a_cold_game_compiles_one_signature_of_each_kernel_its_progress_counts(tmp_path):
+    # a fresh process on an empty cache (slow: every kernel compiles): the title's backdrop,
+    # a match's kick, its replay and the results screen, as the game builds them; each frame
+    # kernel must then have the one signature the workers compile ahead, and the kernels
+    # compiled must be those a cold start's progress counts (kernel_workers.untyped_modules)
     script = textwrap.dedent("""
+        from game.states import kernel_workers, loading
+        watch = loading.compile_watch()
         from game.match.kick import KickSetup
         from game.match.session import default_keeper, make_replay_world, make_world
         from game.physics import driver, kernels as K
@@ -125,12 +128,17 @@ def test_the_games_worlds_share_one_signature_of_each_frame_kernel(tmp_path):
                 world.step()
         print(len(driver.match_frame.signatures), len(K.cloth_frame.signatures),
               len(K.patches_frame.signatures), len(K.runs_frame.signatures))
+        counted = loading.kernel_progress(kernel_workers.untyped_modules("medium"))[1]
+        print(len(watch.signatures), sum(watch.signatures.values()), counted)
     """)
-    env = dict(os.environ, PYTHONPATH=str(ROOT), SDL_AUDIODRIVER="dummy")
+    env = dict(os.environ, PYTHONPATH=str(ROOT), SDL_AUDIODRIVER="dummy",
+               NUMBA_CACHE_DIR=str(tmp_path / "cache"))
     done = subprocess.run([sys.executable, "-c", script], cwd=ROOT, env=env,
-                          capture_output=True, text=True, timeout=900)
+                          capture_output=True, text=True, timeout=1200)
     assert done.returncode == 0, done.stderr[-2000:]
-    assert done.stdout.split() == ["1", "1", "0", "0"]
+    frames, (kernels, signatures, counted) = done.stdout.split()[:4], done.stdout.split()[4:]
+    assert frames == ["1", "1", "0", "0"]
+    assert kernels == signatures == counted  # one signature each, and the bar's total
 
 
 def test_a_net_hangs_in_the_match_frame_as_its_own_frame_kernel_would_bit_for_bit():
