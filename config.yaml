@@ -16,20 +16,18 @@ audio:
 
 # Physics presets (docs/ACCURACY.md: what accuracy costs in time):
 #   low: 4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.91 ms a frame in game.bench
-#     physics at load 1.0, with the net's grid path) and the least accurate: the 30 m/s ball stops
-#     shortest of the reference's depth and the net bulges least (depth and bulge errors:
-#     docs/ACCURACY.md, Presets); it fails the game's play checks
-#   medium: 4 substeps x 8 rounds, 6 x 4 flag cells (1.12 ms a frame in game.bench physics at load
-#     1.0 with the net's grid path, 0.96 ms at load 0.7; the frame's Python cut since takes 0.90x
-#     of that, back to back at load 1.4-1.9: docs/PHYSICS.md): the coarser flags pay for the
-#     rounds; the front's cheaper 4 x 2, and 3, 4, 6 or 16 rounds, fail one of the game's play
-#     checks (docs/ACCURACY.md), stopping the rounds at 0.25% over-stretch the 0.5 m bulge (depth
-#     and bulge errors: docs/ACCURACY.md, Presets)
-#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 is the closest of the three
-#     to the reference in depth and bulge (depth and bulge errors: docs/ACCURACY.md, Presets),
-#     about 4x medium's time (game.bench physics at load 1.0: 4.50 ms a frame with the net's grid
-#     path, 5.77 ms before it at load 0.5); its middle shot's ball rolls back to the line (the
-#     play checks: where a ball ends is not converged, docs/PHYSICS.md, Presets)
+#     physics at load 1.0, with the net's grid path); it fails the game's play checks: its middle
+#     shot bulges the net under 0.5 m (depth and bulge errors: docs/ACCURACY.md, Presets)
+#   medium: 4 substeps x 4 rounds, 6 x 4 flag cells (0.79-0.85 ms a frame in game.bench physics at
+#     load 1.6-2.0; 4 x 8 0.84-0.85 ms back to back): on the front (4 x 8 no longer is) and it
+#     passes every play check; the front's cheaper 4 x 1 and 4 x 2 bulge the net under 0.5 m and 8
+#     x 2 runs twice the substeps every frame, calm or not (depth and bulge errors:
+#     docs/ACCURACY.md, Presets)
+#   high: substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 and 24 x 16 flag cells, the
+#     closest of the three to the references on the corner shot, the net in wind, the flag and the
+#     spring; on the back-net shot the three are about alike (depth and bulge errors:
+#     docs/ACCURACY.md, Presets); about 5x medium's time (game.bench physics at load 1.0: 4.50 ms
+#     a frame with the net's grid path); it passes the play checks
 physics:
   preset: medium               # Physics quality preset; one of low, medium, high
 

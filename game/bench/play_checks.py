@@ -94,7 +94,7 @@ def table(rows: dict[str, dict]) -> list[str]:
     return lines
 
 
-ROUNDS = (2, 3, 4, 6, 16)  # the default's substeps with other rounds (low is 1, medium 8)
+ROUNDS = (2, 3, 4, 6, 8, 16)  # the default's substeps with other rounds (low is 1, medium 4)
 
 
 def settings() -> dict[str, PhysicsPreset]:

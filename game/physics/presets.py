@@ -131,9 +131,10 @@ class PhysicsPreset:
 # through it. Below 4 x 1 nothing is cheaper: the net's stability bound runs 4.4 substeps a
 # frame whatever is asked, and the net is about 80% of a frame. The front is not the whole
 # pick: each preset must pass the game's play checks on the match's net (game.bench.play_checks;
-# the report's table "The presets against the game's play checks"): the cheaper 4 x 2 the front
-# offers, and 3, 4, 6 or 16 rounds, each fail one of them, so the default keeps 8 rounds and
-# pays for them with coarser flags (docs/PHYSICS.md, Presets). Stopping
+# the report's table "The presets against the game's play checks"). With the contact's skin and
+# the wall stop's Coulomb friction (docs/PHYSICS.md, "The net keeps the ball") every setting
+# from 3 rounds up passes them, and 4 x 4 sits on the front where 4 x 8 no longer does (8
+# rounds were the fewest that passed before, when 3, 4, 6 and 16 each failed one). Stopping
 # the rounds at 0.25% over-stretch instead of 0.1% was cheaper still, but XPBD stops its passes
 # by the same number and then bulged the net 0.475 m (under 0.5 m), so the default keeps 0.1%.
 ERRORS_AT = "depth and bulge errors: docs/ACCURACY.md, Presets"
@@ -141,24 +142,22 @@ PRESETS: dict[str, PhysicsPreset] = {
     "low": PhysicsPreset(
         name="low", substeps=4, iterations=1, flag_cells=(6, 4), flag_iterations=2,
         why="4 substeps x 1 round, 6 x 4 flag cells: the cheapest (0.91 ms a frame in "
-            "game.bench physics at load 1.0, with the net's grid path) and the least "
-            "accurate: the 30 m/s ball stops shortest of the reference's depth and the net "
-            f"bulges least ({ERRORS_AT}); it fails the game's play checks"),
+            "game.bench physics at load 1.0, with the net's grid path); it fails the game's "
+            f"play checks: its middle shot bulges the net under 0.5 m ({ERRORS_AT})"),
     "medium": PhysicsPreset(
-        name="medium", iterations=8, flag_cells=(6, 4), flag_iterations=2,
-        why="4 substeps x 8 rounds, 6 x 4 flag cells (1.12 ms a frame in game.bench physics "
-            "at load 1.0 with the net's grid path, 0.96 ms at load 0.7; the frame's Python "
-            "cut since takes 0.90x of that, back to back at load 1.4-1.9: docs/PHYSICS.md): "
-            "the coarser flags pay for the rounds; the front's cheaper 4 x 2, and 3, 4, 6 or "
-            "16 rounds, fail one of the game's play checks (docs/ACCURACY.md), stopping the "
-            f"rounds at 0.25% over-stretch the 0.5 m bulge ({ERRORS_AT})"),
+        name="medium", iterations=4, flag_cells=(6, 4), flag_iterations=2,
+        why="4 substeps x 4 rounds, 6 x 4 flag cells (0.79-0.85 ms a frame in game.bench "
+            "physics at load 1.6-2.0; 4 x 8 0.84-0.85 ms back to back): on the front (4 x 8 "
+            "no longer is) and it passes every play check; the front's cheaper 4 x 1 and 4 x 2 "
+            "bulge the net under 0.5 m and 8 x 2 runs twice the substeps every frame, calm or "
+            f"not ({ERRORS_AT})"),
     "high": PhysicsPreset(
         name="high", substeps=40, iterations=2, flag_cells=(24, 16),
-        why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 is the closest of the "
-            f"three to the reference in depth and bulge ({ERRORS_AT}), about 4x medium's "
-            "time (game.bench physics at load 1.0: 4.50 ms a frame with the net's grid path, "
-            "5.77 ms before it at load 0.5); its middle shot's ball rolls back to the line "
-            "(the play checks: where a ball ends is not converged, docs/PHYSICS.md, Presets)"),
+        why="substeps, not rounds (as Macklin et al. 2019 found): 40 x 2 and 24 x 16 flag "
+            "cells, the closest of the three to the references on the corner shot, the net in "
+            "wind, the flag and the spring; on the back-net shot the three are about alike "
+            f"({ERRORS_AT}); about 5x medium's time (game.bench physics at load 1.0: 4.50 ms a "
+            "frame with the net's grid path); it passes the play checks"),
 }
 DEFAULT_PRESET = "medium"
 

@@ -187,7 +187,8 @@ def test_a_ball_in_a_fold_of_the_back_net_is_inside_and_one_through_a_coarse_net
     held = S.run("back_net_30", A.setting("substeps", 40, "springs"), 1.0)
     assert held.ball_position[2] < -A.BASE.net_depth  # deeper than the rest shape's back
     assert not held.tunnelled
-    through = S.run("top_corner_40", A.setting("mesh", 0.24, "springs"), 1.0)
+    # ...and through a 0.24 m mesh it flies on out of the back (z -13.1 after 1 s, measured)
+    through = S.run("back_net_30", A.setting("mesh", 0.24, "springs"), 1.0)
     assert through.ball_position[2] < -A.BASE.net_depth - 3.0 and through.tunnelled
 
 

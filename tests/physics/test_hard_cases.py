@@ -254,14 +254,16 @@ def test_a_50_ms_frame_hiccup_takes_more_substeps_and_loses_nothing(world):
     assert world.nonfinite_frames == 0
 
 
-@pytest.mark.parametrize(("rounds", "top_speed", "top_range"), [(8, 0.2, 0.005),
+@pytest.mark.parametrize(("rounds", "top_speed", "top_range"), [(4, 0.2, 0.005),
+                                                               (8, 0.2, 0.005),
                                                                (2, 0.2, 0.005)],
-                         ids=["8 rounds (medium)", "2 rounds"])
+                         ids=["4 rounds (medium)", "8 rounds", "2 rounds"])
 def test_a_ball_dropped_on_the_roof_comes_to_rest_on_it(world, rounds, top_speed, top_range):
-    """Measured over the last second, with issue 15's momentum-exchanging contact: 8 rounds
-    0.131 m/s, 2 rounds 0.120 m/s top speed (the seed's reaction, which took all of the ball's
-    normal speed into the net, had 0.027 and 0.002 m/s): the roof now gives and rocks the ball
-    gently instead of holding it dead; it still holds it (height, range, no creeping)."""
+    """Measured over the last second when issue 15's momentum-exchanging contact came (with
+    the seed's fixed 4 mm gap): 8 rounds 0.131 m/s, 2 rounds 0.120 m/s top speed (the seed's
+    reaction, which took all of the ball's normal speed into the net, had 0.027 and 0.002
+    m/s): the roof gives and rocks the ball gently instead of holding it dead; it still holds
+    it (height, range, no creeping)."""
     if rounds != world.preset.iterations:
         world = MatchWorld(get_preset(world.preset, iterations=rounds), flags=0,
                            goalkeeper=False)
