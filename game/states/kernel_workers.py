@@ -49,17 +49,14 @@ PARTS = ("title", "match")  # what each worker compiles, in the order the game n
 # costs a compile nobody uses.
 AHEAD = (
     ("kernels", "grid_patch_step", "F1 F1 F1 F1 F1 F1 F1 F1 f f f f f i i F2 F1 F1 F1 b F1 F1 F1"),
-    ("kernels", "hold_bound", "F2 F2 F1 I2 I2 F1 F1 i I1 I1 F1 f b f F1 F1 b i F2"),
     ("kernels", "net_ball_reaction_within", "F2 F2 F1 F1 f F1 F1 f L0 i F1 f I1 I1 F1"),
+    ("kernels", "patch_provot_pass", "F2 F2 F1 I2 I2 F1 F1 F2 f b"),
     ("kernels", "ball_keeper", "F1 F1 F2 F2 f B1 f F1 F2 F1"),
     ("kernels", "net_ball_collide", "F2 F2 F1 F1 F1 F1 L0 i f F1"),
     ("kernels", "ball_posts", "F1 F1 F2 f F1 F2 F1"),
     ("kernels", "ball_ground", "F1 F1 f f F2 F1"),
     ("kernels", "ball_flight", "F1 F1 f"),
-    ("kernels", "cloth_forces_integrate", "F2 F2 F1 F1 I2 I2 F1 F1 F1 F1 F1 f f f f f F2 F2"),
     ("kernels", "near_net", "F2 F1 F1"),
-    ("kernels", "mechanical_energy", "F2 F2 F1 I2 F1 F1 F1 F1"),
-    ("kernels", "book", "F1 i f F2 F2 F1 I2 F1 F1 F1 F1"),
     ("kernels", "frame_statistics", "F2 F2 I2 F1 i i F1 f F1"),
 )
 
@@ -164,12 +161,17 @@ def report_compiles(out) -> None:
 
 
 def untyped_modules(preset: str) -> tuple[str, ...]:
-    """The physics modules whose kernels this preset's start never compiles: a springs frame
-    prunes XPBD's branches (game.physics.driver.SPRINGS), so the progress counts to the
-    kernels it does compile."""
+    """The physics modules, and kernels (module.name), this preset's start never compiles, so
+    the progress counts to the kernels it does compile: a springs frame prunes XPBD's
+    branches (game.physics.driver.SPRINGS), and the game's frames the paths and the ledger of
+    kernels.NOT_IN_A_GAME (an XPBD start keeps the springs' paths: its frames' solver is no
+    None, and counts them all)."""
+    from game.physics import kernels
     from game.physics.presets import get_preset
 
-    return ("game.physics.xpbd",) if get_preset(preset).solver == "springs" else ()
+    if get_preset(preset).solver != "springs":
+        return ()
+    return ("game.physics.xpbd", *(f"{kernels.__name__}.{name}" for name in kernels.NOT_IN_A_GAME))
 
 
 def unsettled_nets() -> None:
