@@ -113,9 +113,9 @@ def patch_grid(cloth: Cloth) -> np.ndarray:
     A cloth of no grid patches cannot be a match's net (its frame would need the run-by-run
     path, which a match frame leaves out)."""
     nv, grid = cloth.spring_grid
-    if grid is not None and nv is None:
-        return grid
     if grid is not None:
+        if nv is None:
+            return grid
         layout = patch_layout(len(cloth.positions), cloth.springs, cloth.stiffness,
                               cloth.rest_length, cloth.max_length, cloth.n_constrained,
                               np.array([[0, len(cloth.positions) // nv, nv]]))
